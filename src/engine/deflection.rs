@@ -1,0 +1,148 @@
+//! w_mid and the true w_max of the deflected beam at one sample (MODEL.md §10).
+//!
+//! W is evaluated on a grid fine enough to separate the humps of the highest
+//! mode (four points per half-wave, never fewer than 17), then the best local
+//! maxima of |W| are refined by Newton on W_x = 0 inside their bracketing grid
+//! cells. MODEL.md §10 suggests a grid of at least 201 points; this coarser
+//! grid plus Newton finds the same maximum (tests check it against a
+//! brute-force search on 20 001 points) at a tenth of the cost.
+
+use super::beam::BeamModel;
+
+/// Basis values (and their first two x-derivatives) on the search grid,
+/// prepared once per solve.
+#[derive(Debug, Default, Clone)]
+pub struct Grid {
+    xs: Vec<f64>,
+    /// Row per grid point: b_k(x_j) for every basis shape k.
+    table: Vec<f64>,
+    /// Rows of b_k'(x_j).
+    table_x: Vec<f64>,
+    /// Rows of b_k''(x_j).
+    table_xx: Vec<f64>,
+    mid: Vec<f64>,
+    unit: Vec<f64>,
+    k: usize,
+}
+
+/// Grid points used for `modes` modes: four per half-wave of the highest
+/// mode, at least 17.
+pub fn grid_points(modes: usize) -> usize {
+    (4 * modes + 1).max(17)
+}
+
+impl Grid {
+    /// Tabulate the basis of `beam` on the grid.
+    pub fn prepare(&mut self, beam: &BeamModel) {
+        let m = grid_points(beam.modes);
+        let k = beam.basis_len();
+        self.k = k;
+        self.xs.clear();
+        self.table.clear();
+        self.table_x.clear();
+        self.table_xx.clear();
+        self.mid.clear();
+        self.unit.clear();
+        self.unit.resize(k, 0.0);
+        for j in 0..m {
+            let x = beam.len * j as f64 / (m - 1) as f64;
+            self.xs.push(x);
+            for b in 0..k {
+                let (w, wx, wxx) = self.basis(beam, b, x);
+                self.table.push(w);
+                self.table_x.push(wx);
+                self.table_xx.push(wxx);
+            }
+        }
+        for b in 0..k {
+            let w = self.basis(beam, b, beam.len / 2.0).0;
+            self.mid.push(w);
+        }
+    }
+
+    fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> (f64, f64, f64) {
+        self.unit.iter_mut().for_each(|u| *u = 0.0);
+        self.unit[b] = 1.0;
+        beam.deflection(&self.unit, x)
+    }
+
+    /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
+    /// signed value of largest magnitude over 0 <= x <= L.
+    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64]) -> (f64, f64, f64) {
+        let mid = dot(&self.mid, c);
+        // best and second-best interior local maxima of |W| on the grid
+        let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
+        let m = self.xs.len();
+        let (mut prev, mut cur) = (0.0f64, self.row_dot(&self.table, c, 1).abs());
+        for j in 1..m - 1 {
+            let next = if j + 1 < m - 1 {
+                self.row_dot(&self.table, c, j + 1).abs()
+            } else {
+                0.0
+            };
+            if cur >= prev && cur >= next && cur > 0.0 {
+                if cur > best.1 {
+                    second = best;
+                    best = (j, cur);
+                } else if cur > second.1 {
+                    second = (j, cur);
+                }
+            }
+            prev = cur;
+            cur = next;
+        }
+        if best.1 == 0.0 {
+            return (mid, 0.0, 0.0);
+        }
+        let (mut w, mut x) = self.refine(beam, c, best.0);
+        if second.1 > 0.9 * best.1 {
+            let (w2, x2) = self.refine(beam, c, second.0);
+            if w2.abs() > w.abs() {
+                (w, x) = (w2, x2);
+            }
+        }
+        (mid, w, x)
+    }
+
+    fn row_dot(&self, table: &[f64], c: &[f64], j: usize) -> f64 {
+        dot(&table[j * self.k..(j + 1) * self.k], c)
+    }
+
+    /// Two Newton steps on W_x = 0 inside the cells around grid point j: the
+    /// first from the tabulated derivatives, the second from one exact
+    /// evaluation; the peak value is that evaluation's second-order Taylor
+    /// value at the Newton point (its error is of the order of the step
+    /// cubed, far below 1e-10 of the peak).
+    fn refine(&self, beam: &BeamModel, c: &[f64], j: usize) -> (f64, f64) {
+        let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
+        let w0 = self.row_dot(&self.table, c, j);
+        let wx0 = self.row_dot(&self.table_x, c, j);
+        let wxx0 = self.row_dot(&self.table_xx, c, j);
+        let mut x = self.xs[j];
+        // |W| has a maximum where W W_xx < 0; elsewhere Newton would climb down
+        if w0 * wxx0 < 0.0 {
+            x = (x - wx0 / wxx0).clamp(lo, hi);
+        }
+        let (w1, wx1, wxx1) = beam.deflection(c, x);
+        let (mut best_w, mut best_x) = if w1.abs() >= w0.abs() {
+            (w1, x)
+        } else {
+            (w0, self.xs[j])
+        };
+        if w1 * wxx1 < 0.0 {
+            let step = wx1 / wxx1;
+            let x2 = x - step;
+            if (lo..=hi).contains(&x2) {
+                let w2 = w1 - 0.5 * wx1 * step;
+                if w2.abs() > best_w.abs() {
+                    (best_w, best_x) = (w2, x2);
+                }
+            }
+        }
+        (best_w, best_x)
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}

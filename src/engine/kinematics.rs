@@ -1,0 +1,58 @@
+//! Tip kinematics of the virtual-link arm (MODEL.md §4).
+
+use super::trajectory::JointState;
+
+/// The tip's position (m), velocity (m/s), acceleration (m/s²) and the
+/// Jacobian columns `J1 = dp/dθ1`, `J2 = dp/dθ2` (m/rad).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Tip {
+    /// Position p, m.
+    pub p: [f64; 2],
+    /// Velocity ṗ, m/s.
+    pub v: [f64; 2],
+    /// Acceleration p̈, m/s².
+    pub a: [f64; 2],
+    /// dp/dθ1, m/rad.
+    pub j1: [f64; 2],
+    /// dp/dθ2, m/rad.
+    pub j2: [f64; 2],
+}
+
+/// Tip state for link lengths `l1`, `l2` (m) and the two absolute joint states.
+pub fn tip(l1: f64, l2: f64, q1: &JointState, q2: &JointState) -> Tip {
+    let (s1, c1) = q1.theta.sin_cos();
+    let (s2, c2) = q2.theta.sin_cos();
+    tip_from_trig(l1, l2, q1, q2, (s1, c1), (s2, c2))
+}
+
+/// As [`tip`], with the sines and cosines of θ1 and θ2 already known.
+pub fn tip_from_trig(
+    l1: f64,
+    l2: f64,
+    q1: &JointState,
+    q2: &JointState,
+    (s1, c1): (f64, f64),
+    (s2, c2): (f64, f64),
+) -> Tip {
+    let j1 = [-l1 * s1, l1 * c1];
+    let j2 = [-l2 * s2, l2 * c2];
+    let (w1, w2) = (q1.dtheta * q1.dtheta, q2.dtheta * q2.dtheta);
+    Tip {
+        p: [l1 * c1 + l2 * c2, l1 * s1 + l2 * s2],
+        v: [
+            j1[0] * q1.dtheta + j2[0] * q2.dtheta,
+            j1[1] * q1.dtheta + j2[1] * q2.dtheta,
+        ],
+        a: [
+            j1[0] * q1.ddtheta + j2[0] * q2.ddtheta - l1 * c1 * w1 - l2 * c2 * w2,
+            j1[1] * q1.ddtheta + j2[1] * q2.ddtheta - l1 * s1 * w1 - l2 * s2 * w2,
+        ],
+        j1,
+        j2,
+    }
+}
+
+/// Dot product of two plane vectors.
+pub fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}

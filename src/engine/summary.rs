@@ -1,0 +1,128 @@
+//! What a run amounts to (MODEL.md §9): contact intervals refined by
+//! interpolation, minimum gap, peaks with their times, validity.
+
+use serde::Serialize;
+
+/// Threshold of `max|W|/l2` above which the flexible model is outside its
+/// validity (small deflections).
+pub const VALIDITY_LIMIT: f64 = 0.05;
+
+/// A peak of a series: its largest absolute value and when it occurs.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Peak {
+    /// Largest |value| over the run (unit of the series).
+    pub value: f64,
+    /// Time of that value, s.
+    pub t: f64,
+}
+
+/// The summary of a run.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Summary {
+    /// Contact intervals `[start, end]`, s, refined by linear interpolation of the gap.
+    pub contact_intervals: Vec<(f64, f64)>,
+    /// Smallest gap over the run, m.
+    pub min_gap: f64,
+    /// Time of the smallest gap, s.
+    pub min_gap_t: f64,
+    /// Peak contact force, N.
+    pub peak_force: Peak,
+    /// Peak |tau1_rigid|, N·m.
+    pub peak_tau1_rigid: Peak,
+    /// Peak |tau2_rigid|, N·m.
+    pub peak_tau2_rigid: Peak,
+    /// Peak |tau1_flex|, N·m.
+    pub peak_tau1_flex: Peak,
+    /// Peak |tau2_flex|, N·m.
+    pub peak_tau2_flex: Peak,
+    /// Largest |tau_flex − tau_rigid| of either joint, N·m (the flexible correction).
+    pub max_flex_correction: f64,
+    /// max over the run of |W| / l2.
+    pub max_w_over_l2: f64,
+    /// Time of that maximum, s.
+    pub max_w_t: f64,
+    /// True when `max_w_over_l2 <= VALIDITY_LIMIT`.
+    pub flex_valid: bool,
+    /// c_k = max_t |tau2_flex(pass k) − tau2_flex(pass k−1)|, N·m, k = 2…
+    pub iteration_changes: Vec<f64>,
+    /// True when the Asada passes grew instead of settling (first pass returned).
+    pub passes_diverged: bool,
+    /// How many passes were run.
+    pub passes_run: usize,
+}
+
+impl Summary {
+    /// The last recorded pass-to-pass change, N·m (None for one pass).
+    pub fn last_iteration_change(&self) -> Option<f64> {
+        self.iteration_changes.last().copied()
+    }
+
+    /// Total time in contact, s.
+    pub fn contact_time(&self) -> f64 {
+        self.contact_intervals.iter().map(|(a, b)| b - a).sum()
+    }
+}
+
+/// Peak of |y| over the samples, with the time of its first occurrence.
+pub fn peak_abs(t: &[f64], y: &[f64]) -> Peak {
+    let mut best = Peak::default();
+    for (ti, yi) in t.iter().zip(y) {
+        if yi.abs() > best.value {
+            best = Peak {
+                value: yi.abs(),
+                t: *ti,
+            };
+        }
+    }
+    best
+}
+
+/// Contact intervals from the sampled gap (contact while gap > 0). The ends
+/// are where the linear interpolant of the gap crosses zero between the
+/// bracketing samples; a run of contact that starts at the first sample
+/// starts at t[0], one reaching the last sample ends at its time.
+pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
+    let crossing = |i: usize| {
+        // zero of the gap between samples i and i+1 (signs differ or one is 0)
+        let (g0, g1) = (gap[i], gap[i + 1]);
+        let frac = if g1 != g0 { g0 / (g0 - g1) } else { 0.0 };
+        t[i] + frac.clamp(0.0, 1.0) * (t[i + 1] - t[i])
+    };
+    let mut out = Vec::new();
+    let mut start: Option<f64> = None;
+    for i in 0..gap.len() {
+        let inside = gap[i] > 0.0;
+        match (inside, start) {
+            (true, None) => start = Some(if i == 0 { t[0] } else { crossing(i - 1) }),
+            (false, Some(s)) => {
+                let e = crossing(i - 1);
+                if e > s {
+                    out.push((s, e));
+                }
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(&e)) = (start, t.last()) {
+        if e > s {
+            out.push((s, e));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn intervals_interpolate_crossings() {
+        let t = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let g = [0.0, 1.0, 1.0, -1.0, -1.0];
+        assert_eq!(contact_intervals(&t, &g), vec![(0.0, 2.5)]);
+        let g = [1.0, -3.0, -1.0, 1.0, 2.0];
+        assert_eq!(contact_intervals(&t, &g), vec![(0.0, 0.25), (2.5, 4.0)]);
+        assert!(contact_intervals(&t, &[0.0; 5]).is_empty());
+    }
+}

@@ -1,0 +1,90 @@
+//! Rest-to-rest joint profiles with exact derivatives (MODEL.md §3).
+
+use crate::params::{Joint, Profile};
+use std::f64::consts::TAU;
+
+/// Angle (rad), angular velocity (rad/s) and acceleration (rad/s²) of a joint.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointState {
+    /// Angle, rad.
+    pub theta: f64,
+    /// Angular velocity, rad/s.
+    pub dtheta: f64,
+    /// Angular acceleration, rad/s².
+    pub ddtheta: f64,
+}
+
+/// The joint's state at time `t_s` of a motion lasting `duration_s`.
+/// Outside `[0, duration]` the joint rests at its end points.
+pub fn evaluate(joint: &Joint, duration_s: f64, t_s: f64) -> JointState {
+    let s = (t_s / duration_s).clamp(0.0, 1.0);
+    let a = joint.travel;
+    let (shape, d1, d2) = match joint.profile {
+        Profile::Cycloidal => {
+            let (sn, cs) = (TAU * s).sin_cos();
+            (s - sn / TAU, 1.0 - cs, TAU * sn)
+        }
+        Profile::Cubic => (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s), 6.0 - 12.0 * s),
+        Profile::Quintic => {
+            let s2 = s * s;
+            (
+                s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
+                30.0 * s2 * (1.0 - 2.0 * s + s2),
+                s * (60.0 - 180.0 * s + 120.0 * s2),
+            )
+        }
+    };
+    JointState {
+        theta: joint.start + a * shape,
+        dtheta: a * d1 / duration_s,
+        ddtheta: a * d2 / (duration_s * duration_s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn joint(profile: Profile) -> Joint {
+        Joint {
+            profile,
+            start: 0.2,
+            travel: 1.3,
+        }
+    }
+
+    #[test]
+    fn ends_and_derivatives_match_finite_differences() {
+        for profile in [Profile::Cycloidal, Profile::Cubic, Profile::Quintic] {
+            let j = joint(profile);
+            let t_end = 2.0;
+            let a = evaluate(&j, t_end, 0.0);
+            let b = evaluate(&j, t_end, t_end);
+            assert!((a.theta - 0.2).abs() < 1e-15);
+            assert!((b.theta - 1.5).abs() < 1e-14);
+            assert!(a.dtheta.abs() < 1e-15 && b.dtheta.abs() < 1e-14);
+            let h = 1e-5;
+            for &t in &[0.3, 0.9, 1.41] {
+                let m = evaluate(&j, t_end, t - h);
+                let c = evaluate(&j, t_end, t);
+                let p = evaluate(&j, t_end, t + h);
+                assert!(((p.theta - m.theta) / (2.0 * h) - c.dtheta).abs() < 1e-8);
+                assert!(((p.dtheta - m.dtheta) / (2.0 * h) - c.ddtheta).abs() < 1e-7);
+            }
+        }
+    }
+
+    #[test]
+    fn paper_cycloid_is_eq_18() {
+        // 0.16 (pi t - sin pi t) with T = 2, travel = 0.32 pi
+        let j = Joint {
+            profile: Profile::Cycloidal,
+            start: 0.0,
+            travel: 0.32 * std::f64::consts::PI,
+        };
+        let t = 0.7;
+        let pi = std::f64::consts::PI;
+        let expect = 0.16 * (pi * t - (pi * t).sin());
+        assert!((evaluate(&j, 2.0, t).theta - expect).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,137 @@
+//! The embedded presets (the paper's twelve cases and teaching cases) and
+//! loading a preset from a file or by name.
+
+use crate::params::{ParamError, Params};
+use std::path::{Path, PathBuf};
+
+/// An embedded preset: its id (what `flexarm run ID` takes) and TOML text.
+#[derive(Debug, Clone, Copy)]
+pub struct Embedded {
+    /// Identifier, e.g. `fig4d`.
+    pub id: &'static str,
+    /// The TOML text of `presets/ID.toml`.
+    pub toml: &'static str,
+}
+
+macro_rules! embed {
+    ($($id:literal),* $(,)?) => {
+        &[$(Embedded { id: $id, toml: include_str!(concat!("../presets/", $id, ".toml")) }),*]
+    };
+}
+
+/// Every embedded preset, paper cases first.
+pub static EMBEDDED: &[Embedded] = embed!(
+    "fig3a",
+    "fig3b",
+    "fig3c",
+    "fig3d",
+    "fig4a",
+    "fig4b",
+    "fig4c",
+    "fig4d",
+    "fig5a",
+    "fig5b",
+    "fig5c",
+    "fig5d",
+    "free-motion",
+    "gentle-contact",
+    "quintic-profile",
+);
+
+/// The preset the workbench and `cargo run` open on.
+pub const DEFAULT_PRESET: &str = "fig3a";
+
+/// Why a preset could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum PresetError {
+    /// Neither a readable file nor an embedded name.
+    #[error("no preset named `{0}` and no such file (embedded presets: {list})", list = names().join(", "))]
+    NotFound(String),
+    /// The file exists but cannot be read.
+    #[error("{path}: cannot read: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The TOML is malformed or a value is refused.
+    #[error("{origin}: {source}")]
+    Invalid {
+        /// File path or embedded name.
+        origin: String,
+        /// What is wrong.
+        source: ParamError,
+    },
+}
+
+/// Where a loaded preset came from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Origin {
+    /// An embedded preset, by id.
+    Embedded(String),
+    /// A file.
+    File(PathBuf),
+}
+
+impl std::fmt::Display for Origin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Origin::Embedded(id) => write!(f, "{id}"),
+            Origin::File(p) => write!(f, "{}", p.display()),
+        }
+    }
+}
+
+/// The ids of the embedded presets.
+pub fn names() -> Vec<&'static str> {
+    EMBEDDED.iter().map(|e| e.id).collect()
+}
+
+/// The embedded preset with this id.
+pub fn embedded(id: &str) -> Option<&'static Embedded> {
+    EMBEDDED.iter().find(|e| e.id == id)
+}
+
+/// Parse an embedded preset.
+pub fn load_embedded(id: &str) -> Result<Params, PresetError> {
+    let e = embedded(id).ok_or_else(|| PresetError::NotFound(id.to_string()))?;
+    Params::from_toml_str(e.toml).map_err(|source| PresetError::Invalid {
+        origin: id.to_string(),
+        source,
+    })
+}
+
+/// Load a preset file.
+pub fn load_file(path: &Path) -> Result<Params, PresetError> {
+    let text = std::fs::read_to_string(path).map_err(|source| PresetError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Params::from_toml_str(&text).map_err(|source| PresetError::Invalid {
+        origin: path.display().to_string(),
+        source,
+    })
+}
+
+/// Load `spec`: an existing file path, else an embedded preset id. A spec that
+/// looks like a path (contains a separator or ends in `.toml`) is only a path.
+pub fn load(spec: &str) -> Result<(Params, Origin), PresetError> {
+    let path = Path::new(spec);
+    if path.is_file() {
+        return Ok((load_file(path)?, Origin::File(path.to_path_buf())));
+    }
+    let looks_like_path = spec.contains('/') || spec.contains('\\') || spec.ends_with(".toml");
+    if !looks_like_path {
+        if let Some(e) = embedded(spec) {
+            return Ok((load_embedded(e.id)?, Origin::Embedded(e.id.to_string())));
+        }
+    }
+    if looks_like_path && path.exists() {
+        return Err(PresetError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other("not a regular file"),
+        });
+    }
+    Err(PresetError::NotFound(spec.to_string()))
+}
