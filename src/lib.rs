@@ -4,6 +4,10 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod cli;
 pub mod engine;
+pub mod export;
 pub mod params;
 pub mod presets;
+pub mod report;
+pub mod tui;

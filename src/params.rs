@@ -1077,7 +1077,15 @@ impl Field {
             }
             Kind::Text => Value::Text(input.to_string()),
         };
-        self.check(&v)?;
+        // report the value as the user typed it
+        self.check(&v).map_err(|e| match e {
+            ParamError::OutOfRange { key, allowed, .. } => ParamError::OutOfRange {
+                key,
+                value: s.to_string(),
+                allowed,
+            },
+            other => other,
+        })?;
         Ok(v)
     }
 

@@ -1,0 +1,235 @@
+//! The command line: `flexarm [tui] [PRESET]`, `run`, `check`, `presets`, `keys`.
+//! Every user error is one line on stderr and exit code 2.
+
+use crate::engine;
+use crate::export;
+use crate::params::{self, Params};
+use crate::presets::{self, Origin};
+use crate::report;
+use clap::{Parser, Subcommand};
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Exit code for bad input (files, TOML, keys, values, arguments).
+pub const EXIT_BAD_INPUT: i32 = 2;
+
+/// flexarm: what it takes to drive a two-link arm with a flexible second link
+/// whose tip presses on a compliant surface (Ata & Ghazy's inverse dynamics).
+#[derive(Debug, Parser)]
+#[command(
+    name = "flexarm",
+    version,
+    about,
+    long_about = "flexarm computes the inverse dynamics of a planar two-link arm whose second \
+link is a flexible beam while its tip presses on a compliant surface: contact force, rigid and \
+flexible hub torques, beam deflection. Without a subcommand it opens the terminal workbench on \
+the default preset (fig3a).\n\nPRESET is a TOML file path or the name of an embedded preset \
+(see `flexarm presets`).",
+    after_help = "Examples:\n  flexarm                                  open the workbench on fig3a\n  \
+flexarm run fig4d                        print fig4d's summary\n  \
+flexarm run fig4d --set surface.alpha_deg=100 --json\n  \
+flexarm run my-case.toml --csv out.csv   write the time series\n  \
+flexarm run fig4d --csv - | head         CSV to stdout\n  \
+flexarm keys                             every parameter key, unit and range"
+)]
+pub struct Cli {
+    /// What to do (default: open the workbench).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Open the interactive terminal workbench (the default).
+    Tui {
+        /// Preset file or embedded name to open (default: fig3a).
+        preset: Option<String>,
+        /// Override a parameter before opening, e.g. --set surface.alpha_deg=100 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Solve a preset headless and print its summary, JSON or CSV.
+    Run {
+        /// Preset file path or embedded preset name.
+        preset: String,
+        /// Override a parameter, e.g. --set surface.alpha_deg=100 (repeatable; see `flexarm keys`).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Write the time series (MODEL.md §10 columns) as CSV to FILE, or to stdout with `-`.
+        #[arg(long, value_name = "FILE|-")]
+        csv: Option<String>,
+        /// Print the summary as one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Validate a preset (and overrides) without solving it.
+    Check {
+        /// Preset file path or embedded preset name.
+        preset: String,
+        /// Override a parameter (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// List the embedded presets with their descriptions.
+    Presets,
+    /// List every parameter key with its unit, range and default.
+    Keys,
+}
+
+/// A failure the user can fix (exit 2) or an internal one (exit 1).
+#[derive(Debug)]
+pub struct Failure {
+    /// Process exit code.
+    pub code: i32,
+    /// One-line message.
+    pub message: String,
+}
+
+fn bad(message: impl std::fmt::Display) -> Failure {
+    Failure {
+        code: EXIT_BAD_INPUT,
+        message: message.to_string(),
+    }
+}
+
+/// Load a preset and apply `--set` overrides, in order.
+pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Params, Origin), Failure> {
+    let (mut p, origin) = presets::load(spec).map_err(bad)?;
+    for a in set {
+        p.apply_assignment(a)
+            .map_err(|e| bad(format!("--set {a}: {e}")))?;
+    }
+    Ok((p, origin))
+}
+
+/// Run a parsed command line. `Ok(())` is exit 0.
+pub fn dispatch(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        None => open_workbench(presets::DEFAULT_PRESET, &[]),
+        Some(Command::Tui { preset, set }) => {
+            open_workbench(preset.as_deref().unwrap_or(presets::DEFAULT_PRESET), &set)
+        }
+        Some(Command::Run {
+            preset,
+            set,
+            csv,
+            json,
+        }) => run(&preset, &set, csv.as_deref(), json),
+        Some(Command::Check { preset, set }) => {
+            let (p, origin) = load_with_overrides(&preset, &set)?;
+            emit(&format!("{origin}: ok ({}: {})\n", p.name, p.description))
+        }
+        Some(Command::Presets) => list_presets(),
+        Some(Command::Keys) => list_keys(),
+    }
+}
+
+fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
+    let (p, origin) = load_with_overrides(spec, set)?;
+    crate::tui::run(p, origin).map_err(|e| Failure {
+        code: 1,
+        message: format!("{e:#}"),
+    })
+}
+
+fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), Failure> {
+    if json && csv == Some("-") {
+        return Err(bad(
+            "--json and --csv - would both write to stdout: give --csv a file name",
+        ));
+    }
+    let csv_path = match csv {
+        Some("-") | None => None,
+        Some(path) => {
+            let path = PathBuf::from(path);
+            if path.is_dir() {
+                return Err(bad(format!("--csv {}: is a directory", path.display())));
+            }
+            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                if !dir.is_dir() {
+                    return Err(bad(format!(
+                        "--csv {}: directory {} does not exist",
+                        path.display(),
+                        dir.display()
+                    )));
+                }
+            }
+            Some(path)
+        }
+    };
+    let (p, origin) = load_with_overrides(spec, set)?;
+    let sol = engine::solve(&p);
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let io_fail = |e: std::io::Error| Failure {
+        code: 1,
+        message: format!("writing output: {e}"),
+    };
+    if csv == Some("-") {
+        return match export::csv::write(&mut out, &sol.series) {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+            other => other.map_err(io_fail),
+        };
+    }
+    if let Some(path) = &csv_path {
+        export::write_atomic(path, |w| export::csv::write(w, &sol.series))
+            .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
+    }
+    let printed = if json {
+        writeln!(out, "{}", report::json(&p, &sol))
+    } else {
+        write!(out, "{}", report::text(&p, &origin.to_string(), &sol)).and_then(|_| match &csv_path
+        {
+            Some(path) => writeln!(out, "\nCSV written to {}", path.display()),
+            None => Ok(()),
+        })
+    };
+    match printed {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
+        _ => Ok(()),
+    }
+}
+
+/// Print to stdout; a closed pipe (`| head`) is not an error.
+fn emit(text: &str) -> Result<(), Failure> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
+            code: 1,
+            message: format!("writing output: {e}"),
+        }),
+        _ => Ok(()),
+    }
+}
+
+fn list_presets() -> Result<(), Failure> {
+    let mut text = String::new();
+    for e in presets::EMBEDDED {
+        let desc = Params::from_toml_str(e.toml)
+            .map(|p| p.description)
+            .unwrap_or_else(|err| format!("(invalid: {err})"));
+        text.push_str(&format!("{:<16} {desc}\n", e.id));
+    }
+    emit(&text)
+}
+
+fn list_keys() -> Result<(), Failure> {
+    let defaults = Params::default();
+    let mut text = format!("{:<28} {:<8} {:<40} default\n", "key", "unit", "allowed");
+    for f in params::FIELDS {
+        let unit = if f.unit.is_empty() { "-" } else { f.unit };
+        let mark = if f.assumed {
+            "  (assumed, not in the paper)"
+        } else {
+            ""
+        };
+        text.push_str(&format!(
+            "{:<28} {:<8} {:<40} {}{mark}\n",
+            f.key,
+            unit,
+            f.allowed(),
+            f.get(&defaults)
+        ));
+    }
+    emit(&text)
+}

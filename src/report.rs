@@ -1,0 +1,150 @@
+//! Human and JSON summaries of a run, shared by the CLI and the workbench.
+
+use crate::engine::{Solution, Summary, VALIDITY_LIMIT};
+use crate::params::{method_word, Params};
+
+/// The validity verdict in one line, e.g.
+/// `flexible model outside validity: max|W|/l2 = 7.49 (limit 0.05)`.
+pub fn validity_line(p: &Params, s: &Summary) -> String {
+    if !p.flex.enabled {
+        "flexible link off: rigid model only".to_string()
+    } else if s.flex_valid {
+        format!(
+            "flexible model valid: max|W|/l2 = {:.4} (limit {VALIDITY_LIMIT})",
+            s.max_w_over_l2
+        )
+    } else {
+        format!(
+            "flexible model outside validity: max|W|/l2 = {} (limit {VALIDITY_LIMIT})",
+            sig3(s.max_w_over_l2)
+        )
+    }
+}
+
+/// A number to three significant digits, without exponent for everyday sizes.
+pub fn sig3(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-3..1e6).contains(&a) {
+        format!("{x:.2e}")
+    } else if a >= 100.0 {
+        format!("{x:.0}")
+    } else if a >= 10.0 {
+        format!("{x:.1}")
+    } else if a >= 1.0 {
+        format!("{x:.2}")
+    } else {
+        format!("{x:.3}")
+    }
+}
+
+/// Contact intervals as text, e.g. `0.0000–0.5569 s, 1.5238–2.0000 s`.
+pub fn intervals_text(s: &Summary) -> String {
+    if s.contact_intervals.is_empty() {
+        return "none (never in contact)".to_string();
+    }
+    s.contact_intervals
+        .iter()
+        .map(|(a, b)| format!("{a:.4}–{b:.4} s"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Asada passes in words.
+pub fn passes_text(p: &Params, s: &Summary) -> String {
+    if !p.flex.enabled {
+        return "none (flexible link off)".to_string();
+    }
+    if p.flex.iterations <= 1 {
+        return "1 (the paper's method)".to_string();
+    }
+    let changes = s
+        .iteration_changes
+        .iter()
+        .map(|c| sig3(*c))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if s.passes_diverged {
+        format!(
+            "diverged after {} of {} passes (changes {changes} N·m): first-pass result shown",
+            s.passes_run, p.flex.iterations
+        )
+    } else {
+        format!("{} passes, changes {changes} N·m", s.passes_run)
+    }
+}
+
+/// The readable summary `flexarm run` prints.
+pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
+    let s = &sol.summary;
+    let flex = if p.flex.enabled {
+        format!(
+            "{}, {} modes, zeta {}",
+            method_word(p.flex.method),
+            p.flex.modes,
+            p.flex.damping_ratio
+        )
+    } else {
+        "off".to_string()
+    };
+    let peak = |name: &str, pk: &crate::engine::Peak, unit: &str| {
+        format!(
+            "  {name:<16}{:>10.3} {unit:<4} at {:.4} s\n",
+            pk.value, pk.t
+        )
+    };
+    let mut out = String::new();
+    out.push_str(&format!("{} ({origin}): {}\n", p.name, p.description));
+    out.push_str(&format!(
+        "{} samples over {} s; flexible link: {flex}\n\n",
+        p.trajectory.samples, p.trajectory.duration
+    ));
+    out.push_str("Contact\n");
+    out.push_str(&format!("  intervals       {}\n", intervals_text(s)));
+    out.push_str(&format!(
+        "  minimum gap     {:>10.4} m    at {:.4} s\n",
+        s.min_gap, s.min_gap_t
+    ));
+    out.push_str(&peak("peak force", &s.peak_force, "N"));
+    out.push_str("Hub torques (peak |value|)\n");
+    out.push_str(&peak("tau1 rigid", &s.peak_tau1_rigid, "N·m"));
+    out.push_str(&peak("tau2 rigid", &s.peak_tau2_rigid, "N·m"));
+    if p.flex.enabled {
+        out.push_str(&peak("tau1 flexible", &s.peak_tau1_flex, "N·m"));
+        out.push_str(&peak("tau2 flexible", &s.peak_tau2_flex, "N·m"));
+        out.push_str(&format!(
+            "  flexible correction max|tau_flex - tau_rigid| = {:.4} N·m\n",
+            s.max_flex_correction
+        ));
+    }
+    out.push_str("Flexible link\n");
+    out.push_str(&format!("  {}\n", validity_line(p, s)));
+    out.push_str(&format!("  Asada passes: {}\n", passes_text(p, s)));
+    out
+}
+
+/// The summary as one JSON object (keys as documented in the README).
+pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
+    let s = &sol.summary;
+    serde_json::json!({
+        "name": p.name,
+        "contact_intervals": s.contact_intervals.iter().map(|(a, b)| [*a, *b]).collect::<Vec<_>>(),
+        "min_gap": s.min_gap,
+        "min_gap_t": s.min_gap_t,
+        "peak_force_n": s.peak_force.value,
+        "peak_force_t": s.peak_force.t,
+        "peak_tau1_rigid": s.peak_tau1_rigid.value,
+        "peak_tau1_rigid_t": s.peak_tau1_rigid.t,
+        "peak_tau2_rigid": s.peak_tau2_rigid.value,
+        "peak_tau2_rigid_t": s.peak_tau2_rigid.t,
+        "peak_tau1_flex": s.peak_tau1_flex.value,
+        "peak_tau1_flex_t": s.peak_tau1_flex.t,
+        "peak_tau2_flex": s.peak_tau2_flex.value,
+        "peak_tau2_flex_t": s.peak_tau2_flex.t,
+        "max_flex_correction": s.max_flex_correction,
+        "max_w_over_l2": s.max_w_over_l2,
+        "flex_valid": s.flex_valid,
+        "last_iteration_change": s.last_iteration_change(),
+        "iteration_changes": s.iteration_changes,
+        "passes_diverged": s.passes_diverged,
+    })
+}
