@@ -1,12 +1,185 @@
-//! The terminal workbench. Until it exists, opening it prints the preset's
-//! summary.
+//! The terminal workbench: set the terminal up, run the event loop, restore
+//! the terminal on quit, on error and on panic.
+//!
+//! State and its changes live in [`app`] (no terminal I/O), drawing in
+//! [`view`] (a pure function of the state), the key mapping in [`keys`]. This
+//! file is the thin loop around them: read an event (with a timeout, so that
+//! playback animates), turn it into a [`app::Msg`], [`app::update`], draw.
+//! A solve that would take longer than a frame goes to a worker thread, so
+//! input is never blocked.
 
+pub mod app;
+pub mod keys;
+pub mod theme;
+pub mod view;
+
+use crate::engine::{self, Solution, Workspace};
 use crate::params::Params;
 use crate::presets::Origin;
+use app::{App, ColorMode, Msg};
+use ratatui::crossterm::event::{
+    self, DisableMouseCapture, EnableMouseCapture, Event, MouseButton, MouseEventKind,
+};
+use ratatui::crossterm::execute;
+use ratatui::crossterm::terminal::{
+    disable_raw_mode, enable_raw_mode, EnterAlternateScreen, LeaveAlternateScreen,
+};
+use ratatui::prelude::CrosstermBackend;
+use ratatui::Terminal;
+use std::io::{self, Stdout};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
 
-/// Open the workbench on `p`.
+/// Frame period while playing.
+const FRAME: Duration = Duration::from_millis(33);
+/// Poll timeout while idle.
+const IDLE: Duration = Duration::from_millis(250);
+
+/// Open the workbench on `p` loaded from `origin`; returns when the user quits.
 pub fn run(p: Params, origin: Origin) -> anyhow::Result<()> {
-    let sol = crate::engine::solve(&p);
-    print!("{}", crate::report::text(&p, &origin.to_string(), &sol));
-    Ok(())
+    let mut app = App::new(p, origin);
+    app.color = ColorMode::from_env();
+    app.background = true;
+    if let Ok(cwd) = std::env::current_dir() {
+        app.cwd = cwd;
+    }
+    install_panic_hook();
+    let mut terminal = setup().inspect_err(|_| restore())?;
+    let result = event_loop(&mut terminal, &mut app);
+    restore();
+    result
+}
+
+fn setup() -> io::Result<Terminal<CrosstermBackend<Stdout>>> {
+    enable_raw_mode()?;
+    execute!(io::stdout(), EnterAlternateScreen, EnableMouseCapture)?;
+    Terminal::new(CrosstermBackend::new(io::stdout()))
+}
+
+/// Put the terminal back as it was: mouse capture off, main screen, cooked
+/// mode, cursor shown. Safe to call more than once.
+pub fn restore() {
+    let _ = execute!(
+        io::stdout(),
+        DisableMouseCapture,
+        LeaveAlternateScreen,
+        ratatui::crossterm::cursor::Show
+    );
+    let _ = disable_raw_mode();
+}
+
+fn install_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        restore();
+        previous(info);
+    }));
+}
+
+struct Job {
+    generation: u64,
+    params: Params,
+}
+
+/// A thread that solves the jobs it is sent, reusing its buffers.
+fn spawn_worker() -> (mpsc::Sender<Job>, mpsc::Receiver<app::Solved>) {
+    let (job_tx, job_rx) = mpsc::channel::<Job>();
+    let (done_tx, done_rx) = mpsc::channel();
+    std::thread::spawn(move || {
+        let mut ws = Workspace::default();
+        while let Ok(mut job) = job_rx.recv() {
+            // only the newest job matters
+            while let Ok(newer) = job_rx.try_recv() {
+                job = newer;
+            }
+            let start = Instant::now();
+            let mut solution = Solution::default();
+            engine::solve_with(&job.params, &mut ws, &mut solution);
+            let done = app::Solved {
+                generation: job.generation,
+                params: job.params,
+                solution,
+                elapsed: start.elapsed(),
+            };
+            if done_tx.send(done).is_err() {
+                break;
+            }
+        }
+    });
+    (job_tx, done_rx)
+}
+
+fn event_loop(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &mut App) -> anyhow::Result<()> {
+    let (jobs, done) = spawn_worker();
+    let mut in_flight: Option<u64> = None;
+    let mut mouse_on = true;
+    let size = terminal.size()?;
+    app::update(app, Msg::Resize(size.width, size.height));
+    let mut last = Instant::now();
+    loop {
+        if app.mouse_capture != mouse_on {
+            if app.mouse_capture {
+                execute!(io::stdout(), EnableMouseCapture)?;
+            } else {
+                execute!(io::stdout(), DisableMouseCapture)?;
+            }
+            mouse_on = app.mouse_capture;
+        }
+        terminal.draw(|f| f.render_widget(&*app, f.area()))?;
+        if app.quit {
+            return Ok(());
+        }
+        if app.pending && in_flight.is_none() {
+            jobs.send(Job {
+                generation: app.generation,
+                params: app.params.clone(),
+            })?;
+            in_flight = Some(app.generation);
+        }
+        let timeout = if app.playing || in_flight.is_some() {
+            FRAME
+        } else {
+            IDLE
+        };
+        if event::poll(timeout)? {
+            // drain what is queued before drawing again
+            loop {
+                if let Some(msg) = to_msg(event::read()?, app) {
+                    app::update(app, msg);
+                }
+                if app.quit || !event::poll(Duration::ZERO)? {
+                    break;
+                }
+            }
+        }
+        while let Ok(s) = done.try_recv() {
+            in_flight = None;
+            app::update(app, Msg::Solved(Box::new(s)));
+        }
+        let now = Instant::now();
+        app::update(app, Msg::Tick(now - last));
+        last = now;
+    }
+}
+
+fn to_msg(ev: Event, app: &App) -> Option<Msg> {
+    match ev {
+        Event::Key(k) => keys::to_msg(&k, app.input_mode()),
+        Event::Resize(w, h) => Some(Msg::Resize(w, h)),
+        Event::Mouse(m) => {
+            let kind = match m.kind {
+                MouseEventKind::Down(MouseButton::Left) => app::MouseKind::Down,
+                MouseEventKind::Drag(MouseButton::Left) => app::MouseKind::Drag,
+                MouseEventKind::ScrollUp => app::MouseKind::ScrollUp,
+                MouseEventKind::ScrollDown => app::MouseKind::ScrollDown,
+                _ => return None,
+            };
+            Some(Msg::Mouse(app::Mouse {
+                kind,
+                column: m.column,
+                row: m.row,
+            }))
+        }
+        _ => None,
+    }
 }

@@ -1,0 +1,214 @@
+//! Keys to messages. Only key presses count (not repeats' releases): on
+//! terminals that report releases, a key would otherwise act twice.
+//!
+//! The same key means different things in different modes (`q` quits in the
+//! main screen and is a letter in a file name), so the mapping takes the
+//! [`InputMode`].
+
+use super::app::{InputMode, Msg};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+/// One line of the help overlay: the keys and what they do.
+pub struct KeyHelp {
+    /// The keys, as shown.
+    pub keys: &'static str,
+    /// What they do.
+    pub action: &'static str,
+}
+
+/// Every key of the main screen, in the order the help overlay lists them.
+pub const HELP: &[KeyHelp] = &[
+    KeyHelp {
+        keys: "Tab / Shift-Tab",
+        action: "next / previous panel (or click a panel)",
+    },
+    KeyHelp {
+        keys: "↑ ↓  or  k j",
+        action: "previous / next field",
+    },
+    KeyHelp {
+        keys: "← →  or  h l",
+        action: "change the value by one step; cycle a choice",
+    },
+    KeyHelp {
+        keys: "Shift-← →  or  H L",
+        action: "ten steps",
+    },
+    KeyHelp {
+        keys: "Enter",
+        action: "type an exact value (Enter accepts, Esc cancels)",
+    },
+    KeyHelp {
+        keys: "u",
+        action: "undo the last edit (repeatable)",
+    },
+    KeyHelp {
+        keys: "r",
+        action: "reset to the loaded preset",
+    },
+    KeyHelp {
+        keys: "[ ]",
+        action: "time cursor back / forward 1 % (or click a chart)",
+    },
+    KeyHelp {
+        keys: "{ }",
+        action: "time cursor back / forward 10 %",
+    },
+    KeyHelp {
+        keys: "Home / End",
+        action: "time cursor to start / end",
+    },
+    KeyHelp {
+        keys: "Space",
+        action: "play / pause the motion in real time",
+    },
+    KeyHelp {
+        keys: "z",
+        action: "enlarge one chart / the schematic (cycles)",
+    },
+    KeyHelp {
+        keys: "p",
+        action: "preset picker: embedded and *.toml files",
+    },
+    KeyHelp {
+        keys: "s",
+        action: "save the parameters as a preset TOML",
+    },
+    KeyHelp {
+        keys: "e",
+        action: "export the run as CSV (MODEL.md §10)",
+    },
+    KeyHelp {
+        keys: "m",
+        action: "mouse capture on / off (off: select text)",
+    },
+    KeyHelp {
+        keys: "Esc",
+        action: "cancel; clear the message; back to all charts",
+    },
+    KeyHelp {
+        keys: "?",
+        action: "this help",
+    },
+    KeyHelp {
+        keys: "q  or  Ctrl-C",
+        action: "quit (asks first if there are unsaved edits)",
+    },
+];
+
+/// The message a key press sends in `mode`, if any.
+pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
+    if key.kind != KeyEventKind::Press {
+        return None;
+    }
+    let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
+    let shift = key.modifiers.contains(KeyModifiers::SHIFT);
+    if ctrl && matches!(key.code, KeyCode::Char('c') | KeyCode::Char('C')) {
+        return Some(Msg::Quit);
+    }
+    match mode {
+        InputMode::Text => text(key, ctrl),
+        InputMode::Confirm => match key.code {
+            KeyCode::Char('y') | KeyCode::Char('Y') => Some(Msg::Yes),
+            KeyCode::Char('n') | KeyCode::Char('N') => Some(Msg::No),
+            KeyCode::Esc => Some(Msg::Cancel),
+            _ => None,
+        },
+        InputMode::List => match key.code {
+            KeyCode::Up | KeyCode::Char('k') => Some(Msg::Up),
+            KeyCode::Down | KeyCode::Char('j') => Some(Msg::Down),
+            KeyCode::PageUp => Some(Msg::PageUp),
+            KeyCode::PageDown => Some(Msg::PageDown),
+            KeyCode::Home => Some(Msg::CursorStart),
+            KeyCode::End => Some(Msg::CursorEnd),
+            KeyCode::Enter => Some(Msg::Enter),
+            KeyCode::Esc | KeyCode::Char('q') | KeyCode::Char('p') => Some(Msg::Cancel),
+            _ => None,
+        },
+        InputMode::Help => match key.code {
+            KeyCode::Up | KeyCode::Char('k') => Some(Msg::Up),
+            KeyCode::Down | KeyCode::Char('j') => Some(Msg::Down),
+            KeyCode::PageUp => Some(Msg::PageUp),
+            KeyCode::PageDown => Some(Msg::PageDown),
+            _ => Some(Msg::Cancel),
+        },
+        InputMode::Normal => normal(key, shift),
+    }
+}
+
+fn text(key: &KeyEvent, ctrl: bool) -> Option<Msg> {
+    match key.code {
+        KeyCode::Enter => Some(Msg::Enter),
+        KeyCode::Esc => Some(Msg::Cancel),
+        KeyCode::Backspace => Some(Msg::Backspace),
+        KeyCode::Char('u') if ctrl => Some(Msg::ClearInput),
+        KeyCode::Char(_) if ctrl => None,
+        KeyCode::Char(c) if !c.is_control() => Some(Msg::Input(c)),
+        _ => None,
+    }
+}
+
+fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
+    let steps = if shift { 10 } else { 1 };
+    Some(match key.code {
+        KeyCode::Char('q') => Msg::Quit,
+        KeyCode::Char('?') => Msg::Help,
+        KeyCode::Esc => Msg::Cancel,
+        KeyCode::Tab => Msg::NextPanel,
+        KeyCode::BackTab => Msg::PrevPanel,
+        KeyCode::Up | KeyCode::Char('k') => Msg::Up,
+        KeyCode::Down | KeyCode::Char('j') => Msg::Down,
+        KeyCode::Left | KeyCode::Char('h') => Msg::Step(-steps),
+        KeyCode::Right | KeyCode::Char('l') => Msg::Step(steps),
+        KeyCode::Char('H') => Msg::Step(-10),
+        KeyCode::Char('L') => Msg::Step(10),
+        KeyCode::Enter => Msg::Enter,
+        KeyCode::Char('[') => Msg::Cursor(-1),
+        KeyCode::Char(']') => Msg::Cursor(1),
+        KeyCode::Char('{') => Msg::Cursor(-10),
+        KeyCode::Char('}') => Msg::Cursor(10),
+        KeyCode::Home => Msg::CursorStart,
+        KeyCode::End => Msg::CursorEnd,
+        KeyCode::Char(' ') => Msg::TogglePlay,
+        KeyCode::Char('p') => Msg::OpenPicker,
+        KeyCode::Char('s') => Msg::Save,
+        KeyCode::Char('e') => Msg::Export,
+        KeyCode::Char('r') => Msg::Reset,
+        KeyCode::Char('u') => Msg::Undo,
+        KeyCode::Char('m') => Msg::ToggleMouse,
+        KeyCode::Char('z') => Msg::Zoom,
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ratatui::crossterm::event::KeyEventState;
+
+    fn press(code: KeyCode, m: KeyModifiers) -> KeyEvent {
+        KeyEvent {
+            code,
+            modifiers: m,
+            kind: KeyEventKind::Press,
+            state: KeyEventState::NONE,
+        }
+    }
+
+    #[test]
+    fn releases_are_ignored() {
+        let mut k = press(KeyCode::Char('q'), KeyModifiers::NONE);
+        k.kind = KeyEventKind::Release;
+        assert!(to_msg(&k, InputMode::Normal).is_none());
+    }
+
+    #[test]
+    fn shift_arrows_take_ten_steps_and_q_is_a_letter_in_text() {
+        let k = press(KeyCode::Right, KeyModifiers::SHIFT);
+        assert!(matches!(to_msg(&k, InputMode::Normal), Some(Msg::Step(10))));
+        let q = press(KeyCode::Char('q'), KeyModifiers::NONE);
+        assert!(matches!(to_msg(&q, InputMode::Text), Some(Msg::Input('q'))));
+        let c = press(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        assert!(matches!(to_msg(&c, InputMode::Text), Some(Msg::Quit)));
+    }
+}

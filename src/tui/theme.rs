@@ -1,0 +1,159 @@
+//! Styles of the workbench: the 16 ANSI colours only (they work over a plain
+//! SSH session), or no colour at all when `NO_COLOR` is set, in which case
+//! emphasis is carried by modifiers (bold, reversed, underlined) and the
+//! chart series are told apart by their markers.
+
+use super::app::ColorMode;
+use ratatui::style::{Color, Modifier, Style};
+
+/// The styles for one colour mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Theme {
+    color: bool,
+}
+
+impl Theme {
+    /// The theme of a colour mode.
+    pub fn new(mode: ColorMode) -> Theme {
+        Theme {
+            color: mode == ColorMode::Ansi16,
+        }
+    }
+
+    /// True when colours are used.
+    pub fn has_color(&self) -> bool {
+        self.color
+    }
+
+    /// A foreground colour, or `Reset` without colours (for canvas shapes).
+    pub fn color(&self, c: Color) -> Color {
+        if self.color {
+            c
+        } else {
+            Color::Reset
+        }
+    }
+
+    fn fg(&self, c: Color) -> Style {
+        if self.color {
+            Style::new().fg(c)
+        } else {
+            Style::new()
+        }
+    }
+
+    /// Plain text.
+    pub fn text(&self) -> Style {
+        Style::new()
+    }
+
+    /// Secondary text (units, hints).
+    pub fn dim(&self) -> Style {
+        if self.color {
+            Style::new().fg(Color::DarkGray)
+        } else {
+            Style::new()
+        }
+    }
+
+    /// A panel's border: bright when focused.
+    pub fn border(&self, focused: bool) -> Style {
+        match (focused, self.color) {
+            (true, true) => Style::new().fg(Color::Cyan),
+            (true, false) => Style::new().add_modifier(Modifier::BOLD),
+            (false, _) => self.dim(),
+        }
+    }
+
+    /// A panel's title.
+    pub fn title(&self, focused: bool) -> Style {
+        if focused {
+            self.fg(Color::Cyan).add_modifier(Modifier::BOLD)
+        } else {
+            Style::new().add_modifier(Modifier::BOLD)
+        }
+    }
+
+    /// The selected field: reversed in the focused panel, bold elsewhere.
+    pub fn selected(&self, focused: bool) -> Style {
+        if focused {
+            Style::new().add_modifier(Modifier::REVERSED)
+        } else {
+            Style::new().add_modifier(Modifier::BOLD)
+        }
+    }
+
+    /// A value assumed, not from the paper.
+    pub fn assumed(&self) -> Style {
+        if self.color {
+            Style::new().fg(Color::Yellow)
+        } else {
+            Style::new().add_modifier(Modifier::ITALIC)
+        }
+    }
+
+    /// An entry being typed.
+    pub fn input(&self) -> Style {
+        Style::new().add_modifier(Modifier::UNDERLINED | Modifier::BOLD)
+    }
+
+    /// An error.
+    pub fn error(&self) -> Style {
+        self.fg(Color::LightRed).add_modifier(Modifier::BOLD)
+    }
+
+    /// A warning (validity, modified).
+    pub fn warn(&self) -> Style {
+        self.fg(Color::Yellow).add_modifier(Modifier::BOLD)
+    }
+
+    /// Something fine.
+    pub fn ok(&self) -> Style {
+        self.fg(Color::Green)
+    }
+
+    /// An information message.
+    pub fn info(&self) -> Style {
+        self.fg(Color::Cyan)
+    }
+
+    /// A key name in help and hints.
+    pub fn key(&self) -> Style {
+        self.fg(Color::Cyan).add_modifier(Modifier::BOLD)
+    }
+
+    /// The contact force series.
+    pub fn force(&self) -> Style {
+        self.fg(Color::LightRed)
+    }
+
+    /// Rigid torques.
+    pub fn rigid(&self) -> Style {
+        self.fg(Color::Cyan)
+    }
+
+    /// Flexible torques.
+    pub fn flex(&self) -> Style {
+        self.fg(Color::Yellow)
+    }
+
+    /// w_max.
+    pub fn w_max(&self) -> Style {
+        self.fg(Color::LightGreen)
+    }
+
+    /// w_mid.
+    pub fn w_mid(&self) -> Style {
+        self.fg(Color::LightBlue)
+    }
+
+    /// The separation band on the time axis.
+    pub fn band(&self) -> Style {
+        self.fg(Color::Magenta)
+    }
+
+    /// The time cursor line.
+    pub fn cursor(&self) -> Style {
+        self.fg(Color::White)
+    }
+}

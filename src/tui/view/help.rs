@@ -1,0 +1,53 @@
+//! The help overlay: every key, from the same table the key mapping
+//! documents ([`crate::tui::keys::HELP`]).
+
+use super::centered;
+use crate::tui::keys::HELP;
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
+
+/// The lines of the help text.
+pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
+    let mut out = vec![Line::styled(
+        "flexarm workbench: edit the parameters on the left; every change recomputes.",
+        theme.text(),
+    )];
+    out.push(Line::raw(""));
+    for k in HELP {
+        out.push(Line::from(vec![
+            Span::styled(format!("  {:<20}", k.keys), theme.key()),
+            Span::raw(k.action),
+        ]));
+    }
+    out.push(Line::raw(""));
+    out.push(Line::styled(
+        "In an entry: type, Backspace, Ctrl-U clears, Enter accepts, Esc cancels.",
+        theme.dim(),
+    ));
+    out.push(Line::styled(
+        "* marks values the paper does not give (assumed). Any key closes this help.",
+        theme.dim(),
+    ));
+    out
+}
+
+/// Draw the overlay over `area`, scrolled by `scroll` lines.
+pub fn render(scroll: u16, area: Rect, theme: &Theme, buf: &mut Buffer) {
+    let text = lines(theme);
+    let w = text.iter().map(Line::width).max().unwrap_or(40) as u16 + 4;
+    let r = centered(area, w, text.len() as u16 + 2);
+    let max_scroll = (text.len() as u16 + 2).saturating_sub(r.height);
+    Clear.render(r, buf);
+    Paragraph::new(text)
+        .scroll((scroll.min(max_scroll), 0))
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .border_style(theme.border(true))
+                .title(Span::styled(" Keys (? or Esc closes) ", theme.title(true))),
+        )
+        .render(r, buf);
+}

@@ -1,0 +1,287 @@
+//! Where each part of the screen goes, as a pure function of the terminal's
+//! size and the state; the drawing code and the mouse hit-test both use it,
+//! so a click lands on what is drawn.
+
+use crate::tui::app::{panel_len, App, ChartId, Mode, Zoom, PANELS};
+use ratatui::layout::Rect;
+
+/// Smallest usable terminal width.
+pub const MIN_WIDTH: u16 = 80;
+/// Smallest usable terminal height.
+pub const MIN_HEIGHT: u16 = 24;
+/// Width of the y-axis labels of every chart (they are padded to it, so the
+/// plot's position is known).
+pub const Y_LABEL_WIDTH: u16 = 6;
+/// Rows of the status bar.
+pub const STATUS_HEIGHT: u16 = 2;
+
+/// One panel's place.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PanelArea {
+    /// Index into [`PANELS`].
+    pub index: usize,
+    /// Its rectangle (one row when collapsed).
+    pub rect: Rect,
+    /// Shown as one summary line because there is no room for its fields.
+    pub collapsed: bool,
+}
+
+/// The places of every part of the screen.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Screen {
+    /// The terminal is smaller than [`MIN_WIDTH`] × [`MIN_HEIGHT`].
+    pub too_small: bool,
+    /// The editable panels.
+    pub panels: Vec<PanelArea>,
+    /// The charts shown.
+    pub charts: Vec<(ChartId, Rect)>,
+    /// The arm schematic, if shown.
+    pub schematic: Option<Rect>,
+    /// The values at the cursor, if shown apart from the charts.
+    pub readout: Option<Rect>,
+    /// The status bar.
+    pub status: Rect,
+}
+
+/// Lay out a screen of `area` for `app`.
+pub fn screen(area: Rect, app: &App) -> Screen {
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        return Screen {
+            too_small: true,
+            ..Screen::default()
+        };
+    }
+    let main_h = area.height - STATUS_HEIGHT;
+    let status = Rect::new(area.x, area.y + main_h, area.width, STATUS_HEIGHT);
+    let left_w = if area.width >= 110 {
+        40
+    } else if area.width >= 96 {
+        36
+    } else {
+        32
+    };
+    let left = Rect::new(area.x, area.y, left_w, main_h);
+    let right = Rect::new(area.x + left_w, area.y, area.width - left_w, main_h);
+
+    let (panels, spare) = panel_areas(left, app);
+    let (mut charts, mut schematic, mut readout) = (Vec::new(), None, None);
+    let chart_of = |z: Zoom| match z {
+        Zoom::Force => Some(ChartId::Force),
+        Zoom::Tau1 => Some(ChartId::Tau1),
+        Zoom::Tau2 => Some(ChartId::Tau2),
+        Zoom::Deflection => Some(ChartId::Deflection),
+        _ => None,
+    };
+    match app.zoom {
+        Zoom::Grid => {
+            let roomy = right.height >= 30 && area.width >= 100;
+            let chart_h = if roomy {
+                let sch_h = (right.height * 36 / 100).clamp(10, 16);
+                let sch = Rect::new(right.x, right.y + right.height - sch_h, right.width, sch_h);
+                let sw = sch.width * 55 / 100;
+                schematic = Some(Rect::new(sch.x, sch.y, sw, sch.height));
+                readout = Some(Rect::new(sch.x + sw, sch.y, sch.width - sw, sch.height));
+                right.height - sch_h
+            } else {
+                right.height
+            };
+            let (hw, hh) = (right.width / 2, chart_h / 2);
+            let ids = [
+                ChartId::Force,
+                ChartId::Tau1,
+                ChartId::Tau2,
+                ChartId::Deflection,
+            ];
+            for (k, id) in ids.into_iter().enumerate() {
+                let (cx, cy) = ((k % 2) as u16, (k / 2) as u16);
+                let x = right.x + cx * hw;
+                let y = right.y + cy * hh;
+                let w = if cx == 0 { hw } else { right.width - hw };
+                let h = if cy == 0 { hh } else { chart_h - hh };
+                charts.push((id, Rect::new(x, y, w, h)));
+            }
+        }
+        Zoom::Schematic => {
+            let rh = right.height.min(12);
+            schematic = Some(Rect::new(right.x, right.y, right.width, right.height - rh));
+            readout = Some(Rect::new(right.x, right.y + right.height - rh, right.width, rh));
+        }
+        z => {
+            if let Some(id) = chart_of(z) {
+                charts.push((id, right));
+            }
+        }
+    }
+    // room left under the panels holds the schematic when the right side
+    // has none
+    if schematic.is_none() {
+        if let Some(r) = spare.filter(|r| r.height >= 6) {
+            schematic = Some(r);
+        }
+    }
+    Screen {
+        too_small: false,
+        panels,
+        charts,
+        schematic,
+        readout,
+        status,
+    }
+}
+
+/// The panels' places, and the room left under them.
+fn panel_areas(left: Rect, app: &App) -> (Vec<PanelArea>, Option<Rect>) {
+    let natural: Vec<u16> = PANELS.iter().map(|p| panel_len(*p) as u16 + 2).collect();
+    let total: u16 = natural.iter().sum();
+    let mut y = left.y;
+    let mut out = Vec::new();
+    let spare = |y: u16| {
+        (y < left.bottom()).then(|| Rect::new(left.x, y, left.width, left.bottom() - y))
+    };
+    if total <= left.height {
+        for (i, h) in natural.iter().enumerate() {
+            out.push(PanelArea {
+                index: i,
+                rect: Rect::new(left.x, y, left.width, *h),
+                collapsed: false,
+            });
+            y += h;
+        }
+        return (out, spare(y));
+    }
+    let others = (PANELS.len() as u16 - 1).min(left.height.saturating_sub(3));
+    let focused_nat = natural[app.panel % PANELS.len()];
+    // the focused panel at its natural height (plus room for an entry's
+    // error), or all the room there is
+    let extra = match &app.mode {
+        Mode::Editing(ed) if ed.error.is_some() => 3,
+        _ => 0,
+    };
+    let focused_h = (left.height - others).min(focused_nat + extra);
+    for i in 0..PANELS.len() {
+        let focused = i == app.panel % PANELS.len();
+        let h = if focused { focused_h } else { 1 };
+        if y + h > left.y + left.height {
+            break;
+        }
+        out.push(PanelArea {
+            index: i,
+            rect: Rect::new(left.x, y, left.width, h),
+            collapsed: !focused,
+        });
+        y += h;
+    }
+    (out, spare(y))
+}
+
+/// The first field shown in a panel of `visible` rows holding `len` fields
+/// with `selected` highlighted: the selection is always in view.
+pub fn scroll_offset(selected: usize, len: usize, visible: usize) -> usize {
+    if visible == 0 || len <= visible {
+        0
+    } else {
+        selected.saturating_sub(visible - 1).min(len - visible)
+    }
+}
+
+/// The plot area of a chart drawn in `rect` (inside its border, right of the
+/// y labels and axis, above the x labels and axis).
+pub fn plot_area(rect: Rect) -> Rect {
+    let inner = Rect::new(
+        rect.x.saturating_add(1),
+        rect.y.saturating_add(1),
+        rect.width.saturating_sub(2),
+        rect.height.saturating_sub(2),
+    );
+    let lab = Y_LABEL_WIDTH.min(inner.width / 3);
+    let x = inner.x + lab + 1;
+    Rect::new(
+        x,
+        inner.y,
+        inner.right().saturating_sub(x),
+        inner.height.saturating_sub(2),
+    )
+}
+
+/// What a mouse position is on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Hit {
+    /// A panel (index into [`PANELS`]) and, if on one, a field of it.
+    Field {
+        /// The panel.
+        panel: usize,
+        /// The field's index within the panel.
+        field: Option<usize>,
+    },
+    /// A chart, at this fraction of the time axis.
+    Chart(f64),
+    /// Anything else.
+    Nothing,
+}
+
+fn inside(r: Rect, col: u16, row: u16) -> bool {
+    col >= r.x && col < r.right() && row >= r.y && row < r.bottom()
+}
+
+/// What is at `(col, row)` on `screen`.
+pub fn hit(screen: &Screen, app: &App, col: u16, row: u16) -> Hit {
+    for pa in &screen.panels {
+        if !inside(pa.rect, col, row) {
+            continue;
+        }
+        if pa.collapsed {
+            return Hit::Field {
+                panel: pa.index,
+                field: None,
+            };
+        }
+        let len = panel_len(PANELS[pa.index]);
+        let visible = pa.rect.height.saturating_sub(2) as usize;
+        let sel = app.field[pa.index];
+        let off = scroll_offset(sel, len, visible);
+        let field = (row > pa.rect.y && row < pa.rect.bottom() - 1)
+            .then(|| off + (row - pa.rect.y - 1) as usize)
+            .filter(|f| *f < len && !matches!(app.mode, Mode::Editing(_)));
+        return Hit::Field {
+            panel: pa.index,
+            field,
+        };
+    }
+    for (_, r) in &screen.charts {
+        if inside(*r, col, row) {
+            let plot = plot_area(*r);
+            if plot.width == 0 {
+                return Hit::Nothing;
+            }
+            let frac = (f64::from(col) - f64::from(plot.x) + 0.5) / f64::from(plot.width);
+            return Hit::Chart(frac.clamp(0.0, 1.0));
+        }
+    }
+    Hit::Nothing
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_panel_fits_at_120x40_and_collapses_at_80x24() {
+        let app = App::with_preset("fig3a").unwrap();
+        let s = screen(Rect::new(0, 0, 120, 40), &app);
+        assert!(s.panels.iter().all(|p| !p.collapsed));
+        assert_eq!(s.panels.len(), 4);
+        assert!(s.schematic.is_some());
+        let s = screen(Rect::new(0, 0, 80, 24), &app);
+        assert_eq!(s.panels.iter().filter(|p| p.collapsed).count(), 3);
+        assert_eq!(s.charts.len(), 4);
+        assert!(screen(Rect::new(0, 0, 79, 24), &app).too_small);
+    }
+
+    #[test]
+    fn scroll_keeps_selection_visible() {
+        assert_eq!(scroll_offset(0, 11, 5), 0);
+        assert_eq!(scroll_offset(10, 11, 5), 6);
+        assert_eq!(scroll_offset(4, 11, 5), 0);
+        assert_eq!(scroll_offset(5, 11, 5), 1);
+    }
+}

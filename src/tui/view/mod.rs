@@ -1,0 +1,154 @@
+//! Drawing: a pure function of [`App`], one file per part of the screen.
+//! Nothing here changes state; the same `App` always draws the same cells.
+
+pub mod charts;
+pub mod help;
+pub mod layout;
+pub mod panels;
+pub mod picker;
+pub mod prompt;
+pub mod readout;
+pub mod schematic;
+pub mod status;
+
+use super::app::{App, Mode};
+use super::theme::Theme;
+use crate::params::{fmt_real, Value};
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Alignment, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget, Wrap};
+
+impl Widget for &App {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        render(self, area, buf);
+    }
+}
+
+/// Draw the whole screen of `app` into `buf`.
+pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+    let theme = Theme::new(app.color);
+    let screen = layout::screen(area, app);
+    if screen.too_small {
+        too_small(area, buf, &theme);
+        return;
+    }
+    for pa in &screen.panels {
+        panels::render(app, pa, &theme, buf);
+    }
+    for (id, rect) in &screen.charts {
+        charts::render(app, *id, *rect, &theme, buf);
+    }
+    if let Some(r) = screen.schematic {
+        schematic::render(app, r, &theme, buf);
+    }
+    if let Some(r) = screen.readout {
+        readout::render(app, r, &theme, buf);
+    }
+    status::render(app, screen.status, &theme, buf);
+    match &app.mode {
+        Mode::Help(scroll) => help::render(*scroll, area, &theme, buf),
+        Mode::Picker(p) => picker::render(p, area, &theme, buf),
+        Mode::Prompt(p) => prompt::render_prompt(p, area, &theme, buf),
+        Mode::Confirm(c) => prompt::render_confirm(app, c, area, &theme, buf),
+        Mode::Normal | Mode::Editing(_) => {}
+    }
+}
+
+fn too_small(area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let text = vec![
+        Line::styled("flexarm", theme.title(true)),
+        Line::raw(""),
+        Line::raw(format!(
+            "The terminal is {}×{}: enlarge the terminal to at least {}×{}.",
+            area.width,
+            area.height,
+            layout::MIN_WIDTH,
+            layout::MIN_HEIGHT
+        )),
+        Line::raw(""),
+        Line::styled("q quits", theme.dim()),
+    ];
+    let h = (text.len() as u16 + 2).min(area.height);
+    let y = area.y + area.height.saturating_sub(h) / 2;
+    Paragraph::new(text)
+        .alignment(Alignment::Center)
+        .wrap(Wrap { trim: true })
+        .render(Rect::new(area.x, y, area.width, h), buf);
+}
+
+/// A rectangle of `w` × `h` centred in `area` (shrunk to fit).
+pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
+    let w = w.min(area.width);
+    let h = h.min(area.height);
+    Rect::new(
+        area.x + (area.width - w) / 2,
+        area.y + (area.height - h) / 2,
+        w,
+        h,
+    )
+}
+
+/// A field value as shown in a panel: reals to six significant digits
+/// (the exact value is what Enter offers to edit).
+pub fn show_value(v: &Value) -> String {
+    match v {
+        Value::Real(x) => compact_real(*x),
+        other => other.to_string(),
+    }
+}
+
+/// A real number in at most about eight characters.
+pub fn compact_real(x: f64) -> String {
+    let exact = fmt_real(x);
+    if exact.len() <= 8 {
+        return exact;
+    }
+    let a = x.abs();
+    if (1e-3..1e6).contains(&a) {
+        let int_digits = (a.log10().floor() as i32 + 1).max(1);
+        let decimals = (6 - int_digits).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        };
+        s
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// Cut `s` to at most `w` characters, marking the cut with `…`.
+pub fn fit(s: &str, w: usize) -> String {
+    if s.chars().count() <= w {
+        s.to_string()
+    } else if w == 0 {
+        String::new()
+    } else {
+        let mut out: String = s.chars().take(w - 1).collect();
+        out.push('…');
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compact_reals() {
+        assert_eq!(compact_real(1.0053096491487339), "1.00531");
+        assert_eq!(compact_real(0.65), "0.65");
+        assert_eq!(compact_real(5.0e-4), "0.0005");
+        assert_eq!(compact_real(1000.0), "1000.0");
+        assert_eq!(compact_real(0.00012345678), "1.235e-4");
+    }
+
+    #[test]
+    fn fit_marks_cuts() {
+        assert_eq!(fit("abcdef", 4), "abc…");
+        assert_eq!(fit("abc", 4), "abc");
+    }
+}

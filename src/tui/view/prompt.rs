@@ -1,0 +1,86 @@
+//! Small dialogs: the path prompt of save and export, and yes/no questions.
+
+use super::panels::wrap;
+use super::{centered, fit};
+use crate::tui::app::{App, Confirm, Prompt, PromptKind};
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
+
+fn dialog(title: String, lines: Vec<Line<'_>>, area: Rect, theme: &Theme, buf: &mut Buffer) {
+    let w = area.width.saturating_sub(10).clamp(40, 76);
+    let r = centered(area, w, lines.len() as u16 + 2);
+    Clear.render(r, buf);
+    Paragraph::new(lines)
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .border_style(theme.border(true))
+                .title(Span::styled(title, theme.title(true))),
+        )
+        .render(r, buf);
+}
+
+/// Draw a path prompt.
+pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
+    let (title, what) = match p.kind {
+        PromptKind::Save => (" Save preset ", "Save the parameters as a preset TOML file:"),
+        PromptKind::Export => (" Export CSV ", "Write the run's time series (MODEL.md §10) to:"),
+    };
+    let inner_w = area.width.saturating_sub(10).clamp(40, 76) as usize - 2;
+    let n = p.text.chars().count();
+    let shown: String = p.text.chars().skip((n + 2).saturating_sub(inner_w)).collect();
+    let mut lines = vec![
+        Line::raw(what),
+        Line::styled(format!("{shown}▏"), theme.input()),
+    ];
+    if let Some(e) = &p.error {
+        for l in wrap(&format!("✗ {e}"), inner_w) {
+            lines.push(Line::styled(l, theme.error()));
+        }
+    }
+    lines.push(Line::styled(
+        "Enter write · Esc cancel · Ctrl-U clear (relative to the current directory)",
+        theme.dim(),
+    ));
+    dialog(title.to_string(), lines, area, theme, buf);
+}
+
+/// Draw a yes/no question.
+pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &mut Buffer) {
+    let inner_w = area.width.saturating_sub(10).clamp(40, 76) as usize - 2;
+    let (title, question) = match c {
+        Confirm::Quit => (
+            " Quit? ",
+            format!(
+                "{} has unsaved edits. Quit and lose them? (s in the main screen saves)",
+                app.preset_label()
+            ),
+        ),
+        Confirm::Overwrite { path, .. } => (
+            " Overwrite? ",
+            format!("{} exists. Overwrite it?", path.display()),
+        ),
+        Confirm::Discard(e) => (
+            " Load preset? ",
+            format!(
+                "Load {} and lose the unsaved edits to {}?",
+                e.label,
+                app.preset_label()
+            ),
+        ),
+    };
+    let mut lines: Vec<Line> = wrap(&question, inner_w).into_iter().map(Line::raw).collect();
+    lines.push(Line::raw(""));
+    lines.push(Line::from(vec![
+        Span::styled("y", theme.key()),
+        Span::raw(" yes   "),
+        Span::styled("n", theme.key()),
+        Span::raw(" / "),
+        Span::styled("Esc", theme.key()),
+        Span::raw(" no"),
+    ]));
+    dialog(fit(title, inner_w), lines, area, theme, buf);
+}

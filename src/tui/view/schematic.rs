@@ -1,0 +1,215 @@
+//! The arm at the time cursor: link 1, link 2 drawn from its deflection W(x)
+//! (scaled when it is too large or too small to see, and the scale printed),
+//! the tip mass, the surface line with hatching on its compliant side, the
+//! contact-force arrow and, faintly, the path of the tip over the run.
+
+use crate::engine::contact::SurfaceModel;
+use crate::report::sig3;
+use crate::tui::app::App;
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Color;
+use ratatui::symbols::Marker;
+use ratatui::text::{Line as TextLine, Span};
+use ratatui::widgets::canvas::{Canvas, Circle, Line};
+use ratatui::widgets::{Block, Borders, Widget};
+
+/// Points along link 2 drawn.
+const BEAM_POINTS: usize = 24;
+
+/// The factor the drawn deflection is multiplied by: 1 when the largest
+/// deflection of the run is between 2 % and 20 % of l2, else the factor that
+/// brings it to 5 % (small) or 20 % (large) of l2.
+pub fn deflection_scale(max_w: f64, l2: f64) -> f64 {
+    if !(max_w > 0.0) || !max_w.is_finite() {
+        1.0
+    } else if max_w > 0.2 * l2 {
+        0.2 * l2 / max_w
+    } else if max_w < 0.02 * l2 {
+        0.05 * l2 / max_w
+    } else {
+        1.0
+    }
+}
+
+/// Draw the schematic in `rect`.
+pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+    let p = &app.solved_params;
+    let s = &app.solution.series;
+    let i = app.cursor_index();
+    let (l1, l2) = (p.arm.l1, p.arm.l2);
+    let max_w = app.solution.summary.max_w_over_l2 * l2;
+    let scale = deflection_scale(max_w, l2);
+    let mut title = vec![Span::styled(
+        format!(" Arm at t = {:.3} s ", s.t.get(i).copied().unwrap_or(0.0)),
+        theme.title(false),
+    )];
+    if p.flex.enabled && (scale - 1.0).abs() > 1e-12 {
+        title.push(Span::styled(format!("W ×{} ", sig3(scale)), theme.warn()));
+    }
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(theme.dim())
+        .title(TextLine::from(title));
+    let inner = block.inner(rect);
+    if s.is_empty() || inner.width < 4 || inner.height < 3 {
+        block.render(rect, buf);
+        return;
+    }
+
+    // extents of the whole run, so the view stays still while playing
+    let mut xmin = -0.15f64;
+    let mut xmax = p.surface.rx.max(0.15) + 0.15;
+    let mut ymin = -0.15f64;
+    let mut ymax = 0.15f64;
+    let step = (s.len() / 200).max(1);
+    for k in (0..s.len()).step_by(step) {
+        let (ex, ey) = (l1 * s.theta1[k].cos(), l1 * s.theta1[k].sin());
+        for (x, y) in [(ex, ey), (s.tip_x[k], s.tip_y[k])] {
+            xmin = xmin.min(x);
+            xmax = xmax.max(x);
+            ymin = ymin.min(y);
+            ymax = ymax.max(y);
+        }
+    }
+    let pad = 0.12 * (xmax - xmin).max(ymax - ymin);
+    let (mut x0, mut x1, mut y0, mut y1) = (xmin - pad, xmax + pad, ymin - pad, ymax + pad);
+    // a cell is about twice as tall as wide: keep metres square on screen
+    let want = f64::from(inner.width) / (2.0 * f64::from(inner.height));
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    if xs / ys < want {
+        let grow = (ys * want - xs) / 2.0;
+        x0 -= grow;
+        x1 += grow;
+    } else {
+        let grow = (xs / want - ys) / 2.0;
+        y0 -= grow;
+        y1 += grow;
+    }
+
+    let th1 = s.theta1[i];
+    let th2 = s.theta2[i];
+    let elbow = (l1 * th1.cos(), l1 * th1.sin());
+    let (c2, s2) = (th2.cos(), th2.sin());
+    let beam: Vec<(f64, f64)> = (0..=BEAM_POINTS)
+        .map(|k| {
+            let x = l2 * k as f64 / BEAM_POINTS as f64;
+            let w = scale * app.solution.deflection_at(i, x);
+            (elbow.0 + x * c2 - w * s2, elbow.1 + x * s2 + w * c2)
+        })
+        .collect();
+    let tip = (s.tip_x[i], s.tip_y[i]);
+    let alpha = p.surface.alpha_deg.to_radians();
+    let (ux, uy) = if p.surface.alpha_deg == 90.0 {
+        (0.0, 1.0)
+    } else {
+        (alpha.cos(), alpha.sin())
+    };
+    let nu = SurfaceModel::new(&p.surface).normal();
+    let reach = (x1 - x0).max(y1 - y0) * 2.0;
+    let rx = p.surface.rx;
+    let peak = app.solution.summary.peak_force.value;
+    let (fx, fy, fn_) = (s.force_x[i], s.force_y[i], s.force_n[i]);
+    let in_contact = s.contact[i];
+    let span = (x1 - x0).min(y1 - y0);
+
+    let c_path = theme.color(Color::DarkGray);
+    let c_surface = theme.color(Color::Magenta);
+    let c_link1 = theme.color(Color::White);
+    let c_link2 = theme.color(Color::Cyan);
+    let c_tip = theme.color(Color::Yellow);
+    let c_force = theme.color(Color::LightRed);
+    let path_step = (s.len() / 120).max(1);
+    let path: Vec<(f64, f64)> = (0..s.len())
+        .step_by(path_step)
+        .map(|k| (s.tip_x[k], s.tip_y[k]))
+        .collect();
+
+    let canvas = Canvas::default()
+        .block(block)
+        .marker(Marker::Braille)
+        .x_bounds([x0, x1])
+        .y_bounds([y0, y1])
+        .paint(move |ctx| {
+            for w in path.windows(2) {
+                ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, c_path));
+            }
+            ctx.layer();
+            // the surface line and its compliant side (towards the base)
+            ctx.draw(&Line::new(
+                rx - reach * ux,
+                -reach * uy,
+                rx + reach * ux,
+                reach * uy,
+                c_surface,
+            ));
+            let hatch = span * 0.06;
+            let n_hatch = 40;
+            for k in -n_hatch..=n_hatch {
+                let d = f64::from(k) * span / 12.0;
+                let (px, py) = (rx + d * ux, d * uy);
+                if px < x0 || px > x1 || py < y0 || py > y1 {
+                    continue;
+                }
+                // into the material, slanted along the line
+                let (qx, qy) = (
+                    px - hatch * nu[0] - hatch * 0.6 * ux,
+                    py - hatch * nu[1] - hatch * 0.6 * uy,
+                );
+                ctx.draw(&Line::new(px, py, qx, qy, c_surface));
+            }
+            ctx.layer();
+            // base
+            let b = span * 0.05;
+            ctx.draw(&Line::new(-b, -b, b, -b, c_link1));
+            ctx.draw(&Line::new(-b, -b, 0.0, 0.0, c_link1));
+            ctx.draw(&Line::new(b, -b, 0.0, 0.0, c_link1));
+            ctx.draw(&Line::new(0.0, 0.0, elbow.0, elbow.1, c_link1));
+            ctx.draw(&Circle::new(elbow.0, elbow.1, span * 0.02, c_link1));
+            ctx.layer();
+            for w in beam.windows(2) {
+                ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, c_link2));
+            }
+            ctx.layer();
+            ctx.draw(&Circle::new(tip.0, tip.1, span * 0.03, c_tip));
+            if in_contact && fn_ > 0.0 && peak > 0.0 {
+                let len = span * 0.3 * (fn_ / peak).sqrt().max(0.15);
+                let (dx, dy) = (fx / fn_, fy / fn_);
+                let (ex, ey) = (tip.0 + len * dx, tip.1 + len * dy);
+                ctx.layer();
+                ctx.draw(&Line::new(tip.0, tip.1, ex, ey, c_force));
+                let h = span * 0.05;
+                for sgn in [1.0, -1.0] {
+                    let (cs, sn) = (0.9f64, 0.43f64 * sgn);
+                    let (bx, by) = (-dx * cs + dy * sn, -dy * cs - dx * sn);
+                    ctx.draw(&Line::new(ex, ey, ex + h * bx, ey + h * by, c_force));
+                }
+                ctx.print(
+                    ex + span * 0.03,
+                    ey,
+                    TextLine::styled(format!("F {} N", sig3(fn_)), theme.force()),
+                );
+            }
+            let label = if in_contact { "contact" } else { "separated" };
+            ctx.print(
+                x0 + (x1 - x0) * 0.02,
+                y1 - (y1 - y0) * 0.02,
+                TextLine::styled(label, if in_contact { theme.ok() } else { theme.band() }),
+            );
+        });
+    canvas.render(rect, buf);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::deflection_scale;
+
+    #[test]
+    fn scale_is_one_in_the_visible_range() {
+        assert_eq!(deflection_scale(0.05, 0.65), 1.0);
+        assert!((deflection_scale(6.5, 0.65) - 0.02).abs() < 1e-12);
+        assert_eq!(deflection_scale(0.0, 0.65), 1.0);
+        assert!((deflection_scale(0.001, 0.65) - 32.5).abs() < 1e-9);
+    }
+}

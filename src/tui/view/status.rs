@@ -1,0 +1,130 @@
+//! The status bar: what is loaded (with a mark when edited), the validity
+//! verdict, the last solve's compute time, the time cursor, then the last
+//! error or message, or the focused field's help.
+
+use super::fit;
+use crate::report::validity_line;
+use crate::tui::app::{App, Mode, Notice};
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
+use std::time::Duration;
+
+/// The compute time as shown, e.g. `0.42 ms`.
+pub fn solve_time_text(d: Duration) -> String {
+    let ms = d.as_secs_f64() * 1e3;
+    if ms < 10.0 {
+        format!("{ms:.2} ms")
+    } else if ms < 1000.0 {
+        format!("{ms:.0} ms")
+    } else {
+        format!("{:.1} s", ms / 1e3)
+    }
+}
+
+/// Draw the status bar in `rect` (two rows).
+pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+    let w = rect.width as usize;
+    let sep = || Span::styled(" │ ", theme.dim());
+    let p = &app.solved_params;
+    let sm = &app.solution.summary;
+    let mut verdict = validity_line(p, sm);
+    let valid = !p.flex.enabled || sm.flex_valid;
+    let solve = if app.pending {
+        "computing…".to_string()
+    } else {
+        format!("solve {}", solve_time_text(app.solve_time))
+    };
+    let t = format!(
+        "{} t {:.3} s",
+        if app.playing { "▶" } else { "⏸" },
+        app.solution.series.t.get(app.cursor_index()).copied().unwrap_or(0.0)
+    );
+    let label = app.preset_label();
+    let name = &app.params.name;
+    let fixed = label.chars().count() + 2 + solve.len() + t.chars().count() + 9;
+    if fixed + verdict.chars().count() > w {
+        if let Some(k) = verdict.find(" (limit") {
+            verdict.truncate(k);
+        }
+    }
+    if fixed + verdict.chars().count() > w {
+        verdict = verdict
+            .replace("flexible model outside validity", "outside validity")
+            .replace("flexible model valid", "valid")
+            .replace("flexible link off: rigid model only", "rigid only");
+    }
+    let show_name = fixed + verdict.chars().count() + name.chars().count() + 3 <= w;
+    let mut spans = vec![Span::styled(format!(" {label}"), theme.title(true))];
+    spans.push(if app.modified() {
+        Span::styled("* ", theme.warn())
+    } else {
+        Span::raw("  ")
+    });
+    if show_name {
+        spans.push(Span::styled(name.clone(), theme.dim()));
+        spans.push(sep());
+    }
+    spans.push(Span::styled(
+        if valid {
+            verdict
+        } else {
+            format!("⚠ {verdict}")
+        },
+        if valid { theme.ok() } else { theme.warn() },
+    ));
+    spans.push(sep());
+    spans.push(Span::raw(solve));
+    spans.push(sep());
+    spans.push(Span::raw(t));
+    if !app.mouse_capture {
+        spans.push(sep());
+        spans.push(Span::styled("mouse off", theme.dim()));
+    }
+    Line::from(spans)
+        .style(theme.text().add_modifier(Modifier::REVERSED))
+        .render(Rect::new(rect.x, rect.y, rect.width, 1), buf);
+    // the bar is reversed; fill its whole row
+    for x in rect.x..rect.right() {
+        let cell = &mut buf[(x, rect.y)];
+        cell.set_style(cell.style().add_modifier(Modifier::REVERSED));
+    }
+
+    let second = Rect::new(rect.x, rect.y + 1, rect.width, 1);
+    let hint = match &app.mode {
+        Mode::Editing(_) => Some("Enter accept · Esc cancel · Ctrl-U clear"),
+        Mode::Normal => None,
+        _ => Some(""),
+    };
+    let line = match (&app.notice, hint) {
+        (Some(Notice::Error(e)), _) => Line::from(vec![
+            Span::styled(" error: ", theme.error()),
+            Span::styled(fit(e, w.saturating_sub(9)), theme.error()),
+        ]),
+        (Some(Notice::Info(m)), _) => Line::styled(format!(" {}", fit(m, w.saturating_sub(1))), theme.info()),
+        (None, Some(h)) => Line::styled(format!(" {h}"), theme.dim()),
+        (None, None) => {
+            let f = app.focused_field();
+            let tail = "  ? help · q quit";
+            let text = format!(
+                " {}: {}{} · {}",
+                f.key,
+                f.help,
+                if f.assumed { " · assumed" } else { "" },
+                f.allowed()
+            );
+            let room = w.saturating_sub(tail.chars().count());
+            let body = fit(&text, room);
+            let pad = room.saturating_sub(body.chars().count());
+            Line::from(vec![
+                Span::styled(body, theme.dim()),
+                Span::raw(" ".repeat(pad)),
+                Span::styled(tail, theme.key()),
+            ])
+        }
+    };
+    line.render(second, buf);
+}

@@ -1,0 +1,152 @@
+//! Snapshot tests of the workbench's screens, drawn into ratatui's
+//! `TestBackend`. Each snapshot is the text a user would see; read them in
+//! `tests/snapshots/`.
+
+use flexarm::tui::app::{update, App, ColorMode, Msg};
+use ratatui::backend::TestBackend;
+use ratatui::style::Color;
+use ratatui::Terminal;
+use std::time::Duration;
+
+/// An app on an embedded preset with the figures that vary from run to run
+/// (the compute time) fixed.
+fn app(id: &str) -> App {
+    let mut a = App::with_preset(id).expect("embedded preset");
+    a.solve_time = Duration::from_micros(420);
+    a
+}
+
+fn draw(a: &mut App, w: u16, h: u16) -> Terminal<TestBackend> {
+    update(a, Msg::Resize(w, h));
+    a.solve_time = Duration::from_micros(420);
+    let mut t = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
+    t.draw(|f| f.render_widget(&*a, f.area())).expect("draw");
+    t
+}
+
+fn snap(name: &str, a: &mut App, w: u16, h: u16) {
+    let t = draw(a, w, h);
+    insta::assert_snapshot!(name, t.backend());
+}
+
+#[test]
+fn main_fig3a_120x40() {
+    let mut a = app("fig3a");
+    a.cursor_t = 0.5;
+    snap("main_fig3a_120x40", &mut a, 120, 40);
+}
+
+#[test]
+fn main_fig3a_80x24() {
+    let mut a = app("fig3a");
+    a.cursor_t = 0.5;
+    snap("main_fig3a_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn main_fig4d_120x40() {
+    let mut a = app("fig4d");
+    a.cursor_t = 1.0;
+    snap("main_fig4d_120x40", &mut a, 120, 40);
+}
+
+#[test]
+fn main_fig4d_80x24() {
+    let mut a = app("fig4d");
+    a.cursor_t = 1.0;
+    // the Surface panel focused, on alpha
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::Down);
+    snap("main_fig4d_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn help_overlay() {
+    let mut a = app("fig3a");
+    update(&mut a, Msg::Help);
+    snap("help_overlay_120x40", &mut a, 120, 40);
+    snap("help_overlay_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn preset_picker() {
+    let mut a = app("fig3a");
+    // an empty directory: the picker lists the embedded presets only
+    let dir = std::env::temp_dir().join(format!("flexarm-snap-picker-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    a.cwd = dir.clone();
+    update(&mut a, Msg::OpenPicker);
+    update(&mut a, Msg::Down);
+    snap("preset_picker_120x40", &mut a, 120, 40);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn invalid_entry_shows_its_error() {
+    let mut a = app("fig3a");
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::Down);
+    update(&mut a, Msg::Enter);
+    update(&mut a, Msg::ClearInput);
+    for c in "200".chars() {
+        update(&mut a, Msg::Input(c));
+    }
+    update(&mut a, Msg::Enter);
+    snap("invalid_entry_120x40", &mut a, 120, 40);
+}
+
+#[test]
+fn validity_warning() {
+    // fig3d is the one paper case inside validity; fig5d is far outside
+    let mut ok = app("fig3d");
+    let t = draw(&mut ok, 120, 40);
+    let text = format!("{}", t.backend());
+    assert!(text.contains("flexible model valid"), "{text}");
+    let mut a = app("fig5d");
+    a.cursor_t = 1.2;
+    snap("validity_warning_fig5d_120x40", &mut a, 120, 40);
+}
+
+#[test]
+fn too_small_terminal() {
+    let mut a = app("fig3a");
+    snap("too_small_60x20", &mut a, 60, 20);
+}
+
+#[test]
+fn zoomed_schematic_80x24() {
+    let mut a = app("fig4d");
+    a.cursor_t = 1.0;
+    for _ in 0..5 {
+        update(&mut a, Msg::Zoom);
+    }
+    snap("zoom_schematic_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn no_color_draws_no_colour() {
+    let mut a = app("fig4d");
+    a.color = ColorMode::None;
+    let t = draw(&mut a, 120, 40);
+    let buf = t.backend().buffer();
+    for cell in buf.content() {
+        assert_eq!(cell.fg, Color::Reset, "fg colour at {:?}", cell.symbol());
+        assert_eq!(cell.bg, Color::Reset, "bg colour at {:?}", cell.symbol());
+    }
+}
+
+#[test]
+fn colours_are_the_16_ansi_ones() {
+    let mut a = app("fig4d");
+    let t = draw(&mut a, 120, 40);
+    for cell in t.backend().buffer().content() {
+        for c in [cell.fg, cell.bg] {
+            assert!(
+                !matches!(c, Color::Rgb(..) | Color::Indexed(_)),
+                "non-ANSI colour {c:?}"
+            );
+        }
+    }
+}
