@@ -126,6 +126,12 @@ fn event_loop(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &mut App) 
             mouse_on = app.mouse_capture;
         }
         terminal.draw(|f| f.render_widget(&*app, f.area()))?;
+        // test builds only: lets the pty test check that a panic restores
+        // the terminal
+        #[cfg(debug_assertions)]
+        if std::env::var_os("FLEXARM_TEST_PANIC").is_some() {
+            panic!("FLEXARM_TEST_PANIC is set: testing the panic hook");
+        }
         if app.quit {
             return Ok(());
         }

@@ -1,0 +1,142 @@
+//! A monkey test: thousands of random key presses, mouse events, resizes and
+//! ticks from fixed seeds never panic, never leave invalid parameters, and
+//! every screen they lead to can be drawn.
+
+use flexarm::tui::app::{update, App, Mouse, MouseKind, Msg};
+use flexarm::tui::keys;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
+use ratatui::Terminal;
+use std::time::Duration;
+
+/// xorshift64*: small, deterministic, good enough to pick keys.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+/// Characters the monkey types: every command key, digits and signs for
+/// entries; no path separators, so that a save or an export it confirms can
+/// only write inside its temporary directory.
+const CHARS: &str = "qQ?hjklHJKLpserumz[]{} yYnN0123456789.-+eEaAtx_";
+
+/// A key press (mapped with the app's input mode, as the event loop does)
+/// or any other message.
+enum Event {
+    Key(KeyEvent),
+    Other(Msg),
+}
+
+fn key(code: KeyCode, modifiers: KeyModifiers) -> Event {
+    Event::Key(KeyEvent {
+        code,
+        modifiers,
+        kind: KeyEventKind::Press,
+        state: KeyEventState::NONE,
+    })
+}
+
+fn random_event(rng: &mut Rng) -> Event {
+    let codes = [
+        KeyCode::Tab,
+        KeyCode::BackTab,
+        KeyCode::Enter,
+        KeyCode::Esc,
+        KeyCode::Up,
+        KeyCode::Down,
+        KeyCode::Left,
+        KeyCode::Right,
+        KeyCode::Home,
+        KeyCode::End,
+        KeyCode::PageUp,
+        KeyCode::PageDown,
+        KeyCode::Backspace,
+    ];
+    match rng.below(100) {
+        0..=59 => {
+            let chars: Vec<char> = CHARS.chars().collect();
+            key(KeyCode::Char(chars[rng.below(chars.len())]), KeyModifiers::NONE)
+        }
+        60..=89 => {
+            let code = codes[rng.below(codes.len())];
+            let m = [KeyModifiers::NONE, KeyModifiers::SHIFT, KeyModifiers::CONTROL][rng.below(3)];
+            key(code, m)
+        }
+        90..=94 => Event::Other(Msg::Mouse(Mouse {
+            kind: [
+                MouseKind::Down,
+                MouseKind::Drag,
+                MouseKind::ScrollUp,
+                MouseKind::ScrollDown,
+            ][rng.below(4)],
+            column: rng.below(140) as u16,
+            row: rng.below(50) as u16,
+        })),
+        95..=97 => Event::Other(Msg::Tick(Duration::from_millis(rng.below(400) as u64))),
+        _ => {
+            let sizes = [(120, 40), (80, 24), (60, 20), (100, 30), (200, 60), (80, 40)];
+            let (w, h) = sizes[rng.below(sizes.len())];
+            Event::Other(Msg::Resize(w, h))
+        }
+    }
+}
+
+fn drive(seed: u64, events: usize) {
+    let dir = std::env::temp_dir().join(format!("flexarm-monkey-{seed}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let fresh = || {
+        let mut a = App::with_preset("fig4d").expect("preset");
+        a.cwd = dir.clone();
+        // slow solves are left pending (no worker here), so the monkey stays fast
+        a.background = true;
+        a
+    };
+    let mut app = fresh();
+    let mut rng = Rng(seed);
+    let mut quits = 0;
+    for n in 0..events {
+        let msg = match random_event(&mut rng) {
+            Event::Key(ev) => match keys::to_msg(&ev, app.input_mode()) {
+                Some(m) => m,
+                None => continue,
+            },
+            Event::Other(m) => m,
+        };
+        update(&mut app, msg);
+        assert!(
+            app.params.validate().is_ok(),
+            "seed {seed}, event {n}: invalid params {:?}",
+            app.params.validate()
+        );
+        if n % 97 == 0 {
+            let (w, h) = app.size;
+            let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
+            t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
+        }
+        if app.quit {
+            quits += 1;
+            app = fresh();
+        }
+    }
+    // cheap solves were done inline throughout; the last state solves too
+    app.settle();
+    assert!(app.params.validate().is_ok());
+    let _ = std::fs::remove_dir_all(&dir);
+    eprintln!("seed {seed}: {events} events, {quits} quits");
+}
+
+#[test]
+fn random_keys_never_panic_and_params_stay_valid() {
+    for seed in [1, 0x5eed, 0xdead_beef] {
+        drive(seed, 4000);
+    }
+}

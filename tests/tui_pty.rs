@@ -1,0 +1,222 @@
+//! The real binary in a pseudo-terminal: it opens the workbench on the
+//! alternate screen, takes keys, quits with status 0 and leaves the terminal
+//! as it found it (main screen, mouse capture off, echo back on); a panic
+//! does the same.
+
+#![cfg(unix)]
+
+use expectrl::process::unix::WaitStatus;
+use expectrl::session::OsSession as Session;
+use expectrl::Expect;
+use std::num::NonZeroU16;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+const ENTER_ALT: &[u8] = b"\x1b[?1049h";
+const LEAVE_ALT: &[u8] = b"\x1b[?1049l";
+const MOUSE_OFF: &[u8] = b"\x1b[?1000l";
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).rposition(|w| w == needle)
+}
+
+/// The program in its pty, with a terminal emulator reading its output so
+/// that tests look at the screen, not at escape sequences.
+struct Term {
+    session: Session,
+    screen: vt100::Parser,
+    /// Every byte the program wrote.
+    raw: Vec<u8>,
+    done: bool,
+}
+
+impl Term {
+    /// Start the binary at 120×40 in `dir` with `args` and extra environment,
+    /// the pty in cooked mode with echo on (as a shell leaves it), so that
+    /// the test can see that the program puts it back so.
+    fn spawn(dir: &std::path::Path, args: &str, env: &[(&str, &str)]) -> Term {
+        let bin = env!("CARGO_BIN_EXE_flexarm");
+        let mut cmd = Command::new("sh");
+        cmd.arg("-c")
+            .arg(format!("stty cols 120 rows 40 echo icanon && exec '{bin}' {args}"))
+            .current_dir(dir)
+            .env("TERM", "xterm-256color")
+            .env_remove("NO_COLOR");
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        let session = Session::spawn(cmd).expect("spawn in a pty");
+        Term {
+            session,
+            screen: vt100::Parser::new(
+                NonZeroU16::new(40).expect("rows"),
+                NonZeroU16::new(120).expect("cols"),
+                0,
+            ),
+            raw: Vec::new(),
+            done: false,
+        }
+    }
+
+    /// Read what is there; false once the program has closed the pty.
+    fn pump(&mut self) -> bool {
+        let mut buf = [0u8; 8192];
+        loop {
+            match self.session.try_read(&mut buf) {
+                Ok(0) => {
+                    self.done = true;
+                    return false;
+                }
+                Ok(n) => {
+                    self.raw.extend_from_slice(&buf[..n]);
+                    self.screen.process(&buf[..n]);
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => return true,
+                // Linux reports the closed pty as EIO
+                Err(_) => {
+                    self.done = true;
+                    return false;
+                }
+            }
+        }
+    }
+
+    fn text(&self) -> String {
+        self.screen.screen().contents()
+    }
+
+    /// Wait until the screen shows `text`.
+    fn wait_for(&mut self, text: &str) {
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(30) {
+            let open = self.pump();
+            if self.text().contains(text) {
+                return;
+            }
+            if !open {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        panic!("waiting for {text:?}; the screen shows:\n{}", self.text());
+    }
+
+    fn send(&mut self, keys: &str) {
+        self.session.send(keys).expect("send keys");
+        // let the program take them one batch at a time
+        std::thread::sleep(Duration::from_millis(50));
+    }
+
+    /// Read to the end and wait for the exit status.
+    fn finish(&mut self) -> WaitStatus {
+        let start = Instant::now();
+        while !self.done && start.elapsed() < Duration::from_secs(30) {
+            if self.pump() {
+                std::thread::sleep(Duration::from_millis(20));
+            }
+        }
+        self.session.get_process().wait().expect("wait")
+    }
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("flexarm-pty-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+#[test]
+fn keys_edit_save_and_quit_leave_the_terminal_clean() {
+    let dir = temp_dir("keys");
+    let mut t = Term::spawn(&dir, "tui fig4a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("solve");
+    assert!(t.text().contains("Inclination alpha"));
+    // Surface panel, alpha, +10 +10 +10 degrees
+    t.send("\t\tj");
+    t.send("LLL");
+    t.wait_for("120.0 deg");
+    assert!(t.text().contains("fig4a*"), "{}", t.text());
+    // help overlay and back
+    t.send("?");
+    t.wait_for("Keys (? or Esc closes)");
+    t.send("\x1b");
+    // play a little, pause
+    t.send(" ");
+    std::thread::sleep(Duration::from_millis(300));
+    t.send(" ");
+    // save under the default name
+    t.send("s");
+    t.wait_for("Save preset");
+    t.send("\r");
+    t.wait_for("saved");
+    // quit: saved, so no question
+    t.send("q");
+    let status = t.finish();
+    assert!(
+        matches!(status, WaitStatus::Exited(_, 0)),
+        "exit status {status:?}"
+    );
+    let saved = dir.join("fig4a-edited.toml");
+    let text = std::fs::read_to_string(&saved).expect("saved preset");
+    assert!(text.contains("alpha_deg = 120.0"), "{text}");
+    let enter = find(&t.raw, ENTER_ALT).expect("entered the alternate screen");
+    let leave = find(&t.raw, LEAVE_ALT).expect("left the alternate screen");
+    assert!(leave > enter);
+    assert!(
+        find(&t.raw, MOUSE_OFF).is_some_and(|k| k > enter),
+        "mouse capture turned off"
+    );
+    assert!(!t.screen.screen().alternate_screen(), "back on the main screen");
+    assert!(
+        t.session.get_process().get_echo().unwrap_or(false),
+        "raw mode left: echo is back on"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn quitting_with_unsaved_edits_asks_first() {
+    let dir = temp_dir("ask");
+    let mut t = Term::spawn(&dir, "tui fig3a", &[]);
+    t.wait_for("Link properties");
+    t.send("l");
+    t.wait_for("fig3a*");
+    t.send("q");
+    t.wait_for("unsaved edits");
+    t.send("y");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(!t.screen.screen().alternate_screen());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_panic_restores_the_terminal() {
+    let dir = temp_dir("panic");
+    let mut t = Term::spawn(&dir, "tui fig3a", &[("FLEXARM_TEST_PANIC", "1")]);
+    let status = t.finish();
+    assert!(!matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    let enter = find(&t.raw, ENTER_ALT).expect("entered the alternate screen");
+    let leave = find(&t.raw, LEAVE_ALT).expect("left the alternate screen");
+    assert!(leave > enter);
+    // the panic message comes after the terminal is restored, on the main screen
+    let msg = find(&t.raw, b"testing the panic hook").expect("panic message");
+    assert!(msg > leave);
+    assert!(!t.screen.screen().alternate_screen());
+    assert!(t.text().contains("testing the panic hook"), "{}", t.text());
+    assert!(t.session.get_process().get_echo().unwrap_or(false), "echo back on");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_bad_preset_is_a_one_line_error_without_touching_the_terminal() {
+    let dir = temp_dir("bad");
+    let mut t = Term::spawn(&dir, "tui no-such-preset", &[]);
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 2)), "{status:?}");
+    assert!(find(&t.raw, ENTER_ALT).is_none());
+    assert!(t.text().contains("no preset named `no-such-preset`"), "{}", t.text());
+    let _ = std::fs::remove_dir_all(&dir);
+}

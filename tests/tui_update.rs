@@ -1,0 +1,350 @@
+//! The workbench's update logic, driven by key events as a user types them,
+//! without a terminal.
+
+use flexarm::engine;
+use flexarm::params::Params;
+use flexarm::presets;
+use flexarm::tui::app::{update, App, Confirm, Mode, Mouse, MouseKind, Msg, Solved};
+use flexarm::tui::keys;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
+use std::path::PathBuf;
+use std::time::Duration;
+
+fn key(code: KeyCode, modifiers: KeyModifiers) -> KeyEvent {
+    KeyEvent {
+        code,
+        modifiers,
+        kind: KeyEventKind::Press,
+        state: KeyEventState::NONE,
+    }
+}
+
+/// Press keys given as a small script: single characters, or names in
+/// angle brackets (`<Tab>`, `<S-Right>`, `<Enter>`, `<Esc>`, `<Down>`, `<C-u>`).
+fn press(app: &mut App, script: &str) {
+    let mut rest = script;
+    while !rest.is_empty() {
+        let (ev, len) = if rest.starts_with('<') {
+            let end = rest.find('>').expect("closing >") + 1;
+            let name = &rest[1..end - 1];
+            let ev = match name {
+                "Tab" => key(KeyCode::Tab, KeyModifiers::NONE),
+                "S-Tab" => key(KeyCode::BackTab, KeyModifiers::SHIFT),
+                "Enter" => key(KeyCode::Enter, KeyModifiers::NONE),
+                "Esc" => key(KeyCode::Esc, KeyModifiers::NONE),
+                "Up" => key(KeyCode::Up, KeyModifiers::NONE),
+                "Down" => key(KeyCode::Down, KeyModifiers::NONE),
+                "Left" => key(KeyCode::Left, KeyModifiers::NONE),
+                "Right" => key(KeyCode::Right, KeyModifiers::NONE),
+                "S-Right" => key(KeyCode::Right, KeyModifiers::SHIFT),
+                "S-Left" => key(KeyCode::Left, KeyModifiers::SHIFT),
+                "End" => key(KeyCode::End, KeyModifiers::NONE),
+                "BS" => key(KeyCode::Backspace, KeyModifiers::NONE),
+                "C-u" => key(KeyCode::Char('u'), KeyModifiers::CONTROL),
+                "C-c" => key(KeyCode::Char('c'), KeyModifiers::CONTROL),
+                other => panic!("unknown key <{other}>"),
+            };
+            (ev, end)
+        } else {
+            let c = rest.chars().next().expect("a char");
+            let m = if c.is_ascii_uppercase() {
+                KeyModifiers::SHIFT
+            } else {
+                KeyModifiers::NONE
+            };
+            (key(KeyCode::Char(c), m), c.len_utf8())
+        };
+        if let Some(msg) = keys::to_msg(&ev, app.input_mode()) {
+            update(app, msg);
+        }
+        rest = &rest[len..];
+    }
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("flexarm-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+#[test]
+fn raising_alpha_from_90_to_120_on_fig4a_changes_the_summary_as_the_engine_says() {
+    let mut app = App::with_preset("fig4a").unwrap();
+    let before = app.solution.summary.clone();
+    assert_eq!(app.params.surface.alpha_deg, 90.0);
+    // to the Surface panel, down to alpha, three times ten steps of 1 degree
+    press(&mut app, "<Tab><Tab>j");
+    assert_eq!(app.focused_field().key, "surface.alpha_deg");
+    press(&mut app, "<S-Right>L<S-Right>");
+    app.settle();
+    assert_eq!(app.params.surface.alpha_deg, 120.0);
+
+    let mut expected = presets::load_embedded("fig4a").unwrap();
+    expected.surface.alpha_deg = 120.0;
+    assert_eq!(app.params, expected);
+    let sol = engine::solve(&expected);
+    assert_eq!(app.solution.summary, sol.summary);
+    assert_eq!(app.solution.series, sol.series);
+    assert_ne!(app.solution.summary, before);
+    // fig4d is the same case (rx = 1.4, alpha = 120)
+    let fig4d = engine::solve(&presets::load_embedded("fig4d").unwrap());
+    assert_eq!(app.solution.summary, fig4d.summary);
+    // the paper's conclusion 2: separation only at 120 degrees
+    assert_eq!(before.contact_intervals.len(), 1);
+    assert!(app.solution.summary.contact_intervals.len() >= 2);
+    assert!(app.modified());
+
+    // undo takes the three edits back one by one
+    press(&mut app, "u");
+    assert_eq!(app.params.surface.alpha_deg, 110.0);
+    press(&mut app, "uu");
+    app.settle();
+    assert_eq!(app.params, presets::load_embedded("fig4a").unwrap());
+    assert_eq!(app.solution.summary, before);
+    assert!(!app.modified());
+    press(&mut app, "u");
+    assert_eq!(app.params.surface.alpha_deg, 90.0);
+}
+
+#[test]
+fn an_invalid_typed_value_leaves_params_unchanged() {
+    let mut app = App::with_preset("fig4a").unwrap();
+    let before = app.params.clone();
+    press(&mut app, "<Tab><Tab>j<Enter><C-u>abc<Enter>");
+    assert_eq!(app.params, before);
+    match &app.mode {
+        Mode::Editing(ed) => {
+            let e = ed.error.as_deref().unwrap();
+            assert!(e.contains("surface.alpha_deg = abc"), "{e}");
+        }
+        other => panic!("still editing expected, got {other:?}"),
+    }
+    // out of range, then fixed
+    press(&mut app, "<C-u>180<Enter>");
+    assert_eq!(app.params, before);
+    press(&mut app, "<C-u>100<Enter>");
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.params.surface.alpha_deg, 100.0);
+    // Esc cancels an entry
+    press(&mut app, "<Enter><C-u>95<Esc>");
+    assert_eq!(app.params.surface.alpha_deg, 100.0);
+    assert_eq!(app.mode, Mode::Normal);
+    assert!(app.params.validate().is_ok());
+}
+
+#[test]
+fn stepping_past_a_limit_is_refused_with_a_message() {
+    let mut app = App::with_preset("fig4a").unwrap();
+    press(&mut app, "<Tab><Tab>j");
+    for _ in 0..10 {
+        press(&mut app, "L");
+    }
+    assert_eq!(app.params.surface.alpha_deg, 170.0);
+    press(&mut app, "L");
+    assert_eq!(app.params.surface.alpha_deg, 170.0);
+    assert!(matches!(app.notice, Some(flexarm::tui::app::Notice::Error(ref e)) if e.contains("out of range")));
+}
+
+#[test]
+fn enums_cycle_and_reset_returns_to_the_preset() {
+    let mut app = App::with_preset("fig3a").unwrap();
+    // Trajectory panel, joint 1 profile
+    press(&mut app, "<Tab>jj");
+    assert_eq!(app.focused_field().key, "trajectory.joint1.profile");
+    press(&mut app, "l");
+    assert_eq!(app.params.trajectory.joint1.profile, flexarm::params::Profile::Cubic);
+    press(&mut app, "r");
+    assert_eq!(app.params, app.baseline);
+    // reset is an edit too: undo brings the change back
+    press(&mut app, "u");
+    assert_eq!(app.params.trajectory.joint1.profile, flexarm::params::Profile::Cubic);
+}
+
+#[test]
+fn save_then_reload_through_the_picker_and_export_csv() {
+    let dir = temp_dir("save");
+    let mut app = App::with_preset("fig4a").unwrap();
+    app.cwd = dir.clone();
+    press(&mut app, "<Tab><Tab>jLL");
+    let edited = app.params.clone();
+    press(&mut app, "s");
+    match &app.mode {
+        Mode::Prompt(p) => assert_eq!(p.text, "fig4a-edited.toml"),
+        other => panic!("{other:?}"),
+    }
+    press(&mut app, "<Enter>");
+    let path = dir.join("fig4a-edited.toml");
+    assert!(path.is_file());
+    assert!(!app.modified(), "saved: no unsaved edits");
+    let back = Params::from_toml_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(back, edited);
+
+    // saving again asks before overwriting; n goes back to the prompt
+    press(&mut app, "s<Enter>");
+    assert!(matches!(app.mode, Mode::Confirm(Confirm::Overwrite { .. })));
+    press(&mut app, "n");
+    assert!(matches!(app.mode, Mode::Prompt(_)));
+    press(&mut app, "<Esc>");
+
+    // load another preset, then the saved file from the picker
+    let mut other = App::with_preset("fig3a").unwrap();
+    other.cwd = dir.clone();
+    press(&mut other, "p");
+    let Mode::Picker(pk) = &other.mode else {
+        panic!("picker expected")
+    };
+    let k = pk
+        .entries
+        .iter()
+        .position(|e| e.label == "fig4a-edited.toml")
+        .expect("the saved file is listed");
+    assert_eq!(pk.entries.len(), presets::EMBEDDED.len() + 1);
+    for _ in 0..k {
+        press(&mut other, "j");
+    }
+    press(&mut other, "<Enter>");
+    assert_eq!(other.mode, Mode::Normal);
+    assert_eq!(other.params, edited);
+    assert_eq!(other.preset_label(), "fig4a-edited.toml");
+
+    // export
+    press(&mut other, "e");
+    match &other.mode {
+        Mode::Prompt(p) => assert_eq!(p.text, "fig4a-edited.csv"),
+        m => panic!("{m:?}"),
+    }
+    press(&mut other, "<Enter>");
+    let csv = std::fs::read_to_string(dir.join("fig4a-edited.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next().unwrap(), engine::COLUMNS.join(","));
+    assert_eq!(lines.count(), 2001);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_bad_save_path_is_reported_and_nothing_written() {
+    let dir = temp_dir("badsave");
+    let mut app = App::with_preset("fig4a").unwrap();
+    app.cwd = dir.clone();
+    press(&mut app, "s<C-u>no-such-dir");
+    // type a separator through the script as a plain char
+    update(&mut app, Msg::Input('/'));
+    press(&mut app, "x.toml<Enter>");
+    match &app.mode {
+        Mode::Prompt(p) => assert!(p.error.as_deref().unwrap().contains("does not exist")),
+        m => panic!("{m:?}"),
+    }
+    press(&mut app, "<Esc>");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn loading_over_edits_asks_first() {
+    let dir = temp_dir("discard");
+    let mut app = App::with_preset("fig3a").unwrap();
+    app.cwd = dir.clone();
+    press(&mut app, "l");
+    press(&mut app, "pj<Enter>");
+    assert!(matches!(app.mode, Mode::Confirm(Confirm::Discard(_))));
+    press(&mut app, "n");
+    assert_eq!(app.preset_label(), "fig3a");
+    press(&mut app, "pj<Enter>y");
+    assert_eq!(app.preset_label(), "fig3b");
+    assert!(!app.modified());
+    assert!(app.history.is_empty());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn quit_with_edits_asks_and_ctrl_c_twice_quits() {
+    let mut app = App::with_preset("fig3a").unwrap();
+    press(&mut app, "l<C-c>");
+    assert!(!app.quit);
+    assert_eq!(app.mode, Mode::Confirm(Confirm::Quit));
+    press(&mut app, "<C-c>");
+    assert!(app.quit);
+}
+
+#[test]
+fn cursor_keys_and_mouse() {
+    let mut app = App::with_preset("fig3a").unwrap();
+    update(&mut app, Msg::Resize(120, 40));
+    press(&mut app, "]]}");
+    assert!((app.cursor_t - 0.24).abs() < 1e-12);
+    press(&mut app, "[");
+    assert!((app.cursor_t - 0.22).abs() < 1e-12);
+    press(&mut app, "<End>");
+    assert_eq!(app.cursor_index(), 2000);
+    // a click in the middle of the force chart's plot
+    let screen = flexarm::tui::view::layout::screen(ratatui::layout::Rect::new(0, 0, 120, 40), &app);
+    let (_, r) = screen.charts[0];
+    let plot = flexarm::tui::view::layout::plot_area(r);
+    update(
+        &mut app,
+        Msg::Mouse(Mouse {
+            kind: MouseKind::Down,
+            column: plot.x + plot.width / 2,
+            row: plot.y + 1,
+        }),
+    );
+    assert!((app.cursor_t - 1.0).abs() < 0.1, "{}", app.cursor_t);
+    // a click on the Surface panel's third field
+    let sp = screen.panels[2].rect;
+    update(
+        &mut app,
+        Msg::Mouse(Mouse {
+            kind: MouseKind::Down,
+            column: sp.x + 3,
+            row: sp.y + 3,
+        }),
+    );
+    assert_eq!(app.focused_field().key, "surface.stiffness");
+    // mouse capture off: clicks do nothing
+    press(&mut app, "m");
+    assert!(!app.mouse_capture);
+    update(
+        &mut app,
+        Msg::Mouse(Mouse {
+            kind: MouseKind::Down,
+            column: sp.x + 3,
+            row: sp.y + 1,
+        }),
+    );
+    assert_eq!(app.focused_field().key, "surface.stiffness");
+}
+
+#[test]
+fn playback_runs_in_real_time_and_stops_at_the_end() {
+    let mut app = App::with_preset("fig3a").unwrap();
+    press(&mut app, " ");
+    assert!(app.playing);
+    update(&mut app, Msg::Tick(Duration::from_millis(250)));
+    assert!((app.cursor_t - 0.25).abs() < 1e-12);
+    press(&mut app, " ");
+    assert!(!app.playing);
+    update(&mut app, Msg::Tick(Duration::from_millis(250)));
+    assert!((app.cursor_t - 0.25).abs() < 1e-12);
+}
+
+#[test]
+fn slow_solves_are_left_to_the_worker_and_results_applied() {
+    let mut app = App::with_preset("fig4a").unwrap();
+    app.background = true;
+    // pretend the last solve was slow: the next one is not done inline
+    app.solve_time = Duration::from_secs(1);
+    press(&mut app, "<Tab><Tab>jL");
+    assert!(app.pending);
+    assert_eq!(app.solved_params.surface.alpha_deg, 90.0);
+    let p = app.params.clone();
+    let s = Solved {
+        generation: app.generation,
+        solution: engine::solve(&p),
+        params: p,
+        elapsed: Duration::from_millis(2),
+    };
+    update(&mut app, Msg::Solved(Box::new(s)));
+    assert!(!app.pending);
+    assert_eq!(app.solved_params.surface.alpha_deg, 100.0);
+}
