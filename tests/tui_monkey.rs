@@ -64,11 +64,18 @@ fn random_event(rng: &mut Rng) -> Event {
     match rng.below(100) {
         0..=59 => {
             let chars: Vec<char> = CHARS.chars().collect();
-            key(KeyCode::Char(chars[rng.below(chars.len())]), KeyModifiers::NONE)
+            key(
+                KeyCode::Char(chars[rng.below(chars.len())]),
+                KeyModifiers::NONE,
+            )
         }
         60..=89 => {
             let code = codes[rng.below(codes.len())];
-            let m = [KeyModifiers::NONE, KeyModifiers::SHIFT, KeyModifiers::CONTROL][rng.below(3)];
+            let m = [
+                KeyModifiers::NONE,
+                KeyModifiers::SHIFT,
+                KeyModifiers::CONTROL,
+            ][rng.below(3)];
             key(code, m)
         }
         90..=94 => Event::Other(Msg::Mouse(Mouse {
@@ -83,7 +90,14 @@ fn random_event(rng: &mut Rng) -> Event {
         })),
         95..=97 => Event::Other(Msg::Tick(Duration::from_millis(rng.below(400) as u64))),
         _ => {
-            let sizes = [(120, 40), (80, 24), (60, 20), (100, 30), (200, 60), (80, 40)];
+            let sizes = [
+                (120, 40),
+                (80, 24),
+                (60, 20),
+                (100, 30),
+                (200, 60),
+                (80, 40),
+            ];
             let (w, h) = sizes[rng.below(sizes.len())];
             Event::Other(Msg::Resize(w, h))
         }

@@ -38,7 +38,9 @@ impl Term {
         let bin = env!("CARGO_BIN_EXE_flexarm");
         let mut cmd = Command::new("sh");
         cmd.arg("-c")
-            .arg(format!("stty cols 120 rows 40 echo icanon && exec '{bin}' {args}"))
+            .arg(format!(
+                "stty cols 120 rows 40 echo icanon && exec '{bin}' {args}"
+            ))
             .current_dir(dir)
             .env("TERM", "xterm-256color")
             .env_remove("NO_COLOR");
@@ -168,7 +170,10 @@ fn keys_edit_save_and_quit_leave_the_terminal_clean() {
         find(&t.raw, MOUSE_OFF).is_some_and(|k| k > enter),
         "mouse capture turned off"
     );
-    assert!(!t.screen.screen().alternate_screen(), "back on the main screen");
+    assert!(
+        !t.screen.screen().alternate_screen(),
+        "back on the main screen"
+    );
     assert!(
         t.session.get_process().get_echo().unwrap_or(false),
         "raw mode left: echo is back on"
@@ -206,7 +211,10 @@ fn a_panic_restores_the_terminal() {
     assert!(msg > leave);
     assert!(!t.screen.screen().alternate_screen());
     assert!(t.text().contains("testing the panic hook"), "{}", t.text());
-    assert!(t.session.get_process().get_echo().unwrap_or(false), "echo back on");
+    assert!(
+        t.session.get_process().get_echo().unwrap_or(false),
+        "echo back on"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -217,6 +225,10 @@ fn a_bad_preset_is_a_one_line_error_without_touching_the_terminal() {
     let status = t.finish();
     assert!(matches!(status, WaitStatus::Exited(_, 2)), "{status:?}");
     assert!(find(&t.raw, ENTER_ALT).is_none());
-    assert!(t.text().contains("no preset named `no-such-preset`"), "{}", t.text());
+    assert!(
+        t.text().contains("no preset named `no-such-preset`"),
+        "{}",
+        t.text()
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

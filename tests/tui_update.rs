@@ -143,7 +143,9 @@ fn stepping_past_a_limit_is_refused_with_a_message() {
     assert_eq!(app.params.surface.alpha_deg, 170.0);
     press(&mut app, "L");
     assert_eq!(app.params.surface.alpha_deg, 170.0);
-    assert!(matches!(app.notice, Some(flexarm::tui::app::Notice::Error(ref e)) if e.contains("out of range")));
+    assert!(
+        matches!(app.notice, Some(flexarm::tui::app::Notice::Error(ref e)) if e.contains("out of range"))
+    );
 }
 
 #[test]
@@ -153,12 +155,18 @@ fn enums_cycle_and_reset_returns_to_the_preset() {
     press(&mut app, "<Tab>jj");
     assert_eq!(app.focused_field().key, "trajectory.joint1.profile");
     press(&mut app, "l");
-    assert_eq!(app.params.trajectory.joint1.profile, flexarm::params::Profile::Cubic);
+    assert_eq!(
+        app.params.trajectory.joint1.profile,
+        flexarm::params::Profile::Cubic
+    );
     press(&mut app, "r");
     assert_eq!(app.params, app.baseline);
     // reset is an edit too: undo brings the change back
     press(&mut app, "u");
-    assert_eq!(app.params.trajectory.joint1.profile, flexarm::params::Profile::Cubic);
+    assert_eq!(
+        app.params.trajectory.joint1.profile,
+        flexarm::params::Profile::Cubic
+    );
 }
 
 #[test]
@@ -278,7 +286,8 @@ fn cursor_keys_and_mouse() {
     press(&mut app, "<End>");
     assert_eq!(app.cursor_index(), 2000);
     // a click in the middle of the force chart's plot
-    let screen = flexarm::tui::view::layout::screen(ratatui::layout::Rect::new(0, 0, 120, 40), &app);
+    let screen =
+        flexarm::tui::view::layout::screen(ratatui::layout::Rect::new(0, 0, 120, 40), &app);
     let (_, r) = screen.charts[0];
     let plot = flexarm::tui::view::layout::plot_area(r);
     update(

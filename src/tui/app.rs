@@ -1042,10 +1042,9 @@ fn check_target(path: &Path) -> Result<(), String> {
         return Err(format!("{shown}: not a file name"));
     }
     match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => Err(format!(
-            "{shown}: directory {} does not exist",
-            d.display()
-        )),
+        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
+            Err(format!("{shown}: directory {} does not exist", d.display()))
+        }
         _ => Ok(()),
     }
 }

@@ -109,7 +109,10 @@ fn spawn_worker() -> (mpsc::Sender<Job>, mpsc::Receiver<app::Solved>) {
     (job_tx, done_rx)
 }
 
-fn event_loop(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &mut App) -> anyhow::Result<()> {
+fn event_loop(
+    terminal: &mut Terminal<CrosstermBackend<Stdout>>,
+    app: &mut App,
+) -> anyhow::Result<()> {
     let (jobs, done) = spawn_worker();
     let mut in_flight: Option<u64> = None;
     let mut mouse_on = true;

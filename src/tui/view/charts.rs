@@ -27,7 +27,11 @@ struct Curve<'a> {
 }
 
 /// What a chart shows: its title, unit and curves.
-fn curves<'a>(id: ChartId, s: &'a Series, theme: &Theme) -> (&'static str, &'static str, Vec<Curve<'a>>) {
+fn curves<'a>(
+    id: ChartId,
+    s: &'a Series,
+    theme: &Theme,
+) -> (&'static str, &'static str, Vec<Curve<'a>>) {
     // Without colours the second curve of a chart is drawn with another
     // marker so that the two stay apart.
     let second = if theme.has_color() {
@@ -123,7 +127,11 @@ fn decimate(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
                 imax = i;
             }
         }
-        let (a, b2) = if imin <= imax { (imin, imax) } else { (imax, imin) };
+        let (a, b2) = if imin <= imax {
+            (imin, imax)
+        } else {
+            (imax, imin)
+        };
         out.push((t[a], y[a]));
         if b2 != a {
             out.push((t[b2], y[b2]));
@@ -154,7 +162,14 @@ fn y_bounds(curves: &[Curve<'_>], from_zero: bool) -> [f64; 2] {
         return [lo - d, hi + d];
     }
     let pad = span * 0.06;
-    [if from_zero && lo == 0.0 { 0.0 } else { lo - pad }, hi + pad]
+    [
+        if from_zero && lo == 0.0 {
+            0.0
+        } else {
+            lo - pad
+        },
+        hi + pad,
+    ]
 }
 
 fn time_label(x: f64) -> String {
@@ -181,7 +196,14 @@ pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
 
 /// The corner of the plot where a legend of `w` × `h` cells hides the
 /// fewest points.
-fn quiet_corner(plot: Rect, w: u16, h: u16, bounds: [f64; 2], duration: f64, pts: &[Vec<(f64, f64)>]) -> LegendPosition {
+fn quiet_corner(
+    plot: Rect,
+    w: u16,
+    h: u16,
+    bounds: [f64; 2],
+    duration: f64,
+    pts: &[Vec<(f64, f64)>],
+) -> LegendPosition {
     let fw = f64::from(w) / f64::from(plot.width.max(1));
     let fh = f64::from(h) / f64::from(plot.height.max(1));
     let span = (bounds[1] - bounds[0]).max(1e-300);
@@ -220,7 +242,10 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     } else {
         title
     };
-    let mut title_spans = vec![Span::styled(format!(" {title} [{unit}] "), theme.title(false))];
+    let mut title_spans = vec![Span::styled(
+        format!(" {title} [{unit}] "),
+        theme.title(false),
+    )];
     if id == ChartId::Deflection && flex_on && !app.solution.summary.flex_valid {
         title_spans.push(Span::styled(
             if compact { "⚠ " } else { "outside validity " },
@@ -408,7 +433,10 @@ mod tests {
             vec![(0.5, 1.5)]
         );
         assert_eq!(separations(&[], 2.0), vec![(0.0, 2.0)]);
-        assert_eq!(separations(&[(0.2, 1.0)], 2.0), vec![(0.0, 0.2), (1.0, 2.0)]);
+        assert_eq!(
+            separations(&[(0.2, 1.0)], 2.0),
+            vec![(0.0, 0.2), (1.0, 2.0)]
+        );
     }
 
     #[test]

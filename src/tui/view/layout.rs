@@ -104,7 +104,12 @@ pub fn screen(area: Rect, app: &App) -> Screen {
         Zoom::Schematic => {
             let rh = right.height.min(12);
             schematic = Some(Rect::new(right.x, right.y, right.width, right.height - rh));
-            readout = Some(Rect::new(right.x, right.y + right.height - rh, right.width, rh));
+            readout = Some(Rect::new(
+                right.x,
+                right.y + right.height - rh,
+                right.width,
+                rh,
+            ));
         }
         z => {
             if let Some(id) = chart_of(z) {
@@ -135,9 +140,8 @@ fn panel_areas(left: Rect, app: &App) -> (Vec<PanelArea>, Option<Rect>) {
     let total: u16 = natural.iter().sum();
     let mut y = left.y;
     let mut out = Vec::new();
-    let spare = |y: u16| {
-        (y < left.bottom()).then(|| Rect::new(left.x, y, left.width, left.bottom() - y))
-    };
+    let spare =
+        |y: u16| (y < left.bottom()).then(|| Rect::new(left.x, y, left.width, left.bottom() - y));
     if total <= left.height {
         for (i, h) in natural.iter().enumerate() {
             out.push(PanelArea {

@@ -37,7 +37,10 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
             theme.title(focused),
         ));
     if any_assumed {
-        block = block.title_bottom(Line::styled(" * assumed, not in the paper ", theme.assumed()));
+        block = block.title_bottom(Line::styled(
+            " * assumed, not in the paper ",
+            theme.assumed(),
+        ));
     }
     let inner = block.inner(pa.rect);
     block.render(pa.rect, buf);
@@ -55,13 +58,22 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         .and_then(|e| e.error.as_ref())
         .map(|e| wrap(&format!("✗ {e}"), w))
         .unwrap_or_default();
-    let visible = (inner.height as usize).saturating_sub(error_lines.len()).max(1);
+    let visible = (inner.height as usize)
+        .saturating_sub(error_lines.len())
+        .max(1);
     let off = scroll_offset(selected, fields.len(), visible);
 
     // columns sized to this panel's values and units, so that labels keep
     // as much room as they can
-    let values: Vec<String> = fields.iter().map(|f| show_value(&f.get(&app.params))).collect();
-    let unit_w = fields.iter().map(|f| f.unit.chars().count()).max().unwrap_or(0);
+    let values: Vec<String> = fields
+        .iter()
+        .map(|f| show_value(&f.get(&app.params)))
+        .collect();
+    let unit_w = fields
+        .iter()
+        .map(|f| f.unit.chars().count())
+        .max()
+        .unwrap_or(0);
     let value_w = fields
         .iter()
         .zip(&values)
@@ -97,7 +109,11 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                     let vw = (value_w + 1 + unit_w).max(len.min(w / 2));
                     format!("{:>vw$}", fit(raw, vw))
                 } else {
-                    format!("{:>value_w$} {:<unit_w$}", fit(raw, value_w), fit(f.unit, unit_w))
+                    format!(
+                        "{:>value_w$} {:<unit_w$}",
+                        fit(raw, value_w),
+                        fit(f.unit, unit_w)
+                    )
                 }
             }
         };
@@ -105,7 +121,11 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         let room = w.saturating_sub(right.chars().count() + 1 + mark.len());
         let label = fit(f.label, room);
         let pad = " ".repeat(room.saturating_sub(label.chars().count()) + 1);
-        let label_style = if f.assumed { theme.assumed() } else { theme.text() };
+        let label_style = if f.assumed {
+            theme.assumed()
+        } else {
+            theme.text()
+        };
         let line = if editor.is_some() && is_sel {
             Line::from(vec![
                 Span::styled(label, label_style),
@@ -138,7 +158,8 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                 if y >= inner.bottom() {
                     break;
                 }
-                Line::styled(e.clone(), theme.error()).render(Rect::new(inner.x, y, inner.width, 1), buf);
+                Line::styled(e.clone(), theme.error())
+                    .render(Rect::new(inner.x, y, inner.width, 1), buf);
                 y += 1;
             }
         }
@@ -146,7 +167,14 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
 }
 
 /// A panel with no room for its fields: one line with its title and values.
-fn collapsed(app: &App, rect: Rect, title: &str, fields: &[&Field], theme: &Theme, buf: &mut Buffer) {
+fn collapsed(
+    app: &App,
+    rect: Rect,
+    title: &str,
+    fields: &[&Field],
+    theme: &Theme,
+    buf: &mut Buffer,
+) {
     let values = fields
         .iter()
         .map(|f| format!("{} {}", f.short(), show_value(&f.get(&app.params))))

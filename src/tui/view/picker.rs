@@ -39,7 +39,14 @@ pub fn render(p: &Picker, area: Rect, theme: &Theme, buf: &mut Buffer) {
         .unwrap_or(8)
         .clamp(8, 28);
     let iw = inner.width as usize;
-    for (row, (k, e)) in p.entries.iter().enumerate().skip(off).take(list_h).enumerate() {
+    for (row, (k, e)) in p
+        .entries
+        .iter()
+        .enumerate()
+        .skip(off)
+        .take(list_h)
+        .enumerate()
+    {
         let sel = k == p.selected;
         let kind = match e.source {
             Source::Embedded(_) => "",
@@ -64,14 +71,27 @@ pub fn render(p: &Picker, area: Rect, theme: &Theme, buf: &mut Buffer) {
                 },
             ),
         ])
-        .style(if sel { theme.selected(true) } else { Style::new() });
-        line.render(Rect::new(inner.x, inner.y + row as u16, inner.width, 1), buf);
+        .style(if sel {
+            theme.selected(true)
+        } else {
+            Style::new()
+        });
+        line.render(
+            Rect::new(inner.x, inner.y + row as u16, inner.width, 1),
+            buf,
+        );
     }
     let foot = Rect::new(inner.x, inner.bottom() - 1, inner.width, 1);
     match &p.error {
         Some(e) => Line::styled(fit(&format!("✗ {e}"), iw), theme.error()).render(foot, buf),
         None => Line::styled(
-            fit(&format!("{} presets: embedded, then presets/*.toml and ./*.toml", p.entries.len()), iw),
+            fit(
+                &format!(
+                    "{} presets: embedded, then presets/*.toml and ./*.toml",
+                    p.entries.len()
+                ),
+                iw,
+            ),
             theme.dim(),
         )
         .render(foot, buf),

@@ -26,12 +26,22 @@ fn dialog(title: String, lines: Vec<Line<'_>>, area: Rect, theme: &Theme, buf: &
 /// Draw a path prompt.
 pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let (title, what) = match p.kind {
-        PromptKind::Save => (" Save preset ", "Save the parameters as a preset TOML file:"),
-        PromptKind::Export => (" Export CSV ", "Write the run's time series (MODEL.md §10) to:"),
+        PromptKind::Save => (
+            " Save preset ",
+            "Save the parameters as a preset TOML file:",
+        ),
+        PromptKind::Export => (
+            " Export CSV ",
+            "Write the run's time series (MODEL.md §10) to:",
+        ),
     };
     let inner_w = area.width.saturating_sub(10).clamp(40, 76) as usize - 2;
     let n = p.text.chars().count();
-    let shown: String = p.text.chars().skip((n + 2).saturating_sub(inner_w)).collect();
+    let shown: String = p
+        .text
+        .chars()
+        .skip((n + 2).saturating_sub(inner_w))
+        .collect();
     let mut lines = vec![
         Line::raw(what),
         Line::styled(format!("{shown}▏"), theme.input()),
@@ -72,7 +82,10 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
             ),
         ),
     };
-    let mut lines: Vec<Line> = wrap(&question, inner_w).into_iter().map(Line::raw).collect();
+    let mut lines: Vec<Line> = wrap(&question, inner_w)
+        .into_iter()
+        .map(Line::raw)
+        .collect();
     lines.push(Line::raw(""));
     lines.push(Line::from(vec![
         Span::styled("y", theme.key()),

@@ -49,8 +49,22 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         pair("tip x", v(&s.tip_x), "m", "y", v(&s.tip_y), "m"),
         pair("gap", v(&s.gap), "m", "F_n", v(&s.force_n), "N"),
         pair("F x", v(&s.force_x), "N", "y", v(&s.force_y), "N"),
-        pair("τ1 rig", v(&s.tau1_rigid), "N·m", "flex", v(&s.tau1_flex), "N·m"),
-        pair("τ2 rig", v(&s.tau2_rigid), "N·m", "flex", v(&s.tau2_flex), "N·m"),
+        pair(
+            "τ1 rig",
+            v(&s.tau1_rigid),
+            "N·m",
+            "flex",
+            v(&s.tau1_flex),
+            "N·m",
+        ),
+        pair(
+            "τ2 rig",
+            v(&s.tau2_rigid),
+            "N·m",
+            "flex",
+            v(&s.tau2_flex),
+            "N·m",
+        ),
         pair("w_max", v(&s.w_max), "m", "w_mid", v(&s.w_mid), "m"),
     ];
     let sm = &app.solution.summary;
@@ -59,10 +73,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         .into_iter()
         .enumerate()
     {
-        lines.push(Line::styled(
-            if k == 0 { l } else { format!("  {l}") },
-            key,
-        ));
+        lines.push(Line::styled(if k == 0 { l } else { format!("  {l}") }, key));
     }
     lines.push(Line::styled(
         format!(

@@ -22,7 +22,7 @@ const BEAM_POINTS: usize = 24;
 /// deflection of the run is between 2 % and 20 % of l2, else the factor that
 /// brings it to 5 % (small) or 20 % (large) of l2.
 pub fn deflection_scale(max_w: f64, l2: f64) -> f64 {
-    if !(max_w > 0.0) || !max_w.is_finite() {
+    if max_w.is_nan() || max_w <= 0.0 || !max_w.is_finite() {
         1.0
     } else if max_w > 0.2 * l2 {
         0.2 * l2 / max_w

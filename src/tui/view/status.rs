@@ -41,7 +41,12 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let t = format!(
         "{} t {:.3} s",
         if app.playing { "▶" } else { "⏸" },
-        app.solution.series.t.get(app.cursor_index()).copied().unwrap_or(0.0)
+        app.solution
+            .series
+            .t
+            .get(app.cursor_index())
+            .copied()
+            .unwrap_or(0.0)
     );
     let label = app.preset_label();
     let name = &app.params.name;
@@ -95,16 +100,21 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
 
     let second = Rect::new(rect.x, rect.y + 1, rect.width, 1);
     let hint = match &app.mode {
-        Mode::Editing(_) => Some("Enter accept · Esc cancel · Ctrl-U clear"),
+        Mode::Editing(_) => Some("typing a value: Enter accepts · Esc cancels · Ctrl-U clears"),
+        Mode::Prompt(_) => Some("typing a path: Enter writes · Esc cancels · Ctrl-U clears"),
+        Mode::Confirm(_) => Some("y yes · n or Esc no"),
+        Mode::Picker(_) => Some("↑↓ choose · Enter loads · Esc closes"),
+        Mode::Help(_) => Some("↑↓ scroll · any other key closes the help"),
         Mode::Normal => None,
-        _ => Some(""),
     };
     let line = match (&app.notice, hint) {
         (Some(Notice::Error(e)), _) => Line::from(vec![
             Span::styled(" error: ", theme.error()),
             Span::styled(fit(e, w.saturating_sub(9)), theme.error()),
         ]),
-        (Some(Notice::Info(m)), _) => Line::styled(format!(" {}", fit(m, w.saturating_sub(1))), theme.info()),
+        (Some(Notice::Info(m)), _) => {
+            Line::styled(format!(" {}", fit(m, w.saturating_sub(1))), theme.info())
+        }
         (None, Some(h)) => Line::styled(format!(" {h}"), theme.dim()),
         (None, None) => {
             let f = app.focused_field();
