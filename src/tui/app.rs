@@ -623,7 +623,9 @@ impl App {
         match (kind, &self.origin) {
             (PromptKind::Save, Origin::File(p)) => p.display().to_string(),
             (PromptKind::Save, Origin::Embedded(_)) => format!("{stem}-edited.toml"),
-            (PromptKind::Export, _) => format!("{stem}.csv"),
+            // beside the preset file it came from
+            (PromptKind::Export, Origin::File(p)) => p.with_extension("csv").display().to_string(),
+            (PromptKind::Export, Origin::Embedded(_)) => format!("{stem}.csv"),
         }
     }
 

@@ -155,6 +155,9 @@ fn y_bounds(curves: &[Curve<'_>], from_zero: bool) -> [f64; 2] {
     }
     if from_zero {
         lo = lo.min(0.0);
+        if hi <= 0.0 && lo == 0.0 {
+            return [0.0, 1.0];
+        }
     }
     let span = hi - lo;
     if span <= 1e-12 * hi.abs().max(lo.abs()).max(1e-300) {
@@ -322,12 +325,24 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         && (entry_w as u16 + 2) * 10 <= plot.width * 6
         && (entries.len() as u16 + 2) * 10 <= plot.height * 8;
     if !legend_fits {
-        let mut key = vec![Span::raw(" ")];
-        for (c, v) in curves.iter().zip(&values) {
-            key.push(Span::styled(format!("{} ", c.name), c.style));
-            key.push(Span::raw(format!("{v} ")));
+        // the last curve's key in the bottom border, a second one's at the
+        // end of the title: each has the width of the chart to itself
+        let key = |c: &Curve<'_>, v: &str| {
+            let name = c.name.strip_prefix("w_").unwrap_or(c.name);
+            vec![
+                Span::styled(format!("{name} "), c.style),
+                Span::raw(format!("{v} ")),
+            ]
+        };
+        let n = curves.len();
+        if n >= 2 {
+            block = block.title(Line::from(key(&curves[0], &values[0])).right_aligned());
         }
-        block = block.title_bottom(Line::from(key));
+        if let (Some(c), Some(v)) = (curves.last(), values.last()) {
+            let mut spans = vec![Span::raw(" ")];
+            spans.extend(key(c, v));
+            block = block.title_bottom(Line::from(spans));
+        }
     }
 
     let mut datasets = Vec::new();

@@ -28,6 +28,14 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
         theme.dim(),
     ));
     out.push(Line::styled(
+        "Charts: the ▄ band on the time axis marks where the tip is off the surface;",
+        theme.dim(),
+    ));
+    out.push(Line::styled(
+        "the vertical line is the time cursor; legends give each value at the cursor.",
+        theme.dim(),
+    ));
+    out.push(Line::styled(
         "* marks values the paper does not give (assumed). Any key closes this help.",
         theme.dim(),
     ));
@@ -41,13 +49,20 @@ pub fn render(scroll: u16, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let r = centered(area, w, text.len() as u16 + 2);
     let max_scroll = (text.len() as u16 + 2).saturating_sub(r.height);
     Clear.render(r, buf);
+    let mut block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(theme.border(true))
+        .title(Span::styled(" Keys (? or Esc closes) ", theme.title(true)));
+    if max_scroll > 0 {
+        let more = if scroll < max_scroll {
+            " ↓ more: j / PageDown "
+        } else {
+            " ↑ k / PageUp "
+        };
+        block = block.title_bottom(Line::styled(more, theme.key()).right_aligned());
+    }
     Paragraph::new(text)
         .scroll((scroll.min(max_scroll), 0))
-        .block(
-            Block::default()
-                .borders(Borders::ALL)
-                .border_style(theme.border(true))
-                .title(Span::styled(" Keys (? or Esc closes) ", theme.title(true))),
-        )
+        .block(block)
         .render(r, buf);
 }

@@ -102,14 +102,20 @@ pub fn screen(area: Rect, app: &App) -> Screen {
             }
         }
         Zoom::Schematic => {
-            let rh = right.height.min(12);
-            schematic = Some(Rect::new(right.x, right.y, right.width, right.height - rh));
-            readout = Some(Rect::new(
-                right.x,
-                right.y + right.height - rh,
-                right.width,
-                rh,
-            ));
+            if right.height >= 30 {
+                let rh = 13;
+                schematic = Some(Rect::new(right.x, right.y, right.width, right.height - rh));
+                readout = Some(Rect::new(
+                    right.x,
+                    right.y + right.height - rh,
+                    right.width,
+                    rh,
+                ));
+            } else {
+                // the readout goes under the panels if there is room
+                schematic = Some(right);
+                readout = spare.filter(|r| r.height >= 6);
+            }
         }
         z => {
             if let Some(id) = chart_of(z) {

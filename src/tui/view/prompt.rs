@@ -51,10 +51,12 @@ pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
             lines.push(Line::styled(l, theme.error()));
         }
     }
-    lines.push(Line::styled(
-        "Enter write · Esc cancel · Ctrl-U clear (relative to the current directory)",
-        theme.dim(),
-    ));
+    for l in wrap(
+        "Enter writes · Esc cancels · Ctrl-U clears; a relative path is taken from the directory flexarm was started in",
+        inner_w,
+    ) {
+        lines.push(Line::styled(l, theme.dim()));
+    }
     dialog(title.to_string(), lines, area, theme, buf);
 }
 
