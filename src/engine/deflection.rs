@@ -20,6 +20,8 @@ pub struct Grid {
     table_x: Vec<f64>,
     /// Rows of b_k''(x_j).
     table_xx: Vec<f64>,
+    /// Column per basis shape: b_k(x_j) for every grid point j.
+    columns: Vec<f64>,
     mid: Vec<f64>,
     unit: Vec<f64>,
     k: usize,
@@ -28,8 +30,11 @@ pub struct Grid {
 /// Grid points used for `modes` modes: four per half-wave of the highest
 /// mode, at least 17.
 pub fn grid_points(modes: usize) -> usize {
-    (4 * modes + 1).max(17)
+    (4 * modes + 1).clamp(17, MAX_GRID)
 }
+
+/// Grid points for the most modes (32).
+const MAX_GRID: usize = 4 * 32 + 1;
 
 impl Grid {
     /// Tabulate the basis of `beam` on the grid.
@@ -58,6 +63,12 @@ impl Grid {
             let w = self.basis(beam, b, beam.len / 2.0).0;
             self.mid.push(w);
         }
+        self.columns.clear();
+        for b in 0..k {
+            for j in 0..m {
+                self.columns.push(self.table[j * k + b]);
+            }
+        }
     }
 
     fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> (f64, f64, f64) {
@@ -70,26 +81,28 @@ impl Grid {
     /// signed value of largest magnitude over 0 <= x <= L.
     pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64]) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
-        // best and second-best interior local maxima of |W| on the grid
-        let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
         let m = self.xs.len();
-        let (mut prev, mut cur) = (0.0f64, self.row_dot(&self.table, c, 1).abs());
+        // |W| at every grid point, column by column (vectorises)
+        let mut w = [0.0f64; MAX_GRID];
+        let w = &mut w[..m];
+        for (k, ck) in c.iter().enumerate().take(self.k) {
+            let col = &self.columns[k * m..(k + 1) * m];
+            for (wj, bj) in w.iter_mut().zip(col) {
+                *wj += ck * bj;
+            }
+        }
+        // best and second-best interior local maxima of |W|
+        let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
         for j in 1..m - 1 {
-            let next = if j + 1 < m - 1 {
-                self.row_dot(&self.table, c, j + 1).abs()
-            } else {
-                0.0
-            };
-            if cur >= prev && cur >= next && cur > 0.0 {
-                if cur > best.1 {
+            let (a, p, n) = (w[j].abs(), w[j - 1].abs(), w[j + 1].abs());
+            if a >= p && a >= n && a > second.1 {
+                if a > best.1 {
                     second = best;
-                    best = (j, cur);
-                } else if cur > second.1 {
-                    second = (j, cur);
+                    best = (j, a);
+                } else {
+                    second = (j, a);
                 }
             }
-            prev = cur;
-            cur = next;
         }
         if best.1 == 0.0 {
             return (mid, 0.0, 0.0);
@@ -108,36 +121,40 @@ impl Grid {
         dot(&table[j * self.k..(j + 1) * self.k], c)
     }
 
-    /// Two Newton steps on W_x = 0 inside the cells around grid point j: the
-    /// first from the tabulated derivatives, the second from one exact
-    /// evaluation; the peak value is that evaluation's second-order Taylor
-    /// value at the Newton point (its error is of the order of the step
-    /// cubed, far below 1e-10 of the peak).
+    /// Newton on W_x = 0 inside the cells around grid point j: the first step
+    /// from the tabulated derivatives, then exact evaluations until the step
+    /// is below 1e-7 L (usually one or two); the peak value is the last
+    /// evaluation's second-order Taylor value at the Newton point, whose error
+    /// is of order W_xx·step², below 1e-13 of the peak.
     fn refine(&self, beam: &BeamModel, c: &[f64], j: usize) -> (f64, f64) {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
         let w0 = self.row_dot(&self.table, c, j);
         let wx0 = self.row_dot(&self.table_x, c, j);
         let wxx0 = self.row_dot(&self.table_xx, c, j);
-        let mut x = self.xs[j];
+        let (mut best_w, mut best_x) = (w0, self.xs[j]);
         // |W| has a maximum where W W_xx < 0; elsewhere Newton would climb down
-        if w0 * wxx0 < 0.0 {
-            x = (x - wx0 / wxx0).clamp(lo, hi);
+        if w0 * wxx0 >= 0.0 {
+            return (best_w, best_x);
         }
-        let (w1, wx1, wxx1) = beam.deflection(c, x);
-        let (mut best_w, mut best_x) = if w1.abs() >= w0.abs() {
-            (w1, x)
-        } else {
-            (w0, self.xs[j])
-        };
-        if w1 * wxx1 < 0.0 {
-            let step = wx1 / wxx1;
-            let x2 = x - step;
-            if (lo..=hi).contains(&x2) {
-                let w2 = w1 - 0.5 * wx1 * step;
-                if w2.abs() > best_w.abs() {
-                    (best_w, best_x) = (w2, x2);
-                }
+        let mut x = (self.xs[j] - wx0 / wxx0).clamp(lo, hi);
+        for _ in 0..4 {
+            let (w, wx, wxx) = beam.deflection(c, x);
+            if w.abs() > best_w.abs() {
+                (best_w, best_x) = (w, x);
             }
+            if w * wxx >= 0.0 {
+                break;
+            }
+            let step = wx / wxx;
+            let next = x - step;
+            if step.abs() < 1e-7 * beam.len {
+                let peak = w - 0.5 * wx * step;
+                if peak.abs() > best_w.abs() && (lo..=hi).contains(&next) {
+                    (best_w, best_x) = (peak, next);
+                }
+                break;
+            }
+            x = next.clamp(lo, hi);
         }
         (best_w, best_x)
     }

@@ -161,10 +161,9 @@ impl Series {
             &mut self.wrist_x,
             &mut self.wrist_y,
         ] {
-            v.clear();
+            // every column is overwritten by the solve: only the length matters
             v.resize(n, 0.0);
         }
-        self.contact.clear();
         self.contact.resize(n, false);
     }
 }
@@ -231,7 +230,6 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     let s = &mut sol.series;
     s.resize(n);
     for v in [&mut ws.sin_d, &mut ws.cos_d, &mut ws.sin2, &mut ws.load] {
-        v.clear();
         v.resize(n, 0.0);
     }
     let surface = SurfaceModel::new(&p.surface);
@@ -332,6 +330,9 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         }
         sol.beam = Some(beam);
     } else {
+        s.w_mid.fill(0.0);
+        s.w_max.fill(0.0);
+        s.w_max_x.fill(0.0);
         s.tau1_flex.copy_from_slice(&s.tau1_rigid);
         s.tau2_flex.copy_from_slice(&s.tau2_rigid);
         sol.beam = None;
