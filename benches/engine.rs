@@ -1,1 +1,72 @@
-fn main() {}
+//! Engine benchmarks: one paper case at 3 and 8 modes, all twelve cases, and
+//! scaling over samples and modes.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use flexarm::engine::{solve_with, Solution, Workspace};
+use flexarm::params::Params;
+use flexarm::presets;
+use std::hint::black_box;
+
+fn preset(id: &str, overrides: &[String]) -> Params {
+    let mut p = presets::load_embedded(id).expect("embedded preset");
+    for o in overrides {
+        p.apply_assignment(o).expect("valid override");
+    }
+    p
+}
+
+fn one_case(c: &mut Criterion) {
+    let mut g = c.benchmark_group("fig4d");
+    for modes in [3, 8] {
+        let p = preset("fig4d", &[format!("flex.modes={modes}")]);
+        let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+        g.bench_function(BenchmarkId::new("modes", modes), |b| {
+            b.iter(|| solve_with(black_box(&p), &mut ws, &mut sol))
+        });
+    }
+    g.finish();
+}
+
+fn all_twelve(c: &mut Criterion) {
+    let cases: Vec<Params> = presets::names()
+        .into_iter()
+        .filter(|id| id.starts_with("fig"))
+        .map(|id| preset(id, &[]))
+        .collect();
+    assert_eq!(cases.len(), 12);
+    let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+    c.bench_function("all twelve paper cases", |b| {
+        b.iter(|| {
+            for p in &cases {
+                solve_with(black_box(p), &mut ws, &mut sol);
+            }
+        })
+    });
+}
+
+fn scaling(c: &mut Criterion) {
+    let mut g = c.benchmark_group("samples (3 modes)");
+    g.sample_size(20);
+    for samples in [1_000usize, 4_000, 16_000, 64_000] {
+        let p = preset("fig4d", &[format!("trajectory.samples={samples}")]);
+        let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+        g.throughput(Throughput::Elements(samples as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(samples), &p, |b, p| {
+            b.iter(|| solve_with(p, &mut ws, &mut sol))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("modes (2001 samples)");
+    g.sample_size(20);
+    for modes in [1usize, 2, 4, 8, 16, 32] {
+        let p = preset("fig4d", &[format!("flex.modes={modes}")]);
+        let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+        g.bench_with_input(BenchmarkId::from_parameter(modes), &p, |b, p| {
+            b.iter(|| solve_with(p, &mut ws, &mut sol))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, one_case, all_twelve, scaling);
+criterion_main!(benches);

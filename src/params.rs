@@ -919,13 +919,35 @@ pub fn lookup(key: &str) -> Result<&'static Field, ParamError> {
     })
 }
 
+/// The TOML tables, in file order.
+pub const SECTIONS: [&str; 7] = [
+    "",
+    "arm",
+    "trajectory",
+    "trajectory.joint1",
+    "trajectory.joint2",
+    "surface",
+    "flex",
+];
+
 fn suggestion(key: &str) -> String {
-    let best = FIELDS
-        .iter()
-        .map(|f| (edit_distance(key, f.key), f.key))
-        .min_by_key(|(d, _)| *d);
+    let candidates = || {
+        FIELDS
+            .iter()
+            .map(|f| f.key)
+            .chain(SECTIONS.iter().copied().filter(|s| !s.is_empty()))
+    };
+    // a key the user wrote short (`surface.alpha`, `alpha_deg`) first
+    let extends = candidates()
+        .filter(|_| key.len() >= 3)
+        .find(|k| k.starts_with(key) || k.ends_with(&format!(".{key}")));
+    let best = extends.map(|k| (0, k)).or_else(|| {
+        candidates()
+            .map(|k| (edit_distance(key, k), k))
+            .min_by_key(|(d, _)| *d)
+    });
     match best {
-        Some((d, k)) if d <= 3 || k.ends_with(&format!(".{key}")) => {
+        Some((d, k)) if d <= 3 => {
             format!(", did you mean `{k}`?")
         }
         _ => String::new(),
@@ -1077,15 +1099,7 @@ impl Field {
             }
             Kind::Text => Value::Text(input.to_string()),
         };
-        // report the value as the user typed it
-        self.check(&v).map_err(|e| match e {
-            ParamError::OutOfRange { key, allowed, .. } => ParamError::OutOfRange {
-                key,
-                value: s.to_string(),
-                allowed,
-            },
-            other => other,
-        })?;
+        self.check(&v).map_err(|e| as_given(e, s))?;
         Ok(v)
     }
 
@@ -1118,7 +1132,7 @@ impl Field {
             (Kind::Choice(_) | Kind::Text, toml::Value::String(s)) => Value::Text(s.clone()),
             _ => return Err(wrong(self.allowed())),
         };
-        self.check(&v)?;
+        self.check(&v).map_err(|e| as_given(e, &shown))?;
         Ok(v)
     }
 
@@ -1144,6 +1158,23 @@ impl Field {
             }
             (_, v) => v,
         }
+    }
+}
+
+/// Report an out-of-range value as the user wrote it (`-1`, not `-1.0`).
+fn as_given(e: ParamError, given: &str) -> ParamError {
+    match e {
+        ParamError::OutOfRange { key, allowed, .. } => ParamError::OutOfRange {
+            key,
+            value: given.to_string(),
+            allowed,
+        },
+        ParamError::WrongType { key, expected, .. } => ParamError::WrongType {
+            key,
+            value: given.to_string(),
+            expected,
+        },
+        other => other,
     }
 }
 
@@ -1256,16 +1287,7 @@ impl Params {
     /// the assumed values marked. `from_toml_str` reads it back exactly.
     pub fn to_toml_string(&self) -> String {
         let mut out = String::new();
-        let sections = [
-            "",
-            "arm",
-            "trajectory",
-            "trajectory.joint1",
-            "trajectory.joint2",
-            "surface",
-            "flex",
-        ];
-        for section in sections {
+        for section in SECTIONS {
             if !section.is_empty() {
                 out.push_str(&format!("\n[{section}]\n"));
             }

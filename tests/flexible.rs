@@ -32,16 +32,27 @@ fn static_beam_matches_exact_deflection() {
     let (l, ei) = (0.65, 1.831);
     let m = -0.65 * 10.0 * 0.1 * 0.5;
     let exact_mid = -(-l * l / 6.0 + l * l / 8.0 - l * l / 48.0) * m / ei; // −B(L/2) M/EI
-    // max of −B(x): at x = L(1 − 1/√3)
+                                                                           // max of −B(x): at x = L(1 − 1/√3)
     let xs = l * (1.0 - 1.0 / 3f64.sqrt());
     let b = |x: f64| -l * x / 3.0 + x * x / 2.0 - x.powi(3) / (6.0 * l);
     let exact_max = -b(xs) * m / ei;
     let shifting = static_case("shifting", 3);
     let s = &shifting.series;
-    assert!(s.tau2_rigid.iter().all(|t| (t - m).abs() < 1e-12), "constant root moment");
+    assert!(
+        s.tau2_rigid.iter().all(|t| (t - m).abs() < 1e-12),
+        "constant root moment"
+    );
     for i in [0, 1000, 2000] {
-        assert!((s.w_mid[i] - exact_mid).abs() < 1e-12 * exact_mid.abs(), "{}", s.w_mid[i]);
-        assert!((s.w_max[i] - exact_max).abs() < 1e-10 * exact_max.abs(), "{}", s.w_max[i]);
+        assert!(
+            (s.w_mid[i] - exact_mid).abs() < 1e-12 * exact_mid.abs(),
+            "{}",
+            s.w_mid[i]
+        );
+        assert!(
+            (s.w_max[i] - exact_max).abs() < 1e-10 * exact_max.abs(),
+            "{}",
+            s.w_max[i]
+        );
         assert!((s.w_max_x[i] - xs).abs() < 1e-6);
         // the whole shape, not just two points
         for k in 0..=20 {
@@ -61,12 +72,18 @@ fn static_beam_matches_exact_deflection() {
         assert!(err <= last, "N={n}: error {err} did not fall from {last}");
         last = err;
     }
-    assert!(last < 1e-4, "assumed modes at N=32 within 1e-4 of exact: {last}");
+    assert!(
+        last < 1e-4,
+        "assumed modes at N=32 within 1e-4 of exact: {last}"
+    );
 }
 
 /// The flexible correction of tau2 at `modes` modes by `method`.
 fn tau2_flex(id: &str, method: &str, modes: usize, extra: &[&str]) -> (Vec<f64>, Vec<f64>) {
-    let mut o = vec![format!("flex.method={method}"), format!("flex.modes={modes}")];
+    let mut o = vec![
+        format!("flex.method={method}"),
+        format!("flex.modes={modes}"),
+    ];
     o.extend(extra.iter().map(|s| s.to_string()));
     let refs: Vec<&str> = o.iter().map(String::as_str).collect();
     let s = solve(&preset(id, &refs)).series;
@@ -89,10 +106,16 @@ fn the_two_methods_agree_without_contact() {
     let mut last = f64::INFINITY;
     for modes in [1, 2, 3, 6, 8] {
         let rel = rel_at(modes, &[]);
-        assert!(rel < last, "N={modes}: difference {rel} did not fall from {last}");
+        assert!(
+            rel < last,
+            "N={modes}: difference {rel} did not fall from {last}"
+        );
         last = rel;
     }
-    assert!(last < 2e-3, "N=8: methods differ by {last} of the correction");
+    assert!(
+        last < 2e-3,
+        "N=8: methods differ by {last} of the correction"
+    );
     // beyond 8 modes the floor (7e-4) is the time step's: at four times the
     // samples the methods agree ten times better
     let fine = rel_at(24, &["trajectory.samples=8001"]);
@@ -105,7 +128,10 @@ fn the_two_methods_agree_on_gentle_contact_from_4_modes() {
         let (a, rigid) = tau2_flex("gentle-contact", "shifting", modes, &[]);
         let (b, _) = tau2_flex("gentle-contact", "assumed-modes", modes, &[]);
         let rel = max_diff(&a, &b) / max_diff(&a, &rigid);
-        assert!(rel < 1e-2, "N={modes}: methods differ by {rel} of the correction");
+        assert!(
+            rel < 1e-2,
+            "N={modes}: methods differ by {rel} of the correction"
+        );
     }
 }
 
@@ -114,7 +140,11 @@ fn halving_the_time_step_changes_the_flexible_torques_little() {
     // Stated tolerance: 0.5 % of the flexible correction without contact
     // switching, 2 % where contact switches (the root moment's second
     // derivative has a kink there that the finite differences see).
-    for (id, tol) in [("gentle-contact", 0.02), ("fig4a", 0.005), ("free-motion", 0.005)] {
+    for (id, tol) in [
+        ("gentle-contact", 0.02),
+        ("fig4a", 0.005),
+        ("free-motion", 0.005),
+    ] {
         let coarse = solve(&preset(id, &[])).series;
         let fine = solve(&preset(id, &["trajectory.samples=4001"])).series;
         let correction = max_diff(&coarse.tau1_flex, &coarse.tau1_rigid)
@@ -127,7 +157,10 @@ fn halving_the_time_step_changes_the_flexible_torques_little() {
                 .max((coarse.tau1_flex[i] - fine.tau1_flex[j]).abs())
                 .max((coarse.tau2_flex[i] - fine.tau2_flex[j]).abs());
         }
-        assert!(worst < tol * correction, "{id}: changed by {worst} of correction {correction}");
+        assert!(
+            worst < tol * correction,
+            "{id}: changed by {worst} of correction {correction}"
+        );
     }
 }
 
@@ -180,17 +213,28 @@ fn exact_recursion_equals_brute_force_duhamel() {
     let reference = duhamel(omega, zeta, dt, 1e-3, -0.02, &f);
     let scale = max_abs(reference.iter().copied());
     let err = max_diff(&x, &reference);
-    assert!(err < 1e-9 * scale, "recursion vs Duhamel: {err} (scale {scale})");
+    assert!(
+        err < 1e-9 * scale,
+        "recursion vs Duhamel: {err} (scale {scale})"
+    );
 }
 
 #[test]
 fn engine_modes_equal_duhamel_of_the_modal_forcing() {
     // assumed modes: q_n'' + 2ζω q_n' + ω² q_n = (f/ρ2) P_n − θ2'' X_n + M_b φ_n'(0),
     // the forcing built here from the series and MODEL.md's closed forms
-    let p = preset("fig4d", &["flex.method=assumed-modes", "flex.modes=2", "trajectory.samples=201"]);
+    let p = preset(
+        "fig4d",
+        &[
+            "flex.method=assumed-modes",
+            "flex.modes=2",
+            "trajectory.samples=201",
+        ],
+    );
     let sol = solve(&p);
     let s = &sol.series;
-    let (l1, l, rho, g, ei, zeta): (f64, f64, f64, f64, f64, f64) = (0.65, 0.65, 0.3248, 9.81, 1.831, 0.02);
+    let (l1, l, rho, g, ei, zeta): (f64, f64, f64, f64, f64, f64) =
+        (0.65, 0.65, 0.3248, 9.81, 1.831, 0.02);
     let dt = s.t[1] - s.t[0];
     for n in 1..=2usize {
         let k = n as f64 * PI;
@@ -223,8 +267,14 @@ fn asada_passes_on_fig3a_diverge_and_return_the_first_pass() {
     assert!(sm.passes_diverged);
     assert!(sm.iteration_changes.len() >= 2);
     let c = &sm.iteration_changes;
-    assert!(c[c.len() - 1] > c[c.len() - 2], "the last change grew: {c:?}");
-    assert_eq!(one.series.tau2_flex, five.series.tau2_flex, "first pass returned");
+    assert!(
+        c[c.len() - 1] > c[c.len() - 2],
+        "the last change grew: {c:?}"
+    );
+    assert_eq!(
+        one.series.tau2_flex, five.series.tau2_flex,
+        "first pass returned"
+    );
     assert_eq!(one.series.w_max, five.series.w_max);
     let s = &five.series;
     for v in [&s.tau1_flex, &s.tau2_flex, &s.w_mid, &s.w_max] {
@@ -254,7 +304,10 @@ fn asada_passes_settle_on_a_stiff_damped_beam_and_return_the_last_pass() {
     assert!(c.windows(2).all(|w| w[1] < w[0]), "{c:?}");
     assert!(c[4] < 1e-9 * c[0].max(1e-3), "settled: {c:?}");
     let one = solve(&preset("gentle-contact", &o));
-    assert_ne!(one.series.tau2_flex, sol.series.tau2_flex, "the last pass is returned");
+    assert_ne!(
+        one.series.tau2_flex, sol.series.tau2_flex,
+        "the last pass is returned"
+    );
     let total: f64 = c.iter().sum();
     assert!(max_diff(&one.series.tau2_flex, &sol.series.tau2_flex) <= total * 1.0001);
 }
@@ -264,7 +317,10 @@ fn w_max_is_the_true_maximum_along_the_beam() {
     for (id, extra) in [
         ("fig3a", vec![]),
         ("fig4d", vec!["flex.modes=8"]),
-        ("gentle-contact", vec!["flex.method=assumed-modes", "flex.modes=12"]),
+        (
+            "gentle-contact",
+            vec!["flex.method=assumed-modes", "flex.modes=12"],
+        ),
         ("fig5d", vec!["flex.initial=rest", "flex.modes=6"]),
     ] {
         let sol = solve(&preset(id, &extra));
@@ -281,7 +337,11 @@ fn w_max_is_the_true_maximum_along_the_beam() {
             // the grid search is refined by Newton: never below the dense
             // search, and above it only by the dense grid's own miss
             let rel = (s.w_max[i].abs() - best.abs()) / best.abs().max(1e-300);
-            assert!((-1e-12..2e-8).contains(&rel), "{id} i={i}: {} vs {best}", s.w_max[i]);
+            assert!(
+                (-1e-12..2e-8).contains(&rel),
+                "{id} i={i}: {} vs {best}",
+                s.w_max[i]
+            );
             assert_eq!(s.w_max[i].signum(), best.signum(), "{id} i={i}: signed");
             let mid = sol.deflection_at(i, 0.325);
             assert!((s.w_mid[i] - mid).abs() <= 1e-12 * mid.abs().max(1e-12));
@@ -312,7 +372,10 @@ fn shifting_at_three_modes_is_near_its_converged_correction() {
         let s24 = solve(&preset(id, &["flex.modes=24"])).series;
         let corr = max_diff(&s24.tau2_flex, &s24.tau2_rigid);
         let rel = max_diff(&s3.tau2_flex, &s24.tau2_flex) / corr;
-        assert!(rel < bound, "{id}: N=3 off its converged correction by {rel}");
+        assert!(
+            rel < bound,
+            "{id}: N=3 off its converged correction by {rel}"
+        );
         // and N = 12 is within 1 % everywhere
         let s12 = solve(&preset(id, &["flex.modes=12"])).series;
         let rel12 = max_diff(&s12.tau2_flex, &s24.tau2_flex) / corr;

@@ -69,8 +69,16 @@ fn fig4a_torques_and_force_by_newton_euler_at_two_times() {
         let tau1 = (ib + ih) * a1 + tau2 + cross([l1 * e1[0], l1 * e1[1]], r) - m_grav1;
 
         let tol = 1e-9 * (1.0 + tau1.abs());
-        assert!((s.tau2_rigid[i] - tau2).abs() < tol, "t={t}: tau2 {} vs {tau2}", s.tau2_rigid[i]);
-        assert!((s.tau1_rigid[i] - tau1).abs() < tol, "t={t}: tau1 {} vs {tau1}", s.tau1_rigid[i]);
+        assert!(
+            (s.tau2_rigid[i] - tau2).abs() < tol,
+            "t={t}: tau2 {} vs {tau2}",
+            s.tau2_rigid[i]
+        );
+        assert!(
+            (s.tau1_rigid[i] - tau1).abs() < tol,
+            "t={t}: tau1 {} vs {tau1}",
+            s.tau1_rigid[i]
+        );
     }
 }
 
@@ -80,9 +88,8 @@ fn energy(p: &flexarm::params::Params, th1: f64, w1: f64, th2: f64, w2: f64) -> 
     let a = &p.arm;
     let (e1, n1) = ([th1.cos(), th1.sin()], [-th1.sin(), th1.cos()]);
     let (e2, n2) = ([th2.cos(), th2.sin()], [-th2.sin(), th2.cos()]);
-    let simpson = |len: f64, f: &dyn Fn(f64) -> f64| {
-        len / 6.0 * (f(0.0) + 4.0 * f(len / 2.0) + f(len))
-    };
+    let simpson =
+        |len: f64, f: &dyn Fn(f64) -> f64| len / 6.0 * (f(0.0) + 4.0 * f(len / 2.0) + f(len));
     let ke1 = simpson(a.l1, &|x| 0.5 * a.rho1 * (x * w1).powi(2));
     let v2 = |x: f64| {
         let v = [
@@ -111,10 +118,13 @@ fn check_energy_identity(id: &str, overrides: &[&str], with_contact: bool) {
     let s = &sol.series;
     let e0 = energy(&p, s.theta1[0], s.dtheta1[0], s.theta2[0], s.dtheta2[0]);
     let power = |i: usize| {
-        let motors = s.tau1_rigid[i] * s.dtheta1[i] + s.tau2_rigid[i] * (s.dtheta2[i] - s.dtheta1[i]);
+        let motors =
+            s.tau1_rigid[i] * s.dtheta1[i] + s.tau2_rigid[i] * (s.dtheta2[i] - s.dtheta1[i]);
         // tip velocity: J1 θ1' + J2 θ2'
-        let vx = -p.arm.l1 * s.theta1[i].sin() * s.dtheta1[i] - p.arm.l2 * s.theta2[i].sin() * s.dtheta2[i];
-        let vy = p.arm.l1 * s.theta1[i].cos() * s.dtheta1[i] + p.arm.l2 * s.theta2[i].cos() * s.dtheta2[i];
+        let vx = -p.arm.l1 * s.theta1[i].sin() * s.dtheta1[i]
+            - p.arm.l2 * s.theta2[i].sin() * s.dtheta2[i];
+        let vy = p.arm.l1 * s.theta1[i].cos() * s.dtheta1[i]
+            + p.arm.l2 * s.theta2[i].cos() * s.dtheta2[i];
         motors + s.force_x[i] * vx + s.force_y[i] * vy
     };
     let mut work = 0.0;
@@ -129,10 +139,20 @@ fn check_energy_identity(id: &str, overrides: &[&str], with_contact: bool) {
         scale = scale.max(de.abs());
         worst = worst.max((work - de).abs());
     }
-    assert!(scale > 0.1, "{id}: the motion changes the energy ({scale} J)");
-    assert_eq!(contact_work > 0.0, with_contact, "{id}: contact as expected");
+    assert!(
+        scale > 0.1,
+        "{id}: the motion changes the energy ({scale} J)"
+    );
+    assert_eq!(
+        contact_work > 0.0,
+        with_contact,
+        "{id}: contact as expected"
+    );
     // trapezoid error ~ h² T max|P''| / 12: below 1e-5 of the energy swing here
-    assert!(worst < 1e-5 * scale, "{id}: energy balance off by {worst} J (swing {scale} J)");
+    assert!(
+        worst < 1e-5 * scale,
+        "{id}: energy balance off by {worst} J (swing {scale} J)"
+    );
 }
 
 #[test]
@@ -150,7 +170,10 @@ fn energy_identity_at_every_sample_with_contact_power_on_fig4d() {
 #[test]
 fn alpha_90_is_exact_and_alpha_near_90_is_continuous() {
     let at = |alpha: &str| {
-        let p = preset("fig4a", &[&format!("surface.alpha_deg={alpha}"), "flex.enabled=false"]);
+        let p = preset(
+            "fig4a",
+            &[&format!("surface.alpha_deg={alpha}"), "flex.enabled=false"],
+        );
         solve(&p)
     };
     let a = at("90");
@@ -164,7 +187,10 @@ fn alpha_90_is_exact_and_alpha_near_90_is_continuous() {
 #[test]
 fn normal_gap_is_horizontal_gap_times_sin_alpha() {
     let h = solve(&preset("fig4d", &["flex.enabled=false"]));
-    let n = solve(&preset("fig4d", &["flex.enabled=false", "surface.gap=normal"]));
+    let n = solve(&preset(
+        "fig4d",
+        &["flex.enabled=false", "surface.gap=normal"],
+    ));
     let sin = (120.0f64).to_radians().sin();
     for i in (0..h.series.len()).step_by(97) {
         assert!((n.series.gap[i] - sin * h.series.gap[i]).abs() < 1e-12);

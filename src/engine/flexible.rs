@@ -81,6 +81,8 @@ pub fn differentiate(m: &[f64], h: f64, d1: &mut Vec<f64>, d2: &mut Vec<f64>) {
     d2[k] = (2.0 * m[k] - 5.0 * m[k - 1] + 4.0 * m[k - 2] - m[k - 3]) / hh;
 }
 
+// Index loops run over several parallel series at once.
+#[allow(clippy::needless_range_loop)]
 /// Run one pass with root moment `mb` (N·m per sample). Fills `out` with the
 /// torque corrections and, if given, `coeffs` (samples × basis_len, row per
 /// sample) with the deflection's basis coefficients.

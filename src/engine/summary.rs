@@ -81,6 +81,7 @@ pub fn peak_abs(t: &[f64], y: &[f64]) -> Peak {
 /// are where the linear interpolant of the gap crosses zero between the
 /// bracketing samples; a run of contact that starts at the first sample
 /// starts at t[0], one reaching the last sample ends at its time.
+#[allow(clippy::needless_range_loop)]
 pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
     let crossing = |i: usize| {
         // zero of the gap between samples i and i+1 (signs differ or one is 0)
