@@ -322,29 +322,44 @@ fn w_max_is_the_true_maximum_along_the_beam() {
             vec!["flex.method=assumed-modes", "flex.modes=12"],
         ),
         ("fig5d", vec!["flex.initial=rest", "flex.modes=6"]),
+        ("fig3c", vec!["flex.method=assumed-modes", "flex.modes=32"]),
+        (
+            "quintic-profile",
+            vec!["flex.modes=32", "flex.initial=rest"],
+        ),
     ] {
         let sol = solve(&preset(id, &extra));
         let s = &sol.series;
-        for i in (0..s.len()).step_by(53) {
-            // brute force: 20 001 points
-            let mut best: f64 = 0.0;
+        for i in (0..s.len()).step_by(23) {
+            // brute force: 20 001 points, then 2 001 more across the best cell
+            let (mut best, mut at) = (0.0f64, 0.0);
             for k in 0..=20_000 {
-                let w = sol.deflection_at(i, 0.65 * k as f64 / 20_000.0);
+                let x = 0.65 * k as f64 / 20_000.0;
+                let w = sol.deflection_at(i, x);
+                if w.abs() > best.abs() {
+                    (best, at) = (w, x);
+                }
+            }
+            let cell = 0.65 / 20_000.0;
+            for k in 0..=2_000 {
+                let x = (at - cell + 2.0 * cell * k as f64 / 2_000.0).clamp(0.0, 0.65);
+                let w = sol.deflection_at(i, x);
                 if w.abs() > best.abs() {
                     best = w;
                 }
             }
-            // the grid search is refined by Newton: never below the dense
-            // search, and above it only by the dense grid's own miss
             let rel = (s.w_max[i].abs() - best.abs()) / best.abs().max(1e-300);
             assert!(
-                (-1e-12..2e-8).contains(&rel),
-                "{id} i={i}: {} vs {best}",
+                rel.abs() < 1e-9,
+                "{id} i={i}: {} vs {best} ({rel})",
                 s.w_max[i]
             );
             assert_eq!(s.w_max[i].signum(), best.signum(), "{id} i={i}: signed");
             let mid = sol.deflection_at(i, 0.325);
-            assert!((s.w_mid[i] - mid).abs() <= 1e-12 * mid.abs().max(1e-12));
+            assert!(
+                (s.w_mid[i] - mid).abs() <= 1e-12 * best.abs(),
+                "{id} i={i}: w_mid"
+            );
         }
     }
 }

@@ -53,6 +53,14 @@ pub struct BeamModel {
     pub couple_b: Vec<f64>,
     /// ∫ρa², ∫ρab, ∫ρb².
     pub gram_ab: [f64; 3],
+    /// π/L, 1/m.
+    k1: f64,
+    /// 1/L, 1/m.
+    inv_len: f64,
+    /// 1/ei2.
+    inv_ei: f64,
+    /// Mode normalisation sqrt(2/(ρL)).
+    norm: f64,
 }
 
 impl BeamModel {
@@ -77,6 +85,10 @@ impl BeamModel {
             couple_a: Vec::with_capacity(modes),
             couple_b: Vec::with_capacity(modes),
             gram_ab: [0.0; 3],
+            k1: PI / len,
+            inv_len: 1.0 / len,
+            inv_ei: 1.0 / ei,
+            norm: (2.0 / (rho * len)).sqrt(),
         };
         let root = (2.0 * rho).sqrt();
         for n in 1..=modes {
@@ -145,16 +157,19 @@ impl BeamModel {
 
     /// `W(x)`, `W_x(x)` and `W_xx(x)` for basis coefficients `c`.
     pub fn deflection(&self, c: &[f64], x: f64) -> (f64, f64, f64) {
-        let l = self.len;
-        let norm = (2.0 / (self.rho * l)).sqrt();
-        let k1 = PI / l;
-        let (s1, c1) = (k1 * x).sin_cos();
-        // sin(nθ), cos(nθ) by the Chebyshev recurrence: one sin_cos per call.
+        self.deflection_with(c, x, (PI * x / self.len).sin_cos())
+    }
+
+    /// As [`deflection`](Self::deflection), given `(sin, cos)` of `πx/L`.
+    /// No division or library call: this runs a few times per sample.
+    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> (f64, f64, f64) {
+        let k1 = self.k1;
+        // sin(nθ), cos(nθ) by the Chebyshev recurrence
         let (mut sp, mut cp) = (0.0, 1.0);
         let (mut sn, mut cn) = (s1, c1);
         let (mut w, mut wx, mut wxx) = (0.0, 0.0, 0.0);
-        for (i, &ci) in c.iter().take(self.modes).enumerate() {
-            let k = k1 * (i + 1) as f64;
+        let mut k = k1;
+        for &ci in c.iter().take(self.modes) {
             w += ci * sn;
             wx += ci * k * cn;
             wxx -= ci * k * k * sn;
@@ -163,18 +178,24 @@ impl BeamModel {
             cp = cn;
             sn = sn2;
             cn = cn2;
+            k += k1;
         }
-        w *= norm;
-        wx *= norm;
-        wxx *= norm;
+        w *= self.norm;
+        wx *= self.norm;
+        wxx *= self.norm;
         if self.method == Method::Shifting && c.len() >= self.modes + 2 {
             let (ta, mb) = (c[self.modes], c[self.modes + 1]);
-            let a = self.shape_a(x);
-            let ax = 1.0 - 6.0 * x * x / (l * l) + 4.0 * x.powi(3) / l.powi(3);
-            let axx = -12.0 * x / (l * l) + 12.0 * x * x / l.powi(3);
-            let bx = -(-l / 3.0 + x - x * x / (2.0 * l)) / self.ei;
-            let bxx = -(1.0 - x / l) / self.ei;
-            w += ta * a + mb * self.shape_b(x);
+            // u = x/L: a = L(u − 2u³ + u⁴), B = L²(−u/3 + u²/2 − u³/6)
+            let (u, l) = (x * self.inv_len, self.len);
+            let (u2, u3) = (u * u, u * u * u);
+            let a = l * (u - 2.0 * u3 + u3 * u);
+            let ax = 1.0 - 6.0 * u2 + 4.0 * u3;
+            let axx = (-12.0 * u + 12.0 * u2) * self.inv_len;
+            let e = self.inv_ei;
+            let b = -e * l * l * (-u / 3.0 + 0.5 * u2 - u3 / 6.0);
+            let bx = -e * l * (-1.0 / 3.0 + u - 0.5 * u2);
+            let bxx = -e * (1.0 - u);
+            w += ta * a + mb * b;
             wx += ta * ax + mb * bx;
             wxx += ta * axx + mb * bxx;
         }

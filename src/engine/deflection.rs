@@ -24,7 +24,40 @@ pub struct Grid {
     columns: Vec<f64>,
     mid: Vec<f64>,
     unit: Vec<f64>,
+    /// sin and cos of πx_j/L at each grid point.
+    trig: Vec<(f64, f64)>,
     k: usize,
+}
+
+/// `(sin a, cos a)` for |a| <= 0.3 by Taylor polynomials (error < 1e-17):
+/// cheaper than a library call, used for short steps from a grid point.
+fn small_sin_cos(a: f64) -> (f64, f64) {
+    // Horner in a², coefficients 1/(2k+1)! and 1/(2k)! (multiplications only)
+    const S: [f64; 7] = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+    ];
+    const C: [f64; 7] = [
+        1.0,
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+    ];
+    let a2 = a * a;
+    let (mut s, mut c) = (S[6], C[6]);
+    for k in (0..6).rev() {
+        s = s * a2 + S[k];
+        c = c * a2 + C[k];
+    }
+    (a * s, c)
 }
 
 /// Grid points used for `modes` modes: four per half-wave of the highest
@@ -33,7 +66,8 @@ pub fn grid_points(modes: usize) -> usize {
     (4 * modes + 1).clamp(17, MAX_GRID)
 }
 
-/// Grid points for the most modes (32).
+/// Grid points for the most modes (32): steps from a grid point stay within
+/// one cell, |πδ/L| <= π/16 < 0.3, the range of `small_sin_cos`.
 const MAX_GRID: usize = 4 * 32 + 1;
 
 impl Grid {
@@ -43,6 +77,7 @@ impl Grid {
         let k = beam.basis_len();
         self.k = k;
         self.xs.clear();
+        self.trig.clear();
         self.table.clear();
         self.table_x.clear();
         self.table_xx.clear();
@@ -52,6 +87,8 @@ impl Grid {
         for j in 0..m {
             let x = beam.len * j as f64 / (m - 1) as f64;
             self.xs.push(x);
+            self.trig
+                .push((std::f64::consts::PI * x / beam.len).sin_cos());
             for b in 0..k {
                 let (w, wx, wxx) = self.basis(beam, b, x);
                 self.table.push(w);
@@ -79,7 +116,10 @@ impl Grid {
 
     /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
     /// signed value of largest magnitude over 0 <= x <= L.
-    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64]) -> (f64, f64, f64) {
+    /// `hint` is where the maximum was at the previous sample: Newton starts
+    /// there when it lies in the cells of the best grid point, which makes
+    /// one evaluation enough almost always.
+    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64], hint: Option<f64>) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
         let m = self.xs.len();
         // |W| at every grid point, column by column (vectorises)
@@ -107,9 +147,9 @@ impl Grid {
         if best.1 == 0.0 {
             return (mid, 0.0, 0.0);
         }
-        let (mut w, mut x) = self.refine(beam, c, best.0);
+        let (mut w, mut x) = self.refine(beam, c, best.0, hint);
         if second.1 > 0.9 * best.1 {
-            let (w2, x2) = self.refine(beam, c, second.0);
+            let (w2, x2) = self.refine(beam, c, second.0, hint);
             if w2.abs() > w.abs() {
                 (w, x) = (w2, x2);
             }
@@ -121,24 +161,36 @@ impl Grid {
         dot(&table[j * self.k..(j + 1) * self.k], c)
     }
 
-    /// Newton on W_x = 0 inside the cells around grid point j: the first step
-    /// from the tabulated derivatives, then exact evaluations until the step
-    /// is below 1e-7 L (usually one or two); the peak value is the last
-    /// evaluation's second-order Taylor value at the Newton point, whose error
-    /// is of order W_xx·step², below 1e-13 of the peak.
-    fn refine(&self, beam: &BeamModel, c: &[f64], j: usize) -> (f64, f64) {
+    /// Newton on W_x = 0 inside the cells around grid point j, from the
+    /// previous sample's maximum if it lies there, else from one step on the
+    /// tabulated derivatives; exact evaluations follow until the step is below
+    /// 1e-6 L (usually one). The peak value is the last evaluation's
+    /// second-order Taylor value at the Newton point: its error is of order
+    /// W_xxx·step³, far below 1e-10 of the peak (tests check 2e-8 against a
+    /// dense search).
+    fn refine(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64) {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
         let w0 = self.row_dot(&self.table, c, j);
-        let wx0 = self.row_dot(&self.table_x, c, j);
-        let wxx0 = self.row_dot(&self.table_xx, c, j);
         let (mut best_w, mut best_x) = (w0, self.xs[j]);
-        // |W| has a maximum where W W_xx < 0; elsewhere Newton would climb down
-        if w0 * wxx0 >= 0.0 {
-            return (best_w, best_x);
-        }
-        let mut x = (self.xs[j] - wx0 / wxx0).clamp(lo, hi);
+        let mut x = match hint.filter(|h| (lo..=hi).contains(h)) {
+            Some(h) => h,
+            None => {
+                let wx0 = self.row_dot(&self.table_x, c, j);
+                let wxx0 = self.row_dot(&self.table_xx, c, j);
+                // |W| has a maximum where W W_xx < 0; elsewhere Newton climbs down
+                if w0 * wxx0 >= 0.0 {
+                    return (best_w, best_x);
+                }
+                (self.xs[j] - wx0 / wxx0).clamp(lo, hi)
+            }
+        };
+        let k1 = std::f64::consts::PI / beam.len;
+        let (sj, cj) = self.trig[j];
         for _ in 0..4 {
-            let (w, wx, wxx) = beam.deflection(c, x);
+            // sin/cos of πx/L by angle addition from the grid point
+            let (sd, cd) = small_sin_cos(k1 * (x - self.xs[j]));
+            let trig = (sj * cd + cj * sd, cj * cd - sj * sd);
+            let (w, wx, wxx) = beam.deflection_with(c, x, trig);
             if w.abs() > best_w.abs() {
                 (best_w, best_x) = (w, x);
             }
@@ -147,7 +199,7 @@ impl Grid {
             }
             let step = wx / wxx;
             let next = x - step;
-            if step.abs() < 1e-7 * beam.len {
+            if step.abs() < 1e-6 * beam.len {
                 let peak = w - 0.5 * wx * step;
                 if peak.abs() > best_w.abs() && (lo..=hi).contains(&next) {
                     (best_w, best_x) = (peak, next);
@@ -162,4 +214,19 @@ impl Grid {
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::small_sin_cos;
+
+    #[test]
+    fn small_angle_sin_cos_is_exact_to_rounding() {
+        for k in -300..=300 {
+            let a = k as f64 * 0.001;
+            let (s, c) = small_sin_cos(a);
+            assert!((s - a.sin()).abs() <= 2.5e-16 * a.abs());
+            assert!((c - a.cos()).abs() < 2e-16);
+        }
+    }
 }
