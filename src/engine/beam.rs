@@ -157,22 +157,25 @@ impl BeamModel {
 
     /// `W(x)`, `W_x(x)` and `W_xx(x)` for basis coefficients `c`.
     pub fn deflection(&self, c: &[f64], x: f64) -> (f64, f64, f64) {
-        self.deflection_with(c, x, (PI * x / self.len).sin_cos())
+        let d = self.deflection_with(c, x, (PI * x / self.len).sin_cos());
+        (d[0], d[1], d[2])
     }
 
-    /// As [`deflection`](Self::deflection), given `(sin, cos)` of `πx/L`.
-    /// No division or library call: this runs a few times per sample.
-    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> (f64, f64, f64) {
+    /// `[W, W_x, W_xx, W_xxx]` at `x`, given `(sin, cos)` of `πx/L`.
+    /// No division or library call: this runs once or twice per sample.
+    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> [f64; 4] {
         let k1 = self.k1;
         // sin(nθ), cos(nθ) by the Chebyshev recurrence
         let (mut sp, mut cp) = (0.0, 1.0);
         let (mut sn, mut cn) = (s1, c1);
-        let (mut w, mut wx, mut wxx) = (0.0, 0.0, 0.0);
+        let (mut w, mut wx, mut wxx, mut wxxx) = (0.0, 0.0, 0.0, 0.0);
         let mut k = k1;
         for &ci in c.iter().take(self.modes) {
+            let (ck, ckk) = (ci * k, ci * k * k);
             w += ci * sn;
-            wx += ci * k * cn;
-            wxx -= ci * k * k * sn;
+            wx += ck * cn;
+            wxx -= ckk * sn;
+            wxxx -= ckk * k * cn;
             let (sn2, cn2) = (2.0 * c1 * sn - sp, 2.0 * c1 * cn - cp);
             sp = sn;
             cp = cn;
@@ -183,6 +186,7 @@ impl BeamModel {
         w *= self.norm;
         wx *= self.norm;
         wxx *= self.norm;
+        wxxx *= self.norm;
         if self.method == Method::Shifting && c.len() >= self.modes + 2 {
             let (ta, mb) = (c[self.modes], c[self.modes + 1]);
             // u = x/L: a = L(u − 2u³ + u⁴), B = L²(−u/3 + u²/2 − u³/6)
@@ -195,11 +199,14 @@ impl BeamModel {
             let b = -e * l * l * (-u / 3.0 + 0.5 * u2 - u3 / 6.0);
             let bx = -e * l * (-1.0 / 3.0 + u - 0.5 * u2);
             let bxx = -e * (1.0 - u);
+            let axxx = (-12.0 + 24.0 * u) * self.inv_len * self.inv_len;
+            let bxxx = e * self.inv_len;
             w += ta * a + mb * b;
             wx += ta * ax + mb * bx;
             wxx += ta * axx + mb * bxx;
+            wxxx += ta * axxx + mb * bxxx;
         }
-        (w, wx, wxx)
+        [w, wx, wxx, wxxx]
     }
 }
 

@@ -61,9 +61,9 @@ fn small_sin_cos(a: f64) -> (f64, f64) {
 }
 
 /// Grid points used for `modes` modes: four per half-wave of the highest
-/// mode, at least 17.
+/// mode, at least 9.
 pub fn grid_points(modes: usize) -> usize {
-    (4 * modes + 1).clamp(17, MAX_GRID)
+    (4 * modes + 1).clamp(9, MAX_GRID)
 }
 
 /// Grid points for the most modes (32): steps from a grid point stay within
@@ -131,10 +131,13 @@ impl Grid {
                 *wj += ck * bj;
             }
         }
+        for wj in w.iter_mut() {
+            *wj = wj.abs();
+        }
         // best and second-best interior local maxima of |W|
         let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
         for j in 1..m - 1 {
-            let (a, p, n) = (w[j].abs(), w[j - 1].abs(), w[j + 1].abs());
+            let (a, p, n) = (w[j], w[j - 1], w[j + 1]);
             if a >= p && a >= n && a > second.1 {
                 if a > best.1 {
                     second = best;
@@ -190,7 +193,7 @@ impl Grid {
             // sin/cos of πx/L by angle addition from the grid point
             let (sd, cd) = small_sin_cos(k1 * (x - self.xs[j]));
             let trig = (sj * cd + cj * sd, cj * cd - sj * sd);
-            let (w, wx, wxx) = beam.deflection_with(c, x, trig);
+            let [w, wx, wxx, wxxx] = beam.deflection_with(c, x, trig);
             if w.abs() > best_w.abs() {
                 (best_w, best_x) = (w, x);
             }
@@ -199,8 +202,11 @@ impl Grid {
             }
             let step = wx / wxx;
             let next = x - step;
-            if step.abs() < 1e-6 * beam.len {
-                let peak = w - 0.5 * wx * step;
+            // Taylor to third order at the Newton point; the fourth-order
+            // term left out is smaller than the cubic one by about k·step
+            let cubic = wxxx * step * step * step / 6.0;
+            let peak = w - 0.5 * wx * step - cubic;
+            if cubic.abs() < 1e-10 * w.abs() && step.abs() < 1e-3 * beam.len {
                 if peak.abs() > best_w.abs() && (lo..=hi).contains(&next) {
                     (best_w, best_x) = (peak, next);
                 }
