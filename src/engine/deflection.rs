@@ -1,7 +1,7 @@
 //! w_mid and the true w_max of the deflected beam at one sample (MODEL.md §10).
 //!
 //! W is evaluated on a grid fine enough to separate the humps of the highest
-//! mode (four points per half-wave, never fewer than 17), then the best local
+//! mode (four points per half-wave, never fewer than 9), then the best local
 //! maxima of |W| are refined by Newton on W_x = 0 inside their bracketing grid
 //! cells. MODEL.md §10 suggests a grid of at least 201 points; this coarser
 //! grid plus Newton finds the same maximum (tests check it against a
@@ -29,7 +29,7 @@ pub struct Grid {
     k: usize,
 }
 
-/// `(sin a, cos a)` for |a| <= 0.3 by Taylor polynomials (error < 1e-17):
+/// `(sin a, cos a)` for |a| <= 0.4 by Taylor polynomials (error < 1e-16):
 /// cheaper than a library call, used for short steps from a grid point.
 fn small_sin_cos(a: f64) -> (f64, f64) {
     // Horner in a², coefficients 1/(2k+1)! and 1/(2k)! (multiplications only)
@@ -67,7 +67,7 @@ pub fn grid_points(modes: usize) -> usize {
 }
 
 /// Grid points for the most modes (32): steps from a grid point stay within
-/// one cell, |πδ/L| <= π/16 < 0.3, the range of `small_sin_cos`.
+/// one cell, |πδ/L| <= π/8 < 0.4, the range of `small_sin_cos`.
 const MAX_GRID: usize = 4 * 32 + 1;
 
 impl Grid {
@@ -228,7 +228,7 @@ mod tests {
 
     #[test]
     fn small_angle_sin_cos_is_exact_to_rounding() {
-        for k in -300..=300 {
+        for k in -400..=400 {
             let a = k as f64 * 0.001;
             let (s, c) = small_sin_cos(a);
             assert!((s - a.sin()).abs() <= 2.5e-16 * a.abs());
