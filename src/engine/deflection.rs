@@ -1,7 +1,7 @@
 //! w_mid and the true w_max of the deflected beam at one sample (MODEL.md §10).
 //!
 //! W is evaluated on a grid fine enough to separate the humps of the highest
-//! mode (four points per half-wave, never fewer than 17), then the best local
+//! mode (four points per half-wave, never fewer than 9), then the best local
 //! maxima of |W| are refined by Newton on W_x = 0 inside their bracketing grid
 //! cells. MODEL.md §10 suggests a grid of at least 201 points; this coarser
 //! grid plus Newton finds the same maximum (tests check it against a
@@ -20,16 +20,55 @@ pub struct Grid {
     table_x: Vec<f64>,
     /// Rows of b_k''(x_j).
     table_xx: Vec<f64>,
+    /// Column per basis shape: b_k(x_j) for every grid point j.
+    columns: Vec<f64>,
     mid: Vec<f64>,
     unit: Vec<f64>,
+    /// sin and cos of πx_j/L at each grid point.
+    trig: Vec<(f64, f64)>,
     k: usize,
 }
 
-/// Grid points used for `modes` modes: four per half-wave of the highest
-/// mode, at least 17.
-pub fn grid_points(modes: usize) -> usize {
-    (4 * modes + 1).max(17)
+/// `(sin a, cos a)` for |a| <= 0.4 by Taylor polynomials (error < 1e-16):
+/// cheaper than a library call, used for short steps from a grid point.
+fn small_sin_cos(a: f64) -> (f64, f64) {
+    // Horner in a², coefficients 1/(2k+1)! and 1/(2k)! (multiplications only)
+    const S: [f64; 7] = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+    ];
+    const C: [f64; 7] = [
+        1.0,
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+    ];
+    let a2 = a * a;
+    let (mut s, mut c) = (S[6], C[6]);
+    for k in (0..6).rev() {
+        s = s * a2 + S[k];
+        c = c * a2 + C[k];
+    }
+    (a * s, c)
 }
+
+/// Grid points used for `modes` modes: four per half-wave of the highest
+/// mode, at least 9.
+pub fn grid_points(modes: usize) -> usize {
+    (4 * modes + 1).clamp(9, MAX_GRID)
+}
+
+/// Grid points for the most modes (32): steps from a grid point stay within
+/// one cell, |πδ/L| <= π/8 < 0.4, the range of `small_sin_cos`.
+const MAX_GRID: usize = 4 * 32 + 1;
 
 impl Grid {
     /// Tabulate the basis of `beam` on the grid.
@@ -38,6 +77,7 @@ impl Grid {
         let k = beam.basis_len();
         self.k = k;
         self.xs.clear();
+        self.trig.clear();
         self.table.clear();
         self.table_x.clear();
         self.table_xx.clear();
@@ -47,6 +87,8 @@ impl Grid {
         for j in 0..m {
             let x = beam.len * j as f64 / (m - 1) as f64;
             self.xs.push(x);
+            self.trig
+                .push((std::f64::consts::PI * x / beam.len).sin_cos());
             for b in 0..k {
                 let (w, wx, wxx) = self.basis(beam, b, x);
                 self.table.push(w);
@@ -58,6 +100,12 @@ impl Grid {
             let w = self.basis(beam, b, beam.len / 2.0).0;
             self.mid.push(w);
         }
+        self.columns.clear();
+        for b in 0..k {
+            for j in 0..m {
+                self.columns.push(self.table[j * k + b]);
+            }
+        }
     }
 
     fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> (f64, f64, f64) {
@@ -68,35 +116,43 @@ impl Grid {
 
     /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
     /// signed value of largest magnitude over 0 <= x <= L.
-    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64]) -> (f64, f64, f64) {
+    /// `hint` is where the maximum was at the previous sample: Newton starts
+    /// there when it lies in the cells of the best grid point, which makes
+    /// one evaluation enough almost always.
+    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64], hint: Option<f64>) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
-        // best and second-best interior local maxima of |W| on the grid
-        let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
         let m = self.xs.len();
-        let (mut prev, mut cur) = (0.0f64, self.row_dot(&self.table, c, 1).abs());
+        // |W| at every grid point, column by column (vectorises)
+        let mut w = [0.0f64; MAX_GRID];
+        let w = &mut w[..m];
+        for (k, ck) in c.iter().enumerate().take(self.k) {
+            let col = &self.columns[k * m..(k + 1) * m];
+            for (wj, bj) in w.iter_mut().zip(col) {
+                *wj += ck * bj;
+            }
+        }
+        for wj in w.iter_mut() {
+            *wj = wj.abs();
+        }
+        // best and second-best interior local maxima of |W|
+        let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
         for j in 1..m - 1 {
-            let next = if j + 1 < m - 1 {
-                self.row_dot(&self.table, c, j + 1).abs()
-            } else {
-                0.0
-            };
-            if cur >= prev && cur >= next && cur > 0.0 {
-                if cur > best.1 {
+            let (a, p, n) = (w[j], w[j - 1], w[j + 1]);
+            if a >= p && a >= n && a > second.1 {
+                if a > best.1 {
                     second = best;
-                    best = (j, cur);
-                } else if cur > second.1 {
-                    second = (j, cur);
+                    best = (j, a);
+                } else {
+                    second = (j, a);
                 }
             }
-            prev = cur;
-            cur = next;
         }
         if best.1 == 0.0 {
             return (mid, 0.0, 0.0);
         }
-        let (mut w, mut x) = self.refine(beam, c, best.0);
+        let (mut w, mut x) = self.refine(beam, c, best.0, hint);
         if second.1 > 0.9 * best.1 {
-            let (w2, x2) = self.refine(beam, c, second.0);
+            let (w2, x2) = self.refine(beam, c, second.0, hint);
             if w2.abs() > w.abs() {
                 (w, x) = (w2, x2);
             }
@@ -108,36 +164,55 @@ impl Grid {
         dot(&table[j * self.k..(j + 1) * self.k], c)
     }
 
-    /// Two Newton steps on W_x = 0 inside the cells around grid point j: the
-    /// first from the tabulated derivatives, the second from one exact
-    /// evaluation; the peak value is that evaluation's second-order Taylor
-    /// value at the Newton point (its error is of the order of the step
-    /// cubed, far below 1e-10 of the peak).
-    fn refine(&self, beam: &BeamModel, c: &[f64], j: usize) -> (f64, f64) {
+    /// Newton on W_x = 0 inside the cells around grid point j, from the
+    /// previous sample's maximum if it lies there, else from one step on the
+    /// tabulated derivatives; exact evaluations follow until the step is below
+    /// 1e-6 L (usually one). The peak value is the last evaluation's
+    /// second-order Taylor value at the Newton point: its error is of order
+    /// W_xxx·step³, far below 1e-10 of the peak (tests check 2e-8 against a
+    /// dense search).
+    fn refine(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64) {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
         let w0 = self.row_dot(&self.table, c, j);
-        let wx0 = self.row_dot(&self.table_x, c, j);
-        let wxx0 = self.row_dot(&self.table_xx, c, j);
-        let mut x = self.xs[j];
-        // |W| has a maximum where W W_xx < 0; elsewhere Newton would climb down
-        if w0 * wxx0 < 0.0 {
-            x = (x - wx0 / wxx0).clamp(lo, hi);
-        }
-        let (w1, wx1, wxx1) = beam.deflection(c, x);
-        let (mut best_w, mut best_x) = if w1.abs() >= w0.abs() {
-            (w1, x)
-        } else {
-            (w0, self.xs[j])
-        };
-        if w1 * wxx1 < 0.0 {
-            let step = wx1 / wxx1;
-            let x2 = x - step;
-            if (lo..=hi).contains(&x2) {
-                let w2 = w1 - 0.5 * wx1 * step;
-                if w2.abs() > best_w.abs() {
-                    (best_w, best_x) = (w2, x2);
+        let (mut best_w, mut best_x) = (w0, self.xs[j]);
+        let mut x = match hint.filter(|h| (lo..=hi).contains(h)) {
+            Some(h) => h,
+            None => {
+                let wx0 = self.row_dot(&self.table_x, c, j);
+                let wxx0 = self.row_dot(&self.table_xx, c, j);
+                // |W| has a maximum where W W_xx < 0; elsewhere Newton climbs down
+                if w0 * wxx0 >= 0.0 {
+                    return (best_w, best_x);
                 }
+                (self.xs[j] - wx0 / wxx0).clamp(lo, hi)
             }
+        };
+        let k1 = std::f64::consts::PI / beam.len;
+        let (sj, cj) = self.trig[j];
+        for _ in 0..4 {
+            // sin/cos of πx/L by angle addition from the grid point
+            let (sd, cd) = small_sin_cos(k1 * (x - self.xs[j]));
+            let trig = (sj * cd + cj * sd, cj * cd - sj * sd);
+            let [w, wx, wxx, wxxx] = beam.deflection_with(c, x, trig);
+            if w.abs() > best_w.abs() {
+                (best_w, best_x) = (w, x);
+            }
+            if w * wxx >= 0.0 {
+                break;
+            }
+            let step = wx / wxx;
+            let next = x - step;
+            // Taylor to third order at the Newton point; the fourth-order
+            // term left out is smaller than the cubic one by about k·step
+            let cubic = wxxx * step * step * step / 6.0;
+            let peak = w - 0.5 * wx * step - cubic;
+            if cubic.abs() < 1e-10 * w.abs() && step.abs() < 1e-3 * beam.len {
+                if peak.abs() > best_w.abs() && (lo..=hi).contains(&next) {
+                    (best_w, best_x) = (peak, next);
+                }
+                break;
+            }
+            x = next.clamp(lo, hi);
         }
         (best_w, best_x)
     }
@@ -145,4 +220,19 @@ impl Grid {
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::small_sin_cos;
+
+    #[test]
+    fn small_angle_sin_cos_is_exact_to_rounding() {
+        for k in -400..=400 {
+            let a = k as f64 * 0.001;
+            let (s, c) = small_sin_cos(a);
+            assert!((s - a.sin()).abs() <= 2.5e-16 * a.abs());
+            assert!((c - a.cos()).abs() < 2e-16);
+        }
+    }
 }
