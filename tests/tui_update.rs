@@ -219,7 +219,8 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     // export
     press(&mut other, "e");
     match &other.mode {
-        Mode::Prompt(p) => assert_eq!(p.text, "fig4a-edited.csv"),
+        // beside the preset file that is loaded
+        Mode::Prompt(p) => assert_eq!(p.text, dir.join("fig4a-edited.csv").display().to_string()),
         m => panic!("{m:?}"),
     }
     press(&mut other, "<Enter>");
