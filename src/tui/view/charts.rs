@@ -393,7 +393,11 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     let x_labels = vec![
         Line::from("0"),
         Line::from(time_label(duration / 2.0)),
-        Line::from(format!("{} s", time_label(duration))),
+        Line::from(if compact {
+            format!("{} s", time_label(duration))
+        } else {
+            time_label(duration)
+        }),
     ];
     let corner = quiet_corner(
         plot,
@@ -403,21 +407,24 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         duration,
         &points,
     );
+    // axis titles with units; a small chart, where they would hide data,
+    // has its units in its title and on the last time label
+    let mut x_axis = Axis::default()
+        .bounds([0.0, duration])
+        .labels(x_labels)
+        .style(theme.dim());
+    let mut y_axis = Axis::default()
+        .bounds(bounds)
+        .labels(y_labels)
+        .style(theme.dim());
+    if !compact {
+        x_axis = x_axis.title(Span::styled("t [s]", theme.dim()));
+        y_axis = y_axis.title(Span::styled(format!("[{unit}]"), theme.dim()));
+    }
     let chart = Chart::new(datasets)
         .block(block)
-        .x_axis(
-            Axis::default()
-                .title(Span::styled("t", theme.dim()))
-                .bounds([0.0, duration])
-                .labels(x_labels)
-                .style(theme.dim()),
-        )
-        .y_axis(
-            Axis::default()
-                .bounds(bounds)
-                .labels(y_labels)
-                .style(theme.dim()),
-        )
+        .x_axis(x_axis)
+        .y_axis(y_axis)
         .legend_position(legend_fits.then_some(corner))
         .hidden_legend_constraints((Constraint::Percentage(100), Constraint::Percentage(100)));
     chart.render(rect, buf);

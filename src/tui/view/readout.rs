@@ -77,7 +77,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     }
     lines.push(Line::styled(
         format!(
-            "peaks F {} N  τ1 {}  τ2 {} N·m",
+            "peak F {} N τ1 {} τ2 {} N·m",
             sig3(sm.peak_force.value),
             sig3(sm.peak_tau1_flex.value),
             sig3(sm.peak_tau2_flex.value)
