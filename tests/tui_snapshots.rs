@@ -150,3 +150,30 @@ fn colours_are_the_16_ansi_ones() {
         }
     }
 }
+
+#[test]
+fn the_selected_field_is_reversed_and_an_error_is_red() {
+    use ratatui::style::Modifier;
+    let mut a = app("fig3a");
+    let t = draw(&mut a, 120, 40);
+    let buf = t.backend().buffer();
+    // "Length l1" is the first row of the focused Link panel
+    let cell = &buf[(3, 1)];
+    assert_eq!(cell.symbol(), "n");
+    assert!(cell.modifier.contains(Modifier::REVERSED));
+    assert!(!buf[(3, 2)].modifier.contains(Modifier::REVERSED));
+    // the assumed tip mass is yellow
+    let tip = (0..38)
+        .find(|&x| buf[(x, 10)].symbol() == "T")
+        .expect("Tip mass row");
+    assert_eq!(buf[(tip, 10)].fg, Color::Yellow);
+
+    update(&mut a, Msg::Enter);
+    update(&mut a, Msg::ClearInput);
+    update(&mut a, Msg::Input('-'));
+    update(&mut a, Msg::Enter);
+    let t = draw(&mut a, 120, 40);
+    let buf = t.backend().buffer();
+    assert_eq!(buf[(1, 2)].symbol(), "✗");
+    assert_eq!(buf[(1, 2)].fg, Color::LightRed);
+}
