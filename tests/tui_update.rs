@@ -358,3 +358,20 @@ fn slow_solves_are_left_to_the_worker_and_results_applied() {
     assert!(!app.pending);
     assert_eq!(app.solved_params.surface.alpha_deg, 100.0);
 }
+
+#[test]
+fn ctrl_c_quits_from_every_mode() {
+    for script in ["?", "p", "s", "e", "<Enter>"] {
+        let mut app = App::with_preset("fig3a").unwrap();
+        press(&mut app, script);
+        assert_ne!(app.mode, Mode::Normal, "{script}");
+        press(&mut app, "<C-c>");
+        assert!(app.quit, "Ctrl-C after {script}");
+    }
+    // with edits it asks, from a dialog too
+    let mut app = App::with_preset("fig3a").unwrap();
+    press(&mut app, "ls<C-c>");
+    assert_eq!(app.mode, Mode::Confirm(Confirm::Quit));
+    press(&mut app, "n");
+    assert!(!app.quit);
+}

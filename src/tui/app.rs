@@ -685,6 +685,13 @@ pub fn update(app: &mut App, msg: Msg) {
         Msg::Mouse(m) => return mouse(app, m),
         _ => {}
     }
+    // q / Ctrl-C quit from anywhere (asking first if there are unsaved
+    // edits); in the quit question itself they confirm it
+    if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
+        app.mode = Mode::Normal;
+        app.quit_requested();
+        return;
+    }
     let mode = std::mem::replace(&mut app.mode, Mode::Normal);
     app.mode = match mode {
         Mode::Normal => {
@@ -698,14 +705,6 @@ pub fn update(app: &mut App, msg: Msg) {
         Mode::Picker(pk) => picker(app, pk, msg),
         Mode::Help(scroll) => match msg {
             Msg::Help | Msg::Cancel | Msg::Enter => Mode::Normal,
-            Msg::Quit => {
-                app.quit_requested();
-                if app.quit {
-                    Mode::Normal
-                } else {
-                    std::mem::replace(&mut app.mode, Mode::Normal)
-                }
-            }
             Msg::Up => Mode::Help(scroll.saturating_sub(1)),
             Msg::Down => Mode::Help(scroll.saturating_add(1).min(200)),
             Msg::PageUp => Mode::Help(scroll.saturating_sub(10)),
@@ -861,14 +860,6 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
     }
     match msg {
         Msg::Cancel => Mode::Normal,
-        Msg::Quit => {
-            app.quit_requested();
-            if app.quit {
-                Mode::Normal
-            } else {
-                std::mem::replace(&mut app.mode, Mode::Normal)
-            }
-        }
         Msg::Enter => {
             let Some(f) = FIELDS.get(ed.field) else {
                 return Mode::Normal;
@@ -963,7 +954,6 @@ fn picker(app: &mut App, mut pk: Picker, msg: Msg) -> Mode {
     let n = pk.entries.len();
     match msg {
         Msg::Cancel | Msg::OpenPicker => return Mode::Normal,
-        Msg::Quit => return Mode::Normal,
         Msg::Up => pk.selected = pk.selected.saturating_sub(1),
         Msg::Down => pk.selected = (pk.selected + 1).min(n.saturating_sub(1)),
         Msg::PageUp => pk.selected = pk.selected.saturating_sub(10),
