@@ -1265,6 +1265,19 @@ impl Params {
         self.set_text(key.trim(), value)
     }
 
+    /// The fields (other than name and description) whose values differ from
+    /// `other`, with their values here, in table order.
+    pub fn changes_from(&self, other: &Params) -> Vec<(&'static Field, Value)> {
+        FIELDS
+            .iter()
+            .filter(|f| f.panel != Panel::Meta)
+            .filter_map(|f| {
+                let v = f.get(self);
+                (v != f.get(other)).then_some((f, v))
+            })
+            .collect()
+    }
+
     /// Check every field's range (for values built in code).
     pub fn validate(&self) -> Result<(), ParamError> {
         FIELDS.iter().try_for_each(|f| f.check(&f.get(self)))

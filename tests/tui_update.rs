@@ -186,6 +186,17 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     assert!(path.is_file());
     assert!(!app.modified(), "saved: no unsaved edits");
     let back = Params::from_toml_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    // named after the file and described by its change, not "alpha = 90 deg"
+    assert_eq!(back.name, "fig4a-edited");
+    assert_eq!(
+        back.description,
+        "Fig. 4a edited: surface.alpha_deg = 110.0"
+    );
+    let edited = Params {
+        name: back.name.clone(),
+        description: back.description.clone(),
+        ..edited
+    };
     assert_eq!(back, edited);
 
     // saving again asks before overwriting; n goes back to the prompt

@@ -643,6 +643,7 @@ impl App {
         let shown = path.display().to_string();
         match kind {
             PromptKind::Save => {
+                self.name_edited_preset(path);
                 let text = self.params.to_toml_string();
                 export::write_atomic(path, |w| w.write_all(text.as_bytes()))
                     .map_err(|e| format!("{shown}: cannot write: {e}"))?;
@@ -662,6 +663,33 @@ impl App {
             }
         }
         Ok(())
+    }
+
+    /// An edited preset saved under a new name must not keep the title and
+    /// description of the case it came from ("alpha = 90 deg" when alpha is
+    /// now 102): it is named after the file and described by its changes.
+    /// Name and description the user set are kept.
+    fn name_edited_preset(&mut self, path: &Path) {
+        let base = &self.baseline;
+        let changes = self.params.changes_from(base);
+        let untouched =
+            self.params.name == base.name && self.params.description == base.description;
+        if changes.is_empty() || !untouched {
+            return;
+        }
+        let shown: Vec<String> = changes
+            .iter()
+            .take(4)
+            .map(|(f, v)| format!("{} = {v}", f.key))
+            .collect();
+        let more = match changes.len() {
+            n if n > 4 => format!(" and {} more", n - 4),
+            _ => String::new(),
+        };
+        if let Some(stem) = path.file_stem() {
+            self.params.name = stem.to_string_lossy().into_owned();
+        }
+        self.params.description = format!("{} edited: {}{more}", base.name, shown.join(", "));
     }
 
     fn quit_requested(&mut self) {
