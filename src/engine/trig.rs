@@ -63,7 +63,9 @@ impl AngleTrig {
     /// `(sin θ, cos θ)`.
     pub fn at(&mut self, theta: f64) -> (f64, f64) {
         let d = theta - self.theta;
-        if self.steps >= ANCHOR || !(d.abs() <= 0.25) {
+        // a NaN change (the first call) fails the range test too
+        let small = d.abs() <= 0.25;
+        if self.steps >= ANCHOR || !small {
             (self.sin, self.cos) = theta.sin_cos();
             self.steps = 0;
         } else {
