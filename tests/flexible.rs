@@ -405,3 +405,38 @@ fn flexible_off_copies_rigid_and_zeroes_deflection() {
     assert_eq!(s.tau2_flex, s.tau2_rigid);
     assert!(s.w_mid.iter().chain(&s.w_max).all(|&w| w == 0.0));
 }
+
+#[test]
+fn rotating_the_whole_motion_changes_nothing_without_gravity_and_contact() {
+    // both start angles shifted by s: with gravity off and the surface out of
+    // reach, the arm's dynamics only sees angle differences and derivatives
+    for method in ["shifting", "assumed-modes"] {
+        let run = |s: f64| {
+            solve(&preset(
+                "free-motion",
+                &[
+                    "arm.gravity=0",
+                    "surface.rx=-10",
+                    &format!("flex.method={method}"),
+                    &format!("trajectory.joint1.start={s}"),
+                    &format!("trajectory.joint2.start={s}"),
+                ],
+            ))
+            .series
+        };
+        let base = run(0.0);
+        assert!(base.force_n.iter().all(|&f| f == 0.0));
+        let corr = max_diff(&base.tau2_flex, &base.tau2_rigid);
+        assert!(corr > 1e-4, "{method}: a real flexible correction ({corr})");
+        let w = max_abs(base.w_max.iter().copied());
+        for s in [1.5, 2.0 * PI, 100.0] {
+            let r = run(s);
+            for (a, b) in [(&base.tau1_flex, &r.tau1_flex), (&base.tau2_flex, &r.tau2_flex)] {
+                let d = max_diff(a, b);
+                assert!(d < 1e-9 * corr.max(1.0), "{method}, start {s}: torques moved by {d}");
+            }
+            let dw = max_diff(&base.w_max, &r.w_max);
+            assert!(dw < 1e-9 * w, "{method}, start {s}: w_max moved by {dw} (of {w})");
+        }
+    }
+}

@@ -109,13 +109,21 @@ impl Term {
         std::thread::sleep(Duration::from_millis(50));
     }
 
-    /// Read to the end and wait for the exit status.
+    /// Read to the end and wait for the exit status; a program still
+    /// running after 30 s is killed and the test fails (never hangs).
     fn finish(&mut self) -> WaitStatus {
         let start = Instant::now();
         while !self.done && start.elapsed() < Duration::from_secs(30) {
             if self.pump() {
                 std::thread::sleep(Duration::from_millis(20));
             }
+        }
+        if !self.done {
+            let _ = self.session.get_process_mut().exit(true);
+            panic!(
+                "the program did not exit within 30 s; the screen shows:\n{}",
+                self.text()
+            );
         }
         self.session.get_process().wait().expect("wait")
     }
@@ -199,6 +207,11 @@ fn quitting_with_unsaved_edits_asks_first() {
 
 #[test]
 fn a_panic_restores_the_terminal() {
+    // the test panic is compiled into debug builds only (`cargo test`)
+    if !cfg!(debug_assertions) {
+        eprintln!("skipped: the panic hook is exercised in debug builds only");
+        return;
+    }
     let dir = temp_dir("panic");
     let mut t = Term::spawn(&dir, "tui fig3a", &[("FLEXARM_TEST_PANIC", "1")]);
     let status = t.finish();

@@ -106,6 +106,11 @@ pub fn pass(
         b.resize(nm * s, 0.0);
     }
     let (ei, len) = (beam.ei, beam.len);
+    // The shifting method's boundary shape a(x) carries θ2 measured from its
+    // start: only θ2'' loads the beam, so the offset is exact, and it keeps
+    // the truncated modes' residual of a(x)·θ2 from growing with the
+    // absolute angle (a rotated start must change nothing).
+    let theta2_0 = inp.theta2.first().copied().unwrap_or(0.0);
 
     // Modal forcing and the exact recursion, one mode at a time.
     for n in 0..nm {
@@ -118,7 +123,7 @@ pub fn pass(
             for i in 0..s {
                 // N_n minus the damping of the known part of e_n'
                 f[i] = inp.load[i] * p - len * inp.ddtheta2[i] * g + buf.mb_dd[i] * h / ei
-                    - ei * len * gs * inp.theta2[i]
+                    - ei * len * gs * (inp.theta2[i] - theta2_0)
                     - damp * (ca * inp.dtheta2[i] + cb * buf.mb_d[i]);
             }
         } else {
@@ -133,11 +138,8 @@ pub fn pass(
             (Method::Shifting, init) => {
                 let v0 = h * buf.mb_d[0] / ei - ca * inp.dtheta2[0];
                 let q0 = match init {
-                    Initial::Static => {
-                        (inp.load[0] * p - x * inp.ddtheta2[0] - ei * len * gs * inp.theta2[0])
-                            / (w * w)
-                    }
-                    Initial::Rest => h * mb[0] / ei - ca * inp.theta2[0],
+                    Initial::Static => (inp.load[0] * p - x * inp.ddtheta2[0]) / (w * w),
+                    Initial::Rest => h * mb[0] / ei,
                 };
                 (q0, v0)
             }
@@ -184,7 +186,7 @@ pub fn pass(
             i2t += c[n] * cd[n];
         }
         if shifting {
-            let (ta, tad, tadd) = (inp.theta2[i], inp.dtheta2[i], inp.ddtheta2[i]);
+            let (ta, tad, tadd) = (inp.theta2[i] - theta2_0, inp.dtheta2[i], inp.ddtheta2[i]);
             let (m, md, mdd) = (mb[i], buf.mb_d[i], buf.mb_dd[i]);
             c[nm] = ta;
             c[nm + 1] = m;
