@@ -127,7 +127,11 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
 
 fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
     let (p, origin) = load_with_overrides(spec, set)?;
-    crate::tui::run(p, origin).map_err(|e| Failure {
+    let app = crate::tui::app::App::new(p, origin);
+    if let Some(message) = app.start_error() {
+        return Err(bad(message));
+    }
+    crate::tui::run(app).map_err(|e| Failure {
         code: 1,
         message: format!("{e:#}"),
     })
@@ -160,6 +164,9 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     };
     let (p, origin) = load_with_overrides(spec, set)?;
     let sol = engine::solve(&p);
+    if let Some((column, t)) = sol.first_non_finite() {
+        return Err(bad(report::non_finite_message(&p, column, t)));
+    }
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let io_fail = |e: std::io::Error| Failure {

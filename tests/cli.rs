@@ -201,6 +201,30 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
             );
         }
     }
+    // in range but beyond f64: refused, naming the extreme value
+    let o = flexarm(
+        &[
+            "run",
+            "fig4d",
+            "--set",
+            "arm.ei2=1e-100",
+            "--csv",
+            "new.csv",
+        ],
+        d,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("the solution is not finite"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        stderr(&o).contains("extreme values: arm.ei2 = 1e-100"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!d.join("new.csv").exists());
     // clap's own usage errors are exit 2 too
     let o = flexarm(&["run"], d);
     assert_eq!(o.status.code(), Some(2));

@@ -431,12 +431,21 @@ fn rotating_the_whole_motion_changes_nothing_without_gravity_and_contact() {
         let w = max_abs(base.w_max.iter().copied());
         for s in [1.5, 2.0 * PI, 100.0] {
             let r = run(s);
-            for (a, b) in [(&base.tau1_flex, &r.tau1_flex), (&base.tau2_flex, &r.tau2_flex)] {
+            for (a, b) in [
+                (&base.tau1_flex, &r.tau1_flex),
+                (&base.tau2_flex, &r.tau2_flex),
+            ] {
                 let d = max_diff(a, b);
-                assert!(d < 1e-9 * corr.max(1.0), "{method}, start {s}: torques moved by {d}");
+                assert!(
+                    d < 1e-9 * corr.max(1.0),
+                    "{method}, start {s}: torques moved by {d}"
+                );
             }
             let dw = max_diff(&base.w_max, &r.w_max);
-            assert!(dw < 1e-9 * w, "{method}, start {s}: w_max moved by {dw} (of {w})");
+            assert!(
+                dw < 1e-9 * w,
+                "{method}, start {s}: w_max moved by {dw} (of {w})"
+            );
         }
     }
 }

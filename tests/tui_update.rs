@@ -108,6 +108,28 @@ fn raising_alpha_from_90_to_120_on_fig4a_changes_the_summary_as_the_engine_says(
 }
 
 #[test]
+fn an_in_range_value_whose_run_is_not_finite_is_undone() {
+    let mut app = App::with_preset("fig4a").unwrap();
+    let before = app.params.clone();
+    let series = app.solution.series.clone();
+    // Link panel, fifth field: EI2; 1e-100 N·m² is "> 0" but overflows
+    press(&mut app, "jjjj<Enter><C-u>1e-100<Enter>");
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.params, before, "the edit is undone");
+    assert!(app.history.is_empty(), "and not left in the undo history");
+    assert_eq!(app.solution.series, series, "the charts keep the last run");
+    let shown = format!("{:?}", app.notice);
+    assert!(
+        shown.contains("not finite") && shown.contains("arm.ei2 = 1e-100"),
+        "{shown}"
+    );
+    // the workbench goes on working
+    press(&mut app, "l");
+    assert!((app.params.arm.ei2 - (1.831 + 0.1)).abs() < 1e-12);
+    assert!(app.solution.first_non_finite().is_none());
+}
+
+#[test]
 fn an_invalid_typed_value_leaves_params_unchanged() {
     let mut app = App::with_preset("fig4a").unwrap();
     let before = app.params.clone();
@@ -186,11 +208,11 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     assert!(path.is_file());
     assert!(!app.modified(), "saved: no unsaved edits");
     let back = Params::from_toml_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    // named after the file and described by its change, not "alpha = 90 deg"
-    assert_eq!(back.name, "fig4a-edited");
+    // marked as edited and described by its change, not passed off as fig4a
+    assert_eq!(back.name, "Fig. 4a (edited)");
     assert_eq!(
         back.description,
-        "Fig. 4a edited: surface.alpha_deg = 110.0"
+        "Paper case: rx = 1.4 m, alpha = 90 deg; edited: surface.alpha_deg = 110.0"
     );
     let edited = Params {
         name: back.name.clone(),
@@ -239,6 +261,55 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     let mut lines = csv.lines();
     assert_eq!(lines.next().unwrap(), engine::COLUMNS.join(","));
     assert_eq!(lines.count(), 2001);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn saving_keeps_the_users_own_text_and_a_failed_save_changes_nothing() {
+    let dir = temp_dir("owntext");
+    let path = dir.join("mine.toml");
+    let mut mine = presets::load_embedded("fig4a").unwrap();
+    mine.name = "My experiment".into();
+    mine.description = "stiff wall, hand-tuned".into();
+    std::fs::write(&path, mine.to_toml_string()).unwrap();
+    let (p, origin) = presets::load(path.to_str().unwrap()).unwrap();
+    let mut app = App::new(p, origin);
+    app.cwd = dir.clone();
+    // a failed save first: nothing about the parameters changes
+    press(&mut app, "l");
+    let edited = app.params.clone();
+    press(&mut app, "s<C-u>");
+    for c in "no-such-dir/x.toml".chars() {
+        press(&mut app, &c.to_string());
+    }
+    press(&mut app, "<Enter>");
+    assert_eq!(
+        app.params, edited,
+        "a failed save leaves the parameters alone"
+    );
+    press(&mut app, "<Esc>");
+    // saving back to its own file keeps name and description
+    press(&mut app, "s<Enter>y");
+    let back = Params::from_toml_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(back.name, "My experiment");
+    assert_eq!(back.description, "stiff wall, hand-tuned");
+    assert_eq!(back, edited);
+    // saved again elsewhere after another edit: marked, the old text kept
+    press(&mut app, "l");
+    press(&mut app, "s<C-u>");
+    for c in "copy.toml".chars() {
+        press(&mut app, &c.to_string());
+    }
+    press(&mut app, "<Enter>");
+    let copy =
+        Params::from_toml_str(&std::fs::read_to_string(dir.join("copy.toml")).unwrap()).unwrap();
+    assert_eq!(copy.name, "My experiment (edited)");
+    assert!(
+        copy.description
+            .starts_with("stiff wall, hand-tuned; edited: arm.l1 = 0.67"),
+        "{}",
+        copy.description
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -184,6 +184,20 @@ pub struct Solution {
 }
 
 impl Solution {
+    /// The first CSV column and time (s) where the run is not finite, if any:
+    /// parameters in range can still be beyond what f64 arithmetic carries
+    /// (EI = 1e-100 N·m², a duration of 1e-50 s), and such a run must be
+    /// refused, not shown.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        let s = &self.series;
+        for (col, name) in COLUMNS.iter().enumerate() {
+            if let Some(i) = (0..s.len()).find(|&i| !s.value(col, i).is_finite()) {
+                return Some((name, s.t.get(i).copied().unwrap_or(f64::NAN)));
+            }
+        }
+        None
+    }
+
     /// Deflection W(x) (m) of link 2 at sample `i` and `x` m from the elbow; 0
     /// when the flexible link is off.
     pub fn deflection_at(&self, i: usize, x: f64) -> f64 {

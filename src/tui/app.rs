@@ -13,6 +13,7 @@ use crate::engine::{self, Solution, Workspace};
 use crate::export;
 use crate::params::{Field, Panel, Params, FIELDS};
 use crate::presets::{self, Origin};
+use crate::report;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -402,6 +403,9 @@ pub struct App {
     /// expected to exceed [`INLINE_BUDGET`] is left pending for a worker.
     pub background: bool,
     workspace: Workspace,
+    /// A second solution buffer: a new run is solved here and swapped in
+    /// only if it is finite.
+    spare: Solution,
 }
 
 fn solve_cost(p: &Params) -> f64 {
@@ -441,12 +445,23 @@ impl App {
             quit: false,
             background: false,
             workspace: Workspace::default(),
+            spare: Solution::default(),
         };
         app.solve_now();
         app
     }
 
     /// Open an embedded preset by id (tests and benchmarks).
+    /// Why the workbench cannot open on its parameters (their run is not
+    /// finite), if so.
+    pub fn start_error(&self) -> Option<String> {
+        match (&self.notice, self.solution.series.is_empty()) {
+            (Some(Notice::Error(e)), true) => Some(e.replace("; the edit was undone", "")),
+            _ => None,
+        }
+    }
+
+    /// A workbench on an embedded preset.
     pub fn with_preset(id: &str) -> Result<App, presets::PresetError> {
         let p = presets::load_embedded(id)?;
         Ok(App::new(p, Origin::Embedded(id.to_string())))
@@ -515,14 +530,34 @@ impl App {
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }
 
-    /// Solve `params` now, inline.
+    /// Solve `params` now, inline. A run that is not finite is refused: the
+    /// edit is undone and the error shown (the charts keep the last run).
     pub fn solve_now(&mut self) {
         let start = Instant::now();
-        engine::solve_with(&self.params, &mut self.workspace, &mut self.solution);
+        engine::solve_with(&self.params, &mut self.workspace, &mut self.spare);
+        if let Some((column, t)) = self.spare.first_non_finite() {
+            self.refuse_non_finite(column, t);
+            return;
+        }
+        std::mem::swap(&mut self.solution, &mut self.spare);
         self.solve_time = start.elapsed();
         self.solved_params = self.params.clone();
         self.solved_generation = self.generation;
         self.pending = false;
+    }
+
+    /// Back to the last parameters that solved to finite numbers, with the
+    /// reason on the status line.
+    fn refuse_non_finite(&mut self, column: &str, t: f64) {
+        let msg = report::non_finite_message(&self.params, column, t);
+        if self.history.last() == Some(&self.solved_params) {
+            self.history.pop();
+        }
+        self.params = self.solved_params.clone();
+        self.generation += 1;
+        self.solved_generation = self.generation;
+        self.pending = false;
+        self.error(format!("{msg}; the edit was undone"));
     }
 
     /// If a solve is pending, do it now (tests, exports).
@@ -602,6 +637,15 @@ impl App {
                 Origin::File(path.clone()),
             ),
         };
+        // a preset that cannot be computed is not loaded at all
+        engine::solve_with(&p, &mut self.workspace, &mut self.spare);
+        if let Some((column, t)) = self.spare.first_non_finite() {
+            return Err(format!(
+                "{}: {}",
+                entry.label,
+                report::non_finite_message(&p, column, t)
+            ));
+        }
         self.params = p.clone();
         self.baseline = p;
         self.origin = origin;
@@ -643,10 +687,12 @@ impl App {
         let shown = path.display().to_string();
         match kind {
             PromptKind::Save => {
-                self.name_edited_preset(path);
-                let text = self.params.to_toml_string();
+                let saved = self.to_save(path);
+                let text = saved.to_toml_string();
                 export::write_atomic(path, |w| w.write_all(text.as_bytes()))
                     .map_err(|e| format!("{shown}: cannot write: {e}"))?;
+                // only once the file is written does the state take its name
+                self.params = saved;
                 self.baseline = self.params.clone();
                 self.origin = Origin::File(path.to_path_buf());
                 self.info(format!("saved {shown}"));
@@ -665,17 +711,22 @@ impl App {
         Ok(())
     }
 
-    /// An edited preset saved under a new name must not keep the title and
-    /// description of the case it came from ("alpha = 90 deg" when alpha is
-    /// now 102): it is named after the file and described by its changes.
-    /// Name and description the user set are kept.
-    fn name_edited_preset(&mut self, path: &Path) {
-        let base = &self.baseline;
-        let changes = self.params.changes_from(base);
-        let untouched =
-            self.params.name == base.name && self.params.description == base.description;
-        if changes.is_empty() || !untouched {
-            return;
+    /// The parameters as they are written to `path`. An edited case saved
+    /// under a new name (from an embedded preset, or to another file) must
+    /// not pass for the case it came from ("alpha = 90 deg" when alpha is now
+    /// 102): its name gets "(edited)" and its description lists the changes.
+    /// Saving back to the file it came from keeps the user's name and
+    /// description as they are.
+    fn to_save(&self, path: &Path) -> Params {
+        let mut out = self.params.clone();
+        let same_file = matches!(&self.origin, Origin::File(p) if p == path);
+        let changes = self.params.changes_from(&self.baseline);
+        if same_file || changes.is_empty() {
+            return out;
+        }
+        const EDITED: &str = " (edited)";
+        if !out.name.ends_with(EDITED) {
+            out.name.push_str(EDITED);
         }
         let shown: Vec<String> = changes
             .iter()
@@ -686,10 +737,13 @@ impl App {
             n if n > 4 => format!(" and {} more", n - 4),
             _ => String::new(),
         };
-        if let Some(stem) = path.file_stem() {
-            self.params.name = stem.to_string_lossy().into_owned();
-        }
-        self.params.description = format!("{} edited: {}{more}", base.name, shown.join(", "));
+        // a description edited before: replace the old list of changes
+        let base = match out.description.find("; edited: ") {
+            Some(i) => out.description[..i].to_string(),
+            None => out.description.clone(),
+        };
+        out.description = format!("{base}; edited: {}{more}", shown.join(", "));
+        out
     }
 
     fn quit_requested(&mut self) {
@@ -756,6 +810,13 @@ fn tick(app: &mut App, dt: Duration) {
 
 fn solved(app: &mut App, s: Solved) {
     if s.generation < app.solved_generation {
+        return;
+    }
+    if let Some((column, t)) = s.solution.first_non_finite() {
+        // only the newest request speaks for the current parameters
+        if s.generation == app.generation {
+            app.refuse_non_finite(column, t);
+        }
         return;
     }
     app.solution = s.solution;

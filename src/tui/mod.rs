@@ -15,7 +15,6 @@ pub mod view;
 
 use crate::engine::{self, Solution, Workspace};
 use crate::params::Params;
-use crate::presets::Origin;
 use app::{App, ColorMode, Msg};
 use ratatui::crossterm::event::{
     self, DisableMouseCapture, EnableMouseCapture, Event, MouseButton, MouseEventKind,
@@ -35,9 +34,8 @@ const FRAME: Duration = Duration::from_millis(33);
 /// Poll timeout while idle.
 const IDLE: Duration = Duration::from_millis(250);
 
-/// Open the workbench on `p` loaded from `origin`; returns when the user quits.
-pub fn run(p: Params, origin: Origin) -> anyhow::Result<()> {
-    let mut app = App::new(p, origin);
+/// Open the workbench `app` (see [`App::new`]); returns when the user quits.
+pub fn run(mut app: App) -> anyhow::Result<()> {
     app.color = ColorMode::from_env();
     app.background = true;
     if let Ok(cwd) = std::env::current_dir() {
