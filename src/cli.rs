@@ -118,7 +118,13 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         }) => run(&preset, &set, csv.as_deref(), json),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
-            emit(&format!("{origin}: ok ({}: {})\n", p.name, p.description))
+            let title = match (p.name.is_empty(), p.description.is_empty()) {
+                (true, true) => String::new(),
+                (false, true) => format!(" ({})", p.name),
+                (true, false) => format!(" ({})", p.description),
+                (false, false) => format!(" ({}: {})", p.name, p.description),
+            };
+            emit(&format!("{origin}: ok{title}\n"))
         }
         Some(Command::Presets) => list_presets(),
         Some(Command::Keys) => list_keys(),
@@ -127,6 +133,12 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
 
 fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
     let (p, origin) = load_with_overrides(spec, set)?;
+    use std::io::IsTerminal;
+    if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
+        return Err(bad(
+            "the workbench needs a terminal on stdin and stdout; for scripts use `flexarm run PRESET`",
+        ));
+    }
     let app = crate::tui::app::App::new(p, origin);
     if let Some(message) = app.start_error() {
         return Err(bad(message));
@@ -152,8 +164,13 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
             }
             if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
                 if !dir.is_dir() {
+                    let what = if dir.exists() {
+                        "is not a directory"
+                    } else {
+                        "does not exist"
+                    };
                     return Err(bad(format!(
-                        "--csv {}: directory {} does not exist",
+                        "--csv {}: {} {what}",
                         path.display(),
                         dir.display()
                     )));

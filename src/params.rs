@@ -378,6 +378,8 @@ pub struct Field {
     pub help: &'static str,
     get: fn(&Params) -> Value,
     put: fn(&mut Params, Value),
+    /// For an `OptionalReal`: the value in use when it is `auto`.
+    auto: Option<fn(&Params) -> f64>,
 }
 
 impl fmt::Debug for Field {
@@ -477,8 +479,27 @@ fn word(w: &str) -> Value {
 
 macro_rules! field {
     ($key:literal, $label:literal, $unit:literal, $kind:expr, $step:expr, $assumed:expr, $panel:ident, $help:literal,
+     |$p:ident| $get:expr, |$q:ident, $v:ident| $put:expr, auto = |$a:ident| $auto:expr) => {
+        Field {
+            auto: Some(|$a: &Params| $auto),
+            ..field!(
+                $key,
+                $label,
+                $unit,
+                $kind,
+                $step,
+                $assumed,
+                $panel,
+                $help,
+                |$p| $get,
+                |$q, $v| $put
+            )
+        }
+    };
+    ($key:literal, $label:literal, $unit:literal, $kind:expr, $step:expr, $assumed:expr, $panel:ident, $help:literal,
      |$p:ident| $get:expr, |$q:ident, $v:ident| $put:expr) => {
         Field {
+            auto: None,
             key: $key,
             label: $label,
             unit: $unit,
@@ -605,7 +626,8 @@ pub static FIELDS: &[Field] = &[
         Link,
         "explicit hub 1 inertia; auto = ratio × rho1 l1³/3",
         |p| opt(p.arm.ih1),
-        |p, v| p.arm.ih1 = opt_real(v)
+        |p, v| p.arm.ih1 = opt_real(v),
+        auto = |p| p.arm.ih1_used()
     ),
     field!(
         "arm.ih2",
@@ -620,7 +642,8 @@ pub static FIELDS: &[Field] = &[
         Link,
         "explicit hub 2 inertia; auto = ratio × rho2 l2³/3",
         |p| opt(p.arm.ih2),
-        |p, v| p.arm.ih2 = opt_real(v)
+        |p, v| p.arm.ih2 = opt_real(v),
+        auto = |p| p.arm.ih2_used()
     ),
     field!(
         "arm.tip_mass",
@@ -872,7 +895,7 @@ pub static FIELDS: &[Field] = &[
         0.005,
         true,
         Flexible,
-        "modal damping ratio (the paper gives no value)",
+        "modal damping ratio (the paper gives no value; above ~3 prefer assumed-modes)",
         |p| Value::Real(p.flex.damping_ratio),
         |p, v| p.flex.damping_ratio = real(v)
     ),
@@ -969,10 +992,10 @@ fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// A real number in its shortest exact decimal form (round-trips through f64).
+/// `{:?}` prints the shortest text that reads back to the same f64 ("0.65",
+/// "1.0", "1e-5"): valid TOML floats, readable by people.
 pub fn fmt_real(x: f64) -> String {
-    let s = format!("{x:?}");
-    // `{:?}` prints e.g. "1e-5"; TOML and humans both read that.
-    s
+    format!("{x:?}")
 }
 
 fn bound_ok(x: f64, lo: Bound, hi: Bound) -> bool {
@@ -1056,6 +1079,14 @@ impl Field {
                 } else {
                     Err(wrong())
                 }
+            }
+            // a title printed to a terminal must not carry escape sequences
+            (Kind::Text, Value::Text(t)) if t.chars().any(char::is_control) => {
+                Err(ParamError::WrongType {
+                    key: self.key.to_string(),
+                    value: format!("{t:?}"),
+                    expected: "text without control characters".to_string(),
+                })
             }
             (Kind::Text, Value::Text(_)) => Ok(()),
             _ => Err(wrong()),
@@ -1142,10 +1173,7 @@ impl Field {
         match (self.kind, self.get(p)) {
             (_, Value::Real(x)) => Value::Real(round_sig(x + f64::from(steps) * self.step)),
             (Kind::OptionalReal { .. }, Value::Auto) => {
-                let base = match self.key {
-                    "arm.ih1" => p.arm.ih1_used(),
-                    _ => p.arm.ih2_used(),
-                };
+                let base = self.auto.map_or(0.0, |f| f(p));
                 Value::Real(round_sig(base + f64::from(steps) * self.step))
             }
             (_, Value::Int(i)) => Value::Int(i.saturating_add(i64::from(steps) * self.step as i64)),
@@ -1318,7 +1346,7 @@ impl Params {
                         out.push_str(&format!("# {name} = auto: {}\n", f.help));
                         continue;
                     }
-                    Value::Real(x) => toml_real(*x),
+                    Value::Real(x) => fmt_real(*x),
                     Value::Int(i) => i.to_string(),
                     Value::Bool(b) => b.to_string(),
                     Value::Text(s) => toml::Value::String(s.clone()).to_string(),
@@ -1334,13 +1362,6 @@ impl Params {
         }
         out
     }
-}
-
-fn toml_real(x: f64) -> String {
-    let s = fmt_real(x);
-    // TOML needs a digit on both sides of a dot and takes `1e-5`; `{:?}` gives
-    // "1.0", "0.65", "1e-5", all valid TOML floats.
-    s
 }
 
 fn apply_table(p: &mut Params, prefix: &str, table: &toml::Table) -> Result<(), ParamError> {
@@ -1360,6 +1381,13 @@ fn apply_table(p: &mut Params, prefix: &str, table: &toml::Table) -> Result<(), 
                     });
                 }
                 apply_table(p, &key, sub)?;
+            }
+            _ if field(&key).is_none() && SECTIONS.contains(&key.as_str()) => {
+                return Err(ParamError::WrongType {
+                    value: v.to_string(),
+                    expected: format!("a table: write [{key}] and its keys below it"),
+                    key,
+                });
             }
             _ => {
                 let f = lookup(&key)?;

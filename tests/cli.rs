@@ -225,6 +225,25 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
         stderr(&o)
     );
     assert!(!d.join("new.csv").exists());
+    // a special file is never replaced by the CSV
+    std::fs::create_dir(d.join("adir")).unwrap();
+    std::os::unix::fs::symlink(d.join("keep.csv"), d.join("link.csv")).unwrap();
+    let o = flexarm(&["run", "fig4d", "--csv", "link.csv"], d);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(d.join("link.csv"))
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert_eq!(
+        std::fs::read_to_string(d.join("keep.csv")).unwrap(),
+        "precious\n"
+    );
+    // the workbench without a terminal says what to do instead
+    let o = flexarm(&["tui", "fig4d"], d);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("needs a terminal"), "{}", stderr(&o));
+    assert!(stdout(&o).is_empty(), "no escape codes written");
     // clap's own usage errors are exit 2 too
     let o = flexarm(&["run"], d);
     assert_eq!(o.status.code(), Some(2));

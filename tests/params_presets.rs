@@ -98,6 +98,14 @@ fn errors_name_key_value_and_range() {
             "unknown key `surfaces`, did you mean `surface`?",
         ),
         ("colour = 3\n", "unknown key `colour`"),
+        (
+            "arm = 3\n",
+            "arm = 3: expected a table: write [arm] and its keys below it",
+        ),
+        (
+            "name = \"a\\u001b]0;x\\u0007\"\n",
+            "name = \"a\\u001B]0;x\\u0007\": expected text without control characters",
+        ),
     ];
     for (text, msg) in cases {
         let e = Params::from_toml_str(text).unwrap_err();

@@ -130,11 +130,11 @@ fn check_energy_identity(id: &str, overrides: &[&str], with_contact: bool) {
     let mut work = 0.0;
     let mut scale: f64 = 0.0;
     let mut worst: f64 = 0.0;
-    let mut contact_work = 0.0f64;
+    let mut contact_impulse = 0.0f64;
     for i in 1..s.len() {
         let h = s.t[i] - s.t[i - 1];
         work += 0.5 * h * (power(i - 1) + power(i));
-        contact_work += (s.force_x[i]).abs();
+        contact_impulse += h * s.force_n[i];
         let de = energy(&p, s.theta1[i], s.dtheta1[i], s.theta2[i], s.dtheta2[i]) - e0;
         scale = scale.max(de.abs());
         worst = worst.max((work - de).abs());
@@ -144,7 +144,7 @@ fn check_energy_identity(id: &str, overrides: &[&str], with_contact: bool) {
         "{id}: the motion changes the energy ({scale} J)"
     );
     assert_eq!(
-        contact_work > 0.0,
+        contact_impulse > 0.0,
         with_contact,
         "{id}: contact as expected"
     );

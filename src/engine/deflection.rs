@@ -138,8 +138,8 @@ impl Grid {
     /// previous sample's maximum if it lies there, else from one step on the
     /// tabulated derivatives; exact evaluations follow until the step is below
     /// 1e-6 L (usually one). The peak value is the last evaluation's
-    /// second-order Taylor value at the Newton point: its error is of order
-    /// W_xxx·step³, far below 1e-10 of the peak (tests check 2e-8 against a
+    /// third-order Taylor value at the Newton point: its error is of order
+    /// W_xxxx·step⁴, far below 1e-10 of the peak (tests check 2e-8 against a
     /// dense search).
     fn refine(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64) {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);

@@ -84,8 +84,8 @@ pub fn differentiate(m: &[f64], h: f64, d1: &mut Vec<f64>, d2: &mut Vec<f64>) {
 // Index loops run over several parallel series at once.
 #[allow(clippy::needless_range_loop)]
 /// Run one pass with root moment `mb` (N·m per sample). Fills `out` with the
-/// torque corrections and, if given, `coeffs` (samples × basis_len, row per
-/// sample) with the deflection's basis coefficients.
+/// torque corrections and `coeffs` (samples × basis_len, row per sample) with
+/// the deflection's basis coefficients.
 pub fn pass(
     beam: &BeamModel,
     oscillators: &[Oscillator],
@@ -93,7 +93,7 @@ pub fn pass(
     mb: &[f64],
     buf: &mut PassBuffers,
     out: &mut Corrections,
-    mut coeffs: Option<&mut Vec<f64>>,
+    coeffs: &mut Vec<f64>,
 ) {
     let s = mb.len();
     let nm = beam.modes;
@@ -159,10 +159,8 @@ pub fn pass(
     out.d_tau1.resize(s, 0.0);
     out.d_tau2.resize(s, 0.0);
     let k_len = beam.basis_len();
-    if let Some(c) = coeffs.as_deref_mut() {
-        c.clear();
-        c.resize(s * k_len, 0.0);
-    }
+    coeffs.clear();
+    coeffs.resize(s * k_len, 0.0);
     let mut c = [0.0; MAX_BASIS];
     let mut cd = [0.0; MAX_BASIS];
     let mut cdd = [0.0; MAX_BASIS];
@@ -219,8 +217,6 @@ pub fn pass(
             - inp.gravity * i0 * inp.sin2[i];
         out.d_tau1[i] = de1 + de2;
         out.d_tau2[i] = de2;
-        if let Some(store) = coeffs.as_deref_mut() {
-            store[i * k_len..(i + 1) * k_len].copy_from_slice(&c[..k_len]);
-        }
+        coeffs[i * k_len..(i + 1) * k_len].copy_from_slice(&c[..k_len]);
     }
 }

@@ -18,14 +18,8 @@ pub struct Tip {
     pub j2: [f64; 2],
 }
 
-/// Tip state for link lengths `l1`, `l2` (m) and the two absolute joint states.
-pub fn tip(l1: f64, l2: f64, q1: &JointState, q2: &JointState) -> Tip {
-    let (s1, c1) = q1.theta.sin_cos();
-    let (s2, c2) = q2.theta.sin_cos();
-    tip_from_trig(l1, l2, q1, q2, (s1, c1), (s2, c2))
-}
-
-/// As [`tip`], with the sines and cosines of θ1 and θ2 already known.
+/// Tip state for link lengths `l1`, `l2` (m), the two absolute joint states
+/// and the sines and cosines of θ1 and θ2.
 pub fn tip_from_trig(
     l1: f64,
     l2: f64,

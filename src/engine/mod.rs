@@ -24,6 +24,9 @@ use flexible::{Corrections, PassBuffers, PassInputs};
 use rigid::RigidModel;
 pub use summary::{Peak, Summary, VALIDITY_LIMIT};
 
+/// Index of the `contact` column (written as 1 or 0) in [`COLUMNS`].
+pub const CONTACT_COLUMN: usize = 10;
+
 /// The CSV columns of MODEL.md §10, in order.
 pub const COLUMNS: [&str; 20] = [
     "t",
@@ -123,7 +126,7 @@ impl Series {
             7 => &self.tip_x,
             8 => &self.tip_y,
             9 => &self.gap,
-            10 => return if self.contact[i] { 1.0 } else { 0.0 },
+            CONTACT_COLUMN => return if self.contact[i] { 1.0 } else { 0.0 },
             11 => &self.force_n,
             12 => &self.force_x,
             13 => &self.force_y,
@@ -387,7 +390,7 @@ fn asada(
     let mut diverged = false;
     let mut run = 0;
     for k in 1..=iterations.max(1) {
-        flexible::pass(beam, osc, inputs, mb, buf, corr, Some(coeffs));
+        flexible::pass(beam, osc, inputs, mb, buf, corr, coeffs);
         run = k;
         // tau2_flex of this pass, kept in prev_tau2 for the next comparison
         let finite = corr
@@ -426,7 +429,7 @@ fn asada(
     if diverged && run > 1 {
         mb.clear();
         mb.extend_from_slice(tau2_rigid);
-        flexible::pass(beam, osc, inputs, mb, buf, corr, Some(coeffs));
+        flexible::pass(beam, osc, inputs, mb, buf, corr, coeffs);
     }
     Passes {
         changes,

@@ -56,11 +56,6 @@ impl Summary {
     pub fn last_iteration_change(&self) -> Option<f64> {
         self.iteration_changes.last().copied()
     }
-
-    /// Total time in contact, s.
-    pub fn contact_time(&self) -> f64 {
-        self.contact_intervals.iter().map(|(a, b)| b - a).sum()
-    }
 }
 
 /// Peak of |y| over the samples, with the time of its first occurrence.
@@ -80,7 +75,7 @@ pub fn peak_abs(t: &[f64], y: &[f64]) -> Peak {
 /// Contact intervals from the sampled gap (contact while gap > 0). The ends
 /// are where the linear interpolant of the gap crosses zero between the
 /// bracketing samples; a run of contact that starts at the first sample
-/// starts at t[0], one reaching the last sample ends at its time.
+/// starts at the first time, one reaching the last sample ends at the last.
 #[allow(clippy::needless_range_loop)]
 pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
     let crossing = |i: usize| {

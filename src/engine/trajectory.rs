@@ -18,7 +18,20 @@ pub struct JointState {
 /// Outside `[0, duration]` the joint rests at its end points.
 pub fn evaluate(joint: &Joint, duration_s: f64, t_s: f64) -> JointState {
     let s = (t_s / duration_s).clamp(0.0, 1.0);
-    let a = joint.travel;
+    // at rest before the start and after the end
+    let a = if (0.0..=duration_s).contains(&t_s) {
+        joint.travel
+    } else {
+        0.0
+    };
+    if a == 0.0 {
+        let end = if t_s > duration_s { joint.travel } else { 0.0 };
+        return JointState {
+            theta: joint.start + end,
+            dtheta: 0.0,
+            ddtheta: 0.0,
+        };
+    }
     let (shape, d1, d2) = match joint.profile {
         Profile::Cycloidal => {
             let (sn, cs) = (TAU * s).sin_cos();
@@ -71,6 +84,23 @@ mod tests {
                 assert!(((p.theta - m.theta) / (2.0 * h) - c.dtheta).abs() < 1e-8);
                 assert!(((p.dtheta - m.dtheta) / (2.0 * h) - c.ddtheta).abs() < 1e-7);
             }
+        }
+    }
+
+    #[test]
+    fn at_rest_outside_the_motion() {
+        for profile in [Profile::Cycloidal, Profile::Cubic, Profile::Quintic] {
+            let j = joint(profile);
+            let before = evaluate(&j, 2.0, -0.5);
+            let after = evaluate(&j, 2.0, 2.5);
+            assert_eq!(
+                (before.theta, before.dtheta, before.ddtheta),
+                (0.2, 0.0, 0.0)
+            );
+            assert_eq!(
+                (after.theta, after.dtheta, after.ddtheta),
+                (0.2 + 1.3, 0.0, 0.0)
+            );
         }
     }
 

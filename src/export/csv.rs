@@ -1,7 +1,7 @@
 //! CSV export of a run: MODEL.md §10's columns in order, a header row, every
 //! value at full f64 precision (shortest text that reads back exactly).
 
-use crate::engine::{Series, COLUMNS};
+use crate::engine::{Series, COLUMNS, CONTACT_COLUMN};
 use std::io::{self, Write};
 
 /// Write the header and one row per sample.
@@ -15,7 +15,7 @@ pub fn write(w: &mut dyn Write, s: &Series) -> io::Result<()> {
                 line.push(',');
             }
             let v = s.value(col, i);
-            if col == 10 {
+            if col == CONTACT_COLUMN {
                 line.push(if v > 0.0 { '1' } else { '0' });
             } else {
                 use std::fmt::Write as _;

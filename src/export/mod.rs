@@ -14,6 +14,17 @@ pub fn write_atomic(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> io::Result<()> {
+    // never replace a directory, device, pipe or symlink by a regular file
+    let existing = match std::fs::symlink_metadata(path) {
+        Ok(m) if !m.file_type().is_file() => {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                "exists and is not a regular file",
+            ))
+        }
+        Ok(m) => Some(m.permissions()),
+        Err(_) => None,
+    };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -31,6 +42,10 @@ pub fn write_atomic(
         let mut w = io::BufWriter::new(file);
         fill(&mut w)?;
         let file = w.into_inner().map_err(|e| e.into_error())?;
+        if let Some(perms) = existing {
+            // an overwritten file keeps its permissions
+            file.set_permissions(perms)?;
+        }
         file.sync_all()?;
         std::fs::rename(&tmp, path)
     })();

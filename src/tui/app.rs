@@ -767,8 +767,9 @@ pub fn update(app: &mut App, msg: Msg) {
         Msg::Mouse(m) => return mouse(app, m),
         _ => {}
     }
-    // q / Ctrl-C quit from anywhere (asking first if there are unsaved
-    // edits); in the quit question itself they confirm it
+    // Ctrl-C quits from anywhere, q wherever it is not typed text or closes
+    // a list or the help (asking first if there are unsaved edits); in the
+    // quit question itself they confirm it
     if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
         app.mode = Mode::Normal;
         app.quit_requested();
@@ -785,14 +786,17 @@ pub fn update(app: &mut App, msg: Msg) {
         Mode::Prompt(pr) => prompt(app, pr, msg),
         Mode::Confirm(c) => confirm(app, c, msg),
         Mode::Picker(pk) => picker(app, pk, msg),
-        Mode::Help(scroll) => match msg {
-            Msg::Help | Msg::Cancel | Msg::Enter => Mode::Normal,
-            Msg::Up => Mode::Help(scroll.saturating_sub(1)),
-            Msg::Down => Mode::Help(scroll.saturating_add(1).min(200)),
-            Msg::PageUp => Mode::Help(scroll.saturating_sub(10)),
-            Msg::PageDown => Mode::Help(scroll.saturating_add(10).min(200)),
-            _ => Mode::Help(scroll),
-        },
+        Mode::Help(scroll) => {
+            let max = crate::tui::view::help::max_scroll(app.size.1);
+            match msg {
+                Msg::Help | Msg::Cancel | Msg::Enter => Mode::Normal,
+                Msg::Up => Mode::Help(scroll.min(max).saturating_sub(1)),
+                Msg::Down => Mode::Help(scroll.saturating_add(1).min(max)),
+                Msg::PageUp => Mode::Help(scroll.min(max).saturating_sub(10)),
+                Msg::PageDown => Mode::Help(scroll.saturating_add(10).min(max)),
+                _ => Mode::Help(scroll),
+            }
+        }
     };
 }
 

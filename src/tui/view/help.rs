@@ -43,6 +43,13 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
 }
 
 /// Draw the overlay over `area`, scrolled by `scroll` lines.
+/// How far the help can scroll in a terminal `rows` high.
+pub fn max_scroll(rows: u16) -> u16 {
+    let len = lines(&Theme::new(crate::tui::app::ColorMode::None)).len() as u16 + 2;
+    len.saturating_sub(rows)
+}
+
+/// Draw the help overlay scrolled by `scroll` lines.
 pub fn render(scroll: u16, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let text = lines(theme);
     let w = text.iter().map(Line::width).max().unwrap_or(40) as u16 + 4;
