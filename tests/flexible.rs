@@ -449,3 +449,70 @@ fn rotating_the_whole_motion_changes_nothing_without_gravity_and_contact() {
         }
     }
 }
+
+/// The flexible torque terms of MODEL.md §8 recomputed here by brute force:
+/// W(x, t) from the solution at 401 points along the beam (Simpson's rule),
+/// its time derivatives by central differences of neighbouring samples. The
+/// engine evaluates the same integrals in closed modal form.
+#[test]
+fn flexible_torques_match_a_quadrature_of_the_deflection() {
+    for (id, extra) in [
+        ("fig4a", vec![]),
+        ("free-motion", vec!["flex.modes=6"]),
+        (
+            "gentle-contact",
+            vec!["flex.method=assumed-modes", "flex.modes=8"],
+        ),
+    ] {
+        let p = preset(id, &extra);
+        let sol = solve(&p);
+        let s = &sol.series;
+        let (l1, l2, rho, g) = (p.arm.l1, p.arm.l2, p.arm.rho2, p.arm.gravity);
+        let h = s.t[1] - s.t[0];
+        let correction =
+            max_diff(&s.tau1_flex, &s.tau1_rigid).max(max_diff(&s.tau2_flex, &s.tau2_rigid));
+        let panels = 400;
+        for i in [300, 700, 1100, 1500, 1900] {
+            let (mut i0, mut i0t, mut i0tt, mut ixtt, mut i2, mut i2t) =
+                (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            for k in 0..=panels {
+                let x = l2 * k as f64 / panels as f64;
+                let wgt = l2 / panels as f64 / 3.0
+                    * if k == 0 || k == panels {
+                        1.0
+                    } else if k % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    };
+                let (wm, w0, wp) = (
+                    sol.deflection_at(i - 1, x),
+                    sol.deflection_at(i, x),
+                    sol.deflection_at(i + 1, x),
+                );
+                let wt = (wp - wm) / (2.0 * h);
+                let wtt = (wp - 2.0 * w0 + wm) / (h * h);
+                i0 += wgt * rho * w0;
+                i0t += wgt * rho * wt;
+                i0tt += wgt * rho * wtt;
+                ixtt += wgt * rho * x * wtt;
+                i2 += wgt * rho * w0 * w0;
+                i2t += wgt * rho * w0 * wt;
+            }
+            let d = s.theta2[i] - s.theta1[i];
+            let (d1, dd1, d2, dd2) = (s.dtheta1[i], s.ddtheta1[i], s.dtheta2[i], s.ddtheta2[i]);
+            let de1 =
+                l1 * ((i0tt - i0 * d2 * d2) * d.cos() - (i0 * dd2 + 2.0 * i0t * d2) * d.sin());
+            let de2 =
+                i2 * dd2 + 2.0 * i2t * d2 + ixtt + l1 * i0 * (d1 * d1 * d.cos() - dd1 * d.sin())
+                    - g * i0 * s.theta2[i].sin();
+            let e2 = (s.tau2_flex[i] - s.tau2_rigid[i] - de2).abs();
+            let e1 = (s.tau1_flex[i] - s.tau1_rigid[i] - de1 - de2).abs();
+            assert!(
+                e2 < 1e-4 * correction && e1 < 1e-4 * correction,
+                "{id} t={}: tau2 off by {e2}, tau1 by {e1} (correction {correction})",
+                s.t[i]
+            );
+        }
+    }
+}
