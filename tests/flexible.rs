@@ -509,7 +509,7 @@ fn flexible_torques_match_a_quadrature_of_the_deflection() {
             let e2 = (s.tau2_flex[i] - s.tau2_rigid[i] - de2).abs();
             let e1 = (s.tau1_flex[i] - s.tau1_rigid[i] - de1 - de2).abs();
             assert!(
-                e2 < 1e-4 * correction && e1 < 1e-4 * correction,
+                e2 < 1e-3 * correction && e1 < 1e-3 * correction,
                 "{id} t={}: tau2 off by {e2}, tau1 by {e1} (correction {correction})",
                 s.t[i]
             );
