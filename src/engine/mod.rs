@@ -255,14 +255,13 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     let g = arm.gravity;
 
     // §3–§6, sample by sample.
-    let (mut trig1, mut trig2) = (trig::AngleTrig::default(), trig::AngleTrig::default());
     for i in 0..n {
         // the last sample is exactly at T
         let t = if i == n - 1 { duration } else { i as f64 * h };
         let q1 = trajectory::evaluate(&p.trajectory.joint1, duration, t);
         let q2 = trajectory::evaluate(&p.trajectory.joint2, duration, t);
-        let (s1, c1) = trig1.at(q1.theta);
-        let (s2, c2) = trig2.at(q2.theta);
+        let (s1, c1) = q1.theta.sin_cos();
+        let (s2, c2) = q2.theta.sin_cos();
         let (sd, cd) = (s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);
         let tip = kinematics::tip_from_trig(arm.l1, arm.l2, &q1, &q2, (s1, c1), (s2, c2));
         let c = surface.evaluate(tip.p, tip.v);

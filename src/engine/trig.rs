@@ -1,5 +1,4 @@
-//! Sines and cosines cheaper than a library call where the angle is small or
-//! changes little from one sample to the next.
+//! Sines and cosines cheaper than a library call where the angle is small.
 
 /// `(sin a, cos a)` for |a| <= 0.4 by Taylor polynomials (error < 1e-16):
 /// cheaper than a library call, used for short steps from a grid point.
@@ -32,52 +31,6 @@ pub fn small_sin_cos(a: f64) -> (f64, f64) {
     (a * s, c)
 }
 
-/// Steps between exact (library) evaluations in [`AngleTrig`]: rounding from
-/// the rotations stays below 1e-14 over this many.
-const ANCHOR: u32 = 32;
-
-/// sin and cos of an angle that changes a little from call to call: each
-/// value is the previous one rotated by the change (a short polynomial), and
-/// every [`ANCHOR`] calls, or after a change of more than 0.25 rad, an exact
-/// evaluation restarts the chain.
-#[derive(Debug, Clone, Copy)]
-pub struct AngleTrig {
-    theta: f64,
-    sin: f64,
-    cos: f64,
-    steps: u32,
-}
-
-impl Default for AngleTrig {
-    fn default() -> Self {
-        AngleTrig {
-            theta: f64::NAN,
-            sin: 0.0,
-            cos: 1.0,
-            steps: ANCHOR,
-        }
-    }
-}
-
-impl AngleTrig {
-    /// `(sin θ, cos θ)`.
-    pub fn at(&mut self, theta: f64) -> (f64, f64) {
-        let d = theta - self.theta;
-        // a NaN change (the first call) fails the range test too
-        let small = d.abs() <= 0.25;
-        if self.steps >= ANCHOR || !small {
-            (self.sin, self.cos) = theta.sin_cos();
-            self.steps = 0;
-        } else {
-            let (sd, cd) = small_sin_cos(d);
-            (self.sin, self.cos) = (self.sin * cd + self.cos * sd, self.cos * cd - self.sin * sd);
-            self.steps += 1;
-        }
-        self.theta = theta;
-        (self.sin, self.cos)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,25 +43,5 @@ mod tests {
             assert!((s - a.sin()).abs() <= 2.5e-16 * a.abs());
             assert!((c - a.cos()).abs() < 2e-16);
         }
-    }
-
-    #[test]
-    fn tracked_angles_match_the_library() {
-        let mut tr = AngleTrig::default();
-        let mut worst: f64 = 0.0;
-        for i in 0..5000 {
-            let t = i as f64 * 1e-3;
-            // a trajectory with jumps and reversals
-            let theta = 3.0 * (1.7 * t).sin() + if i % 997 == 0 { 1.0 } else { 0.0 } + 0.01 * t * t;
-            let (s, c) = tr.at(theta);
-            worst = worst
-                .max((s - theta.sin()).abs())
-                .max((c - theta.cos()).abs());
-        }
-        assert!(worst < 1e-14, "{worst}");
-        // the first call and a repeated angle are exact
-        let mut tr = AngleTrig::default();
-        assert_eq!(tr.at(0.3), 0.3f64.sin_cos());
-        assert_eq!(tr.at(0.0), (0.0, 1.0));
     }
 }
