@@ -48,6 +48,8 @@ pub fn validity_line(p: &Params, s: &Summary) -> String {
 
 /// A number to three significant digits, without exponent for everyday sizes.
 pub fn sig3(x: f64) -> String {
+    // -0.0 (e.g. a force component times cos 90°) reads as 0
+    let x = if x == 0.0 { 0.0 } else { x };
     let a = x.abs();
     if a != 0.0 && !(1e-3..1e6).contains(&a) {
         format!("{x:.2e}")
@@ -172,4 +174,19 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
         "iteration_changes": s.iteration_changes,
         "passes_diverged": s.passes_diverged,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig3;
+
+    #[test]
+    fn three_significant_digits() {
+        assert_eq!(sig3(-0.0), "0.000");
+        assert_eq!(sig3(7.4861), "7.49");
+        assert_eq!(sig3(600.52), "601");
+        assert_eq!(sig3(0.0362), "0.036");
+        assert_eq!(sig3(2.5e-5), "2.50e-5");
+        assert_eq!(sig3(-12.34), "-12.3");
+    }
 }
