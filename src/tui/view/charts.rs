@@ -428,6 +428,21 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .legend_position(legend_fits.then_some(corner))
         .hidden_legend_constraints((Constraint::Percentage(100), Constraint::Percentage(100)));
     chart.render(rect, buf);
+    // the separation intervals again on the time axis itself, where no curve
+    // can cover them (in the force chart the zero force lies on the band)
+    let axis_y = plot.y + plot.height;
+    if axis_y < rect.bottom() && !gaps.is_empty() {
+        for col in 0..plot.width {
+            let t = (f64::from(col) + 0.5) / f64::from(plot.width) * duration;
+            if gaps.iter().any(|(a, b)| t >= *a && t <= *b) {
+                if let Some(cell) = buf.cell_mut((plot.x + col, axis_y)) {
+                    if cell.symbol() == "─" {
+                        cell.set_symbol("━").set_style(theme.band());
+                    }
+                }
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -28,7 +28,7 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
         theme.dim(),
     ));
     out.push(Line::styled(
-        "Charts: the ▄ band on the time axis marks where the tip is off the surface;",
+        "Charts: a ▄ band and a heavy ━ axis mark where the tip is off the surface;",
         theme.dim(),
     ));
     out.push(Line::styled(
