@@ -139,6 +139,11 @@ fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
             "the workbench needs a terminal on stdin and stdout; for scripts use `flexarm run PRESET`",
         ));
     }
+    let (samples, modes) = (p.trajectory.samples, p.flex.modes * p.flex.iterations);
+    if samples * (1 + modes) > 4_000_000 {
+        // the first run is solved before the screen opens
+        eprintln!("flexarm: computing the first run ({samples} samples, {modes} mode passes)…");
+    }
     let app = crate::tui::app::App::new(p, origin);
     if let Some(message) = app.start_error() {
         return Err(bad(message));

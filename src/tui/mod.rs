@@ -69,8 +69,12 @@ pub fn restore() {
 fn install_panic_hook() {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        restore();
-        previous(info);
+        // only the main thread owns the terminal: a panic in the solver
+        // thread is reported on the status line by the event loop
+        if std::thread::current().name() == Some("main") {
+            restore();
+            previous(info);
+        }
     }));
 }
 
@@ -80,38 +84,40 @@ struct Job {
 }
 
 /// A thread that solves the jobs it is sent, reusing its buffers.
-fn spawn_worker() -> (mpsc::Sender<Job>, mpsc::Receiver<app::Solved>) {
+fn spawn_worker() -> io::Result<(mpsc::Sender<Job>, mpsc::Receiver<app::Solved>)> {
     let (job_tx, job_rx) = mpsc::channel::<Job>();
     let (done_tx, done_rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        let mut ws = Workspace::default();
-        while let Ok(mut job) = job_rx.recv() {
-            // only the newest job matters
-            while let Ok(newer) = job_rx.try_recv() {
-                job = newer;
+    std::thread::Builder::new()
+        .name("solver".to_string())
+        .spawn(move || {
+            let mut ws = Workspace::default();
+            while let Ok(mut job) = job_rx.recv() {
+                // only the newest job matters
+                while let Ok(newer) = job_rx.try_recv() {
+                    job = newer;
+                }
+                let start = Instant::now();
+                let mut solution = Solution::default();
+                engine::solve_with(&job.params, &mut ws, &mut solution);
+                let done = app::Solved {
+                    generation: job.generation,
+                    params: job.params,
+                    solution,
+                    elapsed: start.elapsed(),
+                };
+                if done_tx.send(done).is_err() {
+                    break;
+                }
             }
-            let start = Instant::now();
-            let mut solution = Solution::default();
-            engine::solve_with(&job.params, &mut ws, &mut solution);
-            let done = app::Solved {
-                generation: job.generation,
-                params: job.params,
-                solution,
-                elapsed: start.elapsed(),
-            };
-            if done_tx.send(done).is_err() {
-                break;
-            }
-        }
-    });
-    (job_tx, done_rx)
+        })?;
+    Ok((job_tx, done_rx))
 }
 
 fn event_loop(
     terminal: &mut Terminal<CrosstermBackend<Stdout>>,
     app: &mut App,
 ) -> anyhow::Result<()> {
-    let (jobs, done) = spawn_worker();
+    let (jobs, done) = spawn_worker()?;
     let mut in_flight: Option<u64> = None;
     let mut mouse_on = true;
     let size = terminal.size()?;
@@ -137,11 +143,15 @@ fn event_loop(
             return Ok(());
         }
         if app.pending && in_flight.is_none() {
-            jobs.send(Job {
+            let job = Job {
                 generation: app.generation,
                 params: app.params.clone(),
-            })?;
-            in_flight = Some(app.generation);
+            };
+            if jobs.send(job).is_ok() {
+                in_flight = Some(app.generation);
+            } else {
+                solver_lost(app);
+            }
         }
         let timeout = if app.playing || in_flight.is_some() {
             FRAME
@@ -159,14 +169,35 @@ fn event_loop(
                 }
             }
         }
-        while let Ok(s) = done.try_recv() {
-            in_flight = None;
-            app::update(app, Msg::Solved(Box::new(s)));
+        loop {
+            match done.try_recv() {
+                Ok(s) => {
+                    in_flight = None;
+                    app::update(app, Msg::Solved(Box::new(s)));
+                }
+                Err(mpsc::TryRecvError::Empty) => break,
+                Err(mpsc::TryRecvError::Disconnected) => {
+                    if in_flight.take().is_some() {
+                        solver_lost(app);
+                    }
+                    break;
+                }
+            }
         }
         let now = Instant::now();
         app::update(app, Msg::Tick(now - last));
         last = now;
     }
+}
+
+/// The solver thread is gone (it panicked): say so, and solve inline from
+/// now on.
+fn solver_lost(app: &mut App) {
+    app.background = false;
+    app.notice = Some(app::Notice::Error(
+        "the background solver stopped unexpectedly; solving inline from now on".to_string(),
+    ));
+    app.solve_now();
 }
 
 fn to_msg(ev: Event, app: &App) -> Option<Msg> {
