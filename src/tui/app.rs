@@ -1134,25 +1134,32 @@ fn check_target(path: &Path) -> Result<(), String> {
     }
 }
 
+/// A picker entry for a preset text, or for why there is none.
+fn picker_entry(label: String, source: Source, text: Result<&str, String>) -> PickerEntry {
+    let parsed = text.and_then(|t| Params::from_toml_str(t).map_err(|e| e.to_string()));
+    let (name, description, problem) = match parsed {
+        Ok(p) => (p.name, p.description, None),
+        Err(problem) => (String::new(), String::new(), Some(problem)),
+    };
+    PickerEntry {
+        label,
+        name,
+        description,
+        source,
+        problem,
+    }
+}
+
+/// Preset files larger than this are listed as too large, not read.
+const PRESET_FILE_LIMIT: u64 = 1 << 20;
+
 /// The picker's list: the embedded presets, then the `*.toml` files in
 /// `cwd/presets` and `cwd` (files whose text is exactly an embedded preset's
 /// are left out: they are that preset).
 pub fn gather_presets(cwd: &Path) -> Vec<PickerEntry> {
     let mut out: Vec<PickerEntry> = presets::EMBEDDED
         .iter()
-        .map(|e| {
-            let (name, description, problem) = match Params::from_toml_str(e.toml) {
-                Ok(p) => (p.name, p.description, None),
-                Err(err) => (String::new(), String::new(), Some(err.to_string())),
-            };
-            PickerEntry {
-                label: e.id.to_string(),
-                name,
-                description,
-                source: Source::Embedded(e.id),
-                problem,
-            }
-        })
+        .map(|e| picker_entry(e.id.to_string(), Source::Embedded(e.id), Ok(e.toml)))
         .collect();
     for dir in [cwd.join("presets"), cwd.to_path_buf()] {
         let Ok(read) = std::fs::read_dir(&dir) else {
@@ -1160,8 +1167,9 @@ pub fn gather_presets(cwd: &Path) -> Vec<PickerEntry> {
         };
         let mut files: Vec<PathBuf> = read
             .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "toml"))
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
             .filter(|p| p.file_name().is_some_and(|n| n != "Cargo.toml"))
+            .filter(|p| !p.is_dir())
             .collect();
         files.sort();
         for path in files {
@@ -1170,33 +1178,23 @@ pub fn gather_presets(cwd: &Path) -> Vec<PickerEntry> {
                 .unwrap_or(&path)
                 .display()
                 .to_string();
-            let text = match std::fs::read_to_string(&path) {
-                Ok(t) => t,
-                Err(e) => {
-                    out.push(PickerEntry {
-                        label,
-                        name: String::new(),
-                        description: String::new(),
-                        source: Source::File(path),
-                        problem: Some(format!("cannot read: {e}")),
-                    });
+            let text = match std::fs::metadata(&path) {
+                Ok(m) if m.len() > PRESET_FILE_LIMIT => {
+                    Err(format!("too large ({} bytes) for a preset", m.len()))
+                }
+                Ok(_) => std::fs::read_to_string(&path).map_err(|e| format!("cannot read: {e}")),
+                Err(e) => Err(format!("cannot read: {e}")),
+            };
+            if let Ok(t) = &text {
+                if presets::EMBEDDED.iter().any(|e| e.toml == t) {
                     continue;
                 }
-            };
-            if presets::EMBEDDED.iter().any(|e| e.toml == text) {
-                continue;
             }
-            let (name, description, problem) = match Params::from_toml_str(&text) {
-                Ok(p) => (p.name, p.description, None),
-                Err(err) => (String::new(), String::new(), Some(err.to_string())),
-            };
-            out.push(PickerEntry {
+            out.push(picker_entry(
                 label,
-                name,
-                description,
-                source: Source::File(path),
-                problem,
-            });
+                Source::File(path),
+                text.as_deref().map_err(Clone::clone),
+            ));
         }
     }
     out
