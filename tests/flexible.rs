@@ -516,3 +516,36 @@ fn flexible_torques_match_a_quadrature_of_the_deflection() {
         }
     }
 }
+
+/// Following the maximum from sample to sample (the grid scan skipped while
+/// a bound proves it would pick the same hump) finds what a full scan at
+/// every sample finds, to the refinement's own accuracy (1e-10: both end in
+/// a Taylor step from different starting points).
+#[test]
+fn following_the_maximum_equals_a_full_scan_at_every_sample() {
+    use flexarm::engine::deflection::{Grid, Tracker};
+    for (id, extra) in [
+        ("fig4d", vec![]),
+        ("fig3b", vec!["flex.modes=16"]),
+        ("fig5d", vec!["flex.initial=rest", "flex.modes=6"]),
+        (
+            "gentle-contact",
+            vec!["flex.method=assumed-modes", "flex.modes=32"],
+        ),
+    ] {
+        let sol = solve(&preset(id, &extra));
+        let beam = sol.beam.as_ref().expect("flexible");
+        let mut grid = Grid::default();
+        grid.prepare(beam);
+        let k = beam.basis_len();
+        for i in 0..sol.series.len() {
+            let c = &sol.coeffs[i * k..(i + 1) * k];
+            let (_, full, _) = grid.mid_and_max(beam, c, &mut Tracker::default());
+            let got = sol.series.w_max[i];
+            assert!(
+                (got - full).abs() <= 1e-10 * full.abs().max(1e-15),
+                "{id} sample {i}: followed {got} vs scanned {full}"
+            );
+        }
+    }
+}

@@ -133,6 +133,11 @@ impl BeamModel {
         }
     }
 
+    /// The amplitude of every mode shape, `sqrt(2/(ρL))`: max |φ_n|.
+    pub fn mode_amplitude(&self) -> f64 {
+        self.norm
+    }
+
     /// Mode shape φ_n(x), n from 1, mass-normalised: `sqrt(2/(ρL)) sin(nπx/L)`.
     pub fn phi(&self, n: usize, x: f64) -> f64 {
         (2.0 / (self.rho * self.len)).sqrt() * (n as f64 * PI * x / self.len).sin()

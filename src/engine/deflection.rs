@@ -10,6 +10,36 @@
 use super::beam::BeamModel;
 use super::trig::small_sin_cos;
 
+/// What one grid scan found.
+struct Scan {
+    best: (usize, f64),
+    second: (usize, f64),
+    rival: f64,
+}
+
+/// What the last grid scan found, carried from sample to sample so that
+/// most samples need no scan (see [`Grid::mid_and_max`]).
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    hint: Option<f64>,
+    valid: bool,
+    grid_best: f64,
+    rival: f64,
+    coeffs: [f64; super::beam::MAX_BASIS],
+}
+
+impl Default for Tracker {
+    fn default() -> Self {
+        Tracker {
+            hint: None,
+            valid: false,
+            grid_best: 0.0,
+            rival: 0.0,
+            coeffs: [0.0; super::beam::MAX_BASIS],
+        }
+    }
+}
+
 /// Basis values (and their first two x-derivatives) on the search grid,
 /// prepared once per solve.
 #[derive(Debug, Default, Clone)]
@@ -27,6 +57,8 @@ pub struct Grid {
     unit: Vec<f64>,
     /// sin and cos of πx_j/L at each grid point.
     trig: Vec<(f64, f64)>,
+    /// An upper bound of max |b_k(x)| for each basis shape.
+    bound: Vec<f64>,
     k: usize,
 }
 
@@ -70,6 +102,17 @@ impl Grid {
             let w = self.basis(beam, b, beam.len / 2.0).0;
             self.mid.push(w);
         }
+        // max |b_k|: exact for the modes; for the two boundary polynomials the
+        // largest of 201 samples with a margin far above what a maximum
+        // between samples can add (a bound, not an estimate)
+        self.bound.clear();
+        self.bound.resize(beam.modes, beam.mode_amplitude());
+        for b in beam.modes..k {
+            let top = (0..=200)
+                .map(|i| self.basis(beam, b, beam.len * f64::from(i) / 200.0).0.abs())
+                .fold(0.0, f64::max);
+            self.bound.push(1.01 * top);
+        }
         self.columns.clear();
         for b in 0..k {
             for j in 0..m {
@@ -86,11 +129,65 @@ impl Grid {
 
     /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
     /// signed value of largest magnitude over 0 <= x <= L.
-    /// `hint` is where the maximum was at the previous sample: Newton starts
-    /// there when it lies in the cells of the best grid point, which makes
-    /// one evaluation enough almost always.
-    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64], hint: Option<f64>) -> (f64, f64, f64) {
+    /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
+    /// signed value of largest magnitude over 0 <= x <= L. The grid scan is
+    /// skipped while the tracker proves it would choose the same hump again.
+    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
+        if let Some((w, x)) = self.follow(beam, c, tr) {
+            tr.hint = Some(x);
+            return (mid, w, x);
+        }
+        let sc = self.scan(c);
+        if sc.best.1 == 0.0 {
+            tr.valid = false;
+            return (mid, 0.0, 0.0);
+        }
+        let (mut w, mut x) = self.refine(beam, c, sc.best.0, tr.hint);
+        if sc.second.1 > 0.9 * sc.best.1 {
+            let (w2, x2) = self.refine(beam, c, sc.second.0, tr.hint);
+            if w2.abs() > w.abs() {
+                (w, x) = (w2, x2);
+            }
+            tr.valid = false;
+        } else {
+            tr.valid = true;
+            tr.grid_best = sc.best.1;
+            tr.rival = sc.rival;
+            tr.coeffs[..c.len()].copy_from_slice(c);
+        }
+        tr.hint = Some(x);
+        (mid, w, x)
+    }
+
+    /// The maximum found from the previous one, when a bound on how much W
+    /// can have changed since the last scan shows that the scan would pick
+    /// the same hump: every grid value outside the hump can have grown, and
+    /// the hump's own shrunk, by at most Σ|Δc_k|·max|b_k|. Newton from the
+    /// previous maximum must also settle inside the cells around it.
+    fn follow(&self, beam: &BeamModel, c: &[f64], tr: &Tracker) -> Option<(f64, f64)> {
+        let hint = tr.hint.filter(|_| tr.valid)?;
+        let change: f64 = c
+            .iter()
+            .zip(&tr.coeffs)
+            .zip(&self.bound)
+            .map(|((a, b), n)| (a - b).abs() * n)
+            .sum();
+        if tr.rival + change >= 0.9 * (tr.grid_best - change) {
+            return None;
+        }
+        let m = self.xs.len();
+        let step = beam.len / (m - 1) as f64;
+        let j = ((hint / step).round() as usize).clamp(1, m - 2);
+        // a peak that left the cells around the grid point, or Newton that
+        // did not settle: scan after all
+        let (w, x, converged) = self.newton(beam, c, j, Some(hint));
+        converged.then_some((w, x))
+    }
+
+    /// |W| on the grid: the best and second-best interior local maxima, and
+    /// the largest value outside the best one's hump.
+    fn scan(&self, c: &[f64]) -> Scan {
         let m = self.xs.len();
         // |W| at every grid point, column by column (vectorises)
         let mut w = [0.0f64; MAX_GRID];
@@ -104,7 +201,6 @@ impl Grid {
         for wj in w.iter_mut() {
             *wj = wj.abs();
         }
-        // best and second-best interior local maxima of |W|
         let (mut best, mut second) = ((0usize, 0.0f64), (0usize, 0.0f64));
         for j in 1..m - 1 {
             let (a, p, n) = (w[j], w[j - 1], w[j + 1]);
@@ -117,17 +213,25 @@ impl Grid {
                 }
             }
         }
-        if best.1 == 0.0 {
-            return (mid, 0.0, 0.0);
+        // the best hump: the grid points falling away from it on both sides;
+        // its rival is the largest value beyond them
+        let (mut lo, mut hi) = (best.0, best.0);
+        while lo > 0 && w[lo - 1] <= w[lo] {
+            lo -= 1;
         }
-        let (mut w, mut x) = self.refine(beam, c, best.0, hint);
-        if second.1 > 0.9 * best.1 {
-            let (w2, x2) = self.refine(beam, c, second.0, hint);
-            if w2.abs() > w.abs() {
-                (w, x) = (w2, x2);
-            }
+        while hi + 1 < m && w[hi + 1] <= w[hi] {
+            hi += 1;
         }
-        (mid, w, x)
+        let rival = w[..lo]
+            .iter()
+            .chain(&w[hi + 1..])
+            .copied()
+            .fold(0.0, f64::max);
+        Scan {
+            best,
+            second,
+            rival,
+        }
     }
 
     fn row_dot(&self, table: &[f64], c: &[f64], j: usize) -> f64 {
@@ -142,6 +246,12 @@ impl Grid {
     /// W_xxxx·step⁴, far below 1e-10 of the peak (tests check 2e-8 against a
     /// dense search).
     fn refine(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64) {
+        let (w, x, _) = self.newton(beam, c, j, hint);
+        (w, x)
+    }
+
+    /// As `refine`, also saying whether Newton converged inside the cells.
+    fn newton(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64, bool) {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
         let w0 = self.row_dot(&self.table, c, j);
         let (mut best_w, mut best_x) = (w0, self.xs[j]);
@@ -152,7 +262,7 @@ impl Grid {
                 let wxx0 = self.row_dot(&self.table_xx, c, j);
                 // |W| has a maximum where W W_xx < 0; elsewhere Newton climbs down
                 if w0 * wxx0 >= 0.0 {
-                    return (best_w, best_x);
+                    return (best_w, best_x, false);
                 }
                 (self.xs[j] - wx0 / wxx0).clamp(lo, hi)
             }
@@ -177,14 +287,15 @@ impl Grid {
             let cubic = wxxx * step * step * step / 6.0;
             let peak = w - 0.5 * wx * step - cubic;
             if cubic.abs() < 1e-10 * w.abs() && step.abs() < 1e-3 * beam.len {
-                if peak.abs() > best_w.abs() && (lo..=hi).contains(&next) {
+                let inside = lo < next && next < hi;
+                if peak.abs() > best_w.abs() && inside {
                     (best_w, best_x) = (peak, next);
                 }
-                break;
+                return (best_w, best_x, inside);
             }
             x = next.clamp(lo, hi);
         }
-        (best_w, best_x)
+        (best_w, best_x, false)
     }
 }
 

@@ -339,11 +339,10 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         }
         ws.grid.prepare(&beam);
         let k = beam.basis_len();
-        let mut hint = None;
+        let mut tracker = deflection::Tracker::default();
         for i in 0..n {
             let c = &sol.coeffs[i * k..(i + 1) * k];
-            let (w_mid, w_max, x_max) = ws.grid.mid_and_max(&beam, c, hint);
-            hint = Some(x_max);
+            let (w_mid, w_max, x_max) = ws.grid.mid_and_max(&beam, c, &mut tracker);
             s.w_mid[i] = w_mid;
             s.w_max[i] = w_max;
             s.w_max_x[i] = x_max;
