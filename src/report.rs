@@ -1,7 +1,7 @@
 //! Human and JSON summaries of a run, shared by the CLI and the workbench.
 
 use crate::engine::{Solution, Summary, VALIDITY_LIMIT};
-use crate::params::{method_word, Params, Value, FIELDS};
+use crate::params::{method_word, Method, Params, Value, FIELDS};
 
 /// Why a run that came out non-finite is refused, naming the extreme values
 /// (magnitudes above 1e12 or below 1e-12) most likely to blame.
@@ -146,7 +146,21 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
     out.push_str("Flexible link\n");
     out.push_str(&format!("  {}\n", validity_line(p, s)));
     out.push_str(&format!("  Asada passes: {}\n", passes_text(p, s)));
+    if let Some(c) = caution(p) {
+        out.push_str(&format!("  caution: {c}\n"));
+    }
     out
+}
+
+/// A warning about settings where the chosen method is known to be
+/// unreliable, if any.
+pub fn caution(p: &Params) -> Option<String> {
+    (p.flex.enabled && p.flex.method == Method::Shifting && p.flex.damping_ratio > 3.0).then(|| {
+        format!(
+            "zeta = {} is above 3: the shifting method follows the modes above N only quasi-statically, which fails with damping this heavy; compare flex.method=assumed-modes",
+            p.flex.damping_ratio
+        )
+    })
 }
 
 /// The summary as one JSON object (keys as documented in the README).
@@ -179,6 +193,16 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
 #[cfg(test)]
 mod tests {
     use super::sig3;
+
+    #[test]
+    fn heavy_damping_with_shifting_is_flagged() {
+        let mut p = crate::params::Params::default();
+        assert!(super::caution(&p).is_none());
+        p.flex.damping_ratio = 10.0;
+        assert!(super::caution(&p).is_some_and(|c| c.contains("assumed-modes")));
+        p.flex.method = crate::params::Method::AssumedModes;
+        assert!(super::caution(&p).is_none());
+    }
 
     #[test]
     fn three_significant_digits() {

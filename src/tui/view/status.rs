@@ -32,7 +32,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let p = &app.solved_params;
     let sm = &app.solution.summary;
     let mut verdict = validity_line(p, sm);
-    let valid = !p.flex.enabled || sm.flex_valid;
+    let heavy_damping = crate::report::caution(p).is_some();
+    let valid = (!p.flex.enabled || sm.flex_valid) && !heavy_damping;
     let solve = if app.pending {
         "computing…".to_string()
     } else {
@@ -50,7 +51,13 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     );
     let label = app.preset_label();
     let name = &app.params.name;
-    let fixed = label.chars().count() + 2 + solve.len() + t.chars().count() + 9;
+    let suffix = if heavy_damping {
+        " · shifting unreliable at zeta > 3"
+    } else {
+        ""
+    };
+    let fixed =
+        label.chars().count() + 2 + solve.len() + t.chars().count() + 9 + suffix.chars().count();
     if fixed + verdict.chars().count() > w {
         if let Some(k) = verdict.find(" (limit") {
             verdict.truncate(k);
@@ -62,6 +69,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             .replace("flexible model valid", "valid")
             .replace("flexible link off: rigid model only", "rigid only");
     }
+    verdict.push_str(suffix);
     let show_name = fixed + verdict.chars().count() + name.chars().count() + 3 <= w;
     let mut spans = vec![Span::styled(format!(" {label}"), theme.title(true))];
     spans.push(if app.modified() {
