@@ -123,6 +123,16 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
         shown.contains("not finite") && shown.contains("arm.ei2 = 1e-100"),
         "{shown}"
     );
+    // a workbench that would open on such a run refuses to start, saying why
+    let mut bad = presets::load_embedded("fig4a").unwrap();
+    bad.arm.ei2 = 1e-100;
+    let refused = App::new(bad, flexarm::presets::Origin::Embedded("fig4a".into()));
+    let why = refused.start_error().expect("refused");
+    assert!(
+        why.contains("not finite") && why.contains("arm.ei2 = 1e-100"),
+        "{why}"
+    );
+    assert!(app.start_error().is_none());
     // the workbench goes on working
     press(&mut app, "l");
     assert!((app.params.arm.ei2 - (1.831 + 0.1)).abs() < 1e-12);

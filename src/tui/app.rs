@@ -455,10 +455,13 @@ impl App {
     /// Why the workbench cannot open on its parameters (their run is not
     /// finite), if so.
     pub fn start_error(&self) -> Option<String> {
-        match (&self.notice, self.solution.series.is_empty()) {
-            (Some(Notice::Error(e)), true) => Some(e.replace("; the edit was undone", "")),
-            _ => None,
+        if !self.solution.series.is_empty() {
+            return None;
         }
+        // the refused run is still in the spare buffer
+        self.spare
+            .first_non_finite()
+            .map(|(column, t)| report::non_finite_message(&self.params, column, t))
     }
 
     /// A workbench on an embedded preset.
