@@ -166,52 +166,62 @@ impl BeamModel {
         (d[0], d[1], d[2])
     }
 
-    /// `[W, W_x, W_xx, W_xxx]` at `x`, given `(sin, cos)` of `πx/L`.
+    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x`, given `(sin, cos)` of `πx/L`.
     /// No division or library call: this runs once or twice per sample.
-    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> [f64; 4] {
+    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> [f64; 5] {
         let k1 = self.k1;
+        let two_c1 = 2.0 * c1;
         // sin(nθ), cos(nθ) by the Chebyshev recurrence
         let (mut sp, mut cp) = (0.0, 1.0);
         let (mut sn, mut cn) = (s1, c1);
-        let (mut w, mut wx, mut wxx, mut wxxx) = (0.0, 0.0, 0.0, 0.0);
+        let (mut w, mut wx, mut wxx, mut wxxx, mut w4) = (0.0, 0.0, 0.0, 0.0, 0.0);
         let mut k = k1;
-        for &ci in c.iter().take(self.modes) {
-            let (ck, ckk) = (ci * k, ci * k * k);
+        let modes = self.modes.min(c.len());
+        for &ci in &c[..modes] {
+            let ck = ci * k;
+            let ckk = ck * k;
+            let ck3 = ckk * k;
             w += ci * sn;
             wx += ck * cn;
             wxx -= ckk * sn;
-            wxxx -= ckk * k * cn;
-            let (sn2, cn2) = (2.0 * c1 * sn - sp, 2.0 * c1 * cn - cp);
+            wxxx -= ck3 * cn;
+            w4 += ck3 * k * sn;
+            let (sn2, cn2) = (two_c1 * sn - sp, two_c1 * cn - cp);
             sp = sn;
             cp = cn;
             sn = sn2;
             cn = cn2;
             k += k1;
         }
-        w *= self.norm;
-        wx *= self.norm;
-        wxx *= self.norm;
-        wxxx *= self.norm;
+        let nm = self.norm;
+        let mut d = [w * nm, wx * nm, wxx * nm, wxxx * nm, w4 * nm];
         if self.method == Method::Shifting && c.len() >= self.modes + 2 {
             let (ta, mb) = (c[self.modes], c[self.modes + 1]);
             // u = x/L: a = L(u − 2u³ + u⁴), B = L²(−u/3 + u²/2 − u³/6)
-            let (u, l) = (x * self.inv_len, self.len);
+            let (u, l, il) = (x * self.inv_len, self.len, self.inv_len);
             let (u2, u3) = (u * u, u * u * u);
-            let a = l * (u - 2.0 * u3 + u3 * u);
-            let ax = 1.0 - 6.0 * u2 + 4.0 * u3;
-            let axx = (-12.0 * u + 12.0 * u2) * self.inv_len;
             let e = self.inv_ei;
-            let b = -e * l * l * (-u / 3.0 + 0.5 * u2 - u3 / 6.0);
-            let bx = -e * l * (-1.0 / 3.0 + u - 0.5 * u2);
-            let bxx = -e * (1.0 - u);
-            let axxx = (-12.0 + 24.0 * u) * self.inv_len * self.inv_len;
-            let bxxx = e * self.inv_len;
-            w += ta * a + mb * b;
-            wx += ta * ax + mb * bx;
-            wxx += ta * axx + mb * bxx;
-            wxxx += ta * axxx + mb * bxxx;
+            const THIRD: f64 = 1.0 / 3.0;
+            const SIXTH: f64 = 1.0 / 6.0;
+            let a = [
+                l * (u - 2.0 * u3 + u3 * u),
+                1.0 - 6.0 * u2 + 4.0 * u3,
+                (-12.0 * u + 12.0 * u2) * il,
+                (-12.0 + 24.0 * u) * il * il,
+                24.0 * il * il * il,
+            ];
+            let b = [
+                -e * l * l * (-THIRD * u + 0.5 * u2 - SIXTH * u3),
+                -e * l * (-THIRD + u - 0.5 * u2),
+                -e * (1.0 - u),
+                e * il,
+                0.0,
+            ];
+            for j in 0..5 {
+                d[j] += ta * a[j] + mb * b[j];
+            }
         }
-        [w, wx, wxx, wxxx]
+        d
     }
 }
 

@@ -7,8 +7,25 @@
 //! grid plus Newton finds the same maximum (tests check it against a
 //! brute-force search on 20 001 points) at a tenth of the cost.
 
-use super::beam::BeamModel;
+use super::beam::{BeamModel, MAX_BASIS};
 use super::trig::small_sin_cos;
+use crate::params::Method;
+
+/// A point on the beam, x (m), with the sine and cosine of πx/L.
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    x: f64,
+    trig: (f64, f64),
+}
+
+/// What a Newton search found: the peak value (m), where it is, and whether
+/// it settled inside the cells it searched.
+#[derive(Debug, Clone, Copy)]
+struct Found {
+    w: f64,
+    at: Point,
+    settled: bool,
+}
 
 /// What one grid scan found.
 struct Scan {
@@ -21,11 +38,12 @@ struct Scan {
 /// most samples need no scan (see [`Grid::mid_and_max`]).
 #[derive(Debug, Clone)]
 pub struct Tracker {
-    hint: Option<f64>,
+    /// The last maximum: x (m) and sin, cos of πx/L.
+    hint: Option<Point>,
     valid: bool,
     grid_best: f64,
     rival: f64,
-    coeffs: [f64; super::beam::MAX_BASIS],
+    coeffs: [f64; MAX_BASIS],
 }
 
 impl Default for Tracker {
@@ -35,12 +53,12 @@ impl Default for Tracker {
             valid: false,
             grid_best: 0.0,
             rival: 0.0,
-            coeffs: [0.0; super::beam::MAX_BASIS],
+            coeffs: [0.0; MAX_BASIS],
         }
     }
 }
 
-/// Basis values (and their first two x-derivatives) on the search grid,
+/// Basis values (and their first three x-derivatives) on the search grid,
 /// prepared once per solve.
 #[derive(Debug, Default, Clone)]
 pub struct Grid {
@@ -51,6 +69,8 @@ pub struct Grid {
     table_x: Vec<f64>,
     /// Rows of b_k''(x_j).
     table_xx: Vec<f64>,
+    /// Rows of b_k'''(x_j).
+    table_xxx: Vec<f64>,
     /// Column per basis shape: b_k(x_j) for every grid point j.
     columns: Vec<f64>,
     mid: Vec<f64>,
@@ -60,6 +80,106 @@ pub struct Grid {
     /// An upper bound of max |b_k(x)| for each basis shape.
     bound: Vec<f64>,
     k: usize,
+    /// 1 / grid step, 1/m.
+    inv_step: f64,
+}
+
+/// One sample's deflection made ready for repeated evaluation:
+/// `W(x) = Σ_n A_n sin(nπx/L) + Σ_j P_j (x/L)^j` and its x-derivatives,
+/// with the powers of nπ/L and of 1/L folded into the coefficients.
+#[derive(Debug, Clone)]
+struct Prepared {
+    modes: usize,
+    /// Per mode: A_n·(nπ/L)^p for p = 0..=4, A_n = sqrt(2/(ρL))·c_n.
+    a: [[f64; 5]; MAX_BASIS],
+    /// Coefficients of u = x/L in W, W_x, W_xx, W_xxx (each times the
+    /// matching power of 1/L), and the constant W_xxxx.
+    p: [f64; 4],
+    px: [f64; 4],
+    pxx: [f64; 3],
+    pxxx: [f64; 2],
+    pxxxx: f64,
+}
+
+impl Prepared {
+    fn new() -> Self {
+        Prepared {
+            modes: 0,
+            a: [[0.0; 5]; MAX_BASIS],
+            p: [0.0; 4],
+            px: [0.0; 4],
+            pxx: [0.0; 3],
+            pxxx: [0.0; 2],
+            pxxxx: 0.0,
+        }
+    }
+
+    /// Load basis coefficients `c` of `beam`.
+    fn load(&mut self, beam: &BeamModel, c: &[f64]) {
+        let modes = beam.modes.min(c.len()).min(MAX_BASIS);
+        self.modes = modes;
+        let norm = beam.mode_amplitude();
+        let k1 = std::f64::consts::PI / beam.len;
+        for (n, (row, &cn)) in self.a.iter_mut().zip(c).take(modes).enumerate() {
+            let k = k1 * (n + 1) as f64;
+            let a0 = norm * cn;
+            let a1 = a0 * k;
+            let a2 = a1 * k;
+            let a3 = a2 * k;
+            *row = [a0, a1, a2, a3, a3 * k];
+        }
+        let (l, il) = (beam.len, 1.0 / beam.len);
+        let (ta, mb) = match beam.method {
+            Method::Shifting if c.len() >= beam.modes + 2 => (c[beam.modes], c[beam.modes + 1]),
+            _ => (0.0, 0.0),
+        };
+        // a(x) = L(u − 2u³ + u⁴) per rad of θ2 and
+        // b(x) = −B(x)/ei2 = (L²/ei2)(u/3 − u²/2 + u³/6) per N·m of M_b
+        let e = l * l / beam.ei * mb;
+        let p = [
+            l * ta + e * (1.0 / 3.0),
+            -0.5 * e,
+            -2.0 * l * ta + e * (1.0 / 6.0),
+            l * ta,
+        ];
+        self.p = p;
+        self.px = [p[0] * il, 2.0 * p[1] * il, 3.0 * p[2] * il, 4.0 * p[3] * il];
+        let il2 = il * il;
+        self.pxx = [2.0 * p[1] * il2, 6.0 * p[2] * il2, 12.0 * p[3] * il2];
+        let il3 = il2 * il;
+        self.pxxx = [6.0 * p[2] * il3, 24.0 * p[3] * il3];
+        self.pxxxx = 24.0 * p[3] * il3 * il;
+    }
+
+    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `u = x/L`, given sin and cos of πx/L.
+    #[inline]
+    fn eval(&self, u: f64, (s1, c1): (f64, f64)) -> [f64; 5] {
+        let two_c1 = 2.0 * c1;
+        // sin(nθ), cos(nθ) by the Chebyshev recurrence
+        let (mut sp, mut cp) = (0.0, 1.0);
+        let (mut sn, mut cn) = (s1, c1);
+        let (mut w, mut wx, mut wxx, mut wxxx, mut w4) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for a in &self.a[..self.modes] {
+            w += a[0] * sn;
+            wx += a[1] * cn;
+            wxx -= a[2] * sn;
+            wxxx -= a[3] * cn;
+            w4 += a[4] * sn;
+            let (sn2, cn2) = (two_c1 * sn - sp, two_c1 * cn - cp);
+            sp = sn;
+            cp = cn;
+            sn = sn2;
+            cn = cn2;
+        }
+        let (p, px, pxx, pxxx) = (&self.p, &self.px, &self.pxx, &self.pxxx);
+        [
+            w + u * (p[0] + u * (p[1] + u * (p[2] + u * p[3]))),
+            wx + px[0] + u * (px[1] + u * (px[2] + u * px[3])),
+            wxx + pxx[0] + u * (pxx[1] + u * pxx[2]),
+            wxxx + pxxx[0] + u * pxxx[1],
+            w4 + self.pxxxx,
+        ]
+    }
 }
 
 /// Grid points used for `modes` modes: four per half-wave of the highest
@@ -78,13 +198,21 @@ impl Grid {
         let m = grid_points(beam.modes);
         let k = beam.basis_len();
         self.k = k;
-        self.xs.clear();
+        self.inv_step = (m - 1) as f64 / beam.len;
+        for v in [
+            &mut self.xs,
+            &mut self.table,
+            &mut self.table_x,
+            &mut self.table_xx,
+            &mut self.table_xxx,
+            &mut self.mid,
+            &mut self.unit,
+            &mut self.columns,
+            &mut self.bound,
+        ] {
+            v.clear();
+        }
         self.trig.clear();
-        self.table.clear();
-        self.table_x.clear();
-        self.table_xx.clear();
-        self.mid.clear();
-        self.unit.clear();
         self.unit.resize(k, 0.0);
         for j in 0..m {
             let x = beam.len * j as f64 / (m - 1) as f64;
@@ -92,28 +220,30 @@ impl Grid {
             self.trig
                 .push((std::f64::consts::PI * x / beam.len).sin_cos());
             for b in 0..k {
-                let (w, wx, wxx) = self.basis(beam, b, x);
+                let [w, wx, wxx, wxxx, _] = self.basis(beam, b, x);
                 self.table.push(w);
                 self.table_x.push(wx);
                 self.table_xx.push(wxx);
+                self.table_xxx.push(wxxx);
             }
         }
         for b in 0..k {
-            let w = self.basis(beam, b, beam.len / 2.0).0;
+            let w = self.basis(beam, b, beam.len / 2.0)[0];
             self.mid.push(w);
         }
         // max |b_k|: exact for the modes; for the two boundary polynomials the
         // largest of 201 samples with a margin far above what a maximum
         // between samples can add (a bound, not an estimate)
-        self.bound.clear();
         self.bound.resize(beam.modes, beam.mode_amplitude());
-        for b in beam.modes..k {
-            let top = (0..=200)
-                .map(|i| self.basis(beam, b, beam.len * f64::from(i) / 200.0).0.abs())
-                .fold(0.0, f64::max);
-            self.bound.push(1.01 * top);
+        if k > beam.modes {
+            let top = |f: &dyn Fn(f64) -> f64| {
+                (0..=200)
+                    .map(|i| f(beam.len * f64::from(i) / 200.0).abs())
+                    .fold(0.0, f64::max)
+            };
+            self.bound.push(1.01 * top(&|x| beam.shape_a(x)));
+            self.bound.push(1.01 * top(&|x| beam.shape_b(x)));
         }
-        self.columns.clear();
         for b in 0..k {
             for j in 0..m {
                 self.columns.push(self.table[j * k + b]);
@@ -121,43 +251,89 @@ impl Grid {
         }
     }
 
-    fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> (f64, f64, f64) {
+    fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> [f64; 5] {
         self.unit.iter_mut().for_each(|u| *u = 0.0);
         self.unit[b] = 1.0;
-        beam.deflection(&self.unit, x)
+        beam.deflection_with(
+            &self.unit,
+            x,
+            (std::f64::consts::PI * x / beam.len).sin_cos(),
+        )
     }
 
-    /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
-    /// signed value of largest magnitude over 0 <= x <= L.
+    /// w_mid, w_max and where w_max is, for every sample of `coeffs` (a row
+    /// of `basis_len` coefficients per sample), into the three slices. A
+    /// [`Tracker`] follows the maximum from sample to sample.
+    pub fn fill(
+        &self,
+        beam: &BeamModel,
+        coeffs: &[f64],
+        w_mid: &mut [f64],
+        w_max: &mut [f64],
+        w_max_x: &mut [f64],
+    ) {
+        let k = self.k.max(1);
+        let rows = coeffs
+            .chunks_exact(k)
+            .zip(w_mid.iter_mut().zip(w_max.iter_mut().zip(w_max_x)));
+        let mut prep = Prepared::new();
+        let mut tr = Tracker::default();
+        for (c, (mid, (w, x))) in rows {
+            prep.load(beam, c);
+            (*mid, *w, *x) = self.followed(&prep, c, &mut tr);
+        }
+    }
+
     /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
     /// signed value of largest magnitude over 0 <= x <= L. The grid scan is
     /// skipped while the tracker proves it would choose the same hump again.
     pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
+        let mut prep = Prepared::new();
+        prep.load(beam, c);
+        self.followed(&prep, c, tr)
+    }
+
+    fn followed(&self, prep: &Prepared, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
-        if let Some((w, x)) = self.follow(beam, c, tr) {
-            tr.hint = Some(x);
-            return (mid, w, x);
+        if let Some(f) = self.follow(prep, c, tr) {
+            tr.hint = Some(f.at);
+            return (mid, f.w, f.at.x);
         }
+        let (f, sc) = self.scanned(prep, c, tr.hint);
+        match sc {
+            Some(sc) if sc.second.1 <= 0.9 * sc.best.1 => {
+                tr.valid = true;
+                tr.grid_best = sc.best.1;
+                tr.rival = sc.rival;
+                tr.coeffs[..c.len()].copy_from_slice(c);
+            }
+            _ => tr.valid = false,
+        }
+        tr.hint = f.map(|f| f.at);
+        f.map_or((mid, 0.0, 0.0), |f| (mid, f.w, f.at.x))
+    }
+
+    /// The maximum by a grid scan and the refinement of the best hump (and
+    /// of the second best, when within 90 % of it), with what the scan found
+    /// (None when W is zero on the whole grid).
+    fn scanned(
+        &self,
+        prep: &Prepared,
+        c: &[f64],
+        hint: Option<Point>,
+    ) -> (Option<Found>, Option<Scan>) {
         let sc = self.scan(c);
         if sc.best.1 == 0.0 {
-            tr.valid = false;
-            return (mid, 0.0, 0.0);
+            return (None, None);
         }
-        let (mut w, mut x) = self.refine(beam, c, sc.best.0, tr.hint);
+        let mut f = self.newton(prep, c, sc.best.0, hint);
         if sc.second.1 > 0.9 * sc.best.1 {
-            let (w2, x2) = self.refine(beam, c, sc.second.0, tr.hint);
-            if w2.abs() > w.abs() {
-                (w, x) = (w2, x2);
+            let f2 = self.newton(prep, c, sc.second.0, hint);
+            if f2.w.abs() > f.w.abs() {
+                f = f2;
             }
-            tr.valid = false;
-        } else {
-            tr.valid = true;
-            tr.grid_best = sc.best.1;
-            tr.rival = sc.rival;
-            tr.coeffs[..c.len()].copy_from_slice(c);
         }
-        tr.hint = Some(x);
-        (mid, w, x)
+        (Some(f), Some(sc))
     }
 
     /// The maximum found from the previous one, when a bound on how much W
@@ -165,7 +341,7 @@ impl Grid {
     /// the same hump: every grid value outside the hump can have grown, and
     /// the hump's own shrunk, by at most Σ|Δc_k|·max|b_k|. Newton from the
     /// previous maximum must also settle inside the cells around it.
-    fn follow(&self, beam: &BeamModel, c: &[f64], tr: &Tracker) -> Option<(f64, f64)> {
+    fn follow(&self, prep: &Prepared, c: &[f64], tr: &Tracker) -> Option<Found> {
         let hint = tr.hint.filter(|_| tr.valid)?;
         let change: f64 = c
             .iter()
@@ -177,12 +353,12 @@ impl Grid {
             return None;
         }
         let m = self.xs.len();
-        let step = beam.len / (m - 1) as f64;
-        let j = ((hint / step).round() as usize).clamp(1, m - 2);
+        // the nearest grid point (hint >= 0)
+        let j = ((hint.x * self.inv_step + 0.5) as usize).clamp(1, m - 2);
         // a peak that left the cells around the grid point, or Newton that
         // did not settle: scan after all
-        let (w, x, converged) = self.newton(beam, c, j, Some(hint));
-        converged.then_some((w, x))
+        let f = self.newton(prep, c, j, Some(hint));
+        f.settled.then_some(f)
     }
 
     /// |W| on the grid: the best and second-best interior local maxima, and
@@ -238,65 +414,106 @@ impl Grid {
         dot(&table[j * self.k..(j + 1) * self.k], c)
     }
 
-    /// Newton on W_x = 0 inside the cells around grid point j, from the
-    /// previous sample's maximum if it lies there, else from one step on the
-    /// tabulated derivatives; exact evaluations follow until the step is below
-    /// 1e-6 L (usually one). The peak value is the last evaluation's
-    /// third-order Taylor value at the Newton point: its error is of order
-    /// W_xxxx·step⁴, far below 1e-10 of the peak (tests check 2e-8 against a
-    /// dense search).
-    fn refine(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64) {
-        let (w, x, _) = self.newton(beam, c, j, hint);
-        (w, x)
-    }
-
-    /// As `refine`, also saying whether Newton converged inside the cells.
-    fn newton(&self, beam: &BeamModel, c: &[f64], j: usize, hint: Option<f64>) -> (f64, f64, bool) {
+    /// Newton on W_x = 0 inside the cells around grid point j, saying
+    /// whether it settled there. It starts from `hint` (the previous
+    /// sample's maximum) if that lies in those cells, else from one Halley
+    /// step on the tabulated derivatives. Exact evaluations follow until the
+    /// peak's fourth-order Taylor value at the Newton point is certain to
+    /// 1e-11 of the peak (usually after one or two); tests check 2e-8
+    /// against a dense search.
+    fn newton(&self, prep: &Prepared, c: &[f64], j: usize, hint: Option<Point>) -> Found {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
         let w0 = self.row_dot(&self.table, c, j);
-        let (mut best_w, mut best_x) = (w0, self.xs[j]);
-        let mut x = match hint.filter(|h| (lo..=hi).contains(h)) {
+        let grid_point = Point {
+            x: self.xs[j],
+            trig: self.trig[j],
+        };
+        let mut best = Found {
+            w: w0,
+            at: grid_point,
+            settled: false,
+        };
+        let len = self.xs[self.xs.len() - 1];
+        let k1 = std::f64::consts::PI / len;
+        let inv_len = 1.0 / len;
+        // sin/cos of πx/L by angle addition from the grid point
+        let from_grid = |x: f64| Point {
+            x,
+            trig: rotate(grid_point.trig, small_sin_cos(k1 * (x - grid_point.x))),
+        };
+        let mut at = match hint.filter(|h| (lo..=hi).contains(&h.x)) {
             Some(h) => h,
             None => {
                 let wx0 = self.row_dot(&self.table_x, c, j);
                 let wxx0 = self.row_dot(&self.table_xx, c, j);
                 // |W| has a maximum where W W_xx < 0; elsewhere Newton climbs down
                 if w0 * wxx0 >= 0.0 {
-                    return (best_w, best_x, false);
+                    return best;
                 }
-                (self.xs[j] - wx0 / wxx0).clamp(lo, hi)
+                let wxxx0 = self.row_dot(&self.table_xxx, c, j);
+                // Halley: the root of W_x's quadratic Taylor polynomial
+                let newton = wx0 / wxx0;
+                let damped = wxx0 - 0.5 * wxxx0 * newton;
+                let step = if damped * wxx0 > 0.0 {
+                    wx0 / damped
+                } else {
+                    newton
+                };
+                from_grid((grid_point.x - step).clamp(lo, hi))
             }
         };
-        let k1 = std::f64::consts::PI / beam.len;
-        let (sj, cj) = self.trig[j];
         for _ in 0..4 {
-            // sin/cos of πx/L by angle addition from the grid point
-            let (sd, cd) = small_sin_cos(k1 * (x - self.xs[j]));
-            let trig = (sj * cd + cj * sd, cj * cd - sj * sd);
-            let [w, wx, wxx, wxxx] = beam.deflection_with(c, x, trig);
-            if w.abs() > best_w.abs() {
-                (best_w, best_x) = (w, x);
+            let [w, wx, wxx, wxxx, wxxxx] = prep.eval(at.x * inv_len, at.trig);
+            if w.abs() > best.w.abs() {
+                (best.w, best.at) = (w, at);
             }
             if w * wxx >= 0.0 {
                 break;
             }
             let step = wx / wxx;
-            let next = x - step;
-            // Taylor to third order at the Newton point; the fourth-order
-            // term left out is smaller than the cubic one by about k·step
-            let cubic = wxxx * step * step * step / 6.0;
-            let peak = w - 0.5 * wx * step - cubic;
-            if cubic.abs() < 1e-10 * w.abs() && step.abs() < 1e-3 * beam.len {
+            let next = at.x - step;
+            // W at the Newton point by Taylor to fourth order. What is left
+            // out: the fifth-order term, and the Newton point's distance from
+            // the true maximum, (W_xxx / 2W_xx)·step², which costs
+            // W_xxx²·step⁴ / (8|W_xx|) of the peak; both are bounded together
+            // by the left_out test below (multiplied through by |W_xx|).
+            let s2 = step * step;
+            let peak = w - 0.5 * wx * step - wxxx * s2 * step * (1.0 / 6.0)
+                + wxxxx * s2 * s2 * (1.0 / 24.0);
+            let left_out = (wxxxx.abs() * (1.0 / 24.0) * wxx.abs() + wxxx * wxxx * 0.125) * s2 * s2;
+            if left_out < 1e-11 * (w * wxx).abs() && step.abs() < 1e-3 * len {
                 let inside = lo < next && next < hi;
-                if peak.abs() > best_w.abs() && inside {
-                    (best_w, best_x) = (peak, next);
+                if peak.abs() > best.w.abs() && inside {
+                    best.w = peak;
+                    // |π·step/L| < π·1e-3: a short series turns the angle
+                    best.at = Point {
+                        x: next,
+                        trig: rotate(at.trig, tiny_sin_cos(-k1 * step)),
+                    };
                 }
-                return (best_w, best_x, inside);
+                best.settled = inside;
+                return best;
             }
-            x = next.clamp(lo, hi);
+            at = from_grid(next.clamp(lo, hi));
         }
-        (best_w, best_x, false)
+        best
     }
+}
+
+/// `(sin(a + b), cos(a + b))` from `(sin a, cos a)` and `(sin b, cos b)`.
+#[inline]
+fn rotate((sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> (f64, f64) {
+    (sa * cb + ca * sb, ca * cb - sa * sb)
+}
+
+/// `(sin d, cos d)` for |d| <= 0.004 (errors below 1e-20): the series to
+/// d⁵ and d⁶.
+#[inline]
+fn tiny_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let s = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+    let c = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+    (s, c)
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

@@ -43,9 +43,6 @@ pub struct PassInputs<'a> {
 pub struct PassBuffers {
     mb_d: Vec<f64>,
     mb_dd: Vec<f64>,
-    forcing: Vec<f64>,
-    q: Vec<f64>,
-    v: Vec<f64>,
 }
 
 /// The torque corrections of one pass, N·m: `tau1_flex = tau1_rigid + d_tau1`.
@@ -81,11 +78,33 @@ pub fn differentiate(m: &[f64], h: f64, d1: &mut Vec<f64>, d2: &mut Vec<f64>) {
     d2[k] = (2.0 * m[k] - 5.0 * m[k - 1] + 4.0 * m[k - 2] - m[k - 3]) / hh;
 }
 
-// Index loops run over several parallel series at once.
-#[allow(clippy::needless_range_loop)]
+/// The constants of one mode in a pass: its forcing as a combination of the
+/// per-sample inputs, and its weights in the torque integrals.
+#[derive(Debug, Clone, Copy, Default)]
+struct ModeTerms {
+    /// Forcing coefficients of `[load, θ2'', θ2 − θ2(0), θ2', M_b'', M_b']`
+    /// (shifting) or of `[load, θ2'', M_b]` (assumed modes).
+    f: [f64; 6],
+    /// 2ζω, 1/s.
+    damp: f64,
+    /// ω², 1/s².
+    w2: f64,
+    /// ∫ρφ_n.
+    mass: f64,
+    /// ∫ρφ_n x.
+    moment: f64,
+    /// Gram couplings to the boundary shapes a and b.
+    ca: f64,
+    cb: f64,
+}
+
 /// Run one pass with root moment `mb` (N·m per sample). Fills `out` with the
 /// torque corrections and `coeffs` (samples × basis_len, row per sample) with
 /// the deflection's basis coefficients.
+///
+/// One sweep over the samples: at each one every mode's forcing is formed,
+/// its oscillator advanced by the exact recursion, and the torque integrals
+/// summed, so nothing per mode and sample is stored but the coefficients.
 pub fn pass(
     beam: &BeamModel,
     oscillators: &[Oscillator],
@@ -95,15 +114,27 @@ pub fn pass(
     out: &mut Corrections,
     coeffs: &mut Vec<f64>,
 ) {
-    let s = mb.len();
-    let nm = beam.modes;
-    let shifting = beam.method == Method::Shifting;
-    if shifting {
-        differentiate(mb, inp.h, &mut buf.mb_d, &mut buf.mb_dd);
+    match beam.method {
+        Method::Shifting => sweep::<true>(beam, oscillators, inp, mb, buf, out, coeffs),
+        Method::AssumedModes => sweep::<false>(beam, oscillators, inp, mb, buf, out, coeffs),
     }
-    for b in [&mut buf.forcing, &mut buf.q, &mut buf.v] {
-        b.clear();
-        b.resize(nm * s, 0.0);
+}
+
+// Index loops run over several parallel series at once.
+#[allow(clippy::needless_range_loop)]
+fn sweep<const SHIFTING: bool>(
+    beam: &BeamModel,
+    oscillators: &[Oscillator],
+    inp: &PassInputs<'_>,
+    mb: &[f64],
+    buf: &mut PassBuffers,
+    out: &mut Corrections,
+    coeffs: &mut Vec<f64>,
+) {
+    let s = mb.len();
+    let nm = beam.modes.min(oscillators.len()).min(MAX_BASIS - 2);
+    if SHIFTING {
+        differentiate(mb, inp.h, &mut buf.mb_d, &mut buf.mb_dd);
     }
     let (ei, len) = (beam.ei, beam.len);
     // The shifting method's boundary shape a(x) carries θ2 measured from its
@@ -112,48 +143,36 @@ pub fn pass(
     // absolute angle (a rotated start must change nothing).
     let theta2_0 = inp.theta2.first().copied().unwrap_or(0.0);
 
-    // Modal forcing and the exact recursion, one mode at a time.
+    let mut terms = [ModeTerms::default(); MAX_BASIS];
     for n in 0..nm {
         let w = beam.omega[n];
-        let (p, x, h, g, gs) = (beam.p[n], beam.x[n], beam.h[n], beam.g[n], beam.gs[n]);
-        let (ca, cb) = (beam.couple_a[n], beam.couple_b[n]);
-        let f = &mut buf.forcing[n * s..(n + 1) * s];
         let damp = 2.0 * inp.zeta * w;
-        if shifting {
-            for i in 0..s {
-                // N_n minus the damping of the known part of e_n'
-                f[i] = inp.load[i] * p - len * inp.ddtheta2[i] * g + buf.mb_dd[i] * h / ei
-                    - ei * len * gs * (inp.theta2[i] - theta2_0)
-                    - damp * (ca * inp.dtheta2[i] + cb * buf.mb_d[i]);
-            }
+        let (ca, cb) = (beam.couple_a[n], beam.couple_b[n]);
+        let f = if SHIFTING {
+            // N_n minus the damping of the known part of e_n'
+            [
+                beam.p[n],
+                -len * beam.g[n],
+                -ei * len * beam.gs[n],
+                -damp * ca,
+                beam.h[n] / ei,
+                -damp * cb,
+            ]
         } else {
-            let d0 = beam.dphi0[n];
-            for i in 0..s {
-                f[i] = inp.load[i] * p - inp.ddtheta2[i] * x + mb[i] * d0;
-            }
-        }
-        let (q0, v0) = match (beam.method, inp.initial) {
-            (Method::AssumedModes, Initial::Static) => (f[0] / (w * w), 0.0),
-            (Method::AssumedModes, Initial::Rest) => (0.0, 0.0),
-            (Method::Shifting, init) => {
-                let v0 = h * buf.mb_d[0] / ei - ca * inp.dtheta2[0];
-                let q0 = match init {
-                    Initial::Static => (inp.load[0] * p - x * inp.ddtheta2[0]) / (w * w),
-                    Initial::Rest => h * mb[0] / ei,
-                };
-                (q0, v0)
-            }
+            [beam.p[n], -beam.x[n], beam.dphi0[n], 0.0, 0.0, 0.0]
         };
-        oscillators[n].run(
-            q0,
-            v0,
+        terms[n] = ModeTerms {
             f,
-            &mut buf.q[n * s..(n + 1) * s],
-            &mut buf.v[n * s..(n + 1) * s],
-        );
+            damp,
+            w2: w * w,
+            mass: beam.mass[n],
+            moment: beam.moment[n],
+            ca,
+            cb,
+        };
     }
+    let terms = &terms[..nm];
 
-    // Torque corrections sample by sample, from the basis integrals.
     out.d_tau1.clear();
     out.d_tau2.clear();
     out.d_tau1.resize(s, 0.0);
@@ -161,62 +180,131 @@ pub fn pass(
     let k_len = beam.basis_len();
     coeffs.clear();
     coeffs.resize(s * k_len, 0.0);
-    let mut c = [0.0; MAX_BASIS];
-    let mut cd = [0.0; MAX_BASIS];
-    let mut cdd = [0.0; MAX_BASIS];
+    let (load, dd2s, th2, d2s) = (
+        &inp.load[..s],
+        &inp.ddtheta2[..s],
+        &inp.theta2[..s],
+        &inp.dtheta2[..s],
+    );
+    let (d1s, dd1s, sds, cds, s2s) = (
+        &inp.dtheta1[..s],
+        &inp.ddtheta1[..s],
+        &inp.sin_d[..s],
+        &inp.cos_d[..s],
+        &inp.sin2[..s],
+    );
+    let (mb_d, mb_dd) = if SHIFTING {
+        (&buf.mb_d[..s], &buf.mb_dd[..s])
+    } else {
+        (&[][..], &[][..])
+    };
+    let (ma, mbb, xa, xb) = if SHIFTING {
+        (
+            beam.mass[nm],
+            beam.mass[nm + 1],
+            beam.moment[nm],
+            beam.moment[nm + 1],
+        )
+    } else {
+        (0.0, 0.0, 0.0, 0.0)
+    };
     let [gaa, gab, gbb] = beam.gram_ab;
-    for i in 0..s {
-        for n in 0..nm {
-            let (q, v) = (buf.q[n * s + i], buf.v[n * s + i]);
-            let w = beam.omega[n];
-            c[n] = q;
-            cd[n] = v;
-            cdd[n] = buf.forcing[n * s + i] - 2.0 * inp.zeta * w * v - w * w * q;
-        }
+    // each mode's state and forcing at the previous sample
+    let mut q = [0.0; MAX_BASIS];
+    let mut v = [0.0; MAX_BASIS];
+    let mut f_prev = [0.0; MAX_BASIS];
+    for (i, row) in coeffs.chunks_exact_mut(k_len).enumerate().take(s) {
+        let (ta, tad, tadd) = (th2[i] - theta2_0, d2s[i], dd2s[i]);
+        let (m, md, mdd) = if SHIFTING {
+            (mb[i], mb_d[i], mb_dd[i])
+        } else {
+            (mb[i], 0.0, 0.0)
+        };
+        let li = load[i];
         let (mut i0, mut i0t, mut i0tt, mut ixtt) = (0.0, 0.0, 0.0, 0.0);
         let (mut i2, mut i2t) = (0.0, 0.0);
+        // Σ couple·c and Σ couple·c' for the Gram cross terms
+        let (mut sa, mut sb, mut sat, mut sbt) = (0.0, 0.0, 0.0, 0.0);
         for n in 0..nm {
-            i0 += beam.mass[n] * c[n];
-            i0t += beam.mass[n] * cd[n];
-            i0tt += beam.mass[n] * cdd[n];
-            ixtt += beam.moment[n] * cdd[n];
-            i2 += c[n] * c[n];
-            i2t += c[n] * cd[n];
+            let t = &terms[n];
+            let f = if SHIFTING {
+                t.f[0] * li
+                    + t.f[1] * tadd
+                    + t.f[2] * ta
+                    + t.f[3] * tad
+                    + t.f[4] * mdd
+                    + t.f[5] * md
+            } else {
+                t.f[0] * li + t.f[1] * tadd + t.f[2] * m
+            };
+            let (qn, vn) = if i == 0 {
+                initial_state::<SHIFTING>(beam, inp, n, f, mb, mb_d)
+            } else {
+                oscillators[n].step(q[n], v[n], f_prev[n], f)
+            };
+            q[n] = qn;
+            v[n] = vn;
+            f_prev[n] = f;
+            let an = f - t.damp * vn - t.w2 * qn;
+            i0 += t.mass * qn;
+            i0t += t.mass * vn;
+            i0tt += t.mass * an;
+            ixtt += t.moment * an;
+            i2 += qn * qn;
+            i2t += qn * vn;
+            if SHIFTING {
+                sa += t.ca * qn;
+                sb += t.cb * qn;
+                sat += t.ca * vn;
+                sbt += t.cb * vn;
+            }
+            row[n] = qn;
         }
-        if shifting {
-            let (ta, tad, tadd) = (inp.theta2[i] - theta2_0, inp.dtheta2[i], inp.ddtheta2[i]);
-            let (m, md, mdd) = (mb[i], buf.mb_d[i], buf.mb_dd[i]);
-            c[nm] = ta;
-            c[nm + 1] = m;
-            let (ma, mbb) = (beam.mass[nm], beam.mass[nm + 1]);
-            let (xa, xb) = (beam.moment[nm], beam.moment[nm + 1]);
+        if SHIFTING {
+            row[nm] = ta;
+            row[nm + 1] = m;
             i0 += ma * ta + mbb * m;
             i0t += ma * tad + mbb * md;
             i0tt += ma * tadd + mbb * mdd;
             ixtt += xa * tadd + xb * mdd;
             // Gram matrix: identity on modes, couplings to a and b, and the a/b block.
-            let (mut cross, mut cross_t) = (0.0, 0.0);
-            for n in 0..nm {
-                let u = beam.couple_a[n] * ta + beam.couple_b[n] * m;
-                let ut = beam.couple_a[n] * tad + beam.couple_b[n] * md;
-                cross += c[n] * u;
-                cross_t += c[n] * ut + cd[n] * u;
-            }
+            let cross = ta * sa + m * sb;
+            let cross_t = tad * sa + md * sb + ta * sat + m * sbt;
             i2 += 2.0 * cross + gaa * ta * ta + 2.0 * gab * ta * m + gbb * m * m;
             i2t += cross_t + gaa * ta * tad + gab * (ta * md + tad * m) + gbb * m * md;
         }
-        let (d1, dd1, d2, dd2) = (
-            inp.dtheta1[i],
-            inp.ddtheta1[i],
-            inp.dtheta2[i],
-            inp.ddtheta2[i],
-        );
-        let (sd, cdv) = (inp.sin_d[i], inp.cos_d[i]);
+        let (d1, dd1, d2, dd2) = (d1s[i], dd1s[i], tad, tadd);
+        let (sd, cdv) = (sds[i], cds[i]);
         let de1 = inp.l1 * ((i0tt - i0 * d2 * d2) * cdv - (i0 * dd2 + 2.0 * i0t * d2) * sd);
         let de2 = i2 * dd2 + 2.0 * i2t * d2 + ixtt + inp.l1 * i0 * (d1 * d1 * cdv - dd1 * sd)
-            - inp.gravity * i0 * inp.sin2[i];
+            - inp.gravity * i0 * s2s[i];
         out.d_tau1[i] = de1 + de2;
         out.d_tau2[i] = de2;
-        coeffs[i * k_len..(i + 1) * k_len].copy_from_slice(&c[..k_len]);
+    }
+}
+
+/// Mode `n`'s state at the first sample, where its forcing is `f0`.
+fn initial_state<const SHIFTING: bool>(
+    beam: &BeamModel,
+    inp: &PassInputs<'_>,
+    n: usize,
+    f0: f64,
+    mb: &[f64],
+    mb_d: &[f64],
+) -> (f64, f64) {
+    let w2 = beam.omega[n] * beam.omega[n];
+    if SHIFTING {
+        let (h, ei) = (beam.h[n], beam.ei);
+        let v0 = h * mb_d[0] / ei - beam.couple_a[n] * inp.dtheta2[0];
+        let q0 = match inp.initial {
+            Initial::Static => (inp.load[0] * beam.p[n] - beam.x[n] * inp.ddtheta2[0]) / w2,
+            Initial::Rest => h * mb[0] / ei,
+        };
+        (q0, v0)
+    } else {
+        match inp.initial {
+            Initial::Static => (f0 / w2, 0.0),
+            Initial::Rest => (0.0, 0.0),
+        }
     }
 }

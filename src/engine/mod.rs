@@ -255,40 +255,73 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     let g = arm.gravity;
 
     // §3–§6, sample by sample.
+    let m1 = trajectory::Motion::new(&p.trajectory.joint1, duration);
+    let m2 = trajectory::Motion::new(&p.trajectory.joint2, duration);
+    // every column cut to n, so that indexing below needs no bounds checks
+    let (t_c, th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
+        &mut s.t[..n],
+        &mut s.theta1[..n],
+        &mut s.theta2[..n],
+        &mut s.dtheta1[..n],
+        &mut s.dtheta2[..n],
+        &mut s.ddtheta1[..n],
+        &mut s.ddtheta2[..n],
+    );
+    let (tipx_c, tipy_c, gap_c, contact_c, fn_c, fx_c, fy_c) = (
+        &mut s.tip_x[..n],
+        &mut s.tip_y[..n],
+        &mut s.gap[..n],
+        &mut s.contact[..n],
+        &mut s.force_n[..n],
+        &mut s.force_x[..n],
+        &mut s.force_y[..n],
+    );
+    let (tau1_c, tau2_c, wx_c, wy_c) = (
+        &mut s.tau1_rigid[..n],
+        &mut s.tau2_rigid[..n],
+        &mut s.wrist_x[..n],
+        &mut s.wrist_y[..n],
+    );
+    let (sind_c, cosd_c, sin2_c, load_c) = (
+        &mut ws.sin_d[..n],
+        &mut ws.cos_d[..n],
+        &mut ws.sin2[..n],
+        &mut ws.load[..n],
+    );
     for i in 0..n {
         // the last sample is exactly at T
         let t = if i == n - 1 { duration } else { i as f64 * h };
-        let q1 = trajectory::evaluate(&p.trajectory.joint1, duration, t);
-        let q2 = trajectory::evaluate(&p.trajectory.joint2, duration, t);
-        let (s1, c1) = q1.theta.sin_cos();
-        let (s2, c2) = q2.theta.sin_cos();
+        let q1 = m1.at(t);
+        let q2 = m2.at(t);
+        let (s1, c1) = trig::sin_cos(q1.theta);
+        let (s2, c2) = trig::sin_cos(q2.theta);
         let (sd, cd) = (s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);
         let tip = kinematics::tip_from_trig(arm.l1, arm.l2, &q1, &q2, (s1, c1), (s2, c2));
         let c = surface.evaluate(tip.p, tip.v);
         let e = rigid.generalized(&q1, &q2, (sd, cd), c1, c2);
         let (tau1, tau2) = rigid::hub_torques(e, &tip, c.force);
-        s.t[i] = t;
-        s.theta1[i] = q1.theta;
-        s.theta2[i] = q2.theta;
-        s.dtheta1[i] = q1.dtheta;
-        s.dtheta2[i] = q2.dtheta;
-        s.ddtheta1[i] = q1.ddtheta;
-        s.ddtheta2[i] = q2.ddtheta;
-        s.tip_x[i] = tip.p[0];
-        s.tip_y[i] = tip.p[1];
-        s.gap[i] = c.gap;
-        s.contact[i] = c.in_contact;
-        s.force_n[i] = c.force_n;
-        s.force_x[i] = c.force[0];
-        s.force_y[i] = c.force[1];
-        s.tau1_rigid[i] = tau1;
-        s.tau2_rigid[i] = tau2;
-        s.wrist_x[i] = arm.tip_mass * tip.a[0] - c.force[0];
-        s.wrist_y[i] = arm.tip_mass * (tip.a[1] + g) - c.force[1];
-        ws.sin_d[i] = sd;
-        ws.cos_d[i] = cd;
-        ws.sin2[i] = s2;
-        ws.load[i] = -(g * c2 + arm.l1 * (q1.ddtheta * cd + q1.dtheta * q1.dtheta * sd));
+        t_c[i] = t;
+        th1_c[i] = q1.theta;
+        th2_c[i] = q2.theta;
+        d1_c[i] = q1.dtheta;
+        d2_c[i] = q2.dtheta;
+        dd1_c[i] = q1.ddtheta;
+        dd2_c[i] = q2.ddtheta;
+        tipx_c[i] = tip.p[0];
+        tipy_c[i] = tip.p[1];
+        gap_c[i] = c.gap;
+        contact_c[i] = c.in_contact;
+        fn_c[i] = c.force_n;
+        fx_c[i] = c.force[0];
+        fy_c[i] = c.force[1];
+        tau1_c[i] = tau1;
+        tau2_c[i] = tau2;
+        wx_c[i] = arm.tip_mass * tip.a[0] - c.force[0];
+        wy_c[i] = arm.tip_mass * (tip.a[1] + g) - c.force[1];
+        sind_c[i] = sd;
+        cosd_c[i] = cd;
+        sin2_c[i] = s2;
+        load_c[i] = -(g * c2 + arm.l1 * (q1.ddtheta * cd + q1.dtheta * q1.dtheta * sd));
     }
 
     let mut summary = Summary {
@@ -338,15 +371,13 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
             s.tau2_flex[i] = s.tau2_rigid[i] + ws.corr.d_tau2[i];
         }
         ws.grid.prepare(&beam);
-        let k = beam.basis_len();
-        let mut tracker = deflection::Tracker::default();
-        for i in 0..n {
-            let c = &sol.coeffs[i * k..(i + 1) * k];
-            let (w_mid, w_max, x_max) = ws.grid.mid_and_max(&beam, c, &mut tracker);
-            s.w_mid[i] = w_mid;
-            s.w_max[i] = w_max;
-            s.w_max_x[i] = x_max;
-        }
+        ws.grid.fill(
+            &beam,
+            &sol.coeffs,
+            &mut s.w_mid,
+            &mut s.w_max,
+            &mut s.w_max_x,
+        );
         sol.beam = Some(beam);
     } else {
         s.w_mid.fill(0.0);

@@ -14,6 +14,74 @@ pub struct JointState {
     pub ddtheta: f64,
 }
 
+/// A joint's motion prepared for evaluation at many times: what
+/// [`evaluate`] computes, with the divisions by the duration done once.
+#[derive(Debug, Clone, Copy)]
+pub struct Motion {
+    profile: Profile,
+    start: f64,
+    travel: f64,
+    duration_s: f64,
+    /// travel / duration, rad/s.
+    rate: f64,
+    /// travel / duration², rad/s².
+    rate2: f64,
+}
+
+impl Motion {
+    /// `joint` moving over `duration_s` seconds (> 0).
+    pub fn new(joint: &Joint, duration_s: f64) -> Self {
+        Motion {
+            profile: joint.profile,
+            start: joint.start,
+            travel: joint.travel,
+            duration_s,
+            rate: joint.travel / duration_s,
+            rate2: joint.travel / (duration_s * duration_s),
+        }
+    }
+
+    /// The state at `t_s`, as [`evaluate`] gives it (to rounding).
+    #[inline]
+    pub fn at(&self, t_s: f64) -> JointState {
+        if !(0.0..=self.duration_s).contains(&t_s) || self.travel == 0.0 {
+            let joint = Joint {
+                profile: self.profile,
+                start: self.start,
+                travel: self.travel,
+            };
+            return evaluate(&joint, self.duration_s, t_s);
+        }
+        let s = (t_s / self.duration_s).min(1.0);
+        let (shape, d1, d2) = shape(self.profile, s);
+        JointState {
+            theta: self.start + self.travel * shape,
+            dtheta: self.rate * d1,
+            ddtheta: self.rate2 * d2,
+        }
+    }
+}
+
+/// The normalised profile and its first two derivatives at `s` in [0, 1].
+#[inline]
+fn shape(profile: Profile, s: f64) -> (f64, f64, f64) {
+    match profile {
+        Profile::Cycloidal => {
+            let (sn, cs) = super::trig::sin_cos(TAU * s);
+            (s - sn / TAU, 1.0 - cs, TAU * sn)
+        }
+        Profile::Cubic => (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s), 6.0 - 12.0 * s),
+        Profile::Quintic => {
+            let s2 = s * s;
+            (
+                s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
+                30.0 * s2 * (1.0 - 2.0 * s + s2),
+                s * (60.0 - 180.0 * s + 120.0 * s2),
+            )
+        }
+    }
+}
+
 /// The joint's state at time `t_s` of a motion lasting `duration_s`.
 /// Outside `[0, duration]` the joint rests at its end points.
 pub fn evaluate(joint: &Joint, duration_s: f64, t_s: f64) -> JointState {
@@ -32,21 +100,7 @@ pub fn evaluate(joint: &Joint, duration_s: f64, t_s: f64) -> JointState {
             ddtheta: 0.0,
         };
     }
-    let (shape, d1, d2) = match joint.profile {
-        Profile::Cycloidal => {
-            let (sn, cs) = (TAU * s).sin_cos();
-            (s - sn / TAU, 1.0 - cs, TAU * sn)
-        }
-        Profile::Cubic => (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s), 6.0 - 12.0 * s),
-        Profile::Quintic => {
-            let s2 = s * s;
-            (
-                s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
-                30.0 * s2 * (1.0 - 2.0 * s + s2),
-                s * (60.0 - 180.0 * s + 120.0 * s2),
-            )
-        }
-    };
+    let (shape, d1, d2) = shape(joint.profile, s);
     JointState {
         theta: joint.start + a * shape,
         dtheta: a * d1 / duration_s,

@@ -1,4 +1,74 @@
-//! Sines and cosines cheaper than a library call where the angle is small.
+//! Sines and cosines cheaper than a library call: [`sin_cos`] for any angle
+//! (the per-sample joint angles), [`small_sin_cos`] for short steps.
+
+use std::f64::consts::FRAC_2_PI;
+
+/// π/2 in three parts (fdlibm's `pio2_1`, `pio2_2`, `pio2_2t`, by their
+/// bits): the first
+/// two have 33 significant bits, so their products with a quadrant count
+/// below 2²⁰ are exact.
+const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
+const PIO2_2T: f64 = f64::from_bits(0x3BA3_198A_2E03_7073);
+
+/// Angles up to this size (rad) take the fast path; larger ones (and
+/// non-finite ones) go to the library.
+const FAST_LIMIT: f64 = 1.0e5;
+
+/// `(sin x, cos x)` within about one unit in the last place of the library's
+/// values, at a third of the cost: quadrant reduction by a three-part π/2,
+/// then fdlibm's kernel polynomials on |r| <= π/4. Beyond ±1e5 rad, and for
+/// non-finite `x`, it is the library's `sin_cos`.
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    // NaN goes to the library too
+    if x.is_nan() || x.abs() > FAST_LIMIT {
+        return x.sin_cos();
+    }
+    // nearest integer to x·2/π: adding 1.5·2⁵² rounds to an integer
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = (x * FRAC_2_PI + ROUND) - ROUND;
+    // r = x − kπ/2 as a head and a tail: x − k·PIO2_1 and k·PIO2_2 are
+    // exact, the rounding of their difference is recovered exactly
+    let r1 = x - k * PIO2_1;
+    let w = k * PIO2_2;
+    let head = r1 - w;
+    let tail = ((r1 - head) - w) - k * PIO2_2T;
+    let (s, c) = kernel_sin_cos(head, tail);
+    // |k| <= 2¹⁷ here, so the conversion is exact
+    match (k as i64) & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+/// fdlibm's `__kernel_sin` and `__kernel_cos` (coefficients by their bits)
+/// for `r + tail` with
+/// |r| <= π/4 and |tail| below half an ulp of r (errors below one ulp).
+fn kernel_sin_cos(r: f64, tail: f64) -> (f64, f64) {
+    const S1: f64 = f64::from_bits(0xBFC5_5555_5555_5549);
+    const S2: f64 = f64::from_bits(0x3F81_1111_1110_F8A6);
+    const S3: f64 = f64::from_bits(0xBF2A_01A0_19C1_61D5);
+    const S4: f64 = f64::from_bits(0x3EC7_1DE3_57B1_FE7D);
+    const S5: f64 = f64::from_bits(0xBE5A_E5E6_8A2B_9CEB);
+    const S6: f64 = f64::from_bits(0x3DE5_D93A_5ACF_D57C);
+    const C1: f64 = f64::from_bits(0x3FA5_5555_5555_554C);
+    const C2: f64 = f64::from_bits(0xBF56_C16C_16C1_5177);
+    const C3: f64 = f64::from_bits(0x3EFA_01A0_19CB_1590);
+    const C4: f64 = f64::from_bits(0xBE92_7E4F_809C_52AD);
+    const C5: f64 = f64::from_bits(0x3E21_EE9E_BDB4_B1C4);
+    const C6: f64 = f64::from_bits(0xBDA8_FAE9_BE88_38D4);
+    let z = r * r;
+    let v = z * r;
+    let ps = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+    let sin = r - ((z * (0.5 * tail - v * ps) - tail) - v * S1);
+    let pc = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let cos = w + (((1.0 - w) - hz) + (z * pc - r * tail));
+    (sin, cos)
+}
 
 /// `(sin a, cos a)` for |a| <= 0.4 by Taylor polynomials (error < 1e-16):
 /// cheaper than a library call, used for short steps from a grid point.
@@ -34,6 +104,61 @@ pub fn small_sin_cos(a: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Distance in units in the last place between two finite doubles.
+    fn ulps(a: f64, b: f64) -> u64 {
+        if a == b {
+            return 0;
+        }
+        let key = |x: f64| {
+            let bits = x.to_bits() as i64;
+            if bits < 0 {
+                i64::MIN - bits
+            } else {
+                bits
+            }
+        };
+        key(a).abs_diff(key(b))
+    }
+
+    #[test]
+    fn sin_cos_is_within_an_ulp_of_the_library() {
+        let mut worst = 0;
+        // a fine sweep over the range of joint angles, the quadrant borders,
+        // and a coarse one out to the fast path's limit and past it
+        let fine = (-200_000..=200_000).map(|k| f64::from(k) * 1e-4);
+        let borders = (-400..=400).flat_map(|k| {
+            let b = f64::from(k) * std::f64::consts::FRAC_PI_2;
+            [b, b.next_up(), b.next_down(), b + 1e-9, b - 1e-9]
+        });
+        let coarse = (-2_000..=2_000).map(|k| f64::from(k) * 53.7);
+        for x in fine.chain(borders).chain(coarse) {
+            let (s, c) = sin_cos(x);
+            let (es, ec) = x.sin_cos();
+            // near a zero of sin or cos the value is tiny: compare absolutely
+            let ds = if es.abs() < 1e-3 {
+                ((s - es).abs() <= 2.3e-16) as u64 ^ 1
+            } else {
+                ulps(s, es)
+            };
+            let dc = if ec.abs() < 1e-3 {
+                ((c - ec).abs() <= 2.3e-16) as u64 ^ 1
+            } else {
+                ulps(c, ec)
+            };
+            assert!(ds <= 1 && dc <= 1, "x = {x}: ({s}, {c}) vs ({es}, {ec})");
+            worst = worst.max(ds).max(dc);
+        }
+        assert!(worst <= 1);
+        for x in [0.0, -0.0, 1e-300, 2e5, -3e7, 1e300] {
+            let (s, c) = sin_cos(x);
+            let (es, ec) = x.sin_cos();
+            assert!(ulps(s, es) <= 1 && ulps(c, ec) <= 1, "x = {x}");
+        }
+        let (s, c) = sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        assert!(sin_cos(f64::INFINITY).0.is_nan());
+    }
 
     #[test]
     fn small_angle_sin_cos_is_exact_to_rounding() {
