@@ -207,7 +207,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
             "run",
             "fig4d",
             "--set",
-            "arm.ei2=1e-100",
+            "arm.ei2=1e-200",
             "--csv",
             "new.csv",
         ],
@@ -220,7 +220,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
         stderr(&o)
     );
     assert!(
-        stderr(&o).contains("extreme values: arm.ei2 = 1e-100"),
+        stderr(&o).contains("extreme values: arm.ei2 = 1e-200"),
         "{}",
         stderr(&o)
     );

@@ -540,7 +540,7 @@ fn following_the_maximum_equals_a_full_scan_at_every_sample() {
         let k = beam.basis_len();
         for i in 0..sol.series.len() {
             let c = &sol.coeffs[i * k..(i + 1) * k];
-            let (_, full, _) = grid.mid_and_max(beam, c, &mut Tracker::default());
+            let (_, full, _) = grid.mid_and_max(c, &mut Tracker::default());
             let got = sol.series.w_max[i];
             assert!(
                 (got - full).abs() <= 1e-10 * full.abs().max(1e-15),

@@ -112,24 +112,24 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     let mut app = App::with_preset("fig4a").unwrap();
     let before = app.params.clone();
     let series = app.solution.series.clone();
-    // Link panel, fifth field: EI2; 1e-100 N·m² is "> 0" but overflows
-    press(&mut app, "jjjj<Enter><C-u>1e-100<Enter>");
+    // Link panel, fifth field: EI2; 1e-200 N·m² is "> 0" but overflows
+    press(&mut app, "jjjj<Enter><C-u>1e-200<Enter>");
     assert_eq!(app.mode, Mode::Normal);
     assert_eq!(app.params, before, "the edit is undone");
     assert!(app.history.is_empty(), "and not left in the undo history");
     assert_eq!(app.solution.series, series, "the charts keep the last run");
     let shown = format!("{:?}", app.notice);
     assert!(
-        shown.contains("not finite") && shown.contains("arm.ei2 = 1e-100"),
+        shown.contains("not finite") && shown.contains("arm.ei2 = 1e-200"),
         "{shown}"
     );
     // a workbench that would open on such a run refuses to start, saying why
     let mut bad = presets::load_embedded("fig4a").unwrap();
-    bad.arm.ei2 = 1e-100;
+    bad.arm.ei2 = 1e-200;
     let refused = App::new(bad, flexarm::presets::Origin::Embedded("fig4a".into()));
     let why = refused.start_error().expect("refused");
     assert!(
-        why.contains("not finite") && why.contains("arm.ei2 = 1e-100"),
+        why.contains("not finite") && why.contains("arm.ei2 = 1e-200"),
         "{why}"
     );
     assert!(app.start_error().is_none());

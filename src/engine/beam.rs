@@ -234,13 +234,15 @@ pub struct Oscillator {
     pub omega: f64,
     /// Damping ratio ζ.
     pub zeta: f64,
-    h: f64,
     f11: f64,
     f12: f64,
     f21: f64,
     f22: f64,
-    inv_w2: f64,
-    ramp: f64,
+    /// The step as one linear map of (x, v, f0, f1): the forcing columns.
+    gx0: f64,
+    gx1: f64,
+    gv0: f64,
+    gv1: f64,
 }
 
 impl Oscillator {
@@ -267,29 +269,35 @@ impl Oscillator {
             let (e1, e2) = ((lam1 * h).exp(), (lam2 * h).exp());
             ((e1 + e2) / 2.0, (e1 - e2) / (2.0 * r))
         };
+        let (f11, f12, f21, f22) = (ec + sigma * es, es, -omega * omega * es, ec - sigma * es);
+        let inv_w2 = 1.0 / (omega * omega);
+        let ramp = 2.0 * zeta / omega.powi(3);
+        // the particular solution for forcing f0 + (f1 − f0)·t/h is
+        // xp(t) = xp0 + vp·t with xp0 = f0/ω² − ramp·(f1 − f0)/h and
+        // vp = (f1 − f0)/(ω²h); the step maps (x − xp0, v − vp) by F and adds
+        // xp(h), vp: written out, a linear map of (x, v, f0, f1)
+        let (a0, a1) = (inv_w2 + ramp / h, -ramp / h); // xp0 per f0, f1
+        let (b0, b1) = (-inv_w2 / h, inv_w2 / h); // vp per f0, f1
         Oscillator {
             omega,
             zeta,
-            h,
-            f11: ec + sigma * es,
-            f12: es,
-            f21: -omega * omega * es,
-            f22: ec - sigma * es,
-            inv_w2: 1.0 / (omega * omega),
-            ramp: 2.0 * zeta / omega.powi(3),
+            f11,
+            f12,
+            f21,
+            f22,
+            gx0: (1.0 - f11) * a0 + (h - f12) * b0,
+            gx1: (1.0 - f11) * a1 + (h - f12) * b1,
+            gv0: -f21 * a0 + (1.0 - f22) * b0,
+            gv1: -f21 * a1 + (1.0 - f22) * b1,
         }
     }
 
     /// Advance `(x, v)` one step under forcing going linearly from `f0` to `f1`.
     #[inline]
     pub fn step(&self, x: f64, v: f64, f0: f64, f1: f64) -> (f64, f64) {
-        let slope = (f1 - f0) / self.h;
-        let xp0 = f0 * self.inv_w2 - self.ramp * slope;
-        let vp = slope * self.inv_w2;
-        let (xh, vh) = (x - xp0, v - vp);
         (
-            xp0 + vp * self.h + self.f11 * xh + self.f12 * vh,
-            vp + self.f21 * xh + self.f22 * vh,
+            self.f11 * x + self.f12 * v + (self.gx0 * f0 + self.gx1 * f1),
+            self.f21 * x + self.f22 * v + (self.gv0 * f0 + self.gv1 * f1),
         )
     }
 

@@ -9,7 +9,6 @@
 
 use super::beam::{BeamModel, MAX_BASIS};
 use super::trig::small_sin_cos;
-use crate::params::Method;
 
 /// A point on the beam, x (m), with the sine and cosine of πx/L.
 #[derive(Debug, Clone, Copy)]
@@ -80,9 +79,24 @@ pub struct Grid {
     /// An upper bound of max |b_k(x)| for each basis shape.
     bound: Vec<f64>,
     k: usize,
+    modes: usize,
     /// 1 / grid step, 1/m.
     inv_step: f64,
+    /// Beam length L (m), 1/L and π/L (1/m).
+    len: f64,
+    inv_len: f64,
+    k1: f64,
+    /// Per mode, sqrt(2/(ρL))·(nπ/L)^p for p = 0..=4.
+    kpow: Vec<[f64; 5]>,
+    /// The polynomial part of [`Prepared`] per unit θ2 and per unit M_b
+    /// (zero without the boundary shapes).
+    poly_ta: [f64; POLY],
+    poly_mb: [f64; POLY],
 }
+
+/// Coefficients of the polynomial part of W and its derivatives in
+/// [`Prepared`]: 4 for W, 4 for W_x, 3 for W_xx, 2 for W_xxx, 1 for W_xxxx.
+const POLY: usize = 14;
 
 /// One sample's deflection made ready for repeated evaluation:
 /// `W(x) = Σ_n A_n sin(nπx/L) + Σ_j P_j (x/L)^j` and its x-derivatives,
@@ -92,13 +106,9 @@ struct Prepared {
     modes: usize,
     /// Per mode: A_n·(nπ/L)^p for p = 0..=4, A_n = sqrt(2/(ρL))·c_n.
     a: [[f64; 5]; MAX_BASIS],
-    /// Coefficients of u = x/L in W, W_x, W_xx, W_xxx (each times the
-    /// matching power of 1/L), and the constant W_xxxx.
-    p: [f64; 4],
-    px: [f64; 4],
-    pxx: [f64; 3],
-    pxxx: [f64; 2],
-    pxxxx: f64,
+    /// Coefficients of u = x/L in W (from u¹), W_x, W_xx, W_xxx (from u⁰,
+    /// each times the matching power of 1/L), and the constant W_xxxx.
+    poly: [f64; POLY],
 }
 
 impl Prepared {
@@ -106,49 +116,26 @@ impl Prepared {
         Prepared {
             modes: 0,
             a: [[0.0; 5]; MAX_BASIS],
-            p: [0.0; 4],
-            px: [0.0; 4],
-            pxx: [0.0; 3],
-            pxxx: [0.0; 2],
-            pxxxx: 0.0,
+            poly: [0.0; POLY],
         }
     }
 
-    /// Load basis coefficients `c` of `beam`.
-    fn load(&mut self, beam: &BeamModel, c: &[f64]) {
-        let modes = beam.modes.min(c.len()).min(MAX_BASIS);
+    /// Load basis coefficients `c` of the grid's beam.
+    #[inline]
+    fn load(&mut self, grid: &Grid, c: &[f64]) {
+        let modes = grid.modes.min(c.len()).min(MAX_BASIS);
         self.modes = modes;
-        let norm = beam.mode_amplitude();
-        let k1 = std::f64::consts::PI / beam.len;
-        for (n, (row, &cn)) in self.a.iter_mut().zip(c).take(modes).enumerate() {
-            let k = k1 * (n + 1) as f64;
-            let a0 = norm * cn;
-            let a1 = a0 * k;
-            let a2 = a1 * k;
-            let a3 = a2 * k;
-            *row = [a0, a1, a2, a3, a3 * k];
+        for ((row, kp), &cn) in self.a[..modes].iter_mut().zip(&grid.kpow).zip(c) {
+            *row = [kp[0] * cn, kp[1] * cn, kp[2] * cn, kp[3] * cn, kp[4] * cn];
         }
-        let (l, il) = (beam.len, 1.0 / beam.len);
-        let (ta, mb) = match beam.method {
-            Method::Shifting if c.len() >= beam.modes + 2 => (c[beam.modes], c[beam.modes + 1]),
-            _ => (0.0, 0.0),
+        let (ta, mb) = if grid.k >= grid.modes + 2 && c.len() >= grid.modes + 2 {
+            (c[grid.modes], c[grid.modes + 1])
+        } else {
+            (0.0, 0.0)
         };
-        // a(x) = L(u − 2u³ + u⁴) per rad of θ2 and
-        // b(x) = −B(x)/ei2 = (L²/ei2)(u/3 − u²/2 + u³/6) per N·m of M_b
-        let e = l * l / beam.ei * mb;
-        let p = [
-            l * ta + e * (1.0 / 3.0),
-            -0.5 * e,
-            -2.0 * l * ta + e * (1.0 / 6.0),
-            l * ta,
-        ];
-        self.p = p;
-        self.px = [p[0] * il, 2.0 * p[1] * il, 3.0 * p[2] * il, 4.0 * p[3] * il];
-        let il2 = il * il;
-        self.pxx = [2.0 * p[1] * il2, 6.0 * p[2] * il2, 12.0 * p[3] * il2];
-        let il3 = il2 * il;
-        self.pxxx = [6.0 * p[2] * il3, 24.0 * p[3] * il3];
-        self.pxxxx = 24.0 * p[3] * il3 * il;
+        for ((p, a), b) in self.poly.iter_mut().zip(&grid.poly_ta).zip(&grid.poly_mb) {
+            *p = a * ta + b * mb;
+        }
     }
 
     /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `u = x/L`, given sin and cos of πx/L.
@@ -171,13 +158,13 @@ impl Prepared {
             sn = sn2;
             cn = cn2;
         }
-        let (p, px, pxx, pxxx) = (&self.p, &self.px, &self.pxx, &self.pxxx);
+        let p = &self.poly;
         [
             w + u * (p[0] + u * (p[1] + u * (p[2] + u * p[3]))),
-            wx + px[0] + u * (px[1] + u * (px[2] + u * px[3])),
-            wxx + pxx[0] + u * (pxx[1] + u * pxx[2]),
-            wxxx + pxxx[0] + u * pxxx[1],
-            w4 + self.pxxxx,
+            wx + p[4] + u * (p[5] + u * (p[6] + u * p[7])),
+            wxx + p[8] + u * (p[9] + u * p[10]),
+            wxxx + p[11] + u * p[12],
+            w4 + p[13],
         ]
     }
 }
@@ -198,7 +185,49 @@ impl Grid {
         let m = grid_points(beam.modes);
         let k = beam.basis_len();
         self.k = k;
+        self.modes = beam.modes;
         self.inv_step = (m - 1) as f64 / beam.len;
+        let (l, il) = (beam.len, 1.0 / beam.len);
+        (self.len, self.inv_len, self.k1) = (l, il, std::f64::consts::PI / l);
+        self.kpow.clear();
+        for n in 1..=beam.modes {
+            let k = n as f64 * self.k1;
+            let a0 = beam.mode_amplitude();
+            self.kpow
+                .push([a0, a0 * k, a0 * k * k, a0 * k * k * k, a0 * k * k * k * k]);
+        }
+        // W's polynomial part Σ P_j u^j and its derivatives, for a unit
+        // coefficient of a(x) = L(u − 2u³ + u⁴) and of
+        // b(x) = −B(x)/ei2 = (L²/ei2)(u/3 − u²/2 + u³/6)
+        let derivatives = |p: [f64; 4]| {
+            let (il2, il3) = (il * il, il * il * il);
+            [
+                p[0],
+                p[1],
+                p[2],
+                p[3],
+                p[0] * il,
+                2.0 * p[1] * il,
+                3.0 * p[2] * il,
+                4.0 * p[3] * il,
+                2.0 * p[1] * il2,
+                6.0 * p[2] * il2,
+                12.0 * p[3] * il2,
+                6.0 * p[2] * il3,
+                24.0 * p[3] * il3,
+                24.0 * p[3] * il3 * il,
+            ]
+        };
+        let e = l * l / beam.ei;
+        let shifting = k >= beam.modes + 2;
+        (self.poly_ta, self.poly_mb) = if shifting {
+            (
+                derivatives([l, 0.0, -2.0 * l, l]),
+                derivatives([e / 3.0, -0.5 * e, e / 6.0, 0.0]),
+            )
+        } else {
+            ([0.0; POLY], [0.0; POLY])
+        };
         for v in [
             &mut self.xs,
             &mut self.table,
@@ -264,14 +293,7 @@ impl Grid {
     /// w_mid, w_max and where w_max is, for every sample of `coeffs` (a row
     /// of `basis_len` coefficients per sample), into the three slices. A
     /// [`Tracker`] follows the maximum from sample to sample.
-    pub fn fill(
-        &self,
-        beam: &BeamModel,
-        coeffs: &[f64],
-        w_mid: &mut [f64],
-        w_max: &mut [f64],
-        w_max_x: &mut [f64],
-    ) {
+    pub fn fill(&self, coeffs: &[f64], w_mid: &mut [f64], w_max: &mut [f64], w_max_x: &mut [f64]) {
         let k = self.k.max(1);
         let rows = coeffs
             .chunks_exact(k)
@@ -279,7 +301,7 @@ impl Grid {
         let mut prep = Prepared::new();
         let mut tr = Tracker::default();
         for (c, (mid, (w, x))) in rows {
-            prep.load(beam, c);
+            prep.load(self, c);
             (*mid, *w, *x) = self.followed(&prep, c, &mut tr);
         }
     }
@@ -287,12 +309,13 @@ impl Grid {
     /// `(W(L/2), w_max, x of w_max)` for basis coefficients `c`: w_max is the
     /// signed value of largest magnitude over 0 <= x <= L. The grid scan is
     /// skipped while the tracker proves it would choose the same hump again.
-    pub fn mid_and_max(&self, beam: &BeamModel, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
+    pub fn mid_and_max(&self, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
         let mut prep = Prepared::new();
-        prep.load(beam, c);
+        prep.load(self, c);
         self.followed(&prep, c, tr)
     }
 
+    #[inline(always)]
     fn followed(&self, prep: &Prepared, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
         if let Some(f) = self.follow(prep, c, tr) {
@@ -341,6 +364,7 @@ impl Grid {
     /// the same hump: every grid value outside the hump can have grown, and
     /// the hump's own shrunk, by at most Σ|Δc_k|·max|b_k|. Newton from the
     /// previous maximum must also settle inside the cells around it.
+    #[inline(always)]
     fn follow(&self, prep: &Prepared, c: &[f64], tr: &Tracker) -> Option<Found> {
         let hint = tr.hint.filter(|_| tr.valid)?;
         let change: f64 = c
@@ -421,6 +445,7 @@ impl Grid {
     /// peak's fourth-order Taylor value at the Newton point is certain to
     /// 1e-11 of the peak (usually after one or two); tests check 2e-8
     /// against a dense search.
+    #[inline(always)]
     fn newton(&self, prep: &Prepared, c: &[f64], j: usize, hint: Option<Point>) -> Found {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
         let w0 = self.row_dot(&self.table, c, j);
@@ -433,15 +458,14 @@ impl Grid {
             at: grid_point,
             settled: false,
         };
-        let len = self.xs[self.xs.len() - 1];
-        let k1 = std::f64::consts::PI / len;
-        let inv_len = 1.0 / len;
+        let (len, k1, inv_len) = (self.len, self.k1, self.inv_len);
         // sin/cos of πx/L by angle addition from the grid point
         let from_grid = |x: f64| Point {
             x,
             trig: rotate(grid_point.trig, small_sin_cos(k1 * (x - grid_point.x))),
         };
-        let mut at = match hint.filter(|h| (lo..=hi).contains(&h.x)) {
+        let hint = hint.filter(|h| (lo..=hi).contains(&h.x));
+        let mut at = match hint {
             Some(h) => h,
             None => {
                 let wx0 = self.row_dot(&self.table_x, c, j);
@@ -485,6 +509,7 @@ impl Grid {
                 let inside = lo < next && next < hi;
                 if peak.abs() > best.w.abs() && inside {
                     best.w = peak;
+                    // |π·step/L| < π·1e-3: a short series turns the angle
                     // |π·step/L| < π·1e-3: a short series turns the angle
                     best.at = Point {
                         x: next,

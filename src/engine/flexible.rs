@@ -43,6 +43,12 @@ pub struct PassInputs<'a> {
 pub struct PassBuffers {
     mb_d: Vec<f64>,
     mb_dd: Vec<f64>,
+    /// Modal forcing, a run of samples per mode.
+    forcing: Vec<f64>,
+    /// Modal velocities, a row of modes per sample.
+    v: Vec<f64>,
+    /// Modal accelerations, a row of modes per sample.
+    acc: Vec<f64>,
 }
 
 /// The torque corrections of one pass, N·m: `tau1_flex = tau1_rigid + d_tau1`.
@@ -173,12 +179,10 @@ fn sweep<const SHIFTING: bool>(
     }
     let terms = &terms[..nm];
 
-    out.d_tau1.clear();
-    out.d_tau2.clear();
+    // every element is written below: no need to clear first
     out.d_tau1.resize(s, 0.0);
     out.d_tau2.resize(s, 0.0);
     let k_len = beam.basis_len();
-    coeffs.clear();
     coeffs.resize(s * k_len, 0.0);
     let (load, dd2s, th2, d2s) = (
         &inp.load[..s],
@@ -209,43 +213,94 @@ fn sweep<const SHIFTING: bool>(
         (0.0, 0.0, 0.0, 0.0)
     };
     let [gaa, gab, gbb] = beam.gram_ab;
-    // each mode's state and forcing at the previous sample
+
+    // 1. Each mode's forcing at every sample, a row of modes per sample.
+    // Every element of the buffers below is written before it is read.
+    for b in [&mut buf.forcing, &mut buf.v, &mut buf.acc] {
+        b.resize(nm * s, 0.0);
+    }
+    for (i, frow) in buf.forcing.chunks_exact_mut(nm).enumerate().take(s) {
+        if SHIFTING {
+            let u = [
+                load[i],
+                dd2s[i],
+                th2[i] - theta2_0,
+                d2s[i],
+                mb_dd[i],
+                mb_d[i],
+            ];
+            for (f, t) in frow.iter_mut().zip(terms) {
+                *f = t.f[0] * u[0]
+                    + t.f[1] * u[1]
+                    + t.f[2] * u[2]
+                    + t.f[3] * u[3]
+                    + t.f[4] * u[4]
+                    + t.f[5] * u[5];
+            }
+        } else {
+            let u = [load[i], dd2s[i], mb[i]];
+            for (f, t) in frow.iter_mut().zip(terms) {
+                *f = t.f[0] * u[0] + t.f[1] * u[1] + t.f[2] * u[2];
+            }
+        }
+    }
+
+    // 2. The exact recursion, all modes side by side, sample by sample; the
+    // modal coordinate goes straight into the coefficient rows, velocity and
+    // acceleration into rows of their own.
     let mut q = [0.0; MAX_BASIS];
     let mut v = [0.0; MAX_BASIS];
     let mut f_prev = [0.0; MAX_BASIS];
-    for (i, row) in coeffs.chunks_exact_mut(k_len).enumerate().take(s) {
+    if let Some(f0) = buf.forcing.get(..nm) {
+        for n in 0..nm {
+            (q[n], v[n]) = initial_state::<SHIFTING>(beam, inp, n, f0[n], mb, mb_d);
+            f_prev[n] = f0[n];
+        }
+    }
+    for (i, (((row, vrow), arow), frow)) in coeffs
+        .chunks_exact_mut(k_len)
+        .zip(buf.v.chunks_exact_mut(nm))
+        .zip(buf.acc.chunks_exact_mut(nm))
+        .zip(buf.forcing.chunks_exact(nm))
+        .enumerate()
+    {
+        let modes = terms
+            .iter()
+            .zip(oscillators)
+            .zip(q.iter_mut().zip(v.iter_mut()).zip(f_prev.iter_mut()))
+            .zip(row.iter_mut().zip(vrow.iter_mut()).zip(arow.iter_mut()))
+            .zip(frow);
+        for ((((t, osc), ((qn, vn), fp)), ((rq, rv), ra)), &f) in modes {
+            // the first sample is the initial state
+            if i > 0 {
+                (*qn, *vn) = osc.step(*qn, *vn, *fp, f);
+            }
+            *fp = f;
+            *rq = *qn;
+            *rv = *vn;
+            *ra = f - t.damp * *vn - t.w2 * *qn;
+        }
+    }
+
+    // 3. The torque corrections sample by sample, from the basis integrals.
+    for (i, ((row, vrow), arow)) in coeffs
+        .chunks_exact_mut(k_len)
+        .zip(buf.v.chunks_exact(nm))
+        .zip(buf.acc.chunks_exact(nm))
+        .enumerate()
+        .take(s)
+    {
         let (ta, tad, tadd) = (th2[i] - theta2_0, d2s[i], dd2s[i]);
         let (m, md, mdd) = if SHIFTING {
             (mb[i], mb_d[i], mb_dd[i])
         } else {
             (mb[i], 0.0, 0.0)
         };
-        let li = load[i];
         let (mut i0, mut i0t, mut i0tt, mut ixtt) = (0.0, 0.0, 0.0, 0.0);
         let (mut i2, mut i2t) = (0.0, 0.0);
         // Σ couple·c and Σ couple·c' for the Gram cross terms
         let (mut sa, mut sb, mut sat, mut sbt) = (0.0, 0.0, 0.0, 0.0);
-        for n in 0..nm {
-            let t = &terms[n];
-            let f = if SHIFTING {
-                t.f[0] * li
-                    + t.f[1] * tadd
-                    + t.f[2] * ta
-                    + t.f[3] * tad
-                    + t.f[4] * mdd
-                    + t.f[5] * md
-            } else {
-                t.f[0] * li + t.f[1] * tadd + t.f[2] * m
-            };
-            let (qn, vn) = if i == 0 {
-                initial_state::<SHIFTING>(beam, inp, n, f, mb, mb_d)
-            } else {
-                oscillators[n].step(q[n], v[n], f_prev[n], f)
-            };
-            q[n] = qn;
-            v[n] = vn;
-            f_prev[n] = f;
-            let an = f - t.damp * vn - t.w2 * qn;
+        for (t, ((&qn, &vn), &an)) in terms.iter().zip(row.iter().zip(vrow).zip(arow)) {
             i0 += t.mass * qn;
             i0t += t.mass * vn;
             i0tt += t.mass * an;
@@ -258,7 +313,6 @@ fn sweep<const SHIFTING: bool>(
                 sat += t.ca * vn;
                 sbt += t.cb * vn;
             }
-            row[n] = qn;
         }
         if SHIFTING {
             row[nm] = ta;

@@ -189,7 +189,7 @@ pub struct Solution {
 impl Solution {
     /// The first CSV column and time (s) where the run is not finite, if any:
     /// parameters in range can still be beyond what f64 arithmetic carries
-    /// (EI = 1e-100 N·m², a duration of 1e-50 s), and such a run must be
+    /// (EI = 1e-200 N·m², a duration of 1e-50 s), and such a run must be
     /// refused, not shown.
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         let s = &self.series;
@@ -220,6 +220,9 @@ impl Solution {
 /// without reallocating.
 #[derive(Debug, Default, Clone)]
 pub struct Workspace {
+    sin1: Vec<f64>,
+    cos1: Vec<f64>,
+    cos2: Vec<f64>,
     sin_d: Vec<f64>,
     cos_d: Vec<f64>,
     sin2: Vec<f64>,
@@ -247,17 +250,27 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     let arm = &p.arm;
     let s = &mut sol.series;
     s.resize(n);
-    for v in [&mut ws.sin_d, &mut ws.cos_d, &mut ws.sin2, &mut ws.load] {
+    for v in [
+        &mut ws.sin1,
+        &mut ws.cos1,
+        &mut ws.sin2,
+        &mut ws.cos2,
+        &mut ws.sin_d,
+        &mut ws.cos_d,
+        &mut ws.load,
+    ] {
         v.resize(n, 0.0);
     }
     let surface = SurfaceModel::new(&p.surface);
     let rigid = RigidModel::new(arm);
     let g = arm.gravity;
 
-    // §3–§6, sample by sample.
+    // §3–§6, in three sweeps over the samples, each short enough for the
+    // processor to overlap many samples: the joint states, the sines and
+    // cosines of the joint angles, then everything that follows from them.
+    // Every column is cut to n, so that indexing needs no bounds checks.
     let m1 = trajectory::Motion::new(&p.trajectory.joint1, duration);
     let m2 = trajectory::Motion::new(&p.trajectory.joint2, duration);
-    // every column cut to n, so that indexing below needs no bounds checks
     let (t_c, th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
         &mut s.t[..n],
         &mut s.theta1[..n],
@@ -267,6 +280,36 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         &mut s.ddtheta1[..n],
         &mut s.ddtheta2[..n],
     );
+    for (i, t) in t_c.iter_mut().enumerate() {
+        // the last sample is exactly at T
+        *t = if i == n - 1 { duration } else { i as f64 * h };
+    }
+    for (m, th, d, dd) in [(&m1, th1_c, d1_c, dd1_c), (&m2, th2_c, d2_c, dd2_c)] {
+        for i in 0..n {
+            let q = m.at(t_c[i]);
+            th[i] = q.theta;
+            d[i] = q.dtheta;
+            dd[i] = q.ddtheta;
+        }
+    }
+    let (th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
+        &s.theta1[..n],
+        &s.theta2[..n],
+        &s.dtheta1[..n],
+        &s.dtheta2[..n],
+        &s.ddtheta1[..n],
+        &s.ddtheta2[..n],
+    );
+    let (s1_c, c1_c, s2_c, c2_c) = (
+        &mut ws.sin1[..n],
+        &mut ws.cos1[..n],
+        &mut ws.sin2[..n],
+        &mut ws.cos2[..n],
+    );
+    for i in 0..n {
+        (s1_c[i], c1_c[i]) = trig::sin_cos(th1_c[i]);
+        (s2_c[i], c2_c[i]) = trig::sin_cos(th2_c[i]);
+    }
     let (tipx_c, tipy_c, gap_c, contact_c, fn_c, fx_c, fy_c) = (
         &mut s.tip_x[..n],
         &mut s.tip_y[..n],
@@ -282,31 +325,24 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         &mut s.wrist_x[..n],
         &mut s.wrist_y[..n],
     );
-    let (sind_c, cosd_c, sin2_c, load_c) = (
-        &mut ws.sin_d[..n],
-        &mut ws.cos_d[..n],
-        &mut ws.sin2[..n],
-        &mut ws.load[..n],
-    );
+    let (sind_c, cosd_c, load_c) = (&mut ws.sin_d[..n], &mut ws.cos_d[..n], &mut ws.load[..n]);
     for i in 0..n {
-        // the last sample is exactly at T
-        let t = if i == n - 1 { duration } else { i as f64 * h };
-        let q1 = m1.at(t);
-        let q2 = m2.at(t);
-        let (s1, c1) = trig::sin_cos(q1.theta);
-        let (s2, c2) = trig::sin_cos(q2.theta);
+        let q1 = trajectory::JointState {
+            theta: th1_c[i],
+            dtheta: d1_c[i],
+            ddtheta: dd1_c[i],
+        };
+        let q2 = trajectory::JointState {
+            theta: th2_c[i],
+            dtheta: d2_c[i],
+            ddtheta: dd2_c[i],
+        };
+        let (s1, c1, s2, c2) = (s1_c[i], c1_c[i], s2_c[i], c2_c[i]);
         let (sd, cd) = (s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);
         let tip = kinematics::tip_from_trig(arm.l1, arm.l2, &q1, &q2, (s1, c1), (s2, c2));
         let c = surface.evaluate(tip.p, tip.v);
         let e = rigid.generalized(&q1, &q2, (sd, cd), c1, c2);
         let (tau1, tau2) = rigid::hub_torques(e, &tip, c.force);
-        t_c[i] = t;
-        th1_c[i] = q1.theta;
-        th2_c[i] = q2.theta;
-        d1_c[i] = q1.dtheta;
-        d2_c[i] = q2.dtheta;
-        dd1_c[i] = q1.ddtheta;
-        dd2_c[i] = q2.ddtheta;
         tipx_c[i] = tip.p[0];
         tipy_c[i] = tip.p[1];
         gap_c[i] = c.gap;
@@ -320,7 +356,6 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         wy_c[i] = arm.tip_mass * (tip.a[1] + g) - c.force[1];
         sind_c[i] = sd;
         cosd_c[i] = cd;
-        sin2_c[i] = s2;
         load_c[i] = -(g * c2 + arm.l1 * (q1.ddtheta * cd + q1.dtheta * q1.dtheta * sd));
     }
 
@@ -371,13 +406,8 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
             s.tau2_flex[i] = s.tau2_rigid[i] + ws.corr.d_tau2[i];
         }
         ws.grid.prepare(&beam);
-        ws.grid.fill(
-            &beam,
-            &sol.coeffs,
-            &mut s.w_mid,
-            &mut s.w_max,
-            &mut s.w_max_x,
-        );
+        ws.grid
+            .fill(&sol.coeffs, &mut s.w_mid, &mut s.w_max, &mut s.w_max_x);
         sol.beam = Some(beam);
     } else {
         s.w_mid.fill(0.0);
