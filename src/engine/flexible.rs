@@ -43,12 +43,15 @@ pub struct PassInputs<'a> {
 pub struct PassBuffers {
     mb_d: Vec<f64>,
     mb_dd: Vec<f64>,
-    /// Modal forcing, a run of samples per mode.
+    /// Modal forcing, a row of modes per sample.
     forcing: Vec<f64>,
-    /// Modal velocities, a row of modes per sample.
+    /// Modal coordinates, velocities and accelerations, a run of samples
+    /// per mode.
+    q: Vec<f64>,
     v: Vec<f64>,
-    /// Modal accelerations, a row of modes per sample.
     acc: Vec<f64>,
+    /// The basis integrals' sums over the modes, a run of samples each.
+    sums: Vec<f64>,
 }
 
 /// The torque corrections of one pass, N·m: `tau1_flex = tau1_rigid + d_tau1`.
@@ -73,9 +76,10 @@ pub fn differentiate(m: &[f64], h: f64, d1: &mut Vec<f64>, d2: &mut Vec<f64>) {
         return;
     }
     let (h2, hh) = (2.0 * h, h * h);
-    for i in 1..n - 1 {
-        d1[i] = (m[i + 1] - m[i - 1]) / h2;
-        d2[i] = (m[i + 1] - 2.0 * m[i] + m[i - 1]) / hh;
+    let (inv_h2, inv_hh) = (1.0 / h2, 1.0 / hh);
+    for (i, w) in m.windows(3).enumerate() {
+        d1[i + 1] = (w[2] - w[0]) * inv_h2;
+        d2[i + 1] = (w[2] - 2.0 * w[1] + w[0]) * inv_hh;
     }
     let k = n - 1;
     d1[0] = (-3.0 * m[0] + 4.0 * m[1] - m[2]) / h2;
@@ -216,9 +220,7 @@ fn sweep<const SHIFTING: bool>(
 
     // 1. Each mode's forcing at every sample, a row of modes per sample.
     // Every element of the buffers below is written before it is read.
-    for b in [&mut buf.forcing, &mut buf.v, &mut buf.acc] {
-        b.resize(nm * s, 0.0);
-    }
+    buf.forcing.resize(nm * s, 0.0);
     for (i, frow) in buf.forcing.chunks_exact_mut(nm).enumerate().take(s) {
         if SHIFTING {
             let u = [
@@ -246,8 +248,11 @@ fn sweep<const SHIFTING: bool>(
     }
 
     // 2. The exact recursion, all modes side by side, sample by sample; the
-    // modal coordinate goes straight into the coefficient rows, velocity and
-    // acceleration into rows of their own.
+    // modal coordinate goes into the coefficient rows, and coordinate,
+    // velocity and acceleration into runs per mode for step 3.
+    for b in [&mut buf.q, &mut buf.v, &mut buf.acc] {
+        b.resize(nm * s, 0.0);
+    }
     let mut q = [0.0; MAX_BASIS];
     let mut v = [0.0; MAX_BASIS];
     let mut f_prev = [0.0; MAX_BASIS];
@@ -257,83 +262,109 @@ fn sweep<const SHIFTING: bool>(
             f_prev[n] = f0[n];
         }
     }
-    for (i, (((row, vrow), arow), frow)) in coeffs
+    for (i, (row, frow)) in coeffs
         .chunks_exact_mut(k_len)
-        .zip(buf.v.chunks_exact_mut(nm))
-        .zip(buf.acc.chunks_exact_mut(nm))
         .zip(buf.forcing.chunks_exact(nm))
         .enumerate()
+        .take(s)
     {
         let modes = terms
             .iter()
             .zip(oscillators)
             .zip(q.iter_mut().zip(v.iter_mut()).zip(f_prev.iter_mut()))
-            .zip(row.iter_mut().zip(vrow.iter_mut()).zip(arow.iter_mut()))
-            .zip(frow);
-        for ((((t, osc), ((qn, vn), fp)), ((rq, rv), ra)), &f) in modes {
+            .zip(row.iter_mut().zip(frow))
+            .enumerate();
+        for (n, (((t, osc), ((qn, vn), fp)), (rq, &f))) in modes {
             // the first sample is the initial state
             if i > 0 {
                 (*qn, *vn) = osc.step(*qn, *vn, *fp, f);
             }
             *fp = f;
             *rq = *qn;
-            *rv = *vn;
-            *ra = f - t.damp * *vn - t.w2 * *qn;
+            let at = n * s + i;
+            buf.q[at] = *qn;
+            buf.v[at] = *vn;
+            buf.acc[at] = f - t.damp * *vn - t.w2 * *qn;
         }
     }
 
-    // 3. The torque corrections sample by sample, from the basis integrals.
-    for (i, ((row, vrow), arow)) in coeffs
-        .chunks_exact_mut(k_len)
-        .zip(buf.v.chunks_exact(nm))
-        .zip(buf.acc.chunks_exact(nm))
-        .enumerate()
-        .take(s)
-    {
-        let (ta, tad, tadd) = (th2[i] - theta2_0, d2s[i], dd2s[i]);
-        let (m, md, mdd) = if SHIFTING {
-            (mb[i], mb_d[i], mb_dd[i])
-        } else {
-            (mb[i], 0.0, 0.0)
-        };
-        let (mut i0, mut i0t, mut i0tt, mut ixtt) = (0.0, 0.0, 0.0, 0.0);
-        let (mut i2, mut i2t) = (0.0, 0.0);
-        // Σ couple·c and Σ couple·c' for the Gram cross terms
-        let (mut sa, mut sb, mut sat, mut sbt) = (0.0, 0.0, 0.0, 0.0);
-        for (t, ((&qn, &vn), &an)) in terms.iter().zip(row.iter().zip(vrow).zip(arow)) {
-            i0 += t.mass * qn;
-            i0t += t.mass * vn;
-            i0tt += t.mass * an;
-            ixtt += t.moment * an;
-            i2 += qn * qn;
-            i2t += qn * vn;
-            if SHIFTING {
-                sa += t.ca * qn;
-                sb += t.cb * qn;
-                sat += t.ca * vn;
-                sbt += t.cb * vn;
+    // 3. The basis integrals, summed mode by mode over runs of samples
+    // (loops the compiler vectorises), then the torque corrections.
+    buf.sums.clear();
+    buf.sums.resize(10 * s, 0.0);
+    let mut cols = buf.sums.chunks_exact_mut(s.max(1));
+    let [i0, i0t, i0tt, ixtt, i2, i2t, sa, sb, sat, sbt]: [&mut [f64]; 10] =
+        std::array::from_fn(|_| cols.next().unwrap_or_default());
+    const BLOCK: usize = 256;
+    for start in (0..s).step_by(BLOCK) {
+        let end = (start + BLOCK).min(s);
+        let r = start..end;
+        let (i0, i0t, i0tt, ixtt) = (
+            &mut i0[r.clone()],
+            &mut i0t[r.clone()],
+            &mut i0tt[r.clone()],
+            &mut ixtt[r.clone()],
+        );
+        let (i2, i2t) = (&mut i2[r.clone()], &mut i2t[r.clone()]);
+        for (n, t) in terms.iter().enumerate() {
+            let run = n * s + start..n * s + end;
+            let (qn, vn, an) = (&buf.q[run.clone()], &buf.v[run.clone()], &buf.acc[run]);
+            for j in 0..end - start {
+                i0[j] += t.mass * qn[j];
+                i0t[j] += t.mass * vn[j];
+                i0tt[j] += t.mass * an[j];
+                ixtt[j] += t.moment * an[j];
+                i2[j] += qn[j] * qn[j];
+                i2t[j] += qn[j] * vn[j];
             }
         }
         if SHIFTING {
-            row[nm] = ta;
-            row[nm + 1] = m;
-            i0 += ma * ta + mbb * m;
-            i0t += ma * tad + mbb * md;
-            i0tt += ma * tadd + mbb * mdd;
-            ixtt += xa * tadd + xb * mdd;
+            let (sa, sb) = (&mut sa[r.clone()], &mut sb[r.clone()]);
+            let (sat, sbt) = (&mut sat[r.clone()], &mut sbt[r.clone()]);
+            for (n, t) in terms.iter().enumerate() {
+                let run = n * s + start..n * s + end;
+                let (qn, vn) = (&buf.q[run.clone()], &buf.v[run]);
+                for j in 0..end - start {
+                    sa[j] += t.ca * qn[j];
+                    sb[j] += t.cb * qn[j];
+                    sat[j] += t.ca * vn[j];
+                    sbt[j] += t.cb * vn[j];
+                }
+            }
+        }
+    }
+    let (d_tau1, d_tau2) = (&mut out.d_tau1[..s], &mut out.d_tau2[..s]);
+    let (l1, g) = (inp.l1, inp.gravity);
+    for i in 0..s {
+        let (ta, tad, tadd) = (th2[i] - theta2_0, d2s[i], dd2s[i]);
+        let (mut j0, mut j0t, mut j0tt, mut jxtt, mut j2, mut j2t) =
+            (i0[i], i0t[i], i0tt[i], ixtt[i], i2[i], i2t[i]);
+        if SHIFTING {
+            let (m, md, mdd) = (mb[i], mb_d[i], mb_dd[i]);
+            j0 += ma * ta + mbb * m;
+            j0t += ma * tad + mbb * md;
+            j0tt += ma * tadd + mbb * mdd;
+            jxtt += xa * tadd + xb * mdd;
             // Gram matrix: identity on modes, couplings to a and b, and the a/b block.
-            let cross = ta * sa + m * sb;
-            let cross_t = tad * sa + md * sb + ta * sat + m * sbt;
-            i2 += 2.0 * cross + gaa * ta * ta + 2.0 * gab * ta * m + gbb * m * m;
-            i2t += cross_t + gaa * ta * tad + gab * (ta * md + tad * m) + gbb * m * md;
+            let cross = ta * sa[i] + m * sb[i];
+            let cross_t = tad * sa[i] + md * sb[i] + ta * sat[i] + m * sbt[i];
+            j2 += 2.0 * cross + gaa * ta * ta + 2.0 * gab * ta * m + gbb * m * m;
+            j2t += cross_t + gaa * ta * tad + gab * (ta * md + tad * m) + gbb * m * md;
         }
         let (d1, dd1, d2, dd2) = (d1s[i], dd1s[i], tad, tadd);
         let (sd, cdv) = (sds[i], cds[i]);
-        let de1 = inp.l1 * ((i0tt - i0 * d2 * d2) * cdv - (i0 * dd2 + 2.0 * i0t * d2) * sd);
-        let de2 = i2 * dd2 + 2.0 * i2t * d2 + ixtt + inp.l1 * i0 * (d1 * d1 * cdv - dd1 * sd)
-            - inp.gravity * i0 * s2s[i];
-        out.d_tau1[i] = de1 + de2;
-        out.d_tau2[i] = de2;
+        let de1 = l1 * ((j0tt - j0 * d2 * d2) * cdv - (j0 * dd2 + 2.0 * j0t * d2) * sd);
+        let de2 = j2 * dd2 + 2.0 * j2t * d2 + jxtt + l1 * j0 * (d1 * d1 * cdv - dd1 * sd)
+            - g * j0 * s2s[i];
+        d_tau1[i] = de1 + de2;
+        d_tau2[i] = de2;
+    }
+    if SHIFTING {
+        // the boundary shapes' coefficients: θ2 − θ2(0) and M_b
+        for (row, (&t2, &m)) in coeffs.chunks_exact_mut(k_len).zip(th2.iter().zip(mb)) {
+            row[nm] = t2 - theta2_0;
+            row[nm + 1] = m;
+        }
     }
 }
 

@@ -284,14 +284,8 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         // the last sample is exactly at T
         *t = if i == n - 1 { duration } else { i as f64 * h };
     }
-    for (m, th, d, dd) in [(&m1, th1_c, d1_c, dd1_c), (&m2, th2_c, d2_c, dd2_c)] {
-        for i in 0..n {
-            let q = m.at(t_c[i]);
-            th[i] = q.theta;
-            d[i] = q.dtheta;
-            dd[i] = q.ddtheta;
-        }
-    }
+    m1.fill(t_c, th1_c, d1_c, dd1_c);
+    m2.fill(t_c, th2_c, d2_c, dd2_c);
     let (th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
         &s.theta1[..n],
         &s.theta2[..n],
@@ -306,10 +300,8 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         &mut ws.sin2[..n],
         &mut ws.cos2[..n],
     );
-    for i in 0..n {
-        (s1_c[i], c1_c[i]) = trig::sin_cos(th1_c[i]);
-        (s2_c[i], c2_c[i]) = trig::sin_cos(th2_c[i]);
-    }
+    trig::sin_cos_into(th1_c, s1_c, c1_c);
+    trig::sin_cos_into(th2_c, s2_c, c2_c);
     let (tipx_c, tipy_c, gap_c, contact_c, fn_c, fx_c, fy_c) = (
         &mut s.tip_x[..n],
         &mut s.tip_y[..n],
@@ -401,9 +393,13 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         summary.iteration_changes = passes.changes;
         summary.passes_diverged = passes.diverged;
         summary.passes_run = passes.run;
-        for i in 0..n {
-            s.tau1_flex[i] = s.tau1_rigid[i] + ws.corr.d_tau1[i];
-            s.tau2_flex[i] = s.tau2_rigid[i] + ws.corr.d_tau2[i];
+        for (flex, (rigid, d)) in [
+            (&mut s.tau1_flex, (&s.tau1_rigid, &ws.corr.d_tau1)),
+            (&mut s.tau2_flex, (&s.tau2_rigid, &ws.corr.d_tau2)),
+        ] {
+            for (f, (r, d)) in flex.iter_mut().zip(rigid.iter().zip(d.iter())) {
+                *f = r + d;
+            }
         }
         ws.grid.prepare(&beam);
         ws.grid
@@ -452,12 +448,7 @@ fn asada(
         flexible::pass(beam, osc, inputs, mb, buf, corr, coeffs);
         run = k;
         // tau2_flex of this pass, kept in prev_tau2 for the next comparison
-        let finite = corr
-            .d_tau2
-            .iter()
-            .chain(&corr.d_tau1)
-            .all(|x| x.is_finite())
-            && coeffs.iter().all(|x| x.is_finite());
+        let finite = all_finite(&corr.d_tau2) && all_finite(&corr.d_tau1) && all_finite(coeffs);
         if !finite {
             diverged = true;
             break;
@@ -495,6 +486,13 @@ fn asada(
         diverged,
         run,
     }
+}
+
+/// True when no element is infinite or NaN: x·0 is 0 for finite x and NaN
+/// otherwise, so the sum of x·0 is 0 exactly when all are finite (a loop
+/// without an early exit, which the compiler vectorises).
+fn all_finite(x: &[f64]) -> bool {
+    x.iter().fold(0.0, |acc, &v| acc + v * 0.0) == 0.0
 }
 
 fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {

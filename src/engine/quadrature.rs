@@ -14,7 +14,9 @@ pub fn gauss_legendre(n: usize, a: f64, b: f64) -> Vec<(f64, f64)> {
             dp = d;
             let dx = p / d;
             x -= dx;
-            if dx.abs() < 1e-16 {
+            // quadratic convergence: once the step is at rounding level
+            // (|x| <= 1) the next would change nothing
+            if dx.abs() <= 4.0 * f64::EPSILON {
                 break;
             }
         }

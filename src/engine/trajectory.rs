@@ -62,23 +62,82 @@ impl Motion {
     }
 }
 
+impl Motion {
+    /// [`Motion::at`] at every time of `t_s` (s, within [0, duration]),
+    /// into angle, rate and acceleration: one loop per profile, without
+    /// branches, that the compiler vectorises.
+    pub fn fill(&self, t_s: &[f64], theta: &mut [f64], dtheta: &mut [f64], ddtheta: &mut [f64]) {
+        let n = t_s.len();
+        let (theta, dtheta, ddtheta) = (&mut theta[..n], &mut dtheta[..n], &mut ddtheta[..n]);
+        let inside = t_s.iter().all(|t| (0.0..=self.duration_s).contains(t));
+        if !inside || self.travel == 0.0 {
+            for (i, &t) in t_s.iter().enumerate() {
+                let q = self.at(t);
+                (theta[i], dtheta[i], ddtheta[i]) = (q.theta, q.dtheta, q.ddtheta);
+            }
+            return;
+        }
+        match self.profile {
+            Profile::Cycloidal => self.fill_with(cycloid, t_s, theta, dtheta, ddtheta),
+            Profile::Cubic => self.fill_with(cubic, t_s, theta, dtheta, ddtheta),
+            Profile::Quintic => self.fill_with(quintic, t_s, theta, dtheta, ddtheta),
+        }
+    }
+
+    #[inline(always)]
+    fn fill_with(
+        &self,
+        shape_of: impl Fn(f64) -> (f64, f64, f64),
+        t_s: &[f64],
+        theta: &mut [f64],
+        dtheta: &mut [f64],
+        ddtheta: &mut [f64],
+    ) {
+        let rows = theta
+            .iter_mut()
+            .zip(dtheta.iter_mut())
+            .zip(ddtheta.iter_mut());
+        for (((th, d), dd), &t) in rows.zip(t_s) {
+            let (shape, d1, d2) = shape_of((t / self.duration_s).min(1.0));
+            *th = self.start + self.travel * shape;
+            *d = self.rate * d1;
+            *dd = self.rate2 * d2;
+        }
+    }
+}
+
+/// The cycloid s − sin(2πs)/2π and its derivatives.
+#[inline(always)]
+fn cycloid(s: f64) -> (f64, f64, f64) {
+    // s is in [0, 1]: the fast path of sin_cos applies
+    let (sn, cs) = super::trig::reduced_sin_cos(TAU * s);
+    (s - sn / TAU, 1.0 - cs, TAU * sn)
+}
+
+/// The cubic 3s² − 2s³ and its derivatives.
+#[inline(always)]
+fn cubic(s: f64) -> (f64, f64, f64) {
+    (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s), 6.0 - 12.0 * s)
+}
+
+/// The quintic 10s³ − 15s⁴ + 6s⁵ and its derivatives.
+#[inline(always)]
+fn quintic(s: f64) -> (f64, f64, f64) {
+    let s2 = s * s;
+    (
+        s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
+        30.0 * s2 * (1.0 - 2.0 * s + s2),
+        s * (60.0 - 180.0 * s + 120.0 * s2),
+    )
+}
+
 /// The normalised profile and its first two derivatives at `s` in [0, 1].
 #[inline]
 fn shape(profile: Profile, s: f64) -> (f64, f64, f64) {
     match profile {
-        Profile::Cycloidal => {
-            let (sn, cs) = super::trig::sin_cos(TAU * s);
-            (s - sn / TAU, 1.0 - cs, TAU * sn)
-        }
-        Profile::Cubic => (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s), 6.0 - 12.0 * s),
-        Profile::Quintic => {
-            let s2 = s * s;
-            (
-                s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
-                30.0 * s2 * (1.0 - 2.0 * s + s2),
-                s * (60.0 - 180.0 * s + 120.0 * s2),
-            )
-        }
+        Profile::Cycloidal => cycloid(s),
+        Profile::Cubic => cubic(s),
+        Profile::Quintic => quintic(s),
     }
 }
 

@@ -20,32 +20,68 @@ const FAST_LIMIT: f64 = 1.0e5;
 /// then fdlibm's kernel polynomials on |r| <= π/4. Beyond ±1e5 rad, and for
 /// non-finite `x`, it is the library's `sin_cos`.
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    // NaN goes to the library too
-    if x.is_nan() || x.abs() > FAST_LIMIT {
-        return x.sin_cos();
+    if in_fast_range(x) {
+        reduced_sin_cos(x)
+    } else {
+        x.sin_cos()
     }
-    // nearest integer to x·2/π: adding 1.5·2⁵² rounds to an integer
+}
+
+/// [`sin_cos`] of every element of `x` into `sin` and `cos` (same lengths),
+/// as one loop without branches that the compiler vectorises when every
+/// angle is in the fast range.
+pub fn sin_cos_into(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+    let (sin, cos) = (&mut sin[..x.len()], &mut cos[..x.len()]);
+    if x.iter().all(|&v| in_fast_range(v)) {
+        for ((&v, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+            (*s, *c) = reduced_sin_cos(v);
+        }
+    } else {
+        for ((&v, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+            (*s, *c) = sin_cos(v);
+        }
+    }
+}
+
+/// Finite and within ±[`FAST_LIMIT`] (false for NaN).
+#[inline]
+fn in_fast_range(x: f64) -> bool {
+    x.abs() <= FAST_LIMIT
+}
+
+/// The fast path of [`sin_cos`] for |x| <= 1e5 rad, without a branch.
+#[inline(always)]
+pub(crate) fn reduced_sin_cos(x: f64) -> (f64, f64) {
+    // nearest integer k to x·2/π: adding 1.5·2⁵² rounds to an integer, whose
+    // low bits are then the low bits of the sum's mantissa
     const ROUND: f64 = 6_755_399_441_055_744.0;
-    let k = (x * FRAC_2_PI + ROUND) - ROUND;
+    let t = x * FRAC_2_PI + ROUND;
+    let quadrant = t.to_bits() & 3;
+    let k = t - ROUND;
     // r = x − kπ/2 as a head and a tail: x − k·PIO2_1 and k·PIO2_2 are
-    // exact, the rounding of their difference is recovered exactly
+    // exact (|k| <= 2¹⁷), the rounding of their difference is recovered exactly
     let r1 = x - k * PIO2_1;
     let w = k * PIO2_2;
     let head = r1 - w;
     let tail = ((r1 - head) - w) - k * PIO2_2T;
     let (s, c) = kernel_sin_cos(head, tail);
-    // |k| <= 2¹⁷ here, so the conversion is exact
-    match (k as i64) & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    // quadrant 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s), by bits
+    let swap = (quadrant & 1).wrapping_neg();
+    let (sb, cb) = (s.to_bits(), c.to_bits());
+    let sin = (sb & !swap) | (cb & swap);
+    let cos = (cb & !swap) | (sb & swap);
+    let sign_sin = (quadrant & 2) << 62;
+    let sign_cos = ((quadrant + 1) & 2) << 62;
+    (
+        f64::from_bits(sin ^ sign_sin),
+        f64::from_bits(cos ^ sign_cos),
+    )
 }
 
 /// fdlibm's `__kernel_sin` and `__kernel_cos` (coefficients by their bits)
 /// for `r + tail` with
 /// |r| <= π/4 and |tail| below half an ulp of r (errors below one ulp).
+#[inline(always)]
 fn kernel_sin_cos(r: f64, tail: f64) -> (f64, f64) {
     const S1: f64 = f64::from_bits(0xBFC5_5555_5555_5549);
     const S2: f64 = f64::from_bits(0x3F81_1111_1110_F8A6);
@@ -158,6 +194,26 @@ mod tests {
         let (s, c) = sin_cos(f64::NAN);
         assert!(s.is_nan() && c.is_nan());
         assert!(sin_cos(f64::INFINITY).0.is_nan());
+    }
+
+    #[test]
+    fn the_slice_form_gives_the_same_bits() {
+        let x: Vec<f64> = (-3000..=3000).map(|k| f64::from(k) * 0.0137).collect();
+        let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        sin_cos_into(&x, &mut s, &mut c);
+        for (i, &v) in x.iter().enumerate() {
+            assert_eq!((s[i].to_bits(), c[i].to_bits()), {
+                let (a, b) = sin_cos(v);
+                (a.to_bits(), b.to_bits())
+            });
+        }
+        // one angle out of the fast range sends the whole slice the slow way
+        let x = [0.5, 3e7, f64::NAN];
+        let (mut s, mut c) = ([0.0; 3], [0.0; 3]);
+        sin_cos_into(&x, &mut s, &mut c);
+        assert_eq!(s[0], sin_cos(0.5).0);
+        assert_eq!(s[1], 3e7f64.sin());
+        assert!(s[2].is_nan() && c[2].is_nan());
     }
 
     #[test]
