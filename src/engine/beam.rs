@@ -292,6 +292,14 @@ impl Oscillator {
         }
     }
 
+    /// The step's coefficients `[f11, f12, f21, f22, gx0, gx1, gv0, gv1]`:
+    /// `x' = f11 x + f12 v + gx0 f0 + gx1 f1`, `v' = f21 x + f22 v + gv0 f0 + gv1 f1`.
+    pub fn map(&self) -> [f64; 8] {
+        [
+            self.f11, self.f12, self.f21, self.f22, self.gx0, self.gx1, self.gv0, self.gv1,
+        ]
+    }
+
     /// Advance `(x, v)` one step under forcing going linearly from `f0` to `f1`.
     #[inline]
     pub fn step(&self, x: f64, v: f64, f0: f64, f1: f64) -> (f64, f64) {

@@ -88,86 +88,17 @@ pub struct Grid {
     k1: f64,
     /// Per mode, sqrt(2/(ρL))·(nπ/L)^p for p = 0..=4.
     kpow: Vec<[f64; 5]>,
-    /// The polynomial part of [`Prepared`] per unit θ2 and per unit M_b
-    /// (zero without the boundary shapes).
+    /// The polynomial part of W and its derivatives in u = x/L, per unit θ2
+    /// and per unit M_b (zero without the boundary shapes): 4 coefficients
+    /// of W (from u¹), 4 of W_x, 3 of W_xx, 2 of W_xxx (from u⁰, each with
+    /// its power of 1/L), and W_xxxx.
     poly_ta: [f64; POLY],
     poly_mb: [f64; POLY],
 }
 
-/// Coefficients of the polynomial part of W and its derivatives in
-/// [`Prepared`]: 4 for W, 4 for W_x, 3 for W_xx, 2 for W_xxx, 1 for W_xxxx.
+/// Coefficients of the polynomial part of W and its derivatives: 4 for W,
+/// 4 for W_x, 3 for W_xx, 2 for W_xxx, 1 for W_xxxx.
 const POLY: usize = 14;
-
-/// One sample's deflection made ready for repeated evaluation:
-/// `W(x) = Σ_n A_n sin(nπx/L) + Σ_j P_j (x/L)^j` and its x-derivatives,
-/// with the powers of nπ/L and of 1/L folded into the coefficients.
-#[derive(Debug, Clone)]
-struct Prepared {
-    modes: usize,
-    /// Per mode: A_n·(nπ/L)^p for p = 0..=4, A_n = sqrt(2/(ρL))·c_n.
-    a: [[f64; 5]; MAX_BASIS],
-    /// Coefficients of u = x/L in W (from u¹), W_x, W_xx, W_xxx (from u⁰,
-    /// each times the matching power of 1/L), and the constant W_xxxx.
-    poly: [f64; POLY],
-}
-
-impl Prepared {
-    fn new() -> Self {
-        Prepared {
-            modes: 0,
-            a: [[0.0; 5]; MAX_BASIS],
-            poly: [0.0; POLY],
-        }
-    }
-
-    /// Load basis coefficients `c` of the grid's beam.
-    #[inline]
-    fn load(&mut self, grid: &Grid, c: &[f64]) {
-        let modes = grid.modes.min(c.len()).min(MAX_BASIS);
-        self.modes = modes;
-        for ((row, kp), &cn) in self.a[..modes].iter_mut().zip(&grid.kpow).zip(c) {
-            *row = [kp[0] * cn, kp[1] * cn, kp[2] * cn, kp[3] * cn, kp[4] * cn];
-        }
-        let (ta, mb) = if grid.k >= grid.modes + 2 && c.len() >= grid.modes + 2 {
-            (c[grid.modes], c[grid.modes + 1])
-        } else {
-            (0.0, 0.0)
-        };
-        for ((p, a), b) in self.poly.iter_mut().zip(&grid.poly_ta).zip(&grid.poly_mb) {
-            *p = a * ta + b * mb;
-        }
-    }
-
-    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `u = x/L`, given sin and cos of πx/L.
-    #[inline]
-    fn eval(&self, u: f64, (s1, c1): (f64, f64)) -> [f64; 5] {
-        let two_c1 = 2.0 * c1;
-        // sin(nθ), cos(nθ) by the Chebyshev recurrence
-        let (mut sp, mut cp) = (0.0, 1.0);
-        let (mut sn, mut cn) = (s1, c1);
-        let (mut w, mut wx, mut wxx, mut wxxx, mut w4) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        for a in &self.a[..self.modes] {
-            w += a[0] * sn;
-            wx += a[1] * cn;
-            wxx -= a[2] * sn;
-            wxxx -= a[3] * cn;
-            w4 += a[4] * sn;
-            let (sn2, cn2) = (two_c1 * sn - sp, two_c1 * cn - cp);
-            sp = sn;
-            cp = cn;
-            sn = sn2;
-            cn = cn2;
-        }
-        let p = &self.poly;
-        [
-            w + u * (p[0] + u * (p[1] + u * (p[2] + u * p[3]))),
-            wx + p[4] + u * (p[5] + u * (p[6] + u * p[7])),
-            wxx + p[8] + u * (p[9] + u * p[10]),
-            wxxx + p[11] + u * p[12],
-            w4 + p[13],
-        ]
-    }
-}
 
 /// Grid points used for `modes` modes: four per half-wave of the highest
 /// mode, at least 9.
@@ -280,6 +211,46 @@ impl Grid {
         }
     }
 
+    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `u = x/L` for basis coefficients
+    /// `c`, given sin and cos of πx/L: the modes by the Chebyshev recurrence
+    /// for sin(nθ), cos(nθ), the boundary shapes as polynomials in u.
+    #[inline(always)]
+    fn eval(&self, c: &[f64], u: f64, (s1, c1): (f64, f64)) -> [f64; 5] {
+        let two_c1 = 2.0 * c1;
+        let (mut sp, mut cp) = (0.0, 1.0);
+        let (mut sn, mut cn) = (s1, c1);
+        let (mut w, mut wx, mut wxx, mut wxxx, mut w4) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for (kp, &a) in self.kpow.iter().zip(c) {
+            let (cs, cc) = (a * sn, a * cn);
+            w += kp[0] * cs;
+            wx += kp[1] * cc;
+            wxx -= kp[2] * cs;
+            wxxx -= kp[3] * cc;
+            w4 += kp[4] * cs;
+            let (sn2, cn2) = (two_c1 * sn - sp, two_c1 * cn - cp);
+            sp = sn;
+            cp = cn;
+            sn = sn2;
+            cn = cn2;
+        }
+        if let (true, Some(&ta), Some(&mb)) = (
+            self.k >= self.modes + 2,
+            c.get(self.modes),
+            c.get(self.modes + 1),
+        ) {
+            let mut p = [0.0; POLY];
+            for ((p, a), b) in p.iter_mut().zip(&self.poly_ta).zip(&self.poly_mb) {
+                *p = a * ta + b * mb;
+            }
+            w += u * (p[0] + u * (p[1] + u * (p[2] + u * p[3])));
+            wx += p[4] + u * (p[5] + u * (p[6] + u * p[7]));
+            wxx += p[8] + u * (p[9] + u * p[10]);
+            wxxx += p[11] + u * p[12];
+            w4 += p[13];
+        }
+        [w, wx, wxx, wxxx, w4]
+    }
+
     fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> [f64; 5] {
         self.unit.iter_mut().for_each(|u| *u = 0.0);
         self.unit[b] = 1.0;
@@ -298,11 +269,9 @@ impl Grid {
         let rows = coeffs
             .chunks_exact(k)
             .zip(w_mid.iter_mut().zip(w_max.iter_mut().zip(w_max_x)));
-        let mut prep = Prepared::new();
         let mut tr = Tracker::default();
         for (c, (mid, (w, x))) in rows {
-            prep.load(self, c);
-            (*mid, *w, *x) = self.followed(&prep, c, &mut tr);
+            (*mid, *w, *x) = self.followed(c, &mut tr);
         }
     }
 
@@ -310,19 +279,36 @@ impl Grid {
     /// signed value of largest magnitude over 0 <= x <= L. The grid scan is
     /// skipped while the tracker proves it would choose the same hump again.
     pub fn mid_and_max(&self, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
-        let mut prep = Prepared::new();
-        prep.load(self, c);
-        self.followed(&prep, c, tr)
+        self.followed(c, tr)
     }
 
     #[inline(always)]
-    fn followed(&self, prep: &Prepared, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
+    fn followed(&self, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
-        if let Some(f) = self.follow(prep, c, tr) {
+        if let Some(f) = self.follow(c, tr) {
             tr.hint = Some(f.at);
             return (mid, f.w, f.at.x);
         }
-        let (f, sc) = self.scanned(prep, c, tr.hint);
+        let sc = self.scan(c);
+        // the same hump as before: follow on from the last maximum
+        if let Some(h) = tr.hint {
+            let j = sc.best.0;
+            let near = j >= 1 && j + 1 < self.xs.len() && {
+                let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
+                lo <= h.x && h.x <= hi
+            };
+            if near && sc.best.1 > 0.0 && sc.second.1 <= 0.9 * sc.best.1 {
+                if let Some(f) = self.lean(c, h, j) {
+                    tr.valid = true;
+                    tr.grid_best = sc.best.1;
+                    tr.rival = sc.rival;
+                    tr.coeffs[..c.len()].copy_from_slice(c);
+                    tr.hint = Some(f.at);
+                    return (mid, f.w, f.at.x);
+                }
+            }
+        }
+        let (f, sc) = self.scanned(c, tr.hint, sc);
         match sc {
             Some(sc) if sc.second.1 <= 0.9 * sc.best.1 => {
                 tr.valid = true;
@@ -339,19 +325,13 @@ impl Grid {
     /// The maximum by a grid scan and the refinement of the best hump (and
     /// of the second best, when within 90 % of it), with what the scan found
     /// (None when W is zero on the whole grid).
-    fn scanned(
-        &self,
-        prep: &Prepared,
-        c: &[f64],
-        hint: Option<Point>,
-    ) -> (Option<Found>, Option<Scan>) {
-        let sc = self.scan(c);
+    fn scanned(&self, c: &[f64], hint: Option<Point>, sc: Scan) -> (Option<Found>, Option<Scan>) {
         if sc.best.1 == 0.0 {
             return (None, None);
         }
-        let mut f = self.newton(prep, c, sc.best.0, hint);
+        let mut f = self.newton(c, sc.best.0, hint);
         if sc.second.1 > 0.9 * sc.best.1 {
-            let f2 = self.newton(prep, c, sc.second.0, hint);
+            let f2 = self.newton(c, sc.second.0, hint);
             if f2.w.abs() > f.w.abs() {
                 f = f2;
             }
@@ -365,24 +345,75 @@ impl Grid {
     /// the hump's own shrunk, by at most Σ|Δc_k|·max|b_k|. Newton from the
     /// previous maximum must also settle inside the cells around it.
     #[inline(always)]
-    fn follow(&self, prep: &Prepared, c: &[f64], tr: &Tracker) -> Option<Found> {
+    fn follow(&self, c: &[f64], tr: &Tracker) -> Option<Found> {
         let hint = tr.hint.filter(|_| tr.valid)?;
-        let change: f64 = c
-            .iter()
-            .zip(&tr.coeffs)
-            .zip(&self.bound)
-            .map(|((a, b), n)| (a - b).abs() * n)
-            .sum();
+        let k = c.len().min(self.bound.len()).min(MAX_BASIS);
+        let (c_now, c_then, bound) = (&c[..k], &tr.coeffs[..k], &self.bound[..k]);
+        let mut change = 0.0;
+        for i in 0..k {
+            change += (c_now[i] - c_then[i]).abs() * bound[i];
+        }
         if tr.rival + change >= 0.9 * (tr.grid_best - change) {
             return None;
         }
         let m = self.xs.len();
-        // the nearest grid point (hint >= 0)
+        // the cells around the grid point nearest the hint (hint >= 0)
         let j = ((hint.x * self.inv_step + 0.5) as usize).clamp(1, m - 2);
-        // a peak that left the cells around the grid point, or Newton that
-        // did not settle: scan after all
-        let f = self.newton(prep, c, j, Some(hint));
-        f.settled.then_some(f)
+        self.lean(c, hint, j)
+    }
+
+    /// Newton from `hint` inside the cells around grid point `j`, as in
+    /// [`Grid::newton`] but without its fallbacks: a search that does not
+    /// settle at once (a step out of the cells, a point that is no maximum
+    /// of |W|, no convergence in three evaluations) gives None.
+    #[inline(always)]
+    fn lean(&self, c: &[f64], hint: Point, j: usize) -> Option<Found> {
+        let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
+        let mut at = hint;
+        let mut best = Found {
+            w: 0.0,
+            at,
+            settled: false,
+        };
+        for _ in 0..3 {
+            let [w, wx, wxx, wxxx, wxxxx] = self.eval(c, at.x * self.inv_len, at.trig);
+            if w.abs() > best.w.abs() {
+                (best.w, best.at) = (w, at);
+            }
+            // not at a maximum of |W|, or a step out of the cells: scan
+            if w * wxx >= 0.0 {
+                return None;
+            }
+            let step = wx / wxx;
+            let next = at.x - step;
+            if !(lo < next && next < hi) {
+                return None;
+            }
+            let s2 = step * step;
+            let left_out = (wxxxx.abs() * (1.0 / 24.0) * wxx.abs() + wxxx * wxxx * 0.125) * s2 * s2;
+            let turn = -self.k1 * step;
+            if left_out < 1e-11 * (w * wxx).abs() && step.abs() < 1e-3 * self.len {
+                let peak = w - 0.5 * wx * step - wxxx * s2 * step * (1.0 / 6.0)
+                    + wxxxx * s2 * s2 * (1.0 / 24.0);
+                if peak.abs() > best.w.abs() {
+                    best.w = peak;
+                    best.at = Point {
+                        x: next,
+                        trig: rotate(at.trig, tiny_sin_cos(turn)),
+                    };
+                }
+                best.settled = true;
+                return Some(best);
+            }
+            if turn.abs() > 0.05 {
+                return None;
+            }
+            at = Point {
+                x: next,
+                trig: rotate(at.trig, short_sin_cos(turn)),
+            };
+        }
+        None
     }
 
     /// |W| on the grid: the best and second-best interior local maxima, and
@@ -446,15 +477,28 @@ impl Grid {
     /// 1e-11 of the peak (usually after one or two); tests check 2e-8
     /// against a dense search.
     #[inline(always)]
-    fn newton(&self, prep: &Prepared, c: &[f64], j: usize, hint: Option<Point>) -> Found {
+    fn newton(&self, c: &[f64], j: usize, hint: Option<Point>) -> Found {
         let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
-        let w0 = self.row_dot(&self.table, c, j);
         let grid_point = Point {
             x: self.xs[j],
             trig: self.trig[j],
         };
+        // where the search does not settle, the grid point's own value
+        // stands if it is larger than all that the search saw
+        let unsettled = |best: Found| {
+            let w0 = self.row_dot(&self.table, c, j);
+            if w0.abs() >= best.w.abs() {
+                Found {
+                    w: w0,
+                    at: grid_point,
+                    settled: false,
+                }
+            } else {
+                best
+            }
+        };
         let mut best = Found {
-            w: w0,
+            w: 0.0,
             at: grid_point,
             settled: false,
         };
@@ -468,11 +512,12 @@ impl Grid {
         let mut at = match hint {
             Some(h) => h,
             None => {
+                let w0 = self.row_dot(&self.table, c, j);
                 let wx0 = self.row_dot(&self.table_x, c, j);
                 let wxx0 = self.row_dot(&self.table_xx, c, j);
                 // |W| has a maximum where W W_xx < 0; elsewhere Newton climbs down
                 if w0 * wxx0 >= 0.0 {
-                    return best;
+                    return unsettled(best);
                 }
                 let wxxx0 = self.row_dot(&self.table_xxx, c, j);
                 // Halley: the root of W_x's quadratic Taylor polynomial
@@ -487,12 +532,12 @@ impl Grid {
             }
         };
         for _ in 0..4 {
-            let [w, wx, wxx, wxxx, wxxxx] = prep.eval(at.x * inv_len, at.trig);
+            let [w, wx, wxx, wxxx, wxxxx] = self.eval(c, at.x * inv_len, at.trig);
             if w.abs() > best.w.abs() {
                 (best.w, best.at) = (w, at);
             }
             if w * wxx >= 0.0 {
-                break;
+                return unsettled(best);
             }
             let step = wx / wxx;
             let next = at.x - step;
@@ -510,18 +555,31 @@ impl Grid {
                 if peak.abs() > best.w.abs() && inside {
                     best.w = peak;
                     // |π·step/L| < π·1e-3: a short series turns the angle
-                    // |π·step/L| < π·1e-3: a short series turns the angle
                     best.at = Point {
                         x: next,
                         trig: rotate(at.trig, tiny_sin_cos(-k1 * step)),
                     };
                 }
-                best.settled = inside;
+                if !inside {
+                    return unsettled(best);
+                }
+                best.settled = true;
                 return best;
             }
-            at = from_grid(next.clamp(lo, hi));
+            let next = next.clamp(lo, hi);
+            // a step short enough for the series turns from here, else
+            // from the grid point
+            let turn = -k1 * step;
+            at = if turn.abs() <= 0.05 && next == at.x - step {
+                Point {
+                    x: next,
+                    trig: rotate(at.trig, short_sin_cos(turn)),
+                }
+            } else {
+                from_grid(next)
+            };
         }
-        best
+        unsettled(best)
     }
 }
 
@@ -535,9 +593,22 @@ fn rotate((sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> (f64, f64) {
 /// d⁵ and d⁶.
 #[inline]
 fn tiny_sin_cos(d: f64) -> (f64, f64) {
+    // grouped for a short dependency chain
     let d2 = d * d;
-    let s = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
-    let c = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+    let d4 = d2 * d2;
+    let s = d + (d2 * d) * (d2 * (1.0 / 120.0) - 1.0 / 6.0);
+    let c = (1.0 - 0.5 * d2) + d4 * (1.0 / 24.0 - d2 * (1.0 / 720.0));
+    (s, c)
+}
+
+/// `(sin d, cos d)` for |d| <= 0.05 (errors below 1e-17): the series to d⁷
+/// and d⁸, grouped for a short dependency chain.
+#[inline]
+fn short_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let d4 = d2 * d2;
+    let s = d + (d2 * d) * ((d2 * (1.0 / 120.0) - 1.0 / 6.0) - d4 * (1.0 / 5040.0));
+    let c = (1.0 - 0.5 * d2) + d4 * ((1.0 / 24.0 - d2 * (1.0 / 720.0)) + d4 * (1.0 / 40320.0));
     (s, c)
 }
 

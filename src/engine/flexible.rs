@@ -43,14 +43,7 @@ pub struct PassInputs<'a> {
 pub struct PassBuffers {
     mb_d: Vec<f64>,
     mb_dd: Vec<f64>,
-    /// Modal forcing, a row of modes per sample.
-    forcing: Vec<f64>,
-    /// Modal coordinates, velocities and accelerations, a run of samples
-    /// per mode.
-    q: Vec<f64>,
-    v: Vec<f64>,
-    acc: Vec<f64>,
-    /// The basis integrals' sums over the modes, a run of samples each.
+    /// The basis integrals' sums over the modes, a row per sample.
     sums: Vec<f64>,
 }
 
@@ -87,6 +80,12 @@ pub fn differentiate(m: &[f64], h: f64, d1: &mut Vec<f64>, d2: &mut Vec<f64>) {
     d1[k] = (3.0 * m[k] - 4.0 * m[k - 1] + m[k - 2]) / h2;
     d2[k] = (2.0 * m[k] - 5.0 * m[k - 1] + 4.0 * m[k - 2] - m[k - 3]) / hh;
 }
+
+/// Modes advanced side by side in the recursion.
+const LANES: usize = 4;
+
+/// Sums of the basis integrals kept per sample (see step 2 of `sweep`).
+const SUMS: usize = 10;
 
 /// The constants of one mode in a pass: its forcing as a combination of the
 /// per-sample inputs, and its weights in the torque integrals.
@@ -218,127 +217,128 @@ fn sweep<const SHIFTING: bool>(
     };
     let [gaa, gab, gbb] = beam.gram_ab;
 
-    // 1. Each mode's forcing at every sample, a row of modes per sample.
-    // Every element of the buffers below is written before it is read.
-    buf.forcing.resize(nm * s, 0.0);
-    for (i, frow) in buf.forcing.chunks_exact_mut(nm).enumerate().take(s) {
+    // 2. The exact recursion, LANES modes at a time over all samples (the
+    // state stays in registers and the lanes' chains overlap). The modal
+    // coordinate goes into the coefficient rows, and each group adds its
+    // modes' share of the basis integrals to a row of sums per sample:
+    // Σ mass·q, Σ mass·q', Σ mass·q'', Σ moment·q'', Σ q², Σ q·q', and for
+    // the Gram cross terms Σ ca·q, Σ cb·q, Σ ca·q', Σ cb·q'.
+    buf.sums.resize(SUMS * s, 0.0);
+    if nm == 0 {
+        buf.sums.fill(0.0);
+    }
+    // the per-sample inputs of the modal forcing (see ModeTerms::f)
+    let inputs = |i: usize| -> [f64; 6] {
         if SHIFTING {
-            let u = [
+            [
                 load[i],
                 dd2s[i],
                 th2[i] - theta2_0,
                 d2s[i],
                 mb_dd[i],
                 mb_d[i],
-            ];
-            for (f, t) in frow.iter_mut().zip(terms) {
-                *f = t.f[0] * u[0]
-                    + t.f[1] * u[1]
-                    + t.f[2] * u[2]
-                    + t.f[3] * u[3]
-                    + t.f[4] * u[4]
-                    + t.f[5] * u[5];
-            }
+            ]
         } else {
-            let u = [load[i], dd2s[i], mb[i]];
-            for (f, t) in frow.iter_mut().zip(terms) {
-                *f = t.f[0] * u[0] + t.f[1] * u[1] + t.f[2] * u[2];
+            [load[i], dd2s[i], mb[i], 0.0, 0.0, 0.0]
+        }
+    };
+    for g0 in (0..nm).step_by(LANES) {
+        let lanes = (nm - g0).min(LANES);
+        let mut map = [[0.0; LANES]; 8];
+        let mut weights = [[0.0; LANES]; 6];
+        let mut coef = [[0.0; LANES]; 6];
+        // lanes past the last mode keep zero coefficients and stay zero
+        let (mut q, mut v) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..lanes {
+            let n = g0 + l;
+            let m = oscillators[n].map();
+            for (row, &x) in map.iter_mut().zip(&m) {
+                row[l] = x;
+            }
+            let t = &terms[n];
+            for (row, x) in weights
+                .iter_mut()
+                .zip([t.damp, t.w2, t.mass, t.moment, t.ca, t.cb])
+            {
+                row[l] = x;
+            }
+            for (row, &x) in coef.iter_mut().zip(&t.f) {
+                row[l] = x;
             }
         }
-    }
-
-    // 2. The exact recursion, all modes side by side, sample by sample; the
-    // modal coordinate goes into the coefficient rows, and coordinate,
-    // velocity and acceleration into runs per mode for step 3.
-    for b in [&mut buf.q, &mut buf.v, &mut buf.acc] {
-        b.resize(nm * s, 0.0);
-    }
-    let mut q = [0.0; MAX_BASIS];
-    let mut v = [0.0; MAX_BASIS];
-    let mut f_prev = [0.0; MAX_BASIS];
-    if let Some(f0) = buf.forcing.get(..nm) {
-        for n in 0..nm {
-            (q[n], v[n]) = initial_state::<SHIFTING>(beam, inp, n, f0[n], mb, mb_d);
-            f_prev[n] = f0[n];
+        let forcing = |u: [f64; 6]| {
+            let mut f = [0.0; LANES];
+            for l in 0..LANES {
+                f[l] = if SHIFTING {
+                    coef[0][l] * u[0]
+                        + coef[1][l] * u[1]
+                        + coef[2][l] * u[2]
+                        + coef[3][l] * u[3]
+                        + coef[4][l] * u[4]
+                        + coef[5][l] * u[5]
+                } else {
+                    coef[0][l] * u[0] + coef[1][l] * u[1] + coef[2][l] * u[2]
+                };
+            }
+            f
+        };
+        let mut fp = forcing(inputs(0));
+        for l in 0..lanes {
+            (q[l], v[l]) = initial_state::<SHIFTING>(beam, inp, g0 + l, fp[l], mb, mb_d);
         }
-    }
-    for (i, (row, frow)) in coeffs
-        .chunks_exact_mut(k_len)
-        .zip(buf.forcing.chunks_exact(nm))
-        .enumerate()
-        .take(s)
-    {
-        let modes = terms
-            .iter()
-            .zip(oscillators)
-            .zip(q.iter_mut().zip(v.iter_mut()).zip(f_prev.iter_mut()))
-            .zip(row.iter_mut().zip(frow))
-            .enumerate();
-        for (n, (((t, osc), ((qn, vn), fp)), (rq, &f))) in modes {
+        let [f11, f12, f21, f22, gx0, gx1, gv0, gv1] = map;
+        let [damp, w2, mass, moment, ca, cb] = weights;
+        let rows = coeffs
+            .chunks_exact_mut(k_len)
+            .zip(buf.sums.chunks_exact_mut(SUMS))
+            .take(s);
+        for (i, (row, sums)) in rows.enumerate() {
+            let f = forcing(inputs(i));
             // the first sample is the initial state
             if i > 0 {
-                (*qn, *vn) = osc.step(*qn, *vn, *fp, f);
+                for l in 0..LANES {
+                    let (x, u) = (q[l], v[l]);
+                    q[l] = f11[l] * x + f12[l] * u + (gx0[l] * fp[l] + gx1[l] * f[l]);
+                    v[l] = f21[l] * x + f22[l] * u + (gv0[l] * fp[l] + gv1[l] * f[l]);
+                }
             }
-            *fp = f;
-            *rq = *qn;
-            let at = n * s + i;
-            buf.q[at] = *qn;
-            buf.v[at] = *vn;
-            buf.acc[at] = f - t.damp * *vn - t.w2 * *qn;
+            fp = f;
+            let mut acc = [0.0; SUMS];
+            for l in 0..LANES {
+                let a = f[l] - damp[l] * v[l] - w2[l] * q[l];
+                acc[0] += mass[l] * q[l];
+                acc[1] += mass[l] * v[l];
+                acc[2] += mass[l] * a;
+                acc[3] += moment[l] * a;
+                acc[4] += q[l] * q[l];
+                acc[5] += q[l] * v[l];
+                if SHIFTING {
+                    acc[6] += ca[l] * q[l];
+                    acc[7] += cb[l] * q[l];
+                    acc[8] += ca[l] * v[l];
+                    acc[9] += cb[l] * v[l];
+                }
+            }
+            if g0 == 0 {
+                sums.copy_from_slice(&acc);
+            } else {
+                for (sum, a) in sums.iter_mut().zip(&acc) {
+                    *sum += a;
+                }
+            }
+            row[g0..g0 + lanes].copy_from_slice(&q[..lanes]);
         }
     }
 
-    // 3. The basis integrals, summed mode by mode over runs of samples
-    // (loops the compiler vectorises), then the torque corrections.
-    buf.sums.clear();
-    buf.sums.resize(10 * s, 0.0);
-    let mut cols = buf.sums.chunks_exact_mut(s.max(1));
-    let [i0, i0t, i0tt, ixtt, i2, i2t, sa, sb, sat, sbt]: [&mut [f64]; 10] =
-        std::array::from_fn(|_| cols.next().unwrap_or_default());
-    const BLOCK: usize = 256;
-    for start in (0..s).step_by(BLOCK) {
-        let end = (start + BLOCK).min(s);
-        let r = start..end;
-        let (i0, i0t, i0tt, ixtt) = (
-            &mut i0[r.clone()],
-            &mut i0t[r.clone()],
-            &mut i0tt[r.clone()],
-            &mut ixtt[r.clone()],
-        );
-        let (i2, i2t) = (&mut i2[r.clone()], &mut i2t[r.clone()]);
-        for (n, t) in terms.iter().enumerate() {
-            let run = n * s + start..n * s + end;
-            let (qn, vn, an) = (&buf.q[run.clone()], &buf.v[run.clone()], &buf.acc[run]);
-            for j in 0..end - start {
-                i0[j] += t.mass * qn[j];
-                i0t[j] += t.mass * vn[j];
-                i0tt[j] += t.mass * an[j];
-                ixtt[j] += t.moment * an[j];
-                i2[j] += qn[j] * qn[j];
-                i2t[j] += qn[j] * vn[j];
-            }
-        }
-        if SHIFTING {
-            let (sa, sb) = (&mut sa[r.clone()], &mut sb[r.clone()]);
-            let (sat, sbt) = (&mut sat[r.clone()], &mut sbt[r.clone()]);
-            for (n, t) in terms.iter().enumerate() {
-                let run = n * s + start..n * s + end;
-                let (qn, vn) = (&buf.q[run.clone()], &buf.v[run]);
-                for j in 0..end - start {
-                    sa[j] += t.ca * qn[j];
-                    sb[j] += t.cb * qn[j];
-                    sat[j] += t.ca * vn[j];
-                    sbt[j] += t.cb * vn[j];
-                }
-            }
-        }
-    }
+    // 3. The torque corrections sample by sample, from the basis integrals.
     let (d_tau1, d_tau2) = (&mut out.d_tau1[..s], &mut out.d_tau2[..s]);
     let (l1, g) = (inp.l1, inp.gravity);
-    for i in 0..s {
+    for (i, sums) in buf.sums.chunks_exact(SUMS).enumerate().take(s) {
         let (ta, tad, tadd) = (th2[i] - theta2_0, d2s[i], dd2s[i]);
-        let (mut j0, mut j0t, mut j0tt, mut jxtt, mut j2, mut j2t) =
-            (i0[i], i0t[i], i0tt[i], ixtt[i], i2[i], i2t[i]);
+        let [mut j0, mut j0t, mut j0tt, mut jxtt, mut j2, mut j2t, sa, sb, sat, sbt] = [
+            sums[0], sums[1], sums[2], sums[3], sums[4], sums[5], sums[6], sums[7], sums[8],
+            sums[9],
+        ];
         if SHIFTING {
             let (m, md, mdd) = (mb[i], mb_d[i], mb_dd[i]);
             j0 += ma * ta + mbb * m;
@@ -346,8 +346,8 @@ fn sweep<const SHIFTING: bool>(
             j0tt += ma * tadd + mbb * mdd;
             jxtt += xa * tadd + xb * mdd;
             // Gram matrix: identity on modes, couplings to a and b, and the a/b block.
-            let cross = ta * sa[i] + m * sb[i];
-            let cross_t = tad * sa[i] + md * sb[i] + ta * sat[i] + m * sbt[i];
+            let cross = ta * sa + m * sb;
+            let cross_t = tad * sa + md * sb + ta * sat + m * sbt;
             j2 += 2.0 * cross + gaa * ta * ta + 2.0 * gab * ta * m + gbb * m * m;
             j2t += cross_t + gaa * ta * tad + gab * (ta * md + tad * m) + gbb * m * md;
         }
