@@ -355,10 +355,22 @@ fn w_max_is_the_true_maximum_along_the_beam() {
                 s.w_max[i]
             );
             assert_eq!(s.w_max[i].signum(), best.signum(), "{id} i={i}: signed");
+            // W(L/2) is a sum over the basis that can cancel to far below
+            // its terms: rounding is then relative to the terms' size
             let mid = sol.deflection_at(i, 0.325);
+            let beam = sol.beam.as_ref().expect("flexible");
+            let k = beam.basis_len();
+            let terms: f64 = (0..k)
+                .map(|b| {
+                    let mut unit = vec![0.0; k];
+                    unit[b] = 1.0;
+                    (sol.coeffs[i * k + b] * beam.deflection(&unit, 0.325).0).abs()
+                })
+                .sum();
             assert!(
-                (s.w_mid[i] - mid).abs() <= 1e-12 * best.abs(),
-                "{id} i={i}: w_mid"
+                (s.w_mid[i] - mid).abs() <= 1e-12 * best.abs() + 1e-14 * terms,
+                "{id} i={i}: w_mid {} vs {mid} (terms {terms})",
+                s.w_mid[i]
             );
         }
     }

@@ -8,7 +8,6 @@
 //! coefficient M_b. Every integral the torques need is then a closed-form
 //! constant of the basis, so each sample costs O(N).
 
-use super::quadrature::gauss_legendre;
 use crate::params::{Arm, Method};
 use std::f64::consts::PI;
 
@@ -91,16 +90,18 @@ impl BeamModel {
             norm: (2.0 / (rho * len)).sqrt(),
         };
         let root = (2.0 * rho).sqrt();
+        let (l15, l25, l35) = (len.powf(1.5), len.powf(2.5), len.powf(3.5));
+        let (root_rl, sqrt_er) = ((2.0 * rho * len).sqrt(), (ei / rho).sqrt());
         for n in 1..=modes {
             let k = n as f64 * PI;
             let sign = if n % 2 == 0 { 1.0 } else { -1.0 }; // (-1)^n
-            m.omega.push((k / len).powi(2) * (ei / rho).sqrt());
-            m.p.push((2.0 * rho * len).sqrt() * (1.0 - sign) / k);
-            m.x.push(-sign * root * len.powf(1.5) / k);
-            m.h.push(-root * len.powf(2.5) / k.powi(3));
-            m.g.push((2.0 * rho * len).sqrt() * (24.0 - sign * (k.powi(4) + 24.0)) / k.powi(5));
-            m.gs.push(24.0 * 2f64.sqrt() * (1.0 - sign) / (k * rho.sqrt() * len.powf(3.5)));
-            m.dphi0.push((2.0 / (rho * len)).sqrt() * k / len);
+            m.omega.push((k / len).powi(2) * sqrt_er);
+            m.p.push(root_rl * (1.0 - sign) / k);
+            m.x.push(-sign * root * l15 / k);
+            m.h.push(-root * l25 / k.powi(3));
+            m.g.push(root_rl * (24.0 - sign * (k.powi(4) + 24.0)) / k.powi(5));
+            m.gs.push(24.0 * 2f64.sqrt() * (1.0 - sign) / (k * rho.sqrt() * l35));
+            m.dphi0.push(m.norm * k / len);
         }
         for n in 0..modes {
             m.couple_a.push(len * m.g[n] - m.x[n]);
@@ -109,17 +110,18 @@ impl BeamModel {
         m.mass = m.p.clone();
         m.moment = m.x.clone();
         if method == Method::Shifting {
-            // Polynomials of degree <= 8: a 12-point Gauss rule is exact.
-            let nodes = gauss_legendre(12, 0.0, len);
-            let q = |f: &dyn Fn(f64) -> f64| nodes.iter().map(|&(x, w)| w * f(x)).sum::<f64>();
-            m.mass.push(q(&|x| rho * m.shape_a(x)));
-            m.mass.push(q(&|x| rho * m.shape_b(x)));
-            m.moment.push(q(&|x| rho * x * m.shape_a(x)));
-            m.moment.push(q(&|x| rho * x * m.shape_b(x)));
+            // With x = L u, a = L(u − 2u³ + u⁴) and b = (L²/ei2)(u/3 − u²/2 + u³/6)
+            // the integrals are those of polynomials in u over [0, 1]
+            // (checked against a Gauss rule in the tests below).
+            let (l2, e) = (len * len, 1.0 / ei);
+            m.mass.push(rho * l2 / 5.0);
+            m.mass.push(rho * l2 * len * e / 24.0);
+            m.moment.push(rho * l2 * len / 10.0);
+            m.moment.push(rho * l2 * l2 * e * 7.0 / 360.0);
             m.gram_ab = [
-                q(&|x| rho * m.shape_a(x).powi(2)),
-                q(&|x| rho * m.shape_a(x) * m.shape_b(x)),
-                q(&|x| rho * m.shape_b(x).powi(2)),
+                rho * l2 * len * 31.0 / 630.0,
+                rho * l2 * l2 * e * 17.0 / 1680.0,
+                rho * l2 * l2 * len * e * e * 2.0 / 945.0,
             ];
         }
         m
@@ -354,6 +356,23 @@ mod tests {
                 (m.x[i] * m.dphi0[i] - 2.0 * if n % 2 == 1 { 1.0 } else { -1.0 }).abs() < 1e-12
             );
         }
+    }
+
+    #[test]
+    fn boundary_shape_integrals_match_quadrature() {
+        let arm = Params::default().arm;
+        let m = BeamModel::new(&arm, 4, Method::Shifting);
+        let (l, rho, n) = (m.len, m.rho, m.modes);
+        let q = |f: &dyn Fn(f64) -> f64| integrate(12, 0.0, l, f);
+        let (a, b) = (|x: f64| m.shape_a(x), |x: f64| m.shape_b(x));
+        let close = |got: f64, want: f64| (got - want).abs() <= 1e-12 * want.abs();
+        assert!(close(m.mass[n], q(&|x| rho * a(x))));
+        assert!(close(m.mass[n + 1], q(&|x| rho * b(x))));
+        assert!(close(m.moment[n], q(&|x| rho * x * a(x))));
+        assert!(close(m.moment[n + 1], q(&|x| rho * x * b(x))));
+        assert!(close(m.gram_ab[0], q(&|x| rho * a(x) * a(x))));
+        assert!(close(m.gram_ab[1], q(&|x| rho * a(x) * b(x))));
+        assert!(close(m.gram_ab[2], q(&|x| rho * b(x) * b(x))));
     }
 
     #[test]

@@ -73,7 +73,6 @@ pub struct Grid {
     /// Column per basis shape: b_k(x_j) for every grid point j.
     columns: Vec<f64>,
     mid: Vec<f64>,
-    unit: Vec<f64>,
     /// sin and cos of πx_j/L at each grid point.
     trig: Vec<(f64, f64)>,
     /// An upper bound of max |b_k(x)| for each basis shape.
@@ -166,31 +165,59 @@ impl Grid {
             &mut self.table_xx,
             &mut self.table_xxx,
             &mut self.mid,
-            &mut self.unit,
             &mut self.columns,
             &mut self.bound,
         ] {
             v.clear();
         }
         self.trig.clear();
-        self.unit.resize(k, 0.0);
-        for j in 0..m {
-            let x = beam.len * j as f64 / (m - 1) as f64;
-            self.xs.push(x);
-            self.trig
-                .push((std::f64::consts::PI * x / beam.len).sin_cos());
-            for b in 0..k {
-                let [w, wx, wxx, wxxx, _] = self.basis(beam, b, x);
-                self.table.push(w);
-                self.table_x.push(wx);
-                self.table_xx.push(wxx);
-                self.table_xxx.push(wxxx);
+        // the basis and its derivatives at x: the modes from sin(nθ),
+        // cos(nθ) by the Chebyshev recurrence, the boundary shapes as the
+        // polynomials that `eval` uses
+        let basis_at = |x: f64, rows: &mut [&mut Vec<f64>; 4]| {
+            let (s1, c1) = (std::f64::consts::PI * x * il).sin_cos();
+            let (mut sp, mut cp, mut sn, mut cn) = (0.0, 1.0, s1, c1);
+            for kp in &self.kpow {
+                for (row, v) in
+                    rows.iter_mut()
+                        .zip([kp[0] * sn, kp[1] * cn, -kp[2] * sn, -kp[3] * cn])
+                {
+                    row.push(v);
+                }
+                (sp, sn) = (sn, 2.0 * c1 * sn - sp);
+                (cp, cn) = (cn, 2.0 * c1 * cn - cp);
             }
+            if shifting {
+                for p in [&self.poly_ta, &self.poly_mb] {
+                    let d = poly_values(p, x * il);
+                    for (row, v) in rows.iter_mut().zip(d) {
+                        row.push(v);
+                    }
+                }
+            }
+            (s1, c1)
+        };
+        let mut rows = [
+            std::mem::take(&mut self.table),
+            std::mem::take(&mut self.table_x),
+            std::mem::take(&mut self.table_xx),
+            std::mem::take(&mut self.table_xxx),
+        ];
+        for j in 0..m {
+            let x = l * j as f64 / (m - 1) as f64;
+            self.xs.push(x);
+            let [a, b, c, d] = &mut rows;
+            let trig = basis_at(x, &mut [a, b, c, d]);
+            self.trig.push(trig);
         }
-        for b in 0..k {
-            let w = self.basis(beam, b, beam.len / 2.0)[0];
-            self.mid.push(w);
+        let mut mid = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
+        {
+            let [a, b, c, d] = &mut mid;
+            basis_at(l / 2.0, &mut [a, b, c, d]);
         }
+        let [mid_w, ..] = mid;
+        self.mid = mid_w;
+        [self.table, self.table_x, self.table_xx, self.table_xxx] = rows;
         // max |b_k|: exact for the modes; for the two boundary polynomials the
         // largest of 201 samples with a margin far above what a maximum
         // between samples can add (a bound, not an estimate)
@@ -242,23 +269,14 @@ impl Grid {
             for ((p, a), b) in p.iter_mut().zip(&self.poly_ta).zip(&self.poly_mb) {
                 *p = a * ta + b * mb;
             }
-            w += u * (p[0] + u * (p[1] + u * (p[2] + u * p[3])));
-            wx += p[4] + u * (p[5] + u * (p[6] + u * p[7]));
-            wxx += p[8] + u * (p[9] + u * p[10]);
-            wxxx += p[11] + u * p[12];
-            w4 += p[13];
+            let d = poly_values(&p, u);
+            w += d[0];
+            wx += d[1];
+            wxx += d[2];
+            wxxx += d[3];
+            w4 += d[4];
         }
         [w, wx, wxx, wxxx, w4]
-    }
-
-    fn basis(&mut self, beam: &BeamModel, b: usize, x: f64) -> [f64; 5] {
-        self.unit.iter_mut().for_each(|u| *u = 0.0);
-        self.unit[b] = 1.0;
-        beam.deflection_with(
-            &self.unit,
-            x,
-            (std::f64::consts::PI * x / beam.len).sin_cos(),
-        )
     }
 
     /// w_mid, w_max and where w_max is, for every sample of `coeffs` (a row
@@ -610,6 +628,19 @@ fn short_sin_cos(d: f64) -> (f64, f64) {
     let s = d + (d2 * d) * ((d2 * (1.0 / 120.0) - 1.0 / 6.0) - d4 * (1.0 / 5040.0));
     let c = (1.0 - 0.5 * d2) + d4 * ((1.0 / 24.0 - d2 * (1.0 / 720.0)) + d4 * (1.0 / 40320.0));
     (s, c)
+}
+
+/// `[P, P_x, P_xx, P_xxx, P_xxxx]` at u = x/L for polynomial coefficients
+/// laid out as `Grid::poly_ta`.
+#[inline(always)]
+fn poly_values(p: &[f64; POLY], u: f64) -> [f64; 5] {
+    [
+        u * (p[0] + u * (p[1] + u * (p[2] + u * p[3]))),
+        p[4] + u * (p[5] + u * (p[6] + u * p[7])),
+        p[8] + u * (p[9] + u * p[10]),
+        p[11] + u * p[12],
+        p[13],
+    ]
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

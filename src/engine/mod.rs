@@ -12,6 +12,7 @@ pub mod deflection;
 pub mod flexible;
 pub mod kinematics;
 pub mod quadrature;
+pub mod reduce;
 pub mod rigid;
 pub mod summary;
 pub mod trajectory;
@@ -220,6 +221,7 @@ impl Solution {
 /// without reallocating.
 #[derive(Debug, Default, Clone)]
 pub struct Workspace {
+    phase: trajectory::Phase,
     sin1: Vec<f64>,
     cos1: Vec<f64>,
     cos2: Vec<f64>,
@@ -284,8 +286,12 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         // the last sample is exactly at T
         *t = if i == n - 1 { duration } else { i as f64 * h };
     }
-    m1.fill(t_c, th1_c, d1_c, dd1_c);
-    m2.fill(t_c, th2_c, d2_c, dd2_c);
+    let cycloid = [&p.trajectory.joint1, &p.trajectory.joint2]
+        .iter()
+        .any(|j| j.profile == crate::params::Profile::Cycloidal);
+    ws.phase.fill(t_c, duration, cycloid);
+    m1.fill(t_c, &ws.phase, th1_c, d1_c, dd1_c);
+    m2.fill(t_c, &ws.phase, th2_c, d2_c, dd2_c);
     let (th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
         &s.theta1[..n],
         &s.theta2[..n],
@@ -448,7 +454,9 @@ fn asada(
         flexible::pass(beam, osc, inputs, mb, buf, corr, coeffs);
         run = k;
         // tau2_flex of this pass, kept in prev_tau2 for the next comparison
-        let finite = all_finite(&corr.d_tau2) && all_finite(&corr.d_tau1) && all_finite(coeffs);
+        let finite = reduce::all_finite(&corr.d_tau2)
+            && reduce::all_finite(&corr.d_tau1)
+            && reduce::all_finite(coeffs);
         if !finite {
             diverged = true;
             break;
@@ -488,36 +496,20 @@ fn asada(
     }
 }
 
-/// True when no element is infinite or NaN: x·0 is 0 for finite x and NaN
-/// otherwise, so the sum of x·0 is 0 exactly when all are finite (a loop
-/// without an early exit, which the compiler vectorises).
-fn all_finite(x: &[f64]) -> bool {
-    x.iter().fold(0.0, |acc, &v| acc + v * 0.0) == 0.0
-}
-
 fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
     sm.contact_intervals = summary::contact_intervals(&s.t, &s.gap);
-    let (mut min_gap, mut min_t) = (f64::INFINITY, 0.0);
-    for (t, g) in s.t.iter().zip(&s.gap) {
-        if *g < min_gap {
-            min_gap = *g;
-            min_t = *t;
-        }
-    }
+    // the smallest gap and the first time it occurs
+    let min_gap = reduce::min(&s.gap);
+    let at = s.gap.iter().position(|&g| g == min_gap);
     sm.min_gap = min_gap;
-    sm.min_gap_t = min_t;
+    sm.min_gap_t = at.and_then(|i| s.t.get(i)).copied().unwrap_or(0.0);
     sm.peak_force = summary::peak_abs(&s.t, &s.force_n);
     sm.peak_tau1_rigid = summary::peak_abs(&s.t, &s.tau1_rigid);
     sm.peak_tau2_rigid = summary::peak_abs(&s.t, &s.tau2_rigid);
     sm.peak_tau1_flex = summary::peak_abs(&s.t, &s.tau1_flex);
     sm.peak_tau2_flex = summary::peak_abs(&s.t, &s.tau2_flex);
-    sm.max_flex_correction = s
-        .tau1_flex
-        .iter()
-        .zip(&s.tau1_rigid)
-        .chain(s.tau2_flex.iter().zip(&s.tau2_rigid))
-        .map(|(f, r)| (f - r).abs())
-        .fold(0.0, f64::max);
+    sm.max_flex_correction = reduce::max_abs_diff(&s.tau1_flex, &s.tau1_rigid)
+        .max(reduce::max_abs_diff(&s.tau2_flex, &s.tau2_rigid));
     let w = summary::peak_abs(&s.t, &s.w_max);
     sm.max_w_over_l2 = w.value / l2;
     sm.max_w_t = w.t;

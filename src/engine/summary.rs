@@ -60,14 +60,11 @@ impl Summary {
 
 /// Peak of |y| over the samples, with the time of its first occurrence.
 pub fn peak_abs(t: &[f64], y: &[f64]) -> Peak {
-    // the largest |y| in a loop the compiler vectorises, then where it first is
     let n = t.len().min(y.len());
-    let value = y[..n].iter().fold(0.0, |m: f64, v| m.max(v.abs()));
-    if value == 0.0 {
-        return Peak::default();
+    match super::reduce::max_abs_at(&y[..n]) {
+        (value, Some(at)) => Peak { value, t: t[at] },
+        _ => Peak::default(),
     }
-    let at = y[..n].iter().position(|v| v.abs() == value).unwrap_or(0);
-    Peak { value, t: t[at] }
 }
 
 /// Contact intervals from the sampled gap (contact while gap > 0). The ends

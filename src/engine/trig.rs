@@ -32,7 +32,8 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// angle is in the fast range.
 pub fn sin_cos_into(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
     let (sin, cos) = (&mut sin[..x.len()], &mut cos[..x.len()]);
-    if x.iter().all(|&v| in_fast_range(v)) {
+    // a check without an early exit, which vectorises
+    if x.iter().fold(true, |ok, &v| ok & in_fast_range(v)) {
         for ((&v, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
             (*s, *c) = reduced_sin_cos(v);
         }
