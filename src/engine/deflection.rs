@@ -8,7 +8,7 @@
 //! brute-force search on 20 001 points) at a tenth of the cost.
 
 use super::beam::{BeamModel, MAX_BASIS};
-use super::trig::small_sin_cos;
+use super::trig::{short_sin_cos, small_sin_cos};
 
 /// A point on the beam, x (m), with the sine and cosine of πx/L.
 #[derive(Debug, Clone, Copy)]
@@ -24,6 +24,10 @@ struct Found {
     w: f64,
     at: Point,
     settled: bool,
+    /// Found from the hint in one evaluation with room to spare: the next
+    /// sample can start from the same point, which spares it the wait for
+    /// this one's result.
+    stay: bool,
 }
 
 /// What one grid scan found.
@@ -304,7 +308,9 @@ impl Grid {
     fn followed(&self, c: &[f64], tr: &mut Tracker) -> (f64, f64, f64) {
         let mid = dot(&self.mid, c);
         if let Some(f) = self.follow(c, tr) {
-            tr.hint = Some(f.at);
+            if !f.stay {
+                tr.hint = Some(f.at);
+            }
             return (mid, f.w, f.at.x);
         }
         let sc = self.scan(c);
@@ -392,8 +398,9 @@ impl Grid {
             w: 0.0,
             at,
             settled: false,
+            stay: false,
         };
-        for _ in 0..3 {
+        for round in 0..3 {
             let [w, wx, wxx, wxxx, wxxxx] = self.eval(c, at.x * self.inv_len, at.trig);
             if w.abs() > best.w.abs() {
                 (best.w, best.at) = (w, at);
@@ -421,6 +428,9 @@ impl Grid {
                     };
                 }
                 best.settled = true;
+                // a thousand times inside the tolerance: the peak can move
+                // five times as far before this point is too far from it
+                best.stay = round == 0 && left_out < 1e-14 * (w * wxx).abs();
                 return Some(best);
             }
             if turn.abs() > 0.05 {
@@ -510,6 +520,7 @@ impl Grid {
                     w: w0,
                     at: grid_point,
                     settled: false,
+                    stay: false,
                 }
             } else {
                 best
@@ -519,6 +530,7 @@ impl Grid {
             w: 0.0,
             at: grid_point,
             settled: false,
+            stay: false,
         };
         let (len, k1, inv_len) = (self.len, self.k1, self.inv_len);
         // sin/cos of πx/L by angle addition from the grid point
@@ -616,17 +628,6 @@ fn tiny_sin_cos(d: f64) -> (f64, f64) {
     let d4 = d2 * d2;
     let s = d + (d2 * d) * (d2 * (1.0 / 120.0) - 1.0 / 6.0);
     let c = (1.0 - 0.5 * d2) + d4 * (1.0 / 24.0 - d2 * (1.0 / 720.0));
-    (s, c)
-}
-
-/// `(sin d, cos d)` for |d| <= 0.05 (errors below 1e-17): the series to d⁷
-/// and d⁸, grouped for a short dependency chain.
-#[inline]
-fn short_sin_cos(d: f64) -> (f64, f64) {
-    let d2 = d * d;
-    let d4 = d2 * d2;
-    let s = d + (d2 * d) * ((d2 * (1.0 / 120.0) - 1.0 / 6.0) - d4 * (1.0 / 5040.0));
-    let c = (1.0 - 0.5 * d2) + d4 * ((1.0 / 24.0 - d2 * (1.0 / 720.0)) + d4 * (1.0 / 40320.0));
     (s, c)
 }
 

@@ -306,8 +306,8 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         &mut ws.sin2[..n],
         &mut ws.cos2[..n],
     );
-    trig::sin_cos_into(th1_c, s1_c, c1_c);
-    trig::sin_cos_into(th2_c, s2_c, c2_c);
+    trig::sin_cos_along(th1_c, s1_c, c1_c);
+    trig::sin_cos_along(th2_c, s2_c, c2_c);
     let (tipx_c, tipy_c, gap_c, contact_c, fn_c, fx_c, fy_c) = (
         &mut s.tip_x[..n],
         &mut s.tip_y[..n],

@@ -88,7 +88,7 @@ impl Phase {
             }
             let angle = std::mem::take(&mut self.sin);
             self.sin.resize(n, 0.0);
-            super::trig::sin_cos_into(&angle, &mut self.sin, &mut self.cos);
+            super::trig::sin_cos_along(&angle, &mut self.sin, &mut self.cos);
         }
     }
 }

@@ -44,6 +44,52 @@ pub fn sin_cos_into(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
     }
 }
 
+/// Samples between exact evaluations in [`sin_cos_along`].
+const RESYNC: usize = 32;
+
+/// [`sin_cos`] of a slowly varying sequence `x` (the samples of a smooth
+/// motion) into `sin` and `cos`: exact at every 32nd sample and turned on
+/// from there by the small difference between neighbours (a short series
+/// and an angle addition, far cheaper than a full evaluation). The
+/// differences of neighbouring doubles are exact, so only the turning's
+/// rounding adds up: below 1e-14 over the 31 steps. A step over 0.05 rad is
+/// evaluated in full instead.
+pub fn sin_cos_along(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+    let n = x.len();
+    let (sin, cos) = (&mut sin[..n], &mut cos[..n]);
+    let blocks = x
+        .chunks(RESYNC)
+        .zip(sin.chunks_mut(RESYNC).zip(cos.chunks_mut(RESYNC)));
+    for (xb, (sb, cb)) in blocks {
+        let Some(&first) = xb.first() else { continue };
+        let (mut s, mut c) = sin_cos(first);
+        sb[0] = s;
+        cb[0] = c;
+        for i in 1..xb.len().min(sb.len()).min(cb.len()) {
+            let d = xb[i] - xb[i - 1];
+            (s, c) = if d.abs() <= 0.05 {
+                let (sd, cd) = short_sin_cos(d);
+                (s * cd + c * sd, c * cd - s * sd)
+            } else {
+                sin_cos(xb[i])
+            };
+            sb[i] = s;
+            cb[i] = c;
+        }
+    }
+}
+
+/// `(sin d, cos d)` for |d| <= 0.05 (errors below 1e-17): the series to d⁷
+/// and d⁸, grouped for a short dependency chain.
+#[inline]
+pub fn short_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let d4 = d2 * d2;
+    let s = d + (d2 * d) * ((d2 * (1.0 / 120.0) - 1.0 / 6.0) - d4 * (1.0 / 5040.0));
+    let c = (1.0 - 0.5 * d2) + d4 * ((1.0 / 24.0 - d2 * (1.0 / 720.0)) + d4 * (1.0 / 40320.0));
+    (s, c)
+}
+
 /// Finite and within ±[`FAST_LIMIT`] (false for NaN).
 #[inline]
 fn in_fast_range(x: f64) -> bool {
@@ -215,6 +261,45 @@ mod tests {
         assert_eq!(s[0], sin_cos(0.5).0);
         assert_eq!(s[1], 3e7f64.sin());
         assert!(s[2].is_nan() && c[2].is_nan());
+    }
+
+    #[test]
+    fn turning_along_a_smooth_motion_stays_within_1e_14() {
+        // a motion like the joints' (a cycloid of 1.2 rad over 2001 samples),
+        // a fast one, and one with jumps over the series' range
+        let smooth: Vec<f64> = (0..2001)
+            .map(|i| {
+                let s = f64::from(i) / 2000.0;
+                0.3 + 1.2 * (s - (std::f64::consts::TAU * s).sin() / std::f64::consts::TAU)
+            })
+            .collect();
+        let fast: Vec<f64> = (0..500).map(|i| -40.0 + 0.049 * f64::from(i)).collect();
+        let jumps: Vec<f64> = (0..300).map(|i| f64::from(i * i) * 0.01).collect();
+        for x in [smooth, fast, jumps] {
+            let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            sin_cos_along(&x, &mut s, &mut c);
+            for (i, &v) in x.iter().enumerate() {
+                let (es, ec) = v.sin_cos();
+                assert!(
+                    (s[i] - es).abs() < 1e-14 && (c[i] - ec).abs() < 1e-14,
+                    "x[{i}] = {v}: ({}, {}) vs ({es}, {ec})",
+                    s[i],
+                    c[i]
+                );
+                if i % RESYNC == 0 {
+                    assert_eq!((s[i], c[i]), sin_cos(v));
+                }
+            }
+        }
+        for k in -100..=100 {
+            let d = f64::from(k) * 0.0005;
+            let (s, c) = short_sin_cos(d);
+            // within two units in the last place of the library's values
+            assert!(
+                (s - d.sin()).abs() <= 2.3e-16 * d.abs() && (c - d.cos()).abs() <= 2.3e-16,
+                "d = {d}"
+            );
+        }
     }
 
     #[test]
