@@ -113,6 +113,9 @@ pub fn grid_points(modes: usize) -> usize {
 /// one cell, |πδ/L| <= π/8 < 0.4, the range of `small_sin_cos`.
 const MAX_GRID: usize = 4 * 32 + 1;
 
+/// Grid points for up to 8 modes.
+const SMALL_GRID: usize = 4 * 8 + 1;
+
 impl Grid {
     /// Tabulate the basis of `beam` on the grid.
     pub fn prepare(&mut self, beam: &BeamModel) {
@@ -447,9 +450,18 @@ impl Grid {
     /// |W| on the grid: the best and second-best interior local maxima, and
     /// the largest value outside the best one's hump.
     fn scan(&self, c: &[f64]) -> Scan {
-        let m = self.xs.len();
+        // a scratch row no longer than needed (it is zeroed on every scan)
+        if self.xs.len() <= SMALL_GRID {
+            self.scan_with::<SMALL_GRID>(c)
+        } else {
+            self.scan_with::<MAX_GRID>(c)
+        }
+    }
+
+    fn scan_with<const CAP: usize>(&self, c: &[f64]) -> Scan {
+        let m = self.xs.len().min(CAP);
         // |W| at every grid point, column by column (vectorises)
-        let mut w = [0.0f64; MAX_GRID];
+        let mut w = [0.0f64; CAP];
         let w = &mut w[..m];
         for (k, ck) in c.iter().enumerate().take(self.k) {
             let col = &self.columns[k * m..(k + 1) * m];

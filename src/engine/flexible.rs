@@ -326,7 +326,12 @@ fn sweep<const SHIFTING: bool>(
                     *sum += a;
                 }
             }
-            row[g0..g0 + lanes].copy_from_slice(&q[..lanes]);
+            // element by element: a copy of `lanes` values would be a call
+            for (l, &ql) in q.iter().enumerate() {
+                if l < lanes {
+                    row[g0 + l] = ql;
+                }
+            }
         }
     }
 
