@@ -28,6 +28,9 @@ struct Found {
     /// sample can start from the same point, which spares it the wait for
     /// this one's result.
     stay: bool,
+    /// Where the peak is, when not at `at` (which is then where the next
+    /// sample starts).
+    x: Option<f64>,
 }
 
 /// What one grid scan found.
@@ -286,6 +289,28 @@ impl Grid {
         [w, wx, wxx, wxxx, w4]
     }
 
+    /// W alone at `u = x/L`, given sin and cos of πx/L (see [`Grid::eval`]).
+    #[inline(always)]
+    fn eval_w(&self, c: &[f64], u: f64, (s1, c1): (f64, f64)) -> f64 {
+        let two_c1 = 2.0 * c1;
+        let (mut sp, mut sn) = (0.0, s1);
+        let mut w = 0.0;
+        for (kp, &a) in self.kpow.iter().zip(c) {
+            w += kp[0] * a * sn;
+            (sp, sn) = (sn, two_c1 * sn - sp);
+        }
+        if let (true, Some(&ta), Some(&mb)) = (
+            self.k >= self.modes + 2,
+            c.get(self.modes),
+            c.get(self.modes + 1),
+        ) {
+            let (a, b) = (&self.poly_ta, &self.poly_mb);
+            let p = |i: usize| a[i] * ta + b[i] * mb;
+            w += u * (p(0) + u * (p(1) + u * (p(2) + u * p(3))));
+        }
+        w
+    }
+
     /// w_mid, w_max and where w_max is, for every sample of `coeffs` (a row
     /// of `basis_len` coefficients per sample), into the three slices. A
     /// [`Tracker`] follows the maximum from sample to sample.
@@ -314,7 +339,7 @@ impl Grid {
             if !f.stay {
                 tr.hint = Some(f.at);
             }
-            return (mid, f.w, f.at.x);
+            return (mid, f.w, f.x.unwrap_or(f.at.x));
         }
         let sc = self.scan(c);
         // the same hump as before: follow on from the last maximum
@@ -331,7 +356,7 @@ impl Grid {
                     tr.rival = sc.rival;
                     tr.coeffs[..c.len()].copy_from_slice(c);
                     tr.hint = Some(f.at);
-                    return (mid, f.w, f.at.x);
+                    return (mid, f.w, f.x.unwrap_or(f.at.x));
                 }
             }
         }
@@ -346,7 +371,7 @@ impl Grid {
             _ => tr.valid = false,
         }
         tr.hint = f.map(|f| f.at);
-        f.map_or((mid, 0.0, 0.0), |f| (mid, f.w, f.at.x))
+        f.map_or((mid, 0.0, 0.0), |f| (mid, f.w, f.x.unwrap_or(f.at.x)))
     }
 
     /// The maximum by a grid scan and the refinement of the best hump (and
@@ -402,6 +427,7 @@ impl Grid {
             at,
             settled: false,
             stay: false,
+            x: None,
         };
         for round in 0..3 {
             let [w, wx, wxx, wxxx, wxxxx] = self.eval(c, at.x * self.inv_len, at.trig);
@@ -443,6 +469,30 @@ impl Grid {
                 x: next,
                 trig: rotate(at.trig, short_sin_cos(turn)),
             };
+            if round == 0 {
+                // W alone at the Newton point x1; W_x and W_xx there by
+                // Taylor from here: r ≈ W_xxx·s²/2 − W_xxxx·s³/6 puts the
+                // maximum e = r/W_xx(x1) further on, worth r·e/2
+                let w1 = self.eval_w(c, at.x * self.inv_len, at.trig);
+                let s2 = step * step;
+                let last_r = wxxxx * s2 * step * (1.0 / 6.0);
+                let r = 0.5 * wxxx * s2 - last_r;
+                let e = r / (wxx - wxxx * step + 0.5 * wxxxx * s2);
+                let peak = w1 - 0.5 * r * e;
+                let left_out = (last_r * e).abs() + (wxxx * e * e * e).abs() * (1.0 / 6.0);
+                let x_peak = at.x - e;
+                if left_out < 1e-11 * w1.abs() && lo < x_peak && x_peak < hi {
+                    best.settled = true;
+                    if peak.abs() > best.w.abs() {
+                        // the next sample starts from x1, whose sine and
+                        // cosine are at hand; the peak is reported where it is
+                        best.w = peak;
+                        best.at = at;
+                        best.x = Some(x_peak);
+                    }
+                    return Some(best);
+                }
+            }
         }
         None
     }
@@ -533,6 +583,7 @@ impl Grid {
                     at: grid_point,
                     settled: false,
                     stay: false,
+                    x: None,
                 }
             } else {
                 best
@@ -543,6 +594,7 @@ impl Grid {
             at: grid_point,
             settled: false,
             stay: false,
+            x: None,
         };
         let (len, k1, inv_len) = (self.len, self.k1, self.inv_len);
         // sin/cos of πx/L by angle addition from the grid point
