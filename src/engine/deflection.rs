@@ -228,18 +228,15 @@ impl Grid {
         let [mid_w, ..] = mid;
         self.mid = mid_w;
         [self.table, self.table_x, self.table_xx, self.table_xxx] = rows;
-        // max |b_k|: exact for the modes; for the two boundary polynomials the
-        // largest of 201 samples with a margin far above what a maximum
-        // between samples can add (a bound, not an estimate)
+        // max |b_k|, exactly: sqrt(2/(ρL)) for the modes; a(u) = L(u − 2u³ + u⁴)
+        // peaks at u = 1/2 with 5L/16; b(u) = (L²/ei2)·u(u − 1)(u − 2)/6 at
+        // u = 1 − 1/√3 with L²/(9√3 ei2); a hair of margin for rounding
         self.bound.resize(beam.modes, beam.mode_amplitude());
         if k > beam.modes {
-            let top = |f: &dyn Fn(f64) -> f64| {
-                (0..=200)
-                    .map(|i| f(beam.len * f64::from(i) / 200.0).abs())
-                    .fold(0.0, f64::max)
-            };
-            self.bound.push(1.01 * top(&|x| beam.shape_a(x)));
-            self.bound.push(1.01 * top(&|x| beam.shape_b(x)));
+            let margin = 1.0 + 1e-12;
+            self.bound.push(margin * 5.0 * l / 16.0);
+            self.bound
+                .push(margin * l * l / (9.0 * 3f64.sqrt() * beam.ei));
         }
         for b in 0..k {
             for j in 0..m {
@@ -710,4 +707,42 @@ fn poly_values(p: &[f64; POLY], u: f64) -> [f64; 5] {
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::{Method, Params};
+
+    #[test]
+    fn the_boundary_shapes_bounds_are_their_maxima() {
+        let arm = Params::default().arm;
+        let beam = BeamModel::new(&arm, 3, Method::Shifting);
+        let mut grid = Grid::default();
+        grid.prepare(&beam);
+        let dense = |f: &dyn Fn(f64) -> f64| {
+            (0..=100_000)
+                .map(|i| f(beam.len * f64::from(i) / 100_000.0).abs())
+                .fold(0.0, f64::max)
+        };
+        for (bound, top) in [
+            (grid.bound[3], dense(&|x| beam.shape_a(x))),
+            (grid.bound[4], dense(&|x| beam.shape_b(x))),
+        ] {
+            assert!(
+                bound >= top && bound <= top * (1.0 + 1e-9),
+                "{bound} vs {top}"
+            );
+        }
+        assert_eq!(grid.bound[0], beam.mode_amplitude());
+    }
+
+    #[test]
+    fn short_series_turn_like_the_library() {
+        for k in -100..=100 {
+            let d = f64::from(k) * 4e-5;
+            let (s, c) = tiny_sin_cos(d);
+            assert!((s - d.sin()).abs() <= 2.3e-16 * d.abs() && (c - d.cos()).abs() <= 1.2e-16);
+        }
+    }
 }
