@@ -81,9 +81,6 @@ pub fn differentiate(m: &[f64], h: f64, d1: &mut Vec<f64>, d2: &mut Vec<f64>) {
     d2[k] = (2.0 * m[k] - 5.0 * m[k - 1] + 4.0 * m[k - 2] - m[k - 3]) / hh;
 }
 
-/// Modes advanced side by side in the recursion.
-const LANES: usize = 4;
-
 /// Sums of the basis integrals kept per sample (see step 2 of `sweep`).
 const SUMS: usize = 10;
 
@@ -217,7 +214,7 @@ fn sweep<const SHIFTING: bool>(
     };
     let [gaa, gab, gbb] = beam.gram_ab;
 
-    // 2. The exact recursion, LANES modes at a time over all samples (the
+    // 2. The exact recursion, a group of modes at a time over all samples (the
     // state stays in registers and the lanes' chains overlap). The modal
     // coordinate goes into the coefficient rows, and each group adds its
     // modes' share of the basis integrals to a row of sums per sample:
@@ -242,96 +239,48 @@ fn sweep<const SHIFTING: bool>(
             [load[i], dd2s[i], mb[i], 0.0, 0.0, 0.0]
         }
     };
-    for g0 in (0..nm).step_by(LANES) {
-        let lanes = (nm - g0).min(LANES);
-        let mut map = [[0.0; LANES]; 8];
-        let mut weights = [[0.0; LANES]; 6];
-        let mut coef = [[0.0; LANES]; 6];
-        // lanes past the last mode keep zero coefficients and stay zero
-        let (mut q, mut v) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..lanes {
-            let n = g0 + l;
-            let m = oscillators[n].map();
-            for (row, &x) in map.iter_mut().zip(&m) {
-                row[l] = x;
-            }
-            let t = &terms[n];
-            for (row, x) in weights
-                .iter_mut()
-                .zip([t.damp, t.w2, t.mass, t.moment, t.ca, t.cb])
-            {
-                row[l] = x;
-            }
-            for (row, &x) in coef.iter_mut().zip(&t.f) {
-                row[l] = x;
-            }
-        }
-        let forcing = |u: [f64; 6]| {
-            let mut f = [0.0; LANES];
-            for l in 0..LANES {
-                f[l] = if SHIFTING {
-                    coef[0][l] * u[0]
-                        + coef[1][l] * u[1]
-                        + coef[2][l] * u[2]
-                        + coef[3][l] * u[3]
-                        + coef[4][l] * u[4]
-                        + coef[5][l] * u[5]
-                } else {
-                    coef[0][l] * u[0] + coef[1][l] * u[1] + coef[2][l] * u[2]
-                };
-            }
-            f
-        };
-        let mut fp = forcing(inputs(0));
-        for l in 0..lanes {
-            (q[l], v[l]) = initial_state::<SHIFTING>(beam, inp, g0 + l, fp[l], mb, mb_d);
-        }
-        let [f11, f12, f21, f22, gx0, gx1, gv0, gv1] = map;
-        let [damp, w2, mass, moment, ca, cb] = weights;
-        let rows = coeffs
-            .chunks_exact_mut(k_len)
-            .zip(buf.sums.chunks_exact_mut(SUMS))
-            .take(s);
-        for (i, (row, sums)) in rows.enumerate() {
-            let f = forcing(inputs(i));
-            // the first sample is the initial state
-            if i > 0 {
-                for l in 0..LANES {
-                    let (x, u) = (q[l], v[l]);
-                    q[l] = f11[l] * x + f12[l] * u + (gx0[l] * fp[l] + gx1[l] * f[l]);
-                    v[l] = f21[l] * x + f22[l] * u + (gv0[l] * fp[l] + gv1[l] * f[l]);
-                }
-            }
-            fp = f;
-            let mut acc = [0.0; SUMS];
-            for l in 0..LANES {
-                let a = f[l] - damp[l] * v[l] - w2[l] * q[l];
-                acc[0] += mass[l] * q[l];
-                acc[1] += mass[l] * v[l];
-                acc[2] += mass[l] * a;
-                acc[3] += moment[l] * a;
-                acc[4] += q[l] * q[l];
-                acc[5] += q[l] * v[l];
-                if SHIFTING {
-                    acc[6] += ca[l] * q[l];
-                    acc[7] += cb[l] * q[l];
-                    acc[8] += ca[l] * v[l];
-                    acc[9] += cb[l] * v[l];
-                }
-            }
-            if g0 == 0 {
-                sums.copy_from_slice(&acc);
-            } else {
-                for (sum, a) in sums.iter_mut().zip(&acc) {
-                    *sum += a;
-                }
-            }
-            // element by element: a copy of `lanes` values would be a call
-            for (l, &ql) in q.iter().enumerate() {
-                if l < lanes {
-                    row[g0 + l] = ql;
-                }
-            }
+    // modes side by side in groups of 3 or 4, whichever leaves fewer
+    // lanes idle (ties to 4)
+    let lanes = if nm.div_ceil(3) * 3 - nm < nm.div_ceil(4) * 4 - nm {
+        3
+    } else {
+        4
+    };
+    for g0 in (0..nm).step_by(lanes) {
+        let n = (nm - g0).min(lanes);
+        let sums = &mut buf.sums[..];
+        if lanes == 3 {
+            group::<SHIFTING, 3>(
+                g0,
+                n,
+                beam,
+                oscillators,
+                inp,
+                terms,
+                mb,
+                mb_d,
+                inputs,
+                coeffs,
+                k_len,
+                sums,
+                s,
+            );
+        } else {
+            group::<SHIFTING, 4>(
+                g0,
+                n,
+                beam,
+                oscillators,
+                inp,
+                terms,
+                mb,
+                mb_d,
+                inputs,
+                coeffs,
+                k_len,
+                sums,
+                s,
+            );
         }
     }
 
@@ -369,6 +318,118 @@ fn sweep<const SHIFTING: bool>(
         for (row, (&t2, &m)) in coeffs.chunks_exact_mut(k_len).zip(th2.iter().zip(mb)) {
             row[nm] = t2 - theta2_0;
             row[nm + 1] = m;
+        }
+    }
+}
+
+/// One group of up to L modes from mode `g0` through all samples of step 2
+/// of [`sweep`]: the exact recursion with the state in registers, the
+/// forcing formed from the per-sample `inputs`, the coefficient rows, and
+/// the group's share of the basis integrals added to the rows of sums.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn group<const SHIFTING: bool, const L: usize>(
+    g0: usize,
+    lanes: usize,
+    beam: &BeamModel,
+    oscillators: &[Oscillator],
+    inp: &PassInputs<'_>,
+    terms: &[ModeTerms],
+    mb: &[f64],
+    mb_d: &[f64],
+    inputs: impl Fn(usize) -> [f64; 6],
+    coeffs: &mut [f64],
+    k_len: usize,
+    sums_buf: &mut [f64],
+    s: usize,
+) {
+    let mut map = [[0.0; L]; 8];
+    let mut weights = [[0.0; L]; 6];
+    let mut coef = [[0.0; L]; 6];
+    // lanes past the last mode keep zero coefficients and stay zero
+    let (mut q, mut v) = ([0.0; L], [0.0; L]);
+    for l in 0..lanes {
+        let n = g0 + l;
+        let m = oscillators[n].map();
+        for (row, &x) in map.iter_mut().zip(&m) {
+            row[l] = x;
+        }
+        let t = &terms[n];
+        for (row, x) in weights
+            .iter_mut()
+            .zip([t.damp, t.w2, t.mass, t.moment, t.ca, t.cb])
+        {
+            row[l] = x;
+        }
+        for (row, &x) in coef.iter_mut().zip(&t.f) {
+            row[l] = x;
+        }
+    }
+    let forcing = |u: [f64; 6]| {
+        let mut f = [0.0; L];
+        for l in 0..L {
+            f[l] = if SHIFTING {
+                coef[0][l] * u[0]
+                    + coef[1][l] * u[1]
+                    + coef[2][l] * u[2]
+                    + coef[3][l] * u[3]
+                    + coef[4][l] * u[4]
+                    + coef[5][l] * u[5]
+            } else {
+                coef[0][l] * u[0] + coef[1][l] * u[1] + coef[2][l] * u[2]
+            };
+        }
+        f
+    };
+    let mut fp = forcing(inputs(0));
+    for l in 0..lanes {
+        (q[l], v[l]) = initial_state::<SHIFTING>(beam, inp, g0 + l, fp[l], mb, mb_d);
+    }
+    let [f11, f12, f21, f22, gx0, gx1, gv0, gv1] = map;
+    let [damp, w2, mass, moment, ca, cb] = weights;
+    let rows = coeffs
+        .chunks_exact_mut(k_len)
+        .zip(sums_buf.chunks_exact_mut(SUMS))
+        .take(s);
+    for (i, (row, sums)) in rows.enumerate() {
+        let f = forcing(inputs(i));
+        // the first sample is the initial state
+        if i > 0 {
+            for l in 0..L {
+                let (x, u) = (q[l], v[l]);
+                q[l] = f11[l] * x + f12[l] * u + (gx0[l] * fp[l] + gx1[l] * f[l]);
+                v[l] = f21[l] * x + f22[l] * u + (gv0[l] * fp[l] + gv1[l] * f[l]);
+            }
+        }
+        fp = f;
+        let mut acc = [0.0; SUMS];
+        for l in 0..L {
+            let a = f[l] - damp[l] * v[l] - w2[l] * q[l];
+            acc[0] += mass[l] * q[l];
+            acc[1] += mass[l] * v[l];
+            acc[2] += mass[l] * a;
+            acc[3] += moment[l] * a;
+            acc[4] += q[l] * q[l];
+            acc[5] += q[l] * v[l];
+            if SHIFTING {
+                acc[6] += ca[l] * q[l];
+                acc[7] += cb[l] * q[l];
+                acc[8] += ca[l] * v[l];
+                acc[9] += cb[l] * v[l];
+            }
+        }
+        if g0 == 0 {
+            sums.copy_from_slice(&acc);
+        } else {
+            for (sum, a) in sums.iter_mut().zip(&acc) {
+                *sum += a;
+            }
+        }
+        // element by element: a copy of `lanes` values would be a call
+        for (l, &ql) in q.iter().enumerate() {
+            if l < lanes {
+                row[g0 + l] = ql;
+            }
         }
     }
 }
