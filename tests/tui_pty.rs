@@ -142,12 +142,13 @@ fn keys_edit_save_and_quit_leave_the_terminal_clean() {
     let mut t = Term::spawn(&dir, "tui fig4a", &[]);
     t.wait_for("Link properties");
     t.wait_for("solve");
-    assert!(t.text().contains("Inclination alpha"));
+    // the frame may still be arriving: wait for its last panel too
+    t.wait_for("Inclination alpha");
     // Surface panel, alpha, +10 +10 +10 degrees
     t.send("\t\tj");
     t.send("LLL");
     t.wait_for("120.0 deg");
-    assert!(t.text().contains("fig4a*"), "{}", t.text());
+    t.wait_for("fig4a*");
     // help overlay and back
     t.send("?");
     t.wait_for("Keys (? or Esc closes)");
@@ -223,7 +224,7 @@ fn a_panic_restores_the_terminal() {
     let msg = find(&t.raw, b"testing the panic hook").expect("panic message");
     assert!(msg > leave);
     assert!(!t.screen.screen().alternate_screen());
-    assert!(t.text().contains("testing the panic hook"), "{}", t.text());
+    t.wait_for("testing the panic hook");
     assert!(
         t.session.get_process().get_echo().unwrap_or(false),
         "echo back on"
