@@ -68,6 +68,7 @@ impl Motion {
 #[derive(Debug, Default, Clone)]
 pub struct Phase {
     s: Vec<f64>,
+    angle: Vec<f64>,
     sin: Vec<f64>,
     cos: Vec<f64>,
 }
@@ -79,16 +80,12 @@ impl Phase {
         let n = t_s.len();
         self.s.clear();
         self.s.extend(t_s.iter().map(|t| (t / duration_s).min(1.0)));
-        self.sin.resize(n, 0.0);
-        self.cos.resize(n, 0.0);
         if cycloid {
-            // 2πs, then its sine and cosine (in place: sin holds the angle first)
-            for (a, s) in self.sin.iter_mut().zip(&self.s) {
-                *a = TAU * s;
-            }
-            let angle = std::mem::take(&mut self.sin);
+            self.angle.clear();
+            self.angle.extend(self.s.iter().map(|s| TAU * s));
             self.sin.resize(n, 0.0);
-            super::trig::sin_cos_along(&angle, &mut self.sin, &mut self.cos);
+            self.cos.resize(n, 0.0);
+            super::trig::sin_cos_along(&self.angle, &mut self.sin, &mut self.cos);
         }
     }
 }
