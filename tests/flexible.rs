@@ -376,6 +376,76 @@ fn w_max_is_the_true_maximum_along_the_beam() {
     }
 }
 
+/// Cases where an earlier w_max search missed the true maximum, found by
+/// comparing random runs with a dense search: humps narrower than the grid
+/// assumed (the shifting method's boundary shapes, N = 3), a top too flat
+/// for Newton, and a peak that moved several cells in one sample. Around
+/// each sample where it went wrong, w_max must be the dense maximum.
+#[test]
+fn w_max_holds_where_the_search_once_failed() {
+    for (id, extra, around) in [
+        (
+            "gentle-contact",
+            vec![
+                "trajectory.joint2.travel=2.5057",
+                "surface.alpha_deg=46.146",
+                "arm.ei2=50",
+            ],
+            1628,
+        ),
+        (
+            "fig3b",
+            vec![
+                "flex.modes=6",
+                "trajectory.joint1.start=-0.2581",
+                "surface.alpha_deg=122.503",
+                "surface.damping=50",
+                "arm.ei2=5",
+            ],
+            1976,
+        ),
+        (
+            "fig3b",
+            vec![
+                "trajectory.samples=4001",
+                "trajectory.joint1.profile=cycloidal",
+                "trajectory.joint2.profile=cycloidal",
+                "trajectory.joint1.start=-6.7511",
+                "surface.alpha_deg=122.698",
+                "surface.damping=0",
+            ],
+            3462,
+        ),
+    ] {
+        let sol = solve(&preset(id, &extra));
+        let s = &sol.series;
+        for i in around - 12..=around + 12 {
+            let (mut best, mut at) = (0.0f64, 0.0);
+            for k in 0..=20_000 {
+                let x = 0.65 * k as f64 / 20_000.0;
+                let w = sol.deflection_at(i, x);
+                if w.abs() > best.abs() {
+                    (best, at) = (w, x);
+                }
+            }
+            let cell = 0.65 / 20_000.0;
+            for k in 0..=200 {
+                let x = (at - cell + 2.0 * cell * k as f64 / 200.0).clamp(0.0, 0.65);
+                let w = sol.deflection_at(i, x);
+                if w.abs() > best.abs() {
+                    best = w;
+                }
+            }
+            let rel = (s.w_max[i].abs() - best.abs()) / best.abs();
+            assert!(
+                rel.abs() < 1e-9,
+                "{id} sample {i}: {} vs {best} ({rel:e})",
+                s.w_max[i]
+            );
+        }
+    }
+}
+
 /// MODEL.md §7 says shifting at N = 3 is within 2e-6 to 2 % of its
 /// converged correction on the paper's cases. The engine finds that only
 /// where contact does not switch: where it does (and in the first

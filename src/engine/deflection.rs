@@ -106,23 +106,29 @@ pub struct Grid {
 /// 4 for W_x, 3 for W_xx, 2 for W_xxx, 1 for W_xxxx.
 const POLY: usize = 14;
 
-/// Grid points used for `modes` modes: four per half-wave of the highest
-/// mode, at least 9.
-pub fn grid_points(modes: usize) -> usize {
-    (4 * modes + 1).clamp(9, MAX_GRID)
+/// Grid points used for `modes` modes: four per half-wave of the shortest
+/// wave W can hold, at least 17. With assumed modes that is mode N. With the
+/// shifting method W also holds the boundary shapes, quartic and cubic,
+/// which the modes partly cancel: what is left can wiggle like modes up to
+/// about N + 3 (seen in random tests: humps 2.5 grid points wide at N = 3
+/// on a grid of 4N + 1, where the scan then missed the highest), so the
+/// grid is that of N + 4 modes.
+pub fn grid_points(modes: usize, shifting: bool) -> usize {
+    let waves = if shifting { modes + 4 } else { modes };
+    (4 * waves + 1).clamp(17, MAX_GRID)
 }
 
-/// Grid points for the most modes (32): steps from a grid point stay within
-/// one cell, |πδ/L| <= π/8 < 0.4, the range of `small_sin_cos`.
-const MAX_GRID: usize = 4 * 32 + 1;
+/// Grid points for the most modes (32, shifting): steps from a grid point
+/// stay within one cell, |πδ/L| <= π/16 < 0.4, the range of `small_sin_cos`.
+const MAX_GRID: usize = 4 * 36 + 1;
 
 /// Grid points for up to 8 modes.
-const SMALL_GRID: usize = 4 * 8 + 1;
+const SMALL_GRID: usize = 4 * 12 + 1;
 
 impl Grid {
     /// Tabulate the basis of `beam` on the grid.
     pub fn prepare(&mut self, beam: &BeamModel) {
-        let m = grid_points(beam.modes);
+        let m = grid_points(beam.modes, beam.basis_len() > beam.modes);
         let k = beam.basis_len();
         self.k = k;
         self.modes = beam.modes;
@@ -378,14 +384,86 @@ impl Grid {
         if sc.best.1 == 0.0 {
             return (None, None);
         }
-        let mut f = self.newton(c, sc.best.0, hint);
+        let mut f = self.settled_newton(c, sc.best.0, hint);
         if sc.second.1 > 0.9 * sc.best.1 {
-            let f2 = self.newton(c, sc.second.0, hint);
+            let f2 = self.settled_newton(c, sc.second.0, hint);
             if f2.w.abs() > f.w.abs() {
                 f = f2;
             }
         }
         (Some(f), Some(sc))
+    }
+
+    /// [`Grid::newton`] from the hint, and if that does not settle (the peak
+    /// moved far since the last sample), again from the grid point.
+    fn settled_newton(&self, c: &[f64], j: usize, hint: Option<Point>) -> Found {
+        let f = self.newton(c, j, hint);
+        if f.settled {
+            return f;
+        }
+        let g = if hint.is_some() {
+            self.newton(c, j, None)
+        } else {
+            f
+        };
+        if g.settled {
+            return g;
+        }
+        // a top too flat (or too uneven) for Newton: search it directly
+        let r = self.search(c, j);
+        [f, g, r]
+            .into_iter()
+            .fold(r, |a, b| if b.w.abs() > a.w.abs() { b } else { a })
+    }
+
+    /// The maximum of |W| inside the cells around grid point j without
+    /// derivatives: the best of 65 points, then golden-section search
+    /// between its neighbours. For the rare tops where Newton does not
+    /// settle (flat, or with a shoulder); it costs about 120 evaluations.
+    fn search(&self, c: &[f64], j: usize) -> Found {
+        let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
+        let (xj, tj) = (self.xs[j], self.trig[j]);
+        let w_at = |x: f64| {
+            let trig = rotate(tj, small_sin_cos(self.k1 * (x - xj)));
+            self.eval_w(c, x * self.inv_len, trig).abs()
+        };
+        const POINTS: usize = 64;
+        let h = (hi - lo) / POINTS as f64;
+        let (mut best_x, mut best) = (lo, w_at(lo));
+        for i in 1..=POINTS {
+            let x = lo + h * i as f64;
+            let w = w_at(x);
+            if w > best {
+                (best_x, best) = (x, w);
+            }
+        }
+        let (mut a, mut b) = ((best_x - h).max(lo), (best_x + h).min(hi));
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+        let (mut f1, mut f2) = (w_at(x1), w_at(x2));
+        for _ in 0..60 {
+            if f1 > f2 {
+                b = x2;
+                (x2, f2) = (x1, f1);
+                x1 = b - g * (b - a);
+                f1 = w_at(x1);
+            } else {
+                a = x1;
+                (x1, f1) = (x2, f2);
+                x2 = a + g * (b - a);
+                f2 = w_at(x2);
+            }
+        }
+        let x = if f1 > f2 { x1 } else { x2 };
+        let x = if best > f1.max(f2) { best_x } else { x };
+        let trig = rotate(tj, small_sin_cos(self.k1 * (x - xj)));
+        Found {
+            w: self.eval_w(c, x * self.inv_len, trig),
+            at: Point { x, trig },
+            settled: true,
+            stay: false,
+            x: None,
+        }
     }
 
     /// The maximum found from the previous one, when a bound on how much W
@@ -622,7 +700,7 @@ impl Grid {
                 from_grid((grid_point.x - step).clamp(lo, hi))
             }
         };
-        for _ in 0..4 {
+        for _ in 0..8 {
             let [w, wx, wxx, wxxx, wxxxx] = self.eval(c, at.x * inv_len, at.trig);
             if w.abs() > best.w.abs() {
                 (best.w, best.at) = (w, at);
