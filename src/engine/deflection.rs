@@ -1,11 +1,13 @@
 //! w_mid and the true w_max of the deflected beam at one sample (MODEL.md §10).
 //!
-//! W is evaluated on a grid fine enough to separate the humps of the highest
-//! mode (four points per half-wave, never fewer than 9), then the best local
-//! maxima of |W| are refined by Newton on W_x = 0 inside their bracketing grid
-//! cells. MODEL.md §10 suggests a grid of at least 201 points; this coarser
+//! W is evaluated on a grid fine enough to separate its humps (four points
+//! per half-wave of the shortest wave W can hold: see [`grid_points`]), then
+//! the best local maxima of |W| are refined by Newton on W_x = 0 inside their
+//! bracketing grid cells, with a derivative-free search where Newton does not
+//! settle. MODEL.md §10 suggests a grid of at least 201 points; this coarser
 //! grid plus Newton finds the same maximum (tests check it against a
-//! brute-force search on 20 001 points) at a tenth of the cost.
+//! brute-force search on 20 001 points) at a fraction of the cost. From sample
+//! to sample the maximum is followed (see [`Tracker`]).
 
 use super::beam::{BeamModel, MAX_BASIS};
 use super::trig::{short_sin_cos, small_sin_cos};
