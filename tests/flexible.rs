@@ -379,7 +379,8 @@ fn w_max_is_the_true_maximum_along_the_beam() {
 /// Cases where an earlier w_max search missed the true maximum, found by
 /// comparing random runs with a dense search: humps narrower than the grid
 /// assumed (the shifting method's boundary shapes, N = 3), a top too flat
-/// for Newton, and a peak that moved several cells in one sample. Around
+/// for Newton, a peak that moved several cells in one sample, and flat tops
+/// with two summits where the followed one fell behind. Around
 /// each sample where it went wrong, w_max must be the dense maximum.
 #[test]
 fn w_max_holds_where_the_search_once_failed() {
@@ -416,6 +417,16 @@ fn w_max_holds_where_the_search_once_failed() {
             ],
             3462,
         ),
+        // flat tops with two summits, the higher one away from the followed
+        (
+            "free-motion",
+            vec![
+                "flex.damping_ratio=0.3",
+                "trajectory.joint1.profile=quintic",
+            ],
+            1872,
+        ),
+        ("fig3d", vec!["flex.damping_ratio=1.0"], 1937),
     ] {
         let sol = solve(&preset(id, &extra));
         let s = &sol.series;

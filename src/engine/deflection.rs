@@ -40,7 +40,16 @@ struct Scan {
     best: (usize, f64),
     second: (usize, f64),
     rival: f64,
+    /// The grid points around the best one within 0.5 % of it, when they
+    /// span more than a tenth of the beam: a top that flat can hold two
+    /// summits between grid points (see `Grid::search_between`).
+    flat: Option<(usize, usize)>,
 }
+
+/// A top is flat when the grid points within this fraction of it span more
+/// than [`FLAT_SPAN`] of the beam (a sine hump's span at 0.5 % is 0.064 L).
+const FLAT: f64 = 0.005;
+const FLAT_SPAN: f64 = 0.1;
 
 /// What the last grid scan found, carried from sample to sample so that
 /// most samples need no scan (see [`Grid::mid_and_max`]).
@@ -354,7 +363,7 @@ impl Grid {
                 let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
                 lo <= h.x && h.x <= hi
             };
-            if near && sc.best.1 > 0.0 && sc.second.1 <= 0.9 * sc.best.1 {
+            if near && sc.flat.is_none() && sc.best.1 > 0.0 && sc.second.1 <= 0.9 * sc.best.1 {
                 if let Some(f) = self.lean(c, h, j) {
                     tr.valid = true;
                     tr.grid_best = sc.best.1;
@@ -367,7 +376,8 @@ impl Grid {
         }
         let (f, sc) = self.scanned(c, tr.hint, sc);
         match sc {
-            Some(sc) if sc.second.1 <= 0.9 * sc.best.1 => {
+            // a flat top is searched afresh at every sample
+            Some(sc) if sc.second.1 <= 0.9 * sc.best.1 && sc.flat.is_none() => {
                 tr.valid = true;
                 tr.grid_best = sc.best.1;
                 tr.rival = sc.rival;
@@ -391,6 +401,14 @@ impl Grid {
             let f2 = self.settled_newton(c, sc.second.0, hint);
             if f2.w.abs() > f.w.abs() {
                 f = f2;
+            }
+        }
+        if let Some((fl, fh)) = sc.flat {
+            let m = self.xs.len();
+            let (a, b) = (self.xs[fl.saturating_sub(1)], self.xs[(fh + 1).min(m - 1)]);
+            let r = self.search_between(c, a, b);
+            if r.w.abs() > f.w.abs() {
+                f = r;
             }
         }
         (Some(f), Some(sc))
@@ -423,16 +441,23 @@ impl Grid {
     /// between its neighbours. For the rare tops where Newton does not
     /// settle (flat, or with a shoulder); it costs about 120 evaluations.
     fn search(&self, c: &[f64], j: usize) -> Found {
-        let (lo, hi) = (self.xs[j - 1], self.xs[j + 1]);
-        let (xj, tj) = (self.xs[j], self.trig[j]);
+        self.search_between(c, self.xs[j - 1], self.xs[j + 1])
+    }
+
+    /// The maximum of |W| over [lo, hi] without derivatives: the best of
+    /// 32 points per grid cell, then golden-section search between its
+    /// neighbours. For tops where Newton does not settle, and for flat tops
+    /// that may hold two summits.
+    fn search_between(&self, c: &[f64], lo: f64, hi: f64) -> Found {
         let w_at = |x: f64| {
-            let trig = rotate(tj, small_sin_cos(self.k1 * (x - xj)));
+            let trig = super::trig::sin_cos(self.k1 * x);
             self.eval_w(c, x * self.inv_len, trig).abs()
         };
-        const POINTS: usize = 64;
-        let h = (hi - lo) / POINTS as f64;
+        let cells = ((hi - lo) * self.inv_step).ceil().max(1.0) as usize;
+        let points = 32 * cells;
+        let h = (hi - lo) / points as f64;
         let (mut best_x, mut best) = (lo, w_at(lo));
-        for i in 1..=POINTS {
+        for i in 1..=points {
             let x = lo + h * i as f64;
             let w = w_at(x);
             if w > best {
@@ -458,7 +483,7 @@ impl Grid {
         }
         let x = if f1 > f2 { x1 } else { x2 };
         let x = if best > f1.max(f2) { best_x } else { x };
-        let trig = rotate(tj, small_sin_cos(self.k1 * (x - xj)));
+        let trig = super::trig::sin_cos(self.k1 * x);
         Found {
             w: self.eval_w(c, x * self.inv_len, trig),
             at: Point { x, trig },
@@ -625,10 +650,20 @@ impl Grid {
             .chain(&w[hi + 1..])
             .copied()
             .fold(0.0, f64::max);
+        let level = (1.0 - FLAT) * best.1;
+        let (mut fl, mut fh) = (best.0, best.0);
+        while fl > lo && w[fl - 1] >= level {
+            fl -= 1;
+        }
+        while fh < hi && w[fh + 1] >= level {
+            fh += 1;
+        }
+        let flat = (self.xs[fh] - self.xs[fl] > FLAT_SPAN * self.len).then_some((fl, fh));
         Scan {
             best,
             second,
             rival,
+            flat,
         }
     }
 
