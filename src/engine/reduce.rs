@@ -5,18 +5,6 @@
 /// Accumulators per reduction.
 const LANES: usize = 4;
 
-/// The largest |y| (0 for an empty series; NaN is passed over).
-pub fn max_abs(y: &[f64]) -> f64 {
-    fold4(y, 0.0, |m, v| {
-        let a = v.abs();
-        if a > m {
-            a
-        } else {
-            m
-        }
-    })
-}
-
 /// The largest |y| and the index of its first occurrence ((0, None) when
 /// no |y| exceeds 0; NaN is passed over).
 pub fn max_abs_at(y: &[f64]) -> (f64, Option<usize>) {
@@ -117,7 +105,6 @@ mod tests {
                 .iter()
                 .zip(&z)
                 .fold(0.0, |m: f64, (a, b)| m.max((a - b).abs()));
-            assert_eq!(max_abs(&y), plain_max, "n = {n}");
             let first = y
                 .iter()
                 .position(|v| v.abs() == plain_max && plain_max > 0.0);
@@ -129,10 +116,10 @@ mod tests {
         let mut y = vec![1.0; 9];
         y[6] = f64::NAN;
         assert!(!all_finite(&y));
-        assert_eq!(max_abs(&y), 1.0);
+        assert_eq!(max_abs_at(&y), (1.0, Some(0)));
         y[6] = f64::NEG_INFINITY;
         assert!(!all_finite(&y));
-        assert_eq!(max_abs(&y), f64::INFINITY);
+        assert_eq!(max_abs_at(&y), (f64::INFINITY, Some(6)));
         assert_eq!(min(&y), f64::NEG_INFINITY);
     }
 }

@@ -1,5 +1,6 @@
-//! Sines and cosines cheaper than a library call: [`sin_cos`] for any angle
-//! (the per-sample joint angles), [`small_sin_cos`] for short steps.
+//! Sines and cosines cheaper than a library call: [`sin_cos`] for any angle,
+//! [`sin_cos_along`] for the samples of a smooth motion, [`small_sin_cos`]
+//! and [`short_sin_cos`] for short steps.
 
 use std::f64::consts::FRAC_2_PI;
 
@@ -24,23 +25,6 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         reduced_sin_cos(x)
     } else {
         x.sin_cos()
-    }
-}
-
-/// [`sin_cos`] of every element of `x` into `sin` and `cos` (same lengths),
-/// as one loop without branches that the compiler vectorises when every
-/// angle is in the fast range.
-pub fn sin_cos_into(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
-    let (sin, cos) = (&mut sin[..x.len()], &mut cos[..x.len()]);
-    // a check without an early exit, which vectorises
-    if x.iter().fold(true, |ok, &v| ok & in_fast_range(v)) {
-        for ((&v, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-            (*s, *c) = reduced_sin_cos(v);
-        }
-    } else {
-        for ((&v, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-            (*s, *c) = sin_cos(v);
-        }
     }
 }
 
@@ -241,26 +225,6 @@ mod tests {
         let (s, c) = sin_cos(f64::NAN);
         assert!(s.is_nan() && c.is_nan());
         assert!(sin_cos(f64::INFINITY).0.is_nan());
-    }
-
-    #[test]
-    fn the_slice_form_gives_the_same_bits() {
-        let x: Vec<f64> = (-3000..=3000).map(|k| f64::from(k) * 0.0137).collect();
-        let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
-        sin_cos_into(&x, &mut s, &mut c);
-        for (i, &v) in x.iter().enumerate() {
-            assert_eq!((s[i].to_bits(), c[i].to_bits()), {
-                let (a, b) = sin_cos(v);
-                (a.to_bits(), b.to_bits())
-            });
-        }
-        // one angle out of the fast range sends the whole slice the slow way
-        let x = [0.5, 3e7, f64::NAN];
-        let (mut s, mut c) = ([0.0; 3], [0.0; 3]);
-        sin_cos_into(&x, &mut s, &mut c);
-        assert_eq!(s[0], sin_cos(0.5).0);
-        assert_eq!(s[1], 3e7f64.sin());
-        assert!(s[2].is_nan() && c[2].is_nan());
     }
 
     #[test]
