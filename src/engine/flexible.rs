@@ -249,38 +249,30 @@ fn sweep<const SHIFTING: bool>(
     for g0 in (0..nm).step_by(lanes) {
         let n = (nm - g0).min(lanes);
         let sums = &mut buf.sums[..];
+        // the same call for either group width
+        macro_rules! group_of {
+            ($width:literal) => {
+                group::<SHIFTING, $width>(
+                    g0,
+                    n,
+                    beam,
+                    oscillators,
+                    inp,
+                    terms,
+                    mb,
+                    mb_d,
+                    inputs,
+                    coeffs,
+                    k_len,
+                    sums,
+                    s,
+                )
+            };
+        }
         if lanes == 3 {
-            group::<SHIFTING, 3>(
-                g0,
-                n,
-                beam,
-                oscillators,
-                inp,
-                terms,
-                mb,
-                mb_d,
-                inputs,
-                coeffs,
-                k_len,
-                sums,
-                s,
-            );
+            group_of!(3);
         } else {
-            group::<SHIFTING, 4>(
-                g0,
-                n,
-                beam,
-                oscillators,
-                inp,
-                terms,
-                mb,
-                mb_d,
-                inputs,
-                coeffs,
-                k_len,
-                sums,
-                s,
-            );
+            group_of!(4);
         }
     }
 
