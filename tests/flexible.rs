@@ -312,6 +312,27 @@ fn asada_passes_settle_on_a_stiff_damped_beam_and_return_the_last_pass() {
     assert!(max_diff(&one.series.tau2_flex, &sol.series.tau2_flex) <= total * 1.0001);
 }
 
+/// W of largest magnitude at sample `i` (link 2 of 0.65 m) by brute force:
+/// 20 001 points along the beam, then 2 001 more across the best cell.
+fn dense_max(sol: &flexarm::engine::Solution, i: usize) -> f64 {
+    let (mut best, mut at) = (0.0f64, 0.0);
+    for k in 0..=20_000 {
+        let x = 0.65 * k as f64 / 20_000.0;
+        let w = sol.deflection_at(i, x);
+        if w.abs() > best.abs() {
+            (best, at) = (w, x);
+        }
+    }
+    let cell = 0.65 / 20_000.0;
+    for k in 0..=2_000 {
+        let x = (at - cell + 2.0 * cell * k as f64 / 2_000.0).clamp(0.0, 0.65);
+        let w = sol.deflection_at(i, x);
+        if w.abs() > best.abs() {
+            best = w;
+        }
+    }
+    best
+}
 #[test]
 fn w_max_is_the_true_maximum_along_the_beam() {
     for (id, extra) in [
@@ -331,23 +352,7 @@ fn w_max_is_the_true_maximum_along_the_beam() {
         let sol = solve(&preset(id, &extra));
         let s = &sol.series;
         for i in (0..s.len()).step_by(23) {
-            // brute force: 20 001 points, then 2 001 more across the best cell
-            let (mut best, mut at) = (0.0f64, 0.0);
-            for k in 0..=20_000 {
-                let x = 0.65 * k as f64 / 20_000.0;
-                let w = sol.deflection_at(i, x);
-                if w.abs() > best.abs() {
-                    (best, at) = (w, x);
-                }
-            }
-            let cell = 0.65 / 20_000.0;
-            for k in 0..=2_000 {
-                let x = (at - cell + 2.0 * cell * k as f64 / 2_000.0).clamp(0.0, 0.65);
-                let w = sol.deflection_at(i, x);
-                if w.abs() > best.abs() {
-                    best = w;
-                }
-            }
+            let best = dense_max(&sol, i);
             let rel = (s.w_max[i].abs() - best.abs()) / best.abs().max(1e-300);
             assert!(
                 rel.abs() < 1e-9,
@@ -431,22 +436,7 @@ fn w_max_holds_where_the_search_once_failed() {
         let sol = solve(&preset(id, &extra));
         let s = &sol.series;
         for i in around - 12..=around + 12 {
-            let (mut best, mut at) = (0.0f64, 0.0);
-            for k in 0..=20_000 {
-                let x = 0.65 * k as f64 / 20_000.0;
-                let w = sol.deflection_at(i, x);
-                if w.abs() > best.abs() {
-                    (best, at) = (w, x);
-                }
-            }
-            let cell = 0.65 / 20_000.0;
-            for k in 0..=200 {
-                let x = (at - cell + 2.0 * cell * k as f64 / 200.0).clamp(0.0, 0.65);
-                let w = sol.deflection_at(i, x);
-                if w.abs() > best.abs() {
-                    best = w;
-                }
-            }
+            let best = dense_max(&sol, i);
             let rel = (s.w_max[i].abs() - best.abs()) / best.abs();
             assert!(
                 rel.abs() < 1e-9,
