@@ -196,13 +196,13 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
         message: format!("writing output: {e}"),
     };
     if csv == Some("-") {
-        return match export::csv::write(&mut out, &sol.series) {
+        return match export::csv::write(&mut out, &sol) {
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
             other => other.map_err(io_fail),
         };
     }
     if let Some(path) = &csv_path {
-        export::write_atomic(path, |w| export::csv::write(w, &sol.series))
+        export::write_atomic(path, |w| export::csv::write(w, &sol))
             .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
     }
     let printed = if json {

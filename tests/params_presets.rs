@@ -2,7 +2,7 @@
 //! numbers; any out-of-range value gives the intended error.
 
 mod common;
-use flexarm::engine::{solve, COLUMNS};
+use flexarm::engine::{solve, OUTPUTS};
 use flexarm::params::{self, Bound, Kind, ParamError, Params, Value, FIELDS};
 use flexarm::presets;
 use proptest::prelude::*;
@@ -169,9 +169,9 @@ proptest! {
         p.surface.gap = [params::GapKind::Horizontal, params::GapKind::Normal][choices[4] % 2];
         p.validate().unwrap();
         let sol = solve(&p);
-        for (col, name) in COLUMNS.iter().enumerate() {
+        for o in OUTPUTS {
             for i in 0..sol.series.len() {
-                prop_assert!(sol.series.value(col, i).is_finite(), "{name} at {i}");
+                prop_assert!(o.at(&sol, i).is_finite(), "{} at {i}", o.key);
             }
         }
         let s = &sol.summary;

@@ -269,7 +269,12 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     press(&mut other, "<Enter>");
     let csv = std::fs::read_to_string(dir.join("fig4a-edited.csv")).unwrap();
     let mut lines = csv.lines();
-    assert_eq!(lines.next().unwrap(), engine::COLUMNS.join(","));
+    // the header is the spec's list of §10, written out here
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,theta1,theta2,dtheta1,dtheta2,ddtheta1,ddtheta2,tip_x,tip_y,gap,contact,\
+         force_n,force_x,force_y,tau1_rigid,tau2_rigid,tau1_flex,tau2_flex,w_mid,w_max"
+    );
     assert_eq!(lines.count(), 2001);
     let _ = std::fs::remove_dir_all(&dir);
 }

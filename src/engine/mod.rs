@@ -1,58 +1,39 @@
-//! The physics of MODEL.md, as a pure function of [`Params`]: no I/O, no
-//! globals, no allocation inside the per-sample loops (buffers are sized once
-//! per solve and can be reused through [`Workspace`]).
+//! The physics of docs/model.md, as a pure function of [`Params`]: no I/O,
+//! no globals, no allocation inside the per-sample loops (buffers are sized
+//! once per solve and can be reused through [`Workspace`]).
 //!
-//! The pipeline follows MODEL.md's order: trajectories (§3), tip kinematics
+//! The pipeline follows the model's order: trajectories (§3), tip kinematics
 //! (§4), contact (§5), rigid inverse dynamics (§6), the flexible link (§7),
-//! flexible torques and Asada passes (§8), the summary (§9).
+//! flexible torques and Asada passes (§8), the deflection's peak (§10) and
+//! the summary (§9).
 
-pub mod beam;
-pub mod contact;
-pub mod deflection;
-pub mod flexible;
-pub mod kinematics;
-pub mod quadrature;
-pub mod reduce;
-pub mod rigid;
-pub mod summary;
-pub mod trajectory;
-pub mod trig;
+pub(crate) mod beam;
+pub(crate) mod contact;
+pub(crate) mod deflection;
+pub(crate) mod flexible;
+pub(crate) mod kinematics;
+pub(crate) mod oscillator;
+pub mod outputs;
+#[cfg(test)]
+mod quadrature;
+pub(crate) mod rigid;
+pub(crate) mod summary;
+pub(crate) mod trajectory;
 
 use crate::params::Params;
-use beam::{BeamModel, Oscillator};
+use beam::BeamModel;
 use contact::SurfaceModel;
-use flexible::{Corrections, PassBuffers, PassInputs};
+use deflection::DeflectionGrid;
+use flexible::{ArmSample, Pass};
+use nalgebra::DVector;
+use oscillator::Oscillator;
+pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
 pub use summary::{Peak, Summary, VALIDITY_LIMIT};
+use trajectory::{JointState, Motion};
 
-/// Index of the `contact` column (written as 1 or 0) in [`COLUMNS`].
-pub const CONTACT_COLUMN: usize = 10;
-
-/// The CSV columns of MODEL.md §10, in order.
-pub const COLUMNS: [&str; 20] = [
-    "t",
-    "theta1",
-    "theta2",
-    "dtheta1",
-    "dtheta2",
-    "ddtheta1",
-    "ddtheta2",
-    "tip_x",
-    "tip_y",
-    "gap",
-    "contact",
-    "force_n",
-    "force_x",
-    "force_y",
-    "tau1_rigid",
-    "tau2_rigid",
-    "tau1_flex",
-    "tau2_flex",
-    "w_mid",
-    "w_max",
-];
-
-/// The time series of a run, one entry per sample, SI units (MODEL.md §10).
+/// The time series of a run, one entry per sample, SI units (docs/model.md
+/// §10; [`OUTPUTS`] describes each).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Series {
     /// Time, s.
@@ -95,8 +76,6 @@ pub struct Series {
     pub w_mid: Vec<f64>,
     /// Signed deflection of largest magnitude along the beam, m.
     pub w_max: Vec<f64>,
-    /// Where along the beam w_max is, m from the elbow.
-    pub w_max_x: Vec<f64>,
     /// Wrist force `tip_mass (p̈ + g ŷ) − F`, x, N.
     pub wrist_x: Vec<f64>,
     /// Wrist force, y, N.
@@ -114,31 +93,22 @@ impl Series {
         self.t.is_empty()
     }
 
-    /// The value of CSV column `col` (an index into [`COLUMNS`]) at sample `i`.
-    pub fn value(&self, col: usize, i: usize) -> f64 {
-        let c: &[f64] = match col {
-            0 => &self.t,
-            1 => &self.theta1,
-            2 => &self.theta2,
-            3 => &self.dtheta1,
-            4 => &self.dtheta2,
-            5 => &self.ddtheta1,
-            6 => &self.ddtheta2,
-            7 => &self.tip_x,
-            8 => &self.tip_y,
-            9 => &self.gap,
-            CONTACT_COLUMN => return if self.contact[i] { 1.0 } else { 0.0 },
-            11 => &self.force_n,
-            12 => &self.force_x,
-            13 => &self.force_y,
-            14 => &self.tau1_rigid,
-            15 => &self.tau2_rigid,
-            16 => &self.tau1_flex,
-            17 => &self.tau2_flex,
-            18 => &self.w_mid,
-            _ => &self.w_max,
-        };
-        c[i]
+    /// Joint 1's state at sample `i`.
+    pub(crate) fn joint1(&self, i: usize) -> JointState {
+        JointState {
+            theta: self.theta1[i],
+            dtheta: self.dtheta1[i],
+            ddtheta: self.ddtheta1[i],
+        }
+    }
+
+    /// Joint 2's (the chord's) state at sample `i`.
+    pub(crate) fn joint2(&self, i: usize) -> JointState {
+        JointState {
+            theta: self.theta2[i],
+            dtheta: self.dtheta2[i],
+            ddtheta: self.ddtheta2[i],
+        }
     }
 
     fn resize(&mut self, n: usize) {
@@ -162,7 +132,6 @@ impl Series {
             &mut self.tau2_flex,
             &mut self.w_mid,
             &mut self.w_max,
-            &mut self.w_max_x,
             &mut self.wrist_x,
             &mut self.wrist_y,
         ] {
@@ -177,29 +146,51 @@ impl Series {
 /// deflected beam at any sample.
 #[derive(Debug, Clone, Default)]
 pub struct Solution {
-    /// Time series of MODEL.md §10 (and the wrist force).
+    /// Time series of docs/model.md §10 (and the wrist force).
     pub series: Series,
     /// Intervals, peaks, validity, Asada passes.
     pub summary: Summary,
     /// The beam model used (None when the flexible link is off).
-    pub beam: Option<BeamModel>,
-    /// Basis coefficients of W per sample (row of `beam.basis_len()` per sample).
-    pub coeffs: Vec<f64>,
+    pub(crate) beam: Option<BeamModel>,
+    /// The elastic coordinates e_n of the returned pass, N per sample (row
+    /// per sample).
+    elastic: Vec<f64>,
+    /// The root moment M_b of the returned pass, N·m per sample.
+    root_moment: Vec<f64>,
 }
 
 impl Solution {
-    /// The first CSV column and time (s) where the run is not finite, if any:
-    /// parameters in range can still be beyond what f64 arithmetic carries
-    /// (EI = 1e-200 N·m², a duration of 1e-50 s), and such a run must be
-    /// refused, not shown.
+    /// The first output column and time (s) where the run is not finite, if
+    /// any: parameters in range can still be beyond what f64 arithmetic
+    /// carries (EI = 1e-200 N·m², a duration of 1e-50 s), and such a run
+    /// must be refused, not shown.
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         let s = &self.series;
-        for (col, name) in COLUMNS.iter().enumerate() {
-            if let Some(i) = (0..s.len()).find(|&i| !s.value(col, i).is_finite()) {
-                return Some((name, s.t.get(i).copied().unwrap_or(f64::NAN)));
+        OUTPUTS.iter().find_map(|o| {
+            let i = (0..s.len()).find(|&i| !(o.read)(s, i).is_finite())?;
+            Some((o.key, s.t.get(i).copied().unwrap_or(f64::NAN)))
+        })
+    }
+
+    /// Write into `c` (of `beam.basis_len()`) the basis coefficients of W at
+    /// sample `i` (docs/model.md (7.7)): the elastic coordinates, then for
+    /// the shifting method θ2 − θ2(0) and M_b. Zeros past the last sample.
+    fn coefficients_into(&self, beam: &BeamModel, i: usize, c: &mut DVector<f64>) {
+        c.fill(0.0);
+        let n = beam.modes.len();
+        let theta2 = &self.series.theta2;
+        if let (Some(e), Some(th), Some(&th0), Some(&mb)) = (
+            self.elastic.get(i * n..(i + 1) * n),
+            theta2.get(i),
+            theta2.first(),
+            self.root_moment.get(i),
+        ) {
+            c.rows_mut(0, n).copy_from_slice(e);
+            if beam.residual.is_some() {
+                c[n] = th - th0;
+                c[n + 1] = mb;
             }
         }
-        None
     }
 
     /// Deflection W(x) (m) of link 2 at sample `i` and `x` m from the elbow; 0
@@ -207,10 +198,9 @@ impl Solution {
     pub fn deflection_at(&self, i: usize, x: f64) -> f64 {
         match &self.beam {
             Some(b) => {
-                let k = b.basis_len();
-                self.coeffs
-                    .get(i * k..(i + 1) * k)
-                    .map_or(0.0, |c| b.deflection(c, x).0)
+                let mut c = DVector::zeros(b.basis_len());
+                self.coefficients_into(b, i, &mut c);
+                b.deflection(c.as_slice(), x)[0]
             }
             None => 0.0,
         }
@@ -221,19 +211,37 @@ impl Solution {
 /// without reallocating.
 #[derive(Debug, Default, Clone)]
 pub struct Workspace {
-    phase: trajectory::Phase,
-    sin1: Vec<f64>,
-    cos1: Vec<f64>,
-    cos2: Vec<f64>,
-    sin_d: Vec<f64>,
-    cos_d: Vec<f64>,
-    sin2: Vec<f64>,
-    load: Vec<f64>,
-    mb: Vec<f64>,
-    prev_tau2: Vec<f64>,
-    pass: PassBuffers,
-    corr: Corrections,
-    grid: deflection::Grid,
+    /// The angle functions of each sample, for the flexible pass.
+    angles: Vec<Angles>,
+}
+
+/// Sines and cosines of the joint angles at one sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Angles {
+    sin1: f64,
+    cos1: f64,
+    sin2: f64,
+    cos2: f64,
+}
+
+impl Angles {
+    fn of(theta1: f64, theta2: f64) -> Self {
+        let ((sin1, cos1), (sin2, cos2)) = (theta1.sin_cos(), theta2.sin_cos());
+        Angles {
+            sin1,
+            cos1,
+            sin2,
+            cos2,
+        }
+    }
+
+    /// sin D and cos D of D = θ2 − θ1.
+    fn d(&self) -> (f64, f64) {
+        (
+            self.sin2 * self.cos1 - self.cos2 * self.sin1,
+            self.cos2 * self.cos1 + self.sin2 * self.sin1,
+        )
+    }
 }
 
 /// Solve the inverse dynamics of `p` (assumed valid: see [`Params::validate`]).
@@ -252,109 +260,42 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     let arm = &p.arm;
     let s = &mut sol.series;
     s.resize(n);
-    for v in [
-        &mut ws.sin1,
-        &mut ws.cos1,
-        &mut ws.sin2,
-        &mut ws.cos2,
-        &mut ws.sin_d,
-        &mut ws.cos_d,
-        &mut ws.load,
-    ] {
-        v.resize(n, 0.0);
-    }
+    ws.angles.clear();
+
+    // §3–§6 sample by sample
+    let joint1 = Motion::new(&p.trajectory.joint1, duration);
+    let joint2 = Motion::new(&p.trajectory.joint2, duration);
     let surface = SurfaceModel::new(&p.surface);
     let rigid = RigidModel::new(arm);
-    let g = arm.gravity;
-
-    // §3–§6, in three sweeps over the samples, each short enough for the
-    // processor to overlap many samples: the joint states, the sines and
-    // cosines of the joint angles, then everything that follows from them.
-    // Every column is cut to n, so that indexing needs no bounds checks.
-    let m1 = trajectory::Motion::new(&p.trajectory.joint1, duration);
-    let m2 = trajectory::Motion::new(&p.trajectory.joint2, duration);
-    let (t_c, th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
-        &mut s.t[..n],
-        &mut s.theta1[..n],
-        &mut s.theta2[..n],
-        &mut s.dtheta1[..n],
-        &mut s.dtheta2[..n],
-        &mut s.ddtheta1[..n],
-        &mut s.ddtheta2[..n],
-    );
-    for (i, t) in t_c.iter_mut().enumerate() {
-        // the last sample is exactly at T
-        *t = if i == n - 1 { duration } else { i as f64 * h };
-    }
-    let cycloid = [&p.trajectory.joint1, &p.trajectory.joint2]
-        .iter()
-        .any(|j| j.profile == crate::params::Profile::Cycloidal);
-    ws.phase.fill(t_c, duration, cycloid);
-    m1.fill(t_c, &ws.phase, th1_c, d1_c, dd1_c);
-    m2.fill(t_c, &ws.phase, th2_c, d2_c, dd2_c);
-    let (th1_c, th2_c, d1_c, d2_c, dd1_c, dd2_c) = (
-        &s.theta1[..n],
-        &s.theta2[..n],
-        &s.dtheta1[..n],
-        &s.dtheta2[..n],
-        &s.ddtheta1[..n],
-        &s.ddtheta2[..n],
-    );
-    let (s1_c, c1_c, s2_c, c2_c) = (
-        &mut ws.sin1[..n],
-        &mut ws.cos1[..n],
-        &mut ws.sin2[..n],
-        &mut ws.cos2[..n],
-    );
-    trig::sin_cos_along(th1_c, s1_c, c1_c);
-    trig::sin_cos_along(th2_c, s2_c, c2_c);
-    let (tipx_c, tipy_c, gap_c, contact_c, fn_c, fx_c, fy_c) = (
-        &mut s.tip_x[..n],
-        &mut s.tip_y[..n],
-        &mut s.gap[..n],
-        &mut s.contact[..n],
-        &mut s.force_n[..n],
-        &mut s.force_x[..n],
-        &mut s.force_y[..n],
-    );
-    let (tau1_c, tau2_c, wx_c, wy_c) = (
-        &mut s.tau1_rigid[..n],
-        &mut s.tau2_rigid[..n],
-        &mut s.wrist_x[..n],
-        &mut s.wrist_y[..n],
-    );
-    let (sind_c, cosd_c, load_c) = (&mut ws.sin_d[..n], &mut ws.cos_d[..n], &mut ws.load[..n]);
     for i in 0..n {
-        let q1 = trajectory::JointState {
-            theta: th1_c[i],
-            dtheta: d1_c[i],
-            ddtheta: dd1_c[i],
-        };
-        let q2 = trajectory::JointState {
-            theta: th2_c[i],
-            dtheta: d2_c[i],
-            ddtheta: dd2_c[i],
-        };
-        let (s1, c1, s2, c2) = (s1_c[i], c1_c[i], s2_c[i], c2_c[i]);
-        let (sd, cd) = (s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);
-        let tip = kinematics::tip_from_trig(arm.l1, arm.l2, &q1, &q2, (s1, c1), (s2, c2));
-        let c = surface.evaluate(tip.p, tip.v);
-        let e = rigid.generalized(&q1, &q2, (sd, cd), c1, c2);
-        let (tau1, tau2) = rigid::hub_torques(e, &tip, c.force);
-        tipx_c[i] = tip.p[0];
-        tipy_c[i] = tip.p[1];
-        gap_c[i] = c.gap;
-        contact_c[i] = c.in_contact;
-        fn_c[i] = c.force_n;
-        fx_c[i] = c.force[0];
-        fy_c[i] = c.force[1];
-        tau1_c[i] = tau1;
-        tau2_c[i] = tau2;
-        wx_c[i] = arm.tip_mass * tip.a[0] - c.force[0];
-        wy_c[i] = arm.tip_mass * (tip.a[1] + g) - c.force[1];
-        sind_c[i] = sd;
-        cosd_c[i] = cd;
-        load_c[i] = -(g * c2 + arm.l1 * (q1.ddtheta * cd + q1.dtheta * q1.dtheta * sd));
+        // the last sample is exactly at T
+        let t = if i == n - 1 { duration } else { i as f64 * h };
+        let (q1, q2) = (joint1.at(t), joint2.at(t));
+        let angles = Angles::of(q1.theta, q2.theta);
+        let tip = kinematics::tip_from_trig(
+            arm.l1,
+            arm.l2,
+            &q1,
+            &q2,
+            (angles.sin1, angles.cos1),
+            (angles.sin2, angles.cos2),
+        );
+        let contact = surface.evaluate(tip.p, tip.v);
+        let e = rigid.generalized(&q1, &q2, angles.d(), angles.cos1, angles.cos2);
+        let (tau1, tau2) = rigid::hub_torques(e, &tip, contact.force);
+        s.t[i] = t;
+        (s.theta1[i], s.dtheta1[i], s.ddtheta1[i]) = (q1.theta, q1.dtheta, q1.ddtheta);
+        (s.theta2[i], s.dtheta2[i], s.ddtheta2[i]) = (q2.theta, q2.dtheta, q2.ddtheta);
+        (s.tip_x[i], s.tip_y[i]) = (tip.p[0], tip.p[1]);
+        s.gap[i] = contact.gap;
+        s.contact[i] = contact.in_contact;
+        s.force_n[i] = contact.force_n;
+        (s.force_x[i], s.force_y[i]) = (contact.force[0], contact.force[1]);
+        (s.tau1_rigid[i], s.tau2_rigid[i]) = (tau1, tau2);
+        // §5 the wrist force
+        s.wrist_x[i] = arm.tip_mass * tip.a[0] - contact.force[0];
+        s.wrist_y[i] = arm.tip_mass * (tip.a[1] + arm.gravity) - contact.force[1];
+        ws.angles.push(angles);
     }
 
     let mut summary = Summary {
@@ -363,115 +304,82 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     };
     if p.flex.enabled {
         let beam = BeamModel::new(arm, p.flex.modes, p.flex.method);
-        let osc: Vec<Oscillator> = beam
-            .omega
+        let oscillators: Vec<Oscillator> = beam
+            .modes
             .iter()
-            .map(|&w| Oscillator::new(w, p.flex.damping_ratio, h))
+            .map(|m| Oscillator::new(m.omega, p.flex.damping_ratio, h))
             .collect();
-        let inputs = PassInputs {
-            h,
-            l1: arm.l1,
-            gravity: g,
+        let pass = Pass {
+            beam: &beam,
+            oscillators: &oscillators,
             zeta: p.flex.damping_ratio,
             initial: p.flex.initial,
-            dtheta1: &s.dtheta1,
-            ddtheta1: &s.ddtheta1,
-            theta2: &s.theta2,
-            dtheta2: &s.dtheta2,
-            ddtheta2: &s.ddtheta2,
-            sin_d: &ws.sin_d,
-            cos_d: &ws.cos_d,
-            sin2: &ws.sin2,
-            load: &ws.load,
+            h_s: h,
+            l1: arm.l1,
+            gravity: arm.gravity,
         };
-        let passes = asada(
-            &beam,
-            &osc,
-            &inputs,
-            &s.tau2_rigid,
-            p.flex.iterations,
-            &mut ws.mb,
-            &mut ws.prev_tau2,
-            &mut ws.pass,
-            &mut ws.corr,
-            &mut sol.coeffs,
-        );
+        let passes = asada(&pass, p.flex.iterations, &ws.angles, sol);
         summary.iteration_changes = passes.changes;
         summary.passes_diverged = passes.diverged;
         summary.passes_run = passes.run;
-        for (flex, (rigid, d)) in [
-            (&mut s.tau1_flex, (&s.tau1_rigid, &ws.corr.d_tau1)),
-            (&mut s.tau2_flex, (&s.tau2_rigid, &ws.corr.d_tau2)),
-        ] {
-            for (f, (r, d)) in flex.iter_mut().zip(rigid.iter().zip(d.iter())) {
-                *f = r + d;
-            }
+        // §10 w_mid and w_max from the basis coefficients of each sample
+        let mut grid = DeflectionGrid::new(&beam);
+        let mut c = DVector::zeros(beam.basis_len());
+        for i in 0..n {
+            sol.coefficients_into(&beam, i, &mut c);
+            sol.series.w_mid[i] = grid.w_mid(&c);
+            sol.series.w_max[i] = grid.w_max(&c).w;
         }
-        ws.grid.prepare(&beam);
-        ws.grid
-            .fill(&sol.coeffs, &mut s.w_mid, &mut s.w_max, &mut s.w_max_x);
         sol.beam = Some(beam);
     } else {
         s.w_mid.fill(0.0);
         s.w_max.fill(0.0);
-        s.w_max_x.fill(0.0);
         s.tau1_flex.copy_from_slice(&s.tau1_rigid);
         s.tau2_flex.copy_from_slice(&s.tau2_rigid);
         sol.beam = None;
-        sol.coeffs.clear();
+        sol.elastic.clear();
+        sol.root_moment.clear();
     }
-    fill_summary(&mut summary, s, arm.l2);
+    fill_summary(&mut summary, &sol.series, arm.l2);
     sol.summary = summary;
 }
 
+/// What Asada's passes came to.
 struct Passes {
     changes: Vec<f64>,
     diverged: bool,
     run: usize,
 }
 
-/// Asada's passes (MODEL.md §8). Leaves in `corr` and `coeffs` the pass that
-/// is returned: the last one if the changes shrink throughout, else the first.
-#[allow(clippy::too_many_arguments)]
-fn asada(
-    beam: &BeamModel,
-    osc: &[Oscillator],
-    inputs: &PassInputs<'_>,
-    tau2_rigid: &[f64],
-    iterations: usize,
-    mb: &mut Vec<f64>,
-    prev_tau2: &mut Vec<f64>,
-    buf: &mut PassBuffers,
-    corr: &mut Corrections,
-    coeffs: &mut Vec<f64>,
-) -> Passes {
-    mb.clear();
-    mb.extend_from_slice(tau2_rigid);
+/// Asada's passes (docs/model.md §8): pass k takes τ2_flex of pass k − 1 as
+/// its root moment (the rigid τ2 first). Leaves in `sol` the pass that is
+/// returned: the last one if the changes shrink throughout, else the first.
+fn asada(pass: &Pass, iterations: usize, angles: &[Angles], sol: &mut Solution) -> Passes {
+    sol.root_moment.clear();
+    sol.root_moment.extend_from_slice(&sol.series.tau2_rigid);
     let mut changes = Vec::new();
     let mut diverged = false;
     let mut run = 0;
     for k in 1..=iterations.max(1) {
-        flexible::pass(beam, osc, inputs, mb, buf, corr, coeffs);
+        flexible_pass(pass, angles, sol);
         run = k;
-        // tau2_flex of this pass, kept in prev_tau2 for the next comparison
-        let finite = reduce::all_finite(&corr.d_tau2)
-            && reduce::all_finite(&corr.d_tau1)
-            && reduce::all_finite(coeffs);
-        if !finite {
+        let s = &sol.series;
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(finite(&s.tau1_flex) && finite(&s.tau2_flex) && finite(&sol.elastic)) {
             diverged = true;
             break;
         }
         if k > 1 {
-            let c = corr
-                .d_tau2
+            // the root moment of this pass is τ2_flex of the one before
+            let c = s
+                .tau2_flex
                 .iter()
-                .zip(tau2_rigid)
-                .zip(prev_tau2.iter())
-                .map(|((d, r), prev)| (r + d - prev).abs())
+                .zip(&sol.root_moment)
+                .map(|(now, before)| (now - before).abs())
                 .fold(0.0, f64::max);
             let grew = changes.last().is_some_and(|&last| c > last);
             changes.push(c);
-            if grew || !c.is_finite() {
+            if grew {
                 diverged = true;
                 break;
             }
@@ -479,15 +387,11 @@ fn asada(
         if k == iterations {
             break;
         }
-        prev_tau2.clear();
-        prev_tau2.extend(tau2_rigid.iter().zip(&corr.d_tau2).map(|(r, d)| r + d));
-        mb.clear();
-        mb.extend_from_slice(prev_tau2);
+        sol.root_moment.copy_from_slice(&sol.series.tau2_flex);
     }
     if diverged && run > 1 {
-        mb.clear();
-        mb.extend_from_slice(tau2_rigid);
-        flexible::pass(beam, osc, inputs, mb, buf, corr, coeffs);
+        sol.root_moment.copy_from_slice(&sol.series.tau2_rigid);
+        flexible_pass(pass, angles, sol);
     }
     Passes {
         changes,
@@ -496,20 +400,57 @@ fn asada(
     }
 }
 
+/// One pass with `sol.root_moment` as M_b: fills `sol.elastic` and the
+/// flexible torques, `τ2_flex = τ2_rigid + e2` and `τ1_flex = τ1_rigid + e1
+/// + e2` (docs/model.md (8.4)).
+fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
+    let s = &mut sol.series;
+    let mut tau1 = std::mem::take(&mut s.tau1_flex);
+    let mut tau2 = std::mem::take(&mut s.tau2_flex);
+    tau1.copy_from_slice(&s.tau1_rigid);
+    tau2.copy_from_slice(&s.tau2_rigid);
+    let samples = angles.iter().enumerate().map(|(i, a)| {
+        let (sin_d, cos_d) = a.d();
+        ArmSample {
+            q1: s.joint1(i),
+            q2: s.joint2(i),
+            sin_d,
+            cos_d,
+            sin2: a.sin2,
+            cos2: a.cos2,
+        }
+    });
+    pass.run(samples, &sol.root_moment, &mut sol.elastic, |i, terms| {
+        tau1[i] += terms.e1 + terms.e2;
+        tau2[i] += terms.e2;
+    });
+    s.tau1_flex = tau1;
+    s.tau2_flex = tau2;
+}
+
 fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
     sm.contact_intervals = summary::contact_intervals(&s.t, &s.gap);
     // the smallest gap and the first time it occurs
-    let min_gap = reduce::min(&s.gap);
-    let at = s.gap.iter().position(|&g| g == min_gap);
+    let (at, min_gap) = s
+        .gap
+        .iter()
+        .enumerate()
+        .fold((0, f64::INFINITY), |(j, m), (i, &g)| if g < m { (i, g) } else { (j, m) });
     sm.min_gap = min_gap;
-    sm.min_gap_t = at.and_then(|i| s.t.get(i)).copied().unwrap_or(0.0);
+    sm.min_gap_t = s.t.get(at).copied().unwrap_or(0.0);
     sm.peak_force = summary::peak_abs(&s.t, &s.force_n);
     sm.peak_tau1_rigid = summary::peak_abs(&s.t, &s.tau1_rigid);
     sm.peak_tau2_rigid = summary::peak_abs(&s.t, &s.tau2_rigid);
     sm.peak_tau1_flex = summary::peak_abs(&s.t, &s.tau1_flex);
     sm.peak_tau2_flex = summary::peak_abs(&s.t, &s.tau2_flex);
-    sm.max_flex_correction = reduce::max_abs_diff(&s.tau1_flex, &s.tau1_rigid)
-        .max(reduce::max_abs_diff(&s.tau2_flex, &s.tau2_rigid));
+    let max_diff = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    sm.max_flex_correction =
+        max_diff(&s.tau1_flex, &s.tau1_rigid).max(max_diff(&s.tau2_flex, &s.tau2_rigid));
     let w = summary::peak_abs(&s.t, &s.w_max);
     sm.max_w_over_l2 = w.value / l2;
     sm.max_w_t = w.t;

@@ -60,11 +60,14 @@ impl Summary {
 
 /// Peak of |y| over the samples, with the time of its first occurrence.
 pub fn peak_abs(t: &[f64], y: &[f64]) -> Peak {
-    let n = t.len().min(y.len());
-    match super::reduce::max_abs_at(&y[..n]) {
-        (value, Some(at)) => Peak { value, t: t[at] },
-        _ => Peak::default(),
+    // the first of the largest (NaN never compares greater)
+    let mut peak = Peak::default();
+    for (&t, &v) in t.iter().zip(y) {
+        if v.abs() > peak.value {
+            peak = Peak { value: v.abs(), t };
+        }
     }
+    peak
 }
 
 /// Contact intervals from the sampled gap (contact while gap > 0). The ends

@@ -1,4 +1,4 @@
-//! Rest-to-rest joint profiles with exact derivatives (MODEL.md §3).
+//! Rest-to-rest joint profiles with exact derivatives (docs/model.md §3).
 
 use crate::params::{Joint, Profile};
 use std::f64::consts::TAU;
@@ -62,103 +62,10 @@ impl Motion {
     }
 }
 
-/// What every joint's profile needs at each sample, computed once for both
-/// joints (they share the duration): the normalised time s = t/T and, for
-/// the cycloid, sin 2πs and cos 2πs.
-#[derive(Debug, Default, Clone)]
-pub struct Phase {
-    s: Vec<f64>,
-    angle: Vec<f64>,
-    sin: Vec<f64>,
-    cos: Vec<f64>,
-}
-
-impl Phase {
-    /// The phase at every time of `t_s` (s, within [0, duration_s]); the
-    /// cycloid's sines and cosines only if `cycloid`.
-    pub fn fill(&mut self, t_s: &[f64], duration_s: f64, cycloid: bool) {
-        let n = t_s.len();
-        self.s.clear();
-        self.s.extend(t_s.iter().map(|t| (t / duration_s).min(1.0)));
-        if cycloid {
-            self.angle.clear();
-            self.angle.extend(self.s.iter().map(|s| TAU * s));
-            self.sin.resize(n, 0.0);
-            self.cos.resize(n, 0.0);
-            super::trig::sin_cos_along(&self.angle, &mut self.sin, &mut self.cos);
-        }
-    }
-}
-
-impl Motion {
-    /// [`Motion::at`] at every sample of `phase` (filled for the times
-    /// `t_s`, within [0, duration]), into angle, rate and acceleration: one
-    /// loop per profile, without branches, that the compiler vectorises.
-    pub fn fill(
-        &self,
-        t_s: &[f64],
-        phase: &Phase,
-        theta: &mut [f64],
-        dtheta: &mut [f64],
-        ddtheta: &mut [f64],
-    ) {
-        let n = t_s.len();
-        let (theta, dtheta, ddtheta) = (&mut theta[..n], &mut dtheta[..n], &mut ddtheta[..n]);
-        let inside = t_s
-            .iter()
-            .fold(true, |ok, &t| ok & (0.0 <= t) & (t <= self.duration_s));
-        let ready =
-            phase.s.len() >= n && (self.profile != Profile::Cycloidal || phase.sin.len() >= n);
-        if !inside || !ready || self.travel == 0.0 {
-            for (i, &t) in t_s.iter().enumerate() {
-                let q = self.at(t);
-                (theta[i], dtheta[i], ddtheta[i]) = (q.theta, q.dtheta, q.ddtheta);
-            }
-            return;
-        }
-        let (s, sn, cs) = (&phase.s[..n], &phase.sin[..], &phase.cos[..]);
-        let rows = theta
-            .iter_mut()
-            .zip(dtheta.iter_mut())
-            .zip(ddtheta.iter_mut());
-        match self.profile {
-            Profile::Cycloidal => {
-                for (i, ((th, d), dd)) in rows.enumerate() {
-                    let (shape, d1, d2) = (s[i] - sn[i] / TAU, 1.0 - cs[i], TAU * sn[i]);
-                    (*th, *d, *dd) = self.scaled(shape, d1, d2);
-                }
-            }
-            Profile::Cubic => {
-                for (((th, d), dd), &s) in rows.zip(s) {
-                    let (shape, d1, d2) = cubic(s);
-                    (*th, *d, *dd) = self.scaled(shape, d1, d2);
-                }
-            }
-            Profile::Quintic => {
-                for (((th, d), dd), &s) in rows.zip(s) {
-                    let (shape, d1, d2) = quintic(s);
-                    (*th, *d, *dd) = self.scaled(shape, d1, d2);
-                }
-            }
-        }
-    }
-
-    /// Angle, rate and acceleration from the normalised profile.
-    #[inline(always)]
-    fn scaled(&self, shape: f64, d1: f64, d2: f64) -> (f64, f64, f64) {
-        (
-            self.start + self.travel * shape,
-            self.rate * d1,
-            self.rate2 * d2,
-        )
-    }
-}
-
 /// The cycloid s − sin(2πs)/2π and its derivatives.
 #[inline(always)]
 fn cycloid(s: f64) -> (f64, f64, f64) {
-    // s is in [0, 1]: the fast path of sin_cos applies
-    let (sn, cs) = super::trig::reduced_sin_cos(TAU * s);
+    let (sn, cs) = (TAU * s).sin_cos();
     (s - sn / TAU, 1.0 - cs, TAU * sn)
 }
 

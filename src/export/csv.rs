@@ -1,24 +1,27 @@
-//! CSV export of a run: MODEL.md §10's columns in order, a header row, every
-//! value at full f64 precision (shortest text that reads back exactly).
+//! CSV export of a run: the CSV columns of the output table (docs/model.md
+//! §10) in order, a header row, every value at full f64 precision (the
+//! shortest text that reads back exactly), the contact flag as 1 or 0.
 
-use crate::engine::{Series, COLUMNS, CONTACT_COLUMN};
+use crate::engine::{outputs, Solution};
+use std::fmt::Write as _;
 use std::io::{self, Write};
 
 /// Write the header and one row per sample.
-pub fn write(w: &mut dyn Write, s: &Series) -> io::Result<()> {
-    writeln!(w, "{}", COLUMNS.join(","))?;
-    let mut line = String::with_capacity(COLUMNS.len() * 24);
-    for i in 0..s.len() {
+pub fn write(w: &mut dyn Write, sol: &Solution) -> io::Result<()> {
+    let columns: Vec<_> = outputs::csv_columns().collect();
+    let header: Vec<&str> = columns.iter().map(|o| o.key).collect();
+    writeln!(w, "{}", header.join(","))?;
+    let mut line = String::with_capacity(columns.len() * 24);
+    for i in 0..sol.series.len() {
         line.clear();
-        for col in 0..COLUMNS.len() {
-            if col > 0 {
+        for (k, o) in columns.iter().enumerate() {
+            if k > 0 {
                 line.push(',');
             }
-            let v = s.value(col, i);
-            if col == CONTACT_COLUMN {
+            let v = o.at(sol, i);
+            if o.flag {
                 line.push(if v > 0.0 { '1' } else { '0' });
             } else {
-                use std::fmt::Write as _;
                 let _ = write!(line, "{v:?}");
             }
         }

@@ -702,8 +702,8 @@ impl App {
             }
             PromptKind::Export => {
                 self.settle();
-                let series = &self.solution.series;
-                export::write_atomic(path, |w| export::csv::write(w, series))
+                let solution = &self.solution;
+                export::write_atomic(path, |w| export::csv::write(w, solution))
                     .map_err(|e| format!("{shown}: cannot write: {e}"))?;
                 self.info(format!(
                     "exported {} samples to {shown}",

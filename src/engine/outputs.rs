@@ -1,0 +1,138 @@
+//! The one table of output series (docs/model.md §10): each entry's key,
+//! unit, description and how it is read from a [`Solution`]. The CSV header
+//! and rows, the JSON summary's peak keys, the workbench's readout and charts
+//! and the help all read from it.
+
+use super::{Peak, Series, Solution, Summary};
+
+/// One output series.
+#[derive(Debug, Clone, Copy)]
+pub struct Output {
+    /// Key: the CSV column name and the JSON stem (e.g. `tau2_flex`).
+    pub key: &'static str,
+    /// Short label for the screen (e.g. `τ2 flex`).
+    pub label: &'static str,
+    /// SI unit (`rad`, `N·m`, … ; `1` for a flag).
+    pub unit: &'static str,
+    /// What it is, in one line.
+    pub description: &'static str,
+    /// A column of the CSV export (the spec's list of §10, in order).
+    pub csv: bool,
+    /// Shown in the workbench's readout at the time cursor.
+    pub readout: bool,
+    /// A 0/1 flag (written as `0` or `1`), not a measurement.
+    pub flag: bool,
+    /// The run's peak |value| and its time, where the summary keeps one
+    /// (JSON key `peak_<key>`).
+    pub peak: Option<fn(&Summary) -> Peak>,
+    /// The value at sample `i`.
+    pub read: fn(&Series, usize) -> f64,
+}
+
+impl Output {
+    /// The value at sample `i` of `sol` (NaN past the end).
+    pub fn at(&self, sol: &Solution, i: usize) -> f64 {
+        if i < sol.series.len() {
+            (self.read)(&sol.series, i)
+        } else {
+            f64::NAN
+        }
+    }
+
+    /// The whole series as values, one per sample.
+    pub fn values<'a>(&'a self, sol: &'a Solution) -> impl Iterator<Item = f64> + 'a {
+        (0..sol.series.len()).map(move |i| (self.read)(&sol.series, i))
+    }
+}
+
+macro_rules! output {
+    ($key:ident, $label:expr, $unit:expr, $desc:expr, csv: $csv:expr, readout: $ro:expr, peak: $peak:expr) => {
+        Output {
+            key: stringify!($key),
+            label: $label,
+            unit: $unit,
+            description: $desc,
+            csv: $csv,
+            readout: $ro,
+            flag: false,
+            peak: $peak,
+            read: |s, i| s.$key[i],
+        }
+    };
+}
+
+/// Every output series, the CSV columns first in the order of §10.
+pub static OUTPUTS: &[Output] = &[
+    output!(t, "t", "s", "time", csv: true, readout: false, peak: None),
+    output!(theta1, "θ1", "rad", "angle of link 1 from +x", csv: true, readout: true, peak: None),
+    output!(theta2, "θ2", "rad", "angle of link 2's chord (elbow to tip) from +x", csv: true, readout: true, peak: None),
+    output!(dtheta1, "θ1'", "rad/s", "angular velocity of joint 1", csv: true, readout: false, peak: None),
+    output!(dtheta2, "θ2'", "rad/s", "angular velocity of the chord", csv: true, readout: false, peak: None),
+    output!(ddtheta1, "θ1''", "rad/s²", "angular acceleration of joint 1", csv: true, readout: false, peak: None),
+    output!(ddtheta2, "θ2''", "rad/s²", "angular acceleration of the chord", csv: true, readout: false, peak: None),
+    output!(tip_x, "tip x", "m", "tip position, x", csv: true, readout: true, peak: None),
+    output!(tip_y, "tip y", "m", "tip position, y", csv: true, readout: true, peak: None),
+    output!(gap, "gap", "m", "gap in use (positive: tip inside the surface, in contact)", csv: true, readout: true, peak: None),
+    Output {
+        key: "contact",
+        label: "contact",
+        unit: "1",
+        description: "1 while in contact (gap > 0), else 0",
+        csv: true,
+        readout: false,
+        flag: true,
+        peak: None,
+        read: |s, i| f64::from(u8::from(s.contact[i])),
+    },
+    output!(force_n, "F_n", "N", "normal contact force on the tip", csv: true, readout: true, peak: Some(|s| s.peak_force)),
+    output!(force_x, "F x", "N", "contact force on the tip, x", csv: true, readout: true, peak: None),
+    output!(force_y, "F y", "N", "contact force on the tip, y", csv: true, readout: true, peak: None),
+    output!(tau1_rigid, "τ1 rig", "N·m", "hub torque 1 of the rigid arm", csv: true, readout: true, peak: Some(|s| s.peak_tau1_rigid)),
+    output!(tau2_rigid, "τ2 rig", "N·m", "hub torque 2 of the rigid arm", csv: true, readout: true, peak: Some(|s| s.peak_tau2_rigid)),
+    output!(tau1_flex, "τ1 flex", "N·m", "hub torque 1 with the flexible correction", csv: true, readout: true, peak: Some(|s| s.peak_tau1_flex)),
+    output!(tau2_flex, "τ2 flex", "N·m", "hub torque 2 with the flexible correction", csv: true, readout: true, peak: Some(|s| s.peak_tau2_flex)),
+    output!(w_mid, "w_mid", "m", "deflection W at mid-span", csv: true, readout: true, peak: None),
+    output!(w_max, "w_max", "m", "signed deflection of largest magnitude along the beam", csv: true, readout: true, peak: None),
+    output!(wrist_x, "wrist x", "N", "wrist force tip_mass·(p̈ + g ŷ) − F, x (the force link 2 applies to the tip body)", csv: false, readout: false, peak: None),
+    output!(wrist_y, "wrist y", "N", "wrist force, y", csv: false, readout: false, peak: None),
+];
+
+/// The entry of `key`, if any.
+pub fn output(key: &str) -> Option<&'static Output> {
+    OUTPUTS.iter().find(|o| o.key == key)
+}
+
+/// The CSV columns, in order.
+pub fn csv_columns() -> impl Iterator<Item = &'static Output> {
+    OUTPUTS.iter().filter(|o| o.csv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_csv_columns_are_the_specs_list_in_order() {
+        let keys: Vec<&str> = csv_columns().map(|o| o.key).collect();
+        assert_eq!(
+            keys.join(","),
+            "t,theta1,theta2,dtheta1,dtheta2,ddtheta1,ddtheta2,tip_x,tip_y,gap,contact,\
+             force_n,force_x,force_y,tau1_rigid,tau2_rigid,tau1_flex,tau2_flex,w_mid,w_max"
+        );
+    }
+
+    #[test]
+    fn keys_are_unique_and_read_their_own_series() {
+        for (i, o) in OUTPUTS.iter().enumerate() {
+            assert!(OUTPUTS[..i].iter().all(|p| p.key != o.key), "{}", o.key);
+            assert!(!o.unit.is_empty() && !o.description.is_empty());
+        }
+        let sol = super::super::solve(&crate::params::Params::default());
+        let s = &sol.series;
+        let i = 700;
+        assert_eq!(output("tau2_flex").map(|o| o.at(&sol, i)), Some(s.tau2_flex[i]));
+        assert_eq!(output("tip_y").map(|o| o.at(&sol, i)), Some(s.tip_y[i]));
+        assert_eq!(output("contact").map(|o| o.at(&sol, i)), Some(f64::from(u8::from(s.contact[i]))));
+        assert!(output("w_max").is_some_and(|o| o.at(&sol, s.len()).is_nan()));
+    }
+}
