@@ -1,0 +1,65 @@
+//! Changing [`Params`] through the field table: one field by key, from typed
+//! text or a `key=value` assignment; checking every field; listing changes.
+
+use super::{lookup, Field, Panel, ParamError, Params, Value, FIELDS};
+
+impl Params {
+    /// Set one field by key. The value is checked first; on error `self` is
+    /// unchanged.
+    pub fn set(&mut self, key: &str, v: Value) -> Result<(), ParamError> {
+        let f = lookup(key)?;
+        f.check(&v)?;
+        (f.put)(self, v);
+        Ok(())
+    }
+
+    /// Set one field from typed text (`--set key=value`, a TUI entry).
+    pub fn set_text(&mut self, key: &str, text: &str) -> Result<(), ParamError> {
+        let f = lookup(key)?;
+        let v = f.parse(text)?;
+        (f.put)(self, v);
+        Ok(())
+    }
+
+    /// Apply a `key=value` assignment as given on the command line.
+    pub fn apply_assignment(&mut self, assignment: &str) -> Result<(), ParamError> {
+        let (key, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| ParamError::NotAssignment(assignment.to_string()))?;
+        self.set_text(key.trim(), value)
+    }
+
+    /// The fields (other than name and description) whose values differ from
+    /// `other`, with their values here, in table order.
+    pub fn changes_from(&self, other: &Params) -> Vec<(&'static Field, Value)> {
+        FIELDS
+            .iter()
+            .filter(|f| f.panel != Panel::Meta)
+            .filter_map(|f| {
+                let v = f.get(self);
+                (v != f.get(other)).then_some((f, v))
+            })
+            .collect()
+    }
+
+    /// Check every field's range (for values built in code).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        FIELDS.iter().try_for_each(|f| f.check(&f.get(self)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::params::Params;
+
+    #[test]
+    fn out_of_range_names_key_value_and_range() {
+        let mut p = Params::default();
+        let e = p.set_text("surface.alpha_deg", "200").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "surface.alpha_deg = 200 is out of range: allowed 0 < alpha_deg < 180 deg"
+        );
+        assert_eq!(p, Params::default());
+    }
+}

@@ -1,0 +1,37 @@
+//! Parameters of a run (MODEL.md §2, §12): defaults, validation, TOML and the
+//! one table of editable fields that the CLI's `--set`, the TOML loader and
+//! the TUI panels all use.
+//!
+//! Every value enters [`Params`] through [`Params::set`], which checks the
+//! field's range first: a rejected value leaves `Params` unchanged and the error
+//! names the key, the value and the allowed range.
+//!
+//! One job a file: `types` (`Params` and its tables, the enums, defaults,
+//! derived values), `words` (the words the enums are written as), `field`
+//! and `table` (one field, and [`FIELDS`]), `lookup` and `edit` (finding a
+//! field by key, changing `Params`), `toml` (reading and writing presets),
+//! `error` (why a value or a text was refused).
+
+mod edit;
+mod error;
+mod field;
+mod lookup;
+mod table;
+mod toml;
+mod types;
+mod words;
+
+pub use error::ParamError;
+pub use field::{fmt_real, Bound, Field, Kind, Panel, Value};
+pub use lookup::{field, lookup};
+pub use table::{FIELDS, SECTIONS};
+pub use types::{
+    Arm, Flex, GapKind, Initial, Joint, Method, Params, Profile, Surface, Trajectory,
+    PAPER_TRAVEL1_RAD,
+};
+pub use words::Words;
+
+/// The TOML word for a method: [`Words::word`] of `m`.
+pub fn method_word(m: Method) -> &'static str {
+    m.word()
+}

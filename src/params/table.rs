@@ -1,0 +1,512 @@
+//! The one table of editable parameters, [`FIELDS`], in TOML order, and the
+//! TOML tables they are grouped in. The CLI's `--set`, the TOML reader and
+//! writer and the workbench's panels all work from this table.
+
+use super::field::{word, Bound, Field, Kind, Panel, Value};
+use super::{GapKind, Initial, Method, Params, Profile, Words};
+
+const POS: Kind = Kind::Real {
+    lo: Bound::Open(0.0),
+    hi: Bound::None,
+};
+const NONNEG: Kind = Kind::Real {
+    lo: Bound::Closed(0.0),
+    hi: Bound::None,
+};
+const ANY: Kind = Kind::Real {
+    lo: Bound::None,
+    hi: Bound::None,
+};
+
+fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        Value::Int(i) => i as f64,
+        _ => 0.0,
+    }
+}
+fn opt_real(v: Value) -> Option<f64> {
+    match v {
+        Value::Auto => None,
+        other => Some(real(other)),
+    }
+}
+fn int(v: Value) -> usize {
+    match v {
+        Value::Int(i) => usize::try_from(i).unwrap_or(0),
+        _ => 0,
+    }
+}
+fn boolean(v: Value) -> bool {
+    matches!(v, Value::Bool(true))
+}
+fn text(v: Value) -> String {
+    match v {
+        Value::Text(s) => s,
+        other => other.to_string(),
+    }
+}
+fn opt(x: Option<f64>) -> Value {
+    x.map_or(Value::Auto, Value::Real)
+}
+
+/// The value of a choice field holding `x`.
+fn chosen<T: Words>(x: T) -> Value {
+    word(x.word())
+}
+/// The enum value a checked choice stands for (`current` if, impossibly, it
+/// stands for none).
+fn choice<T: Words>(v: Value, current: T) -> T {
+    T::from_word(&text(v)).unwrap_or(current)
+}
+
+macro_rules! field {
+    ($key:literal, $label:literal, $unit:literal, $kind:expr, $step:expr, $assumed:expr, $panel:ident, $help:literal,
+     |$p:ident| $get:expr, |$q:ident, $v:ident| $put:expr, auto = |$a:ident| $auto:expr) => {
+        Field {
+            auto: Some(|$a: &Params| $auto),
+            ..field!(
+                $key,
+                $label,
+                $unit,
+                $kind,
+                $step,
+                $assumed,
+                $panel,
+                $help,
+                |$p| $get,
+                |$q, $v| $put
+            )
+        }
+    };
+    ($key:literal, $label:literal, $unit:literal, $kind:expr, $step:expr, $assumed:expr, $panel:ident, $help:literal,
+     |$p:ident| $get:expr, |$q:ident, $v:ident| $put:expr) => {
+        Field {
+            auto: None,
+            key: $key,
+            label: $label,
+            unit: $unit,
+            kind: $kind,
+            step: $step,
+            assumed: $assumed,
+            panel: Panel::$panel,
+            help: $help,
+            get: |$p: &Params| $get,
+            put: |$q: &mut Params, $v: Value| $put,
+        }
+    };
+}
+
+/// The one table of parameters, in TOML order. Adding a parameter is one entry
+/// here plus the physics that uses it.
+pub static FIELDS: &[Field] = &[
+    field!(
+        "name",
+        "Name",
+        "",
+        Kind::Text,
+        0.0,
+        false,
+        Meta,
+        "preset title",
+        |p| Value::Text(p.name.clone()),
+        |p, v| p.name = text(v)
+    ),
+    field!(
+        "description",
+        "Description",
+        "",
+        Kind::Text,
+        0.0,
+        false,
+        Meta,
+        "one-line description",
+        |p| Value::Text(p.description.clone()),
+        |p, v| p.description = text(v)
+    ),
+    field!(
+        "arm.l1",
+        "Length l1",
+        "m",
+        POS,
+        0.01,
+        false,
+        Link,
+        "length of the rigid link 1",
+        |p| Value::Real(p.arm.l1),
+        |p, v| p.arm.l1 = real(v)
+    ),
+    field!(
+        "arm.l2",
+        "Length l2",
+        "m",
+        POS,
+        0.01,
+        false,
+        Link,
+        "length of the flexible link 2",
+        |p| Value::Real(p.arm.l2),
+        |p, v| p.arm.l2 = real(v)
+    ),
+    field!(
+        "arm.rho1",
+        "Mass/length rho1",
+        "kg/m",
+        POS,
+        0.01,
+        false,
+        Link,
+        "mass per length of link 1",
+        |p| Value::Real(p.arm.rho1),
+        |p, v| p.arm.rho1 = real(v)
+    ),
+    field!(
+        "arm.rho2",
+        "Mass/length rho2",
+        "kg/m",
+        POS,
+        0.01,
+        false,
+        Link,
+        "mass per length of link 2",
+        |p| Value::Real(p.arm.rho2),
+        |p, v| p.arm.rho2 = real(v)
+    ),
+    field!(
+        "arm.ei2",
+        "Bending EI2",
+        "N·m²",
+        POS,
+        0.1,
+        false,
+        Link,
+        "bending stiffness of link 2",
+        |p| Value::Real(p.arm.ei2),
+        |p, v| p.arm.ei2 = real(v)
+    ),
+    field!(
+        "arm.hub_inertia_ratio",
+        "Hub/beam inertia",
+        "",
+        NONNEG,
+        0.5,
+        false,
+        Link,
+        "hub inertia as a multiple of each beam's inertia about its joint",
+        |p| Value::Real(p.arm.hub_inertia_ratio),
+        |p, v| p.arm.hub_inertia_ratio = real(v)
+    ),
+    field!(
+        "arm.ih1",
+        "Hub inertia ih1",
+        "kg·m²",
+        Kind::OptionalReal {
+            lo: Bound::Closed(0.0),
+            hi: Bound::None
+        },
+        0.005,
+        false,
+        Link,
+        "explicit hub 1 inertia; auto = ratio × rho1 l1³/3",
+        |p| opt(p.arm.ih1),
+        |p, v| p.arm.ih1 = opt_real(v),
+        auto = |p| p.arm.ih1_used()
+    ),
+    field!(
+        "arm.ih2",
+        "Hub inertia ih2",
+        "kg·m²",
+        Kind::OptionalReal {
+            lo: Bound::Closed(0.0),
+            hi: Bound::None
+        },
+        0.005,
+        false,
+        Link,
+        "explicit hub 2 inertia; auto = ratio × rho2 l2³/3",
+        |p| opt(p.arm.ih2),
+        |p, v| p.arm.ih2 = opt_real(v),
+        auto = |p| p.arm.ih2_used()
+    ),
+    field!(
+        "arm.tip_mass",
+        "Tip mass",
+        "kg",
+        NONNEG,
+        0.01,
+        true,
+        Link,
+        "mass at the tip of link 2 (assumed: not in the paper)",
+        |p| Value::Real(p.arm.tip_mass),
+        |p, v| p.arm.tip_mass = real(v)
+    ),
+    field!(
+        "arm.tip_inertia",
+        "Tip inertia",
+        "kg·m²",
+        NONNEG,
+        1.0e-4,
+        true,
+        Link,
+        "rotary inertia of the tip mass (assumed: not in the paper)",
+        |p| Value::Real(p.arm.tip_inertia),
+        |p, v| p.arm.tip_inertia = real(v)
+    ),
+    field!(
+        "arm.gravity",
+        "Gravity g",
+        "m/s²",
+        NONNEG,
+        0.1,
+        false,
+        Link,
+        "gravitational acceleration along -y",
+        |p| Value::Real(p.arm.gravity),
+        |p, v| p.arm.gravity = real(v)
+    ),
+    field!(
+        "trajectory.duration",
+        "Duration T",
+        "s",
+        POS,
+        0.1,
+        false,
+        Trajectory,
+        "duration of the rest-to-rest motion",
+        |p| Value::Real(p.trajectory.duration),
+        |p, v| p.trajectory.duration = real(v)
+    ),
+    field!(
+        "trajectory.samples",
+        "Samples",
+        "",
+        Kind::Int {
+            min: 5,
+            max: 1_000_000
+        },
+        250.0,
+        false,
+        Trajectory,
+        "time samples, both ends included",
+        |p| Value::Int(p.trajectory.samples as i64),
+        |p, v| p.trajectory.samples = int(v)
+    ),
+    field!(
+        "trajectory.joint1.profile",
+        "Joint 1 profile",
+        "",
+        Kind::Choice(Profile::WORDS),
+        1.0,
+        false,
+        Trajectory,
+        "joint 1 profile (the default is the paper's)",
+        |p| chosen(p.trajectory.joint1.profile),
+        |p, v| p.trajectory.joint1.profile = choice(v, p.trajectory.joint1.profile)
+    ),
+    field!(
+        "trajectory.joint1.start",
+        "Joint 1 start",
+        "rad",
+        ANY,
+        0.05,
+        false,
+        Trajectory,
+        "absolute angle of link 1 at t = 0",
+        |p| Value::Real(p.trajectory.joint1.start),
+        |p, v| p.trajectory.joint1.start = real(v)
+    ),
+    field!(
+        "trajectory.joint1.travel",
+        "Joint 1 travel",
+        "rad",
+        ANY,
+        0.05,
+        false,
+        Trajectory,
+        "joint 1 travel over the duration (paper: 0.32 pi)",
+        |p| Value::Real(p.trajectory.joint1.travel),
+        |p, v| p.trajectory.joint1.travel = real(v)
+    ),
+    field!(
+        "trajectory.joint2.profile",
+        "Joint 2 profile",
+        "",
+        Kind::Choice(Profile::WORDS),
+        1.0,
+        false,
+        Trajectory,
+        "joint 2 profile (the default is the paper's)",
+        |p| chosen(p.trajectory.joint2.profile),
+        |p, v| p.trajectory.joint2.profile = choice(v, p.trajectory.joint2.profile)
+    ),
+    field!(
+        "trajectory.joint2.start",
+        "Joint 2 start",
+        "rad",
+        ANY,
+        0.05,
+        false,
+        Trajectory,
+        "absolute angle of link 2's chord at t = 0",
+        |p| Value::Real(p.trajectory.joint2.start),
+        |p, v| p.trajectory.joint2.start = real(v)
+    ),
+    field!(
+        "trajectory.joint2.travel",
+        "Joint 2 travel",
+        "rad",
+        ANY,
+        0.05,
+        false,
+        Trajectory,
+        "joint 2 travel over the duration (paper: 1 rad)",
+        |p| Value::Real(p.trajectory.joint2.travel),
+        |p, v| p.trajectory.joint2.travel = real(v)
+    ),
+    field!(
+        "surface.rx",
+        "Position rx",
+        "m",
+        ANY,
+        0.01,
+        false,
+        Surface,
+        "where the surface line crosses the x axis",
+        |p| Value::Real(p.surface.rx),
+        |p, v| p.surface.rx = real(v)
+    ),
+    field!(
+        "surface.alpha_deg",
+        "Inclination alpha",
+        "deg",
+        Kind::Real {
+            lo: Bound::Open(0.0),
+            hi: Bound::Open(180.0)
+        },
+        1.0,
+        false,
+        Surface,
+        "inclination of the surface line from +x",
+        |p| Value::Real(p.surface.alpha_deg),
+        |p, v| p.surface.alpha_deg = real(v)
+    ),
+    field!(
+        "surface.stiffness",
+        "Stiffness Ks",
+        "N/m",
+        POS,
+        10.0,
+        false,
+        Surface,
+        "normal contact stiffness",
+        |p| Value::Real(p.surface.stiffness),
+        |p, v| p.surface.stiffness = real(v)
+    ),
+    field!(
+        "surface.damping",
+        "Damping",
+        "N·s/m",
+        NONNEG,
+        1.0,
+        false,
+        Surface,
+        "normal contact damping (beyond the paper)",
+        |p| Value::Real(p.surface.damping),
+        |p, v| p.surface.damping = real(v)
+    ),
+    field!(
+        "surface.gap",
+        "Gap",
+        "",
+        Kind::Choice(GapKind::WORDS),
+        1.0,
+        false,
+        Surface,
+        "which distance measures penetration (the default is the paper's eq. 20)",
+        |p| chosen(p.surface.gap),
+        |p, v| p.surface.gap = choice(v, p.surface.gap)
+    ),
+    field!(
+        "flex.enabled",
+        "Flexible link",
+        "",
+        Kind::Bool,
+        1.0,
+        false,
+        Flexible,
+        "include the flexible correction",
+        |p| Value::Bool(p.flex.enabled),
+        |p, v| p.flex.enabled = boolean(v)
+    ),
+    field!(
+        "flex.method",
+        "Method",
+        "",
+        Kind::Choice(Method::WORDS),
+        1.0,
+        false,
+        Flexible,
+        "how the deflection is expanded (the default is the paper's)",
+        |p| chosen(p.flex.method),
+        |p, v| p.flex.method = choice(v, p.flex.method)
+    ),
+    field!(
+        "flex.modes",
+        "Modes N",
+        "",
+        Kind::Int { min: 1, max: 32 },
+        1.0,
+        true,
+        Flexible,
+        "number of beam modes (not stated in the paper)",
+        |p| Value::Int(p.flex.modes as i64),
+        |p, v| p.flex.modes = int(v)
+    ),
+    field!(
+        "flex.damping_ratio",
+        "Damping ratio zeta",
+        "",
+        NONNEG,
+        0.005,
+        true,
+        Flexible,
+        "modal damping ratio (the paper gives no value; above ~3 prefer assumed-modes)",
+        |p| Value::Real(p.flex.damping_ratio),
+        |p, v| p.flex.damping_ratio = real(v)
+    ),
+    field!(
+        "flex.iterations",
+        "Asada passes",
+        "",
+        Kind::Int { min: 1, max: 50 },
+        1.0,
+        false,
+        Flexible,
+        "passes of Asada's scheme (paper: 1)",
+        |p| Value::Int(p.flex.iterations as i64),
+        |p, v| p.flex.iterations = int(v)
+    ),
+    field!(
+        "flex.initial",
+        "Initial state",
+        "",
+        Kind::Choice(Initial::WORDS),
+        1.0,
+        false,
+        Flexible,
+        "the beam at t = 0: in static equilibrium, or straight and at rest",
+        |p| chosen(p.flex.initial),
+        |p, v| p.flex.initial = choice(v, p.flex.initial)
+    ),
+];
+
+/// The TOML tables, in file order.
+pub const SECTIONS: [&str; 7] = [
+    "",
+    "arm",
+    "trajectory",
+    "trajectory.joint1",
+    "trajectory.joint2",
+    "surface",
+    "flex",
+];
