@@ -1,5 +1,10 @@
-//! The embedded presets (the paper's twelve cases and teaching cases) and
-//! loading a preset from a file or by name.
+//! The embedded presets (the paper's twelve cases and teaching cases),
+//! loading a preset from a file or by name, and finding the presets of a
+//! directory ([`discover`]).
+
+mod discover;
+
+pub use discover::{discover, Entry};
 
 use crate::params::{ParamError, Params};
 use std::path::{Path, PathBuf};
@@ -112,6 +117,14 @@ pub fn load_file(path: &Path) -> Result<Params, PresetError> {
         origin: path.display().to_string(),
         source,
     })
+}
+
+/// Load the preset at `origin` again.
+pub fn load_origin(origin: &Origin) -> Result<Params, PresetError> {
+    match origin {
+        Origin::Embedded(id) => load_embedded(id),
+        Origin::File(path) => load_file(path),
+    }
 }
 
 /// Load `spec`: an existing file path, else an embedded preset id. A spec that

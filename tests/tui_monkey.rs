@@ -2,8 +2,8 @@
 //! ticks from fixed seeds never panic, never leave invalid parameters, and
 //! every screen they lead to can be drawn.
 
-use flexarm::tui::app::{update, App, Mouse, MouseKind, Msg};
-use flexarm::tui::keys;
+use flexarm::tui::app::{App, Mouse, MouseKind, Msg};
+use flexarm::tui::{dispatch, keys};
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
 use ratatui::Terminal;
@@ -125,7 +125,9 @@ fn drive(seed: u64, events: usize) {
             },
             Event::Other(m) => m,
         };
-        update(&mut app, msg);
+        // with the effects (saves, exports, the picker's files) performed as
+        // the event loop does
+        dispatch(&mut app, msg);
         assert!(
             app.params.validate().is_ok(),
             "seed {seed}, event {n}: invalid params {:?}",

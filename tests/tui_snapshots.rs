@@ -3,6 +3,7 @@
 //! `tests/snapshots/`.
 
 use flexarm::tui::app::{update, App, ColorMode, Msg};
+use flexarm::tui::dispatch;
 use ratatui::backend::TestBackend;
 use ratatui::style::Color;
 use ratatui::Terminal;
@@ -76,7 +77,8 @@ fn preset_picker() {
     let dir = std::env::temp_dir().join(format!("flexarm-snap-picker-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     a.cwd = dir.clone();
-    update(&mut a, Msg::OpenPicker);
+    // the picker's list is found by an effect: perform it as the event loop does
+    dispatch(&mut a, Msg::OpenPicker);
     update(&mut a, Msg::Down);
     snap("preset_picker_120x40", &mut a, 120, 40);
     let _ = std::fs::remove_dir_all(&dir);

@@ -5,6 +5,7 @@ use flexarm::engine;
 use flexarm::params::Params;
 use flexarm::presets;
 use flexarm::tui::app::{update, App, Confirm, Mode, Mouse, MouseKind, Msg, Solved};
+use flexarm::tui::dispatch;
 use flexarm::tui::keys;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
 use std::path::PathBuf;
@@ -55,7 +56,9 @@ fn press(app: &mut App, script: &str) {
             (key(KeyCode::Char(c), m), c.len_utf8())
         };
         if let Some(msg) = keys::to_msg(&ev, app.input_mode()) {
-            update(app, msg);
+            // with the effects (saves, exports, the picker's files) performed
+            // as the event loop does
+            dispatch(app, msg);
         }
         rest = &rest[len..];
     }

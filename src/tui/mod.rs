@@ -1,17 +1,21 @@
 //! The terminal workbench: set the terminal up, run the event loop, restore
 //! the terminal on quit, on error and on panic.
 //!
-//! State and its changes live in [`app`] (no terminal I/O), drawing in
-//! [`view`] (a pure function of the state), the key mapping in [`keys`]. This
-//! file is the thin loop around them: read an event (with a timeout, so that
-//! playback animates), turn it into a [`app::Msg`], [`app::update`], draw.
-//! A solve that would take longer than a frame goes to a worker thread, so
-//! input is never blocked.
+//! State and its changes live in [`app`] (no terminal or file I/O), drawing
+//! in [`view`] (a pure function of the state), the key mapping in [`keys`].
+//! This file is the thin loop around them: read an event (with a timeout, so
+//! that playback animates), turn it into a [`app::Msg`], [`dispatch`] it
+//! ([`app::update`], then the file I/O it asks for, answered by messages),
+//! draw. A solve that would take longer than a frame goes to a worker
+//! thread, so input is never blocked.
 
 pub mod app;
 pub mod keys;
+mod perform;
 pub mod theme;
 pub mod view;
+
+pub use perform::dispatch;
 
 use crate::engine::{self, Solution, Workspace};
 use crate::params::Params;
@@ -121,7 +125,7 @@ fn event_loop(
     let mut in_flight: Option<u64> = None;
     let mut mouse_on = true;
     let size = terminal.size()?;
-    app::update(app, Msg::Resize(size.width, size.height));
+    dispatch(app, Msg::Resize(size.width, size.height));
     let mut last = Instant::now();
     loop {
         if app.mouse_capture != mouse_on {
@@ -162,7 +166,7 @@ fn event_loop(
             // drain what is queued before drawing again
             loop {
                 if let Some(msg) = to_msg(event::read()?, app) {
-                    app::update(app, msg);
+                    dispatch(app, msg);
                 }
                 if app.quit || !event::poll(Duration::ZERO)? {
                     break;
@@ -173,7 +177,7 @@ fn event_loop(
             match done.try_recv() {
                 Ok(s) => {
                     in_flight = None;
-                    app::update(app, Msg::Solved(Box::new(s)));
+                    dispatch(app, Msg::Solved(Box::new(s)));
                 }
                 Err(mpsc::TryRecvError::Empty) => break,
                 Err(mpsc::TryRecvError::Disconnected) => {
@@ -185,7 +189,7 @@ fn event_loop(
             }
         }
         let now = Instant::now();
-        app::update(app, Msg::Tick(now - last));
+        dispatch(app, Msg::Tick(now - last));
         last = now;
     }
 }

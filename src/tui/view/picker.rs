@@ -2,7 +2,8 @@
 //! their descriptions.
 
 use super::{centered, fit};
-use crate::tui::app::{Picker, Source};
+use crate::presets::Origin;
+use crate::tui::app::Picker;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -48,9 +49,9 @@ pub fn render(p: &Picker, area: Rect, theme: &Theme, buf: &mut Buffer) {
         .enumerate()
     {
         let sel = k == p.selected;
-        let kind = match e.source {
-            Source::Embedded(_) => "",
-            Source::File(_) => "file ",
+        let kind = match e.origin {
+            Origin::Embedded(_) => "",
+            Origin::File(_) => "file ",
         };
         let desc = match &e.problem {
             Some(pr) => format!("(cannot load: {pr})"),

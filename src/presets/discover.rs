@@ -1,0 +1,121 @@
+//! Finding presets to offer: the embedded ones, then the `*.toml` files of a
+//! directory and of its `presets/` subdirectory, each with its name and
+//! description, or the reason it cannot be loaded (too large, unreadable, a
+//! dangling link, invalid TOML).
+
+use super::{Origin, EMBEDDED};
+use crate::params::Params;
+use std::path::{Path, PathBuf};
+
+/// Preset files larger than this (bytes) are listed as too large, not read.
+const PRESET_FILE_LIMIT_BYTES: u64 = 1 << 20;
+
+/// One preset found by [`discover`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Entry {
+    /// The embedded id, or the path relative to the directory searched.
+    pub label: String,
+    /// The preset's name (empty when it cannot be loaded).
+    pub name: String,
+    /// Its one-line description (empty when it cannot be loaded).
+    pub description: String,
+    /// Where it is.
+    pub origin: Origin,
+    /// Why it cannot be loaded, if it cannot.
+    pub problem: Option<String>,
+}
+
+impl Entry {
+    /// An entry for a preset text, or for why there is none.
+    fn new(label: String, origin: Origin, text: Result<&str, String>) -> Entry {
+        let parsed = text.and_then(|t| Params::from_toml_str(t).map_err(|e| e.to_string()));
+        let (name, description, problem) = match parsed {
+            Ok(p) => (p.name, p.description, None),
+            Err(problem) => (String::new(), String::new(), Some(problem)),
+        };
+        Entry {
+            label,
+            name,
+            description,
+            origin,
+            problem,
+        }
+    }
+}
+
+/// The embedded presets, then the `*.toml` files (but `Cargo.toml`) in
+/// `dir/presets` and in `dir`, each directory's sorted by name. A file whose
+/// text is exactly an embedded preset's is left out: it is that preset.
+pub fn discover(dir: &Path) -> Vec<Entry> {
+    let mut out: Vec<Entry> = EMBEDDED
+        .iter()
+        .map(|e| {
+            Entry::new(
+                e.id.to_string(),
+                Origin::Embedded(e.id.to_string()),
+                Ok(e.toml),
+            )
+        })
+        .collect();
+    for searched in [dir.join("presets"), dir.to_path_buf()] {
+        for path in toml_files(&searched) {
+            let label = path
+                .strip_prefix(dir)
+                .unwrap_or(&path)
+                .display()
+                .to_string();
+            let text = read_preset(&path);
+            if let Ok(t) = &text {
+                if EMBEDDED.iter().any(|e| e.toml == t) {
+                    continue;
+                }
+            }
+            let text = text.as_deref().map_err(Clone::clone);
+            out.push(Entry::new(label, Origin::File(path), text));
+        }
+    }
+    out
+}
+
+/// The `*.toml` files of `dir` but `Cargo.toml`, sorted; none if `dir`
+/// cannot be read.
+fn toml_files(dir: &Path) -> Vec<PathBuf> {
+    let Ok(read) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut files: Vec<PathBuf> = read
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter(|p| p.file_name().is_some_and(|n| n != "Cargo.toml"))
+        .filter(|p| !p.is_dir())
+        .collect();
+    files.sort();
+    files
+}
+
+/// The text of a preset file, or why it cannot be read (a dangling link
+/// fails here, on its metadata).
+fn read_preset(path: &Path) -> Result<String, String> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.len() > PRESET_FILE_LIMIT_BYTES => {
+            Err(format!("too large ({} bytes) for a preset", m.len()))
+        }
+        Ok(_) => std::fs::read_to_string(path).map_err(|e| format!("cannot read: {e}")),
+        Err(e) => Err(format!("cannot read: {e}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empty_directory_lists_the_embedded_presets_only() {
+        let dir = std::env::temp_dir().join(format!("flexarm-discover-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let found = discover(&dir);
+        assert_eq!(found.len(), EMBEDDED.len());
+        assert!(found.iter().all(|e| e.problem.is_none()));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -1,0 +1,70 @@
+//! The changes an edit or a movement makes to the state: accept new
+//! parameters (with undo), step a field, move the focus or the time cursor,
+//! show a notice, ask to quit.
+
+use super::{panel_len, App, Confirm, Mode, Notice, HISTORY_LIMIT, PANELS};
+use crate::params::Params;
+
+impl App {
+    /// Replace the parameters with `p` (already valid), remembering the old
+    /// ones for undo, and recompute.
+    pub(super) fn accept(&mut self, p: Params) {
+        if p == self.params {
+            return;
+        }
+        let old = std::mem::replace(&mut self.params, p);
+        self.history.push(old);
+        if self.history.len() > HISTORY_LIMIT {
+            self.history.remove(0);
+        }
+        if matches!(self.notice, Some(Notice::Error(_))) {
+            self.notice = None;
+        }
+        self.request_solve();
+    }
+
+    /// Show `e` as the last error.
+    pub(super) fn error(&mut self, e: impl std::fmt::Display) {
+        self.notice = Some(Notice::Error(e.to_string()));
+    }
+
+    /// Show `m` as something done.
+    pub(super) fn info(&mut self, m: impl std::fmt::Display) {
+        self.notice = Some(Notice::Info(m.to_string()));
+    }
+
+    /// Step the focused field `steps` times (refused beyond its range).
+    pub(super) fn step(&mut self, steps: i32) {
+        let f = self.focused_field();
+        let v = f.stepped(&self.params, steps);
+        let mut p = self.params.clone();
+        match p.set(f.key, v) {
+            Ok(()) => self.accept(p),
+            Err(e) => self.error(e),
+        }
+    }
+
+    /// Focus the field `delta` places down the panel (wrapping).
+    pub(super) fn move_field(&mut self, delta: i32) {
+        let i = self.panel % PANELS.len();
+        let n = panel_len(PANELS[i]) as i32;
+        if n > 0 {
+            self.field[i] = (self.field[i] as i32 + delta).rem_euclid(n) as usize;
+        }
+    }
+
+    /// Move the time cursor by hundredths of the duration.
+    pub(super) fn move_cursor(&mut self, hundredths: i32) {
+        let t = self.duration();
+        self.cursor_t = (self.cursor_t + f64::from(hundredths) * t / 100.0).clamp(0.0, t);
+    }
+
+    /// Quit, or ask first when there are unsaved edits.
+    pub(super) fn quit_requested(&mut self) {
+        if self.modified() {
+            self.mode = Mode::Confirm(Confirm::Quit);
+        } else {
+            self.quit = true;
+        }
+    }
+}

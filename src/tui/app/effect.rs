@@ -1,0 +1,65 @@
+//! Effects: the I/O that [`super::update`] asks for instead of doing it. The
+//! event loop performs each one and feeds the answer back as a message
+//! ([`super::Msg::PresetsFound`], [`super::Msg::PresetRead`],
+//! [`super::Msg::Written`]).
+
+use super::PromptKind;
+use crate::params::Params;
+use crate::presets::Entry;
+use std::path::PathBuf;
+
+/// Something the workbench needs done outside itself.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Effect {
+    /// List the presets the picker offers: the embedded ones and the
+    /// `*.toml` files of this directory and of its `presets/`.
+    FindPresets(PathBuf),
+    /// Read the preset of a picker entry.
+    ReadPreset(Entry),
+    /// Write a preset TOML or a CSV file.
+    WriteFile(WriteFile),
+}
+
+/// A file to write.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WriteFile {
+    /// Where.
+    pub path: PathBuf,
+    /// What.
+    pub content: Content,
+    /// False: a path that cannot be a file, or a file that exists, is
+    /// refused unwritten ([`WriteError::BadTarget`], [`WriteError::Exists`]);
+    /// true once the user has agreed to replace it.
+    pub overwrite: bool,
+}
+
+/// What a [`WriteFile`] writes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Content {
+    /// These parameters as a preset TOML.
+    Preset(Box<Params>),
+    /// The current run ([`super::App::solution`]) as CSV.
+    Csv,
+}
+
+impl Content {
+    /// The prompt that asks for such a file.
+    pub fn kind(&self) -> PromptKind {
+        match self {
+            Content::Preset(_) => PromptKind::Save,
+            Content::Csv => PromptKind::Export,
+        }
+    }
+}
+
+/// Why a file was not written.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum WriteError {
+    /// The path cannot be a file (a directory, no file name, no such
+    /// directory); nothing was tried.
+    BadTarget(String),
+    /// The file exists (and `overwrite` was false).
+    Exists,
+    /// Writing failed.
+    Failed(String),
+}

@@ -1,0 +1,195 @@
+//! Saving, exporting and loading presets as the update function sees them:
+//! the effects it asks for ([`Effect::WriteFile`], [`Effect::ReadPreset`],
+//! [`Effect::FindPresets`]) and what their answers do to the state.
+
+use super::{
+    App, Confirm, Content, Effect, Mode, PresetRead, PromptKind, WriteError, WriteFile, Written,
+};
+use crate::params::Params;
+use crate::presets::{Entry, Origin};
+use crate::report;
+use std::path::{Path, PathBuf};
+
+impl App {
+    /// Load parameters read from a picker entry: refused, with the reason,
+    /// when their run is not finite.
+    fn load(&mut self, p: Params, entry: &Entry) -> Result<(), String> {
+        if let Some((column, t)) = self.trial_solve(&p) {
+            return Err(format!(
+                "{}: {}",
+                entry.label,
+                report::non_finite_message(&p, column, t)
+            ));
+        }
+        self.params = p.clone();
+        self.baseline = p;
+        self.origin = entry.origin.clone();
+        self.history.clear();
+        self.request_solve();
+        self.cursor_t = self.cursor_t.clamp(0.0, self.params.trajectory.duration);
+        self.info(format!("loaded {}", entry.label));
+        Ok(())
+    }
+
+    /// The effect that writes `path` for a save or an export (a pending
+    /// solve is done first, so that an export has the current run).
+    pub(super) fn write_request(
+        &mut self,
+        kind: PromptKind,
+        path: PathBuf,
+        overwrite: bool,
+    ) -> Effect {
+        let content = match kind {
+            PromptKind::Save => Content::Preset(Box::new(self.to_save(&path))),
+            PromptKind::Export => {
+                self.settle();
+                Content::Csv
+            }
+        };
+        Effect::WriteFile(WriteFile {
+            path,
+            content,
+            overwrite,
+        })
+    }
+
+    /// The path a save or export prompt starts with: the preset file loaded
+    /// (a CSV beside it), or a name after the embedded preset.
+    pub(super) fn default_path(&self, kind: PromptKind) -> String {
+        let stem = match &self.origin {
+            Origin::Embedded(id) => id.clone(),
+            Origin::File(p) => p
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "flexarm".to_string()),
+        };
+        match (kind, &self.origin) {
+            (PromptKind::Save, Origin::File(p)) => p.display().to_string(),
+            (PromptKind::Save, Origin::Embedded(_)) => format!("{stem}-edited.toml"),
+            // beside the preset file it came from
+            (PromptKind::Export, Origin::File(p)) => p.with_extension("csv").display().to_string(),
+            (PromptKind::Export, Origin::Embedded(_)) => format!("{stem}.csv"),
+        }
+    }
+
+    /// The path typed in a prompt, taken relative to [`App::cwd`].
+    pub(super) fn resolve(&self, text: &str) -> PathBuf {
+        let p = Path::new(text.trim());
+        if p.is_absolute() {
+            p.to_path_buf()
+        } else {
+            self.cwd.join(p)
+        }
+    }
+
+    /// The parameters as they are written to `path`. An edited case saved
+    /// under a new name (from an embedded preset, or to another file) must
+    /// not pass for the case it came from ("alpha = 90 deg" when alpha is now
+    /// 102): its name gets "(edited)" and its description lists the changes.
+    /// Saving back to the file it came from keeps the user's name and
+    /// description as they are.
+    fn to_save(&self, path: &Path) -> Params {
+        let mut out = self.params.clone();
+        let same_file = matches!(&self.origin, Origin::File(p) if p == path);
+        let changes = self.params.changes_from(&self.baseline);
+        if same_file || changes.is_empty() {
+            return out;
+        }
+        const EDITED: &str = " (edited)";
+        if !out.name.ends_with(EDITED) {
+            out.name.push_str(EDITED);
+        }
+        let shown: Vec<String> = changes
+            .iter()
+            .take(4)
+            .map(|(f, v)| format!("{} = {v}", f.key))
+            .collect();
+        let more = match changes.len() {
+            n if n > 4 => format!(" and {} more", n - 4),
+            _ => String::new(),
+        };
+        // a description edited before: replace the old list of changes
+        let base = match out.description.find("; edited: ") {
+            Some(i) => out.description[..i].to_string(),
+            None => out.description.clone(),
+        };
+        out.description = format!("{base}; edited: {}{more}", shown.join(", "));
+        out
+    }
+}
+
+/// The picker's list has been found: show it, the loaded preset selected.
+pub(super) fn presets_found(app: &mut App, entries: Vec<Entry>) {
+    if let Mode::Picker(pk) = &mut app.mode {
+        pk.selected = entries
+            .iter()
+            .position(|e| e.origin == app.origin)
+            .unwrap_or(0);
+        pk.entries = entries;
+    }
+}
+
+/// A picker entry has been read: load it, or say why not (in the picker
+/// when it is still open).
+pub(super) fn preset_read(app: &mut App, read: PresetRead) {
+    let PresetRead { entry, result } = read;
+    match result.and_then(|p| app.load(p, &entry)) {
+        Ok(()) => {
+            if matches!(app.mode, Mode::Picker(_)) {
+                app.mode = Mode::Normal;
+            }
+        }
+        Err(e) => {
+            app.error(&e);
+            if let Mode::Picker(pk) = &mut app.mode {
+                pk.error = Some(e);
+            }
+        }
+    }
+}
+
+/// A save or an export has been tried: take the saved file's name, ask
+/// before replacing an existing file, or show why it failed in the prompt.
+pub(super) fn written(app: &mut App, written: Written) {
+    let Written { request, result } = written;
+    let shown = request.path.display().to_string();
+    match result {
+        Ok(()) => {
+            match request.content {
+                Content::Preset(saved) => {
+                    // only once the file is written does the state take its name
+                    app.params = *saved;
+                    app.baseline = app.params.clone();
+                    app.origin = Origin::File(request.path);
+                    app.info(format!("saved {shown}"));
+                }
+                Content::Csv => app.info(format!(
+                    "exported {} samples to {shown}",
+                    app.solution.series.len()
+                )),
+            }
+            if matches!(app.mode, Mode::Prompt(_)) {
+                app.mode = Mode::Normal;
+            }
+        }
+        Err(WriteError::Exists) => {
+            if matches!(app.mode, Mode::Prompt(_)) {
+                app.mode = Mode::Confirm(Confirm::Overwrite {
+                    kind: request.content.kind(),
+                    path: request.path,
+                });
+            }
+        }
+        Err(WriteError::BadTarget(e)) => {
+            if let Mode::Prompt(pr) = &mut app.mode {
+                pr.error = Some(e);
+            }
+        }
+        Err(WriteError::Failed(e)) => {
+            app.error(&e);
+            if let Mode::Prompt(pr) = &mut app.mode {
+                pr.error = Some(e);
+            }
+        }
+    }
+}

@@ -1,0 +1,140 @@
+//! Messages: everything that happens to the workbench (a key, a mouse event,
+//! a tick, a finished solve, the answer to an effect) as one value that
+//! [`super::update`] applies.
+
+use super::effect::{WriteError, WriteFile};
+use crate::engine::Solution;
+use crate::params::Params;
+use crate::presets::Entry;
+use std::time::Duration;
+
+/// A message: one thing that happened. Keys become messages in
+/// [`crate::tui::keys`]; the event loop adds ticks, resizes, mouse events,
+/// finished background solves and the answers to [`Effect`](super::Effect)s.
+#[derive(Debug, Clone)]
+pub enum Msg {
+    /// `q` / Ctrl-C: quit (asks first if there are unsaved edits).
+    Quit,
+    /// `?`: open or close the help overlay.
+    Help,
+    /// Esc: cancel the entry, dialog or overlay; clear the last error.
+    Cancel,
+    /// Tab: next panel.
+    NextPanel,
+    /// Shift-Tab: previous panel.
+    PrevPanel,
+    /// ↑ / k: previous field (or entry in the picker).
+    Up,
+    /// ↓ / j: next field (or entry in the picker).
+    Down,
+    /// ←/→ (h/l): change the focused field by this many steps.
+    Step(i32),
+    /// Enter: type a value (or confirm the entry, or load the picked preset).
+    Enter,
+    /// A character typed into an entry.
+    Input(char),
+    /// Backspace in an entry.
+    Backspace,
+    /// Ctrl-U in an entry: clear it.
+    ClearInput,
+    /// `[` / `]` (`{` / `}`): move the time cursor by this many hundredths of
+    /// the duration.
+    Cursor(i32),
+    /// Home: time cursor to t = 0.
+    CursorStart,
+    /// End: time cursor to t = T.
+    CursorEnd,
+    /// Space: play or pause the motion.
+    TogglePlay,
+    /// `p`: open the preset picker.
+    OpenPicker,
+    /// `s`: save the parameters as a preset TOML.
+    Save,
+    /// `e`: export the run as CSV.
+    Export,
+    /// `r`: reset to the loaded preset.
+    Reset,
+    /// `u`: undo the last edit.
+    Undo,
+    /// `m`: toggle mouse capture (off lets the terminal select text).
+    ToggleMouse,
+    /// `z`: cycle the enlarged chart.
+    Zoom,
+    /// `y` in a dialog.
+    Yes,
+    /// `n` in a dialog.
+    No,
+    /// PageUp in the picker or help.
+    PageUp,
+    /// PageDown in the picker or help.
+    PageDown,
+    /// Time passed (drives playback).
+    Tick(Duration),
+    /// The terminal's new size (columns, rows).
+    Resize(u16, u16),
+    /// A mouse event.
+    Mouse(Mouse),
+    /// A background solve finished.
+    Solved(Box<Solved>),
+    /// The answer to [`Effect::FindPresets`](super::Effect::FindPresets): the presets found.
+    PresetsFound(Vec<Entry>),
+    /// The answer to [`Effect::ReadPreset`](super::Effect::ReadPreset).
+    PresetRead(Box<PresetRead>),
+    /// The answer to [`Effect::WriteFile`](super::Effect::WriteFile).
+    Written(Box<Written>),
+}
+
+/// A mouse event, in terminal cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mouse {
+    /// What happened.
+    pub kind: MouseKind,
+    /// Column, 0-based.
+    pub column: u16,
+    /// Row, 0-based.
+    pub row: u16,
+}
+
+/// The mouse events the workbench uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MouseKind {
+    /// Left button pressed.
+    Down,
+    /// Moved with the left button held.
+    Drag,
+    /// Wheel up.
+    ScrollUp,
+    /// Wheel down.
+    ScrollDown,
+}
+
+/// The result of a solve done off the input path.
+#[derive(Debug, Clone)]
+pub struct Solved {
+    /// The [`App::generation`] the job was made for.
+    pub generation: u64,
+    /// The parameters solved.
+    pub params: Params,
+    /// The result.
+    pub solution: Solution,
+    /// How long the solve took.
+    pub elapsed: Duration,
+}
+
+/// A preset read for the picker: the answer to [`Effect::ReadPreset`](super::Effect::ReadPreset).
+#[derive(Debug, Clone)]
+pub struct PresetRead {
+    /// The entry that was read.
+    pub entry: Entry,
+    /// Its parameters, or why they could not be read.
+    pub result: Result<Params, String>,
+}
+
+/// A file written, or not: the answer to [`Effect::WriteFile`](super::Effect::WriteFile).
+#[derive(Debug, Clone)]
+pub struct Written {
+    /// What was asked.
+    pub request: WriteFile,
+    /// Done, or why not.
+    pub result: Result<(), WriteError>,
+}

@@ -1,0 +1,338 @@
+//! The whole state of the workbench ([`App`]), what it is made of, and the
+//! questions the view and the update function ask of it. Solving the physics
+//! is part of the state: a change of parameters is solved here (inline, or
+//! left pending for the event loop's worker).
+
+use super::{panel_fields, InputMode, Mode, PANELS};
+use crate::engine::{self, Solution, Workspace};
+use crate::params::{Field, Panel, Params, FIELDS};
+use crate::presets::{self, Origin};
+use crate::report;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// A solve expected to take less than this is done inline, inside
+/// [`super::update`]; a longer one is left to the event loop's worker so that input
+/// is never blocked.
+pub const INLINE_BUDGET: Duration = Duration::from_millis(8);
+
+/// How many edits [`Msg::Undo`] can take back.
+pub const HISTORY_LIMIT: usize = 500;
+
+/// What the right-hand side of the screen shows: all charts, or one of them
+/// (or the schematic) enlarged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Zoom {
+    /// Every chart (and the schematic when there is room).
+    Grid,
+    /// The contact force chart alone.
+    Force,
+    /// The τ1 chart alone.
+    Tau1,
+    /// The τ2 chart alone.
+    Tau2,
+    /// The deflection chart alone.
+    Deflection,
+    /// The arm schematic alone.
+    Schematic,
+}
+
+impl Zoom {
+    /// The next view `z` cycles to.
+    pub(super) fn next(self) -> Zoom {
+        match self {
+            Zoom::Grid => Zoom::Force,
+            Zoom::Force => Zoom::Tau1,
+            Zoom::Tau1 => Zoom::Tau2,
+            Zoom::Tau2 => Zoom::Deflection,
+            Zoom::Deflection => Zoom::Schematic,
+            Zoom::Schematic => Zoom::Grid,
+        }
+    }
+}
+
+/// The charts of the workbench.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ChartId {
+    /// Contact force F_n, N.
+    Force,
+    /// Hub torque 1, rigid and flexible, N·m.
+    Tau1,
+    /// Hub torque 2, rigid and flexible, N·m.
+    Tau2,
+    /// Deflection w_max and w_mid, m.
+    Deflection,
+}
+
+/// A message shown in the status bar.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Notice {
+    /// Something done (saved, exported, loaded).
+    Info(String),
+    /// Something refused: the last error.
+    Error(String),
+}
+
+/// Whether colours are used (the 16 ANSI colours) or only modifiers
+/// (`NO_COLOR`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColorMode {
+    /// The 16 ANSI colours.
+    Ansi16,
+    /// No colours at all: bold, reversed, underlined and dim only.
+    None,
+}
+
+impl ColorMode {
+    /// `None` when the `NO_COLOR` environment variable is set and not empty
+    /// (<https://no-color.org>), else `Ansi16`.
+    pub fn from_env() -> ColorMode {
+        match std::env::var_os("NO_COLOR") {
+            Some(v) if !v.is_empty() => ColorMode::None,
+            _ => ColorMode::Ansi16,
+        }
+    }
+}
+
+/// The whole state of the workbench.
+#[derive(Debug)]
+pub struct App {
+    /// The parameters being edited (always valid).
+    pub params: Params,
+    /// The parameters as loaded or last saved: what `r` returns to and what
+    /// "modified" compares against.
+    pub baseline: Params,
+    /// Where the baseline came from.
+    pub origin: Origin,
+    /// Parameters before each accepted edit, newest last.
+    pub history: Vec<Params>,
+    /// Index into [`PANELS`] of the focused panel.
+    pub panel: usize,
+    /// The focused field of each panel (index within the panel).
+    pub field: [usize; 4],
+    /// The latest solution.
+    pub solution: Solution,
+    /// The parameters `solution` was computed from (differs from `params`
+    /// while a solve is pending).
+    pub solved_params: Params,
+    /// How long the last solve took.
+    pub solve_time: Duration,
+    /// Incremented on every parameter change.
+    pub generation: u64,
+    /// The generation `solution` belongs to.
+    pub solved_generation: u64,
+    /// True while `params` has not been solved yet (the event loop's worker
+    /// will solve it).
+    pub pending: bool,
+    /// Time cursor, s.
+    pub cursor_t: f64,
+    /// Playing the motion in real time.
+    pub playing: bool,
+    /// What keys do now.
+    pub mode: Mode,
+    /// The status bar's message.
+    pub notice: Option<Notice>,
+    /// The right-hand side's view.
+    pub zoom: Zoom,
+    /// Whether the terminal should capture the mouse.
+    pub mouse_capture: bool,
+    /// The terminal's size (columns, rows).
+    pub size: (u16, u16),
+    /// Colours or none.
+    pub color: ColorMode,
+    /// Directory that relative paths (save, export, picker) are taken from.
+    pub cwd: PathBuf,
+    /// Set when the workbench should close.
+    pub quit: bool,
+    /// When false, every solve is done inline (tests); when true, a solve
+    /// expected to exceed [`INLINE_BUDGET`] is left pending for a worker.
+    pub background: bool,
+    workspace: Workspace,
+    /// A second solution buffer: a new run is solved here and swapped in
+    /// only if it is finite.
+    spare: Solution,
+}
+
+fn solve_cost(p: &Params) -> f64 {
+    let n = p.trajectory.samples as f64;
+    if p.flex.enabled {
+        n * (1.0 + 0.5 * (p.flex.modes * p.flex.iterations) as f64)
+    } else {
+        n
+    }
+}
+
+impl App {
+    /// A workbench on `params` loaded from `origin`, solved once.
+    pub fn new(params: Params, origin: Origin) -> App {
+        let mut app = App {
+            baseline: params.clone(),
+            solved_params: params.clone(),
+            params,
+            origin,
+            history: Vec::new(),
+            panel: 0,
+            field: [0; 4],
+            solution: Solution::default(),
+            solve_time: Duration::ZERO,
+            generation: 0,
+            solved_generation: 0,
+            pending: false,
+            cursor_t: 0.0,
+            playing: false,
+            mode: Mode::Normal,
+            notice: None,
+            zoom: Zoom::Grid,
+            mouse_capture: true,
+            size: (120, 40),
+            color: ColorMode::Ansi16,
+            cwd: PathBuf::from("."),
+            quit: false,
+            background: false,
+            workspace: Workspace::default(),
+            spare: Solution::default(),
+        };
+        app.solve_now();
+        app
+    }
+
+    /// Why the workbench cannot open on its parameters (their run is not
+    /// finite), if so.
+    pub fn start_error(&self) -> Option<String> {
+        if !self.solution.series.is_empty() {
+            return None;
+        }
+        // the refused run is still in the spare buffer
+        self.spare
+            .first_non_finite()
+            .map(|(column, t)| report::non_finite_message(&self.params, column, t))
+    }
+
+    /// A workbench on an embedded preset.
+    pub fn with_preset(id: &str) -> Result<App, presets::PresetError> {
+        let p = presets::load_embedded(id)?;
+        Ok(App::new(p, Origin::Embedded(id.to_string())))
+    }
+
+    /// The focused panel.
+    pub fn focused_panel(&self) -> Panel {
+        PANELS[self.panel % PANELS.len()]
+    }
+
+    /// The focused field.
+    pub fn focused_field(&self) -> &'static Field {
+        let p = self.focused_panel();
+        let i = self.field[self.panel % PANELS.len()];
+        panel_fields(p)
+            .nth(i)
+            .or_else(|| panel_fields(p).next())
+            .unwrap_or(&FIELDS[0])
+    }
+
+    /// Index in [`FIELDS`] of the focused field.
+    pub fn focused_index(&self) -> usize {
+        let f = self.focused_field();
+        FIELDS.iter().position(|g| g.key == f.key).unwrap_or(0)
+    }
+
+    /// True when the parameters differ from the loaded (or saved) preset.
+    pub fn modified(&self) -> bool {
+        self.params != self.baseline
+    }
+
+    /// The short name of what is loaded: the embedded id or the file name.
+    pub fn preset_label(&self) -> String {
+        match &self.origin {
+            Origin::Embedded(id) => id.clone(),
+            Origin::File(p) => p
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_else(|| p.display().to_string()),
+        }
+    }
+
+    /// How keys are read now.
+    pub fn input_mode(&self) -> InputMode {
+        match self.mode {
+            Mode::Normal => InputMode::Normal,
+            Mode::Editing(_) | Mode::Prompt(_) => InputMode::Text,
+            Mode::Confirm(_) => InputMode::Confirm,
+            Mode::Picker(_) => InputMode::List,
+            Mode::Help(_) => InputMode::Help,
+        }
+    }
+
+    /// Duration of the solved run, s.
+    pub fn duration(&self) -> f64 {
+        self.solved_params.trajectory.duration
+    }
+
+    /// The sample nearest the time cursor in the solved series.
+    pub fn cursor_index(&self) -> usize {
+        let n = self.solution.series.len();
+        if n < 2 {
+            return 0;
+        }
+        let frac = (self.cursor_t / self.duration()).clamp(0.0, 1.0);
+        ((frac * (n - 1) as f64).round() as usize).min(n - 1)
+    }
+
+    /// Solve `params` now, inline. A run that is not finite is refused: the
+    /// edit is undone and the error shown (the charts keep the last run).
+    pub fn solve_now(&mut self) {
+        let start = Instant::now();
+        engine::solve_with(&self.params, &mut self.workspace, &mut self.spare);
+        if let Some((column, t)) = self.spare.first_non_finite() {
+            self.refuse_non_finite(column, t);
+            return;
+        }
+        std::mem::swap(&mut self.solution, &mut self.spare);
+        self.solve_time = start.elapsed();
+        self.solved_params = self.params.clone();
+        self.solved_generation = self.generation;
+        self.pending = false;
+    }
+
+    /// Back to the last parameters that solved to finite numbers, with the
+    /// reason on the status line.
+    pub(super) fn refuse_non_finite(&mut self, column: &str, t: f64) {
+        let msg = report::non_finite_message(&self.params, column, t);
+        if self.history.last() == Some(&self.solved_params) {
+            self.history.pop();
+        }
+        self.params = self.solved_params.clone();
+        self.generation += 1;
+        self.solved_generation = self.generation;
+        self.pending = false;
+        self.error(format!("{msg}; the edit was undone"));
+    }
+
+    /// If a solve is pending, do it now (tests, exports).
+    pub fn settle(&mut self) {
+        if self.pending {
+            self.solve_now();
+        }
+    }
+
+    /// Count a parameter change and solve it: inline when that is quick
+    /// enough (or [`App::background`] is off), else left pending for the
+    /// event loop's worker.
+    pub(super) fn request_solve(&mut self) {
+        self.generation += 1;
+        let estimate = self.solve_time.as_secs_f64() * solve_cost(&self.params)
+            / solve_cost(&self.solved_params).max(1.0);
+        if !self.background || estimate < INLINE_BUDGET.as_secs_f64() {
+            self.solve_now();
+        } else {
+            self.pending = true;
+        }
+    }
+
+    /// Solve `p` into the spare buffer, leaving the shown run alone: where the
+    /// result is not finite (CSV column, time in s), if it is not. A preset
+    /// that cannot be computed is not loaded at all.
+    pub(super) fn trial_solve(&mut self, p: &Params) -> Option<(&'static str, f64)> {
+        engine::solve_with(p, &mut self.workspace, &mut self.spare);
+        self.spare.first_non_finite()
+    }
+}

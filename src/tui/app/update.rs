@@ -1,0 +1,421 @@
+//! The update function: every change a message makes to the state, by mode.
+//! Deterministic but for the clock that times a solve; no I/O (that is
+//! asked for as [`Effect`]s).
+
+use super::files::{preset_read, presets_found, written};
+use super::{
+    App, Confirm, Editor, Effect, Mode, Mouse, MouseKind, Msg, Notice, Picker, Prompt, PromptKind,
+    Solved, Zoom, PANELS,
+};
+use crate::params::FIELDS;
+use crate::tui::view::layout;
+use std::time::Duration;
+
+/// Apply one message to the state, and return the effects (file I/O) it
+/// asks for. `update` does no I/O itself: the caller performs each effect and
+/// applies its answer as another message, as [`crate::tui::dispatch`] does.
+pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
+    let mut effects = Vec::new();
+    match msg {
+        Msg::Tick(dt) => tick(app, dt),
+        Msg::Resize(w, h) => app.size = (w, h),
+        Msg::Solved(s) => solved(app, *s),
+        Msg::Mouse(m) => mouse(app, m),
+        Msg::PresetsFound(entries) => presets_found(app, entries),
+        Msg::PresetRead(read) => preset_read(app, *read),
+        Msg::Written(w) => written(app, *w),
+        msg => keyed(app, msg, &mut effects),
+    }
+    effects
+}
+
+/// A message from a key: what it does depends on the mode.
+fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
+    // Ctrl-C quits from anywhere, q wherever it is not typed text or closes
+    // a list or the help (asking first if there are unsaved edits); in the
+    // quit question itself they confirm it
+    if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
+        app.mode = Mode::Normal;
+        app.quit_requested();
+        return;
+    }
+    let mode = std::mem::replace(&mut app.mode, Mode::Normal);
+    app.mode = match mode {
+        Mode::Normal => {
+            normal(app, msg, effects);
+            // `normal` may have opened a mode; keep it
+            std::mem::replace(&mut app.mode, Mode::Normal)
+        }
+        Mode::Editing(ed) => editing(app, ed, msg),
+        Mode::Prompt(pr) => prompt(app, pr, msg, effects),
+        Mode::Confirm(c) => confirm(app, c, msg, effects),
+        Mode::Picker(pk) => picker(app, pk, msg, effects),
+        Mode::Help(scroll) => {
+            let max = crate::tui::view::help::max_scroll(app.size.1);
+            match msg {
+                Msg::Help | Msg::Cancel | Msg::Enter => Mode::Normal,
+                Msg::Up => Mode::Help(scroll.min(max).saturating_sub(1)),
+                Msg::Down => Mode::Help(scroll.saturating_add(1).min(max)),
+                Msg::PageUp => Mode::Help(scroll.min(max).saturating_sub(10)),
+                Msg::PageDown => Mode::Help(scroll.saturating_add(10).min(max)),
+                _ => Mode::Help(scroll),
+            }
+        }
+    };
+}
+
+fn tick(app: &mut App, dt: Duration) {
+    if !app.playing {
+        return;
+    }
+    let t = app.duration();
+    app.cursor_t += dt.as_secs_f64();
+    if app.cursor_t >= t {
+        app.cursor_t = t;
+        app.playing = false;
+    }
+}
+
+fn solved(app: &mut App, s: Solved) {
+    if s.generation < app.solved_generation {
+        return;
+    }
+    if let Some((column, t)) = s.solution.first_non_finite() {
+        // only the newest request speaks for the current parameters
+        if s.generation == app.generation {
+            app.refuse_non_finite(column, t);
+        }
+        return;
+    }
+    app.solution = s.solution;
+    app.solved_params = s.params;
+    app.solve_time = s.elapsed;
+    app.solved_generation = s.generation;
+    app.pending = s.generation != app.generation;
+}
+
+fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
+    if matches!(app.notice, Some(Notice::Info(_)))
+        && matches!(
+            msg,
+            Msg::Up | Msg::Down | Msg::NextPanel | Msg::PrevPanel | Msg::Step(_) | Msg::Enter
+        )
+    {
+        app.notice = None;
+    }
+    match msg {
+        Msg::Quit => app.quit_requested(),
+        Msg::Help => app.mode = Mode::Help(0),
+        Msg::Cancel => {
+            app.notice = None;
+            app.zoom = Zoom::Grid;
+        }
+        Msg::NextPanel => app.panel = (app.panel + 1) % PANELS.len(),
+        Msg::PrevPanel => app.panel = (app.panel + PANELS.len() - 1) % PANELS.len(),
+        Msg::Up => app.move_field(-1),
+        Msg::Down => app.move_field(1),
+        Msg::Step(n) => app.step(n),
+        Msg::Enter => {
+            let f = app.focused_field();
+            app.mode = Mode::Editing(Editor {
+                field: app.focused_index(),
+                text: f.get(&app.params).to_string(),
+                error: None,
+            });
+        }
+        Msg::Cursor(n) => app.move_cursor(n),
+        Msg::CursorStart => app.cursor_t = 0.0,
+        Msg::CursorEnd => app.cursor_t = app.duration(),
+        Msg::TogglePlay => {
+            if !app.playing && app.cursor_t >= app.duration() - 1e-9 {
+                app.cursor_t = 0.0;
+            }
+            app.playing = !app.playing;
+        }
+        Msg::OpenPicker => {
+            app.playing = false;
+            // filled in by the answer, Msg::PresetsFound
+            app.mode = Mode::Picker(Picker {
+                entries: Vec::new(),
+                selected: 0,
+                error: None,
+            });
+            effects.push(Effect::FindPresets(app.cwd.clone()));
+        }
+        Msg::Save | Msg::Export => {
+            let kind = if matches!(msg, Msg::Save) {
+                PromptKind::Save
+            } else {
+                PromptKind::Export
+            };
+            app.mode = Mode::Prompt(Prompt {
+                kind,
+                text: app.default_path(kind),
+                error: None,
+            });
+        }
+        Msg::Reset => {
+            if app.modified() {
+                let p = app.baseline.clone();
+                app.accept(p);
+                app.info(format!("reset to {} (u undoes)", app.preset_label()));
+            } else {
+                app.info("no edits to reset");
+            }
+        }
+        Msg::Undo => match app.history.pop() {
+            Some(p) => {
+                app.params = p;
+                app.request_solve();
+                app.info(format!("undone ({} more)", app.history.len()));
+            }
+            None => app.info("nothing to undo"),
+        },
+        Msg::ToggleMouse => {
+            app.mouse_capture = !app.mouse_capture;
+            app.info(if app.mouse_capture {
+                "mouse on: click panels and charts (m: off, to select text)"
+            } else {
+                "mouse off: the terminal selects text (m: on)"
+            });
+        }
+        Msg::Zoom => app.zoom = app.zoom.next(),
+        _ => {}
+    }
+}
+
+fn edit_text(text: &mut String, msg: &Msg) -> bool {
+    match msg {
+        Msg::Input(c) => {
+            if text.chars().count() < 4096 {
+                text.push(*c);
+            }
+            true
+        }
+        Msg::Backspace => {
+            text.pop();
+            true
+        }
+        Msg::ClearInput => {
+            text.clear();
+            true
+        }
+        _ => false,
+    }
+}
+
+fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
+    if edit_text(&mut ed.text, &msg) {
+        return Mode::Editing(ed);
+    }
+    match msg {
+        Msg::Cancel => Mode::Normal,
+        Msg::Enter => {
+            let Some(f) = FIELDS.get(ed.field) else {
+                return Mode::Normal;
+            };
+            let mut p = app.params.clone();
+            match p.set_text(f.key, &ed.text) {
+                Ok(()) => {
+                    app.accept(p);
+                    Mode::Normal
+                }
+                Err(e) => {
+                    ed.error = Some(e.to_string());
+                    app.error(e);
+                    Mode::Editing(ed)
+                }
+            }
+        }
+        _ => Mode::Editing(ed),
+    }
+}
+
+fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
+    if edit_text(&mut pr.text, &msg) {
+        return Mode::Prompt(pr);
+    }
+    match msg {
+        Msg::Cancel => Mode::Normal,
+        Msg::Enter => {
+            if pr.text.trim().is_empty() {
+                pr.error = Some("type a file name".to_string());
+                return Mode::Prompt(pr);
+            }
+            let path = app.resolve(&pr.text);
+            // the answer, Msg::Written, closes the prompt, shows why not, or
+            // asks before replacing a file
+            effects.push(app.write_request(pr.kind, path, false));
+            Mode::Prompt(pr)
+        }
+        _ => Mode::Prompt(pr),
+    }
+}
+
+fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
+    match (msg, c) {
+        (Msg::Yes, Confirm::Quit) | (Msg::Quit, Confirm::Quit) => {
+            app.quit = true;
+            Mode::Normal
+        }
+        (Msg::Yes, Confirm::Overwrite { kind, path }) => {
+            let text = path.display().to_string();
+            effects.push(app.write_request(kind, path, true));
+            // back in the prompt until the answer, Msg::Written
+            Mode::Prompt(Prompt {
+                kind,
+                text,
+                error: None,
+            })
+        }
+        (Msg::No | Msg::Cancel, Confirm::Overwrite { kind, path }) => Mode::Prompt(Prompt {
+            kind,
+            text: path.display().to_string(),
+            error: None,
+        }),
+        (Msg::Yes, Confirm::Discard(entry)) => {
+            effects.push(Effect::ReadPreset(entry));
+            Mode::Normal
+        }
+        (Msg::No | Msg::Cancel, _) => Mode::Normal,
+        (_, c) => Mode::Confirm(c),
+    }
+}
+
+fn picker(app: &mut App, mut pk: Picker, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
+    let n = pk.entries.len();
+    match msg {
+        Msg::Cancel | Msg::OpenPicker => return Mode::Normal,
+        Msg::Up => pk.selected = pk.selected.saturating_sub(1),
+        Msg::Down => pk.selected = (pk.selected + 1).min(n.saturating_sub(1)),
+        Msg::PageUp => pk.selected = pk.selected.saturating_sub(10),
+        Msg::PageDown => pk.selected = (pk.selected + 10).min(n.saturating_sub(1)),
+        Msg::CursorStart => pk.selected = 0,
+        Msg::CursorEnd => pk.selected = n.saturating_sub(1),
+        Msg::Enter => {
+            let Some(entry) = pk.entries.get(pk.selected).cloned() else {
+                return Mode::Normal;
+            };
+            if let Some(problem) = &entry.problem {
+                pk.error = Some(problem.clone());
+                return Mode::Picker(pk);
+            }
+            if app.modified() {
+                return Mode::Confirm(Confirm::Discard(entry));
+            }
+            // the answer, Msg::PresetRead, closes the picker or shows why not
+            effects.push(Effect::ReadPreset(entry));
+        }
+        _ => {}
+    }
+    Mode::Picker(pk)
+}
+
+fn mouse(app: &mut App, m: Mouse) {
+    if !app.mouse_capture || app.mode != Mode::Normal {
+        return;
+    }
+    let area = ratatui::layout::Rect::new(0, 0, app.size.0, app.size.1);
+    let screen = layout::screen(area, app);
+    match layout::hit(&screen, app, m.column, m.row) {
+        layout::Hit::Field { panel, field } => match m.kind {
+            MouseKind::Down => {
+                app.panel = panel;
+                if let Some(f) = field {
+                    app.field[panel] = f;
+                }
+            }
+            MouseKind::ScrollUp => {
+                app.panel = panel;
+                app.move_field(-1);
+            }
+            MouseKind::ScrollDown => {
+                app.panel = panel;
+                app.move_field(1);
+            }
+            MouseKind::Drag => {}
+        },
+        layout::Hit::Chart(frac) => match m.kind {
+            MouseKind::Down | MouseKind::Drag => {
+                app.cursor_t = frac.clamp(0.0, 1.0) * app.duration();
+            }
+            MouseKind::ScrollUp => app.move_cursor(1),
+            MouseKind::ScrollDown => app.move_cursor(-1),
+        },
+        layout::Hit::Nothing => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::Solution;
+    use crate::params::Panel;
+    use std::time::Duration;
+
+    fn app() -> App {
+        App::with_preset("fig3a").unwrap()
+    }
+
+    #[test]
+    fn tab_cycles_panels_and_fields_wrap() {
+        let mut a = app();
+        update(&mut a, Msg::PrevPanel);
+        assert_eq!(a.focused_panel(), Panel::Flexible);
+        update(&mut a, Msg::NextPanel);
+        assert_eq!(a.focused_panel(), Panel::Link);
+        update(&mut a, Msg::Up);
+        assert_eq!(a.focused_field().key, "arm.gravity");
+    }
+
+    #[test]
+    fn cursor_clamps_and_play_stops_at_end() {
+        let mut a = app();
+        update(&mut a, Msg::Cursor(-5));
+        assert_eq!(a.cursor_t, 0.0);
+        update(&mut a, Msg::TogglePlay);
+        assert!(a.playing);
+        update(&mut a, Msg::Tick(Duration::from_millis(500)));
+        assert!((a.cursor_t - 0.5).abs() < 1e-12);
+        update(&mut a, Msg::Tick(Duration::from_secs(5)));
+        assert!(!a.playing);
+        assert_eq!(a.cursor_t, 2.0);
+        assert_eq!(a.cursor_index(), 2000);
+        // space at the end replays from the start
+        update(&mut a, Msg::TogglePlay);
+        assert_eq!(a.cursor_t, 0.0);
+    }
+
+    #[test]
+    fn quit_asks_only_when_modified() {
+        let mut a = app();
+        update(&mut a, Msg::Quit);
+        assert!(a.quit);
+        let mut a = app();
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Quit);
+        assert!(!a.quit);
+        assert_eq!(a.mode, Mode::Confirm(Confirm::Quit));
+        update(&mut a, Msg::No);
+        assert!(!a.quit);
+        update(&mut a, Msg::Quit);
+        update(&mut a, Msg::Yes);
+        assert!(a.quit);
+    }
+
+    #[test]
+    fn stale_background_results_are_ignored() {
+        let mut a = app();
+        a.background = true;
+        a.generation = 5;
+        a.solved_generation = 5;
+        let old = Solved {
+            generation: 3,
+            params: a.params.clone(),
+            solution: Solution::default(),
+            elapsed: Duration::ZERO,
+        };
+        update(&mut a, Msg::Solved(Box::new(old)));
+        assert_eq!(a.solution.series.len(), 2001);
+    }
+}

@@ -1,0 +1,73 @@
+//! Performing the effects [`app::update`](super::app::update) asks for: the
+//! workbench's file I/O (finding presets, reading one, writing a preset or a
+//! CSV file), each answered by a message that is applied in turn.
+
+use super::app::{self, App, Content, Effect, Msg, PresetRead, WriteError, WriteFile, Written};
+use crate::export;
+use crate::presets;
+use std::collections::VecDeque;
+use std::path::Path;
+
+/// Apply `msg`, perform the effects it asks for and apply their answers,
+/// until no effect is left: what the event loop does with every message.
+pub fn dispatch(app: &mut App, msg: Msg) {
+    let mut queue = VecDeque::from(app::update(app, msg));
+    while let Some(effect) = queue.pop_front() {
+        let answer = perform(app, effect);
+        queue.extend(app::update(app, answer));
+    }
+}
+
+/// Do what `effect` asks; the message that answers it.
+fn perform(app: &App, effect: Effect) -> Msg {
+    match effect {
+        Effect::FindPresets(dir) => Msg::PresetsFound(presets::discover(&dir)),
+        Effect::ReadPreset(entry) => {
+            let result = presets::load_origin(&entry.origin).map_err(|e| e.to_string());
+            Msg::PresetRead(Box::new(PresetRead { entry, result }))
+        }
+        Effect::WriteFile(request) => {
+            let result = write_file(app, &request);
+            Msg::Written(Box::new(Written { request, result }))
+        }
+    }
+}
+
+/// Write a preset or the current run's CSV, atomically. Unless asked to
+/// overwrite, a path that cannot be a file or a file that exists is left
+/// alone.
+fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
+    let path = &request.path;
+    if !request.overwrite {
+        check_target(path).map_err(WriteError::BadTarget)?;
+        if path.exists() {
+            return Err(WriteError::Exists);
+        }
+    }
+    match &request.content {
+        Content::Preset(params) => {
+            let text = params.to_toml_string();
+            export::write_atomic(path, |w| w.write_all(text.as_bytes()))
+        }
+        Content::Csv => export::write_atomic(path, |w| export::csv::write(w, &app.solution.series)),
+    }
+    .map_err(|e| WriteError::Failed(format!("{}: cannot write: {e}", path.display())))
+}
+
+/// Why a save or export target cannot be written, checked before asking to
+/// overwrite.
+fn check_target(path: &Path) -> Result<(), String> {
+    let shown = path.display();
+    if path.is_dir() {
+        return Err(format!("{shown} is a directory: type a file name"));
+    }
+    if path.file_name().is_none() {
+        return Err(format!("{shown}: not a file name"));
+    }
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
+            Err(format!("{shown}: directory {} does not exist", d.display()))
+        }
+        _ => Ok(()),
+    }
+}
