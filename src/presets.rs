@@ -1,6 +1,6 @@
 //! The embedded presets (the paper's twelve cases and teaching cases),
 //! loading a preset from a file or by name, and finding the presets of a
-//! directory ([`discover`]).
+//! directory ([`discover()`]).
 
 mod discover;
 

@@ -125,7 +125,7 @@ impl fmt::Debug for Field {
 /// A real number in its shortest exact decimal form (round-trips through f64).
 /// `{:?}` prints the shortest text that reads back to the same f64 ("0.65",
 /// "1.0", "1e-5"): valid TOML floats, readable by people.
-pub fn fmt_real(x: f64) -> String {
+pub(crate) fn fmt_real(x: f64) -> String {
     format!("{x:?}")
 }
 

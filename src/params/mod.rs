@@ -22,9 +22,11 @@ mod types;
 mod words;
 
 pub use error::ParamError;
-pub use field::{fmt_real, Bound, Field, Kind, Panel, Value};
+pub(crate) use field::fmt_real;
+pub use field::{Bound, Field, Kind, Panel, Value};
 pub use lookup::{field, lookup};
-pub use table::{FIELDS, SECTIONS};
+pub use table::FIELDS;
+pub(crate) use table::SECTIONS;
 pub use types::{
     Arm, Flex, GapKind, Initial, Joint, Method, Params, Profile, Surface, Trajectory,
     PAPER_TRAVEL1_RAD,
@@ -32,6 +34,6 @@ pub use types::{
 pub use words::Words;
 
 /// The TOML word for a method: [`Words::word`] of `m`.
-pub fn method_word(m: Method) -> &'static str {
+pub(crate) fn method_word(m: Method) -> &'static str {
     m.word()
 }

@@ -501,7 +501,7 @@ pub static FIELDS: &[Field] = &[
 ];
 
 /// The TOML tables, in file order.
-pub const SECTIONS: [&str; 7] = [
+pub(crate) const SECTIONS: [&str; 7] = [
     "",
     "arm",
     "trajectory",

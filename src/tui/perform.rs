@@ -1,4 +1,4 @@
-//! Performing the effects [`app::update`](super::app::update) asks for: the
+//! Performing the effects [`app::update`] asks for: the
 //! workbench's file I/O (finding presets, reading one, writing a preset or a
 //! CSV file), each answered by a message that is applied in turn.
 

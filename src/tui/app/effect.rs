@@ -1,4 +1,4 @@
-//! Effects: the I/O that [`super::update`] asks for instead of doing it. The
+//! Effects: the I/O that [`super::update()`] asks for instead of doing it. The
 //! event loop performs each one and feeds the answer back as a message
 //! ([`super::Msg::PresetsFound`], [`super::Msg::PresetRead`],
 //! [`super::Msg::Written`]).

@@ -1,6 +1,6 @@
 //! Messages: everything that happens to the workbench (a key, a mouse event,
 //! a tick, a finished solve, the answer to an effect) as one value that
-//! [`super::update`] applies.
+//! [`super::update()`] applies.
 
 use super::effect::{WriteError, WriteFile};
 use crate::engine::Solution;
@@ -111,7 +111,7 @@ pub enum MouseKind {
 /// The result of a solve done off the input path.
 #[derive(Debug, Clone)]
 pub struct Solved {
-    /// The [`App::generation`] the job was made for.
+    /// The [`App::generation`](super::App::generation) the job was made for.
     pub generation: u64,
     /// The parameters solved.
     pub params: Params,

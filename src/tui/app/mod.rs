@@ -2,11 +2,11 @@
 //! and every change a key, a mouse click, a timer tick or the answer to an
 //! effect makes, without any terminal or file I/O.
 //!
-//! Input becomes a [`Msg`] (`message.rs`); [`update`] (`update.rs`, with
+//! Input becomes a [`Msg`] (`message.rs`); [`update()`] (`update.rs`, with
 //! `edits.rs` and `files.rs`) applies it to the [`App`] (`state.rs`,
 //! `mode.rs`, `panels.rs`) and returns the [`Effect`]s (`effect.rs`) it asks
 //! for: scanning for presets, reading one, writing a file. The event loop performs them and feeds each answer back
-//! as a message ([`crate::tui::dispatch`]). [`update`] is the only way state
+//! as a message ([`crate::tui::dispatch`]). [`update()`] is the only way state
 //! changes; it is deterministic except for the clock (to measure a solve) and
 //! the choice between solving inline and leaving the solve to the event
 //! loop's worker thread ([`App::pending`]), made from the last solve's
@@ -24,6 +24,6 @@ mod update;
 pub use effect::{Content, Effect, WriteError, WriteFile};
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
-pub(crate) use panels::{panel_fields, panel_len, panel_title, PANELS};
+pub use panels::{panel_fields, panel_len, panel_title, PANELS};
 pub use state::{App, ChartId, ColorMode, Notice, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
 pub use update::update;

@@ -79,7 +79,7 @@ pub enum Mode {
     Help(u16),
 }
 
-/// How keys are read in the current mode (see [`super::keys`]).
+/// How keys are read in the current mode (see [`crate::tui::keys`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InputMode {
     /// Single-key commands.

@@ -12,11 +12,11 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 /// A solve expected to take less than this is done inline, inside
-/// [`super::update`]; a longer one is left to the event loop's worker so that input
+/// [`super::update()`]; a longer one is left to the event loop's worker so that input
 /// is never blocked.
 pub const INLINE_BUDGET: Duration = Duration::from_millis(8);
 
-/// How many edits [`Msg::Undo`] can take back.
+/// How many edits [`Msg::Undo`](super::Msg::Undo) can take back.
 pub const HISTORY_LIMIT: usize = 500;
 
 /// What the right-hand side of the screen shows: all charts, or one of them
