@@ -5,12 +5,13 @@
 //! Input becomes a [`Msg`] (`message.rs`); [`update()`] (`update.rs`, with
 //! `edits.rs` and `files.rs`) applies it to the [`App`] (`state.rs`,
 //! `mode.rs`, `panels.rs`) and returns the [`Effect`]s (`effect.rs`) it asks
-//! for: scanning for presets, reading one, writing a file. The event loop performs them and feeds each answer back
-//! as a message ([`crate::tui::dispatch`]). [`update()`] is the only way state
-//! changes; it is deterministic except for the clock (to measure a solve) and
-//! the choice between solving inline and leaving the solve to the event
-//! loop's worker thread ([`App::pending`]), made from the last solve's
-//! measured time.
+//! for: scanning for presets, reading one, writing a file. The event loop
+//! performs them and feeds each answer back as a message
+//! ([`crate::tui::dispatch`]). [`update()`] is the only way state changes;
+//! it is deterministic except for the clock (to measure a solve) and the
+//! choice between solving inline and leaving the solve to the event loop's
+//! worker thread ([`App::pending`]), made from the last solve's measured
+//! time.
 
 mod edits;
 mod effect;

@@ -12,8 +12,8 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 /// A solve expected to take less than this is done inline, inside
-/// [`super::update()`]; a longer one is left to the event loop's worker so that input
-/// is never blocked.
+/// [`super::update()`]; a longer one is left to the event loop's worker so
+/// that input is never blocked.
 pub const INLINE_BUDGET: Duration = Duration::from_millis(8);
 
 /// How many edits [`Msg::Undo`](super::Msg::Undo) can take back.

@@ -351,6 +351,7 @@ mod tests {
     use super::*;
     use crate::engine::Solution;
     use crate::params::Panel;
+    use crate::tui::app::{WriteError, Written};
     use std::time::Duration;
 
     fn app() -> App {
@@ -417,5 +418,43 @@ mod tests {
         };
         update(&mut a, Msg::Solved(Box::new(old)));
         assert_eq!(a.solution.series.len(), 2001);
+    }
+
+    #[test]
+    fn files_are_asked_for_not_touched() {
+        let mut a = app();
+        a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+        assert_eq!(
+            update(&mut a, Msg::OpenPicker),
+            [Effect::FindPresets(a.cwd.clone())]
+        );
+        update(&mut a, Msg::Cancel);
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Save);
+        let asked = update(&mut a, Msg::Enter);
+        let [Effect::WriteFile(request)] = asked.as_slice() else {
+            panic!("one write expected, got {asked:?}");
+        };
+        assert_eq!(request.path, a.cwd.join("fig3a-edited.toml"));
+        assert!(!request.overwrite);
+        // nothing changes until the answer
+        assert!(matches!(a.mode, Mode::Prompt(_)));
+        assert!(a.modified());
+        // the file exists: ask first
+        let answer = |result| {
+            Msg::Written(Box::new(Written {
+                request: request.clone(),
+                result,
+            }))
+        };
+        assert!(update(&mut a, answer(Err(WriteError::Exists))).is_empty());
+        assert!(matches!(a.mode, Mode::Confirm(Confirm::Overwrite { .. })));
+        let again = update(&mut a, Msg::Yes);
+        assert!(matches!(again.as_slice(), [Effect::WriteFile(w)] if w.overwrite));
+        // written: the state takes the file's name
+        update(&mut a, answer(Ok(())));
+        assert_eq!(a.mode, Mode::Normal);
+        assert!(!a.modified());
+        assert_eq!(a.preset_label(), "fig3a-edited.toml");
     }
 }
