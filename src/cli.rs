@@ -56,7 +56,7 @@ pub enum Command {
         /// Override a parameter, e.g. --set surface.alpha_deg=100 (repeatable; see `flexarm keys`).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
-        /// Write the time series (MODEL.md §10 columns) as CSV to FILE, or to stdout with `-`.
+        /// Write the time series (docs/model.md §10 columns) as CSV to FILE, or to stdout with `-`.
         #[arg(long, value_name = "FILE|-")]
         csv: Option<String>,
         /// Print the summary as one JSON object instead of text.

@@ -1,6 +1,6 @@
 //! flexarm: the inverse dynamics of a two-link arm whose second link is
 //! flexible, its tip pressing on a compliant surface (Ata & Ghazy), computed
-//! as specified in MODEL.md, with a terminal workbench and a headless CLI.
+//! as specified in docs/model.md, with a terminal workbench and a headless CLI.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 

@@ -1,4 +1,4 @@
-//! The paper's twelve cases (MODEL.md §11): its four conclusions asserted
+//! The paper's twelve cases (docs/model.md §11): its four conclusions asserted
 //! from computed results, with the contact intervals checked against the
 //! gap's zeros found here by bisection on the closed-form trajectory.
 
@@ -211,7 +211,7 @@ fn conclusion_4_force_and_torques_fall_as_alpha_grows() {
 
 #[test]
 fn validity_verdicts_of_the_paper_cases() {
-    // MODEL.md §9: outside the 5 % limit in all but fig3d
+    // docs/model.md §9: outside the 5 % limit in all but fig3d
     for f in [3u8, 4, 5] {
         for k in 0..4 {
             let (id, sol) = case(f, k);

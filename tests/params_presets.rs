@@ -29,7 +29,7 @@ fn paper_presets_are_the_papers_cases() {
         for (l, alpha) in [('a', 90.0), ('b', 100.0), ('c', 110.0), ('d', 120.0)] {
             let p = presets::load_embedded(&format!("fig{f}{l}")).unwrap();
             assert_eq!((p.surface.rx, p.surface.alpha_deg), (rx, alpha));
-            // everything else as MODEL.md §2
+            // everything else as docs/model.md §2
             let mut q = p.clone();
             q.surface.rx = d.surface.rx;
             q.surface.alpha_deg = d.surface.alpha_deg;

@@ -4,8 +4,8 @@
 //!
 //! Both methods describe W on one basis with coefficient vector `c`:
 //! - assumed modes: `W = Σ φ_n e_n`, basis φ_1…φ_N, `c = e`;
-//! - shifting: `W = Σ φ_n e_n + ã(x) θ̃2 + b̃(x) M_b` (7.7), basis φ_1…φ_N, ã,
-//!   b̃, `c = (e, θ̃2, M_b)`, where ã and b̃ are the boundary shapes a and b
+//! - shifting: `W = Σ φ_n e_n + ã(x) θ̃2 + b̃(x) M_b`, basis φ_1…φ_N, ã,
+//!   b̃, `c = (e, θ̃2, M_b)` (7.10), where ã and b̃ are the boundary shapes a and b
 //!   made ρ-orthogonal to the N modes (the quasi-static response of the modes
 //!   above N). This is the spec's `W = Σ φ_n q_n + a θ̃2 + b M_b` with
 //!   `q_n = e_n − c_n` rewritten so that nothing cancels.
@@ -19,7 +19,7 @@ use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 
 /// One pinned–pinned mode `φ_n(x) = sqrt(2/(ρ2 L)) sin(nπx/L)` and its
-/// constants (docs/model.md (7.2), (7.5)).
+/// constants (docs/model.md (7.2), (7.4)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mode {
     /// Mode number n, from 1.
@@ -42,7 +42,7 @@ pub struct Mode {
 }
 
 /// The shifting method's two boundary shapes made ρ-orthogonal to the modes,
-/// `ã = a − Σ a_n φ_n` and `b̃ = b − Σ b_n φ_n` (docs/model.md (7.7)), with
+/// `ã = a − Σ a_n φ_n` and `b̃ = b − Σ b_n φ_n` (docs/model.md (7.10)), with
 /// their integrals. Component 0 is ã (per rad of θ̃2), component 1 is b̃ (per
 /// N·m of M_b).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,7 +107,7 @@ impl BeamModel {
     }
 
     /// The boundary shape `a(x) = L A(x) − x` (m per rad) and its first four
-    /// x-derivatives (docs/model.md (7.4)).
+    /// x-derivatives (docs/model.md (7.8)).
     pub fn shape_a(&self, x: f64) -> [f64; 5] {
         let l = self.len;
         let u = x / l;
@@ -121,7 +121,7 @@ impl BeamModel {
     }
 
     /// The boundary shape `b(x) = −B(x)/ei2` (m per N·m of root moment) and
-    /// its first four x-derivatives, `B = −Lx/3 + x²/2 − x³/(6L)` (7.4).
+    /// its first four x-derivatives, `B = −Lx/3 + x²/2 − x³/(6L)` (7.8).
     pub fn shape_b(&self, x: f64) -> [f64; 5] {
         let l = self.len;
         let e = -1.0 / self.ei;
@@ -135,7 +135,7 @@ impl BeamModel {
     }
 
     /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x` (m from the elbow) for basis
-    /// coefficients `c` (docs/model.md (7.7)).
+    /// coefficients `c` (docs/model.md (7.9), (7.10)).
     pub fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
         let mut d = [0.0; 5];
         let amp = self.mode_amplitude();
@@ -205,7 +205,7 @@ impl BeamModel {
 }
 
 /// Mode `n` of a pinned–pinned beam of length `len`, density `rho`,
-/// stiffness `ei`, with the closed forms of docs/model.md (7.5).
+/// stiffness `ei`, with the closed forms of docs/model.md (7.4).
 fn mode(n: usize, len: f64, rho: f64, ei: f64) -> Mode {
     let npi = n as f64 * PI;
     let sign = if n % 2 == 0 { 1.0 } else { -1.0 }; // (-1)^n
@@ -344,7 +344,8 @@ mod tests {
                 );
                 for j in 0..4 {
                     let fd = (hi[j] - lo[j]) / (2.0 * h);
-                    let tol = 1e-5 * (mid[j + 1].abs() + bounds.iter().map(|b| b[j + 1]).sum::<f64>());
+                    let tol =
+                        1e-5 * (mid[j + 1].abs() + bounds.iter().map(|b| b[j + 1]).sum::<f64>());
                     assert!((fd - mid[j + 1]).abs() < tol, "{method:?} order {j} at {x}");
                 }
                 for j in 0..5 {

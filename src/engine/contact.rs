@@ -1,4 +1,4 @@
-//! Gap and force of the compliant surface (MODEL.md §5).
+//! Gap and force of the compliant surface (docs/model.md §5).
 
 use crate::params::{GapKind, Surface};
 

@@ -1,5 +1,5 @@
 //! w_mid and the true w_max of the deflected beam at one sample
-//! (docs/model.md §10, (10.1)).
+//! (docs/model.md §10, (10.1)–(10.5)).
 //!
 //! W is tabulated on a grid fine enough to hold every hump of the basis (four
 //! points per half-wave of the shortest wave it holds), then each grid-local
@@ -174,7 +174,10 @@ impl DeflectionGrid {
                 let model = w + w_x * d + w_xx * d * d / 2.0 + w_xxx * d * d * d / 6.0;
                 if bound4 * d.powi(4) / 24.0 <= TOLERANCE * model.abs() {
                     if sign * model > sign * best.w {
-                        best = Peak { w: model, x: newton };
+                        best = Peak {
+                            w: model,
+                            x: newton,
+                        };
                     }
                     return best;
                 }

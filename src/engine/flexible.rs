@@ -41,7 +41,7 @@ struct BeamDrive {
 }
 
 /// The six integrals of W over the beam that the joint equations need
-/// (docs/model.md (8.3)).
+/// (docs/model.md (8.4), on the basis (8.5)).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct BeamIntegrals {
     /// ∫ρ2 W dx, kg·m.
@@ -134,7 +134,7 @@ impl Pass<'_> {
                 // the oscillator equation itself gives e_n''
                 let dde = force - 2.0 * self.zeta * mode.omega * de - mode.omega * mode.omega * e;
                 elastic.push(e);
-                // (8.3) on the modes: mass vector P, moment vector X, Gram I
+                // (8.5) on the modes: mass vector P, moment vector X, Gram I
                 integrals.w += mode.p * e;
                 integrals.w_t += mode.p * de;
                 integrals.w_tt += mode.p * dde;
@@ -143,7 +143,7 @@ impl Pass<'_> {
                 integrals.w_w_t += e * de;
             }
             if let Some(r) = &self.beam.residual {
-                // (7.7) the boundary shapes ã, b̃ with coefficients θ̃2 and M_b
+                // (7.10), (8.6) the boundary shapes ã, b̃ with coefficients θ̃2 and M_b
                 let (mb_t, mb_tt) = rates(root_moment, i, self.h_s);
                 let c = Vector2::new(sample.q2.theta - theta2_start, drive.root_moment);
                 let c_t = Vector2::new(sample.q2.dtheta, mb_t);
@@ -160,7 +160,7 @@ impl Pass<'_> {
     }
 
     /// The state (e_n, e_n') at the first sample, where the modal forcing is
-    /// `force` (docs/model.md (7.9)): static equilibrium or rest.
+    /// `force` (docs/model.md (7.6)): static equilibrium or rest.
     fn initial_state(&self, omega: f64, force: f64) -> Vector2<f64> {
         match self.initial {
             Initial::Static => Vector2::new(force / (omega * omega), 0.0),
@@ -177,15 +177,15 @@ impl Pass<'_> {
         // (8.1) l1 ∫ρ2 [(W_tt − W θ2'²) cos D − (W θ2'' + 2 W_t θ2') sin D]
         let e1 = self.l1 * ((w.w_tt - w.w * d2 * d2) * cd - (w.w * dd2 + 2.0 * w.w_t * d2) * sd);
         // (8.2) ∫ρ2 [W² θ2'' + 2 W W_t θ2' + x W_tt + l1 W (θ1'² cos D − θ1'' sin D) − g W sin θ2]
-        let e2 = w.w_w * dd2 + 2.0 * w.w_w_t * d2 + w.x_w_tt
-            + self.l1 * w.w * (d1 * d1 * cd - dd1 * sd)
-            - self.gravity * w.w * s.sin2;
+        let e2 =
+            w.w_w * dd2 + 2.0 * w.w_w_t * d2 + w.x_w_tt + self.l1 * w.w * (d1 * d1 * cd - dd1 * sd)
+                - self.gravity * w.w * s.sin2;
         FlexTerms { e1, e2 }
     }
 }
 
 /// `(M_b', M_b'')` at sample `i` of the sampled root moment `m` with step
-/// `h` (docs/model.md (7.6)): central differences inside, the second-order
+/// `h` (docs/model.md (7.11)): central differences inside, the second-order
 /// one-sided ones at the ends (the stencil matters where contact switches).
 /// Zero for fewer than four samples.
 pub(crate) fn rates(m: &[f64], i: usize, h: f64) -> (f64, f64) {

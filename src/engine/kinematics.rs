@@ -1,4 +1,4 @@
-//! Tip kinematics of the virtual-link arm (MODEL.md §4).
+//! Tip kinematics of the virtual-link arm (docs/model.md §4).
 
 use super::trajectory::JointState;
 

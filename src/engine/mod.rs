@@ -173,7 +173,7 @@ impl Solution {
     }
 
     /// Write into `c` (of `beam.basis_len()`) the basis coefficients of W at
-    /// sample `i` (docs/model.md (7.7)): the elastic coordinates, then for
+    /// sample `i` (docs/model.md (7.10)): the elastic coordinates, then for
     /// the shifting method θ2 − θ2(0) and M_b. Zeros past the last sample.
     fn coefficients_into(&self, beam: &BeamModel, i: usize, c: &mut DVector<f64>) {
         c.fill(0.0);
@@ -402,7 +402,7 @@ fn asada(pass: &Pass, iterations: usize, angles: &[Angles], sol: &mut Solution) 
 
 /// One pass with `sol.root_moment` as M_b: fills `sol.elastic` and the
 /// flexible torques, `τ2_flex = τ2_rigid + e2` and `τ1_flex = τ1_rigid + e1
-/// + e2` (docs/model.md (8.4)).
+/// + e2` (docs/model.md (8.3)).
 fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
     let s = &mut sol.series;
     let mut tau1 = std::mem::take(&mut s.tau1_flex);
@@ -431,11 +431,11 @@ fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
 fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
     sm.contact_intervals = summary::contact_intervals(&s.t, &s.gap);
     // the smallest gap and the first time it occurs
-    let (at, min_gap) = s
-        .gap
-        .iter()
-        .enumerate()
-        .fold((0, f64::INFINITY), |(j, m), (i, &g)| if g < m { (i, g) } else { (j, m) });
+    let (at, min_gap) =
+        s.gap.iter().enumerate().fold(
+            (0, f64::INFINITY),
+            |(j, m), (i, &g)| if g < m { (i, g) } else { (j, m) },
+        );
     sm.min_gap = min_gap;
     sm.min_gap_t = s.t.get(at).copied().unwrap_or(0.0);
     sm.peak_force = summary::peak_abs(&s.t, &s.force_n);

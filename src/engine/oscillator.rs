@@ -1,4 +1,4 @@
-//! The exact discrete map of a damped modal oscillator (docs/model.md (7.8)):
+//! The exact discrete map of a damped modal oscillator (docs/model.md (7.5)):
 //! `e'' + 2ζω e' + ω² e = F(t)` advanced over one step `h` with F linear
 //! between samples, the recursive form of the Duhamel integral (Nigam &
 //! Jennings 1969). Unconditionally stable and exact for the interpolated
@@ -42,12 +42,7 @@ impl Oscillator {
             let (e1, e2) = ((lam1 * h).exp(), (lam2 * h).exp());
             ((e1 + e2) / 2.0, (e1 - e2) / (2.0 * r))
         };
-        let phi = Matrix2::new(
-            ec + sigma * es,
-            es,
-            -omega * omega * es,
-            ec - sigma * es,
-        );
+        let phi = Matrix2::new(ec + sigma * es, es, -omega * omega * es, ec - sigma * es);
         // For forcing F0 + (F1 − F0) t/h the particular solution is
         // e_p(t) = e_p0 + v_p t, with v_p = (F1 − F0)/(ω² h) and
         // e_p0 = F0/ω² − 2ζ/ω³ · (F1 − F0)/h. The step maps the homogeneous

@@ -130,9 +130,15 @@ mod tests {
         let sol = super::super::solve(&crate::params::Params::default());
         let s = &sol.series;
         let i = 700;
-        assert_eq!(output("tau2_flex").map(|o| o.at(&sol, i)), Some(s.tau2_flex[i]));
+        assert_eq!(
+            output("tau2_flex").map(|o| o.at(&sol, i)),
+            Some(s.tau2_flex[i])
+        );
         assert_eq!(output("tip_y").map(|o| o.at(&sol, i)), Some(s.tip_y[i]));
-        assert_eq!(output("contact").map(|o| o.at(&sol, i)), Some(f64::from(u8::from(s.contact[i]))));
+        assert_eq!(
+            output("contact").map(|o| o.at(&sol, i)),
+            Some(f64::from(u8::from(s.contact[i])))
+        );
         assert!(output("w_max").is_some_and(|o| o.at(&sol, s.len()).is_nan()));
     }
 }

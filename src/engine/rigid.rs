@@ -1,4 +1,4 @@
-//! Rigid-body ("virtually rigid") inverse dynamics (MODEL.md §6).
+//! Rigid-body ("virtually rigid") inverse dynamics (docs/model.md §6).
 
 use super::kinematics::{dot, Tip};
 use super::trajectory::JointState;

@@ -1,4 +1,4 @@
-//! What a run amounts to (MODEL.md §9): contact intervals refined by
+//! What a run amounts to (docs/model.md §9): contact intervals refined by
 //! interpolation, minimum gap, peaks with their times, validity.
 
 use serde::Serialize;

@@ -1,4 +1,4 @@
-//! Files out of a run: CSV data (MODEL.md §10 columns) and preset TOML, all
+//! Files out of a run: CSV data (docs/model.md §10 columns) and preset TOML, all
 //! written atomically (a temporary file renamed into place), so a failed
 //! write never leaves a half-written or truncated file.
 

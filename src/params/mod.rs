@@ -1,4 +1,4 @@
-//! Parameters of a run (MODEL.md §2, §12): defaults, validation, TOML and the
+//! Parameters of a run (docs/model.md §2, §12): defaults, validation, TOML and the
 //! one table of editable fields that the CLI's `--set`, the TOML loader and
 //! the TUI panels all use.
 //!

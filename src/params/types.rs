@@ -1,11 +1,11 @@
-//! The parameters of a run (MODEL.md §2, §12): the enums, the tables
+//! The parameters of a run (docs/model.md §2, §12): the enums, the tables
 //! `[arm]`, `[trajectory]`, `[surface]`, `[flex]`, the paper's defaults and
 //! the quantities derived from them.
 
 use super::words::words;
 
 words! {
-    /// A joint trajectory profile (MODEL.md §3).
+    /// A joint trajectory profile (docs/model.md §3).
     pub enum Profile {
         /// `travel · (s − sin(2πs)/(2π))`, the paper's eq. 18.
         Cycloidal = "cycloidal",
@@ -17,7 +17,7 @@ words! {
 }
 
 words! {
-    /// Which gap measures penetration into the surface (MODEL.md §5).
+    /// Which gap measures penetration into the surface (docs/model.md §5).
     pub enum GapKind {
         /// Horizontal distance, the paper's eq. 20.
         Horizontal = "horizontal",
@@ -27,7 +27,7 @@ words! {
 }
 
 words! {
-    /// How the flexible link's deflection is expanded (MODEL.md §7).
+    /// How the flexible link's deflection is expanded (docs/model.md §7).
     pub enum Method {
         /// The paper's shifting method (eqs. 15–17, corrected).
         Shifting = "shifting",
@@ -37,7 +37,7 @@ words! {
 }
 
 words! {
-    /// The beam's initial state (MODEL.md §7).
+    /// The beam's initial state (docs/model.md §7).
     pub enum Initial {
         /// At rest in static equilibrium under the loads at t = 0.
         Static = "static",
@@ -124,7 +124,7 @@ pub struct Flex {
     pub modes: usize,
     /// Modal damping ratio zeta (assumed: the paper gives no value).
     pub damping_ratio: f64,
-    /// Asada passes (MODEL.md §8).
+    /// Asada passes (docs/model.md §8).
     pub iterations: usize,
     /// Initial state of the beam.
     pub initial: Initial,

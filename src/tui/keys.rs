@@ -76,7 +76,7 @@ pub const HELP: &[KeyHelp] = &[
     },
     KeyHelp {
         keys: "e",
-        action: "export the run as CSV (MODEL.md §10)",
+        action: "export the run as CSV (docs/model.md §10)",
     },
     KeyHelp {
         keys: "m",

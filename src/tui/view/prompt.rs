@@ -32,7 +32,7 @@ pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
         ),
         PromptKind::Export => (
             " Export CSV ",
-            "Write the run's time series (MODEL.md §10) to:",
+            "Write the run's time series (docs/model.md §10) to:",
         ),
     };
     let inner_w = area.width.saturating_sub(10).clamp(40, 76) as usize - 2;
