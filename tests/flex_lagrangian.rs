@@ -42,12 +42,17 @@ use flexarm::engine::{solve, Solution};
 use flexarm::params::Params;
 use support::{composite_gl, preset};
 
-/// Quadrature nodes and weights along link 2 and link 1.
+/// Quadrature nodes and weights along link 2 and link 1, and which
+/// Lagrangian: `truncated` leaves out ½ ∫ rho2 W² theta2'² (the kinetic
+/// energy of the deflection turning with the chord, the source of the terms
+/// W² theta2'' and 2 W W_t theta2' of E2). Only the check that the test can
+/// tell the two apart uses it.
 struct Quad {
     x2: Vec<f64>,
     w2: Vec<f64>,
     x1: Vec<f64>,
     w1: Vec<f64>,
+    truncated: bool,
 }
 
 /// The state the Lagrangian needs at one instant besides the joint angles
@@ -91,6 +96,9 @@ fn lagrangian(p: &Params, q: &Quad, b: &Beam, th: [f64; 2], v: [f64; 2]) -> f64 
             rt[j] = a.l1 * v[0] * n1[j] + (x * v[1] + wt) * n2[j] - ww * v[1] * e2[j];
         }
         t += 0.5 * w * a.rho2 * (rt[0] * rt[0] + rt[1] * rt[1]);
+        if q.truncated {
+            t -= 0.5 * w * a.rho2 * (ww * v[1]).powi(2);
+        }
         ry *= g;
         u += w * a.rho2 * ry;
     }
@@ -249,7 +257,13 @@ fn term_breakdown(p: &Params, sol: &Solution, q: &Quad, i: usize) -> Vec<(&'stat
 fn quad(p: &Params) -> Quad {
     let (x2, w2) = composite_gl(4, 16, 0.0, p.arm.l2);
     let (x1, w1) = composite_gl(1, 8, 0.0, p.arm.l1);
-    Quad { x2, w2, x1, w1 }
+    Quad {
+        x2,
+        w2,
+        x1,
+        w1,
+        truncated: false,
+    }
 }
 
 /// Interior samples near the given fractions of the run, kept at least 8
@@ -328,13 +342,23 @@ fn interpolation_bound(p: &Params, sol: &Solution, i: usize) -> [f64; 2] {
     ]
 }
 
+/// What a comparison found: the largest |Lagrangian − engine| relative to
+/// its tolerance and to the correction, and the description of the worst.
+struct Found {
+    worst_over_tol: f64,
+    worst_over_corr: f64,
+    worst: String,
+}
+
 /// Compare the engine's tau1_flex, tau2_flex with the Lagrangian's at the
-/// probe samples of a case; also the rigid torques with W = 0 (a check of
-/// the test's own Lagrangian and differentiation, independent of the beam).
-fn check_case(id: &str, overrides: &[&str]) {
+/// probe samples of a case; also (full Lagrangian only) the rigid torques
+/// with W = 0, a check of the test's own Lagrangian and differentiation
+/// independent of the beam.
+fn compare(id: &str, overrides: &[&str], truncated: bool) -> Found {
     let p = preset(id, overrides);
     let sol = solve(&p);
-    let q = quad(&p);
+    let mut q = quad(&p);
+    q.truncated = truncated;
     let s = &sol.series;
     let corr = sol.summary.max_flex_correction;
     assert!(corr > 0.0, "{id}: the case has a flexible correction");
@@ -344,23 +368,28 @@ fn check_case(id: &str, overrides: &[&str]) {
         "{id}: found only {} probe samples",
         probes.len()
     );
-    let mut worst = 0.0f64;
+    let mut found = Found {
+        worst_over_tol: 0.0,
+        worst_over_corr: 0.0,
+        worst: String::new(),
+    };
     for &i in &probes {
-        // the rigid torques: W = 0 in the same Lagrangian
-        let (rig, rig_err) = lagrange_torques(&p, &sol, &q, i, true);
-        for j in 0..2 {
-            let engine = [s.tau1_rigid[i], s.tau2_rigid[i]][j];
-            let tol = 1e-9 * (1.0 + engine.abs()) + rig_err[j];
-            assert!(
-                (rig[j] - engine).abs() <= tol,
-                "{id} {overrides:?}: rigid tau{} at t = {}: Lagrangian {} vs engine {} (diff {:.3e}, tol {:.3e})",
-                j + 1,
-                s.t[i],
-                rig[j],
-                engine,
-                rig[j] - engine,
-                tol
-            );
+        if !truncated {
+            let (rig, rig_err) = lagrange_torques(&p, &sol, &q, i, true);
+            for j in 0..2 {
+                let engine = [s.tau1_rigid[i], s.tau2_rigid[i]][j];
+                let tol = 1e-9 * (1.0 + engine.abs()) + rig_err[j];
+                assert!(
+                    (rig[j] - engine).abs() <= tol,
+                    "{id} {overrides:?}: rigid tau{} at t = {}: Lagrangian {} vs engine {} (diff {:.3e}, tol {:.3e})",
+                    j + 1,
+                    s.t[i],
+                    rig[j],
+                    engine,
+                    rig[j] - engine,
+                    tol
+                );
+            }
         }
         let (lag, err) = lagrange_torques(&p, &sol, &q, i, false);
         let interp = interpolation_bound(&p, &sol, i);
@@ -369,16 +398,17 @@ fn check_case(id: &str, overrides: &[&str]) {
             let rigid = [s.tau1_rigid[i], s.tau2_rigid[i]][j];
             let diff = lag[j] - engine;
             let tol = 1e-3 * corr + err[j] + interp[j] + 1e-10 * (1.0 + engine.abs());
-            worst = worst.max(diff.abs() / corr);
-            if diff.abs() > tol {
+            found.worst_over_corr = found.worst_over_corr.max(diff.abs() / corr);
+            if diff.abs() / tol > found.worst_over_tol {
+                found.worst_over_tol = diff.abs() / tol;
                 let terms = term_breakdown(&p, &sol, &q, i);
                 let listing: String = terms
                     .iter()
                     .map(|(n, t1, t2)| format!("\n    {n}: {:.4e}", if j == 0 { *t1 } else { *t2 }))
                     .collect();
-                panic!(
+                found.worst = format!(
                     "{id} {overrides:?}: tau{}_flex at t = {} (sample {i}): Lagrangian {:.9} vs engine {:.9}: \
-                     diff {:.4e} N·m > tol {:.3e} (1e-3 × correction {:.3e} + time-step bound {:.2e} \
+                     diff {:.4e} N·m, tol {:.3e} (1e-3 × correction {:.3e} + time-step bound {:.2e} \
                      + forcing-interpolation bound {:.2e}); \
                      engine correction here {:.4e}, Lagrangian's {:.4e}; §8 terms from the same W \
                      (contribution to tau{}):{listing}",
@@ -398,7 +428,16 @@ fn check_case(id: &str, overrides: &[&str]) {
             }
         }
     }
-    eprintln!("{id} {overrides:?}: worst |Lagrangian − engine| / correction = {worst:.3e} (correction {corr:.3e} N·m)");
+    found
+}
+
+fn check_case(id: &str, overrides: &[&str]) {
+    let f = compare(id, overrides, false);
+    eprintln!(
+        "{id} {overrides:?}: worst |Lagrangian − engine| = {:.3e} of the correction, {:.3} of the tolerance",
+        f.worst_over_corr, f.worst_over_tol
+    );
+    assert!(f.worst_over_tol <= 1.0, "{}", f.worst);
 }
 
 // Time step: 8001 samples over 2 s (h = 0.25 ms). The fastest motion in W
@@ -499,6 +538,35 @@ fn stiff_fig4a_matches_the_lagrangian_shifting() {
 #[test]
 fn stiff_fig4a_matches_the_lagrangian_assumed_modes() {
     check("fig4a", "assumed-modes", "1e3");
+}
+
+#[test]
+fn the_comparison_sees_the_w_squared_terms() {
+    // The test must be able to fail on the terms the beam equation drops
+    // (docs/model.md §7 drops W theta2'², §8 keeps W² theta2'' and
+    // 2 W W_t theta2' in E2). On fig4a the paper's arm bends by up to 8.7 l2,
+    // so those terms are large (W² theta2'' alone reaches 3.3 N·m at
+    // t = 1.74 s). A Lagrangian without ½ ∫ rho2 W² theta2'² must then
+    // disagree with the engine by far more than the tolerance (the tolerance
+    // is 1e-3 of the whole correction, 1.3e-2 N·m here); measured today: 169
+    // times the tolerance, both methods.
+    for method in ["shifting", "assumed-modes"] {
+        let f = compare(
+            "fig4a",
+            &[FINE, &format!("flex.method={method}"), "arm.ei2=1.831"],
+            true,
+        );
+        eprintln!(
+            "{method}, truncated Lagrangian: worst {:.3e} of the tolerance",
+            f.worst_over_tol
+        );
+        assert!(
+            f.worst_over_tol > 20.0,
+            "{method}: the truncated Lagrangian agrees with the engine to {:.3} of the tolerance: \
+             the comparison cannot tell the full Lagrangian from it",
+            f.worst_over_tol
+        );
+    }
 }
 
 #[test]
