@@ -134,21 +134,34 @@ fn dl_dth(p: &Params, q: &Quad, b: &Beam, th: [f64; 2], v: [f64; 2], j: usize) -
     (4.0 * cd(d / 2.0) - cd(d)) / 3.0
 }
 
-/// W at the quadrature nodes of link 2, sample i (zero for the rigid check).
-fn w_nodes(sol: &Solution, q: &Quad, i: usize, rigid: bool) -> Vec<f64> {
+/// Where W(x) at sample i comes from: the engine, zero (the rigid check) or
+/// a given function (the check of the floor's closed-form torques).
+#[derive(Clone, Copy)]
+enum WSource<'a> {
+    Engine,
+    Zero,
+    Given(&'a dyn Fn(usize, f64) -> f64),
+}
+
+/// W at the quadrature nodes of link 2, sample i.
+fn w_nodes(sol: &Solution, q: &Quad, i: usize, src: WSource) -> Vec<f64> {
     q.x2.iter()
-        .map(|&x| if rigid { 0.0 } else { sol.deflection_at(i, x) })
+        .map(|&x| match src {
+            WSource::Engine => sol.deflection_at(i, x),
+            WSource::Zero => 0.0,
+            WSource::Given(f) => f(i, x),
+        })
         .collect()
 }
 
 /// E_1, E_2 at sample i with time step m·h (m = 1 or 2): d/dt ∂L/∂theta'
 /// and W_t by central differences over samples i ± m, i ± 2m.
-fn lagrange_e(p: &Params, sol: &Solution, q: &Quad, i: usize, m: usize, rigid: bool) -> [f64; 2] {
+fn lagrange_e(p: &Params, sol: &Solution, q: &Quad, i: usize, m: usize, src: WSource) -> [f64; 2] {
     let s = &sol.series;
     let h = s.t[i + m] - s.t[i];
     let beam_at = |k: usize| {
-        let w = w_nodes(sol, q, k, rigid);
-        let (wp, wm) = (w_nodes(sol, q, k + m, rigid), w_nodes(sol, q, k - m, rigid));
+        let w = w_nodes(sol, q, k, src);
+        let (wp, wm) = (w_nodes(sol, q, k + m, src), w_nodes(sol, q, k - m, src));
         let wt = wp
             .iter()
             .zip(&wm)
@@ -192,10 +205,10 @@ fn lagrange_torques(
     sol: &Solution,
     q: &Quad,
     i: usize,
-    rigid: bool,
+    src: WSource,
 ) -> ([f64; 2], [f64; 2]) {
-    let th = torques(p, sol, i, lagrange_e(p, sol, q, i, 1, rigid));
-    let t2h = torques(p, sol, i, lagrange_e(p, sol, q, i, 2, rigid));
+    let th = torques(p, sol, i, lagrange_e(p, sol, q, i, 1, src));
+    let t2h = torques(p, sol, i, lagrange_e(p, sol, q, i, 2, src));
     let ext = [(4.0 * th[0] - t2h[0]) / 3.0, (4.0 * th[1] - t2h[1]) / 3.0];
     let err = [(th[0] - t2h[0]).abs(), (th[1] - t2h[1]).abs()];
     (ext, err)
@@ -208,9 +221,9 @@ fn term_breakdown(p: &Params, sol: &Solution, q: &Quad, i: usize) -> Vec<(&'stat
     let s = &sol.series;
     let h = s.t[i + 1] - s.t[i];
     let (w0, wp, wm) = (
-        w_nodes(sol, q, i, false),
-        w_nodes(sol, q, i + 1, false),
-        w_nodes(sol, q, i - 1, false),
+        w_nodes(sol, q, i, WSource::Engine),
+        w_nodes(sol, q, i + 1, WSource::Engine),
+        w_nodes(sol, q, i - 1, WSource::Engine),
     );
     let (l1, rho2, g) = (p.arm.l1, p.arm.rho2, p.arm.gravity);
     let (v1, v2, a1, a2) = (s.dtheta1[i], s.dtheta2[i], s.ddtheta1[i], s.ddtheta2[i]);
@@ -375,7 +388,7 @@ fn compare(id: &str, overrides: &[&str], truncated: bool) -> Found {
     };
     for &i in &probes {
         if !truncated {
-            let (rig, rig_err) = lagrange_torques(&p, &sol, &q, i, true);
+            let (rig, rig_err) = lagrange_torques(&p, &sol, &q, i, WSource::Zero);
             for j in 0..2 {
                 let engine = [s.tau1_rigid[i], s.tau2_rigid[i]][j];
                 let tol = 1e-9 * (1.0 + engine.abs()) + rig_err[j];
@@ -391,7 +404,7 @@ fn compare(id: &str, overrides: &[&str], truncated: bool) -> Found {
                 );
             }
         }
-        let (lag, err) = lagrange_torques(&p, &sol, &q, i, false);
+        let (lag, err) = lagrange_torques(&p, &sol, &q, i, WSource::Engine);
         let interp = interpolation_bound(&p, &sol, i);
         for j in 0..2 {
             let engine = [s.tau1_flex[i], s.tau2_flex[i]][j];
@@ -566,6 +579,54 @@ fn the_comparison_sees_the_w_squared_terms() {
              the comparison cannot tell the full Lagrangian from it",
             f.worst_over_tol
         );
+    }
+}
+
+#[test]
+fn the_floor_torques_of_flex_limits_match_the_lagrangian() {
+    // tests/flex_limits.rs holds the shifting method's floor to torques
+    // computed from the closed-form §8 terms (support::floor_torques). Check
+    // that closed form here against this file's numerical Lagrangian, with
+    // W = a_res(x) theta2(t) given, so the expected values there rest on two
+    // independent derivations. N = 1 leaves the largest residual (1.3e-3 l2);
+    // gentle contact at 8001 samples.
+    for modes in [1, 3] {
+        let p = preset(
+            "gentle-contact",
+            &[
+                FINE,
+                &format!("flex.modes={modes}"),
+                "flex.method=assumed-modes",
+            ],
+        );
+        let sol = solve(&p);
+        let q = quad(&p);
+        let s = &sol.series;
+        let ares = support::a_residual(p.arm.l2, modes);
+        let th2 = s.theta2.clone();
+        let given = move |i: usize, x: f64| ares(x) * th2[i];
+        let (f1, f2) = support::floor_torques(&p, s, modes);
+        for &i in &probe_samples(&sol) {
+            let (with, e1) = lagrange_torques(&p, &sol, &q, i, WSource::Given(&given));
+            let (without, e0) = lagrange_torques(&p, &sol, &q, i, WSource::Zero);
+            for (j, closed) in [(0, f1[i]), (1, f2[i])] {
+                let lag = with[j] - without[j];
+                // W_floor turns with the slow rigid motion: its time
+                // differences are accurate to (h/T)² ~ 1e-8, and the rigid
+                // parts cancel in the difference, so the two derivations must
+                // agree to far better than their sum of error bounds e1 + e0
+                // (which the rigid torques dominate); measured: 1e-7 relative
+                let _ = (e1, e0);
+                let tol = 1e-5 * closed.abs() + 1e-11;
+                assert!(
+                    (lag - closed).abs() <= tol,
+                    "N = {modes}, t = {}: floor torque tau{} from the Lagrangian {lag:.6e} vs closed form {closed:.6e} \
+                     (tol {tol:.2e})",
+                    s.t[i],
+                    j + 1
+                );
+            }
+        }
     }
 }
 

@@ -84,10 +84,10 @@ fn random_run(r: u64) -> (String, Vec<String>) {
     (id, a)
 }
 
-/// The signed W of largest |W| at sample i, and where: dense scan, then a
-/// fine scan and golden-section refinement around every candidate summit
-/// (see the module doc).
-fn dense_reference(sol: &Solution, i: usize, l2: f64) -> (f64, f64) {
+/// The signed W of largest |W| at sample i, where, and how far W's own
+/// rounding blurs it: dense scan, then a fine scan and golden-section
+/// refinement around every candidate summit (see the module doc).
+fn dense_reference(sol: &Solution, i: usize, l2: f64) -> (f64, f64, f64) {
     const CELLS: usize = 20_000;
     // half-width of the window refined around a candidate, in cells, and
     // fine-scan points per cell
@@ -145,14 +145,28 @@ fn dense_reference(sol: &Solution, i: usize, l2: f64) -> (f64, f64) {
             }
         }
     }
-    (bx, bw)
+    // The rounding noise of W near the summit: the spread of W over 17
+    // points within ±8e-10 l2 of it, where W itself changes by less than
+    // ½ (36π/l2)² |W| (8e-10 l2)² ≈ 4e-15 |W|. The shifting method builds W
+    // from terms of size ~ a(x) theta2 (0.1 m and more) that cancel to W, so
+    // for a stiff link (W ~ 1e-8 m) its rounding is ~1e-16 m, 1e-8 of W: the
+    // maximum is not defined more finely than that.
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for j in -8..=8 {
+        let w = sol.deflection_at(i, (bx + j as f64 * 1e-10 * l2).clamp(0.0, l2));
+        lo = lo.min(w);
+        hi = hi.max(w);
+    }
+    (bx, bw, hi - lo)
 }
 
-/// The worst case found.
+/// The worst cases found: by relative error, and by error over tolerance.
 #[derive(Default)]
 struct Worst {
     rel: f64,
-    what: String,
+    rel_what: String,
+    over_tol: f64,
+    tol_what: String,
 }
 
 /// Checks `runs` random runs, `per_run` random samples each; returns the
@@ -172,28 +186,35 @@ fn check_runs(runs: std::ops::Range<u64>, per_run: usize) -> (usize, Vec<String>
         let mut g = SplitMix64(SEED.rotate_left(17) ^ r);
         for _ in 0..per_run {
             let i = g.int(0, n - 1);
-            let (x_ref, w_ref) = dense_reference(&sol, i, p.arm.l2);
+            let (x_ref, w_ref, noise) = dense_reference(&sol, i, p.arm.l2);
             let w = s.w_max[i];
             checked += 1;
             let err = (w - w_ref).abs();
             let scale = w_ref.abs().max(TINY);
             let rel = err / scale;
+            // 1e-9 relative, but not finer than W's own rounding (the engine
+            // evaluates W by its own path, with a rounding of the same size)
+            let tol = REL_TOL * scale + 4.0 * noise;
             let wrong_sign = w_ref.abs() > TINY && w.signum() != w_ref.signum();
             let what = format!(
                 "run {r} ({id} {}), sample {i} (t = {:.6} s): w_max {w:.12e} m, dense reference {w_ref:.12e} m \
-                 at x = {x_ref:.9} m, relative error {rel:.3e}{}",
+                 at x = {x_ref:.9} m (rounding of W there {noise:.1e} m), relative error {rel:.3e}, \
+                 {:.3} of the tolerance{}",
                 assigns.join(" "),
                 s.t[i],
+                err / tol,
                 if wrong_sign { ", WRONG SIGN" } else { "" }
             );
             // a wrong sign has rel ≈ 2, so it is the worst case by itself
             if rel > worst.rel {
-                worst = Worst {
-                    rel,
-                    what: what.clone(),
-                };
+                worst.rel = rel;
+                worst.rel_what = what.clone();
             }
-            if err > REL_TOL * scale || wrong_sign || !w.is_finite() {
+            if err / tol > worst.over_tol {
+                worst.over_tol = err / tol;
+                worst.tol_what = what.clone();
+            }
+            if err > tol || wrong_sign || !w.is_finite() {
                 misses.push(what);
             }
         }
@@ -203,21 +224,21 @@ fn check_runs(runs: std::ops::Range<u64>, per_run: usize) -> (usize, Vec<String>
 
 fn report(runs: std::ops::Range<u64>, per_run: usize) {
     let (checked, misses, worst) = check_runs(runs.clone(), per_run);
+    let none = || "none (all exact)".to_string();
+    let or_none = |s: &String| if s.is_empty() { none() } else { s.clone() };
     eprintln!(
-        "w_max dense check: runs {runs:?}, {checked} samples, {} misses beyond {REL_TOL:e} relative; worst: {}",
+        "w_max dense check: runs {runs:?}, {checked} samples, {} misses (beyond 1e-9 relative \
+         and W's own rounding);\n  largest relative error: {}\n  largest over the tolerance: {}",
         misses.len(),
-        if worst.what.is_empty() {
-            "none (all exact)".to_string()
-        } else {
-            worst.what.clone()
-        }
+        or_none(&worst.rel_what),
+        or_none(&worst.tol_what)
     );
     assert!(
         misses.is_empty(),
-        "{} of {checked} samples miss the true max|W| by more than {REL_TOL:e} relative \
-         (or have the wrong sign); worst: {}\nfirst misses:\n{}",
+        "{} of {checked} samples miss the true max|W| by more than {REL_TOL:e} relative plus W's \
+         rounding (or have the wrong sign); worst: {}\nfirst misses:\n{}",
         misses.len(),
-        worst.what,
+        worst.tol_what,
         misses
             .iter()
             .take(5)
@@ -275,7 +296,7 @@ fn the_reference_finds_a_known_maximum() {
     let xs = l * (1.0 - 1.0 / 3f64.sqrt());
     let b = -l * xs / 3.0 + xs * xs / 2.0 - xs.powi(3) / (6.0 * l);
     let exact = -b * m / ei;
-    let (x, w) = dense_reference(&sol, 5, l);
+    let (x, w, _) = dense_reference(&sol, 5, l);
     assert!(
         (w - exact).abs() <= 1e-12 * exact.abs() && (x - xs).abs() < 1e-6,
         "reference {w:.15e} at {x:.9} vs exact {exact:.15e} at {xs:.9}"
