@@ -20,8 +20,9 @@ use flexarm::engine::{solve, Solution};
 use flexarm::params::Params;
 use support::{a_residual, floor_torques, max_abs_on, preset};
 
-/// The stiffnesses of both tests, N·m²: the paper's 1.831 up to 1e8 (far
-/// stiffer than any real link of this size: steel would be ~1e4).
+/// The stiffnesses of both tests, N·m²: the paper's 1.831 up to 1e8
+/// (docs/model.md §7 calls 1e3 a realistic aluminium link; 1e8 is far beyond
+/// any real link of 0.32 kg/m, and probes the limit itself).
 const EIS: [f64; 8] = [1.831, 10.0, 1e2, 1e3, 1e4, 1e5, 1e6, 1e8];
 
 fn run(id: &str, method: &str, extra: &[String]) -> (Params, Solution) {
@@ -46,8 +47,9 @@ fn max_abs(a: &[f64]) -> f64 {
 /// a(x) = L A(x) − x beyond the N modes, a_res(x), is carried rigidly by
 /// theta2, W_floor = a_res(x) theta2(t), because in the rigid limit e_n → 0
 /// and B M_b/ei2 → 0 while W = sum phi_n e_n + a_res theta2 − B_res M_b/ei2.
-/// Returns (max|W_floor|/l2, the floor's torques per joint). The presets used
-/// start joint 2 at 0, so max|theta2| is its travel from the start.
+/// Holds max|W_floor|/l2 and the floor's torques per joint and sample. The
+/// presets used start joint 2 at 0, so max|theta2| is its travel from the
+/// start.
 struct Floor {
     w_over_l2: f64,
     tau1: Vec<f64>,

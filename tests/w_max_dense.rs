@@ -267,7 +267,23 @@ fn w_max_is_the_dense_maximum_on_random_runs_75_to_150() {
 
 // The long check, by hand: cargo test --release --test w_max_dense -- --ignored
 // (runs 0..2000, 20 samples each; its first runs are the quick check's, with
-// more samples).
+// more samples; about 1 min in a release build).
+//
+// Measured on today's engine: 1 miss in 40 000 samples, and it is not a
+// missed summit: run 867 (fig3d, assumed modes, N = 22, EI = 7.04 N·m²,
+// zeta = 2.80, cycloidal/quintic, 124 samples, rest start), sample 63
+// (t = 1.375601 s): w_max = −7.521750074981e-2 m, while the largest |W| the
+// engine's own W reaches is 7.521750064187e-2 m (at x = 0.250243888 m; a
+// scan in 1e-9 m steps over ±1e-5 m around it, and a 200 001-point scan of
+// the whole beam, agree), 1.4e-9 relative: the engine
+// reports a peak value (its Taylor extrapolation) that W does not attain; W
+// at the engine's own abscissa (0.250242004 m) is −7.521750063885e-2 m. The
+// largest relative error otherwise is 1.05e-8, run 901 (gentle contact,
+// shifting, N = 27, EI = 5.4e5 N·m², sample 228, |W| = 3.7e-8 m), within
+// W's own rounding there (2.1e-16 m, from the shifting method's terms of
+// size a(x) theta2 cancelling to W). No flat-top miss of the size the
+// project README reports (7e-3, one run in ~2 700, at isolated samples)
+// turned up among these 20 random samples per run.
 #[test]
 #[ignore = "long: 2 000 runs × 20 samples; run with cargo test --release -- --ignored"]
 fn w_max_is_the_dense_maximum_on_2000_random_runs() {
