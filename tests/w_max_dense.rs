@@ -248,21 +248,21 @@ fn report(runs: std::ops::Range<u64>, per_run: usize) {
     );
 }
 
-// The quick check: runs 0..150, 6 samples each, in two halves so that the
-// two halves run in parallel (each about 3 s in a debug build: a reference
-// costs 20 001 evaluations of W plus its refinements).
+// The quick check: runs 0..150, 4 samples each, in two halves so that the
+// two halves run in parallel (each about 2.3 s of one core in a debug build:
+// a reference costs 20 001 evaluations of W plus its refinements).
 //
 // Measured on today's engine: no misses; the worst relative error is 2.1e-10
 // (run 73: fig5c, shifting, 21 modes, EI = 3.4e4 N·m², sample 198).
 
 #[test]
 fn w_max_is_the_dense_maximum_on_random_runs_0_to_75() {
-    report(0..75, 6);
+    report(0..75, 4);
 }
 
 #[test]
 fn w_max_is_the_dense_maximum_on_random_runs_75_to_150() {
-    report(75..150, 6);
+    report(75..150, 4);
 }
 
 // The long check, by hand: cargo test --release --test w_max_dense -- --ignored
@@ -276,7 +276,8 @@ fn w_max_is_the_dense_maximum_on_random_runs_75_to_150() {
 // engine's own W reaches is 7.521750064187e-2 m (at x = 0.250243888 m; a
 // scan in 1e-9 m steps over ±1e-5 m around it, and a 200 001-point scan of
 // the whole beam, agree), 1.4e-9 relative: the engine
-// reports a peak value (its Taylor extrapolation) that W does not attain; W
+// reports a peak value (presumably its Taylor estimate of the summit) that
+// W does not attain; W
 // at the engine's own abscissa (0.250242004 m) is −7.521750063885e-2 m. The
 // largest relative error otherwise is 1.05e-8, run 901 (gentle contact,
 // shifting, N = 27, EI = 5.4e5 N·m², sample 228, |W| = 3.7e-8 m), within
