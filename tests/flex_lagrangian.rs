@@ -521,7 +521,15 @@ fn fig4a_matches_the_lagrangian_assumed_modes() {
 // a constant that grows with EI: the cancellation of two terms of size
 // ei2 L Gs_n theta2 that docs/model.md §7 warns about. Expected after the
 // fix: the same agreement as assumed modes (below 1e-3 of the correction
-// plus the forcing-interpolation term).
+// plus the forcing-interpolation term). The §8 terms evaluated from the
+// engine's own W at that instant are all below 2.6e-6 N·m (the largest is
+// −g W s2): the 2.94e-4 is not a term left out but an engine W_tt that is
+// not the second time derivative of its W, with the shape of the odd modes
+// (tau1's error is three times tau2's: l1 ∫ rho2 δW_tt = 2 ∫ rho2 x δW_tt,
+// a shape symmetric about l2/2, as the odd-mode forcing ei2 L Gs_n theta2
+// has). Assumed modes pass at EI = 1e3: worst 3.4e-3 of the correction on
+// fig4a (0.47 of the tolerance, nearly all of it the forcing-interpolation
+// term, 4.0e-5 N·m), 2.8e-4 on gentle contact, 1.1e-4 on free motion.
 
 #[test]
 fn stiff_free_motion_matches_the_lagrangian_shifting() {
