@@ -17,6 +17,11 @@ fn preset(id: &str, overrides: &[String]) -> Params {
 
 fn one_case(c: &mut Criterion) {
     let mut g = c.benchmark_group("fig4d");
+    let rigid = preset("fig4d", &["flex.enabled=false".to_string()]);
+    let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+    g.bench_function("rigid only", |b| {
+        b.iter(|| solve_with(black_box(&rigid), &mut ws, &mut sol))
+    });
     for modes in [3, 8] {
         let p = preset("fig4d", &[format!("flex.modes={modes}")]);
         let (mut ws, mut sol) = (Workspace::default(), Solution::default());

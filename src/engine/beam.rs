@@ -68,6 +68,11 @@ pub struct BeamModel {
     pub modes: Vec<Mode>,
     /// The boundary shapes of the shifting method (None for assumed modes).
     pub residual: Option<Residual>,
+    /// Mode amplitude sqrt(2/(ρ2 L)), 1/kg^½.
+    amplitude: f64,
+    /// 1/L and 1/ei2, for the boundary shapes' polynomials.
+    inv_len: f64,
+    inv_ei: f64,
 }
 
 impl BeamModel {
@@ -93,6 +98,9 @@ impl BeamModel {
             ei,
             modes,
             residual,
+            amplitude: (2.0 / (rho * len)).sqrt(),
+            inv_len: 1.0 / len,
+            inv_ei: 1.0 / ei,
         }
     }
 
@@ -103,33 +111,36 @@ impl BeamModel {
 
     /// Amplitude of every mode shape, `sqrt(2/(ρ2 L))` = max |φ_n|.
     pub fn mode_amplitude(&self) -> f64 {
-        (2.0 / (self.rho * self.len)).sqrt()
+        self.amplitude
     }
 
     /// The boundary shape `a(x) = L A(x) − x` (m per rad) and its first four
     /// x-derivatives (docs/model.md (7.8)).
     pub fn shape_a(&self, x: f64) -> [f64; 5] {
-        let l = self.len;
-        let u = x / l;
+        let (l, il) = (self.len, self.inv_len);
+        let u = x * il;
+        let (u2, u3) = (u * u, u * u * u);
         [
-            l * (u - 2.0 * u.powi(3) + u.powi(4)),
-            1.0 - 6.0 * u * u + 4.0 * u.powi(3),
-            (-12.0 * u + 12.0 * u * u) / l,
-            (-12.0 + 24.0 * u) / (l * l),
-            24.0 / l.powi(3),
+            l * (u - 2.0 * u3 + u3 * u),
+            1.0 - 6.0 * u2 + 4.0 * u3,
+            (-12.0 * u + 12.0 * u2) * il,
+            (-12.0 + 24.0 * u) * il * il,
+            24.0 * il * il * il,
         ]
     }
 
     /// The boundary shape `b(x) = −B(x)/ei2` (m per N·m of root moment) and
     /// its first four x-derivatives, `B = −Lx/3 + x²/2 − x³/(6L)` (7.8).
     pub fn shape_b(&self, x: f64) -> [f64; 5] {
-        let l = self.len;
-        let e = -1.0 / self.ei;
+        let (l, il) = (self.len, self.inv_len);
+        let e = -self.inv_ei;
+        let u = x * il;
+        // B = L²(−u/3 + u²/2 − u³/6)
         [
-            e * (-l * x / 3.0 + x * x / 2.0 - x.powi(3) / (6.0 * l)),
-            e * (-l / 3.0 + x - x * x / (2.0 * l)),
-            e * (1.0 - x / l),
-            e * (-1.0 / l),
+            e * l * l * (-u / 3.0 + u * u / 2.0 - u * u * u / 6.0),
+            e * l * (-1.0 / 3.0 + u - u * u / 2.0),
+            e * (1.0 - u),
+            -e * il,
             0.0,
         ]
     }
@@ -137,8 +148,12 @@ impl BeamModel {
     /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x` (m from the elbow) for basis
     /// coefficients `c` (docs/model.md (7.9), (7.10)).
     pub fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+        self.deflection_with(c, x, (PI * x * self.inv_len).sin_cos())
+    }
+
+    /// As [`BeamModel::deflection`], given `(sin, cos)` of `πx/L`.
+    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> [f64; 5] {
         let mut d = [0.0; 5];
-        let amp = self.mode_amplitude();
         let nm = self.modes.len();
         // the modes' shares of the boundary shapes come off the mode
         // coefficients: Σ φ_n (e_n − a_n θ̃2 − b_n M_b) + a θ̃2 + b M_b
@@ -146,16 +161,20 @@ impl BeamModel {
             Some(_) => (c[nm], c[nm + 1]),
             None => (0.0, 0.0),
         };
+        // sin(nπx/L) and cos(nπx/L) by the Chebyshev recurrence
+        let (mut s_before, mut c_before) = (0.0, 1.0);
+        let (mut s, mut co) = (s1, c1);
         for (m, &e) in self.modes.iter().zip(c) {
             let q = e - m.a_n * ta - m.b_n * mb;
-            let (s, co) = (m.k * x).sin_cos();
             let (k, k2) = (m.k, m.k * m.k);
-            let a = amp * q;
+            let a = self.amplitude * q;
             d[0] += a * s;
             d[1] += a * k * co;
             d[2] -= a * k2 * s;
             d[3] -= a * k2 * k * co;
             d[4] += a * k2 * k2 * s;
+            (s_before, s) = (s, 2.0 * c1 * s - s_before);
+            (c_before, co) = (co, 2.0 * c1 * co - c_before);
         }
         if self.residual.is_some() {
             let (a, b) = (self.shape_a(x), self.shape_b(x));

@@ -1,22 +1,29 @@
-//! w_mid and the true w_max of the deflected beam at one sample
+//! w_mid and the true w_max of the deflected beam at every sample
 //! (docs/model.md §10, (10.1)–(10.5)).
 //!
-//! W is tabulated on a grid fine enough to hold every hump of the basis (four
-//! points per half-wave of the shortest wave it holds), then each grid-local
-//! maximum of |W| that could hold the maximum is refined by a bracketed
-//! Newton iteration on W_x = 0 inside its two grid cells. Nothing is carried
-//! from sample to sample.
+//! W and W_x are tabulated on a grid fine enough to hold every hump of the
+//! basis (four points per half-wave of the shortest wave it holds), for a
+//! block of samples at once as the matrix product basis × coefficients. Then
+//! at each sample every grid-local maximum of |W| that could hold the
+//! maximum is refined by a bracketed Newton iteration on W_x = 0 inside the
+//! cell where the slope of |W| turns. Nothing is carried from sample to
+//! sample.
 
 use super::beam::BeamModel;
+use super::trig::turn;
 use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
 
 /// The peak value is accepted when what the cubic Taylor model of W around
 /// the last iterate leaves out is below this fraction of it.
 const TOLERANCE: f64 = 1e-13;
 
-/// Most Newton or bisection steps in one bracket (bisection alone halves a
-/// cell of at most L/16 to rounding level in about 50).
+/// Most Newton or bisection steps in one cell (bisection alone halves a cell
+/// of at most L/8 to rounding level in about 50).
 const MAX_STEPS: usize = 60;
+
+/// Samples tabulated at once.
+const BLOCK: usize = 256;
 
 /// The deflection's largest magnitude along the beam.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -27,12 +34,24 @@ pub(crate) struct Peak {
     pub x: f64,
 }
 
-/// The basis tabulated on the search grid, prepared once per solve.
+/// One sample's data in the search: basis coefficients, W and W_x on the
+/// grid, and a bound on |W''''| along the beam.
+struct Sample<'a> {
+    c: &'a [f64],
+    w: &'a [f64],
+    w_x: &'a [f64],
+    bound4: f64,
+}
+
+/// The basis tabulated on the search grid, prepared once per solve, with
+/// the scratch of one block of samples.
 #[derive(Debug, Clone)]
 pub(crate) struct DeflectionGrid {
     beam: BeamModel,
-    /// Grid points, m.
+    /// Grid points x_j, m.
     x: Vec<f64>,
+    /// sin and cos of πx_j/L.
+    trig: Vec<(f64, f64)>,
     /// β_k(x_j): row per grid point, column per basis shape.
     basis: DMatrix<f64>,
     /// β_k'(x_j), likewise.
@@ -40,28 +59,29 @@ pub(crate) struct DeflectionGrid {
     /// β_k(L/2).
     mid: DVector<f64>,
     /// Upper bounds of max |β_k''| and max |β_k''''| over the beam.
-    bound2: DVector<f64>,
-    bound4: DVector<f64>,
-    /// W_x on the grid (scratch).
-    w_x: DVector<f64>,
+    bound2: Vec<f64>,
+    bound4: Vec<f64>,
     /// Grid step, m.
     step: f64,
-    /// W on the grid (scratch).
-    w: DVector<f64>,
-
-    /// Cells that hold a local maximum of |W| (scratch).
-    cells: Vec<usize>,
+    /// Coefficients of a block of samples: column per sample.
+    coeffs: DMatrix<f64>,
+    /// W and W_x on the grid for the block: column per sample.
+    w: DMatrix<f64>,
+    w_x: DMatrix<f64>,
+    /// Grid-local maxima of |W| at one sample.
+    humps: Vec<usize>,
 }
 
-/// Grid points for `beam`: four per half-wave of the shortest wave W can
-/// hold, at least 17. With assumed modes that is mode N. The shifting
-/// method's orthogonalised boundary shapes wiggle like the first modes above
-/// N (random comparisons with a dense search found humps 2.5 points wide on
-/// a grid of 4N + 1), so its grid is that of mode N + 4.
+/// Grid points for `beam` (docs/model.md (10.3)): four per half-wave of the
+/// shortest wave W can hold, at least 9. With assumed modes that is mode N.
+/// The shifting method's orthogonalised boundary shapes wiggle like the
+/// first modes above N, so its grid is that of mode N + 2 (random
+/// comparisons with a dense search, and the regression cases in
+/// tests/flexible.rs, find no miss with it; with the grid of mode N they do).
 pub(crate) fn grid_points(beam: &BeamModel) -> usize {
     let n = beam.modes.len();
-    let waves = if beam.residual.is_some() { n + 4 } else { n };
-    (4 * waves + 1).max(17)
+    let waves = if beam.residual.is_some() { n + 2 } else { n };
+    (4 * waves + 1).max(9)
 }
 
 impl DeflectionGrid {
@@ -71,91 +91,150 @@ impl DeflectionGrid {
         let k = beam.basis_len();
         let step = beam.len / (g - 1) as f64;
         let x: Vec<f64> = (0..g).map(|j| j as f64 * step).collect();
-        let unit = |col: usize| -> Vec<f64> { (0..k).map(|c| f64::from(c == col)).collect() };
-        let units: Vec<Vec<f64>> = (0..k).map(unit).collect();
-        let basis = DMatrix::from_fn(g, k, |j, c| beam.deflection(&units[c], x[j])[0]);
-        let basis_x = DMatrix::from_fn(g, k, |j, c| beam.deflection(&units[c], x[j])[1]);
-        let mid = DVector::from_fn(k, |c, _| beam.deflection(&units[c], beam.len / 2.0)[0]);
+        let units: Vec<Vec<f64>> = (0..k)
+            .map(|col| (0..k).map(|c| f64::from(c == col)).collect())
+            .collect();
+        let at = |c: usize, x: f64| beam.deflection(&units[c], x);
         let bounds = beam.derivative_bounds();
         DeflectionGrid {
             beam: beam.clone(),
+            trig: x.iter().map(|x| (PI * x / beam.len).sin_cos()).collect(),
+            basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[0]),
+            basis_x: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[1]),
+            mid: DVector::from_fn(k, |c, _| at(c, beam.len / 2.0)[0]),
+            bound2: bounds.iter().map(|b| b[2]).collect(),
+            bound4: bounds.iter().map(|b| b[4]).collect(),
             x,
-            basis,
-            basis_x,
-            mid,
-            bound2: DVector::from_fn(k, |c, _| bounds[c][2]),
-            bound4: DVector::from_fn(k, |c, _| bounds[c][4]),
             step,
-            w: DVector::zeros(g),
-            w_x: DVector::zeros(g),
-            cells: Vec::with_capacity(g),
+            coeffs: DMatrix::zeros(k, BLOCK),
+            w: DMatrix::zeros(g, BLOCK),
+            w_x: DMatrix::zeros(g, BLOCK),
+            humps: Vec::with_capacity(g),
         }
     }
 
-    /// `W(L/2)` (m) for basis coefficients `c`.
-    pub(crate) fn w_mid(&self, c: &DVector<f64>) -> f64 {
-        self.mid.dot(c)
+    /// w_mid (10.1) and w_max (10.2) of every sample, m. `coefficients(i,
+    /// c)` writes the basis coefficients of sample `i` into `c`.
+    pub(crate) fn fill(
+        &mut self,
+        coefficients: impl Fn(usize, &mut [f64]),
+        w_mid: &mut [f64],
+        w_max: &mut [f64],
+    ) {
+        let n = w_mid.len().min(w_max.len());
+        for start in (0..n).step_by(BLOCK) {
+            let b = BLOCK.min(n - start);
+            for s in 0..b {
+                coefficients(start + s, self.coeffs.column_mut(s).as_mut_slice());
+            }
+            // basis × coefficients: W and W_x at every grid point and sample
+            let c = self.coeffs.columns(0, b);
+            self.w.columns_mut(0, b).gemm(1.0, &self.basis, &c, 0.0);
+            self.w_x.columns_mut(0, b).gemm(1.0, &self.basis_x, &c, 0.0);
+            for s in 0..b {
+                w_mid[start + s] = self.mid.dot(&self.coeffs.column(s));
+                w_max[start + s] = self.peak(s).w;
+            }
+        }
     }
 
-    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L for basis
-    /// coefficients `c` (docs/model.md (10.2)).
-    pub(crate) fn w_max(&mut self, c: &DVector<f64>) -> Peak {
-        self.w.gemv(1.0, &self.basis, c, 0.0);
-        self.w_x.gemv(1.0, &self.basis_x, c, 0.0);
-        let (w, w_x) = (&self.w, &self.w_x);
+    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at sample
+    /// `s` of the block.
+    fn peak(&mut self, s: usize) -> Peak {
+        let (w, w_x) = (self.w.column(s), self.w_x.column(s));
+        let (w, w_x) = (w.as_slice(), w_x.as_slice());
+        let c = self.coeffs.column(s);
+        let c = c.as_slice();
         let g = w.len();
-        // the best grid point: W(0) = W(L) = 0, so a maximum is inside
+        // the best grid point, and the grid-local maxima of |W| (W(0) = W(L)
+        // = 0, so every maximum is inside)
         let mut best = Peak::default();
-        for j in 0..g {
-            if w[j].abs() > best.w.abs() {
+        self.humps.clear();
+        for j in 1..g - 1 {
+            let a = w[j].abs();
+            if a > best.w.abs() {
                 best = Peak {
                     w: w[j],
                     x: self.x[j],
                 };
             }
+            if a > 0.0 && a >= w[j - 1].abs() && a >= w[j + 1].abs() {
+                self.humps.push(j);
+            }
         }
-        // A cell holds a local maximum of |W| where the slope of |W| turns
-        // from rising to falling between its ends: this also finds a summit
-        // that hides between grid values rising towards a higher one.
-        let mut cells = std::mem::take(&mut self.cells);
-        cells.clear();
-        cells.extend((0..g - 1).filter(|&j| {
-            let s = (w[j] + w[j + 1]).signum();
-            s * w_x[j] > 0.0 && s * w_x[j + 1] < 0.0
-        }));
-        let top = |j: usize| w[j].abs().max(w[j + 1].abs());
-        cells.sort_by(|&a, &b| top(b).total_cmp(&top(a)));
-        // Near a peak W_x = 0, so |W| exceeds its value at the nearer end of
-        // the cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|.
+        self.humps
+            .sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
+        // (10.4) near a peak W_x = 0, so |W| exceeds its value at the nearer
+        // end of its cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|
         let rise = self.step * self.step / 8.0 * abs_dot(&self.bound2, c);
-        let bound4 = abs_dot(&self.bound4, c);
-        for &j in &cells {
-            if top(j) + rise <= best.w.abs() {
-                break; // this cell and every lower one cannot hold the maximum
+        let sample = Sample {
+            c,
+            w,
+            w_x,
+            bound4: abs_dot(&self.bound4, c),
+        };
+        for &j in &self.humps {
+            if w[j].abs() + rise <= best.w.abs() {
+                break; // this hump and every lower one cannot hold the maximum
             }
-            let peak = self.refine(c, j, bound4);
-            if peak.w.abs() > best.w.abs() {
-                best = peak;
+            // The summit is in a cell where the slope of |W| turns from
+            // rising to falling. A flat top can hide a second summit in the
+            // cells before or after the grid maximum, with the grid values
+            // rising steadily towards the lower summit: look at two cells on
+            // either side.
+            let sign = w[j].signum();
+            for i in j.saturating_sub(2)..(j + 2).min(g - 1) {
+                if let Some(peak) = self.summit_in_cell(&sample, i, sign) {
+                    if peak.w.abs() > best.w.abs() {
+                        best = peak;
+                    }
+                }
             }
         }
-        self.cells = cells;
         best
     }
 
-    /// The peak of |W| inside cell `j` (from grid point j to j + 1), whose
-    /// ends have slopes of |W| of opposite signs, by Newton on W_x = 0 kept
-    /// inside a bracket that shrinks towards the peak (bisection where Newton
-    /// would leave it or the curvature has the wrong sign). Starts where the
-    /// slope interpolated linearly between the ends is zero. `bound4` bounds
-    /// |W''''| along the beam.
-    fn refine(&self, c: &DVector<f64>, j: usize, bound4: f64) -> Peak {
-        let sign = (self.w[j] + self.w[j + 1]).signum();
-        let (mut lo, mut hi) = (self.x[j], self.x[j + 1]);
-        let (slope_lo, slope_hi) = (self.w_x[j], self.w_x[j + 1]);
+    /// The summit of `sign`·W in cell `i` of the current sample, if the slope
+    /// turns there: between the cell's ends, or, on a top so flat that a
+    /// summit and a dip share the cell, inside it, where the cubic matching W
+    /// and W_x at the ends turns the other way at mid-cell than at its ends
+    /// (the exact slope at mid-cell then brackets the summit in one half).
+    fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<Peak> {
+        let (lo, hi) = (self.x[i], self.x[i + 1]);
+        let (w, w_x) = (s.w, s.w_x);
+        let (a, b) = (sign * w_x[i], sign * w_x[i + 1]);
+        if a > 0.0 && b < 0.0 {
+            return Some(self.refine(s, i, (lo, w_x[i]), (hi, w_x[i + 1]), sign));
+        }
+        // the cubic's slope at mid-cell: 3/2 of the secant's less 1/4 of each end's
+        let secant = sign * (w[i + 1] - w[i]) / self.step;
+        let middle = 1.5 * secant - 0.25 * (a + b);
+        if (a >= 0.0 && b >= 0.0 && middle < 0.0) || (a <= 0.0 && b <= 0.0 && middle > 0.0) {
+            let mid = 0.5 * (lo + hi);
+            let slope = self.deflection_in_cell(s.c, i, mid)[1];
+            if a > 0.0 && sign * slope < 0.0 {
+                return Some(self.refine(s, i, (lo, w_x[i]), (mid, slope), sign));
+            }
+            if b < 0.0 && sign * slope > 0.0 {
+                return Some(self.refine(s, i, (mid, slope), (hi, w_x[i + 1]), sign));
+            }
+        }
+        None
+    }
+
+    /// (10.5) The peak of `sign`·W between `start` and `end` in cell `j`,
+    /// each given as (x in m, W_x there) with slopes of opposite signs, by
+    /// Newton on W_x = 0 kept inside a bracket that shrinks towards the peak
+    /// (bisection where Newton would leave it or the curvature has the wrong
+    /// sign). Starts where the slope interpolated linearly between the ends
+    /// is zero.
+    fn refine(&self, s: &Sample, j: usize, start: (f64, f64), end: (f64, f64), sign: f64) -> Peak {
+        let (c, bound4) = (s.c, s.bound4);
+        let ((mut lo, slope_lo), (mut hi, slope_hi)) = (start, end);
         let mut x = lo + (hi - lo) * slope_lo / (slope_lo - slope_hi);
         let mut best = Peak::default();
         for _ in 0..MAX_STEPS {
-            let [w, w_x, w_xx, w_xxx, _] = self.beam.deflection(c.as_slice(), x);
+            let [w, w_x, w_xx, w_xxx, _] = self.deflection_in_cell(c, j, x);
             if sign * w > sign * best.w {
                 best = Peak { w, x };
             }
@@ -191,11 +270,18 @@ impl DeflectionGrid {
         }
         best
     }
+
+    /// `[W, W_x, …]` at `x` in cell `j`, with sin and cos of πx/L turned from
+    /// those of the cell's start.
+    fn deflection_in_cell(&self, c: &[f64], j: usize, x: f64) -> [f64; 5] {
+        let trig = turn(self.trig[j], PI * (x - self.x[j]) / self.beam.len);
+        self.beam.deflection_with(c, x, trig)
+    }
 }
 
 /// `Σ b_k |c_k|`: a bound on a derivative of W from the basis' bounds `b`.
-fn abs_dot(b: &DVector<f64>, c: &DVector<f64>) -> f64 {
-    b.iter().zip(c.iter()).map(|(b, c)| b * c.abs()).sum()
+fn abs_dot(b: &[f64], c: &[f64]) -> f64 {
+    b.iter().zip(c).map(|(b, c)| b * c.abs()).sum()
 }
 
 #[cfg(test)]
@@ -227,6 +313,13 @@ mod tests {
         w(0.5 * (a + b))
     }
 
+    /// w_max of each coefficient vector of `cs` by [`DeflectionGrid::fill`].
+    fn w_max_of(grid: &mut DeflectionGrid, cs: &[Vec<f64>]) -> Vec<f64> {
+        let (mut mid, mut max) = (vec![0.0; cs.len()], vec![0.0; cs.len()]);
+        grid.fill(|i, c| c.copy_from_slice(&cs[i]), &mut mid, &mut max);
+        max
+    }
+
     #[test]
     fn the_peak_of_single_modes_and_mixtures_is_found() {
         let arm = Params::default().arm;
@@ -234,31 +327,37 @@ mod tests {
             for modes in [1, 3, 8] {
                 let beam = BeamModel::new(&arm, modes, method);
                 let mut grid = DeflectionGrid::new(&beam);
-                for trial in 0..40 {
-                    let c: Vec<f64> = (0..beam.basis_len())
-                        .map(|k| ((trial * 7 + k * 13) as f64).sin() / (k as f64 + 1.0))
-                        .collect();
-                    let peak = grid.w_max(&DVector::from_column_slice(&c));
-                    let want = dense(&beam, &c);
+                // more trials than one block of samples
+                let cs: Vec<Vec<f64>> = (0..300)
+                    .map(|trial| {
+                        (0..beam.basis_len())
+                            .map(|k| ((trial * 7 + k * 13) as f64).sin() / (k as f64 + 1.0))
+                            .collect()
+                    })
+                    .collect();
+                let got = w_max_of(&mut grid, &cs);
+                for (trial, (c, got)) in cs.iter().zip(got).enumerate().step_by(7) {
+                    let want = dense(&beam, c);
                     assert!(
-                        (peak.w - want).abs() <= 1e-10 * want.abs(),
-                        "{method:?} N={modes} trial {trial}: {} vs {want}",
-                        peak.w
+                        (got - want).abs() <= 1e-10 * want.abs(),
+                        "{method:?} N={modes} trial {trial}: {got} vs {want}"
                     );
-                    assert!((beam.deflection(&c, peak.x)[0] - peak.w).abs() <= 1e-12 * want.abs());
                 }
             }
         }
     }
 
     #[test]
-    fn one_mode_peaks_at_its_crest() {
+    fn one_mode_peaks_at_its_crest_and_mid_span_is_read() {
         let arm = Params::default().arm;
         let beam = BeamModel::new(&arm, 2, Method::AssumedModes);
         let mut grid = DeflectionGrid::new(&beam);
-        let peak = grid.w_max(&DVector::from_column_slice(&[0.0, -1.0]));
+        let (mut mid, mut max) = ([0.0], [0.0]);
         // −φ_2 peaks at x = L/4 with value −sqrt(2/(ρL))
-        assert!((peak.x - beam.len / 4.0).abs() < 1e-9);
-        assert!((peak.w + beam.mode_amplitude()).abs() < 1e-14);
+        grid.fill(|_, c| c.copy_from_slice(&[0.0, -1.0]), &mut mid, &mut max);
+        assert!((max[0] + beam.mode_amplitude()).abs() < 1e-14);
+        // φ_2(L/2) = 0, φ_1(L/2) = sqrt(2/(ρL))
+        grid.fill(|_, c| c.copy_from_slice(&[0.5, -1.0]), &mut mid, &mut max);
+        assert!((mid[0] - 0.5 * beam.mode_amplitude()).abs() < 1e-14);
     }
 }

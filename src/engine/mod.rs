@@ -19,13 +19,13 @@ mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod summary;
 pub(crate) mod trajectory;
+pub(crate) mod trig;
 
 use crate::params::Params;
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
 use flexible::{ArmSample, Pass};
-use nalgebra::DVector;
 use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
@@ -175,7 +175,7 @@ impl Solution {
     /// Write into `c` (of `beam.basis_len()`) the basis coefficients of W at
     /// sample `i` (docs/model.md (7.10)): the elastic coordinates, then for
     /// the shifting method θ2 − θ2(0) and M_b. Zeros past the last sample.
-    fn coefficients_into(&self, beam: &BeamModel, i: usize, c: &mut DVector<f64>) {
+    fn coefficients_into(&self, beam: &BeamModel, i: usize, c: &mut [f64]) {
         c.fill(0.0);
         let n = beam.modes.len();
         let theta2 = &self.series.theta2;
@@ -185,7 +185,7 @@ impl Solution {
             theta2.first(),
             self.root_moment.get(i),
         ) {
-            c.rows_mut(0, n).copy_from_slice(e);
+            c[..n].copy_from_slice(e);
             if beam.residual.is_some() {
                 c[n] = th - th0;
                 c[n + 1] = mb;
@@ -198,9 +198,9 @@ impl Solution {
     pub fn deflection_at(&self, i: usize, x: f64) -> f64 {
         match &self.beam {
             Some(b) => {
-                let mut c = DVector::zeros(b.basis_len());
+                let mut c = vec![0.0; b.basis_len()];
                 self.coefficients_into(b, i, &mut c);
-                b.deflection(c.as_slice(), x)[0]
+                b.deflection(&c, x)[0]
             }
             None => 0.0,
         }
@@ -262,16 +262,30 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     s.resize(n);
     ws.angles.clear();
 
-    // §3–§6 sample by sample
+    // §3 the joint states
     let joint1 = Motion::new(&p.trajectory.joint1, duration);
     let joint2 = Motion::new(&p.trajectory.joint2, duration);
-    let surface = SurfaceModel::new(&p.surface);
-    let rigid = RigidModel::new(arm);
     for i in 0..n {
         // the last sample is exactly at T
         let t = if i == n - 1 { duration } else { i as f64 * h };
         let (q1, q2) = (joint1.at(t), joint2.at(t));
-        let angles = Angles::of(q1.theta, q2.theta);
+        s.t[i] = t;
+        (s.theta1[i], s.dtheta1[i], s.ddtheta1[i]) = (q1.theta, q1.dtheta, q1.ddtheta);
+        (s.theta2[i], s.dtheta2[i], s.ddtheta2[i]) = (q2.theta, q2.dtheta, q2.ddtheta);
+    }
+    // the sines and cosines of the joint angles, in a loop of their own: the
+    // library's sin_cos calls overlap there (see the README's speed notes)
+    ws.angles.extend(
+        s.theta1
+            .iter()
+            .zip(&s.theta2)
+            .map(|(&theta1, &theta2)| Angles::of(theta1, theta2)),
+    );
+    // §4–§6 tip, contact and rigid torques
+    let surface = SurfaceModel::new(&p.surface);
+    let rigid = RigidModel::new(arm);
+    for (i, angles) in ws.angles.iter().enumerate() {
+        let (q1, q2) = (s.joint1(i), s.joint2(i));
         let tip = kinematics::tip_from_trig(
             arm.l1,
             arm.l2,
@@ -283,9 +297,6 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         let contact = surface.evaluate(tip.p, tip.v);
         let e = rigid.generalized(&q1, &q2, angles.d(), angles.cos1, angles.cos2);
         let (tau1, tau2) = rigid::hub_torques(e, &tip, contact.force);
-        s.t[i] = t;
-        (s.theta1[i], s.dtheta1[i], s.ddtheta1[i]) = (q1.theta, q1.dtheta, q1.ddtheta);
-        (s.theta2[i], s.dtheta2[i], s.ddtheta2[i]) = (q2.theta, q2.dtheta, q2.ddtheta);
         (s.tip_x[i], s.tip_y[i]) = (tip.p[0], tip.p[1]);
         s.gap[i] = contact.gap;
         s.contact[i] = contact.in_contact;
@@ -295,7 +306,6 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         // §5 the wrist force
         s.wrist_x[i] = arm.tip_mass * tip.a[0] - contact.force[0];
         s.wrist_y[i] = arm.tip_mass * (tip.a[1] + arm.gravity) - contact.force[1];
-        ws.angles.push(angles);
     }
 
     let mut summary = Summary {
@@ -324,12 +334,16 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         summary.passes_run = passes.run;
         // §10 w_mid and w_max from the basis coefficients of each sample
         let mut grid = DeflectionGrid::new(&beam);
-        let mut c = DVector::zeros(beam.basis_len());
-        for i in 0..n {
-            sol.coefficients_into(&beam, i, &mut c);
-            sol.series.w_mid[i] = grid.w_mid(&c);
-            sol.series.w_max[i] = grid.w_max(&c).w;
-        }
+        let (mut w_mid, mut w_max) = (
+            std::mem::take(&mut sol.series.w_mid),
+            std::mem::take(&mut sol.series.w_max),
+        );
+        grid.fill(
+            |i, c| sol.coefficients_into(&beam, i, c),
+            &mut w_mid,
+            &mut w_max,
+        );
+        (sol.series.w_mid, sol.series.w_max) = (w_mid, w_max);
         sol.beam = Some(beam);
     } else {
         s.w_mid.fill(0.0);
