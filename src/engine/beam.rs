@@ -148,11 +148,7 @@ impl BeamModel {
     /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x` (m from the elbow) for basis
     /// coefficients `c` (docs/model.md (7.9), (7.10)).
     pub fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
-        self.deflection_with(c, x, (PI * x * self.inv_len).sin_cos())
-    }
-
-    /// As [`BeamModel::deflection`], given `(sin, cos)` of `πx/L`.
-    pub fn deflection_with(&self, c: &[f64], x: f64, (s1, c1): (f64, f64)) -> [f64; 5] {
+        let (s1, c1) = (PI * x * self.inv_len).sin_cos();
         let mut d = [0.0; 5];
         let nm = self.modes.len();
         // the modes' shares of the boundary shapes come off the mode
@@ -227,7 +223,7 @@ impl BeamModel {
 /// stiffness `ei`, with the closed forms of docs/model.md (7.4).
 fn mode(n: usize, len: f64, rho: f64, ei: f64) -> Mode {
     let npi = n as f64 * PI;
-    let sign = if n % 2 == 0 { 1.0 } else { -1.0 }; // (-1)^n
+    let sign = if n.is_multiple_of(2) { 1.0 } else { -1.0 }; // (-1)^n
     let root = (2.0 * rho).sqrt();
     let root_rl = (2.0 * rho * len).sqrt();
     let x = -sign * root * len.powf(1.5) / npi;

@@ -10,9 +10,7 @@
 //! sample.
 
 use super::beam::BeamModel;
-use super::trig::turn;
 use nalgebra::{DMatrix, DVector};
-use std::f64::consts::PI;
 
 /// The peak value is accepted when what the cubic Taylor model of W around
 /// the last iterate leaves out is below this fraction of it.
@@ -50,8 +48,6 @@ pub(crate) struct DeflectionGrid {
     beam: BeamModel,
     /// Grid points x_j, m.
     x: Vec<f64>,
-    /// sin and cos of πx_j/L.
-    trig: Vec<(f64, f64)>,
     /// β_k(x_j): row per grid point, column per basis shape.
     basis: DMatrix<f64>,
     /// β_k'(x_j), likewise.
@@ -63,9 +59,13 @@ pub(crate) struct DeflectionGrid {
     bound4: Vec<f64>,
     /// Grid step, m.
     step: f64,
-    /// Coefficients of a block of samples: column per sample.
+}
+
+/// A block of samples on the grid (scratch).
+struct Block {
+    /// Basis coefficients: column per sample.
     coeffs: DMatrix<f64>,
-    /// W and W_x on the grid for the block: column per sample.
+    /// W and W_x on the grid: column per sample.
     w: DMatrix<f64>,
     w_x: DMatrix<f64>,
     /// Grid-local maxima of |W| at one sample.
@@ -98,7 +98,6 @@ impl DeflectionGrid {
         let bounds = beam.derivative_bounds();
         DeflectionGrid {
             beam: beam.clone(),
-            trig: x.iter().map(|x| (PI * x / beam.len).sin_cos()).collect(),
             basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[0]),
             basis_x: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[1]),
             mid: DVector::from_fn(k, |c, _| at(c, beam.len / 2.0)[0]),
@@ -106,64 +105,89 @@ impl DeflectionGrid {
             bound4: bounds.iter().map(|b| b[4]).collect(),
             x,
             step,
-            coeffs: DMatrix::zeros(k, BLOCK),
-            w: DMatrix::zeros(g, BLOCK),
-            w_x: DMatrix::zeros(g, BLOCK),
-            humps: Vec::with_capacity(g),
         }
     }
 
     /// w_mid (10.1) and w_max (10.2) of every sample, m. `coefficients(i,
     /// c)` writes the basis coefficients of sample `i` into `c`.
     pub(crate) fn fill(
-        &mut self,
+        &self,
         coefficients: impl Fn(usize, &mut [f64]),
         w_mid: &mut [f64],
         w_max: &mut [f64],
     ) {
+        let (g, k) = self.basis.shape();
         let n = w_mid.len().min(w_max.len());
-        for start in (0..n).step_by(BLOCK) {
-            let b = BLOCK.min(n - start);
-            for s in 0..b {
-                coefficients(start + s, self.coeffs.column_mut(s).as_mut_slice());
-            }
-            // basis × coefficients: W and W_x at every grid point and sample
-            let c = self.coeffs.columns(0, b);
-            self.w.columns_mut(0, b).gemm(1.0, &self.basis, &c, 0.0);
-            self.w_x.columns_mut(0, b).gemm(1.0, &self.basis_x, &c, 0.0);
-            for s in 0..b {
-                w_mid[start + s] = self.mid.dot(&self.coeffs.column(s));
-                w_max[start + s] = self.peak(s).w;
-            }
+        let mut block = Block {
+            coeffs: DMatrix::zeros(k, BLOCK),
+            w: DMatrix::zeros(g, BLOCK),
+            w_x: DMatrix::zeros(g, BLOCK),
+            humps: Vec::with_capacity(g),
+        };
+        let blocks = w_mid[..n]
+            .chunks_mut(BLOCK)
+            .zip(w_max[..n].chunks_mut(BLOCK));
+        for (index, (mid, max)) in blocks.enumerate() {
+            self.fill_block(&mut block, index * BLOCK, &coefficients, mid, max);
+        }
+    }
+
+    /// w_mid and w_max of the samples from `start` on, as many as `mid`
+    /// holds, in `block`.
+    fn fill_block(
+        &self,
+        block: &mut Block,
+        start: usize,
+        coefficients: &impl Fn(usize, &mut [f64]),
+        mid: &mut [f64],
+        max: &mut [f64],
+    ) {
+        let b = mid.len();
+        for s in 0..b {
+            coefficients(start + s, block.coeffs.column_mut(s).as_mut_slice());
+        }
+        // basis × coefficients: W and W_x at every grid point and sample
+        let c = block.coeffs.columns(0, b);
+        block.w.columns_mut(0, b).gemm(1.0, &self.basis, &c, 0.0);
+        block
+            .w_x
+            .columns_mut(0, b)
+            .gemm(1.0, &self.basis_x, &c, 0.0);
+        for s in 0..b {
+            mid[s] = self.mid.dot(&block.coeffs.column(s));
+            max[s] = self.peak(block, s).w;
         }
     }
 
     /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at sample
-    /// `s` of the block.
-    fn peak(&mut self, s: usize) -> Peak {
-        let (w, w_x) = (self.w.column(s), self.w_x.column(s));
+    /// `s` of `block`.
+    fn peak(&self, block: &mut Block, s: usize) -> Peak {
+        let (w, w_x) = (block.w.column(s), block.w_x.column(s));
         let (w, w_x) = (w.as_slice(), w_x.as_slice());
-        let c = self.coeffs.column(s);
+        let c = block.coeffs.column(s);
         let c = c.as_slice();
         let g = w.len();
         // the best grid point, and the grid-local maxima of |W| (W(0) = W(L)
         // = 0, so every maximum is inside)
-        let mut best = Peak::default();
-        self.humps.clear();
+        let humps = &mut block.humps;
+        humps.clear();
+        // |W| at j − 1 and j, as j runs along the grid
+        let (mut best_j, mut before, mut here) = (0, w[0].abs(), w[1].abs());
         for j in 1..g - 1 {
-            let a = w[j].abs();
-            if a > best.w.abs() {
-                best = Peak {
-                    w: w[j],
-                    x: self.x[j],
-                };
+            let after = w[j + 1].abs();
+            if here > w[best_j].abs() {
+                best_j = j;
             }
-            if a > 0.0 && a >= w[j - 1].abs() && a >= w[j + 1].abs() {
-                self.humps.push(j);
+            if here > 0.0 && here >= before && here >= after {
+                humps.push(j);
             }
+            (before, here) = (here, after);
         }
-        self.humps
-            .sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
+        let mut best = Peak {
+            w: w[best_j],
+            x: self.x[best_j],
+        };
+        humps.sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
         // (10.4) near a peak W_x = 0, so |W| exceeds its value at the nearer
         // end of its cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|
         let rise = self.step * self.step / 8.0 * abs_dot(&self.bound2, c);
@@ -173,7 +197,7 @@ impl DeflectionGrid {
             w_x,
             bound4: abs_dot(&self.bound4, c),
         };
-        for &j in &self.humps {
+        for &j in humps.iter() {
             if w[j].abs() + rise <= best.w.abs() {
                 break; // this hump and every lower one cannot hold the maximum
             }
@@ -204,37 +228,37 @@ impl DeflectionGrid {
         let (w, w_x) = (s.w, s.w_x);
         let (a, b) = (sign * w_x[i], sign * w_x[i + 1]);
         if a > 0.0 && b < 0.0 {
-            return Some(self.refine(s, i, (lo, w_x[i]), (hi, w_x[i + 1]), sign));
+            return Some(self.refine(s, (lo, w_x[i]), (hi, w_x[i + 1]), sign));
         }
         // the cubic's slope at mid-cell: 3/2 of the secant's less 1/4 of each end's
         let secant = sign * (w[i + 1] - w[i]) / self.step;
         let middle = 1.5 * secant - 0.25 * (a + b);
         if (a >= 0.0 && b >= 0.0 && middle < 0.0) || (a <= 0.0 && b <= 0.0 && middle > 0.0) {
             let mid = 0.5 * (lo + hi);
-            let slope = self.deflection_in_cell(s.c, i, mid)[1];
+            let slope = self.beam.deflection(s.c, mid)[1];
             if a > 0.0 && sign * slope < 0.0 {
-                return Some(self.refine(s, i, (lo, w_x[i]), (mid, slope), sign));
+                return Some(self.refine(s, (lo, w_x[i]), (mid, slope), sign));
             }
             if b < 0.0 && sign * slope > 0.0 {
-                return Some(self.refine(s, i, (mid, slope), (hi, w_x[i + 1]), sign));
+                return Some(self.refine(s, (mid, slope), (hi, w_x[i + 1]), sign));
             }
         }
         None
     }
 
-    /// (10.5) The peak of `sign`·W between `start` and `end` in cell `j`,
+    /// (10.5) The peak of `sign`·W between `start` and `end`,
     /// each given as (x in m, W_x there) with slopes of opposite signs, by
     /// Newton on W_x = 0 kept inside a bracket that shrinks towards the peak
     /// (bisection where Newton would leave it or the curvature has the wrong
     /// sign). Starts where the slope interpolated linearly between the ends
     /// is zero.
-    fn refine(&self, s: &Sample, j: usize, start: (f64, f64), end: (f64, f64), sign: f64) -> Peak {
+    fn refine(&self, s: &Sample, start: (f64, f64), end: (f64, f64), sign: f64) -> Peak {
         let (c, bound4) = (s.c, s.bound4);
         let ((mut lo, slope_lo), (mut hi, slope_hi)) = (start, end);
         let mut x = lo + (hi - lo) * slope_lo / (slope_lo - slope_hi);
         let mut best = Peak::default();
         for _ in 0..MAX_STEPS {
-            let [w, w_x, w_xx, w_xxx, _] = self.deflection_in_cell(c, j, x);
+            let [w, w_x, w_xx, w_xxx, _] = self.beam.deflection(c, x);
             if sign * w > sign * best.w {
                 best = Peak { w, x };
             }
@@ -250,8 +274,9 @@ impl DeflectionGrid {
                 let d = newton - x;
                 // W at the Newton point from its cubic Taylor model, which
                 // leaves out at most bound4 · d⁴/24
-                let model = w + w_x * d + w_xx * d * d / 2.0 + w_xxx * d * d * d / 6.0;
-                if bound4 * d.powi(4) / 24.0 <= TOLERANCE * model.abs() {
+                let model = w + d * (w_x + d * (0.5 * w_xx + d * w_xxx * (1.0 / 6.0)));
+                let d2 = d * d;
+                if bound4 * d2 * d2 * (1.0 / 24.0) <= TOLERANCE * model.abs() {
                     if sign * model > sign * best.w {
                         best = Peak {
                             w: model,
@@ -269,13 +294,6 @@ impl DeflectionGrid {
             }
         }
         best
-    }
-
-    /// `[W, W_x, …]` at `x` in cell `j`, with sin and cos of πx/L turned from
-    /// those of the cell's start.
-    fn deflection_in_cell(&self, c: &[f64], j: usize, x: f64) -> [f64; 5] {
-        let trig = turn(self.trig[j], PI * (x - self.x[j]) / self.beam.len);
-        self.beam.deflection_with(c, x, trig)
     }
 }
 
@@ -314,7 +332,7 @@ mod tests {
     }
 
     /// w_max of each coefficient vector of `cs` by [`DeflectionGrid::fill`].
-    fn w_max_of(grid: &mut DeflectionGrid, cs: &[Vec<f64>]) -> Vec<f64> {
+    fn w_max_of(grid: &DeflectionGrid, cs: &[Vec<f64>]) -> Vec<f64> {
         let (mut mid, mut max) = (vec![0.0; cs.len()], vec![0.0; cs.len()]);
         grid.fill(|i, c| c.copy_from_slice(&cs[i]), &mut mid, &mut max);
         max
@@ -326,7 +344,7 @@ mod tests {
         for method in [Method::AssumedModes, Method::Shifting] {
             for modes in [1, 3, 8] {
                 let beam = BeamModel::new(&arm, modes, method);
-                let mut grid = DeflectionGrid::new(&beam);
+                let grid = DeflectionGrid::new(&beam);
                 // more trials than one block of samples
                 let cs: Vec<Vec<f64>> = (0..300)
                     .map(|trial| {
@@ -335,7 +353,7 @@ mod tests {
                             .collect()
                     })
                     .collect();
-                let got = w_max_of(&mut grid, &cs);
+                let got = w_max_of(&grid, &cs);
                 for (trial, (c, got)) in cs.iter().zip(got).enumerate().step_by(7) {
                     let want = dense(&beam, c);
                     assert!(
@@ -351,7 +369,7 @@ mod tests {
     fn one_mode_peaks_at_its_crest_and_mid_span_is_read() {
         let arm = Params::default().arm;
         let beam = BeamModel::new(&arm, 2, Method::AssumedModes);
-        let mut grid = DeflectionGrid::new(&beam);
+        let grid = DeflectionGrid::new(&beam);
         let (mut mid, mut max) = ([0.0], [0.0]);
         // −φ_2 peaks at x = L/4 with value −sqrt(2/(ρL))
         grid.fill(|_, c| c.copy_from_slice(&[0.0, -1.0]), &mut mid, &mut max);

@@ -19,7 +19,6 @@ mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod summary;
 pub(crate) mod trajectory;
-pub(crate) mod trig;
 
 use crate::params::Params;
 use beam::BeamModel;
@@ -333,7 +332,7 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         summary.passes_diverged = passes.diverged;
         summary.passes_run = passes.run;
         // §10 w_mid and w_max from the basis coefficients of each sample
-        let mut grid = DeflectionGrid::new(&beam);
+        let grid = DeflectionGrid::new(&beam);
         let (mut w_mid, mut w_max) = (
             std::mem::take(&mut sol.series.w_mid),
             std::mem::take(&mut sol.series.w_max),
@@ -442,30 +441,41 @@ fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
     s.tau2_flex = tau2;
 }
 
+/// The summary of docs/model.md §9 from the series.
 fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
     sm.contact_intervals = summary::contact_intervals(&s.t, &s.gap);
-    // the smallest gap and the first time it occurs
-    let (at, min_gap) =
-        s.gap.iter().enumerate().fold(
-            (0, f64::INFINITY),
-            |(j, m), (i, &g)| if g < m { (i, g) } else { (j, m) },
-        );
-    sm.min_gap = min_gap;
-    sm.min_gap_t = s.t.get(at).copied().unwrap_or(0.0);
-    sm.peak_force = summary::peak_abs(&s.t, &s.force_n);
-    sm.peak_tau1_rigid = summary::peak_abs(&s.t, &s.tau1_rigid);
-    sm.peak_tau2_rigid = summary::peak_abs(&s.t, &s.tau2_rigid);
-    sm.peak_tau1_flex = summary::peak_abs(&s.t, &s.tau1_flex);
-    sm.peak_tau2_flex = summary::peak_abs(&s.t, &s.tau2_flex);
-    let max_diff = |a: &[f64], b: &[f64]| {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max)
-    };
-    sm.max_flex_correction =
-        max_diff(&s.tau1_flex, &s.tau1_rigid).max(max_diff(&s.tau2_flex, &s.tau2_rigid));
-    let w = summary::peak_abs(&s.t, &s.w_max);
+    // one pass over the samples gathers every peak (the first of the
+    // largest), the smallest gap and the largest flexible correction
+    let series = [
+        &s.force_n,
+        &s.tau1_rigid,
+        &s.tau2_rigid,
+        &s.tau1_flex,
+        &s.tau2_flex,
+        &s.w_max,
+    ];
+    let mut peaks = [Peak::default(); 6];
+    let (mut min_gap, mut min_gap_t, mut correction) = (f64::INFINITY, 0.0, 0.0f64);
+    for (i, &t) in s.t.iter().enumerate() {
+        for (peak, y) in peaks.iter_mut().zip(series) {
+            let v = y[i].abs();
+            if v > peak.value {
+                *peak = Peak { value: v, t };
+            }
+        }
+        if s.gap[i] < min_gap {
+            (min_gap, min_gap_t) = (s.gap[i], t);
+        }
+        correction = correction
+            .max((s.tau1_flex[i] - s.tau1_rigid[i]).abs())
+            .max((s.tau2_flex[i] - s.tau2_rigid[i]).abs());
+    }
+    let [force, tau1_rigid, tau2_rigid, tau1_flex, tau2_flex, w] = peaks;
+    (sm.min_gap, sm.min_gap_t) = (min_gap, min_gap_t);
+    sm.peak_force = force;
+    (sm.peak_tau1_rigid, sm.peak_tau2_rigid) = (tau1_rigid, tau2_rigid);
+    (sm.peak_tau1_flex, sm.peak_tau2_flex) = (tau1_flex, tau2_flex);
+    sm.max_flex_correction = correction;
     sm.max_w_over_l2 = w.value / l2;
     sm.max_w_t = w.t;
     sm.flex_valid = sm.max_w_over_l2 <= VALIDITY_LIMIT;

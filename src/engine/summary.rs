@@ -58,18 +58,6 @@ impl Summary {
     }
 }
 
-/// Peak of |y| over the samples, with the time of its first occurrence.
-pub fn peak_abs(t: &[f64], y: &[f64]) -> Peak {
-    // the first of the largest (NaN never compares greater)
-    let mut peak = Peak::default();
-    for (&t, &v) in t.iter().zip(y) {
-        if v.abs() > peak.value {
-            peak = Peak { value: v.abs(), t };
-        }
-    }
-    peak
-}
-
 /// Contact intervals from the sampled gap (contact while gap > 0). The ends
 /// are where the linear interpolant of the gap crosses zero between the
 /// bracketing samples; a run of contact that starts at the first sample

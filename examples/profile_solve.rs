@@ -1,0 +1,19 @@
+//! Solve fig4d repeatedly (for a profiler): `cargo run --release --example profile_solve`.
+fn main() {
+    let p = flexarm::presets::load_embedded("fig4d").expect("embedded preset");
+    let (mut ws, mut sol) = (
+        flexarm::engine::Workspace::default(),
+        flexarm::engine::Solution::default(),
+    );
+    let p = if std::env::args().any(|a| a == "rigid") {
+        let mut q = p;
+        q.flex.enabled = false;
+        q
+    } else {
+        p
+    };
+    for _ in 0..3000 {
+        flexarm::engine::solve_with(&p, &mut ws, &mut sol);
+    }
+    println!("{}", sol.summary.max_flex_correction);
+}
