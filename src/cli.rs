@@ -73,7 +73,8 @@ pub enum Command {
     },
     /// List the embedded presets with their descriptions.
     Presets,
-    /// List every parameter key with its unit, range and default.
+    /// List every parameter key with its unit, range and default, then the
+    /// output series with their units.
     Keys,
 }
 
@@ -259,6 +260,14 @@ fn list_keys() -> Result<(), Failure> {
             f.allowed(),
             f.get(&defaults)
         ));
+    }
+    text.push_str(&format!(
+        "\nOutput series (CSV columns marked *, docs/model.md §10)\n{:<28} {:<8} description\n",
+        "key", "unit"
+    ));
+    for o in crate::engine::OUTPUTS {
+        let key = format!("{}{}", o.key, if o.csv { " *" } else { "" });
+        text.push_str(&format!("{key:<28} {:<8} {}\n", o.unit, o.description));
     }
     emit(&text)
 }

@@ -1,6 +1,6 @@
 //! Human and JSON summaries of a run, shared by the CLI and the workbench.
 
-use crate::engine::{Solution, Summary, VALIDITY_LIMIT};
+use crate::engine::{Solution, Summary, OUTPUTS, VALIDITY_LIMIT};
 use crate::params::{method_word, Method, Params, Value, FIELDS};
 
 /// Why a run that came out non-finite is refused, naming the extreme values
@@ -166,28 +166,27 @@ pub fn caution(p: &Params) -> Option<String> {
 /// The summary as one JSON object (keys as documented in the README).
 pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
     let s = &sol.summary;
-    serde_json::json!({
+    let mut out = serde_json::json!({
         "name": p.name,
         "contact_intervals": s.contact_intervals.iter().map(|(a, b)| [*a, *b]).collect::<Vec<_>>(),
         "min_gap": s.min_gap,
         "min_gap_t": s.min_gap_t,
-        "peak_force_n": s.peak_force.value,
-        "peak_force_t": s.peak_force.t,
-        "peak_tau1_rigid": s.peak_tau1_rigid.value,
-        "peak_tau1_rigid_t": s.peak_tau1_rigid.t,
-        "peak_tau2_rigid": s.peak_tau2_rigid.value,
-        "peak_tau2_rigid_t": s.peak_tau2_rigid.t,
-        "peak_tau1_flex": s.peak_tau1_flex.value,
-        "peak_tau1_flex_t": s.peak_tau1_flex.t,
-        "peak_tau2_flex": s.peak_tau2_flex.value,
-        "peak_tau2_flex_t": s.peak_tau2_flex.t,
         "max_flex_correction": s.max_flex_correction,
         "max_w_over_l2": s.max_w_over_l2,
         "flex_valid": s.flex_valid,
         "last_iteration_change": s.last_iteration_change(),
         "iteration_changes": s.iteration_changes,
         "passes_diverged": s.passes_diverged,
-    })
+    });
+    // peak_<key> and peak_<key>_t of every output series with a peak
+    for o in OUTPUTS {
+        if let (Some(peak), Some(map)) = (o.peak, out.as_object_mut()) {
+            let pk = peak(s);
+            map.insert(format!("peak_{}", o.key), pk.value.into());
+            map.insert(format!("peak_{}_t", o.key), pk.t.into());
+        }
+    }
+    out
 }
 
 #[cfg(test)]

@@ -70,7 +70,7 @@ fn csv_file_and_json_summary() {
         "min_gap",
         "min_gap_t",
         "peak_force_n",
-        "peak_force_t",
+        "peak_force_n_t",
         "peak_tau1_rigid",
         "peak_tau2_rigid",
         "peak_tau1_flex",

@@ -5,6 +5,48 @@
 
 use super::{Peak, Series, Solution, Summary};
 
+/// The time charts of the workbench (and of exported figures): which series
+/// are drawn together on one pair of axes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Plot {
+    /// Contact force F_n, N.
+    Force,
+    /// Hub torque τ1, rigid and flexible, N·m.
+    Tau1,
+    /// Hub torque τ2, rigid and flexible, N·m.
+    Tau2,
+    /// Deflection w_max and w_mid, m.
+    Deflection,
+}
+
+impl Plot {
+    /// The chart's title.
+    pub fn title(self) -> &'static str {
+        match self {
+            Plot::Force => "Contact force F_n",
+            Plot::Tau1 => "Hub torque τ1",
+            Plot::Tau2 => "Hub torque τ2",
+            Plot::Deflection => "Deflection W",
+        }
+    }
+
+    /// The series drawn in it, in drawing order (the first is the main one).
+    pub fn series(self) -> impl Iterator<Item = &'static Output> {
+        let keys: &[&str] = match self {
+            Plot::Force => &["force_n"],
+            Plot::Tau1 => &["tau1_rigid", "tau1_flex"],
+            Plot::Tau2 => &["tau2_rigid", "tau2_flex"],
+            Plot::Deflection => &["w_max", "w_mid"],
+        };
+        keys.iter().filter_map(|k| output(k))
+    }
+
+    /// The unit of its vertical axis (that of its series).
+    pub fn unit(self) -> &'static str {
+        self.series().next().map_or("", |o| o.unit)
+    }
+}
+
 /// One output series.
 #[derive(Debug, Clone, Copy)]
 pub struct Output {
@@ -18,15 +60,17 @@ pub struct Output {
     pub description: &'static str,
     /// A column of the CSV export (the spec's list of §10, in order).
     pub csv: bool,
-    /// Shown in the workbench's readout at the time cursor.
-    pub readout: bool,
     /// A 0/1 flag (written as `0` or `1`), not a measurement.
     pub flag: bool,
     /// The run's peak |value| and its time, where the summary keeps one
     /// (JSON key `peak_<key>`).
     pub peak: Option<fn(&Summary) -> Peak>,
+    /// Its name in a chart's legend ([`Plot`] says which chart).
+    pub legend: &'static str,
     /// The value at sample `i`.
     pub read: fn(&Series, usize) -> f64,
+    /// The whole series, for a measurement (None for a flag).
+    pub values: Option<fn(&Series) -> &[f64]>,
 }
 
 impl Output {
@@ -39,62 +83,68 @@ impl Output {
         }
     }
 
-    /// The whole series as values, one per sample.
-    pub fn values<'a>(&'a self, sol: &'a Solution) -> impl Iterator<Item = f64> + 'a {
-        (0..sol.series.len()).map(move |i| (self.read)(&sol.series, i))
+    /// The series of a measurement as a slice, one value per sample (empty
+    /// for a flag).
+    pub fn slice<'a>(&self, s: &'a Series) -> &'a [f64] {
+        self.values.map_or(&[], |v| v(s))
     }
 }
 
 macro_rules! output {
-    ($key:ident, $label:expr, $unit:expr, $desc:expr, csv: $csv:expr, readout: $ro:expr, peak: $peak:expr) => {
+    ($key:ident, $label:expr, $unit:expr, $desc:expr, csv: $csv:expr, peak: $peak:expr) => {
+        output!($key, $label, $unit, $desc, csv: $csv, peak: $peak, legend: "")
+    };
+    ($key:ident, $label:expr, $unit:expr, $desc:expr, csv: $csv:expr, peak: $peak:expr, legend: $legend:expr) => {
         Output {
             key: stringify!($key),
             label: $label,
             unit: $unit,
             description: $desc,
             csv: $csv,
-            readout: $ro,
             flag: false,
             peak: $peak,
+            legend: $legend,
             read: |s, i| s.$key[i],
+            values: Some(|s| &s.$key),
         }
     };
 }
 
 /// Every output series, the CSV columns first in the order of §10.
 pub static OUTPUTS: &[Output] = &[
-    output!(t, "t", "s", "time", csv: true, readout: false, peak: None),
-    output!(theta1, "θ1", "rad", "angle of link 1 from +x", csv: true, readout: true, peak: None),
-    output!(theta2, "θ2", "rad", "angle of link 2's chord (elbow to tip) from +x", csv: true, readout: true, peak: None),
-    output!(dtheta1, "θ1'", "rad/s", "angular velocity of joint 1", csv: true, readout: false, peak: None),
-    output!(dtheta2, "θ2'", "rad/s", "angular velocity of the chord", csv: true, readout: false, peak: None),
-    output!(ddtheta1, "θ1''", "rad/s²", "angular acceleration of joint 1", csv: true, readout: false, peak: None),
-    output!(ddtheta2, "θ2''", "rad/s²", "angular acceleration of the chord", csv: true, readout: false, peak: None),
-    output!(tip_x, "tip x", "m", "tip position, x", csv: true, readout: true, peak: None),
-    output!(tip_y, "tip y", "m", "tip position, y", csv: true, readout: true, peak: None),
-    output!(gap, "gap", "m", "gap in use (positive: tip inside the surface, in contact)", csv: true, readout: true, peak: None),
+    output!(t, "t", "s", "time", csv: true, peak: None),
+    output!(theta1, "θ1", "rad", "angle of link 1 from +x", csv: true, peak: None),
+    output!(theta2, "θ2", "rad", "angle of link 2's chord (elbow to tip) from +x", csv: true, peak: None),
+    output!(dtheta1, "θ1'", "rad/s", "angular velocity of joint 1", csv: true, peak: None),
+    output!(dtheta2, "θ2'", "rad/s", "angular velocity of the chord", csv: true, peak: None),
+    output!(ddtheta1, "θ1''", "rad/s²", "angular acceleration of joint 1", csv: true, peak: None),
+    output!(ddtheta2, "θ2''", "rad/s²", "angular acceleration of the chord", csv: true, peak: None),
+    output!(tip_x, "tip x", "m", "tip position, x", csv: true, peak: None),
+    output!(tip_y, "tip y", "m", "tip position, y", csv: true, peak: None),
+    output!(gap, "gap", "m", "gap in use (positive: tip inside the surface, in contact)", csv: true, peak: None),
     Output {
         key: "contact",
         label: "contact",
         unit: "1",
         description: "1 while in contact (gap > 0), else 0",
         csv: true,
-        readout: false,
         flag: true,
         peak: None,
+        legend: "",
         read: |s, i| f64::from(u8::from(s.contact[i])),
+        values: None,
     },
-    output!(force_n, "F_n", "N", "normal contact force on the tip", csv: true, readout: true, peak: Some(|s| s.peak_force)),
-    output!(force_x, "F x", "N", "contact force on the tip, x", csv: true, readout: true, peak: None),
-    output!(force_y, "F y", "N", "contact force on the tip, y", csv: true, readout: true, peak: None),
-    output!(tau1_rigid, "τ1 rig", "N·m", "hub torque 1 of the rigid arm", csv: true, readout: true, peak: Some(|s| s.peak_tau1_rigid)),
-    output!(tau2_rigid, "τ2 rig", "N·m", "hub torque 2 of the rigid arm", csv: true, readout: true, peak: Some(|s| s.peak_tau2_rigid)),
-    output!(tau1_flex, "τ1 flex", "N·m", "hub torque 1 with the flexible correction", csv: true, readout: true, peak: Some(|s| s.peak_tau1_flex)),
-    output!(tau2_flex, "τ2 flex", "N·m", "hub torque 2 with the flexible correction", csv: true, readout: true, peak: Some(|s| s.peak_tau2_flex)),
-    output!(w_mid, "w_mid", "m", "deflection W at mid-span", csv: true, readout: true, peak: None),
-    output!(w_max, "w_max", "m", "signed deflection of largest magnitude along the beam", csv: true, readout: true, peak: None),
-    output!(wrist_x, "wrist x", "N", "wrist force tip_mass·(p̈ + g ŷ) − F, x (the force link 2 applies to the tip body)", csv: false, readout: false, peak: None),
-    output!(wrist_y, "wrist y", "N", "wrist force, y", csv: false, readout: false, peak: None),
+    output!(force_n, "F_n", "N", "normal contact force on the tip", csv: true, peak: Some(|s| s.peak_force), legend: "F_n"),
+    output!(force_x, "F x", "N", "contact force on the tip, x", csv: true, peak: None),
+    output!(force_y, "F y", "N", "contact force on the tip, y", csv: true, peak: None),
+    output!(tau1_rigid, "τ1 rig", "N·m", "hub torque 1 of the rigid arm", csv: true, peak: Some(|s| s.peak_tau1_rigid), legend: "rigid"),
+    output!(tau2_rigid, "τ2 rig", "N·m", "hub torque 2 of the rigid arm", csv: true, peak: Some(|s| s.peak_tau2_rigid), legend: "rigid"),
+    output!(tau1_flex, "τ1 flex", "N·m", "hub torque 1 with the flexible correction", csv: true, peak: Some(|s| s.peak_tau1_flex), legend: "flex"),
+    output!(tau2_flex, "τ2 flex", "N·m", "hub torque 2 with the flexible correction", csv: true, peak: Some(|s| s.peak_tau2_flex), legend: "flex"),
+    output!(w_mid, "w_mid", "m", "deflection W at mid-span", csv: true, peak: None, legend: "w_mid"),
+    output!(w_max, "w_max", "m", "signed deflection of largest magnitude along the beam", csv: true, peak: None, legend: "w_max"),
+    output!(wrist_x, "wrist x", "N", "wrist force tip_mass·(p̈ + g ŷ) − F, x (the force link 2 applies to the tip body)", csv: false, peak: None),
+    output!(wrist_y, "wrist y", "N", "wrist force, y", csv: false, peak: None),
 ];
 
 /// The entry of `key`, if any.

@@ -147,6 +147,18 @@ impl Theme {
         self.fg(Color::LightBlue)
     }
 
+    /// The style of output series `key` in a chart.
+    pub fn series(&self, key: &str) -> Style {
+        match key {
+            "force_n" => self.force(),
+            "tau1_rigid" | "tau2_rigid" => self.rigid(),
+            "tau1_flex" | "tau2_flex" => self.flex(),
+            "w_max" => self.w_max(),
+            "w_mid" => self.w_mid(),
+            _ => self.fg(Color::White),
+        }
+    }
+
     /// The separation band on the time axis.
     pub fn band(&self) -> Style {
         self.fg(Color::Magenta)

@@ -51,18 +51,8 @@ impl Zoom {
     }
 }
 
-/// The charts of the workbench.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ChartId {
-    /// Contact force F_n, N.
-    Force,
-    /// Hub torque 1, rigid and flexible, N·m.
-    Tau1,
-    /// Hub torque 2, rigid and flexible, N·m.
-    Tau2,
-    /// Deflection w_max and w_mid, m.
-    Deflection,
-}
+/// The time charts (the output table's plot groups).
+pub use crate::engine::outputs::Plot as ChartId;
 
 /// A message shown in the status bar.
 #[derive(Debug, Clone, PartialEq, Eq)]

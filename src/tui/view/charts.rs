@@ -26,7 +26,7 @@ struct Curve<'a> {
     marker: Marker,
 }
 
-/// What a chart shows: its title, unit and curves.
+/// What a chart shows: its title, unit and curves, from the output table.
 fn curves<'a>(
     id: ChartId,
     s: &'a Series,
@@ -39,72 +39,17 @@ fn curves<'a>(
     } else {
         Marker::Dot
     };
-    match id {
-        ChartId::Force => (
-            "Contact force F_n",
-            "N",
-            vec![Curve {
-                name: "F_n",
-                data: &s.force_n,
-                style: theme.force(),
-                marker: Marker::Braille,
-            }],
-        ),
-        ChartId::Tau1 => (
-            "Hub torque τ1",
-            "N·m",
-            vec![
-                Curve {
-                    name: "rigid",
-                    data: &s.tau1_rigid,
-                    style: theme.rigid(),
-                    marker: Marker::Braille,
-                },
-                Curve {
-                    name: "flex",
-                    data: &s.tau1_flex,
-                    style: theme.flex(),
-                    marker: second,
-                },
-            ],
-        ),
-        ChartId::Tau2 => (
-            "Hub torque τ2",
-            "N·m",
-            vec![
-                Curve {
-                    name: "rigid",
-                    data: &s.tau2_rigid,
-                    style: theme.rigid(),
-                    marker: Marker::Braille,
-                },
-                Curve {
-                    name: "flex",
-                    data: &s.tau2_flex,
-                    style: theme.flex(),
-                    marker: second,
-                },
-            ],
-        ),
-        ChartId::Deflection => (
-            "Deflection W",
-            "m",
-            vec![
-                Curve {
-                    name: "w_max",
-                    data: &s.w_max,
-                    style: theme.w_max(),
-                    marker: Marker::Braille,
-                },
-                Curve {
-                    name: "w_mid",
-                    data: &s.w_mid,
-                    style: theme.w_mid(),
-                    marker: second,
-                },
-            ],
-        ),
-    }
+    let curves = id
+        .series()
+        .enumerate()
+        .map(|(k, o)| Curve {
+            name: o.legend,
+            data: o.slice(s),
+            style: theme.series(o.key),
+            marker: if k == 0 { Marker::Braille } else { second },
+        })
+        .collect();
+    (id.title(), id.unit(), curves)
 }
 
 /// Min and max of each bucket of samples, in time order: enough points to

@@ -2,6 +2,7 @@
 //! intervals and peaks.
 
 use super::panels::wrap;
+use crate::engine::outputs::{output, Output};
 use crate::report::{intervals_text, sig3};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
@@ -9,6 +10,18 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Paragraph, Widget};
+
+/// The output series shown at the cursor, two a line (keys of the output
+/// table; the second's label is short where it repeats the first's).
+const READOUT_PAIRS: [(&str, &str); 7] = [
+    ("theta1", "theta2"),
+    ("tip_x", "tip_y"),
+    ("gap", "force_n"),
+    ("force_x", "force_y"),
+    ("tau1_rigid", "tau1_flex"),
+    ("tau2_rigid", "tau2_flex"),
+    ("w_max", "w_mid"),
+];
 
 /// Draw the readout in `rect`.
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
@@ -22,16 +35,28 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         block.render(rect, buf);
         return;
     }
-    let v = |c: &[f64]| sig3(c.get(i).copied().unwrap_or(0.0));
     let key = theme.dim();
-    let pair = |a: &str, av: String, au: &str, b: &str, bv: String, bu: &str| {
+    // two output series a line, their labels, values and units from the
+    // output table
+    let pair = |a: &str, b: &str| {
+        let (Some(a), Some(b)) = (output(a), output(b)) else {
+            return Line::default();
+        };
+        let value = |o: &Output| sig3(o.at(&app.solution, i));
+        // "tip y" after "tip x" reads as "y"
+        let first_word = a.label.split(' ').next().unwrap_or("");
+        let b_label = b
+            .label
+            .strip_prefix(first_word)
+            .and_then(|rest| rest.strip_prefix(' '))
+            .unwrap_or(b.label);
         Line::from(vec![
-            Span::styled(format!("{a:<6}"), key),
-            Span::raw(format!("{av:>7} ")),
-            Span::styled(format!("{au:<4}"), key),
-            Span::styled(format!("{b:<5}"), key),
-            Span::raw(format!("{bv:>7} ")),
-            Span::styled(bu.to_string(), key),
+            Span::styled(format!("{:<6}", a.label), key),
+            Span::raw(format!("{:>7} ", value(a))),
+            Span::styled(format!("{:<4}", a.unit), key),
+            Span::styled(format!("{b_label:<5}"), key),
+            Span::raw(format!("{:>7} ", value(b))),
+            Span::styled(b.unit.to_string(), key),
         ])
     };
     let contact = s.contact.get(i).copied().unwrap_or(false);
@@ -45,28 +70,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                 Span::styled("separated", theme.band())
             },
         ]),
-        pair("θ1", v(&s.theta1), "rad", "θ2", v(&s.theta2), "rad"),
-        pair("tip x", v(&s.tip_x), "m", "y", v(&s.tip_y), "m"),
-        pair("gap", v(&s.gap), "m", "F_n", v(&s.force_n), "N"),
-        pair("F x", v(&s.force_x), "N", "y", v(&s.force_y), "N"),
-        pair(
-            "τ1 rig",
-            v(&s.tau1_rigid),
-            "N·m",
-            "flex",
-            v(&s.tau1_flex),
-            "N·m",
-        ),
-        pair(
-            "τ2 rig",
-            v(&s.tau2_rigid),
-            "N·m",
-            "flex",
-            v(&s.tau2_flex),
-            "N·m",
-        ),
-        pair("w_max", v(&s.w_max), "m", "w_mid", v(&s.w_mid), "m"),
     ];
+    lines.extend(READOUT_PAIRS.iter().map(|(a, b)| pair(a, b)));
     let sm = &app.solution.summary;
     let inner_w = rect.width.saturating_sub(2) as usize;
     for (k, l) in wrap(&format!("contact: {}", intervals_text(sm)), inner_w)
