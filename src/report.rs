@@ -46,6 +46,21 @@ pub fn validity_line(p: &Params, s: &Summary) -> String {
     }
 }
 
+/// The caveat on the flexible correction where the elbow hub is heavy, if
+/// it is: the model turns the hub with the chord, not with the beam's root
+/// slope, and for a hub at least as heavy as the beam (about the elbow) the
+/// term this leaves out exceeds the correction itself (docs/model.md §9,
+/// "How far the model can be trusted").
+pub fn hub_caveat(p: &Params) -> Option<String> {
+    let (ih2, ib2) = (p.arm.ih2_used(), p.arm.ib2());
+    (p.flex.enabled && ib2 > 0.0 && ih2 >= ib2).then(|| {
+        format!(
+            "the elbow hub is {}× the beam's inertia: for so heavy a hub the flexible correction is below the model's own error (docs/model.md §9)",
+            sig3(ih2 / ib2)
+        )
+    })
+}
+
 /// A number to three significant digits, without exponent for everyday sizes.
 pub fn sig3(x: f64) -> String {
     // -0.0 (e.g. a force component times cos 90°) reads as 0
@@ -149,6 +164,9 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
     if let Some(c) = caution(p) {
         out.push_str(&format!("  caution: {c}\n"));
     }
+    if let Some(c) = hub_caveat(p) {
+        out.push_str(&format!("  caveat: {c}\n"));
+    }
     out
 }
 
@@ -157,7 +175,7 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
 pub fn caution(p: &Params) -> Option<String> {
     (p.flex.enabled && p.flex.method == Method::Shifting && p.flex.damping_ratio > 3.0).then(|| {
         format!(
-            "zeta = {} is above 3: the shifting method follows the modes above N only quasi-statically, which fails with damping this heavy; compare flex.method=assumed-modes",
+            "zeta = {} is above 3: the shifting method follows the modes above N only quasi-statically, which loses accuracy with damping this heavy (at N = 3 the two methods differ by up to half the correction); compare flex.method=assumed-modes",
             p.flex.damping_ratio
         )
     })

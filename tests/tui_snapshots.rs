@@ -105,7 +105,11 @@ fn validity_warning() {
     let mut ok = app("fig3d");
     let t = draw(&mut ok, 120, 40);
     let text = format!("{}", t.backend());
-    assert!(text.contains("flexible model valid"), "{text}");
+    // valid, with the caveat that with the paper's heavy elbow hub the
+    // correction is below the model's own error
+    assert!(text.contains("valid: max|W|/l2 = 0.0362"), "{text}");
+    assert!(!text.contains("outside validity"), "{text}");
+    assert!(text.contains("heavy hub: correction below the model's own error"), "{text}");
     let mut a = app("fig5d");
     a.cursor_t = 1.2;
     snap("validity_warning_fig5d_120x40", &mut a, 120, 40);

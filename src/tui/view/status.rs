@@ -52,7 +52,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let label = app.preset_label();
     let name = &app.params.name;
     let suffix = if heavy_damping {
-        " · shifting unreliable at zeta > 3"
+        " · shifting less accurate at zeta > 3"
+    } else if valid && crate::report::hub_caveat(p).is_some() {
+        " · heavy hub: correction below the model's own error"
     } else {
         ""
     };
