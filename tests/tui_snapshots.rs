@@ -109,7 +109,10 @@ fn validity_warning() {
     // correction is below the model's own error
     assert!(text.contains("valid: max|W|/l2 = 0.0362"), "{text}");
     assert!(!text.contains("outside validity"), "{text}");
-    assert!(text.contains("heavy hub: correction below the model's own error"), "{text}");
+    assert!(
+        text.contains("heavy hub: correction below the model's own error"),
+        "{text}"
+    );
     let mut a = app("fig5d");
     a.cursor_t = 1.2;
     snap("validity_warning_fig5d_120x40", &mut a, 120, 40);

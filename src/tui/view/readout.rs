@@ -60,17 +60,15 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         ])
     };
     let contact = s.contact.get(i).copied().unwrap_or(false);
-    let mut lines = vec![
-        Line::from(vec![
-            Span::styled(format!("{:<6}", "t"), key),
-            Span::raw(format!("{:>8.4} s  ", s.t.get(i).copied().unwrap_or(0.0))),
-            if contact {
-                Span::styled("in contact", theme.ok())
-            } else {
-                Span::styled("separated", theme.band())
-            },
-        ]),
-    ];
+    let mut lines = vec![Line::from(vec![
+        Span::styled(format!("{:<6}", "t"), key),
+        Span::raw(format!("{:>8.4} s  ", s.t.get(i).copied().unwrap_or(0.0))),
+        if contact {
+            Span::styled("in contact", theme.ok())
+        } else {
+            Span::styled("separated", theme.band())
+        },
+    ])];
     lines.extend(READOUT_PAIRS.iter().map(|(a, b)| pair(a, b)));
     let sm = &app.solution.summary;
     let inner_w = rect.width.saturating_sub(2) as usize;

@@ -51,25 +51,38 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     );
     let label = app.preset_label();
     let name = &app.params.name;
-    let suffix = if heavy_damping {
-        " · shifting less accurate at zeta > 3"
+    // the caveat after the verdict, shorter where the bar is narrow
+    let suffixes: &[&str] = if heavy_damping {
+        &[" · shifting less accurate at zeta > 3", " · zeta > 3", ""]
     } else if valid && crate::report::hub_caveat(p).is_some() {
-        " · heavy hub: correction below the model's own error"
+        &[
+            " · heavy hub: correction below the model's own error",
+            " · heavy hub: below model error",
+            "",
+        ]
     } else {
-        ""
+        &[""]
     };
-    let fixed =
-        label.chars().count() + 2 + solve.len() + t.chars().count() + 9 + suffix.chars().count();
-    if fixed + verdict.chars().count() > w {
+    let fixed = label.chars().count() + 2 + solve.len() + t.chars().count() + 9;
+    let fits =
+        |verdict: &str, suffix: &str| fixed + verdict.chars().count() + suffix.chars().count() <= w;
+    let mut suffix = suffixes[0];
+    if !fits(&verdict, suffix) {
         if let Some(k) = verdict.find(" (limit") {
             verdict.truncate(k);
         }
     }
-    if fixed + verdict.chars().count() > w {
+    if !fits(&verdict, suffix) {
         verdict = verdict
             .replace("flexible model outside validity", "outside validity")
             .replace("flexible model valid", "valid")
             .replace("flexible link off: rigid model only", "rigid only");
+    }
+    for s in suffixes {
+        suffix = s;
+        if fits(&verdict, suffix) {
+            break;
+        }
     }
     verdict.push_str(suffix);
     let show_name = fixed + verdict.chars().count() + name.chars().count() + 3 <= w;
