@@ -191,6 +191,7 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
         "min_gap_t": s.min_gap_t,
         "max_flex_correction": s.max_flex_correction,
         "max_w_over_l2": s.max_w_over_l2,
+        "max_w_t": s.max_w_t,
         "flex_valid": s.flex_valid,
         "last_iteration_change": s.last_iteration_change(),
         "iteration_changes": s.iteration_changes,

@@ -200,7 +200,7 @@ fn duhamel(omega: f64, zeta: f64, dt: f64, x0: f64, v0: f64, f: &[f64]) -> Vec<f
 
 #[test]
 fn engine_modes_equal_duhamel_of_the_modal_forcing() {
-    // assumed modes: q_n'' + 2ζω q_n' + ω² q_n = (f/ρ2) P_n − θ2'' X_n + M_b φ_n'(0),
+    // the elastic coordinates: e_n'' + 2ζω e_n' + ω² e_n = (f/ρ2) P_n − θ2'' X_n + M_b φ_n'(0),
     // the forcing built here from the series and docs/model.md's closed forms
     let p = preset(
         "fig4d",

@@ -8,7 +8,10 @@
 //!   b̃, `c = (e, θ̃2, M_b)` (7.10), where ã and b̃ are the boundary shapes a and b
 //!   made ρ-orthogonal to the N modes (the quasi-static response of the modes
 //!   above N). This is the spec's `W = Σ φ_n q_n + a θ̃2 + b M_b` with
-//!   `q_n = e_n − c_n` rewritten so that nothing cancels.
+//!   `q_n = e_n − c_n` rewritten: the oscillators run on e_n, so nothing of
+//!   size EI cancels in time, and the Gram matrix is block-diagonal. (W(x)
+//!   itself is still summed as Σ φ_n q_n + a θ̃2 + b M_b, whose terms cancel
+//!   to the small ã θ̃2 for a stiff link: its rounding is about 1e-16 L θ̃2.)
 //!
 //! Every integral the torques need (§8) is then a closed-form constant of the
 //! basis: its mass vector `∫ρβ`, moment vector `∫ρxβ` and Gram matrix
@@ -196,7 +199,7 @@ impl BeamModel {
         let mut out: Vec<[f64; 5]> = self.modes.iter().map(mode_bound).collect();
         if self.residual.is_some() {
             let l = self.len;
-            // |a^(j)| and |b^(j)| on [0, L], bounded by the sums of the
+            // |a^(j)| and |b^(j)| on [0, L], bounded by their maxima or the sums of the
             // |coefficients| of their polynomials in u = x/L (shape_a, shape_b)
             let a = [l * 4.0, 11.0, 24.0 / l, 36.0 / (l * l), 24.0 / l.powi(3)];
             let e = 1.0 / self.ei;

@@ -23,15 +23,6 @@ const MAX_STEPS: usize = 60;
 /// Samples tabulated at once.
 const BLOCK: usize = 256;
 
-/// The deflection's largest magnitude along the beam.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(crate) struct Peak {
-    /// Signed W of largest |W|, m.
-    pub w: f64,
-    /// Where it is, m from the elbow.
-    pub x: f64,
-}
-
 /// One sample's data in the search: basis coefficients, W and W_x on the
 /// grid, and a bound on |W''''| along the beam.
 struct Sample<'a> {
@@ -155,13 +146,13 @@ impl DeflectionGrid {
             .gemm(1.0, &self.basis_x, &c, 0.0);
         for s in 0..b {
             mid[s] = self.mid.dot(&block.coeffs.column(s));
-            max[s] = self.peak(block, s).w;
+            max[s] = self.peak(block, s);
         }
     }
 
     /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at sample
     /// `s` of `block`.
-    fn peak(&self, block: &mut Block, s: usize) -> Peak {
+    fn peak(&self, block: &mut Block, s: usize) -> f64 {
         let (w, w_x) = (block.w.column(s), block.w_x.column(s));
         let (w, w_x) = (w.as_slice(), w_x.as_slice());
         let c = block.coeffs.column(s);
@@ -183,10 +174,7 @@ impl DeflectionGrid {
             }
             (before, here) = (here, after);
         }
-        let mut best = Peak {
-            w: w[best_j],
-            x: self.x[best_j],
-        };
+        let mut best = w[best_j];
         humps.sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
         // (10.4) near a peak W_x = 0, so |W| exceeds its value at the nearer
         // end of its cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|
@@ -198,7 +186,7 @@ impl DeflectionGrid {
             bound4: abs_dot(&self.bound4, c),
         };
         for &j in humps.iter() {
-            if w[j].abs() + rise <= best.w.abs() {
+            if w[j].abs() + rise <= best.abs() {
                 break; // this hump and every lower one cannot hold the maximum
             }
             // The summit is in a cell where the slope of |W| turns from
@@ -208,8 +196,11 @@ impl DeflectionGrid {
             // either side.
             let sign = w[j].signum();
             for i in j.saturating_sub(2)..(j + 2).min(g - 1) {
+                if w[i].abs().max(w[i + 1].abs()) + rise <= best.abs() {
+                    continue; // (10.4) this cell cannot hold the maximum
+                }
                 if let Some(peak) = self.summit_in_cell(&sample, i, sign) {
-                    if peak.w.abs() > best.w.abs() {
+                    if peak.abs() > best.abs() {
                         best = peak;
                     }
                 }
@@ -223,7 +214,7 @@ impl DeflectionGrid {
     /// summit and a dip share the cell, inside it, where the cubic matching W
     /// and W_x at the ends turns the other way at mid-cell than at its ends
     /// (the exact slope at mid-cell then brackets the summit in one half).
-    fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<Peak> {
+    fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<f64> {
         let (lo, hi) = (self.x[i], self.x[i + 1]);
         let (w, w_x) = (s.w, s.w_x);
         let (a, b) = (sign * w_x[i], sign * w_x[i + 1]);
@@ -252,15 +243,15 @@ impl DeflectionGrid {
     /// (bisection where Newton would leave it or the curvature has the wrong
     /// sign). Starts where the slope interpolated linearly between the ends
     /// is zero.
-    fn refine(&self, s: &Sample, start: (f64, f64), end: (f64, f64), sign: f64) -> Peak {
+    fn refine(&self, s: &Sample, start: (f64, f64), end: (f64, f64), sign: f64) -> f64 {
         let (c, bound4) = (s.c, s.bound4);
         let ((mut lo, slope_lo), (mut hi, slope_hi)) = (start, end);
         let mut x = lo + (hi - lo) * slope_lo / (slope_lo - slope_hi);
-        let mut best = Peak::default();
+        let mut best = 0.0;
         for _ in 0..MAX_STEPS {
             let [w, w_x, w_xx, w_xxx, _] = self.beam.deflection(c, x);
-            if sign * w > sign * best.w {
-                best = Peak { w, x };
+            if sign * w > sign * best {
+                best = w;
             }
             // |W| rises towards the peak: keep the peak inside [lo, hi]
             if sign * w_x > 0.0 {
@@ -277,11 +268,8 @@ impl DeflectionGrid {
                 let model = w + d * (w_x + d * (0.5 * w_xx + d * w_xxx * (1.0 / 6.0)));
                 let d2 = d * d;
                 if bound4 * d2 * d2 * (1.0 / 24.0) <= TOLERANCE * model.abs() {
-                    if sign * model > sign * best.w {
-                        best = Peak {
-                            w: model,
-                            x: newton,
-                        };
+                    if sign * model > sign * best {
+                        best = model;
                     }
                     return best;
                 }

@@ -197,9 +197,11 @@ impl Solution {
     pub fn deflection_at(&self, i: usize, x: f64) -> f64 {
         match &self.beam {
             Some(b) => {
-                let mut c = vec![0.0; b.basis_len()];
-                self.coefficients_into(b, i, &mut c);
-                b.deflection(&c, x)[0]
+                // at most 32 modes and the two boundary shapes: no allocation
+                let mut c = [0.0; 34];
+                let c = &mut c[..b.basis_len().min(34)];
+                self.coefficients_into(b, i, c);
+                b.deflection(c, x)[0]
             }
             None => 0.0,
         }
@@ -379,7 +381,9 @@ fn asada(pass: &Pass, iterations: usize, angles: &[Angles], sol: &mut Solution) 
         let s = &sol.series;
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if !(finite(&s.tau1_flex) && finite(&s.tau2_flex) && finite(&sol.elastic)) {
-            diverged = true;
+            // a pass beyond the first blew up: the passes diverge (a first
+            // pass that is not finite is refused as a whole by the caller)
+            diverged = k > 1;
             break;
         }
         if k > 1 {

@@ -4,7 +4,7 @@
 //! Jennings 1969). Unconditionally stable and exact for the interpolated
 //! forcing, for any damping ratio ζ ≥ 0.
 
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{Matrix2, Matrix4, Vector2};
 
 /// One mode's step map: `[e, e']_(i+1) = Φ [e, e']_i + γ0 F_i + γ1 F_(i+1)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +21,18 @@ impl Oscillator {
     /// The map for natural frequency `omega` (rad/s, > 0), damping ratio
     /// `zeta` (≥ 0) and step `h_s` (s).
     pub(crate) fn new(omega: f64, zeta: f64, h_s: f64) -> Self {
+        if omega * h_s < 1.0 {
+            Self::by_series(omega, zeta, h_s)
+        } else {
+            Self::closed_form(omega, zeta, h_s)
+        }
+    }
+
+    /// The map in closed form: the free response, plus the particular
+    /// solution of the linear forcing. Its forcing columns are differences
+    /// of terms of size 1/(ω²) that cancel to size h²: accurate for ωh of
+    /// order 1 and more, not for a short step.
+    fn closed_form(omega: f64, zeta: f64, h_s: f64) -> Self {
         let h = h_s;
         let sigma = zeta * omega;
         let beta2 = omega * omega * (1.0 - zeta * zeta);
@@ -64,6 +76,58 @@ impl Oscillator {
         }
     }
 
+    /// The map as the exponential of the oscillator with its forcing as two
+    /// more states, `z = (e, e'/ω, F/ω², F'/ω³)`, `z' = ω A z` with
+    /// `A = [[0, 1, 0, 0], [−1, −2ζ, 1, 0], [0, 0, 0, 1], [0, 0, 0, 0]]`
+    /// (F' constant over the step): exp(ωh A) by its Taylor series after
+    /// halving the step until ωh(1 + 2ζ) ≤ 1/2, then squaring back. Every
+    /// term is computed directly, so nothing cancels for a short step.
+    fn by_series(omega: f64, zeta: f64, h_s: f64) -> Self {
+        let a = Matrix4::new(
+            0.0,
+            1.0,
+            0.0,
+            0.0, //
+            -1.0,
+            -2.0 * zeta,
+            1.0,
+            0.0, //
+            0.0,
+            0.0,
+            0.0,
+            1.0, //
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        );
+        let size = omega * h_s * (1.0 + 2.0 * zeta);
+        let halvings = (size / 0.5).log2().ceil().max(0.0) as i32;
+        let x = a * (omega * h_s / 2f64.powi(halvings));
+        // Σ x^k / k! to k = 20: the first left out is below (1/2)^21 / 21!
+        let (mut term, mut exp) = (Matrix4::<f64>::identity(), Matrix4::<f64>::identity());
+        for k in 1..=20 {
+            term = term * x / k as f64;
+            exp += term;
+        }
+        for _ in 0..halvings {
+            exp = exp * exp;
+        }
+        // back to (e, e', F, F'): e'/ω, F/ω², F'/ω³ scale rows and columns
+        let scale = [1.0, omega, omega * omega, omega * omega * omega];
+        let at = |r: usize, c: usize| exp[(r, c)] * scale[r] / scale[c];
+        // F' = (F1 − F0)/h: F0 enters through column 2 less column 3 / h
+        let (c2, c3) = (
+            Vector2::new(at(0, 2), at(1, 2)),
+            Vector2::new(at(0, 3), at(1, 3)) / h_s,
+        );
+        Oscillator {
+            phi: Matrix2::new(at(0, 0), at(0, 1), at(1, 0), at(1, 1)),
+            gamma0: c2 - c3,
+            gamma1: c3,
+        }
+    }
+
     /// Advance `state = (e, e')` one step under forcing going linearly from
     /// `f0` to `f1`.
     #[inline]
@@ -76,51 +140,60 @@ impl Oscillator {
 mod tests {
     use super::*;
 
-    /// The Duhamel integral done the slow way: the free response of the
-    /// initial state plus the convolution of the piecewise-linear forcing
-    /// with the impulse response, by a fine trapezoidal rule.
+    /// Duhamel's integral by brute force: the free response plus
+    /// ∫ h(t − τ) F(τ) dτ with F linear between samples, each step
+    /// subdivided and integrated by Simpson's rule. O(samples²).
     fn duhamel(omega: f64, zeta: f64, dt: f64, x0: f64, v0: f64, f: &[f64]) -> Vec<f64> {
         let wd = omega * (1.0 - zeta * zeta).sqrt();
         let impulse = |t: f64| (-zeta * omega * t).exp() * (wd * t).sin() / wd;
         let free = |t: f64| {
             let e = (-zeta * omega * t).exp();
-            e * (x0 * (wd * t).cos() + (v0 + zeta * omega * x0) / wd * (wd * t).sin())
+            x0 * e * ((wd * t).cos() + zeta * omega / wd * (wd * t).sin()) + v0 * impulse(t)
         };
-        let force = |t: f64| {
-            let i = ((t / dt).floor() as usize).min(f.len() - 2);
-            let s = t / dt - i as f64;
-            f[i] * (1.0 - s) + f[i + 1] * s
+        let forcing = |tau: f64| {
+            let k = ((tau / dt).floor() as usize).min(f.len() - 2);
+            let s = tau / dt - k as f64;
+            f[k] * (1.0 - s) + f[k + 1] * s
         };
+        let sub = 256; // Simpson panels per step (even)
         (0..f.len())
             .map(|i| {
                 let t = i as f64 * dt;
-                let m = 400 * i.max(1);
-                let d = t / m as f64;
-                let conv: f64 = (0..=m)
-                    .map(|j| {
-                        let tau = j as f64 * d;
-                        let w = if j == 0 || j == m { 0.5 } else { 1.0 };
-                        w * impulse(t - tau) * force(tau)
-                    })
-                    .sum::<f64>()
-                    * d;
-                free(t) + conv
+                let mut integral = 0.0;
+                for k in 0..i {
+                    let (a, hh) = (k as f64 * dt, dt / sub as f64);
+                    let g = |tau: f64| impulse(t - tau) * forcing(tau);
+                    let mut acc = g(a) + g(a + dt);
+                    for j in 1..sub {
+                        acc += g(a + j as f64 * hh) * if j % 2 == 1 { 4.0 } else { 2.0 };
+                    }
+                    integral += acc * hh / 3.0;
+                }
+                free(t) + integral
             })
             .collect()
     }
 
     #[test]
     fn recursion_equals_the_duhamel_integral() {
-        let (omega, zeta, dt) = (7.0, 0.05, 0.05);
-        let f: Vec<f64> = (0..40)
-            .map(|i| (i as f64 * 0.3).sin() + 0.1 * i as f64)
-            .collect();
-        let exact = duhamel(omega, zeta, dt, 0.02, -0.1, &f);
-        let o = Oscillator::new(omega, zeta, dt);
-        let mut s = Vector2::new(0.02, -0.1);
-        for i in 1..f.len() {
-            s = o.step(s, f[i - 1], f[i]);
-            assert!((s[0] - exact[i]).abs() < 1e-6, "sample {i}");
+        // a step of ωh = 0.37 (the closed form) and one of 0.037 (the series)
+        for dt in [0.01, 0.001] {
+            let (omega, zeta) = (37.0, 0.02);
+            let f: Vec<f64> = (0..120)
+                .map(|i| {
+                    let t = i as f64 * dt * 10.0 / (dt * 1000.0);
+                    (3.0 * t).sin() + if i > 50 { 2.0 } else { 0.0 }
+                })
+                .collect();
+            let reference = duhamel(omega, zeta, dt, 1e-3, -0.02, &f);
+            let scale = reference.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let o = Oscillator::new(omega, zeta, dt);
+            let mut s = Vector2::new(1e-3, -0.02);
+            for i in 1..f.len() {
+                s = o.step(s, f[i - 1], f[i]);
+                let err = (s[0] - reference[i]).abs();
+                assert!(err < 1e-9 * scale, "dt {dt} sample {i}: {err:e} of {scale}");
+            }
         }
     }
 
@@ -133,6 +206,61 @@ mod tests {
                 (s[0] - 0.5 / (w * w)).abs() < 1e-15 && s[1].abs() < 1e-14,
                 "zeta {zeta}"
             );
+        }
+    }
+
+    #[test]
+    fn the_series_and_the_closed_form_agree_where_both_are_accurate() {
+        for zeta in [0.0, 0.02, 0.7, 1.0, 3.0, 100.0] {
+            for wh in [0.3, 0.6, 0.99] {
+                let (omega, h) = (50.0, wh / 50.0);
+                let (a, b) = (
+                    Oscillator::by_series(omega, zeta, h),
+                    Oscillator::closed_form(omega, zeta, h),
+                );
+                let close = |x: f64, y: f64, scale: f64| (x - y).abs() <= 1e-12 * scale;
+                for r in 0..2 {
+                    for c in 0..2 {
+                        let scale = a.phi.abs().max().max(1.0);
+                        assert!(
+                            close(a.phi[(r, c)], b.phi[(r, c)], scale),
+                            "zeta {zeta} wh {wh} phi"
+                        );
+                    }
+                    let scale = a.gamma0.abs().max() + a.gamma1.abs().max();
+                    assert!(
+                        close(a.gamma0[r], b.gamma0[r], scale),
+                        "zeta {zeta} wh {wh} gamma0"
+                    );
+                    assert!(
+                        close(a.gamma1[r], b.gamma1[r], scale),
+                        "zeta {zeta} wh {wh} gamma1"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_short_step_carries_a_ramp_exactly() {
+        // a million samples over 2 s on the paper's first mode, light and
+        // heavy damping: F = t has the particular solution
+        // e = t/ω² − 2ζ/ω³, e' = 1/ω², which every step must carry
+        for zeta in [0.02, 100.0] {
+            let (w, h) = (55.5, 2e-6);
+            let o = Oscillator::new(w, zeta, h);
+            let ramp = 2.0 * zeta / w.powi(3);
+            let mut s = Vector2::new(-ramp, 1.0 / (w * w));
+            for i in 1..2000 {
+                let (t0, t1) = ((i - 1) as f64 * h, i as f64 * h);
+                s = o.step(s, t0, t1);
+                let want = t1 / (w * w) - ramp;
+                assert!(
+                    (s[0] - want).abs() <= 1e-12 * ramp.max(1.0 / (w * w)),
+                    "zeta {zeta}: {} vs {want}",
+                    s[0]
+                );
+            }
         }
     }
 
