@@ -154,8 +154,8 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
         out.push_str(&peak("tau1 flexible", &s.peak_tau1_flex, "N·m"));
         out.push_str(&peak("tau2 flexible", &s.peak_tau2_flex, "N·m"));
         out.push_str(&format!(
-            "  flexible correction max|tau_flex - tau_rigid| = {:.4} N·m\n",
-            s.max_flex_correction
+            "  flexible correction max|tau_flex - tau_rigid| = {} N·m\n",
+            sig3(s.max_flex_correction)
         ));
     }
     out.push_str("Flexible link\n");
