@@ -207,6 +207,47 @@ fn quitting_with_unsaved_edits_asks_first() {
 }
 
 #[test]
+fn ctrl_keys_do_not_act_as_their_letters_and_ctrl_l_redraws() {
+    let dir = temp_dir("ctrl");
+    let mut t = Term::spawn(&dir, "tui fig3a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("Initial state");
+    t.send("l");
+    t.wait_for("fig3a*");
+    // Ctrl-R (reset), Ctrl-Q (quit), Ctrl-Z (zoom), Ctrl-P (picker): nothing
+    t.send("\x12\x11\x1a\x10");
+    std::thread::sleep(Duration::from_millis(300));
+    t.pump();
+    let text = t.text();
+    assert!(text.contains("fig3a*"), "the edit stays:\n{text}");
+    assert!(text.contains("Link properties"), "not zoomed:\n{text}");
+    assert!(!text.contains("Load a preset"), "no picker:\n{text}");
+    // Ctrl-L: the whole screen is drawn again (it is cleared first)
+    let before = t.raw.len();
+    t.send("\x0c");
+    let start = Instant::now();
+    while find(&t.raw[before..], b"\x1b[2J").is_none() && start.elapsed() < Duration::from_secs(10)
+    {
+        t.pump();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(
+        find(&t.raw[before..], b"\x1b[2J").is_some(),
+        "Ctrl-L clears and repaints the screen: {:?}",
+        String::from_utf8_lossy(&t.raw[before..(before + 200).min(t.raw.len())])
+    );
+    t.wait_for("Initial state");
+    // Ctrl-C asks; the dialog says that a second Ctrl-C quits, and it does
+    t.send("\x03");
+    t.wait_for("Ctrl-C quit without saving");
+    t.send("\x03");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(!t.screen.screen().alternate_screen());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_panic_restores_the_terminal() {
     // the test panic is compiled into debug builds only (`cargo test`)
     if !cfg!(debug_assertions) {

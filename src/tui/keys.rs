@@ -91,6 +91,10 @@ pub const HELP: &[KeyHelp] = &[
         action: "this help",
     },
     KeyHelp {
+        keys: "Ctrl-L",
+        action: "redraw the whole screen",
+    },
+    KeyHelp {
         keys: "q  or  Ctrl-C",
         action: "quit (asks first if there are unsaved edits)",
     },
@@ -105,6 +109,14 @@ pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     if ctrl && matches!(key.code, KeyCode::Char('c') | KeyCode::Char('C')) {
         return Some(Msg::Quit);
+    }
+    if ctrl && matches!(key.code, KeyCode::Char('l') | KeyCode::Char('L')) {
+        return Some(Msg::Redraw);
+    }
+    // no other Ctrl combination does what its plain key does (Ctrl-U in an
+    // entry clears it)
+    if ctrl && mode != InputMode::Text {
+        return None;
     }
     match mode {
         InputMode::Text => text(key, ctrl),
@@ -210,5 +222,32 @@ mod tests {
         assert!(matches!(to_msg(&q, InputMode::Text), Some(Msg::Input('q'))));
         let c = press(KeyCode::Char('c'), KeyModifiers::CONTROL);
         assert!(matches!(to_msg(&c, InputMode::Text), Some(Msg::Quit)));
+    }
+
+    #[test]
+    fn ctrl_l_redraws_everywhere_and_no_other_ctrl_key_acts_as_its_letter() {
+        let modes = [
+            InputMode::Normal,
+            InputMode::Text,
+            InputMode::Confirm,
+            InputMode::List,
+            InputMode::Help,
+        ];
+        for mode in modes {
+            let l = press(KeyCode::Char('l'), KeyModifiers::CONTROL);
+            assert!(matches!(to_msg(&l, mode), Some(Msg::Redraw)), "{mode:?}");
+        }
+        // in the main screen: Ctrl-R, -P, -Q, -Z, -H, -U, -S, -E do nothing
+        for c in "rpqzhuseymnj?".chars() {
+            let k = press(KeyCode::Char(c), KeyModifiers::CONTROL);
+            for mode in [InputMode::Normal, InputMode::Confirm, InputMode::List] {
+                assert!(to_msg(&k, mode).is_none(), "Ctrl-{c} in {mode:?}");
+            }
+        }
+        // in an entry Ctrl-U clears and other Ctrl letters type nothing
+        let u = press(KeyCode::Char('u'), KeyModifiers::CONTROL);
+        assert!(matches!(to_msg(&u, InputMode::Text), Some(Msg::ClearInput)));
+        let a = press(KeyCode::Char('a'), KeyModifiers::CONTROL);
+        assert!(to_msg(&a, InputMode::Text).is_none());
     }
 }

@@ -165,8 +165,21 @@ fn event_loop(
         if event::poll(timeout)? {
             // drain what is queued before drawing again
             loop {
-                if let Some(msg) = to_msg(event::read()?, app) {
-                    dispatch(app, msg);
+                match to_msg(event::read()?, app) {
+                    // Ctrl-L: clear, and repaint every cell on the next draw
+                    // (resize does that without asking the terminal for its
+                    // cursor, an answer a slow link may not give in time)
+                    Some(Msg::Redraw) => {
+                        let size = terminal.size()?;
+                        terminal.resize(ratatui::layout::Rect::new(
+                            0,
+                            0,
+                            size.width,
+                            size.height,
+                        ))?;
+                    }
+                    Some(msg) => dispatch(app, msg),
+                    None => {}
                 }
                 if app.quit || !event::poll(Duration::ZERO)? {
                     break;

@@ -15,6 +15,9 @@ use std::time::Duration;
 pub enum Msg {
     /// `q` / Ctrl-C: quit (asks first if there are unsaved edits).
     Quit,
+    /// Ctrl-L: draw the whole screen again (the event loop does it; the
+    /// state does not change).
+    Redraw,
     /// `?`: open or close the help overlay.
     Help,
     /// Esc: cancel the entry, dialog or overlay; clear the last error.

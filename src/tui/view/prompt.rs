@@ -89,13 +89,20 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
         .map(Line::raw)
         .collect();
     lines.push(Line::raw(""));
-    lines.push(Line::from(vec![
+    let mut keys = vec![
         Span::styled("y", theme.key()),
         Span::raw(" yes   "),
         Span::styled("n", theme.key()),
         Span::raw(" / "),
         Span::styled("Esc", theme.key()),
         Span::raw(" no"),
-    ]));
+    ];
+    if matches!(c, Confirm::Quit) {
+        // a second Ctrl-C quits too: the dialog says so
+        keys.push(Span::raw("   "));
+        keys.push(Span::styled("Ctrl-C", theme.key()));
+        keys.push(Span::raw(" quit without saving"));
+    }
+    lines.push(Line::from(keys));
     dialog(fit(title, inner_w), lines, area, theme, buf);
 }
