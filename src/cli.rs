@@ -25,17 +25,27 @@ link is a flexible beam while its tip presses on a compliant surface: contact fo
 flexible hub torques, beam deflection. Without a subcommand it opens the terminal workbench on \
 the default preset (fig3a).\n\nPRESET is a TOML file path or the name of an embedded preset \
 (see `flexarm presets`).",
+    args_conflicts_with_subcommands = true,
     after_help = "Examples:\n  flexarm                                  open the workbench on fig3a\n  \
+flexarm fig4d                            open the workbench on fig4d (the same as flexarm tui fig4d)\n  \
 flexarm run fig4d                        print fig4d's summary\n  \
 flexarm run fig4d --set surface.alpha_deg=100 --json\n  \
 flexarm run my-case.toml --csv out.csv   write the time series\n  \
 flexarm run fig4d --csv - | head         CSV to stdout\n  \
-flexarm keys                             every parameter key, unit and range"
+flexarm keys                             every parameter key, unit and range\n\n\
+Workbench keys: ? help · q quit · Tab panel · j/k field · h/l step (H/L ten) · Enter type a value · \
+u undo · r reset · [ ] time cursor · Space play · z zoom · p presets · s save · e export CSV · \
+Ctrl-L redraw"
 )]
 pub struct Cli {
     /// What to do (default: open the workbench).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Preset file or embedded name to open in the workbench (default: fig3a).
+    pub preset: Option<String>,
+    /// Override a parameter before opening the workbench (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
 }
 
 /// The subcommands.
@@ -107,7 +117,10 @@ pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Params, Origin
 /// Run a parsed command line. `Ok(())` is exit 0.
 pub fn dispatch(cli: Cli) -> Result<(), Failure> {
     match cli.command {
-        None => open_workbench(presets::DEFAULT_PRESET, &[]),
+        None => open_workbench(
+            cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &cli.set,
+        ),
         Some(Command::Tui { preset, set }) => {
             open_workbench(preset.as_deref().unwrap_or(presets::DEFAULT_PRESET), &set)
         }
@@ -138,6 +151,11 @@ fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
     if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
         return Err(bad(
             "the workbench needs a terminal on stdin and stdout; for scripts use `flexarm run PRESET`",
+        ));
+    }
+    if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        return Err(bad(
+            "TERM=dumb: this terminal cannot draw the workbench (no cursor movement or colours); use `flexarm run PRESET` for a text summary",
         ));
     }
     let (samples, modes) = (p.trajectory.samples, p.flex.modes * p.flex.iterations);

@@ -248,6 +248,38 @@ fn ctrl_keys_do_not_act_as_their_letters_and_ctrl_l_redraws() {
 }
 
 #[test]
+fn a_preset_name_alone_opens_the_workbench_on_it() {
+    let dir = temp_dir("positional");
+    let mut t = Term::spawn(&dir, "fig4d", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("fig4d");
+    t.send("q");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(!t.screen.screen().alternate_screen());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn term_dumb_is_refused_with_one_line_and_the_terminal_untouched() {
+    let dir = temp_dir("dumb");
+    let mut t = Term::spawn(&dir, "fig4d", &[("TERM", "dumb")]);
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 2)), "{status:?}");
+    let out = String::from_utf8_lossy(&t.raw).to_string();
+    assert!(
+        out.contains("TERM=dumb") && out.contains("flexarm run"),
+        "{out}"
+    );
+    assert_eq!(out.trim_end().lines().count(), 1, "one line: {out}");
+    assert!(
+        find(&t.raw, ENTER_ALT).is_none(),
+        "never entered the alternate screen"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_panic_restores_the_terminal() {
     // the test panic is compiled into debug builds only (`cargo test`)
     if !cfg!(debug_assertions) {
