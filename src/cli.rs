@@ -7,8 +7,11 @@ use crate::params::{self, Params};
 use crate::presets::{self, Origin};
 use crate::report;
 use clap::{Parser, Subcommand};
+use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
 use std::io::Write;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 /// Exit code for bad input (files, TOML, keys, values, arguments).
 pub const EXIT_BAD_INPUT: i32 = 2;
@@ -163,13 +166,29 @@ fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
         // the first run is solved before the screen opens
         eprintln!("flexarm: computing the first run ({samples} samples, {modes} mode passes)…");
     }
-    let app = crate::tui::app::App::new(p, origin);
+    let mut app = crate::tui::app::App::new(p, origin);
     if let Some(message) = app.start_error() {
         return Err(bad(message));
     }
-    crate::tui::run(app).map_err(|e| Failure {
-        code: 1,
-        message: format!("{e:#}"),
+    // edits kept when an earlier session was interrupted: offer them
+    let dir = crate::presets::recovery::state_dir();
+    if let Some(path) = dir.as_deref().and_then(crate::presets::recovery::latest) {
+        app.notice = Some(crate::tui::app::Notice::Info(format!(
+            "unsaved edits were kept when flexarm was interrupted: R loads {}",
+            path.display()
+        )));
+        app.recovered = Some(path);
+    }
+    crate::tui::run(app).map_err(|e| match e.downcast_ref::<crate::tui::Interrupted>() {
+        // the shell's convention: 128 + the signal's number
+        Some(i) => Failure {
+            code: 128 + i.signal,
+            message: i.to_string(),
+        },
+        None => Failure {
+            code: 1,
+            message: format!("{e:#}"),
+        },
     })
 }
 
@@ -221,8 +240,34 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
         };
     }
     if let Some(path) = &csv_path {
-        export::write_atomic(path, |w| export::csv::write(w, &sol))
-            .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
+        // a signal while the file is written stops the write, whose
+        // temporary file is then removed, instead of killing the process
+        // with the temporary file left behind
+        let signal = Arc::new(AtomicUsize::new(0));
+        for s in [SIGTERM, SIGHUP, SIGINT] {
+            signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize)
+                .map_err(io_fail)?;
+        }
+        let written = export::write_atomic(path, |w| {
+            export::csv::write(
+                &mut Interruptible {
+                    inner: w,
+                    signal: &signal,
+                },
+                &sol,
+            )
+        });
+        let s = signal.load(Ordering::Relaxed);
+        if s != 0 {
+            return Err(Failure {
+                code: 128 + s as i32,
+                message: format!(
+                    "--csv {}: interrupted by a signal; nothing written",
+                    path.display()
+                ),
+            });
+        }
+        written.map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
     }
     let printed = if json {
         writeln!(out, "{}", report::json(&p, &sol))
@@ -236,6 +281,26 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     match printed {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
         _ => Ok(()),
+    }
+}
+
+/// A writer that fails once a signal has been noted in `signal`.
+struct Interruptible<'a> {
+    inner: &'a mut dyn Write,
+    signal: &'a AtomicUsize,
+}
+
+impl Write for Interruptible<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self.signal.load(Ordering::Relaxed) != 0 {
+            // not ErrorKind::Interrupted: write_all would retry that
+            return Err(std::io::Error::other("interrupted by a signal"));
+        }
+        self.inner.write(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
     }
 }
 

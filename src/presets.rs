@@ -3,6 +3,7 @@
 //! directory ([`discover()`]).
 
 mod discover;
+pub mod recovery;
 
 pub use discover::{discover, Entry};
 

@@ -42,6 +42,8 @@ impl Term {
                 "stty cols 120 rows 40 echo icanon && exec '{bin}' {args}"
             ))
             .current_dir(dir)
+            // recovery presets of this test only
+            .env("XDG_STATE_HOME", dir.join("state"))
             .env("TERM", "xterm-256color")
             .env_remove("NO_COLOR");
         for (k, v) in env {
@@ -277,6 +279,78 @@ fn term_dumb_is_refused_with_one_line_and_the_terminal_untouched() {
         "never entered the alternate screen"
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Send `signal` (e.g. "TERM") to the program in `t`'s pty.
+fn kill(t: &Term, signal: &str) {
+    let pid = t.session.get_process().pid().to_string();
+    let status = Command::new("kill")
+        .arg(format!("-{signal}"))
+        .arg(&pid)
+        .status()
+        .expect("kill");
+    assert!(status.success(), "kill -{signal} {pid}");
+}
+
+#[test]
+fn a_signal_restores_the_terminal_and_keeps_the_edits_for_the_next_start() {
+    for (signal, code) in [("TERM", 143), ("HUP", 129), ("INT", 130)] {
+        let dir = temp_dir(&format!("signal-{signal}"));
+        let state = dir.join("state");
+        let env = [("XDG_STATE_HOME", state.to_str().expect("utf-8 path"))];
+        let mut t = Term::spawn(&dir, "fig4a", &env);
+        t.wait_for("Link properties");
+        t.wait_for("Inclination alpha");
+        // Surface panel, alpha +10 degrees: an unsaved edit
+        t.send("\t\tjL");
+        t.wait_for("100.0 deg");
+        t.wait_for("fig4a*");
+        kill(&t, signal);
+        let status = t.finish();
+        assert!(
+            matches!(status, WaitStatus::Exited(_, c) if c == code),
+            "SIG{signal}: exit status {status:?}"
+        );
+        let enter = find(&t.raw, ENTER_ALT).expect("entered the alternate screen");
+        let leave = find(&t.raw, LEAVE_ALT).expect("left the alternate screen");
+        assert!(leave > enter, "SIG{signal}: left the alternate screen");
+        assert!(
+            find(&t.raw, MOUSE_OFF).is_some_and(|k| k > enter),
+            "SIG{signal}: mouse capture off"
+        );
+        assert!(!t.screen.screen().alternate_screen());
+        assert!(
+            t.session.get_process().get_echo().unwrap_or(false),
+            "SIG{signal}: raw mode left"
+        );
+        let text = String::from_utf8_lossy(&t.raw).to_string();
+        assert!(text.contains("unsaved edits are kept in"), "{text}");
+        let kept: Vec<_> = std::fs::read_dir(state.join("flexarm"))
+            .expect("the state directory")
+            .filter_map(Result::ok)
+            .map(|e| e.path())
+            .collect();
+        assert_eq!(kept.len(), 1, "one recovery preset: {kept:?}");
+        let preset = std::fs::read_to_string(&kept[0]).expect("readable");
+        assert!(preset.contains("alpha_deg = 100.0"), "{preset}");
+
+        // the next start offers them, and R loads them
+        let mut t = Term::spawn(&dir, "fig4a", &env);
+        t.wait_for("R loads");
+        t.wait_for("Inclination alpha");
+        t.send("R");
+        t.wait_for("100.0 deg");
+        t.send("q");
+        let status = t.finish();
+        assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+        // offered once
+        let mut t = Term::spawn(&dir, "fig4a", &env);
+        t.wait_for("Inclination alpha");
+        assert!(!t.text().contains("R loads"), "{}", t.text());
+        t.send("q");
+        let _ = t.finish();
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
 
 #[test]

@@ -91,6 +91,10 @@ pub const HELP: &[KeyHelp] = &[
         action: "this help",
     },
     KeyHelp {
+        keys: "R",
+        action: "load the edits kept when flexarm was interrupted",
+    },
+    KeyHelp {
         keys: "Ctrl-L",
         action: "redraw the whole screen",
     },
@@ -186,6 +190,7 @@ fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
         KeyCode::Char('s') => Msg::Save,
         KeyCode::Char('e') => Msg::Export,
         KeyCode::Char('r') => Msg::Reset,
+        KeyCode::Char('R') => Msg::LoadRecovered,
         KeyCode::Char('u') => Msg::Undo,
         KeyCode::Char('m') => Msg::ToggleMouse,
         KeyCode::Char('z') => Msg::Zoom,

@@ -30,7 +30,9 @@ use ratatui::crossterm::terminal::{
 use ratatui::prelude::CrosstermBackend;
 use ratatui::Terminal;
 use std::io::{self, Stdout};
-use std::sync::mpsc;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{mpsc, Arc};
 use std::time::{Duration, Instant};
 
 /// Frame period while playing.
@@ -38,18 +40,93 @@ const FRAME: Duration = Duration::from_millis(33);
 /// Poll timeout while idle.
 const IDLE: Duration = Duration::from_millis(250);
 
-/// Open the workbench `app` (see [`App::new`]); returns when the user quits.
+/// The signals that end the workbench as a dropped connection or a `kill`
+/// would, with the terminal restored and unsaved edits kept.
+const SIGNALS: [(i32, &str); 3] = [
+    (signal_hook::consts::SIGTERM, "SIGTERM"),
+    (signal_hook::consts::SIGHUP, "SIGHUP"),
+    (signal_hook::consts::SIGINT, "SIGINT"),
+];
+
+/// The workbench was ended by a signal.
+#[derive(Debug)]
+pub struct Interrupted {
+    /// The signal's number.
+    pub signal: i32,
+    /// Where the unsaved edits were written, if there were any.
+    pub recovered: Option<PathBuf>,
+    /// Why they could not be written, if they could not.
+    pub error: Option<String>,
+}
+
+impl std::fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let name = SIGNALS
+            .iter()
+            .find(|(s, _)| *s == self.signal)
+            .map_or("a signal", |(_, n)| n);
+        write!(f, "interrupted by {name}")?;
+        match (&self.recovered, &self.error) {
+            (Some(p), _) => write!(
+                f,
+                "; the unsaved edits are kept in {} (the next start offers them: R)",
+                p.display()
+            ),
+            (None, Some(e)) => write!(f, "; the unsaved edits could not be kept: {e}"),
+            (None, None) => Ok(()),
+        }
+    }
+}
+
+impl std::error::Error for Interrupted {}
+
+/// Open the workbench `app` (see [`App::new`]); returns when the user quits,
+/// or with [`Interrupted`] when a signal ends it.
 pub fn run(mut app: App) -> anyhow::Result<()> {
     app.color = ColorMode::from_env();
     app.background = true;
     if let Ok(cwd) = std::env::current_dir() {
         app.cwd = cwd;
     }
+    // a signal is noted here and acted on by the event loop, which then
+    // returns through the same restore as a quit
+    let signal = Arc::new(AtomicUsize::new(0));
+    for (s, _) in SIGNALS {
+        signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize)?;
+    }
     install_panic_hook();
     let mut terminal = setup().inspect_err(|_| restore())?;
-    let result = event_loop(&mut terminal, &mut app);
+    let result = event_loop(&mut terminal, &mut app, &signal);
     restore();
-    result
+    // a hang-up can first show as a failed write to the terminal
+    let s = signal.load(Ordering::Relaxed);
+    match result {
+        Err(e) if s != 0 && e.downcast_ref::<Interrupted>().is_none() => {
+            Err(keep_edits(&app, s as i32).into())
+        }
+        r => r,
+    }
+}
+
+/// Keep `app`'s unsaved edits in the state directory (when it has any).
+fn keep_edits(app: &App, signal: i32) -> Interrupted {
+    let mut out = Interrupted {
+        signal,
+        recovered: None,
+        error: None,
+    };
+    if app.modified() {
+        match crate::presets::recovery::state_dir() {
+            Some(dir) => {
+                match crate::presets::recovery::save(&dir, &app.params, &app.preset_label()) {
+                    Ok(path) => out.recovered = Some(path),
+                    Err(e) => out.error = Some(format!("{}: {e}", dir.display())),
+                }
+            }
+            None => out.error = Some("neither XDG_STATE_HOME nor HOME is set".to_string()),
+        }
+    }
+    out
 }
 
 fn setup() -> io::Result<Terminal<CrosstermBackend<Stdout>>> {
@@ -120,6 +197,7 @@ fn spawn_worker() -> io::Result<(mpsc::Sender<Job>, mpsc::Receiver<app::Solved>)
 fn event_loop(
     terminal: &mut Terminal<CrosstermBackend<Stdout>>,
     app: &mut App,
+    signal: &AtomicUsize,
 ) -> anyhow::Result<()> {
     let (jobs, done) = spawn_worker()?;
     let mut in_flight: Option<u64> = None;
@@ -145,6 +223,10 @@ fn event_loop(
         }
         if app.quit {
             return Ok(());
+        }
+        let s = signal.load(Ordering::Relaxed);
+        if s != 0 {
+            return Err(keep_edits(app, s as i32).into());
         }
         if app.pending && in_flight.is_none() {
             let job = Job {

@@ -26,6 +26,14 @@ fn perform(app: &App, effect: Effect) -> Msg {
             let result = presets::load_origin(&entry.origin).map_err(|e| e.to_string());
             Msg::PresetRead(Box::new(PresetRead { entry, result }))
         }
+        Effect::TakeRecovered(entry) => {
+            let result = presets::load_origin(&entry.origin).map_err(|e| e.to_string());
+            if let (Ok(_), presets::Origin::File(path)) = (&result, &entry.origin) {
+                // offered once: a failure to rename only means it is offered again
+                let _ = presets::recovery::mark_loaded(path);
+            }
+            Msg::PresetRead(Box::new(PresetRead { entry, result }))
+        }
         Effect::WriteFile(request) => {
             let result = write_file(app, &request);
             Msg::Written(Box::new(Written { request, result }))

@@ -16,6 +16,9 @@ pub enum Effect {
     FindPresets(PathBuf),
     /// Read the preset of a picker entry.
     ReadPreset(Entry),
+    /// Read a recovery preset and mark it loaded (so that it is offered
+    /// once).
+    TakeRecovered(Entry),
     /// Write a preset TOML or a CSV file.
     WriteFile(WriteFile),
 }

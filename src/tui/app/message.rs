@@ -15,6 +15,8 @@ use std::time::Duration;
 pub enum Msg {
     /// `q` / Ctrl-C: quit (asks first if there are unsaved edits).
     Quit,
+    /// `R`: load the recovery preset of an interrupted session.
+    LoadRecovered,
     /// Ctrl-L: draw the whole screen again (the event loop does it; the
     /// state does not change).
     Redraw,

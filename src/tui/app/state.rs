@@ -134,6 +134,9 @@ pub struct App {
     pub cwd: PathBuf,
     /// Set when the workbench should close.
     pub quit: bool,
+    /// A recovery preset (unsaved edits kept when an earlier session was
+    /// interrupted) that `R` loads.
+    pub recovered: Option<PathBuf>,
     /// When false, every solve is done inline (tests); when true, a solve
     /// expected to exceed [`INLINE_BUDGET`] is left pending for a worker.
     pub background: bool,
@@ -178,6 +181,7 @@ impl App {
             color: ColorMode::Ansi16,
             cwd: PathBuf::from("."),
             quit: false,
+            recovered: None,
             background: false,
             workspace: Workspace::default(),
             spare: Solution::default(),

@@ -8,6 +8,7 @@ use super::{
     Solved, Zoom, PANELS,
 };
 use crate::params::FIELDS;
+use crate::presets::{Entry, Origin};
 use crate::tui::view::layout;
 use std::time::Duration;
 
@@ -132,6 +133,24 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             }
             app.playing = !app.playing;
         }
+        Msg::LoadRecovered => match app.recovered.take() {
+            Some(path) => {
+                let entry = Entry {
+                    label: path.display().to_string(),
+                    name: String::new(),
+                    description: String::new(),
+                    origin: Origin::File(path),
+                    problem: None,
+                };
+                if app.modified() {
+                    // loading would drop the edits made since: ask first
+                    app.mode = Mode::Confirm(Confirm::Discard(entry));
+                } else {
+                    effects.push(Effect::TakeRecovered(entry));
+                }
+            }
+            None => app.info("no recovered edits to load"),
+        },
         Msg::OpenPicker => {
             app.playing = false;
             // filled in by the answer, Msg::PresetsFound
