@@ -122,6 +122,11 @@ fn validity_warning() {
 fn too_small_terminal() {
     let mut a = app("fig3a");
     snap("too_small_60x20", &mut a, 60, 20);
+    // a dialog open when the terminal shrank says it is waiting, and how
+    // to answer it
+    update(&mut a, Msg::Step(1));
+    update(&mut a, Msg::Quit);
+    snap("too_small_quit_waiting_70x20", &mut a, 70, 20);
 }
 
 #[test]

@@ -169,17 +169,47 @@ fn an_invalid_typed_value_leaves_params_unchanged() {
 }
 
 #[test]
-fn stepping_past_a_limit_is_refused_with_a_message() {
+fn stepping_past_a_limit_stops_inside_and_says_so() {
     let mut app = App::with_preset("fig4a").unwrap();
     press(&mut app, "<Tab><Tab>j");
     for _ in 0..10 {
         press(&mut app, "L");
     }
     assert_eq!(app.params.surface.alpha_deg, 170.0);
+    // alpha < 180 (open): ten more degrees would leave the range, so the
+    // value stays at the last one inside, with a word why
     press(&mut app, "L");
     assert_eq!(app.params.surface.alpha_deg, 170.0);
     assert!(
-        matches!(app.notice, Some(flexarm::tui::app::Notice::Error(ref e)) if e.contains("out of range"))
+        matches!(app.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("at its limit") && e.contains("alpha_deg < 180")),
+        "{:?}",
+        app.notice
+    );
+}
+
+#[test]
+fn a_typed_value_replaces_the_old_one_and_arrows_edit_it_in_place() {
+    let mut app = App::with_preset("fig3a").unwrap();
+    // Trajectory panel: duration 2.0 s
+    press(&mut app, "<Tab>");
+    assert_eq!(app.focused_field().key, "trajectory.duration");
+    press(&mut app, "<Enter>3<Enter>");
+    assert_eq!(app.params.trajectory.duration, 3.0, "3, not 2.03 or 3.03");
+    // an arrow keeps the value and edits it in place
+    press(&mut app, "<Enter><Right>5<Enter>");
+    assert_eq!(app.params.trajectory.duration, 3.05);
+    // Backspace edits in place too
+    press(&mut app, "<Enter><BS>1<Enter>");
+    assert_eq!(app.params.trajectory.duration, 3.01);
+    // a choice field is chosen with h/l, not typed
+    press(&mut app, "jj");
+    assert_eq!(app.focused_field().key, "trajectory.joint1.profile");
+    press(&mut app, "<Enter>");
+    assert_eq!(app.mode, Mode::Normal, "no text entry for a choice");
+    assert!(
+        matches!(app.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("cycloidal, cubic, quintic")),
+        "{:?}",
+        app.notice
     );
 }
 

@@ -268,21 +268,57 @@ impl Field {
     /// The value `steps` arrow-key steps away from the current one (a choice
     /// cycles, a boolean toggles). Not range-checked: pass it to [`Params::set`].
     pub fn stepped(&self, p: &Params, steps: i32) -> Value {
-        match (self.kind, self.get(p)) {
-            (_, Value::Real(x)) => Value::Real(round_sig(x + f64::from(steps) * self.step)),
-            (Kind::OptionalReal { .. }, Value::Auto) => {
-                let base = self.auto.map_or(0.0, |f| f(p));
-                Value::Real(round_sig(base + f64::from(steps) * self.step))
+        self.step_within(p, steps).0
+    }
+
+    /// The value `steps` steps from the current one, kept in range: a step
+    /// past a closed limit stops at it; one past an open limit keeps the
+    /// last value inside; a step below an optional field's lower limit goes
+    /// back to `auto`. The flag is true when the range cut the step short.
+    pub fn step_within(&self, p: &Params, steps: i32) -> (Value, bool) {
+        let current = self.get(p);
+        let real = |lo: Bound, hi: Bound, x: f64, to: f64, optional: bool| -> (Value, bool) {
+            if bound_ok(to, lo, hi) {
+                return (Value::Real(to), false);
             }
-            (_, Value::Int(i)) => Value::Int(i.saturating_add(i64::from(steps) * self.step as i64)),
-            (_, Value::Bool(b)) => Value::Bool(if steps % 2 == 0 { b } else { !b }),
+            let limit = if to < x { lo } else { hi };
+            match limit {
+                _ if optional && to < x => (Value::Auto, true),
+                Bound::Closed(b) => (Value::Real(b), true),
+                _ => (Value::Real(x), true),
+            }
+        };
+        match (self.kind, current) {
+            (Kind::Real { lo, hi }, Value::Real(x)) => real(
+                lo,
+                hi,
+                x,
+                round_sig(x + f64::from(steps) * self.step),
+                false,
+            ),
+            (Kind::OptionalReal { lo, hi }, Value::Real(x)) => {
+                real(lo, hi, x, round_sig(x + f64::from(steps) * self.step), true)
+            }
+            (Kind::OptionalReal { lo, hi }, Value::Auto) => {
+                let base = self.auto.map_or(0.0, |f| f(p));
+                let to = round_sig(base + f64::from(steps) * self.step);
+                match real(lo, hi, base, to, false) {
+                    (Value::Real(v), cut) if v != base || !cut => (Value::Real(v), cut),
+                    _ => (Value::Auto, true),
+                }
+            }
+            (Kind::Int { min, max }, Value::Int(i)) => {
+                let to = i.saturating_add(i64::from(steps) * self.step as i64);
+                (Value::Int(to.clamp(min, max)), !(min..=max).contains(&to))
+            }
+            (_, Value::Bool(b)) => (Value::Bool(if steps % 2 == 0 { b } else { !b }), false),
             (Kind::Choice(options), Value::Text(s)) => {
                 let n = options.len() as i64;
                 let i = options.iter().position(|o| *o == s).unwrap_or(0) as i64;
                 let j = (i + i64::from(steps)).rem_euclid(n) as usize;
-                word(options[j])
+                (word(options[j]), false)
             }
-            (_, v) => v,
+            (_, v) => (v, false),
         }
     }
 }
@@ -380,5 +416,32 @@ mod tests {
         assert_eq!(g.stepped(&p, -1), Value::Text("quintic".into()));
         let r = field("surface.rx").unwrap();
         assert_eq!(r.stepped(&p, 3), Value::Real(1.33));
+    }
+
+    #[test]
+    fn a_step_never_leaves_the_range() {
+        let mut p = Params::default();
+        // rho1 > 0 (open): a step below keeps the last value inside
+        let rho1 = super::super::field("arm.rho1").expect("field");
+        p.arm.rho1 = rho1.step * 0.48;
+        let (v, cut) = rho1.step_within(&p, -1);
+        assert_eq!((v, cut), (Value::Real(rho1.step * 0.48), true));
+        // gravity >= 0 (closed): a step below stops at 0
+        let g = super::super::field("arm.gravity").expect("field");
+        p.arm.gravity = g.step / 2.0;
+        assert_eq!(g.step_within(&p, -1), (Value::Real(0.0), true));
+        // ih2 (optional): stepped below 0 it goes back to auto, and from
+        // auto a step up is the auto value plus one step
+        let ih2 = super::super::field("arm.ih2").expect("field");
+        p.arm.ih2 = Some(0.0);
+        assert_eq!(ih2.step_within(&p, -1), (Value::Auto, true));
+        p.arm.ih2 = None;
+        assert!(matches!(ih2.step_within(&p, 1), (Value::Real(x), false) if x > 0.0));
+        // modes in 1..=32: clamped
+        p.flex.modes = 31;
+        let n = super::super::field("flex.modes").expect("field");
+        assert_eq!(n.step_within(&p, 10), (Value::Int(32), true));
+        p.flex.modes = 32;
+        assert_eq!(n.step_within(&p, 1), (Value::Int(32), true));
     }
 }

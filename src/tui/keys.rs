@@ -157,6 +157,7 @@ fn text(key: &KeyEvent, ctrl: bool) -> Option<Msg> {
         KeyCode::Enter => Some(Msg::Enter),
         KeyCode::Esc => Some(Msg::Cancel),
         KeyCode::Backspace => Some(Msg::Backspace),
+        KeyCode::Left | KeyCode::Right | KeyCode::Home | KeyCode::End => Some(Msg::InPlace),
         KeyCode::Char('u') if ctrl => Some(Msg::ClearInput),
         KeyCode::Char(_) if ctrl => None,
         KeyCode::Char(c) if !c.is_control() => Some(Msg::Input(c)),

@@ -36,10 +36,30 @@ impl App {
     /// Step the focused field `steps` times (refused beyond its range).
     pub(super) fn step(&mut self, steps: i32) {
         let f = self.focused_field();
-        let v = f.stepped(&self.params, steps);
+        let before = f.get(&self.params);
+        let (v, cut) = f.step_within(&self.params, steps);
+        if v == before {
+            if cut {
+                self.info(format!(
+                    "{} = {before} is at its limit ({})",
+                    f.key,
+                    f.allowed()
+                ));
+            }
+            return;
+        }
         let mut p = self.params.clone();
-        match p.set(f.key, v) {
-            Ok(()) => self.accept(p),
+        match p.set(f.key, v.clone()) {
+            Ok(()) => {
+                self.accept(p);
+                if cut {
+                    self.info(format!(
+                        "{} = {v}: stopped at its limit ({})",
+                        f.key,
+                        f.allowed()
+                    ));
+                }
+            }
             Err(e) => self.error(e),
         }
     }

@@ -15,6 +15,9 @@ use std::time::Duration;
 pub enum Msg {
     /// `q` / Ctrl-C: quit (asks first if there are unsaved edits).
     Quit,
+    /// An arrow key, Home or End in an entry: keep the current value and
+    /// edit it in place (the next key no longer replaces it).
+    InPlace,
     /// `R`: load the recovery preset of an interrupted session.
     LoadRecovered,
     /// Ctrl-L: draw the whole screen again (the event loop does it; the

@@ -13,6 +13,10 @@ pub struct Editor {
     pub text: String,
     /// Why the last Enter was refused (the field keeps its old value).
     pub error: Option<String>,
+    /// The text is the field's current value, selected: the first
+    /// printable key replaces it, as in a spreadsheet cell; an arrow key or
+    /// Backspace edits it in place instead.
+    pub replace: bool,
 }
 
 /// What a path prompt is for.

@@ -7,7 +7,7 @@ use super::{
     App, Confirm, Editor, Effect, Mode, Mouse, MouseKind, Msg, Notice, Picker, Prompt, PromptKind,
     Solved, Zoom, PANELS,
 };
-use crate::params::FIELDS;
+use crate::params::{Kind, FIELDS};
 use crate::presets::{Entry, Origin};
 use crate::tui::view::layout;
 use std::time::Duration;
@@ -118,11 +118,17 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         Msg::Step(n) => app.step(n),
         Msg::Enter => {
             let f = app.focused_field();
-            app.mode = Mode::Editing(Editor {
-                field: app.focused_index(),
-                text: f.get(&app.params).to_string(),
-                error: None,
-            });
+            if matches!(f.kind, Kind::Choice(_) | Kind::Bool) {
+                // a choice is chosen, not typed
+                app.info(format!("{}: ← → or h l choose: {}", f.key, f.allowed()));
+            } else {
+                app.mode = Mode::Editing(Editor {
+                    field: app.focused_index(),
+                    text: f.get(&app.params).to_string(),
+                    error: None,
+                    replace: true,
+                });
+            }
         }
         Msg::Cursor(n) => app.move_cursor(n),
         Msg::CursorStart => app.cursor_t = 0.0,
@@ -224,6 +230,21 @@ fn edit_text(text: &mut String, msg: &Msg) -> bool {
 }
 
 fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
+    if ed.replace {
+        // the selected value: typing replaces it, anything else keeps it
+        match msg {
+            Msg::Input(_) => ed.text.clear(),
+            Msg::InPlace => {
+                ed.replace = false;
+                return Mode::Editing(ed);
+            }
+            _ => {}
+        }
+        ed.replace = false;
+    }
+    if matches!(msg, Msg::InPlace) {
+        return Mode::Editing(ed);
+    }
     if edit_text(&mut ed.text, &msg) {
         return Mode::Editing(ed);
     }
@@ -404,6 +425,27 @@ mod tests {
         // space at the end replays from the start
         update(&mut a, Msg::TogglePlay);
         assert_eq!(a.cursor_t, 0.0);
+    }
+
+    #[test]
+    fn stepping_stops_at_a_limit_and_says_so() {
+        let mut a = app();
+        // Link panel: l1, l2, rho1 (> 0, step 0.01)
+        update(&mut a, Msg::Down);
+        update(&mut a, Msg::Down);
+        assert_eq!(a.focused_field().key, "arm.rho1");
+        a.params.arm.rho1 = 0.0048;
+        update(&mut a, Msg::Step(-1));
+        assert_eq!(a.params.arm.rho1, 0.0048, "the old value stays");
+        let said = format!("{:?}", a.notice);
+        assert!(
+            said.contains("at its limit") && said.contains("rho1 > 0"),
+            "{said}"
+        );
+        assert!(
+            !said.contains("-0.0052"),
+            "never a value the user did not type: {said}"
+        );
     }
 
     #[test]

@@ -11,7 +11,7 @@ pub mod readout;
 pub mod schematic;
 pub mod status;
 
-use super::app::{App, Mode};
+use super::app::{App, Confirm, Mode};
 use super::theme::Theme;
 use crate::params::{fmt_real, Value};
 use ratatui::buffer::Buffer;
@@ -30,7 +30,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let theme = Theme::new(app.color);
     let screen = layout::screen(area, app);
     if screen.too_small {
-        too_small(area, buf, &theme);
+        too_small(app, area, buf, &theme);
         return;
     }
     for pa in &screen.panels {
@@ -55,7 +55,34 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
 }
 
-fn too_small(area: Rect, buf: &mut Buffer, theme: &Theme) {
+/// What is open and waiting for a key, in one line, for the too-small
+/// screen (None in the main screen).
+fn waiting(app: &App) -> Option<String> {
+    Some(match &app.mode {
+        Mode::Normal => return None,
+        Mode::Confirm(Confirm::Quit) => {
+            "A question is waiting: quit and lose the unsaved edits? y quits · n or Esc stays".to_string()
+        }
+        Mode::Confirm(Confirm::Overwrite { path, .. }) => format!(
+            "A question is waiting: overwrite {}? y overwrites · n or Esc does not",
+            path.display()
+        ),
+        Mode::Confirm(Confirm::Discard(e)) => format!(
+            "A question is waiting: load {} and lose the unsaved edits? y loads · n or Esc does not",
+            e.label
+        ),
+        Mode::Prompt(_) => "A file name is being typed: Enter writes · Esc cancels".to_string(),
+        Mode::Editing(_) => "A value is being typed: Enter accepts · Esc cancels".to_string(),
+        Mode::Picker(_) => "The preset picker is open: Esc closes it".to_string(),
+        Mode::Help(_) => "The help is open: any key closes it".to_string(),
+    })
+}
+
+fn too_small(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let keys = match waiting(app) {
+        Some(w) => Line::styled(w, theme.warn()),
+        None => Line::styled("q quits", theme.dim()),
+    };
     let text = vec![
         Line::styled("flexarm", theme.title(true)),
         Line::raw(""),
@@ -67,9 +94,9 @@ fn too_small(area: Rect, buf: &mut Buffer, theme: &Theme) {
             layout::MIN_HEIGHT
         )),
         Line::raw(""),
-        Line::styled("q quits", theme.dim()),
+        keys,
     ];
-    let h = (text.len() as u16 + 2).min(area.height);
+    let h = (text.len() as u16 + 4).min(area.height);
     let y = area.y + area.height.saturating_sub(h) / 2;
     Paragraph::new(text)
         .alignment(Alignment::Center)

@@ -10,7 +10,7 @@ use crate::tui::app::{panel_fields, panel_title, App, Mode, PANELS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, BorderType, Borders, Widget};
 
@@ -96,7 +96,12 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                 let room = (w / 2).max(value_w + 1 + unit_w);
                 let n = ed.text.chars().count();
                 let shown: String = ed.text.chars().skip((n + 1).saturating_sub(room)).collect();
-                format!("{shown}▏")
+                // a selected value shows no caret: the next key replaces it
+                if ed.replace {
+                    format!("{shown} ")
+                } else {
+                    format!("{shown}▏")
+                }
             }
             None => {
                 let raw = &values[i];
@@ -131,7 +136,14 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                 Span::styled(label, label_style),
                 Span::styled(mark, theme.assumed()),
                 Span::raw(pad),
-                Span::styled(right, theme.input()),
+                Span::styled(
+                    right,
+                    if editor.is_some_and(|e| e.replace) {
+                        theme.input().add_modifier(Modifier::REVERSED)
+                    } else {
+                        theme.input()
+                    },
+                ),
             ])
         } else {
             let (value, unit) = match right.rfind(' ').filter(|_| !f.unit.is_empty()) {

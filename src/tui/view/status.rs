@@ -123,7 +123,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
 
     let second = Rect::new(rect.x, rect.y + 1, rect.width, 1);
     let hint = match &app.mode {
-        Mode::Editing(_) => Some("typing a value: Enter accepts · Esc cancels · Ctrl-U clears"),
+        Mode::Editing(_) => Some(
+            "typing a value: a key replaces the selected value · ← → edit it · Enter accepts · Esc cancels · Ctrl-U clears",
+        ),
         Mode::Prompt(_) => Some("typing a path: Enter writes · Esc cancels · Ctrl-U clears"),
         Mode::Confirm(_) => Some("y yes · n or Esc no"),
         Mode::Picker(_) => Some("↑↓ choose · Enter loads · Esc closes"),
