@@ -112,7 +112,7 @@ pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Params, Origin
     let (mut p, origin) = presets::load(spec).map_err(bad)?;
     for a in set {
         p.apply_assignment(a)
-            .map_err(|e| bad(format!("--set {a}: {e}")))?;
+            .map_err(|e| bad(format!("--set {}: {e}", params::shown(a))))?;
     }
     Ok((p, origin))
 }

@@ -49,7 +49,11 @@ impl Term {
         for (k, v) in env {
             cmd.env(k, v);
         }
-        let session = Session::spawn(cmd).expect("spawn in a pty");
+        let mut session = Session::spawn(cmd).expect("spawn in a pty");
+        // the size on the pty itself too (stty in the child sets it, but a
+        // default size could still win a race under load): 120×40, as the
+        // screen parser below
+        let _ = session.get_process_mut().set_window_size(120, 40);
         Term {
             session,
             screen: vt100::Parser::new(

@@ -1,11 +1,33 @@
 //! Why a parameter value or a preset text was refused.
 
+/// Text the user gave, as an error message shows it: on one line (control
+/// characters escaped, `\n` for a newline, `\u{1b}` for ESC) and at most
+/// [`SHOWN_MAX`] characters (then `…`).
+pub fn shown(text: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == SHOWN_MAX {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The most characters of user text an error message echoes.
+pub const SHOWN_MAX: usize = 80;
+
 /// Why a parameter value or a preset text was refused. Each message is one line
 /// naming what the user can fix.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParamError {
     /// A value outside its allowed range.
-    #[error("{key} = {value} is out of range: allowed {allowed}")]
+    #[error("{} = {} is out of range: allowed {allowed}", shown(.key), shown(.value))]
     OutOfRange {
         /// The TOML key.
         key: String,
@@ -15,7 +37,7 @@ pub enum ParamError {
         allowed: String,
     },
     /// A key that no field has.
-    #[error("unknown key `{key}`{hint}")]
+    #[error("unknown key `{}`{hint}", shown(.key))]
     UnknownKey {
         /// The key as given.
         key: String,
@@ -23,7 +45,7 @@ pub enum ParamError {
         hint: String,
     },
     /// A value of the wrong kind (a float for an integer, a word for a number…).
-    #[error("{key} = {value}: expected {expected}")]
+    #[error("{} = {}: expected {expected}", shown(.key), shown(.value))]
     WrongType {
         /// The TOML key.
         key: String,
@@ -43,6 +65,26 @@ pub enum ParamError {
         message: String,
     },
     /// A `--set` argument without `=`.
-    #[error("`{0}`: expected key=value, e.g. surface.alpha_deg=100")]
+    #[error("`{}`: expected key=value, e.g. surface.alpha_deg=100", shown(.0))]
     NotAssignment(String),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn echoed_text_is_one_line_escaped_and_capped() {
+        assert_eq!(shown("a\nb"), "a\\nb");
+        assert_eq!(shown("k\u{1b}[31m"), "k\\u{1b}[31m");
+        let long = "x".repeat(1000);
+        let s = shown(&long);
+        assert_eq!(s.chars().count(), SHOWN_MAX + 1);
+        assert!(s.ends_with('…'));
+        let e = ParamError::UnknownKey {
+            key: "bad\nkey".to_string(),
+            hint: String::new(),
+        };
+        assert_eq!(e.to_string().lines().count(), 1);
+    }
 }

@@ -18,6 +18,10 @@ pub fn lookup(key: &str) -> Result<&'static Field, ParamError> {
 /// ", did you mean `…`?" naming the key or table closest to `key`, or
 /// empty when none is close.
 pub(super) fn suggestion(key: &str) -> String {
+    // no key is longer than this: do not search for one like a megabyte of text
+    if key.len() > 64 {
+        return String::new();
+    }
     let candidates = || {
         FIELDS
             .iter()

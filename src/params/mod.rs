@@ -21,7 +21,7 @@ mod toml;
 mod types;
 mod words;
 
-pub use error::ParamError;
+pub use error::{shown, ParamError};
 pub(crate) use field::fmt_real;
 pub use field::{Bound, Field, Kind, Panel, Value};
 pub use lookup::{field, lookup};
