@@ -188,6 +188,27 @@ fn stepping_past_a_limit_stops_inside_and_says_so() {
 }
 
 #[test]
+fn a_preset_is_saved_as_toml() {
+    let dir = std::env::temp_dir().join(format!("flexarm-toml-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut app = App::with_preset("fig3a").unwrap();
+    app.cwd = dir.clone();
+    press(&mut app, "l");
+    // no extension: .toml is added
+    press(&mut app, "s<C-u>mine<Enter>");
+    assert!(dir.join("mine.toml").is_file(), "{:?}", app.notice);
+    // another extension: refused, with the reason, nothing written
+    press(&mut app, "l");
+    press(&mut app, "s<C-u>other.txt<Enter>");
+    assert!(
+        matches!(&app.mode, Mode::Prompt(p) if p.error.as_deref().is_some_and(|e| e.contains(".toml")))
+    );
+    assert!(!dir.join("other.txt").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_typed_value_replaces_the_old_one_and_arrows_edit_it_in_place() {
     let mut app = App::with_preset("fig3a").unwrap();
     // Trajectory panel: duration 2.0 s
@@ -392,7 +413,14 @@ fn loading_over_edits_asks_first() {
     press(&mut app, "pj<Enter>y");
     assert_eq!(app.preset_label(), "fig3b");
     assert!(!app.modified());
-    assert!(app.history.is_empty());
+    // loading is undoable: u goes back to fig3a with its edit
+    let fig3b = app.params.clone();
+    press(&mut app, "u");
+    assert_eq!(app.preset_label(), "fig3a");
+    assert!(app.modified(), "fig3a with the edit made before loading");
+    assert_ne!(app.params, fig3b);
+    press(&mut app, "u");
+    assert!(!app.modified(), "and one more u undoes that edit");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

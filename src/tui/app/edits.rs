@@ -2,10 +2,18 @@
 //! parameters (with undo), step a field, move the focus or the time cursor,
 //! show a notice, ask to quit.
 
-use super::{panel_len, App, Confirm, Mode, Notice, HISTORY_LIMIT, PANELS};
+use super::{panel_len, App, Confirm, Mode, Notice, Undo, HISTORY_LIMIT, PANELS};
 use crate::params::Params;
 
 impl App {
+    /// Keep `undo` for `u`, dropping the oldest beyond [`HISTORY_LIMIT`].
+    pub(super) fn remember(&mut self, undo: Undo) {
+        self.history.push(undo);
+        if self.history.len() > HISTORY_LIMIT {
+            self.history.remove(0);
+        }
+    }
+
     /// Replace the parameters with `p` (already valid), remembering the old
     /// ones for undo, and recompute.
     pub(super) fn accept(&mut self, p: Params) {
@@ -13,10 +21,10 @@ impl App {
             return;
         }
         let old = std::mem::replace(&mut self.params, p);
-        self.history.push(old);
-        if self.history.len() > HISTORY_LIMIT {
-            self.history.remove(0);
-        }
+        self.remember(Undo {
+            params: old,
+            before_load: None,
+        });
         if matches!(self.notice, Some(Notice::Error(_))) {
             self.notice = None;
         }

@@ -3,7 +3,8 @@
 //! [`Effect::FindPresets`]) and what their answers do to the state.
 
 use super::{
-    App, Confirm, Content, Effect, Mode, PresetRead, PromptKind, WriteError, WriteFile, Written,
+    App, Confirm, Content, Effect, Mode, PresetRead, PromptKind, Undo, WriteError, WriteFile,
+    Written,
 };
 use crate::params::Params;
 use crate::presets::{Entry, Origin};
@@ -21,10 +22,15 @@ impl App {
                 report::non_finite_message(&p, column, t)
             ));
         }
-        self.params = p.clone();
-        self.baseline = p;
-        self.origin = entry.origin.clone();
-        self.history.clear();
+        // loading is a step `u` takes back, to the preset and edits before
+        let before = Undo {
+            params: std::mem::replace(&mut self.params, p.clone()),
+            before_load: Some(Box::new((
+                std::mem::replace(&mut self.origin, entry.origin.clone()),
+                std::mem::replace(&mut self.baseline, p),
+            ))),
+        };
+        self.remember(before);
         self.request_solve();
         self.cursor_t = self.cursor_t.clamp(0.0, self.params.trajectory.duration);
         self.info(format!("loaded {}", entry.label));

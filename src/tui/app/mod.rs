@@ -26,5 +26,5 @@ pub use effect::{Content, Effect, WriteError, WriteFile};
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};
-pub use state::{App, ChartId, ColorMode, Notice, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
+pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
 pub use update::update;

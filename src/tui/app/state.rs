@@ -51,6 +51,16 @@ impl Zoom {
     }
 }
 
+/// What `u` goes back to: the parameters before an edit, and for a loaded
+/// preset also the preset that was loaded before it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Undo {
+    /// The parameters.
+    pub params: Params,
+    /// Before a load: the origin and baseline to return to.
+    pub before_load: Option<Box<(Origin, Params)>>,
+}
+
 /// The time charts (the output table's plot groups).
 pub use crate::engine::outputs::Plot as ChartId;
 
@@ -94,8 +104,8 @@ pub struct App {
     pub baseline: Params,
     /// Where the baseline came from.
     pub origin: Origin,
-    /// Parameters before each accepted edit, newest last.
-    pub history: Vec<Params>,
+    /// The state before each accepted edit or loaded preset, newest last.
+    pub history: Vec<Undo>,
     /// Index into [`PANELS`] of the focused panel.
     pub panel: usize,
     /// The focused field of each panel (index within the panel).
@@ -291,7 +301,7 @@ impl App {
     /// reason on the status line.
     pub(super) fn refuse_non_finite(&mut self, column: &str, t: f64) {
         let msg = report::non_finite_message(&self.params, column, t);
-        if self.history.last() == Some(&self.solved_params) {
+        if self.history.last().map(|u| &u.params) == Some(&self.solved_params) {
             self.history.pop();
         }
         self.params = self.solved_params.clone();

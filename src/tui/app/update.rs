@@ -189,10 +189,20 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             }
         }
         Msg::Undo => match app.history.pop() {
-            Some(p) => {
-                app.params = p;
+            Some(u) => {
+                app.params = u.params;
+                let reloaded = u.before_load.map(|b| {
+                    let (origin, baseline) = *b;
+                    app.origin = origin;
+                    app.baseline = baseline;
+                });
                 app.request_solve();
-                app.info(format!("undone ({} more)", app.history.len()));
+                let what = if reloaded.is_some() {
+                    format!("back to {}", app.preset_label())
+                } else {
+                    "undone".to_string()
+                };
+                app.info(format!("{what} ({} more)", app.history.len()));
             }
             None => app.info("nothing to undo"),
         },
@@ -282,7 +292,23 @@ fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) ->
                 pr.error = Some("type a file name".to_string());
                 return Mode::Prompt(pr);
             }
-            let path = app.resolve(&pr.text);
+            let mut path = app.resolve(&pr.text);
+            if pr.kind == PromptKind::Save {
+                // the picker lists *.toml files: a preset is saved as one
+                match path.extension().and_then(|e| e.to_str()) {
+                    None => {
+                        path.set_extension("toml");
+                    }
+                    Some("toml") => {}
+                    Some(other) => {
+                        pr.error = Some(format!(
+                            "a preset file ends in .toml (the picker lists only *.toml), not .{}",
+                            crate::params::shown(other)
+                        ));
+                        return Mode::Prompt(pr);
+                    }
+                }
+            }
             // the answer, Msg::Written, closes the prompt, shows why not, or
             // asks before replacing a file
             effects.push(app.write_request(pr.kind, path, false));
