@@ -188,6 +188,19 @@ fn stepping_past_a_limit_stops_inside_and_says_so() {
 }
 
 #[test]
+fn esc_on_a_refused_entry_takes_its_error_away() {
+    let mut app = App::with_preset("fig4a").unwrap();
+    press(&mut app, "<Tab><Tab>j<Enter>200<Enter>");
+    assert!(matches!(
+        app.notice,
+        Some(flexarm::tui::app::Notice::Error(_))
+    ));
+    press(&mut app, "<Esc>");
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.notice, None, "no stale error");
+}
+
+#[test]
 fn a_preset_is_saved_as_toml() {
     let dir = std::env::temp_dir().join(format!("flexarm-toml-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -285,12 +298,13 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     };
     assert_eq!(back, edited);
 
-    // saving again asks before overwriting; n goes back to the prompt
+    // saving again asks before overwriting; n closes the prompt, so the
+    // next key is not typed into the file name
     press(&mut app, "s<Enter>");
     assert!(matches!(app.mode, Mode::Confirm(Confirm::Overwrite { .. })));
     press(&mut app, "n");
-    assert!(matches!(app.mode, Mode::Prompt(_)));
-    press(&mut app, "<Esc>");
+    assert_eq!(app.mode, Mode::Normal);
+    assert!(format!("{:?}", app.notice).contains("not overwritten"));
 
     // load another preset, then the saved file from the picker
     let mut other = App::with_preset("fig3a").unwrap();

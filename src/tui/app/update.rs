@@ -259,7 +259,13 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
         return Mode::Editing(ed);
     }
     match msg {
-        Msg::Cancel => Mode::Normal,
+        Msg::Cancel => {
+            // the entry's error goes with it
+            if matches!(app.notice, Some(Notice::Error(_))) {
+                app.notice = None;
+            }
+            Mode::Normal
+        }
         Msg::Enter => {
             let Some(f) = FIELDS.get(ed.field) else {
                 return Mode::Normal;
@@ -334,11 +340,15 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
                 error: None,
             })
         }
-        (Msg::No | Msg::Cancel, Confirm::Overwrite { kind, path }) => Mode::Prompt(Prompt {
-            kind,
-            text: path.display().to_string(),
-            error: None,
-        }),
+        // not overwriting closes the prompt: the next key is a key again,
+        // not a letter of the file name
+        (Msg::No | Msg::Cancel, Confirm::Overwrite { path, .. }) => {
+            app.info(format!(
+                "{} not overwritten; nothing written",
+                path.display()
+            ));
+            Mode::Normal
+        }
         (Msg::Yes, Confirm::Discard(entry)) => {
             effects.push(Effect::ReadPreset(entry));
             Mode::Normal
