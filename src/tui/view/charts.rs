@@ -26,6 +26,9 @@ struct Curve<'a> {
     marker: Marker,
 }
 
+/// The legend's key to the band along the time axis.
+const BAND_KEY: &str = "▄ separated";
+
 /// What a chart shows: its title, unit and curves, from the output table.
 fn curves<'a>(
     id: ChartId,
@@ -254,7 +257,8 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .map(|(c, v)| (c.name.to_string(), v.clone()))
         .collect();
     if !band.is_empty() {
-        entries.insert(0, ("separated".to_string(), String::new()));
+        // a key to the band, not a state: the band marks where the tip is off
+        entries.insert(0, (BAND_KEY.to_string(), String::new()));
     }
     let entry_w = entries
         .iter()
@@ -305,7 +309,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
             .marker(Marker::HalfBlock)
             .style(theme.band());
         if legend_fits {
-            d = d.name(label("separated", ""));
+            d = d.name(label(BAND_KEY, ""));
         }
         datasets.push(d);
     }

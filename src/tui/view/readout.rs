@@ -60,11 +60,15 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         ])
     };
     let contact = s.contact.get(i).copied().unwrap_or(false);
+    // a gap of exactly 0 (rx = 1.3 m at t = 0) is neither: it touches
+    let touching = !contact && s.gap.get(i).is_some_and(|&g| g == 0.0);
     let mut lines = vec![Line::from(vec![
         Span::styled(format!("{:<6}", "t"), key),
         Span::raw(format!("{:>8.4} s  ", s.t.get(i).copied().unwrap_or(0.0))),
         if contact {
             Span::styled("in contact", theme.ok())
+        } else if touching {
+            Span::styled("touching (F = 0)", theme.ok())
         } else {
             Span::styled("separated", theme.band())
         },

@@ -112,6 +112,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let peak = app.solution.summary.peak_force.value;
     let (fx, fy, fn_) = (s.force_x[i], s.force_y[i], s.force_n[i]);
     let in_contact = s.contact[i];
+    // a gap of exactly 0 touches the surface without force
+    let touching = !in_contact && s.gap[i] == 0.0;
     let span = (x1 - x0).min(y1 - y0);
 
     let c_path = theme.color(Color::DarkGray);
@@ -191,11 +193,24 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                     TextLine::styled(format!("F {} N", sig3(fn_)), theme.force()),
                 );
             }
-            let label = if in_contact { "contact" } else { "separated" };
+            let label = if in_contact {
+                "contact"
+            } else if touching {
+                "touching"
+            } else {
+                "separated"
+            };
             ctx.print(
                 x0 + (x1 - x0) * 0.02,
                 y1 - (y1 - y0) * 0.02,
-                TextLine::styled(label, if in_contact { theme.ok() } else { theme.band() }),
+                TextLine::styled(
+                    label,
+                    if in_contact || touching {
+                        theme.ok()
+                    } else {
+                        theme.band()
+                    },
+                ),
             );
         });
     canvas.render(rect, buf);
