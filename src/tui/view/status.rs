@@ -143,7 +143,18 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         (None, Some(h)) => Line::styled(format!(" {h}"), theme.dim()),
         (None, None) => {
             let f = app.focused_field();
-            let tail = "  ? help · q quit";
+            // the keys of the focused panel, as many as leave the field's
+            // own line at least half the row
+            let hints = [
+                "  Tab panel · j/k field · h/l step · Enter type · u undo · p presets · s save · ? help · q quit",
+                "  h/l step · Enter type · u undo · ? help · q quit",
+                "  ? help · q quit",
+            ];
+            let tail = hints
+                .iter()
+                .find(|h| h.chars().count() * 2 <= w)
+                .copied()
+                .unwrap_or(hints[2]);
             let text = format!(
                 " {}: {}{} · {}",
                 f.key,
