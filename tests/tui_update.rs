@@ -188,6 +188,37 @@ fn stepping_past_a_limit_stops_inside_and_says_so() {
 }
 
 #[test]
+fn saving_again_to_the_same_file_lists_what_it_now_holds() {
+    let dir = std::env::temp_dir().join(format!("flexarm-resave-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut app = App::with_preset("fig4a").unwrap();
+    app.cwd = dir.clone();
+    // Surface panel, alpha: 90 → 91, saved; 91 → 92, saved to the same file
+    press(&mut app, "<Tab><Tab>jl");
+    press(&mut app, "s<C-u>case<Enter>");
+    let path = dir.join("case.toml");
+    let first = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        first.contains("edited: surface.alpha_deg = 91.0"),
+        "{first}"
+    );
+    press(&mut app, "l");
+    press(&mut app, "s<Enter>");
+    if matches!(app.mode, Mode::Confirm(_)) {
+        press(&mut app, "y");
+    }
+    let second = std::fs::read_to_string(&path).unwrap();
+    assert!(second.contains("alpha_deg = 92.0"), "{second}");
+    assert!(
+        second.contains("edited: surface.alpha_deg = 92.0"),
+        "{second}"
+    );
+    assert!(!second.contains("91.0"), "no stale value: {second}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn esc_on_a_refused_entry_takes_its_error_away() {
     let mut app = App::with_preset("fig4a").unwrap();
     press(&mut app, "<Tab><Tab>j<Enter>200<Enter>");

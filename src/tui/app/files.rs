@@ -98,28 +98,54 @@ impl App {
         let mut out = self.params.clone();
         let same_file = matches!(&self.origin, Origin::File(p) if p == path);
         let changes = self.params.changes_from(&self.baseline);
-        if same_file || changes.is_empty() {
+        if changes.is_empty() {
             return out;
         }
         const EDITED: &str = " (edited)";
+        const LIST: &str = "; edited: ";
+        // the keys an earlier save listed, then the ones changed since
+        let (base, listed) = match out.description.find(LIST) {
+            Some(i) => {
+                let list = &out.description[i + LIST.len()..];
+                let list = list.split(" and ").next().unwrap_or("");
+                let keys: Vec<String> = list
+                    .split(", ")
+                    .filter_map(|kv| kv.split(" = ").next())
+                    .map(str::to_string)
+                    .collect();
+                (out.description[..i].to_string(), keys)
+            }
+            None => (out.description.clone(), Vec::new()),
+        };
+        if same_file && listed.is_empty() {
+            // a case of its own, saved again: nothing to list
+            return out;
+        }
         if !out.name.ends_with(EDITED) {
             out.name.push_str(EDITED);
         }
-        let shown: Vec<String> = changes
+        let mut keys: Vec<&str> = listed
+            .iter()
+            .map(String::as_str)
+            .filter(|k| crate::params::field(k).is_some())
+            .collect();
+        for (f, _) in &changes {
+            if !keys.contains(&f.key) {
+                keys.push(f.key);
+            }
+        }
+        // every listed value as the file now holds it
+        let shown: Vec<String> = keys
             .iter()
             .take(4)
-            .map(|(f, v)| format!("{} = {v}", f.key))
+            .filter_map(|k| crate::params::field(k))
+            .map(|f| format!("{} = {}", f.key, f.get(&self.params)))
             .collect();
-        let more = match changes.len() {
+        let more = match keys.len() {
             n if n > 4 => format!(" and {} more", n - 4),
             _ => String::new(),
         };
-        // a description edited before: replace the old list of changes
-        let base = match out.description.find("; edited: ") {
-            Some(i) => out.description[..i].to_string(),
-            None => out.description.clone(),
-        };
-        out.description = format!("{base}; edited: {}{more}", shown.join(", "));
+        out.description = format!("{base}{LIST}{}{more}", shown.join(", "));
         out
     }
 }
