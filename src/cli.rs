@@ -49,6 +49,10 @@ pub struct Cli {
     /// Override a parameter before opening the workbench (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Colours for a dark or a light terminal background (default: dark, or
+    /// light where COLORFGBG says so; NO_COLOR turns colours off).
+    #[arg(long, value_parser = ["dark", "light"])]
+    pub theme: Option<String>,
 }
 
 /// The subcommands.
@@ -61,6 +65,10 @@ pub enum Command {
         /// Override a parameter before opening, e.g. --set surface.alpha_deg=100 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// Colours for a dark or a light terminal background (default: dark,
+        /// or light where COLORFGBG says so; NO_COLOR turns colours off).
+        #[arg(long, value_parser = ["dark", "light"])]
+        theme: Option<String>,
     },
     /// Solve a preset headless and print its summary, JSON or CSV.
     Run {
@@ -123,10 +131,13 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         None => open_workbench(
             cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
             &cli.set,
+            cli.theme.as_deref(),
         ),
-        Some(Command::Tui { preset, set }) => {
-            open_workbench(preset.as_deref().unwrap_or(presets::DEFAULT_PRESET), &set)
-        }
+        Some(Command::Tui { preset, set, theme }) => open_workbench(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &set,
+            theme.as_deref(),
+        ),
         Some(Command::Run {
             preset,
             set,
@@ -148,7 +159,7 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
     }
 }
 
-fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
+fn open_workbench(spec: &str, set: &[String], theme: Option<&str>) -> Result<(), Failure> {
     let (p, origin) = load_with_overrides(spec, set)?;
     use std::io::IsTerminal;
     if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
@@ -170,6 +181,7 @@ fn open_workbench(spec: &str, set: &[String]) -> Result<(), Failure> {
     if let Some(message) = app.start_error() {
         return Err(bad(message));
     }
+    app.color = crate::tui::app::ColorMode::choose(theme);
     // edits kept when an earlier session was interrupted: offer them
     let dir = crate::presets::recovery::state_dir();
     if let Some(path) = dir.as_deref().and_then(crate::presets::recovery::latest) {

@@ -166,6 +166,57 @@ fn colours_are_the_16_ansi_ones() {
 }
 
 #[test]
+fn no_bright_white_anywhere_and_the_light_theme_avoids_washed_out_colours() {
+    // bright white is invisible on a white terminal: the cursor line and
+    // link 1 use the terminal's own foreground in both themes
+    let washed_out = [
+        Color::White,
+        Color::Yellow,
+        Color::LightYellow,
+        Color::LightCyan,
+        Color::LightGreen,
+        Color::LightBlue,
+        Color::LightRed,
+        Color::LightMagenta,
+        Color::Cyan,
+    ];
+    for (mode, banned) in [
+        (ColorMode::Ansi16, &[Color::White][..]),
+        (ColorMode::Light, &washed_out[..]),
+    ] {
+        let mut a = app("fig4d");
+        a.color = mode;
+        a.cursor_t = 1.0;
+        for (w, h) in [(120, 40), (80, 24)] {
+            let t = draw(&mut a, w, h);
+            for cell in t.backend().buffer().content() {
+                assert!(
+                    !banned.contains(&cell.fg) && !banned.contains(&cell.bg),
+                    "{mode:?} {w}x{h}: {:?} on {:?} at {:?}",
+                    cell.fg,
+                    cell.bg,
+                    cell.symbol()
+                );
+            }
+        }
+    }
+    // and the light theme still has colours, told apart: rigid and flexible
+    let mut a = app("fig4d");
+    a.color = ColorMode::Light;
+    let t = draw(&mut a, 120, 40);
+    let colours: std::collections::HashSet<Color> = t
+        .backend()
+        .buffer()
+        .content()
+        .iter()
+        .map(|c| c.fg)
+        .collect();
+    for c in [Color::Blue, Color::Magenta, Color::Red, Color::Green] {
+        assert!(colours.contains(&c), "light theme uses {c:?}");
+    }
+}
+
+#[test]
 fn the_selected_field_is_reversed_and_an_error_is_red() {
     use ratatui::style::Modifier;
     let mut a = app("fig3a");

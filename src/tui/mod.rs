@@ -19,7 +19,7 @@ pub use perform::dispatch;
 
 use crate::engine::{self, Solution, Workspace};
 use crate::params::Params;
-use app::{App, ColorMode, Msg};
+use app::{App, Msg};
 use ratatui::crossterm::event::{
     self, DisableMouseCapture, EnableMouseCapture, Event, MouseButton, MouseEventKind,
 };
@@ -80,10 +80,10 @@ impl std::fmt::Display for Interrupted {
 
 impl std::error::Error for Interrupted {}
 
-/// Open the workbench `app` (see [`App::new`]); returns when the user quits,
-/// or with [`Interrupted`] when a signal ends it.
+/// Open the workbench `app` (see [`App::new`]; its colours as `app.color`
+/// says, see [`app::ColorMode::choose`]); returns when the user quits, or with
+/// [`Interrupted`] when a signal ends it.
 pub fn run(mut app: App) -> anyhow::Result<()> {
-    app.color = ColorMode::from_env();
     app.background = true;
     if let Ok(cwd) = std::env::current_dir() {
         app.cwd = cwd;

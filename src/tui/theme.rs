@@ -10,13 +10,30 @@ use ratatui::style::{Color, Modifier, Style};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Theme {
     color: bool,
+    /// Colours for a light background.
+    light: bool,
 }
 
 impl Theme {
     /// The theme of a colour mode.
     pub fn new(mode: ColorMode) -> Theme {
         Theme {
-            color: mode == ColorMode::Ansi16,
+            color: mode != ColorMode::None,
+            light: mode == ColorMode::Light,
+        }
+    }
+
+    /// `dark` on a dark background, `light` on a light one (the bright
+    /// colours wash out on white); `Reset` without colours.
+    pub fn shade(&self, dark: Color, light: Color) -> Color {
+        self.color(self.pick(dark, light))
+    }
+
+    fn pick(&self, dark: Color, light: Color) -> Color {
+        if self.light {
+            light
+        } else {
+            dark
         }
     }
 
@@ -59,7 +76,7 @@ impl Theme {
     /// A panel's border: bright when focused.
     pub fn border(&self, focused: bool) -> Style {
         match (focused, self.color) {
-            (true, true) => Style::new().fg(Color::Cyan),
+            (true, true) => Style::new().fg(self.pick(Color::Cyan, Color::Blue)),
             (true, false) => Style::new().add_modifier(Modifier::BOLD),
             (false, _) => self.dim(),
         }
@@ -68,7 +85,8 @@ impl Theme {
     /// A panel's title.
     pub fn title(&self, focused: bool) -> Style {
         if focused {
-            self.fg(Color::Cyan).add_modifier(Modifier::BOLD)
+            self.fg(self.pick(Color::Cyan, Color::Blue))
+                .add_modifier(Modifier::BOLD)
         } else {
             Style::new().add_modifier(Modifier::BOLD)
         }
@@ -86,7 +104,7 @@ impl Theme {
     /// A value assumed, not from the paper.
     pub fn assumed(&self) -> Style {
         if self.color {
-            Style::new().fg(Color::Yellow)
+            Style::new().fg(self.pick(Color::Yellow, Color::Magenta))
         } else {
             Style::new().add_modifier(Modifier::ITALIC)
         }
@@ -99,12 +117,14 @@ impl Theme {
 
     /// An error.
     pub fn error(&self) -> Style {
-        self.fg(Color::LightRed).add_modifier(Modifier::BOLD)
+        self.fg(self.pick(Color::LightRed, Color::Red))
+            .add_modifier(Modifier::BOLD)
     }
 
     /// A warning (validity, modified).
     pub fn warn(&self) -> Style {
-        self.fg(Color::Yellow).add_modifier(Modifier::BOLD)
+        self.fg(self.pick(Color::Yellow, Color::Magenta))
+            .add_modifier(Modifier::BOLD)
     }
 
     /// Something fine.
@@ -114,37 +134,38 @@ impl Theme {
 
     /// An information message.
     pub fn info(&self) -> Style {
-        self.fg(Color::Cyan)
+        self.fg(self.pick(Color::Cyan, Color::Blue))
     }
 
     /// A key name in help and hints.
     pub fn key(&self) -> Style {
-        self.fg(Color::Cyan).add_modifier(Modifier::BOLD)
+        self.fg(self.pick(Color::Cyan, Color::Blue))
+            .add_modifier(Modifier::BOLD)
     }
 
     /// The contact force series.
     pub fn force(&self) -> Style {
-        self.fg(Color::LightRed)
+        self.fg(self.pick(Color::LightRed, Color::Red))
     }
 
     /// Rigid torques.
     pub fn rigid(&self) -> Style {
-        self.fg(Color::Cyan)
+        self.fg(self.pick(Color::Cyan, Color::Blue))
     }
 
     /// Flexible torques.
     pub fn flex(&self) -> Style {
-        self.fg(Color::Yellow)
+        self.fg(self.pick(Color::Yellow, Color::Magenta))
     }
 
     /// w_max.
     pub fn w_max(&self) -> Style {
-        self.fg(Color::LightGreen)
+        self.fg(self.pick(Color::LightGreen, Color::Green))
     }
 
     /// w_mid.
     pub fn w_mid(&self) -> Style {
-        self.fg(Color::LightBlue)
+        self.fg(self.pick(Color::LightBlue, Color::Blue))
     }
 
     /// The style of output series `key` in a chart.
@@ -155,17 +176,18 @@ impl Theme {
             "tau1_flex" | "tau2_flex" => self.flex(),
             "w_max" => self.w_max(),
             "w_mid" => self.w_mid(),
-            _ => self.fg(Color::White),
+            _ => self.text(),
         }
     }
 
     /// The separation band on the time axis.
     pub fn band(&self) -> Style {
-        self.fg(Color::Magenta)
+        self.fg(self.pick(Color::Magenta, Color::DarkGray))
     }
 
     /// The time cursor line.
     pub fn cursor(&self) -> Style {
-        self.fg(Color::White)
+        // the terminal's own foreground: visible on any background
+        self.text()
     }
 }

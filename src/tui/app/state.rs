@@ -77,20 +77,40 @@ pub enum Notice {
 /// (`NO_COLOR`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ColorMode {
-    /// The 16 ANSI colours.
+    /// The 16 ANSI colours, chosen for a dark background.
     Ansi16,
+    /// The 16 ANSI colours, chosen for a light background.
+    Light,
     /// No colours at all: bold, reversed, underlined and dim only.
     None,
 }
 
 impl ColorMode {
     /// `None` when the `NO_COLOR` environment variable is set and not empty
-    /// (<https://no-color.org>), else `Ansi16`.
-    pub fn from_env() -> ColorMode {
-        match std::env::var_os("NO_COLOR") {
-            Some(v) if !v.is_empty() => ColorMode::None,
-            _ => ColorMode::Ansi16,
+    /// (<https://no-color.org>); else the theme asked for (`light` or
+    /// `dark`), else light where the terminal says its background is light
+    /// (`COLORFGBG` ending in 7 or 15, as rxvt and Konsole set it), else dark.
+    pub fn choose(theme: Option<&str>) -> ColorMode {
+        if std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()) {
+            return ColorMode::None;
         }
+        let light_background = || {
+            std::env::var("COLORFGBG")
+                .ok()
+                .and_then(|v| v.rsplit(';').next().map(str::to_string))
+                .is_some_and(|bg| bg == "7" || bg == "15")
+        };
+        match theme {
+            Some("light") => ColorMode::Light,
+            Some(_) => ColorMode::Ansi16,
+            None if light_background() => ColorMode::Light,
+            None => ColorMode::Ansi16,
+        }
+    }
+
+    /// As [`ColorMode::choose`] without a theme asked for.
+    pub fn from_env() -> ColorMode {
+        ColorMode::choose(None)
     }
 }
 

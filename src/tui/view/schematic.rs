@@ -118,10 +118,11 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
 
     let c_path = theme.color(Color::DarkGray);
     let c_surface = theme.color(Color::Magenta);
-    let c_link1 = theme.color(Color::White);
-    let c_link2 = theme.color(Color::Cyan);
-    let c_tip = theme.color(Color::Yellow);
-    let c_force = theme.color(Color::LightRed);
+    // the terminal's own foreground: visible on a dark or a light background
+    let c_link1 = Color::Reset;
+    let c_link2 = theme.shade(Color::Cyan, Color::Blue);
+    let c_tip = theme.shade(Color::Yellow, Color::Magenta);
+    let c_force = theme.shade(Color::LightRed, Color::Red);
     let path_step = (s.len() / 120).max(1);
     let path: Vec<(f64, f64)> = (0..s.len())
         .step_by(path_step)
