@@ -33,6 +33,11 @@ pub fn deflection_scale(max_w: f64, l2: f64) -> f64 {
     }
 }
 
+/// Columns inside the drawing's border.
+fn inner_width(rect: Rect) -> u16 {
+    rect.width.saturating_sub(2)
+}
+
 /// Draw the schematic in `rect`.
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let p = &app.solved_params;
@@ -46,7 +51,19 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         theme.title(false),
     )];
     if p.flex.enabled && (scale - 1.0).abs() > 1e-12 {
-        title.push(Span::styled(format!("W ×{} ", sig3(scale)), theme.warn()));
+        // in words where they fit: the beam's bending is drawn enlarged or
+        // reduced by this factor
+        let k = sig3(scale);
+        let used = title[0].content.chars().count();
+        let words = [
+            format!("deflection drawn ×{k} "),
+            format!("W drawn ×{k} "),
+            format!("W ×{k} "),
+        ]
+        .into_iter()
+        .find(|w| used + w.chars().count() <= usize::from(inner_width(rect)))
+        .unwrap_or_else(|| format!("W ×{k} "));
+        title.push(Span::styled(words, theme.warn()));
     }
     let block = Block::default()
         .borders(Borders::ALL)
