@@ -119,6 +119,28 @@ fn validity_warning() {
 }
 
 #[test]
+fn a_long_message_is_shown_whole() {
+    // EI2 = 1e-200 N·m² is in range but its run overflows: the refusal
+    // names the extreme value, which the status row alone would cut off
+    let mut a = app("fig4a");
+    for _ in 0..4 {
+        update(&mut a, Msg::Down);
+    }
+    update(&mut a, Msg::Enter);
+    for c in "1e-200".chars() {
+        update(&mut a, Msg::Input(c));
+    }
+    update(&mut a, Msg::Enter);
+    let t = draw(&mut a, 80, 24);
+    let text = format!("{}", t.backend());
+    assert!(
+        text.contains("extreme values: arm.ei2 =") && text.contains("1e-200; the edit was undone"),
+        "{text}"
+    );
+    snap("long_message_80x24", &mut a, 80, 24);
+}
+
+#[test]
 fn too_small_terminal() {
     let mut a = app("fig3a");
     snap("too_small_60x20", &mut a, 60, 20);

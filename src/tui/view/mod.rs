@@ -46,6 +46,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         readout::render(app, r, &theme, buf);
     }
     status::render(app, screen.status, &theme, buf);
+    if app.mode == Mode::Normal {
+        whole_message(app, screen.status, &theme, buf);
+    }
     match &app.mode {
         Mode::Help(scroll) => help::render(*scroll, area, &theme, buf),
         Mode::Picker(p) => picker::render(p, area, &theme, buf),
@@ -53,6 +56,40 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Confirm(c) => prompt::render_confirm(app, c, area, &theme, buf),
         Mode::Normal | Mode::Editing(_) => {}
     }
+}
+
+/// A message longer than the status row (which shows it cut) is also shown
+/// whole, wrapped in a box just above the status bar, until the next message
+/// or Esc replaces it: it never needs a key to be read.
+fn whole_message(app: &App, status: Rect, theme: &Theme, buf: &mut Buffer) {
+    use crate::tui::app::Notice;
+    use ratatui::widgets::{Block, Borders, Clear};
+    let (text, style) = match &app.notice {
+        Some(Notice::Error(e)) => (format!("error: {e}"), theme.error()),
+        Some(Notice::Info(m)) => (m.clone(), theme.info()),
+        None => return,
+    };
+    let w = usize::from(status.width);
+    if text.chars().count() + 2 <= w {
+        return;
+    }
+    let inner_w = w.saturating_sub(4).max(10);
+    let lines: Vec<Line> = panels::wrap(&text, inner_w)
+        .into_iter()
+        .take(6)
+        .map(|l| Line::styled(l, style))
+        .collect();
+    let h = lines.len() as u16 + 2;
+    let r = Rect::new(
+        status.x + 1,
+        status.y.saturating_sub(h),
+        status.width.saturating_sub(2),
+        h,
+    );
+    Clear.render(r, buf);
+    Paragraph::new(lines)
+        .block(Block::default().borders(Borders::ALL).border_style(style))
+        .render(r, buf);
 }
 
 /// What is open and waiting for a key, in one line, for the too-small
