@@ -119,6 +119,18 @@ fn validity_warning() {
 }
 
 #[test]
+fn the_arm_drawing_names_its_parts_without_colour() {
+    let mut a = app("fig4d");
+    a.color = ColorMode::None;
+    a.cursor_t = 1.0;
+    let t = draw(&mut a, 120, 40);
+    let text = format!("{}", t.backend());
+    for part in ["link 1", "link 2", "tip", "surface", "drawn ×0.284"] {
+        assert!(text.contains(part), "{part}:\n{text}");
+    }
+}
+
+#[test]
 fn a_long_message_is_shown_whole() {
     // EI2 = 1e-200 N·m² is in range but its run overflows: the refusal
     // names the extreme value, which the status row alone would cut off

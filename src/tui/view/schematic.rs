@@ -9,7 +9,7 @@ use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Color;
+use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line as TextLine, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Line};
@@ -30,6 +30,41 @@ pub fn deflection_scale(max_w: f64, l2: f64) -> f64 {
         0.05 * l2 / max_w
     } else {
         1.0
+    }
+}
+
+/// The canvas's cells: from metres to (column, row) inside the border and
+/// back (to the middle of a cell).
+struct Cells {
+    x: [f64; 2],
+    y: [f64; 2],
+    width: u16,
+    height: u16,
+}
+
+impl Cells {
+    /// The cell a label at `(x, y)` is printed in, as the canvas places
+    /// labels (over `width − 1` and `height − 1` steps).
+    fn of(&self, (x, y): (f64, f64)) -> Option<(u16, u16)> {
+        let fx = (x - self.x[0]) / (self.x[1] - self.x[0]);
+        let fy = (self.y[1] - y) / (self.y[1] - self.y[0]);
+        ((0.0..=1.0).contains(&fx) && (0.0..=1.0).contains(&fy)).then(|| {
+            (
+                (fx * f64::from(self.width.saturating_sub(1))) as u16,
+                (fy * f64::from(self.height.saturating_sub(1))) as u16,
+            )
+        })
+    }
+
+    /// A point that the canvas prints in cell `(col, row)`.
+    fn at(&self, col: u16, row: u16) -> (f64, f64) {
+        let steps = |n: u16| f64::from(n.saturating_sub(1).max(1));
+        let fx = ((f64::from(col) + 0.25) / steps(self.width)).min(1.0);
+        let fy = ((f64::from(row) + 0.25) / steps(self.height)).min(1.0);
+        (
+            self.x[0] + fx * (self.x[1] - self.x[0]),
+            self.y[1] - fy * (self.y[1] - self.y[0]),
+        )
     }
 }
 
@@ -146,6 +181,85 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         .map(|k| (s.tip_x[k], s.tip_y[k]))
         .collect();
 
+    // names on the parts (told apart without colour, without a key), each
+    // placed where it overlaps no other, or left out
+    let cells = Cells {
+        x: [x0, x1],
+        y: [y0, y1],
+        width: inner.width,
+        height: inner.height,
+    };
+    let wide = inner.width >= 36;
+    let name = |long: &'static str, short: &'static str| if wide { long } else { short };
+    let surface_point = (1..8)
+        .map(|k| {
+            let d = (y1 - y0) * (0.5 - 0.12 * f64::from(k));
+            (rx + d * ux, d * uy)
+        })
+        .find(|&(x, y)| x > x0 && x < x1 && y > y0 && y < y1);
+    // the contact force's arrow, from the tip along the force
+    let arrow_end = (in_contact && fn_ > 0.0 && peak > 0.0).then(|| {
+        let len = span * 0.3 * (fn_ / peak).sqrt().max(0.15);
+        (tip.0 + len * fx / fn_, tip.1 + len * fy / fn_)
+    });
+    let mut wanted: Vec<(String, (f64, f64), Style)> = Vec::new();
+    if let Some(end) = arrow_end {
+        wanted.push((format!("F {} N", sig3(fn_)), end, theme.force()));
+    }
+    wanted.extend([
+        (
+            name("link 1", "1").to_string(),
+            (elbow.0 / 2.0, elbow.1 / 2.0),
+            theme.text(),
+        ),
+        (
+            name("link 2", "2").to_string(),
+            beam[BEAM_POINTS / 2],
+            Style::new().fg(c_link2),
+        ),
+        ("tip".to_string(), tip, Style::new().fg(c_tip)),
+    ]);
+    if let Some(p) = surface_point {
+        wanted.push((
+            name("surface", "surf").to_string(),
+            p,
+            Style::new().fg(c_surface),
+        ));
+    }
+    if let (Some(&x), Some(&y)) = (s.tip_x.get(s.len() / 4), s.tip_y.get(s.len() / 4)) {
+        wanted.push((
+            name("tip path", "path").to_string(),
+            (x, y),
+            Style::new().fg(c_path),
+        ));
+    }
+    // the state word sits in the top-left corner
+    let mut taken = vec![(0u16, 0u16, 10u16)];
+    let labels: Vec<(f64, f64, String, Style)> = wanted
+        .into_iter()
+        .filter_map(|(text, at, style)| {
+            let (col, row) = cells.of(at)?;
+            let len = text.chars().count() as u16;
+            let places = [
+                (col + 2, row),
+                (col + 2, row.saturating_sub(1)),
+                (col.saturating_sub(len + 1), row),
+                (col + 2, row + 1),
+                (col.saturating_sub(len + 1), row + 1),
+            ];
+            let (c, r) = places.into_iter().find(|&(c, r)| {
+                c + len <= cells.width
+                    && r + 1 < cells.height
+                    && taken
+                        .iter()
+                        .all(|&(tr, tc0, tc1)| tr != r || c > tc1 || c + len < tc0)
+            })?;
+            taken.push((r, c, c + len));
+            let (x, y) = cells.at(c, r);
+            Some((x, y, text, style))
+        })
+        .collect();
+
     let canvas = Canvas::default()
         .block(block)
         .marker(Marker::Braille)
@@ -193,10 +307,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             }
             ctx.layer();
             ctx.draw(&Circle::new(tip.0, tip.1, span * 0.03, c_tip));
-            if in_contact && fn_ > 0.0 && peak > 0.0 {
-                let len = span * 0.3 * (fn_ / peak).sqrt().max(0.15);
+            if let Some((ex, ey)) = arrow_end {
                 let (dx, dy) = (fx / fn_, fy / fn_);
-                let (ex, ey) = (tip.0 + len * dx, tip.1 + len * dy);
                 ctx.layer();
                 ctx.draw(&Line::new(tip.0, tip.1, ex, ey, c_force));
                 let h = span * 0.05;
@@ -205,11 +317,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                     let (bx, by) = (-dx * cs + dy * sn, -dy * cs - dx * sn);
                     ctx.draw(&Line::new(ex, ey, ex + h * bx, ey + h * by, c_force));
                 }
-                ctx.print(
-                    ex + span * 0.03,
-                    ey,
-                    TextLine::styled(format!("F {} N", sig3(fn_)), theme.force()),
-                );
+            }
+            for (x, y, text, style) in &labels {
+                ctx.print(*x, *y, TextLine::styled(text.clone(), *style));
             }
             let label = if in_contact {
                 "contact"
