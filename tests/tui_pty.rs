@@ -254,6 +254,24 @@ fn ctrl_keys_do_not_act_as_their_letters_and_ctrl_l_redraws() {
 }
 
 #[test]
+fn a_typed_value_replaces_the_old_one() {
+    let dir = temp_dir("replace");
+    let mut t = Term::spawn(&dir, "fig3a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("Duration T");
+    // Trajectory panel, duration 2.0 s: Enter, 3, Enter is 3.0, not 2.03
+    t.send("\t\r3\r");
+    t.wait_for("3.0 s");
+    assert!(!t.text().contains("2.03"), "{}", t.text());
+    t.send("q");
+    t.wait_for("unsaved edits");
+    t.send("y");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_preset_name_alone_opens_the_workbench_on_it() {
     let dir = temp_dir("positional");
     let mut t = Term::spawn(&dir, "fig4d", &[]);
