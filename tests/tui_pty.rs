@@ -254,6 +254,29 @@ fn ctrl_keys_do_not_act_as_their_letters_and_ctrl_l_redraws() {
 }
 
 #[test]
+fn a_dialog_open_when_the_terminal_shrinks_says_it_is_waiting() {
+    let dir = temp_dir("shrink");
+    let mut t = Term::spawn(&dir, "fig3a", &[]);
+    t.wait_for("Link properties");
+    t.send("l");
+    t.wait_for("fig3a*");
+    t.send("q");
+    t.wait_for("unsaved edits");
+    // the terminal shrinks below the minimum with the question open
+    let _ = t.session.get_process_mut().set_window_size(70, 20);
+    t.screen.screen_mut().set_size(
+        NonZeroU16::new(20).expect("rows"),
+        NonZeroU16::new(70).expect("cols"),
+    );
+    t.wait_for("A question is waiting");
+    t.wait_for("y quits");
+    t.send("y");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_typed_value_replaces_the_old_one() {
     let dir = temp_dir("replace");
     let mut t = Term::spawn(&dir, "fig3a", &[]);
