@@ -265,12 +265,6 @@ impl Field {
         Ok(v)
     }
 
-    /// The value `steps` arrow-key steps away from the current one (a choice
-    /// cycles, a boolean toggles). Not range-checked: pass it to [`Params::set`].
-    pub fn stepped(&self, p: &Params, steps: i32) -> Value {
-        self.step_within(p, steps).0
-    }
-
     /// The value `steps` steps from the current one, kept in range: a step
     /// past a closed limit stops at it; one past an open limit keeps the
     /// last value inside; a step below an optional field's lower limit goes
@@ -411,11 +405,11 @@ mod tests {
     fn stepping_cycles_and_rounds() {
         let p = Params::default();
         let f = field("surface.alpha_deg").unwrap();
-        assert_eq!(f.stepped(&p, 10), Value::Real(100.0));
+        assert_eq!(f.step_within(&p, 10).0, Value::Real(100.0));
         let g = field("trajectory.joint1.profile").unwrap();
-        assert_eq!(g.stepped(&p, -1), Value::Text("quintic".into()));
+        assert_eq!(g.step_within(&p, -1).0, Value::Text("quintic".into()));
         let r = field("surface.rx").unwrap();
-        assert_eq!(r.stepped(&p, 3), Value::Real(1.33));
+        assert_eq!(r.step_within(&p, 3).0, Value::Real(1.33));
     }
 
     #[test]

@@ -107,11 +107,6 @@ impl ColorMode {
             None => ColorMode::Ansi16,
         }
     }
-
-    /// As [`ColorMode::choose`] without a theme asked for.
-    pub fn from_env() -> ColorMode {
-        ColorMode::choose(None)
-    }
 }
 
 /// The whole state of the workbench.
