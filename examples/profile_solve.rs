@@ -1,4 +1,5 @@
-//! Solve fig4d repeatedly (for a profiler): `cargo run --release --example profile_solve`.
+//! Solve fig4d repeatedly (for a profiler): `cargo run --release --example
+//! profile_solve [rigid] [COUNT]`.
 fn main() {
     let p = flexarm::presets::load_embedded("fig4d").expect("embedded preset");
     let (mut ws, mut sol) = (
@@ -12,7 +13,12 @@ fn main() {
     } else {
         p
     };
-    for _ in 0..3000 {
+    // the number of solves: the first number among the arguments, else 3000
+    let count = std::env::args()
+        .filter_map(|a| a.parse().ok())
+        .next()
+        .unwrap_or(3000);
+    for _ in 0..count {
         flexarm::engine::solve_with(&p, &mut ws, &mut sol);
     }
     println!("{}", sol.summary.max_flex_correction);

@@ -185,8 +185,14 @@ impl BeamModel {
     }
 
     /// For each basis shape β_k, an upper bound of `max |β_k^(j)|` over the
-    /// beam for derivative orders j = 0..=4 (the modes' exactly, the
-    /// orthogonalised boundary shapes' by the triangle inequality).
+    /// beam for derivative orders j = 0..=4: the modes' exactly; for the
+    /// orthogonalised boundary shapes the smaller of two bounds (docs/model.md
+    /// (10.4)):
+    /// - the triangle inequality on `ã = a − Σ a_n φ_n`, `b̃ = b − Σ b_n φ_n`;
+    /// - for ã and j ≤ 3, the sine series it is the tail of: a meets the
+    ///   pinned conditions (a = a'' = 0 at both ends), so `ã = Σ_(n>N) a_n φ_n`
+    ///   with `a_n = 0` for even n and `|a_n| φ_n amplitude = 96 L/(nπ)⁵` for
+    ///   odd n (7.4), and `|ã^(j)| <= Σ_(odd n>N) 96 L^(1−j) (nπ)^(j−5)`.
     pub fn derivative_bounds(&self) -> Vec<[f64; 5]> {
         let amp = self.mode_amplitude();
         let mode_bound = |m: &Mode| {
@@ -217,9 +223,25 @@ impl BeamModel {
                 }
                 out.push(bound);
             }
+            let n = self.modes.len();
+            if let Some(a_tilde) = out.get_mut(n) {
+                for (j, bound) in a_tilde.iter_mut().enumerate().take(4) {
+                    let p = 5 - j as i32;
+                    let tail = 96.0 * l.powi(1 - j as i32) * PI.powi(-p) * odd_tail(n, p);
+                    *bound = bound.min(tail);
+                }
+            }
         }
         out
     }
+}
+
+/// An upper bound of `Σ n^−p` over the odd n above `n_modes` (p ≥ 2): the
+/// first term plus half the integral of `n^−p` from it on (the terms fall,
+/// two apart).
+fn odd_tail(n_modes: usize, p: i32) -> f64 {
+    let first = (n_modes + 1 + n_modes % 2) as f64;
+    first.powi(-p) + first.powi(1 - p) / (2.0 * f64::from(p - 1))
 }
 
 /// Mode `n` of a pinned–pinned beam of length `len`, density `rho`,
@@ -370,6 +392,31 @@ mod tests {
                     let bound: f64 = bounds.iter().zip(&c).map(|(b, c)| b[j] * c.abs()).sum();
                     assert!(mid[j].abs() <= bound * (1.0 + 1e-12), "bound of order {j}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_bounds_of_the_first_boundary_shape_hold_and_are_close() {
+        // ã = a − Σ a_n φ_n sampled densely against its bounds (the tail of
+        // its sine series): never above, and within a small factor
+        let mut arm = Params::default().arm;
+        arm.ei2 = 752.7; // a soft link, where a loose bound made the search slow
+        for n in [1, 3, 8] {
+            let b = BeamModel::new(&arm, n, Method::Shifting);
+            let mut unit = vec![0.0; b.basis_len()];
+            unit[n] = 1.0;
+            let bound = b.derivative_bounds()[n];
+            for j in 0..4 {
+                let sampled = (0..=4000)
+                    .map(|i| b.deflection(&unit, b.len * i as f64 / 4000.0)[j].abs())
+                    .fold(0.0, f64::max);
+                assert!(sampled <= bound[j] * (1.0 + 1e-9), "N={n} order {j}");
+                assert!(
+                    bound[j] <= 4.0 * sampled,
+                    "N={n} order {j}: {} vs {sampled}",
+                    bound[j]
+                );
             }
         }
     }
