@@ -407,15 +407,14 @@ mod tests {
             let mut unit = vec![0.0; b.basis_len()];
             unit[n] = 1.0;
             let bound = b.derivative_bounds()[n];
-            for j in 0..4 {
+            for (j, &bound) in bound.iter().enumerate().take(4) {
                 let sampled = (0..=4000)
                     .map(|i| b.deflection(&unit, b.len * i as f64 / 4000.0)[j].abs())
                     .fold(0.0, f64::max);
-                assert!(sampled <= bound[j] * (1.0 + 1e-9), "N={n} order {j}");
+                assert!(sampled <= bound * (1.0 + 1e-9), "N={n} order {j}");
                 assert!(
-                    bound[j] <= 4.0 * sampled,
-                    "N={n} order {j}: {} vs {sampled}",
-                    bound[j]
+                    bound <= 4.0 * sampled,
+                    "N={n} order {j}: {bound} vs {sampled}"
                 );
             }
         }
