@@ -1,6 +1,7 @@
-//! A monkey test: thousands of random key presses, mouse events, resizes and
-//! ticks from fixed seeds never panic, never leave invalid parameters, and
-//! every screen they lead to can be drawn.
+//! A monkey test: thousands of random key presses (Ctrl combinations
+//! among them), mouse events, resizes (to the sizes where the layout changes
+//! and to any size) and ticks from fixed seeds never panic, never leave
+//! invalid parameters, and every screen they lead to can be drawn.
 
 use flexarm::tui::app::{App, Mouse, MouseKind, Msg};
 use flexarm::tui::{dispatch, keys};
@@ -28,6 +29,10 @@ impl Rng {
 /// entries; no path separators, so that a save or an export it confirms can
 /// only write inside its temporary directory.
 const CHARS: &str = "qQ?hjklHJKLpserumz[]{} yYnN0123456789.-+eEaAtx_";
+
+/// Letters the monkey presses with Ctrl: the command keys and the entry's
+/// Ctrl-U, Ctrl-C (quit) and Ctrl-L (redraw).
+const CTRL_CHARS: &str = "cClLuUrpqzhjklsenymRS";
 
 /// A key press (mapped with the app's input mode, as the event loop does)
 /// or any other message.
@@ -62,12 +67,25 @@ fn random_event(rng: &mut Rng) -> Event {
         KeyCode::Backspace,
     ];
     match rng.below(100) {
-        0..=59 => {
+        0..=51 => {
             let chars: Vec<char> = CHARS.chars().collect();
             key(
                 KeyCode::Char(chars[rng.below(chars.len())]),
                 KeyModifiers::NONE,
             )
+        }
+        52..=59 => {
+            // Ctrl with a letter (Ctrl-C quits, Ctrl-L redraws, Ctrl-U
+            // clears an entry; the others must do nothing), sometimes with
+            // Shift or Alt too
+            let chars: Vec<char> = CTRL_CHARS.chars().collect();
+            let m = [
+                KeyModifiers::CONTROL,
+                KeyModifiers::CONTROL,
+                KeyModifiers::CONTROL | KeyModifiers::SHIFT,
+                KeyModifiers::CONTROL | KeyModifiers::ALT,
+            ][rng.below(4)];
+            key(KeyCode::Char(chars[rng.below(chars.len())]), m)
         }
         60..=89 => {
             let code = codes[rng.below(codes.len())];
@@ -90,18 +108,39 @@ fn random_event(rng: &mut Rng) -> Event {
         })),
         95..=97 => Event::Other(Msg::Tick(Duration::from_millis(rng.below(400) as u64))),
         _ => {
+            // the sizes where the layout changes, and any size at all
             let sizes = [
                 (120, 40),
                 (80, 24),
+                (79, 24),
+                (80, 23),
+                (81, 25),
                 (60, 20),
+                (95, 28),
+                (96, 29),
+                (99, 31),
                 (100, 30),
+                (100, 32),
+                (109, 33),
+                (110, 32),
                 (200, 60),
                 (80, 40),
+                (1, 1),
             ];
-            let (w, h) = sizes[rng.below(sizes.len())];
+            let (w, h) = if rng.below(2) == 0 {
+                sizes[rng.below(sizes.len())]
+            } else {
+                (1 + rng.below(260) as u16, 1 + rng.below(90) as u16)
+            };
             Event::Other(Msg::Resize(w, h))
         }
     }
+}
+
+/// What an event was, for deciding when to draw.
+enum Kind {
+    Resize,
+    Other,
 }
 
 fn drive(seed: u64, events: usize) {
@@ -119,11 +158,28 @@ fn drive(seed: u64, events: usize) {
     let mut quits = 0;
     for n in 0..events {
         let msg = match random_event(&mut rng) {
-            Event::Key(ev) => match keys::to_msg(&ev, app.input_mode()) {
-                Some(m) => m,
-                None => continue,
-            },
+            Event::Key(ev) => {
+                let m = keys::to_msg(&ev, app.input_mode());
+                // no Ctrl combination acts as its letter: only Ctrl-C,
+                // Ctrl-L and (in an entry) Ctrl-U do anything
+                if let (true, KeyCode::Char(c)) =
+                    (ev.modifiers.contains(KeyModifiers::CONTROL), ev.code)
+                {
+                    if !"cClLuU".contains(c) {
+                        assert!(m.is_none(), "seed {seed}, event {n}: Ctrl-{c} gave {m:?}");
+                    }
+                }
+                match m {
+                    Some(m) => m,
+                    None => continue,
+                }
+            }
             Event::Other(m) => m,
+        };
+        let msg_kind = if matches!(msg, Msg::Resize(..)) {
+            Kind::Resize
+        } else {
+            Kind::Other
         };
         // with the effects (saves, exports, the picker's files) performed as
         // the event loop does
@@ -133,7 +189,8 @@ fn drive(seed: u64, events: usize) {
             "seed {seed}, event {n}: invalid params {:?}",
             app.params.validate()
         );
-        if n % 97 == 0 {
+        // every screen a resize leads to is drawn, and one in 97 others
+        if n % 97 == 0 || matches!(msg_kind, Kind::Resize) {
             let (w, h) = app.size;
             let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
             t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
