@@ -62,6 +62,41 @@ fn main_fig4d_80x24() {
     snap("main_fig4d_80x24", &mut a, 80, 24);
 }
 
+/// Gentle contact at t = 0, where the cursor line lies on the plots' first
+/// column and the τ1 curve runs through the top of its chart: the keys sit
+/// in the charts' borders, so neither is covered, and the readout has a
+/// place at every size (folded where rows are short).
+fn gentle_contact(w: u16, h: u16) {
+    let mut a = app("gentle-contact");
+    a.cursor_t = 0.0;
+    snap(&format!("gentle_contact_{w}x{h}"), &mut a, w, h);
+}
+
+#[test]
+fn gentle_contact_80x24() {
+    gentle_contact(80, 24);
+}
+
+#[test]
+fn gentle_contact_100x30() {
+    gentle_contact(100, 30);
+}
+
+#[test]
+fn gentle_contact_120x40() {
+    gentle_contact(120, 40);
+}
+
+#[test]
+fn gentle_contact_surface_100x30() {
+    // the Surface panel open: the readout whole, and the arm drawing under it
+    let mut a = app("gentle-contact");
+    a.cursor_t = 1.2;
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::NextPanel);
+    snap("gentle_contact_surface_100x30", &mut a, 100, 30);
+}
+
 #[test]
 fn help_overlay() {
     let mut a = app("fig3a");
@@ -82,6 +117,58 @@ fn preset_picker() {
     update(&mut a, Msg::Down);
     snap("preset_picker_120x40", &mut a, 120, 40);
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn preset_picker_80x24() {
+    // gentle contact highlighted: its whole description under the list,
+    // alpha = 100 deg included, which its row has no room for
+    let mut a = app("gentle-contact");
+    let dir = std::env::temp_dir().join(format!("flexarm-snap-picker80-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    a.cwd = dir.clone();
+    dispatch(&mut a, Msg::OpenPicker);
+    snap("preset_picker_80x24", &mut a, 80, 24);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn quit_dialog_80x24() {
+    let mut a = app("fig3a");
+    update(&mut a, Msg::Step(1));
+    update(&mut a, Msg::Quit);
+    snap("quit_dialog_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn save_prompt_with_an_error_80x24() {
+    use flexarm::tui::app::{Effect, WriteError, Written};
+    let mut a = app("fig3a");
+    a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+    update(&mut a, Msg::Step(1));
+    update(&mut a, Msg::Save);
+    let asked = update(&mut a, Msg::Enter);
+    let Some(Effect::WriteFile(request)) = asked.into_iter().next() else {
+        panic!("a write is asked for");
+    };
+    // the answer the event loop would give for a directory it cannot write
+    let result = Err(WriteError::Failed(format!(
+        "{}: cannot write: Permission denied (os error 13)",
+        request.path.display()
+    )));
+    update(&mut a, Msg::Written(Box::new(Written { request, result })));
+    snap("save_prompt_error_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn typing_a_value_80x24() {
+    // Surface panel, alpha: the row gives its range and the entry's keys
+    let mut a = app("fig4d");
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::Down);
+    update(&mut a, Msg::Enter);
+    snap("typing_a_value_80x24", &mut a, 80, 24);
 }
 
 #[test]

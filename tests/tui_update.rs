@@ -64,6 +64,29 @@ fn press(app: &mut App, script: &str) {
     }
 }
 
+#[test]
+fn a_preset_that_cannot_be_loaded_says_why_on_enter() {
+    let dir = temp_dir("broken");
+    std::fs::write(dir.join("broken.toml"), "[arm]\nl1 = \"long\"\n").unwrap();
+    let mut app = App::with_preset("fig3a").unwrap();
+    app.cwd = dir.clone();
+    press(&mut app, "p<End><Enter>");
+    let Mode::Picker(pk) = &app.mode else {
+        panic!("the picker stays open: {:?}", app.mode)
+    };
+    let e = pk.error.as_deref().expect("a reason");
+    assert!(e.starts_with("broken.toml cannot be loaded: "), "{e}");
+    assert!(e.contains("arm.l1"), "{e}");
+    assert_eq!(app.preset_label(), "fig3a", "nothing loaded");
+    // the reason is about that entry: moving away leaves it
+    press(&mut app, "k");
+    let Mode::Picker(pk) = &app.mode else {
+        panic!("{:?}", app.mode)
+    };
+    assert_eq!(pk.error, None);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("flexarm-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);

@@ -171,12 +171,11 @@ pub(super) fn preset_read(app: &mut App, read: PresetRead) {
                 app.mode = Mode::Normal;
             }
         }
-        Err(e) => {
-            app.error(&e);
-            if let Mode::Picker(pk) = &mut app.mode {
-                pk.error = Some(e);
-            }
-        }
+        // said once: in the picker where it is open, else on the status line
+        Err(e) => match &mut app.mode {
+            Mode::Picker(pk) => pk.error = Some(e),
+            _ => app.error(&e),
+        },
     }
 }
 
@@ -217,11 +216,11 @@ pub(super) fn written(app: &mut App, written: Written) {
                 pr.error = Some(e);
             }
         }
-        Err(WriteError::Failed(e)) => {
-            app.error(&e);
-            if let Mode::Prompt(pr) = &mut app.mode {
-                pr.error = Some(e);
-            }
-        }
+        // said once: in the prompt where it is open (it replaces an older
+        // error there), else on the status line
+        Err(WriteError::Failed(e)) => match &mut app.mode {
+            Mode::Prompt(pr) => pr.error = Some(e),
+            _ => app.error(&e),
+        },
     }
 }

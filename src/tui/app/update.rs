@@ -37,6 +37,7 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     // quit question itself they confirm it
     if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
         app.mode = Mode::Normal;
+        app.notice = None;
         app.quit_requested();
         return;
     }
@@ -96,12 +97,9 @@ fn solved(app: &mut App, s: Solved) {
 }
 
 fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
-    if matches!(app.notice, Some(Notice::Info(_)))
-        && matches!(
-            msg,
-            Msg::Up | Msg::Down | Msg::NextPanel | Msg::PrevPanel | Msg::Step(_) | Msg::Enter
-        )
-    {
+    // a message answers the action before this key: the key's own action
+    // says what it did, if anything (a redraw is no action)
+    if !matches!(msg, Msg::Redraw) {
         app.notice = None;
     }
     match msg {
@@ -256,6 +254,10 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
         return Mode::Editing(ed);
     }
     if edit_text(&mut ed.text, &msg) {
+        // the error was about the text before this change
+        if ed.error.take().is_some() && matches!(app.notice, Some(Notice::Error(_))) {
+            app.notice = None;
+        }
         return Mode::Editing(ed);
     }
     match msg {
@@ -289,6 +291,8 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
 
 fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
     if edit_text(&mut pr.text, &msg) {
+        // the error was about the path before this change
+        pr.error = None;
         return Mode::Prompt(pr);
     }
     match msg {
@@ -360,6 +364,13 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
 
 fn picker(app: &mut App, mut pk: Picker, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
     let n = pk.entries.len();
+    // an error is about the entry Enter was pressed on: a move leaves it
+    if matches!(
+        msg,
+        Msg::Up | Msg::Down | Msg::PageUp | Msg::PageDown | Msg::CursorStart | Msg::CursorEnd
+    ) {
+        pk.error = None;
+    }
     match msg {
         Msg::Cancel | Msg::OpenPicker => return Mode::Normal,
         Msg::Up => pk.selected = pk.selected.saturating_sub(1),
@@ -373,7 +384,7 @@ fn picker(app: &mut App, mut pk: Picker, msg: Msg, effects: &mut Vec<Effect>) ->
                 return Mode::Normal;
             };
             if let Some(problem) = &entry.problem {
-                pk.error = Some(problem.clone());
+                pk.error = Some(format!("{} cannot be loaded: {problem}", entry.label));
                 return Mode::Picker(pk);
             }
             if app.modified() {
@@ -515,6 +526,97 @@ mod tests {
         };
         update(&mut a, Msg::Solved(Box::new(old)));
         assert_eq!(a.solution.series.len(), 2001);
+    }
+
+    #[test]
+    fn the_save_prompt_shows_only_the_latest_error_and_the_status_line_none() {
+        let mut a = app();
+        a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Save);
+        let asked = update(&mut a, Msg::Enter);
+        let [Effect::WriteFile(request)] = asked.as_slice() else {
+            panic!("one write expected, got {asked:?}");
+        };
+        let answer = |result| {
+            Msg::Written(Box::new(Written {
+                request: request.clone(),
+                result,
+            }))
+        };
+        let denied = "/sys/x.toml: cannot write: Permission denied (os error 13)";
+        update(&mut a, answer(Err(WriteError::Failed(denied.to_string()))));
+        let Mode::Prompt(p) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert_eq!(p.error.as_deref(), Some(denied));
+        assert_eq!(a.notice, None, "said once, in the prompt");
+        // a newer error replaces it
+        update(
+            &mut a,
+            answer(Err(WriteError::BadTarget(
+                "x/y.toml: directory x does not exist".into(),
+            ))),
+        );
+        let Mode::Prompt(p) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert!(p
+            .error
+            .as_deref()
+            .is_some_and(|e| e.contains("does not exist")));
+        // typing a new path takes the old error away
+        update(&mut a, Msg::Input('z'));
+        let Mode::Prompt(p) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert_eq!(p.error, None);
+        // and leaving the prompt leaves nothing behind on the status line
+        update(&mut a, answer(Err(WriteError::Failed(denied.to_string()))));
+        update(&mut a, Msg::Cancel);
+        assert_eq!(a.mode, Mode::Normal);
+        assert_eq!(a.notice, None);
+    }
+
+    #[test]
+    fn a_message_lasts_until_the_next_key() {
+        let mut a = app();
+        update(&mut a, Msg::Undo);
+        assert_eq!(a.notice, Some(Notice::Info("nothing to undo".into())));
+        // a redraw is no action: the message stays
+        update(&mut a, Msg::Redraw);
+        assert!(a.notice.is_some());
+        // any other key is: z says nothing, so nothing is said
+        update(&mut a, Msg::Zoom);
+        assert_eq!(a.notice, None);
+        // an error too, and a dialog opened after it does not bring it back
+        a.error("old");
+        update(&mut a, Msg::Help);
+        update(&mut a, Msg::Cancel);
+        assert_eq!(a.notice, None);
+        a.error("old");
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Quit);
+        update(&mut a, Msg::No);
+        assert_eq!(a.notice, None);
+    }
+
+    #[test]
+    fn a_refused_entry_forgets_its_error_once_the_text_changes() {
+        let mut a = app();
+        update(&mut a, Msg::Enter);
+        update(&mut a, Msg::Input('-'));
+        update(&mut a, Msg::Enter);
+        let Mode::Editing(ed) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert!(ed.error.is_some());
+        update(&mut a, Msg::Backspace);
+        let Mode::Editing(ed) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert_eq!(ed.error, None);
+        assert_eq!(a.notice, None);
     }
 
     #[test]

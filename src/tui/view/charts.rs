@@ -1,23 +1,23 @@
 //! The time-series charts: contact force, τ1 and τ2 (rigid and flexible),
 //! and the deflection (w_max, w_mid). Bounds come from the data (a ratatui
-//! Chart never scales itself), three labels per axis, a legend whose entries
-//! carry the value at the time cursor, the cursor as a vertical line, and the
-//! separation intervals (where the tip is off the surface) as a band along
-//! the time axis.
+//! Chart never scales itself), three labels per axis, a key in the border
+//! rows whose entries carry the value at the time cursor ([`super::chart_key`]:
+//! nothing is drawn inside the plot but the curves, the cursor as a vertical
+//! line, and the separation intervals, where the tip is off the surface, as a
+//! band along the time axis).
 
+use super::chart_key::{self, KeyEntry};
 use super::layout::{plot_area, Y_LABEL_WIDTH};
 use crate::engine::Series;
 use crate::report::sig3;
 use crate::tui::app::{App, ChartId};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::{Modifier, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{
-    Axis, Block, Borders, Chart, Dataset, GraphType, LegendPosition, Paragraph, Widget,
-};
+use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragraph, Widget};
 
 struct Curve<'a> {
     name: &'static str,
@@ -25,9 +25,6 @@ struct Curve<'a> {
     style: Style,
     marker: Marker,
 }
-
-/// The legend's key to the band along the time axis.
-const BAND_KEY: &str = "▄ separated";
 
 /// What a chart shows: its title, unit and curves, from the output table.
 fn curves<'a>(
@@ -145,43 +142,6 @@ pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// The corner of the plot where a legend of `w` × `h` cells hides the
-/// fewest points.
-fn quiet_corner(
-    plot: Rect,
-    w: u16,
-    h: u16,
-    bounds: [f64; 2],
-    duration: f64,
-    pts: &[Vec<(f64, f64)>],
-) -> LegendPosition {
-    let fw = f64::from(w) / f64::from(plot.width.max(1));
-    let fh = f64::from(h) / f64::from(plot.height.max(1));
-    let span = (bounds[1] - bounds[0]).max(1e-300);
-    let corners = [
-        (LegendPosition::TopRight, 1.0 - fw, 1.0, 1.0 - fh, 1.0),
-        (LegendPosition::TopLeft, 0.0, fw, 1.0 - fh, 1.0),
-        (LegendPosition::BottomRight, 1.0 - fw, 1.0, 0.0, fh),
-        (LegendPosition::BottomLeft, 0.0, fw, 0.0, fh),
-    ];
-    let mut best = (LegendPosition::TopRight, usize::MAX);
-    for (pos, x0, x1, y0, y1) in corners {
-        let n = pts
-            .iter()
-            .flatten()
-            .filter(|(t, y)| {
-                let fx = t / duration;
-                let fy = (y - bounds[0]) / span;
-                fx >= x0 && fx <= x1 && fy >= y0 && fy <= y1
-            })
-            .count();
-        if n < best.1 {
-            best = (pos, n);
-        }
-    }
-    best.0
-}
-
 /// Draw chart `id` in `rect`.
 pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let s = &app.solution.series;
@@ -206,10 +166,12 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     if app.pending {
         title_spans.push(Span::styled("computing… ", theme.dim()));
     }
+    let title = Line::from(title_spans);
+    let title_w = title.width();
     let mut block = Block::default()
         .borders(Borders::ALL)
         .border_style(theme.dim())
-        .title(Line::from(title_spans));
+        .title(title);
     if s.is_empty() {
         Paragraph::new("no data").block(block).render(rect, buf);
         return;
@@ -232,10 +194,6 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .iter()
         .map(|c| decimate(&s.t, c.data, buckets))
         .collect();
-    let values: Vec<String> = curves
-        .iter()
-        .map(|c| sig3(c.data.get(i).copied().unwrap_or(0.0)))
-        .collect();
     // the separation intervals (between the summary's contact intervals),
     // one point per half column along the bottom of the plot
     let gaps = separations(&app.solution.summary.contact_intervals, duration);
@@ -249,49 +207,35 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     };
     let cursor = [(tc, bounds[0]), (tc, bounds[1])];
 
-    // legend entries of one width: ratatui leaves the rest of a shorter
-    // entry's row unpainted
-    let mut entries: Vec<(String, String)> = curves
+    // the key, with each value at the cursor, goes in the border rows: it
+    // never covers a curve or the cursor line
+    let entries: Vec<KeyEntry> = curves
         .iter()
-        .zip(&values)
-        .map(|(c, v)| (c.name.to_string(), v.clone()))
+        .map(|c| KeyEntry {
+            name: c.name,
+            value: sig3(c.data.get(i).copied().unwrap_or(0.0)),
+            style: key_style(c, theme),
+            glyph: (!theme.has_color()).then_some(if c.marker == Marker::Dot {
+                "•"
+            } else {
+                "⠒"
+            }),
+        })
         .collect();
-    if !band.is_empty() {
-        // a key to the band, not a state: the band marks where the tip is off
-        entries.insert(0, (BAND_KEY.to_string(), String::new()));
+    let placed = chart_key::place(
+        &entries,
+        (!band.is_empty()).then(|| (theme.band(), theme.dim())),
+        rect.width,
+        title_w,
+    );
+    if let Some(l) = placed.top_right {
+        block = block.title(l.right_aligned());
     }
-    let entry_w = entries
-        .iter()
-        .map(|(n, v)| n.chars().count() + 1 + v.chars().count())
-        .max()
-        .unwrap_or(0);
-    let label = |n: &str, v: &str| {
-        let pad = entry_w - n.chars().count() - v.chars().count();
-        format!("{n}{}{v}", " ".repeat(pad))
-    };
-    // small charts carry their key in the bottom border instead
-    let legend_fits = !compact
-        && (entry_w as u16 + 2) * 10 <= plot.width * 6
-        && (entries.len() as u16 + 2) * 10 <= plot.height * 8;
-    if !legend_fits {
-        // the last curve's key in the bottom border, a second one's at the
-        // end of the title: each has the width of the chart to itself
-        let key = |c: &Curve<'_>, v: &str| {
-            let name = c.name.strip_prefix("w_").unwrap_or(c.name);
-            vec![
-                Span::styled(format!("{name} "), c.style),
-                Span::raw(format!("{v} ")),
-            ]
-        };
-        let n = curves.len();
-        if n >= 2 {
-            block = block.title(Line::from(key(&curves[0], &values[0])).right_aligned());
-        }
-        if let (Some(c), Some(v)) = (curves.last(), values.last()) {
-            let mut spans = vec![Span::raw(" ")];
-            spans.extend(key(c, v));
-            block = block.title_bottom(Line::from(spans));
-        }
+    if let Some(l) = placed.bottom_left {
+        block = block.title_bottom(l);
+    }
+    if let Some(l) = placed.bottom_right {
+        block = block.title_bottom(l.right_aligned());
     }
 
     let mut datasets = Vec::new();
@@ -303,35 +247,26 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
             .style(theme.cursor()),
     );
     if !band.is_empty() {
-        let mut d = Dataset::default()
-            .data(&band)
-            .graph_type(GraphType::Scatter)
-            .marker(Marker::HalfBlock)
-            .style(theme.band());
-        if legend_fits {
-            d = d.name(label(BAND_KEY, ""));
-        }
-        datasets.push(d);
+        datasets.push(
+            Dataset::default()
+                .data(&band)
+                .graph_type(GraphType::Scatter)
+                .marker(Marker::HalfBlock)
+                .style(theme.band()),
+        );
     }
-    for ((c, pts), v) in curves.iter().zip(&points).zip(&values) {
-        let style = if theme.has_color() {
-            c.style
-        } else {
-            c.style.add_modifier(Modifier::BOLD)
-        };
-        let mut d = Dataset::default()
-            .data(pts)
-            .graph_type(if c.marker == Marker::Dot {
-                GraphType::Scatter
-            } else {
-                GraphType::Line
-            })
-            .marker(c.marker)
-            .style(style);
-        if legend_fits {
-            d = d.name(label(c.name, v));
-        }
-        datasets.push(d);
+    for (c, pts) in curves.iter().zip(&points) {
+        datasets.push(
+            Dataset::default()
+                .data(pts)
+                .graph_type(if c.marker == Marker::Dot {
+                    GraphType::Scatter
+                } else {
+                    GraphType::Line
+                })
+                .marker(c.marker)
+                .style(key_style(c, theme)),
+        );
     }
     let w = Y_LABEL_WIDTH as usize;
     let mid = 0.5 * (bounds[0] + bounds[1]);
@@ -339,43 +274,28 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .iter()
         .map(|v| Line::from(format!("{:>w$}", sig3(*v))))
         .collect();
+    // the time unit on the last label: axis titles would be drawn inside
+    // the plot, over the data (the value unit is in the chart's title)
     let x_labels = vec![
         Line::from("0"),
         Line::from(time_label(duration / 2.0)),
-        Line::from(if compact {
-            format!("{} s", time_label(duration))
-        } else {
-            time_label(duration)
-        }),
+        Line::from(format!("{} s", time_label(duration))),
     ];
-    let corner = quiet_corner(
-        plot,
-        entry_w as u16 + 2,
-        entries.len() as u16 + 2,
-        bounds,
-        duration,
-        &points,
-    );
-    // axis titles with units; a small chart, where they would hide data,
-    // has its units in its title and on the last time label
-    let mut x_axis = Axis::default()
-        .bounds([0.0, duration])
-        .labels(x_labels)
-        .style(theme.dim());
-    let mut y_axis = Axis::default()
-        .bounds(bounds)
-        .labels(y_labels)
-        .style(theme.dim());
-    if !compact {
-        x_axis = x_axis.title(Span::styled("t [s]", theme.dim()));
-        y_axis = y_axis.title(Span::styled(format!("[{unit}]"), theme.dim()));
-    }
     let chart = Chart::new(datasets)
         .block(block)
-        .x_axis(x_axis)
-        .y_axis(y_axis)
-        .legend_position(legend_fits.then_some(corner))
-        .hidden_legend_constraints((Constraint::Percentage(100), Constraint::Percentage(100)));
+        .x_axis(
+            Axis::default()
+                .bounds([0.0, duration])
+                .labels(x_labels)
+                .style(theme.dim()),
+        )
+        .y_axis(
+            Axis::default()
+                .bounds(bounds)
+                .labels(y_labels)
+                .style(theme.dim()),
+        )
+        .legend_position(None);
     chart.render(rect, buf);
     // the separation intervals again on the time axis itself, where no curve
     // can cover them (in the force chart the zero force lies on the band)
@@ -391,6 +311,16 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
                 }
             }
         }
+    }
+}
+
+/// A curve's style; bold without colours, where only the markers and the
+/// weight tell the curves apart.
+fn key_style(c: &Curve<'_>, theme: &Theme) -> Style {
+    if theme.has_color() {
+        c.style
+    } else {
+        c.style.add_modifier(Modifier::BOLD)
     }
 }
 
@@ -423,6 +353,114 @@ mod tests {
             separations(&[(0.2, 1.0)], 2.0),
             vec![(0.0, 0.2), (1.0, 2.0)]
         );
+    }
+
+    /// A cell the plot draws: blank, a Braille pattern, a dot or a half
+    /// block; never a letter, digit or box-drawing character.
+    fn plotted(symbol: &str) -> bool {
+        symbol
+            .chars()
+            .all(|c| c == ' ' || ('\u{2800}'..='\u{28FF}').contains(&c) || "•▄▀█".contains(c))
+    }
+
+    #[test]
+    fn the_key_never_covers_a_data_point_or_the_cursor_line() {
+        use crate::tui::app::ColorMode;
+        let ids = [
+            ChartId::Force,
+            ChartId::Tau1,
+            ChartId::Tau2,
+            ChartId::Deflection,
+        ];
+        // the chart sizes of 80x24, 100x30, 120x40 and a zoomed chart
+        let sizes = [(24, 11), (32, 14), (40, 13), (80, 38)];
+        for preset in ["gentle-contact", "fig3a", "fig4d", "fig5d", "free-motion"] {
+            for color in [ColorMode::Ansi16, ColorMode::None] {
+                let mut app = App::with_preset(preset).unwrap();
+                app.color = color;
+                let theme = Theme::new(color);
+                let duration = app.duration();
+                for frac in [0.0, 0.37, 1.0] {
+                    app.cursor_t = frac * duration;
+                    for id in ids {
+                        for (w, h) in sizes {
+                            let rect = Rect::new(0, 0, w, h);
+                            let mut buf = Buffer::empty(rect);
+                            render(&app, id, rect, &theme, &mut buf);
+                            let plot = plot_area(rect);
+                            let at = format!("{preset} {id:?} {w}x{h} t = {frac} T");
+                            // nothing but plotted marks inside the plot
+                            for y in plot.top()..plot.bottom() {
+                                for x in plot.left()..plot.right() {
+                                    let sym = buf[(x, y)].symbol();
+                                    assert!(plotted(sym), "{at}: {sym:?} at ({x}, {y})");
+                                }
+                            }
+                            // the cursor line, whole: one column marked top
+                            // to bottom at the cursor's place
+                            let tc = app.solution.series.t[app.cursor_index()];
+                            let col = plot.x
+                                + ((tc / duration * f64::from(2 * plot.width - 1)) as u16 / 2)
+                                    .min(plot.width - 1);
+                            let whole = |x: u16| {
+                                (plot.top()..plot.bottom()).all(|y| buf[(x, y)].symbol() != " ")
+                            };
+                            let near =
+                                col.saturating_sub(1).max(plot.x)..=(col + 1).min(plot.right() - 1);
+                            assert!(near.clone().any(whole), "{at}: cursor column {col}");
+                            // every curve's value at the cursor in a border row
+                            let border = |y: u16| -> String {
+                                (rect.left()..rect.right())
+                                    .map(|x| buf[(x, y)].symbol().to_string())
+                                    .collect()
+                            };
+                            let rows = border(rect.top()) + &border(rect.bottom() - 1);
+                            let (_, _, curves) = curves(id, &app.solution.series, &theme);
+                            for c in &curves {
+                                let v = sig3(c.data[app.cursor_index()]);
+                                assert!(rows.contains(&v), "{at}: {v} not in {rows}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_data_point_is_drawn() {
+        // each decimated point lands on a marked cell (within the rounding
+        // of the Braille grid): no key or label hides one
+        let app = App::with_preset("gentle-contact").unwrap();
+        let theme = Theme::new(app.color);
+        for id in [ChartId::Tau1, ChartId::Force] {
+            for (w, h) in [(24, 11), (40, 13)] {
+                let rect = Rect::new(0, 0, w, h);
+                let mut buf = Buffer::empty(rect);
+                render(&app, id, rect, &theme, &mut buf);
+                let plot = plot_area(rect);
+                let s = &app.solution.series;
+                let (_, _, cs) = curves(id, s, &theme);
+                let bounds = y_bounds(&cs, id == ChartId::Force);
+                let duration = app.duration();
+                for c in &cs {
+                    for (t, y) in decimate(&s.t, c.data, plot.width as usize * 2) {
+                        let fx = t / duration * f64::from(2 * plot.width - 1);
+                        let fy = (bounds[1] - y) / (bounds[1] - bounds[0])
+                            * f64::from(4 * plot.height - 1);
+                        let (cx, cy) = (fx as u16 / 2, fy as u16 / 4);
+                        let marked = (cx.saturating_sub(1)..=cx + 1).any(|dx| {
+                            (cy.saturating_sub(1)..=cy + 1).any(|dy| {
+                                dx < plot.width
+                                    && dy < plot.height
+                                    && buf[(plot.x + dx, plot.y + dy)].symbol() != " "
+                            })
+                        });
+                        assert!(marked, "{id:?} {w}x{h}: ({t}, {y}) not drawn");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -32,7 +32,7 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
         theme.dim(),
     ));
     out.push(Line::styled(
-        "the vertical line is the time cursor; legends give each value at the cursor.",
+        "the vertical line is the time cursor; the borders give each value at it.",
         theme.dim(),
     ));
     out.push(Line::styled(

@@ -2,6 +2,7 @@
 //! size and the state; the drawing code and the mouse hit-test both use it,
 //! so a click lands on what is drawn.
 
+use super::readout;
 use crate::tui::app::{panel_len, App, ChartId, Mode, Zoom, PANELS};
 use ratatui::layout::Rect;
 
@@ -14,6 +15,8 @@ pub const MIN_HEIGHT: u16 = 24;
 pub const Y_LABEL_WIDTH: u16 = 6;
 /// Rows of the status bar.
 pub const STATUS_HEIGHT: u16 = 2;
+/// Fewest rows the schematic is drawn in.
+const SCHEMATIC_MIN_HEIGHT: u16 = 6;
 
 /// One panel's place.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,7 +66,15 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     let left = Rect::new(area.x, area.y, left_w, main_h);
     let right = Rect::new(area.x + left_w, area.y, area.width - left_w, main_h);
 
-    let (panels, spare) = panel_areas(left, app);
+    // the readout goes at the bottom of the right side where that is tall
+    // enough, else under the panels, which leave it room for that
+    let strip = right.height >= 30;
+    let readout_left = match app.zoom {
+        Zoom::Grid | Zoom::Schematic => !strip,
+        _ => true,
+    };
+    let reserve = if readout_left { readout::MIN_HEIGHT } else { 0 };
+    let (panels, spare) = panel_areas(left, app, reserve);
     let (mut charts, mut schematic, mut readout) = (Vec::new(), None, None);
     let chart_of = |z: Zoom| match z {
         Zoom::Force => Some(ChartId::Force),
@@ -74,13 +85,26 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     };
     match app.zoom {
         Zoom::Grid => {
-            let roomy = right.height >= 30 && area.width >= 100;
-            let chart_h = if roomy {
-                let sch_h = (right.height * 36 / 100).clamp(10, 16);
-                let sch = Rect::new(right.x, right.y + right.height - sch_h, right.width, sch_h);
-                let sw = sch.width * 55 / 100;
-                schematic = Some(Rect::new(sch.x, sch.y, sw, sch.height));
-                readout = Some(Rect::new(sch.x + sw, sch.y, sch.width - sw, sch.height));
+            let chart_h = if strip {
+                // the schematic beside the readout where both have room,
+                // else the readout alone (the schematic under the panels)
+                let both = right.width >= 2 * 32;
+                let sch_h = if both {
+                    (right.height * 36 / 100).clamp(10, 16)
+                } else {
+                    readout::full_height(app, right.width)
+                        .min(right.height * 36 / 100)
+                        .max(readout::MIN_HEIGHT)
+                };
+                let y = right.y + right.height - sch_h;
+                if both {
+                    let rw = 36.min(right.width / 2);
+                    let sw = right.width - rw;
+                    schematic = Some(Rect::new(right.x, y, sw, sch_h));
+                    readout = Some(Rect::new(right.x + sw, y, rw, sch_h));
+                } else {
+                    readout = Some(Rect::new(right.x, y, right.width, sch_h));
+                }
                 right.height - sch_h
             } else {
                 right.height
@@ -102,8 +126,10 @@ pub fn screen(area: Rect, app: &App) -> Screen {
             }
         }
         Zoom::Schematic => {
-            if right.height >= 30 {
-                let rh = 13;
+            if strip {
+                let rh = readout::full_height(app, right.width)
+                    .min(right.height / 2)
+                    .max(readout::MIN_HEIGHT);
                 schematic = Some(Rect::new(right.x, right.y, right.width, right.height - rh));
                 readout = Some(Rect::new(
                     right.x,
@@ -112,9 +138,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
                     rh,
                 ));
             } else {
-                // the readout goes under the panels if there is room
                 schematic = Some(right);
-                readout = spare.filter(|r| r.height >= 6);
             }
         }
         z => {
@@ -123,11 +147,22 @@ pub fn screen(area: Rect, app: &App) -> Screen {
             }
         }
     }
-    // room left under the panels holds the schematic when the right side
-    // has none
-    if schematic.is_none() {
-        if let Some(r) = spare.filter(|r| r.height >= 6) {
-            schematic = Some(r);
+    // under the panels: the readout if it has no place yet, then the
+    // schematic if it has none and there is room left
+    if let Some(r) = spare {
+        let mut rest = Some(r);
+        if readout.is_none() && r.height >= readout::MIN_HEIGHT {
+            let full = readout::full_height(app, r.width);
+            if schematic.is_none() && r.height >= full + SCHEMATIC_MIN_HEIGHT {
+                readout = Some(Rect::new(r.x, r.y, r.width, full));
+                rest = Some(Rect::new(r.x, r.y + full, r.width, r.height - full));
+            } else {
+                readout = Some(r);
+                rest = None;
+            }
+        }
+        if schematic.is_none() {
+            schematic = rest.filter(|r| r.height >= SCHEMATIC_MIN_HEIGHT);
         }
     }
     Screen {
@@ -140,15 +175,16 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     }
 }
 
-/// The panels' places, and the room left under them.
-fn panel_areas(left: Rect, app: &App) -> (Vec<PanelArea>, Option<Rect>) {
+/// The panels' places, and the room left under them (at least `reserve`
+/// rows: the focused panel scrolls where it would take them).
+fn panel_areas(left: Rect, app: &App, reserve: u16) -> (Vec<PanelArea>, Option<Rect>) {
     let natural: Vec<u16> = PANELS.iter().map(|p| panel_len(*p) as u16 + 2).collect();
     let total: u16 = natural.iter().sum();
     let mut y = left.y;
     let mut out = Vec::new();
     let spare =
         |y: u16| (y < left.bottom()).then(|| Rect::new(left.x, y, left.width, left.bottom() - y));
-    if total <= left.height {
+    if total + reserve <= left.height {
         for (i, h) in natural.iter().enumerate() {
             out.push(PanelArea {
                 index: i,
@@ -167,7 +203,11 @@ fn panel_areas(left: Rect, app: &App) -> (Vec<PanelArea>, Option<Rect>) {
         Mode::Editing(ed) if ed.error.is_some() => 3,
         _ => 0,
     };
-    let focused_h = (left.height - others).min(focused_nat + extra);
+    let focused_h = left
+        .height
+        .saturating_sub(others + reserve)
+        .max(3)
+        .min(focused_nat + extra);
     for i in 0..PANELS.len() {
         let focused = i == app.panel % PANELS.len();
         let h = if focused { focused_h } else { 1 };
@@ -285,6 +325,77 @@ mod tests {
         assert_eq!(s.panels.iter().filter(|p| p.collapsed).count(), 3);
         assert_eq!(s.charts.len(), 4);
         assert!(screen(Rect::new(0, 0, 79, 24), &app).too_small);
+    }
+
+    #[test]
+    fn the_readout_has_a_place_at_every_size_and_nothing_overlaps() {
+        use crate::tui::app::Editor;
+        let zooms = [
+            Zoom::Grid,
+            Zoom::Force,
+            Zoom::Tau1,
+            Zoom::Tau2,
+            Zoom::Deflection,
+            Zoom::Schematic,
+        ];
+        let mut app = App::with_preset("fig4d").unwrap();
+        for w in [80, 81, 90, 95, 96, 99, 100, 109, 110, 120, 160, 250] {
+            for h in [24, 25, 28, 30, 31, 32, 40, 42, 50, 70] {
+                for zoom in zooms {
+                    for panel in 0..PANELS.len() {
+                        for error in [false, true] {
+                            app.zoom = zoom;
+                            app.panel = panel;
+                            app.mode = if error {
+                                Mode::Editing(Editor {
+                                    field: 0,
+                                    text: "x".into(),
+                                    error: Some("refused".into()),
+                                    replace: false,
+                                })
+                            } else {
+                                Mode::Normal
+                            };
+                            let area = Rect::new(0, 0, w, h);
+                            let s = screen(area, &app);
+                            let at = format!("{w}x{h} {zoom:?} panel {panel} error {error}");
+                            let r = s.readout.unwrap_or_else(|| panic!("{at}: no readout"));
+                            assert!(r.height >= readout::MIN_HEIGHT, "{at}: {r:?}");
+                            assert!(r.width >= readout::MIN_INNER_WIDTH + 2, "{at}: {r:?}");
+                            let mut rects: Vec<Rect> = s.panels.iter().map(|p| p.rect).collect();
+                            rects.extend(s.charts.iter().map(|c| c.1));
+                            rects.extend(s.schematic);
+                            rects.push(r);
+                            rects.push(s.status);
+                            for (k, a) in rects.iter().enumerate() {
+                                assert!(area.contains(a.as_position()), "{at}: {a:?}");
+                                assert!(a.right() <= area.right() && a.bottom() <= area.bottom());
+                                for b in &rects[k + 1..] {
+                                    assert!(!a.intersects(*b), "{at}: {a:?} and {b:?}");
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_readout_is_beside_the_charts_where_they_leave_room_and_under_the_panels_else() {
+        let app = App::with_preset("gentle-contact").unwrap();
+        // 120x40: below the charts, beside the drawing
+        let s = screen(Rect::new(0, 0, 120, 40), &app);
+        let (r, sch) = (s.readout.unwrap(), s.schematic.unwrap());
+        assert!(r.x >= 40 && r.y == sch.y, "{r:?} {sch:?}");
+        // 100x30 and 80x24: under the panels (the drawing where room is left)
+        for (w, h) in [(100, 30), (80, 24)] {
+            let s = screen(Rect::new(0, 0, w, h), &app);
+            let r = s.readout.unwrap();
+            assert_eq!(r.x, 0, "{w}x{h}");
+            let last = s.panels.last().unwrap().rect;
+            assert_eq!(r.y, last.bottom(), "{w}x{h}");
+        }
     }
 
     #[test]

@@ -1,8 +1,10 @@
 //! Drawing: a pure function of [`App`], one file per part of the screen.
 //! Nothing here changes state; the same `App` always draws the same cells.
 
+pub(crate) mod chart_key;
 pub mod charts;
 pub mod help;
+pub(crate) mod hints;
 pub mod layout;
 pub mod panels;
 pub mod picker;
@@ -59,8 +61,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
 }
 
 /// A message longer than the status row (which shows it cut) is also shown
-/// whole, wrapped in a box just above the status bar, until the next message
-/// or Esc replaces it: it never needs a key to be read.
+/// whole, wrapped in a box just above the status bar, until the next key
+/// (Esc only clears it): it never needs a key to be read.
 fn whole_message(app: &App, status: Rect, theme: &Theme, buf: &mut Buffer) {
     use crate::tui::app::Notice;
     use ratatui::widgets::{Block, Borders, Clear};
@@ -88,7 +90,12 @@ fn whole_message(app: &App, status: Rect, theme: &Theme, buf: &mut Buffer) {
     );
     Clear.render(r, buf);
     Paragraph::new(lines)
-        .block(Block::default().borders(Borders::ALL).border_style(style))
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .border_style(style)
+                .title_bottom(Line::styled(" Esc clears ", theme.dim()).right_aligned()),
+        )
         .render(r, buf);
 }
 

@@ -1,6 +1,6 @@
 //! The status bar: what is loaded (with a mark when edited), the validity
 //! verdict, the last solve's compute time, the time cursor, then the last
-//! error or message, or the focused field's help.
+//! error or message, or the hint row ([`super::hints`]).
 
 use super::fit;
 use crate::report::validity_line;
@@ -122,55 +122,18 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     }
 
     let second = Rect::new(rect.x, rect.y + 1, rect.width, 1);
-    let hint = match &app.mode {
-        Mode::Editing(_) => Some(
-            "typing a value: a key replaces the selected value · ← → edit it · Enter accepts · Esc cancels · Ctrl-U clears",
-        ),
-        Mode::Prompt(_) => Some("typing a path: Enter writes · Esc cancels · Ctrl-U clears"),
-        Mode::Confirm(_) => Some("y yes · n or Esc no"),
-        Mode::Picker(_) => Some("↑↓ choose · Enter loads · Esc closes"),
-        Mode::Help(_) => Some("↑↓ scroll · any other key closes the help"),
-        Mode::Normal => None,
-    };
-    let line = match (&app.notice, hint) {
-        (Some(Notice::Error(e)), _) => Line::from(vec![
+    // the last message in the main screen (shown whole above the bar when
+    // it is longer than the row), else the keys of what has the keyboard:
+    // an entry or a dialog shows its own error
+    let line = match (&app.mode, &app.notice) {
+        (Mode::Normal, Some(Notice::Error(e))) => Line::from(vec![
             Span::styled(" error: ", theme.error()),
             Span::styled(fit(e, w.saturating_sub(9)), theme.error()),
         ]),
-        (Some(Notice::Info(m)), _) => {
+        (Mode::Normal, Some(Notice::Info(m))) => {
             Line::styled(format!(" {}", fit(m, w.saturating_sub(1))), theme.info())
         }
-        (None, Some(h)) => Line::styled(format!(" {h}"), theme.dim()),
-        (None, None) => {
-            let f = app.focused_field();
-            // the keys of the focused panel, as many as leave the field's
-            // own line at least half the row
-            let hints = [
-                "  Tab panel · j/k field · h/l step · Enter type · u undo · p presets · s save · ? help · q quit",
-                "  h/l step · Enter type · u undo · ? help · q quit",
-                "  ? help · q quit",
-            ];
-            let tail = hints
-                .iter()
-                .find(|h| h.chars().count() * 2 <= w)
-                .copied()
-                .unwrap_or(hints[2]);
-            let text = format!(
-                " {}: {}{} · {}",
-                f.key,
-                f.help,
-                if f.assumed { " · assumed" } else { "" },
-                f.allowed()
-            );
-            let room = w.saturating_sub(tail.chars().count());
-            let body = fit(&text, room);
-            let pad = room.saturating_sub(body.chars().count());
-            Line::from(vec![
-                Span::styled(body, theme.dim()),
-                Span::raw(" ".repeat(pad)),
-                Span::styled(tail, theme.key()),
-            ])
-        }
+        _ => super::hints::line(app, w, theme),
     };
     line.render(second, buf);
 }
