@@ -113,7 +113,7 @@ fn context(app: &App) -> Option<Context> {
             let cut = format!(" {}: {}{assumed}", f.key, f.help);
             Some(Context {
                 // the key and a few words of the help
-                min_cut: cut.chars().count().min(f.key.chars().count() + 16),
+                min_cut: cut.chars().count().min(f.key.chars().count() + 10),
                 cut,
                 kept: format!(" · {}", f.allowed()),
             })
