@@ -215,7 +215,8 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
             name: c.name,
             value: sig3(c.data.get(i).copied().unwrap_or(0.0)),
             style: key_style(c, theme),
-            glyph: (!theme.has_color()).then_some(if c.marker == Marker::Dot {
+            // without colours, a glyph of the marker tells the curves apart
+            glyph: (!theme.has_color() && curves.len() > 1).then_some(if c.marker == Marker::Dot {
                 "•"
             } else {
                 "⠒"
