@@ -175,7 +175,10 @@ fn open_workbench(spec: &str, set: &[String], theme: Option<&str>) -> Result<(),
     let (samples, modes) = (p.trajectory.samples, p.flex.modes * p.flex.iterations);
     if samples * (1 + modes) > 4_000_000 {
         // the first run is solved before the screen opens
-        eprintln!("flexarm: computing the first run ({samples} samples, {modes} mode passes)…");
+        let _ = writeln!(
+            std::io::stderr(),
+            "flexarm: computing the first run ({samples} samples, {modes} mode passes)…"
+        );
     }
     let mut app = crate::tui::app::App::new(p, origin);
     if let Some(message) = app.start_error() {

@@ -1,6 +1,7 @@
 //! The `flexarm` binary: parse the command line and dispatch.
 
 use clap::Parser;
+use std::io::Write;
 
 fn main() {
     let cli = flexarm::cli::Cli::parse();
@@ -18,7 +19,9 @@ fn main() {
                 escaped
             })
             .collect();
-        eprintln!("flexarm: error: {line}");
+        // a terminal that has gone away takes no message: that must not
+        // turn the exit into a panic
+        let _ = writeln!(std::io::stderr(), "flexarm: error: {line}");
         std::process::exit(f.code);
     }
 }

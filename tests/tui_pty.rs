@@ -438,3 +438,98 @@ fn a_bad_preset_is_a_one_line_error_without_touching_the_terminal() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The terminal goes away with no signal at all (a closed tmux pane or a
+/// dropped connection where nothing sends SIGHUP: here the pty is not even
+/// the program's controlling terminal): the workbench notices the hang-up,
+/// keeps the edits and ends with 129, instead of spinning in its input
+/// reader for ever.
+#[test]
+fn a_terminal_that_goes_away_without_a_signal_ends_the_workbench() {
+    use rustix::fs::{fcntl_getfl, fcntl_setfl, OFlags};
+    use rustix::pty::{grantpt, openpt, ptsname, unlockpt, OpenptFlags};
+    use rustix::termios::{tcsetwinsize, Winsize};
+    use std::io::{Read, Write};
+
+    let dir = temp_dir("hang-up");
+    let state = dir.join("state");
+    // close-on-exec: the master must not stay open in the workbench itself
+    let flags = OpenptFlags::RDWR | OpenptFlags::NOCTTY | OpenptFlags::CLOEXEC;
+    let master = openpt(flags).expect("a pty");
+    grantpt(&master).expect("grantpt");
+    unlockpt(&master).expect("unlockpt");
+    let size = Winsize {
+        ws_row: 40,
+        ws_col: 120,
+        ws_xpixel: 0,
+        ws_ypixel: 0,
+    };
+    tcsetwinsize(&master, size).expect("pty size");
+    let flags = fcntl_getfl(&master).expect("flags");
+    fcntl_setfl(&master, flags | OFlags::NONBLOCK).expect("non-blocking");
+    let name = ptsname(&master, Vec::new()).expect("pty name");
+    let name = name.to_str().expect("utf-8 pty name").to_string();
+    let tty = || {
+        std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(&name)
+            .expect("the pty's terminal side")
+    };
+    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .arg("fig4a")
+        .current_dir(&dir)
+        .env("XDG_STATE_HOME", &state)
+        .env("TERM", "xterm-256color")
+        .stdin(tty())
+        .stdout(tty())
+        .stderr(tty())
+        .spawn()
+        .expect("start the workbench");
+    let mut master = std::fs::File::from(master);
+    let mut screen = vt100::Parser::new(
+        NonZeroU16::new(40).expect("rows"),
+        NonZeroU16::new(120).expect("cols"),
+        0,
+    );
+    let mut wait_for = |master: &mut std::fs::File, text: &str| {
+        let start = Instant::now();
+        let mut buf = [0u8; 8192];
+        while start.elapsed() < Duration::from_secs(30) {
+            match master.read(&mut buf) {
+                Ok(n) if n > 0 => screen.process(&buf[..n]),
+                _ => std::thread::sleep(Duration::from_millis(20)),
+            }
+            if screen.screen().contents().contains(text) {
+                return;
+            }
+        }
+        panic!("waiting for {text:?}:\n{}", screen.screen().contents());
+    };
+    wait_for(&mut master, "Inclination alpha");
+    // Surface panel, alpha +10 degrees: an unsaved edit
+    master.write_all(b"\t\tjL").expect("keys");
+    wait_for(&mut master, "fig4a*");
+    drop(master);
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(15) {
+            let _ = child.kill();
+            panic!("the workbench still runs 15 s after its terminal went away");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert_eq!(status.code(), Some(129), "{status:?}");
+    let kept: Vec<_> = std::fs::read_dir(state.join("flexarm"))
+        .expect("the state directory")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .collect();
+    assert_eq!(kept.len(), 1, "one recovery preset: {kept:?}");
+    let preset = std::fs::read_to_string(&kept[0]).expect("readable");
+    assert!(preset.contains("alpha_deg = 100.0"), "{preset}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -3,11 +3,18 @@
 //!
 //! State and its changes live in [`app`] (no terminal or file I/O), drawing
 //! in [`view`] (a pure function of the state), the key mapping in [`keys`].
-//! This file is the thin loop around them: read an event (with a timeout, so
-//! that playback animates), turn it into a [`app::Msg`], [`dispatch`] it
+//! This file is the thin loop around them: wait for an event (with a timeout,
+//! so that playback animates), turn it into a [`app::Msg`], [`dispatch`] it
 //! ([`app::update`], then the file I/O it asks for, answered by messages),
 //! draw. A solve that would take longer than a frame goes to a worker
 //! thread, so input is never blocked.
+//!
+//! Terminal events are read on a thread of their own. crossterm's reader
+//! spins without returning once the terminal is gone (crossterm issue #793:
+//! a hung-up tty stays readable and reads nothing), so the loop itself must
+//! never wait inside it: it waits on the input thread's channel, and at every
+//! turn it looks for a signal and for a hung-up terminal (a dropped SSH
+//! connection or a closed tmux pane, where no SIGHUP need arrive).
 
 pub mod app;
 pub mod keys;
@@ -30,6 +37,7 @@ use ratatui::crossterm::terminal::{
 use ratatui::prelude::CrosstermBackend;
 use ratatui::Terminal;
 use std::io::{self, Stdout};
+use std::os::fd::AsFd;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{mpsc, Arc};
@@ -97,9 +105,18 @@ pub fn run(mut app: App) -> anyhow::Result<()> {
     install_panic_hook();
     let mut terminal = setup().inspect_err(|_| restore())?;
     let result = event_loop(&mut terminal, &mut app, &signal);
+    // a hang-up can first show as a failed write to the terminal, with or
+    // without a SIGHUP
+    let hung_up = result.is_err() && terminal_hung_up();
+    // ratatui's Terminal shows the cursor when dropped and reports a failure
+    // with eprintln!, which panics once stderr is a terminal that has gone:
+    // restore() shows the cursor itself, ignoring what cannot be written
+    std::mem::forget(terminal);
     restore();
-    // a hang-up can first show as a failed write to the terminal
-    let s = signal.load(Ordering::Relaxed);
+    let s = match signal.load(Ordering::Relaxed) {
+        0 if hung_up => signal_hook::consts::SIGHUP as usize,
+        s => s,
+    };
     match result {
         Err(e) if s != 0 && e.downcast_ref::<Interrupted>().is_none() => {
             Err(keep_edits(&app, s as i32).into())
@@ -200,6 +217,7 @@ fn event_loop(
     signal: &AtomicUsize,
 ) -> anyhow::Result<()> {
     let (jobs, done) = spawn_worker()?;
+    let input = spawn_input()?;
     let mut in_flight: Option<u64> = None;
     let mut mouse_on = true;
     let size = terminal.size()?;
@@ -228,6 +246,9 @@ fn event_loop(
         if s != 0 {
             return Err(keep_edits(app, s as i32).into());
         }
+        if terminal_hung_up() {
+            return Err(keep_edits(app, signal_hook::consts::SIGHUP).into());
+        }
         if app.pending && in_flight.is_none() {
             let job = Job {
                 generation: app.generation,
@@ -244,28 +265,28 @@ fn event_loop(
         } else {
             IDLE
         };
-        if event::poll(timeout)? {
-            // drain what is queued before drawing again
-            loop {
-                match to_msg(event::read()?, app) {
-                    // Ctrl-L: clear, and repaint every cell on the next draw
-                    // (resize does that without asking the terminal for its
-                    // cursor, an answer a slow link may not give in time)
-                    Some(Msg::Redraw) => {
-                        let size = terminal.size()?;
-                        terminal.resize(ratatui::layout::Rect::new(
-                            0,
-                            0,
-                            size.width,
-                            size.height,
-                        ))?;
-                    }
-                    Some(msg) => dispatch(app, msg),
-                    None => {}
+        let mut next = match input.recv_timeout(timeout) {
+            Ok(event) => Some(event),
+            Err(mpsc::RecvTimeoutError::Timeout) => None,
+            Err(mpsc::RecvTimeoutError::Disconnected) => {
+                anyhow::bail!("the terminal's input ended")
+            }
+        };
+        // take what is queued before drawing again
+        while let Some(event) = next.take() {
+            match to_msg(event?, app) {
+                // Ctrl-L: clear, and repaint every cell on the next draw
+                // (resize does that without asking the terminal for its
+                // cursor, an answer a slow link may not give in time)
+                Some(Msg::Redraw) => {
+                    let size = terminal.size()?;
+                    terminal.resize(ratatui::layout::Rect::new(0, 0, size.width, size.height))?;
                 }
-                if app.quit || !event::poll(Duration::ZERO)? {
-                    break;
-                }
+                Some(msg) => dispatch(app, msg),
+                None => {}
+            }
+            if !app.quit {
+                next = input.try_recv().ok();
             }
         }
         loop {
@@ -286,6 +307,41 @@ fn event_loop(
         let now = Instant::now();
         dispatch(app, Msg::Tick(now - last));
         last = now;
+    }
+}
+
+/// Read the terminal's events on a thread of their own, and hand each on,
+/// or the error that ends them (see the module's notes).
+fn spawn_input() -> io::Result<mpsc::Receiver<io::Result<Event>>> {
+    let (events, input) = mpsc::channel();
+    std::thread::Builder::new()
+        .name("input".to_string())
+        .spawn(move || loop {
+            let event = event::read();
+            let failed = event.is_err();
+            if events.send(event).is_err() || failed {
+                break;
+            }
+        })?;
+    Ok(input)
+}
+
+/// True once the terminal has hung up: its input reports a hang-up or an
+/// error (read without waiting).
+fn terminal_hung_up() -> bool {
+    use rustix::event::{poll, PollFd, PollFlags, Timespec};
+    let stdin = io::stdin();
+    let fd = stdin.as_fd();
+    let mut fds = [PollFd::new(&fd, PollFlags::IN)];
+    let zero = Timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    match poll(&mut fds, Some(&zero)) {
+        Ok(_) => fds[0]
+            .revents()
+            .intersects(PollFlags::HUP | PollFlags::ERR | PollFlags::NVAL),
+        Err(_) => false,
     }
 }
 
