@@ -1,101 +1,78 @@
 //! w_mid and the true w_max of the deflected beam at every sample
-//! (docs/model.md §10, (10.1)–(10.6)).
+//! (docs/model.md §10, (10.1)–(10.5)).
 //!
-//! At each sample, W is tabulated on a grid (10.3) as the basis at the grid
-//! points times the sample's coefficients. Then the sample is searched by
-//! branch and bound over the cells of the grid:
-//! - a cell is dropped when the curvature bound (10.4) shows that nothing in
-//!   it can beat the best value found;
-//! - a cell where |W| is provably concave (10.5) holds at most one summit,
-//!   found by a bracketed Newton iteration and accepted by the bound (10.6);
-//! - any other cell is halved.
-//!
-//! Nothing is carried from sample to sample.
+//! W and W_x are tabulated on a grid fine enough to hold every hump of the
+//! basis (four points per half-wave of the shortest wave it holds), for a
+//! block of samples at once as the matrix product basis × coefficients. Then
+//! at each sample every grid-local maximum of |W| that could hold the
+//! maximum is refined by a bracketed Newton iteration on W_x = 0 inside the
+//! cell where the slope of |W| turns. Nothing is carried from sample to
+//! sample.
 
 use super::beam::BeamModel;
 use nalgebra::{DMatrix, DVector};
 
-/// The peak is accepted when the most by which W can still exceed the best
-/// value found is below this fraction of it (10.6).
-const TOLERANCE: f64 = 1e-11;
+/// The peak value is accepted when what the cubic Taylor model of W around
+/// the last iterate leaves out is below this fraction of it.
+const TOLERANCE: f64 = 1e-13;
 
-/// Most evaluations of W in one sample's search: a safeguard that ends the
-/// search of a pathological sample. The most any sample of the 2 000 random
-/// runs of tests/w_max_dense.rs needs is 135; most need two or three.
-const MAX_EVALUATIONS: usize = 4096;
+/// Most Newton or bisection steps in one cell (bisection alone halves a cell
+/// of at most L/8 to rounding level in about 50).
+const MAX_STEPS: usize = 60;
 
-/// W and its first two x-derivatives at one point of the beam.
-#[derive(Debug, Clone, Copy)]
-struct Point {
-    /// Distance from the elbow, m.
-    x: f64,
-    /// W, m.
-    w: f64,
-    /// W_x.
-    w_x: f64,
-    /// W_xx, 1/m.
-    w_xx: f64,
+/// Samples tabulated at once.
+const BLOCK: usize = 256;
+
+/// One sample's data in the search: basis coefficients, W and W_x on the
+/// grid, and a bound on |W''''| along the beam.
+struct Sample<'a> {
+    c: &'a [f64],
+    w: &'a [f64],
+    w_x: &'a [f64],
+    bound4: f64,
 }
 
-/// A cell of the search, between two points.
-#[derive(Debug, Clone, Copy)]
-struct Cell {
-    lo: Point,
-    hi: Point,
-}
-
-impl Cell {
-    fn width(&self) -> f64 {
-        self.hi.x - self.lo.x
-    }
-
-    /// The larger |W| at the cell's ends.
-    fn top(&self) -> f64 {
-        self.lo.w.abs().max(self.hi.w.abs())
-    }
-}
-
-/// Bounds of |W_xx| and |W_xxxx| along the whole beam at one sample, from
-/// its basis coefficients: `Σ_k |c_k| max_x |β_k''|` and likewise (10.4).
-#[derive(Debug, Clone, Copy)]
-struct Bounds {
-    w_xx: f64,
-    w_xxxx: f64,
-}
-
-/// The basis tabulated on the search grid, prepared once per solve.
+/// The basis tabulated on the search grid, prepared once per solve, with
+/// the scratch of one block of samples.
 #[derive(Debug, Clone)]
 pub(crate) struct DeflectionGrid {
     beam: BeamModel,
     /// Grid points x_j, m.
     x: Vec<f64>,
-    /// The basis at the grid points, `B_kj = β_k(x_j)`: a column per grid
-    /// point, a row per basis shape, so that W on the grid is `Bᵀ c`.
+    /// β_k(x_j): row per grid point, column per basis shape.
     basis: DMatrix<f64>,
-    /// β_k'(x_j) and β_k''(x_j), likewise.
+    /// β_k'(x_j), likewise.
     basis_x: DMatrix<f64>,
-    basis_xx: DMatrix<f64>,
     /// β_k(L/2).
     mid: DVector<f64>,
     /// Upper bounds of max |β_k''| and max |β_k''''| over the beam.
     bound2: Vec<f64>,
     bound4: Vec<f64>,
+    /// Grid step, m.
+    step: f64,
 }
 
-/// One sample's search: its coefficients, W on the grid, and the cells
-/// still to search (scratch reused from sample to sample; nothing in it
-/// carries over).
-struct Search {
-    c: DVector<f64>,
-    w: DVector<f64>,
-    cells: Vec<Cell>,
+/// A block of samples on the grid (scratch).
+struct Block {
+    /// Basis coefficients: column per sample.
+    coeffs: DMatrix<f64>,
+    /// W and W_x on the grid: column per sample.
+    w: DMatrix<f64>,
+    w_x: DMatrix<f64>,
+    /// Grid-local maxima of |W| at one sample.
+    humps: Vec<usize>,
 }
 
 /// Grid points for `beam` (docs/model.md (10.3)): four per half-wave of the
-/// highest mode, at least 9. The search is exact on any grid; a grid this
-/// fine leaves few cells to halve.
+/// shortest wave W can hold, at least 9. With assumed modes that is mode N.
+/// The shifting method's orthogonalised boundary shapes wiggle like the
+/// first modes above N, so its grid is that of mode N + 2 (random
+/// comparisons with a dense search, and the regression cases in
+/// tests/flexible.rs, find no miss with it; with the grid of mode N they do).
 pub(crate) fn grid_points(beam: &BeamModel) -> usize {
-    (4 * beam.modes.len() + 1).max(9)
+    let n = beam.modes.len();
+    let waves = if beam.residual.is_some() { n + 2 } else { n };
+    (4 * waves + 1).max(9)
 }
 
 impl DeflectionGrid {
@@ -106,19 +83,19 @@ impl DeflectionGrid {
         let step = beam.len / (g - 1) as f64;
         let x: Vec<f64> = (0..g).map(|j| j as f64 * step).collect();
         let units: Vec<Vec<f64>> = (0..k)
-            .map(|row| (0..k).map(|c| f64::from(c == row)).collect())
+            .map(|col| (0..k).map(|c| f64::from(c == col)).collect())
             .collect();
-        let at = |k: usize, x: f64| beam.deflection(&units[k], x);
+        let at = |c: usize, x: f64| beam.deflection(&units[c], x);
         let bounds = beam.derivative_bounds();
         DeflectionGrid {
             beam: beam.clone(),
-            basis: DMatrix::from_fn(k, g, |k, j| at(k, x[j])[0]),
-            basis_x: DMatrix::from_fn(k, g, |k, j| at(k, x[j])[1]),
-            basis_xx: DMatrix::from_fn(k, g, |k, j| at(k, x[j])[2]),
-            mid: DVector::from_fn(k, |k, _| at(k, beam.len / 2.0)[0]),
+            basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[0]),
+            basis_x: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[1]),
+            mid: DVector::from_fn(k, |c, _| at(c, beam.len / 2.0)[0]),
             bound2: bounds.iter().map(|b| b[2]).collect(),
             bound4: bounds.iter().map(|b| b[4]).collect(),
             x,
+            step,
         }
     }
 
@@ -130,175 +107,182 @@ impl DeflectionGrid {
         w_mid: &mut [f64],
         w_max: &mut [f64],
     ) {
-        let (k, g) = self.basis.shape();
-        let mut search = Search {
-            c: DVector::zeros(k),
-            w: DVector::zeros(g),
-            cells: Vec::with_capacity(2 * g),
+        let (g, k) = self.basis.shape();
+        let n = w_mid.len().min(w_max.len());
+        let mut block = Block {
+            coeffs: DMatrix::zeros(k, BLOCK),
+            w: DMatrix::zeros(g, BLOCK),
+            w_x: DMatrix::zeros(g, BLOCK),
+            humps: Vec::with_capacity(g),
         };
-        for (i, (mid, max)) in w_mid.iter_mut().zip(w_max.iter_mut()).enumerate() {
-            coefficients(i, search.c.as_mut_slice());
-            // (10.3) W on the grid, Bᵀ c: each grid point's column of B dotted with c
-            let c = search.c.as_slice();
-            for (w, column) in search.w.iter_mut().zip(self.basis.column_iter()) {
-                *w = dot(column.as_slice(), c);
-            }
-            *mid = dot(self.mid.as_slice(), c);
-            *max = self.peak(&mut search);
+        let blocks = w_mid[..n]
+            .chunks_mut(BLOCK)
+            .zip(w_max[..n].chunks_mut(BLOCK));
+        for (index, (mid, max)) in blocks.enumerate() {
+            self.fill_block(&mut block, index * BLOCK, &coefficients, mid, max);
         }
     }
 
-    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L of the
-    /// sample in `search`.
-    fn peak(&self, search: &mut Search) -> f64 {
-        let Search { c, w, cells } = search;
+    /// w_mid and w_max of the samples from `start` on, as many as `mid`
+    /// holds, in `block`.
+    fn fill_block(
+        &self,
+        block: &mut Block,
+        start: usize,
+        coefficients: &impl Fn(usize, &mut [f64]),
+        mid: &mut [f64],
+        max: &mut [f64],
+    ) {
+        let b = mid.len();
+        for s in 0..b {
+            coefficients(start + s, block.coeffs.column_mut(s).as_mut_slice());
+        }
+        // basis × coefficients: W and W_x at every grid point and sample
+        let c = block.coeffs.columns(0, b);
+        block.w.columns_mut(0, b).gemm(1.0, &self.basis, &c, 0.0);
+        block
+            .w_x
+            .columns_mut(0, b)
+            .gemm(1.0, &self.basis_x, &c, 0.0);
+        for s in 0..b {
+            mid[s] = self.mid.dot(&block.coeffs.column(s));
+            max[s] = self.peak(block, s);
+        }
+    }
+
+    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at sample
+    /// `s` of `block`.
+    fn peak(&self, block: &mut Block, s: usize) -> f64 {
+        let (w, w_x) = (block.w.column(s), block.w_x.column(s));
+        let (w, w_x) = (w.as_slice(), w_x.as_slice());
+        let c = block.coeffs.column(s);
         let c = c.as_slice();
-        let bounds = Bounds {
-            w_xx: abs_dot(&self.bound2, c),
-            w_xxxx: abs_dot(&self.bound4, c),
+        let g = w.len();
+        // the best grid point, and the grid-local maxima of |W| (W(0) = W(L)
+        // = 0, so every maximum is inside)
+        let humps = &mut block.humps;
+        humps.clear();
+        // |W| at j − 1 and j, as j runs along the grid
+        let (mut best_j, mut before, mut here) = (0, w[0].abs(), w[1].abs());
+        for j in 1..g - 1 {
+            let after = w[j + 1].abs();
+            if here > w[best_j].abs() {
+                best_j = j;
+            }
+            if here > 0.0 && here >= before && here >= after {
+                humps.push(j);
+            }
+            (before, here) = (here, after);
+        }
+        let mut best = w[best_j];
+        humps.sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
+        // (10.4) near a peak W_x = 0, so |W| exceeds its value at the nearer
+        // end of its cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|
+        let rise = self.step * self.step / 8.0 * abs_dot(&self.bound2, c);
+        let sample = Sample {
+            c,
+            w,
+            w_x,
+            bound4: abs_dot(&self.bound4, c),
         };
-        if !(bounds.w_xx.is_finite() && bounds.w_xxxx.is_finite()) {
-            return f64::NAN;
-        }
-        // the best grid point (W(0) = W(L) = 0, so the maximum is inside)
-        let mut best = w.iter().fold(
-            0.0,
-            |best: f64, &v| if v.abs() > best.abs() { v } else { best },
-        );
-        cells.clear();
-        for j in 0..w.len() - 1 {
-            let h = self.x[j + 1] - self.x[j];
-            if w[j].abs().max(w[j + 1].abs()) + rise(h, bounds) > best.abs() {
-                cells.push(Cell {
-                    lo: self.grid_point(j, w[j], c),
-                    hi: self.grid_point(j + 1, w[j + 1], c),
-                });
+        for &j in humps.iter() {
+            if w[j].abs() + rise <= best.abs() {
+                break; // this hump and every lower one cannot hold the maximum
             }
-        }
-        let mut evaluations = 0;
-        while let Some(cell) = cells.pop() {
-            let rise = rise(cell.width(), bounds);
-            if cell.top() + rise <= best.abs() {
-                continue; // (10.4) nothing in the cell can beat the best value
-            }
-            if rise <= TOLERANCE * best.abs() || evaluations >= MAX_EVALUATIONS {
-                continue; // (10.6) nothing in the cell beats it by more than the tolerance
-            }
-            // the sign of the hump that could beat the best: that of the higher end
-            let sign = if cell.lo.w.abs() >= cell.hi.w.abs() {
-                cell.lo.w.signum()
-            } else {
-                cell.hi.w.signum()
-            };
-            if let Some(curvature) = concavity(&cell, sign, bounds) {
-                // (10.5) one summit at most; it is inside only if |W| rises
-                // from lo and falls towards hi (else the cell's highest point
-                // is an end, already counted)
-                if sign * cell.lo.w_x > 0.0 && sign * cell.hi.w_x < 0.0 {
-                    let (peak, used) = self.summit(c, &cell, sign, curvature);
-                    evaluations += used;
+            // The summit is in a cell where the slope of |W| turns from
+            // rising to falling. A flat top can hide a second summit in the
+            // cells before or after the grid maximum, with the grid values
+            // rising steadily towards the lower summit: look at two cells on
+            // either side.
+            let sign = w[j].signum();
+            for i in j.saturating_sub(2)..(j + 2).min(g - 1) {
+                if w[i].abs().max(w[i + 1].abs()) + rise <= best.abs() {
+                    continue; // (10.4) this cell cannot hold the maximum
+                }
+                if let Some(peak) = self.summit_in_cell(&sample, i, sign) {
                     if peak.abs() > best.abs() {
                         best = peak;
                     }
                 }
-                continue;
             }
-            let mid = self.point(c, 0.5 * (cell.lo.x + cell.hi.x));
-            evaluations += 1;
-            if mid.w.abs() > best.abs() {
-                best = mid.w;
-            }
-            cells.push(Cell {
-                lo: cell.lo,
-                hi: mid,
-            });
-            cells.push(Cell {
-                lo: mid,
-                hi: cell.hi,
-            });
         }
         best
     }
 
-    /// Grid point `j`, where W is `w`, with its derivatives from the tables.
-    fn grid_point(&self, j: usize, w: f64, c: &[f64]) -> Point {
-        Point {
-            x: self.x[j],
-            w,
-            w_x: dot(self.basis_x.column(j).as_slice(), c),
-            w_xx: dot(self.basis_xx.column(j).as_slice(), c),
+    /// The summit of `sign`·W in cell `i` of the current sample, if the slope
+    /// turns there: between the cell's ends, or, on a top so flat that a
+    /// summit and a dip share the cell, inside it, where the cubic matching W
+    /// and W_x at the ends turns the other way at mid-cell than at its ends
+    /// (the exact slope at mid-cell then brackets the summit in one half).
+    fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<f64> {
+        let (lo, hi) = (self.x[i], self.x[i + 1]);
+        let (w, w_x) = (s.w, s.w_x);
+        let (a, b) = (sign * w_x[i], sign * w_x[i + 1]);
+        if a > 0.0 && b < 0.0 {
+            return Some(self.refine(s, (lo, w_x[i]), (hi, w_x[i + 1]), sign));
         }
+        // the cubic's slope at mid-cell: 3/2 of the secant's less 1/4 of each end's
+        let secant = sign * (w[i + 1] - w[i]) / self.step;
+        let middle = 1.5 * secant - 0.25 * (a + b);
+        if (a >= 0.0 && b >= 0.0 && middle < 0.0) || (a <= 0.0 && b <= 0.0 && middle > 0.0) {
+            let mid = 0.5 * (lo + hi);
+            let slope = self.beam.deflection(s.c, mid)[1];
+            if a > 0.0 && sign * slope < 0.0 {
+                return Some(self.refine(s, (lo, w_x[i]), (mid, slope), sign));
+            }
+            if b < 0.0 && sign * slope > 0.0 {
+                return Some(self.refine(s, (mid, slope), (hi, w_x[i + 1]), sign));
+            }
+        }
+        None
     }
 
-    /// W and its derivatives at `x`, from the basis itself.
-    fn point(&self, c: &[f64], x: f64) -> Point {
-        let [w, w_x, w_xx, _, _] = self.beam.deflection(c, x);
-        Point { x, w, w_x, w_xx }
-    }
-
-    /// (10.6) The summit of `sign`·W in `cell`, where `sign`·W rises at the
-    /// left end, falls at the right and has curvature at most −`curvature`
-    /// throughout, with the number of evaluations used. Newton on W_x = 0,
-    /// kept inside a bracket that shrinks towards the summit (bisection where
-    /// Newton would leave it), from where the slope interpolated linearly
-    /// across the cell is zero. Accepted at a point x once
-    /// `W_x(x)² / (2 curvature)`, the most by which a function that concave
-    /// can rise above W(x), is below the tolerance.
-    fn summit(&self, c: &[f64], cell: &Cell, sign: f64, curvature: f64) -> (f64, usize) {
-        let (mut lo, mut hi) = (cell.lo.x, cell.hi.x);
-        let (a, b) = (cell.lo.w_x, cell.hi.w_x);
-        let mut x = lo + (hi - lo) * a / (a - b);
+    /// (10.5) The peak of `sign`·W between `start` and `end`,
+    /// each given as (x in m, W_x there) with slopes of opposite signs, by
+    /// Newton on W_x = 0 kept inside a bracket that shrinks towards the peak
+    /// (bisection where Newton would leave it or the curvature has the wrong
+    /// sign). Starts where the slope interpolated linearly between the ends
+    /// is zero.
+    fn refine(&self, s: &Sample, start: (f64, f64), end: (f64, f64), sign: f64) -> f64 {
+        let (c, bound4) = (s.c, s.bound4);
+        let ((mut lo, slope_lo), (mut hi, slope_hi)) = (start, end);
+        let mut x = lo + (hi - lo) * slope_lo / (slope_lo - slope_hi);
         let mut best = 0.0;
-        let mut used = 0;
-        while used < MAX_EVALUATIONS {
-            let p = self.point(c, x);
-            used += 1;
-            if sign * p.w > sign * best {
-                best = p.w;
+        for _ in 0..MAX_STEPS {
+            let [w, w_x, w_xx, w_xxx, _] = self.beam.deflection(c, x);
+            if sign * w > sign * best {
+                best = w;
             }
-            if p.w_x * p.w_x / (2.0 * curvature) <= TOLERANCE * p.w.abs() {
-                break;
-            }
-            // |W| rises towards the summit: keep it inside [lo, hi]
-            if sign * p.w_x > 0.0 {
+            // |W| rises towards the peak: keep the peak inside [lo, hi]
+            if sign * w_x > 0.0 {
                 lo = x;
             } else {
                 hi = x;
             }
+            let newton = x - w_x / w_xx;
+            let concave = sign * w_xx < 0.0;
+            if concave && newton >= lo && newton <= hi {
+                let d = newton - x;
+                // W at the Newton point from its cubic Taylor model, which
+                // leaves out at most bound4 · d⁴/24
+                let model = w + d * (w_x + d * (0.5 * w_xx + d * w_xxx * (1.0 / 6.0)));
+                let d2 = d * d;
+                if bound4 * d2 * d2 * (1.0 / 24.0) <= TOLERANCE * model.abs() {
+                    if sign * model > sign * best {
+                        best = model;
+                    }
+                    return best;
+                }
+                x = newton;
+            } else {
+                x = 0.5 * (lo + hi);
+            }
             if hi - lo <= 4.0 * f64::EPSILON * self.beam.len {
                 break;
             }
-            let newton = x - p.w_x / p.w_xx;
-            x = if newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
         }
-        (best, used)
+        best
     }
-}
-
-/// (10.4) The most by which |W| can rise inside a cell of width `h` above the
-/// larger |W| at its ends: `h²/8 · max|W_xx|`, the error bound of linear
-/// interpolation.
-fn rise(h: f64, bounds: Bounds) -> f64 {
-    h * h / 8.0 * bounds.w_xx
-}
-
-/// (10.5) When `sign`·W is concave throughout `cell`, the least magnitude of
-/// its curvature there. The curvature `sign`·W_xx at any point of the cell
-/// is at most the larger of its values at the ends plus `h²/8 ·
-/// max|W_xxxx|`, as in (10.4).
-fn concavity(cell: &Cell, sign: f64, bounds: Bounds) -> Option<f64> {
-    let h = cell.width();
-    let highest = (sign * cell.lo.w_xx).max(sign * cell.hi.w_xx) + h * h / 8.0 * bounds.w_xxxx;
-    (highest < 0.0).then_some(-highest)
-}
-
-/// `Σ a_k b_k`.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
 /// `Σ b_k |c_k|`: a bound on a derivative of W from the basis' bounds `b`.
