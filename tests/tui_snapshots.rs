@@ -244,7 +244,9 @@ fn too_small_terminal() {
     let mut a = app("fig3a");
     snap("too_small_60x20", &mut a, 60, 20);
     // a dialog open when the terminal shrank says it is waiting, and how
-    // to answer it
+    // to answer it (the edit and the question come at full size: the
+    // too-small screen itself takes only the keys it names)
+    update(&mut a, Msg::Resize(120, 40));
     update(&mut a, Msg::Step(1));
     update(&mut a, Msg::Quit);
     snap("too_small_quit_waiting_70x20", &mut a, 70, 20);

@@ -30,8 +30,26 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
     effects
 }
 
+/// Whether the too-small screen names `msg` as a key of `mode` (see
+/// `waiting` in the view): q quits the main screen; a question takes its
+/// answers, the help any key; an entry Enter or Esc; the picker Esc.
+fn named_when_too_small(mode: &Mode, msg: &Msg) -> bool {
+    match mode {
+        Mode::Normal => matches!(msg, Msg::Quit),
+        Mode::Confirm(_) | Mode::Help(_) => true,
+        Mode::Prompt(_) | Mode::Editing(_) => matches!(msg, Msg::Enter | Msg::Cancel | Msg::Quit),
+        Mode::Picker(_) => matches!(msg, Msg::Cancel | Msg::Quit),
+    }
+}
+
 /// A message from a key: what it does depends on the mode.
 fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
+    // a screen too small to draw shows only what is waiting and its keys:
+    // any other key would change what nobody can see
+    let (w, h) = app.size;
+    if (w < layout::MIN_WIDTH || h < layout::MIN_HEIGHT) && !named_when_too_small(&app.mode, &msg) {
+        return;
+    }
     // Ctrl-C quits from anywhere, q wherever it is not typed text or closes
     // a list or the help (asking first if there are unsaved edits); in the
     // quit question itself they confirm it
@@ -454,6 +472,37 @@ mod tests {
         assert_eq!(a.focused_panel(), Panel::Link);
         update(&mut a, Msg::Up);
         assert_eq!(a.focused_field().key, "arm.gravity");
+    }
+
+    #[test]
+    fn a_screen_too_small_to_draw_takes_only_the_keys_it_names() {
+        let mut a = app();
+        update(&mut a, Msg::Resize(70, 20));
+        let before = a.params.clone();
+        // the main screen: stepping, typing, panels, undo do nothing unseen
+        for msg in [
+            Msg::Step(1),
+            Msg::Down,
+            Msg::NextPanel,
+            Msg::Enter,
+            Msg::Input('3'),
+        ] {
+            update(&mut a, msg);
+        }
+        assert_eq!(a.params, before);
+        assert_eq!(a.mode, Mode::Normal);
+        // an entry opened before the shrink takes Esc, not typing
+        update(&mut a, Msg::Resize(120, 40));
+        update(&mut a, Msg::Enter);
+        assert!(matches!(a.mode, Mode::Editing(_)));
+        update(&mut a, Msg::Resize(70, 20));
+        update(&mut a, Msg::Input('9'));
+        update(&mut a, Msg::Cancel);
+        assert_eq!(a.mode, Mode::Normal);
+        assert_eq!(a.params, before);
+        // q still quits (nothing is edited, so without asking)
+        update(&mut a, Msg::Quit);
+        assert!(a.quit);
     }
 
     #[test]
