@@ -212,15 +212,20 @@ mod tests {
         };
         let s = screen(&p, 80, 24);
         // the row is cut, the details under the list are not
-        let flat: String = s
-            .split('\n')
-            .map(|l| l.trim_matches(|c| c == '│' || c == ' '))
-            .collect::<Vec<_>>()
-            .join(" ");
+        let flat = flat(&s);
         assert!(
             flat.contains("surface.alpha_deg = 102.0, surface.rx = 1.45"),
             "{s}"
         );
+    }
+
+    /// The screen's rows joined into one line, without the box's sides.
+    fn flat(screen: &str) -> String {
+        screen
+            .split('\n')
+            .map(|l| l.trim_matches(|c| c == '│' || c == ' '))
+            .collect::<Vec<_>>()
+            .join(" ")
     }
 
     #[test]
@@ -233,11 +238,7 @@ mod tests {
             error: Some("broken.toml cannot be loaded: TOML parse error at line 3, column 7: expected `=` after the key `arm.l1`, found a newline".to_string()),
         };
         let s = screen(&p, 80, 24);
-        let flat: String = s
-            .split('\n')
-            .map(|l| l.trim_matches(|c| c == '│' || c == ' '))
-            .collect::<Vec<_>>()
-            .join(" ");
+        let flat = flat(&s);
         assert!(flat.contains("found a newline"), "{s}");
         assert!(flat.contains("✗ broken.toml cannot be loaded"), "{s}");
     }
