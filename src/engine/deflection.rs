@@ -1,13 +1,13 @@
 //! w_mid and the true w_max of the deflected beam at every sample
 //! (docs/model.md §10, (10.1)–(10.5)).
 //!
-//! W and W_x are tabulated on a grid fine enough to hold every hump of the
-//! basis (four points per half-wave of the shortest wave it holds), for a
-//! block of samples at once as the matrix product basis × coefficients. Then
-//! at each sample every grid-local maximum of |W| that could hold the
+//! At each sample W is tabulated on a grid fine enough to hold every hump
+//! of the basis (four points per half-wave of the shortest wave it holds),
+//! as Σ_k c_k β_k. Then every grid-local maximum of |W| that could hold the
 //! maximum is refined by a bracketed Newton iteration on W_x = 0 inside the
-//! cell where the slope of |W| turns. Nothing is carried from sample to
-//! sample.
+//! cell where the slope of |W| turns, starting at the summit of the cubic
+//! that matches W and W_x at the cell's ends. Nothing is carried from sample
+//! to sample.
 
 use super::beam::BeamModel;
 use nalgebra::{DMatrix, DVector};
@@ -20,11 +20,8 @@ const TOLERANCE: f64 = 1e-13;
 /// of at most L/8 to rounding level in about 50).
 const MAX_STEPS: usize = 60;
 
-/// Samples tabulated at once.
-const BLOCK: usize = 256;
-
-/// One sample's data in the search: basis coefficients, W and W_x on the
-/// grid, and a bound on |W''''| along the beam.
+/// One sample's data in the search: basis coefficients, W on the grid, W_x
+/// around the hump being searched, and a bound on |W''''| along the beam.
 struct Sample<'a> {
     c: &'a [f64],
     w: &'a [f64],
@@ -32,16 +29,16 @@ struct Sample<'a> {
     bound4: f64,
 }
 
-/// The basis tabulated on the search grid, prepared once per solve, with
-/// the scratch of one block of samples.
+/// The basis tabulated on the search grid, prepared once per solve.
 #[derive(Debug, Clone)]
 pub(crate) struct DeflectionGrid {
     beam: BeamModel,
     /// Grid points x_j, m.
     x: Vec<f64>,
-    /// β_k(x_j): row per grid point, column per basis shape.
+    /// β_k(x_j): column k holds basis shape k on the grid.
     basis: DMatrix<f64>,
-    /// β_k'(x_j), likewise.
+    /// β_k'(x_j): column j holds the basis' slopes at grid point x_j (W_x
+    /// is wanted at a few points only).
     basis_x: DMatrix<f64>,
     /// β_k(L/2).
     mid: DVector<f64>,
@@ -52,14 +49,14 @@ pub(crate) struct DeflectionGrid {
     step: f64,
 }
 
-/// A block of samples on the grid (scratch).
-struct Block {
-    /// Basis coefficients: column per sample.
-    coeffs: DMatrix<f64>,
-    /// W and W_x on the grid: column per sample.
-    w: DMatrix<f64>,
-    w_x: DMatrix<f64>,
-    /// Grid-local maxima of |W| at one sample.
+/// One sample on the grid (scratch, reused from sample to sample).
+struct OnGrid {
+    /// Basis coefficients c_k.
+    c: Vec<f64>,
+    /// W(x_j), and W_x(x_j) where the search needs it (near the humps).
+    w: Vec<f64>,
+    w_x: Vec<f64>,
+    /// Grid-local maxima of |W|.
     humps: Vec<usize>,
 }
 
@@ -90,7 +87,7 @@ impl DeflectionGrid {
         DeflectionGrid {
             beam: beam.clone(),
             basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[0]),
-            basis_x: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[1]),
+            basis_x: DMatrix::from_fn(k, g, |c, j| at(c, x[j])[1]),
             mid: DVector::from_fn(k, |c, _| at(c, beam.len / 2.0)[0]),
             bound2: bounds.iter().map(|b| b[2]).collect(),
             bound4: bounds.iter().map(|b| b[4]).collect(),
@@ -108,83 +105,50 @@ impl DeflectionGrid {
         w_max: &mut [f64],
     ) {
         let (g, k) = self.basis.shape();
-        let n = w_mid.len().min(w_max.len());
-        let mut block = Block {
-            coeffs: DMatrix::zeros(k, BLOCK),
-            w: DMatrix::zeros(g, BLOCK),
-            w_x: DMatrix::zeros(g, BLOCK),
+        let mut on = OnGrid {
+            c: vec![0.0; k],
+            w: vec![0.0; g],
+            w_x: vec![0.0; g],
             humps: Vec::with_capacity(g),
         };
-        let blocks = w_mid[..n]
-            .chunks_mut(BLOCK)
-            .zip(w_max[..n].chunks_mut(BLOCK));
-        for (index, (mid, max)) in blocks.enumerate() {
-            self.fill_block(&mut block, index * BLOCK, &coefficients, mid, max);
-        }
-    }
-
-    /// w_mid and w_max of the samples from `start` on, as many as `mid`
-    /// holds, in `block`.
-    fn fill_block(
-        &self,
-        block: &mut Block,
-        start: usize,
-        coefficients: &impl Fn(usize, &mut [f64]),
-        mid: &mut [f64],
-        max: &mut [f64],
-    ) {
-        let b = mid.len();
-        for s in 0..b {
-            coefficients(start + s, block.coeffs.column_mut(s).as_mut_slice());
-        }
-        // basis × coefficients: W and W_x at every grid point and sample
-        let c = block.coeffs.columns(0, b);
-        block.w.columns_mut(0, b).gemm(1.0, &self.basis, &c, 0.0);
-        block
-            .w_x
-            .columns_mut(0, b)
-            .gemm(1.0, &self.basis_x, &c, 0.0);
-        for s in 0..b {
-            mid[s] = self.mid.dot(&block.coeffs.column(s));
-            max[s] = self.peak(block, s);
-        }
-    }
-
-    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at sample
-    /// `s` of `block`.
-    fn peak(&self, block: &mut Block, s: usize) -> f64 {
-        let (w, w_x) = (block.w.column(s), block.w_x.column(s));
-        let (w, w_x) = (w.as_slice(), w_x.as_slice());
-        let c = block.coeffs.column(s);
-        let c = c.as_slice();
-        let g = w.len();
-        // the best grid point, and the grid-local maxima of |W| (W(0) = W(L)
-        // = 0, so every maximum is inside)
-        let humps = &mut block.humps;
-        humps.clear();
-        // |W| at j − 1 and j, as j runs along the grid
-        let (mut best_j, mut before, mut here) = (0, w[0].abs(), w[1].abs());
-        for j in 1..g - 1 {
-            let after = w[j + 1].abs();
-            if here > w[best_j].abs() {
-                best_j = j;
+        for (i, (mid, max)) in w_mid.iter_mut().zip(w_max.iter_mut()).enumerate() {
+            coefficients(i, &mut on.c);
+            // (10.3) W(x_j) = Σ_k c_k β_k(x_j) on the grid
+            on.w.fill(0.0);
+            for (beta, &c) in self.basis.column_iter().zip(&on.c) {
+                for (w, b) in on.w.iter_mut().zip(beta.as_slice()) {
+                    *w += c * b;
+                }
             }
-            if here > 0.0 && here >= before && here >= after {
+            *mid = dot(self.mid.as_slice(), &on.c);
+            *max = self.peak(&mut on);
+        }
+    }
+
+    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at the
+    /// sample tabulated in `on`.
+    fn peak(&self, on: &mut OnGrid) -> f64 {
+        let (w, c) = (&on.w[..], &on.c[..]);
+        let g = w.len();
+        // the grid-local maxima of |W| (W(0) = W(L) = 0, so every maximum is
+        // inside), highest first
+        let humps = &mut on.humps;
+        humps.clear();
+        for j in 1..g - 1 {
+            let here = w[j].abs();
+            if here > 0.0 && here >= w[j - 1].abs() && here >= w[j + 1].abs() {
                 humps.push(j);
             }
-            (before, here) = (here, after);
         }
-        let mut best = w[best_j];
         humps.sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
+        let Some(&highest) = humps.first() else {
+            return 0.0; // W = 0 on the whole grid
+        };
+        let mut best = w[highest];
         // (10.4) near a peak W_x = 0, so |W| exceeds its value at the nearer
         // end of its cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|
         let rise = self.step * self.step / 8.0 * abs_dot(&self.bound2, c);
-        let sample = Sample {
-            c,
-            w,
-            w_x,
-            bound4: abs_dot(&self.bound4, c),
-        };
+        let bound4 = abs_dot(&self.bound4, c);
         for &j in humps.iter() {
             if w[j].abs() + rise <= best.abs() {
                 break; // this hump and every lower one cannot hold the maximum
@@ -194,8 +158,18 @@ impl DeflectionGrid {
             // cells before or after the grid maximum, with the grid values
             // rising steadily towards the lower summit: look at two cells on
             // either side.
+            let cells = j.saturating_sub(2)..(j + 2).min(g - 1);
+            for i in cells.start..=cells.end {
+                on.w_x[i] = dot(self.basis_x.column(i).as_slice(), c);
+            }
+            let sample = Sample {
+                c,
+                w,
+                w_x: &on.w_x,
+                bound4,
+            };
             let sign = w[j].signum();
-            for i in j.saturating_sub(2)..(j + 2).min(g - 1) {
+            for i in cells {
                 if w[i].abs().max(w[i + 1].abs()) + rise <= best.abs() {
                     continue; // (10.4) this cell cannot hold the maximum
                 }
@@ -215,38 +189,42 @@ impl DeflectionGrid {
     /// and W_x at the ends turns the other way at mid-cell than at its ends
     /// (the exact slope at mid-cell then brackets the summit in one half).
     fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<f64> {
-        let (lo, hi) = (self.x[i], self.x[i + 1]);
-        let (w, w_x) = (s.w, s.w_x);
-        let (a, b) = (sign * w_x[i], sign * w_x[i + 1]);
+        let at = |j: usize| End {
+            x: self.x[j],
+            w: s.w[j],
+            w_x: s.w_x[j],
+        };
+        let (lo, hi) = (at(i), at(i + 1));
+        let (a, b) = (sign * lo.w_x, sign * hi.w_x);
         if a > 0.0 && b < 0.0 {
-            return Some(self.refine(s, (lo, w_x[i]), (hi, w_x[i + 1]), sign));
+            return Some(self.refine(s, lo, hi, sign));
         }
         // the cubic's slope at mid-cell: 3/2 of the secant's less 1/4 of each end's
-        let secant = sign * (w[i + 1] - w[i]) / self.step;
+        let secant = sign * (hi.w - lo.w) / self.step;
         let middle = 1.5 * secant - 0.25 * (a + b);
         if (a >= 0.0 && b >= 0.0 && middle < 0.0) || (a <= 0.0 && b <= 0.0 && middle > 0.0) {
-            let mid = 0.5 * (lo + hi);
-            let slope = self.beam.deflection(s.c, mid)[1];
-            if a > 0.0 && sign * slope < 0.0 {
-                return Some(self.refine(s, (lo, w_x[i]), (mid, slope), sign));
+            let x = 0.5 * (lo.x + hi.x);
+            let [w, w_x, ..] = self.beam.deflection(s.c, x);
+            let mid = End { x, w, w_x };
+            if a > 0.0 && sign * w_x < 0.0 {
+                return Some(self.refine(s, lo, mid, sign));
             }
-            if b < 0.0 && sign * slope > 0.0 {
-                return Some(self.refine(s, (mid, slope), (hi, w_x[i + 1]), sign));
+            if b < 0.0 && sign * w_x > 0.0 {
+                return Some(self.refine(s, mid, hi, sign));
             }
         }
         None
     }
 
-    /// (10.5) The peak of `sign`·W between `start` and `end`,
-    /// each given as (x in m, W_x there) with slopes of opposite signs, by
-    /// Newton on W_x = 0 kept inside a bracket that shrinks towards the peak
-    /// (bisection where Newton would leave it or the curvature has the wrong
-    /// sign). Starts where the slope interpolated linearly between the ends
-    /// is zero.
-    fn refine(&self, s: &Sample, start: (f64, f64), end: (f64, f64), sign: f64) -> f64 {
+    /// (10.5) The peak of `sign`·W between `lo` and `hi`, whose slopes have
+    /// opposite signs, by Newton on W_x = 0 kept inside a bracket that shrinks
+    /// towards the peak (bisection where Newton would leave it or the
+    /// curvature has the wrong sign). Starts at the summit of the cubic that
+    /// matches W and W_x at both ends.
+    fn refine(&self, s: &Sample, lo: End, hi: End, sign: f64) -> f64 {
         let (c, bound4) = (s.c, s.bound4);
-        let ((mut lo, slope_lo), (mut hi, slope_hi)) = (start, end);
-        let mut x = lo + (hi - lo) * slope_lo / (slope_lo - slope_hi);
+        let mut x = lo.x + (hi.x - lo.x) * cubic_summit(lo, hi);
+        let (mut lo, mut hi) = (lo.x, hi.x);
         let mut best = 0.0;
         for _ in 0..MAX_STEPS {
             let [w, w_x, w_xx, w_xxx, _] = self.beam.deflection(c, x);
@@ -283,6 +261,41 @@ impl DeflectionGrid {
         }
         best
     }
+}
+
+/// The end of a cell: x (m), W and W_x there.
+#[derive(Debug, Clone, Copy)]
+struct End {
+    x: f64,
+    w: f64,
+    w_x: f64,
+}
+
+/// Where the slope of the cubic matching W and W_x at `lo` and `hi` (slopes
+/// of opposite signs) is zero, as a fraction u of the way from `lo`. In u the
+/// cubic's slope is `A u² + B u + C` with `C = m0`, `B = 6Δ − 4m0 − 2m1`,
+/// `A = 3(m0 + m1) − 6Δ`, where Δ = W(hi) − W(lo) and m = (hi − lo) W_x;
+/// C and A + B + C = m1 differ in sign, so exactly one root lies in (0, 1).
+fn cubic_summit(lo: End, hi: End) -> f64 {
+    let h = hi.x - lo.x;
+    let (m0, m1, delta) = (h * lo.w_x, h * hi.w_x, hi.w - lo.w);
+    let (a, b, c) = (
+        3.0 * (m0 + m1) - 6.0 * delta,
+        6.0 * delta - 4.0 * m0 - 2.0 * m1,
+        m0,
+    );
+    // the roots q/a and c/q, with q free of cancellation
+    let q = -0.5 * (b + b.signum() * (b * b - 4.0 * a * c).max(0.0).sqrt());
+    let inside = |u: f64| (0.0..=1.0).contains(&u);
+    [c / q, q / a]
+        .into_iter()
+        .find(|&u| inside(u))
+        .unwrap_or(m0 / (m0 - m1))
+}
+
+/// `Σ a_k b_k`.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
 /// `Σ b_k |c_k|`: a bound on a derivative of W from the basis' bounds `b`.

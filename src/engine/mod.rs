@@ -19,8 +19,9 @@ mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod summary;
 pub(crate) mod trajectory;
+pub(crate) mod trig;
 
-use crate::params::Params;
+use crate::params::{Params, Profile};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
@@ -28,6 +29,7 @@ use flexible::{ArmSample, Pass};
 use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
+use std::f64::consts::TAU;
 pub use summary::{Peak, Summary, VALIDITY_LIMIT};
 use trajectory::{JointState, Motion};
 
@@ -226,16 +228,6 @@ struct Angles {
 }
 
 impl Angles {
-    fn of(theta1: f64, theta2: f64) -> Self {
-        let ((sin1, cos1), (sin2, cos2)) = (theta1.sin_cos(), theta2.sin_cos());
-        Angles {
-            sin1,
-            cos1,
-            sin2,
-            cos2,
-        }
-    }
-
     /// sin D and cos D of D = θ2 − θ1.
     fn d(&self) -> (f64, f64) {
         (
@@ -263,24 +255,35 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
     s.resize(n);
     ws.angles.clear();
 
-    // §3 the joint states
-    let joint1 = Motion::new(&p.trajectory.joint1, duration);
-    let joint2 = Motion::new(&p.trajectory.joint2, duration);
-    for i in 0..n {
-        // the last sample is exactly at T
-        let t = if i == n - 1 { duration } else { i as f64 * h };
-        let (q1, q2) = (joint1.at(t), joint2.at(t));
-        s.t[i] = t;
+    // §3 the joint states, at t_i = i h (the last exactly at T)
+    for (i, t) in s.t.iter_mut().enumerate() {
+        *t = if i == n - 1 { duration } else { i as f64 * h };
+    }
+    let (joint1, joint2) = (&p.trajectory.joint1, &p.trajectory.joint2);
+    // the cycloid's sin 2πs and cos 2πs (s = t/T), the same for both joints,
+    // turned along the samples (zero phase, cheaply, for the other profiles)
+    let cycloidal = [joint1, joint2]
+        .iter()
+        .any(|j| j.profile == Profile::Cycloidal);
+    let phase =
+        s.t.iter()
+            .map(|&t| if cycloidal { TAU * t / duration } else { 0.0 });
+    let (joint1, joint2) = (Motion::new(joint1, duration), Motion::new(joint2, duration));
+    for (i, (&t, cycloid)) in s.t.iter().zip(trig::sin_cos_along(phase)).enumerate() {
+        let (q1, q2) = (joint1.at_phase(t, cycloid), joint2.at_phase(t, cycloid));
         (s.theta1[i], s.dtheta1[i], s.ddtheta1[i]) = (q1.theta, q1.dtheta, q1.ddtheta);
         (s.theta2[i], s.dtheta2[i], s.ddtheta2[i]) = (q2.theta, q2.dtheta, q2.ddtheta);
     }
-    // the sines and cosines of the joint angles, in a loop of their own: the
-    // library's sin_cos calls overlap there (see the README's speed notes)
+    // the sines and cosines of the joint angles, turned along the motion
     ws.angles.extend(
-        s.theta1
-            .iter()
-            .zip(&s.theta2)
-            .map(|(&theta1, &theta2)| Angles::of(theta1, theta2)),
+        trig::sin_cos_along(s.theta1.iter().copied())
+            .zip(trig::sin_cos_along(s.theta2.iter().copied()))
+            .map(|((sin1, cos1), (sin2, cos2))| Angles {
+                sin1,
+                cos1,
+                sin2,
+                cos2,
+            }),
     );
     // §4–§6 tip, contact and rigid torques
     let surface = SurfaceModel::new(&p.surface);

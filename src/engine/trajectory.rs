@@ -41,9 +41,11 @@ impl Motion {
         }
     }
 
-    /// The state at `t_s`, as [`evaluate`] gives it (to rounding).
+    /// The state at `t_s`, as [`evaluate`] gives it (to rounding), given
+    /// `(sin 2πs, cos 2πs)` of `s = t_s/T` (the cycloid's, computed once for
+    /// both joints; unused by the other profiles).
     #[inline]
-    pub fn at(&self, t_s: f64) -> JointState {
+    pub fn at_phase(&self, t_s: f64, cycloid_sin_cos: (f64, f64)) -> JointState {
         if !(0.0..=self.duration_s).contains(&t_s) || self.travel == 0.0 {
             let joint = Joint {
                 profile: self.profile,
@@ -53,7 +55,11 @@ impl Motion {
             return evaluate(&joint, self.duration_s, t_s);
         }
         let s = (t_s / self.duration_s).min(1.0);
-        let (shape, d1, d2) = shape(self.profile, s);
+        let (shape, d1, d2) = match self.profile {
+            Profile::Cycloidal => cycloid_from(s, cycloid_sin_cos),
+            Profile::Cubic => cubic(s),
+            Profile::Quintic => quintic(s),
+        };
         JointState {
             theta: self.start + self.travel * shape,
             dtheta: self.rate * d1,
@@ -63,9 +69,13 @@ impl Motion {
 }
 
 /// The cycloid s − sin(2πs)/2π and its derivatives.
-#[inline(always)]
 fn cycloid(s: f64) -> (f64, f64, f64) {
-    let (sn, cs) = (TAU * s).sin_cos();
+    cycloid_from(s, (TAU * s).sin_cos())
+}
+
+/// [`cycloid`] given `(sin 2πs, cos 2πs)`.
+#[inline(always)]
+fn cycloid_from(s: f64, (sn, cs): (f64, f64)) -> (f64, f64, f64) {
     (s - sn / TAU, 1.0 - cs, TAU * sn)
 }
 
