@@ -84,6 +84,37 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Solve a grid of cases, one or two parameters varied, on every core:
+    /// one row per case, then the best case and the feasible region.
+    #[command(after_help = "Examples:\n  \
+flexarm sweep fig4a --vary surface.rx=1.2:1.6:41 --vary surface.alpha_deg=90:120:31\n  \
+flexarm sweep fig4a --vary surface.alpha_deg=90:120:31 --objective force --csv alpha.csv\n  \
+flexarm sweep --vary arm.ei2=100:10000:5 --set flex.modes=5 --json\n\n\
+The best case has the lowest objective among the cases that keep contact throughout. \
+The feasible region gives, for each value of the first varied key, the values of the \
+second (or, with one key, of that key) that keep contact throughout. With --csv - the \
+rows go to stdout and the best case and feasible region to stderr.")]
+    Sweep {
+        /// Preset file path or embedded preset name (default: fig3a).
+        preset: Option<String>,
+        /// A parameter to vary over COUNT equal steps from START to STOP
+        /// (once or twice; any numeric key of `flexarm keys`).
+        #[arg(long = "vary", value_name = "KEY=START:STOP:COUNT")]
+        vary: Vec<String>,
+        /// Override a parameter of every case (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// What the best case minimises: force, tau1, tau2 (peak |F_n|,
+        /// |τ1_flex|, |τ2_flex|) or any summary column.
+        #[arg(long, default_value = "tau1", value_name = "NAME")]
+        objective: String,
+        /// Write the rows as CSV to FILE, or to stdout with `-`.
+        #[arg(long, value_name = "FILE|-")]
+        csv: Option<String>,
+        /// Print the rows, best case and feasible region as one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
     /// Validate a preset (and overrides) without solving it.
     Check {
         /// Preset file path or embedded preset name.
@@ -144,6 +175,21 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             csv,
             json,
         }) => run(&preset, &set, csv.as_deref(), json),
+        Some(Command::Sweep {
+            preset,
+            vary,
+            set,
+            objective,
+            csv,
+            json,
+        }) => sweep(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &vary,
+            &set,
+            &objective,
+            csv.as_deref(),
+            json,
+        ),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
             let title = match (p.name.is_empty(), p.description.is_empty()) {
@@ -213,30 +259,7 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
             "--json and --csv - would both write to stdout: give --csv a file name",
         ));
     }
-    let csv_path = match csv {
-        Some("-") | None => None,
-        Some(path) => {
-            let path = PathBuf::from(path);
-            if path.is_dir() {
-                return Err(bad(format!("--csv {}: is a directory", path.display())));
-            }
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                if !dir.is_dir() {
-                    let what = if dir.exists() {
-                        "is not a directory"
-                    } else {
-                        "does not exist"
-                    };
-                    return Err(bad(format!(
-                        "--csv {}: {} {what}",
-                        path.display(),
-                        dir.display()
-                    )));
-                }
-            }
-            Some(path)
-        }
-    };
+    let csv_path = csv_file(csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
     let sol = engine::solve(&p);
     if let Some((column, t)) = sol.first_non_finite() {
@@ -296,6 +319,172 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     match printed {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
         _ => Ok(()),
+    }
+}
+
+/// The file `--csv` names (None for none or `-`), if it can be written: not
+/// a directory, in a directory that exists.
+fn csv_file(csv: Option<&str>) -> Result<Option<PathBuf>, Failure> {
+    let path = match csv {
+        Some("-") | None => return Ok(None),
+        Some(path) => PathBuf::from(path),
+    };
+    if path.is_dir() {
+        return Err(bad(format!("--csv {}: is a directory", path.display())));
+    }
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        if !dir.is_dir() {
+            let what = if dir.exists() {
+                "is not a directory"
+            } else {
+                "does not exist"
+            };
+            return Err(bad(format!(
+                "--csv {}: {} {what}",
+                path.display(),
+                dir.display()
+            )));
+        }
+    }
+    Ok(Some(path))
+}
+
+/// `flexarm sweep`: see [`Command::Sweep`].
+fn sweep(
+    spec: &str,
+    vary: &[String],
+    set: &[String],
+    objective: &str,
+    csv: Option<&str>,
+    json: bool,
+) -> Result<(), Failure> {
+    use crate::sweep::{self, output, Axis, Objective, Sweep};
+    if json && csv == Some("-") {
+        return Err(bad(
+            "--json and --csv - would both write to stdout: give --csv a file name",
+        ));
+    }
+    if vary.is_empty() {
+        return Err(bad(
+            "a sweep needs --vary KEY=START:STOP:COUNT (once or twice), e.g. --vary surface.rx=1.2:1.6:41",
+        ));
+    }
+    let csv_path = csv_file(csv)?;
+    let objective = Objective::parse(objective).map_err(bad)?;
+    let (p, origin) = load_with_overrides(spec, set)?;
+    let axes = vary
+        .iter()
+        .map(|v| Axis::parse(v))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(bad)?;
+    let grid = Sweep::new(p, axes).map_err(bad)?;
+    let started = std::time::Instant::now();
+    let cases = {
+        let progress = Progress::new(grid.len());
+        let cases = grid.run(&|| progress.step());
+        progress.finish();
+        cases
+    };
+    let elapsed = started.elapsed().as_secs_f64();
+    let axes: Vec<String> = grid
+        .axes
+        .iter()
+        .map(|a| {
+            let (lo, hi) = (a.values[0], a.values[a.values.len() - 1]);
+            format!(
+                "{} {}…{}{} ({} values)",
+                a.key,
+                sweep::short(lo),
+                sweep::short(hi),
+                if a.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", a.unit)
+                },
+                a.values.len()
+            )
+        })
+        .collect();
+    let title = format!(
+        "sweep of {origin}: {}: {} cases in {elapsed:.2} s on {} threads\n",
+        axes.join(" × "),
+        cases.len(),
+        rayon::current_num_threads()
+    );
+    let conclusion = output::conclusion(&grid, &cases, &objective);
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let io_fail = |e: std::io::Error| Failure {
+        code: 1,
+        message: format!("writing output: {e}"),
+    };
+    let written = if csv == Some("-") {
+        let _ = write!(std::io::stderr(), "{title}{conclusion}");
+        output::write_csv(&mut out, &grid, &cases)
+    } else {
+        if let Some(path) = &csv_path {
+            export::write_atomic(path, |w| output::write_csv(w, &grid, &cases))
+                .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
+        }
+        if json {
+            writeln!(out, "{}", output::json(&grid, &cases, &objective))
+        } else {
+            let rows = match &csv_path {
+                Some(path) => format!("CSV written to {}\n", path.display()),
+                None => output::table(&grid, &cases),
+            };
+            write!(out, "{title}{rows}{conclusion}")
+        }
+    };
+    match written {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
+        _ => Ok(()),
+    }
+}
+
+/// A progress bar on stderr for a long sweep: shown only when stderr is a
+/// terminal, and only once the sweep has run for half a second.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    started: std::time::Instant,
+    terminal: bool,
+    shown: std::sync::atomic::AtomicBool,
+}
+
+impl Progress {
+    fn new(cases: usize) -> Self {
+        use std::io::IsTerminal;
+        let bar = indicatif::ProgressBar::with_draw_target(
+            Some(cases as u64),
+            indicatif::ProgressDrawTarget::hidden(),
+        );
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} cases, {elapsed} elapsed, about {eta} left",
+        ) {
+            bar.set_style(style);
+        }
+        Progress {
+            bar,
+            started: std::time::Instant::now(),
+            terminal: std::io::stderr().is_terminal(),
+            shown: std::sync::atomic::AtomicBool::new(false),
+        }
+    }
+
+    /// One more case done.
+    fn step(&self) {
+        self.bar.inc(1);
+        if self.terminal
+            && self.started.elapsed().as_secs_f64() > 0.5
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
+            self.bar
+                .set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        }
+    }
+
+    fn finish(&self) {
+        self.bar.finish_and_clear();
     }
 }
 

@@ -10,4 +10,5 @@ pub mod export;
 pub mod params;
 pub mod presets;
 pub mod report;
+pub mod sweep;
 pub mod tui;

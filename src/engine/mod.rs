@@ -17,7 +17,7 @@ pub mod outputs;
 #[cfg(test)]
 mod quadrature;
 pub(crate) mod rigid;
-pub(crate) mod summary;
+pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;
 

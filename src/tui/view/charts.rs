@@ -125,23 +125,6 @@ fn time_label(x: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
-/// The stretches of `[0, duration]` outside every contact interval, of
-/// non-zero length: where the tip is off the surface.
-pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    let mut t = 0.0;
-    for (a, b) in contact {
-        if *a > t {
-            out.push((t, *a));
-        }
-        t = t.max(*b);
-    }
-    if duration > t {
-        out.push((t, duration));
-    }
-    out
-}
-
 /// Draw chart `id` in `rect`.
 pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let s = &app.solution.series;
@@ -196,7 +179,8 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .collect();
     // the separation intervals (between the summary's contact intervals),
     // one point per half column along the bottom of the plot
-    let gaps = separations(&app.solution.summary.contact_intervals, duration);
+    let gaps =
+        crate::engine::summary::separations(&app.solution.summary.contact_intervals, duration);
     let band: Vec<(f64, f64)> = {
         let cols = plot.width.max(1) as usize * 2;
         (0..cols)
@@ -340,20 +324,6 @@ mod tests {
         assert!(d.contains(&(517.0, 5.0)));
         assert!(d.contains(&(3.0, -2.0)));
         assert!(d.windows(2).all(|w| w[0].0 <= w[1].0));
-    }
-
-    #[test]
-    fn separations_fill_between_contacts() {
-        assert_eq!(separations(&[(0.0, 2.0)], 2.0), vec![]);
-        assert_eq!(
-            separations(&[(0.0, 0.5), (1.5, 2.0)], 2.0),
-            vec![(0.5, 1.5)]
-        );
-        assert_eq!(separations(&[], 2.0), vec![(0.0, 2.0)]);
-        assert_eq!(
-            separations(&[(0.2, 1.0)], 2.0),
-            vec![(0.0, 0.2), (1.0, 2.0)]
-        );
     }
 
     /// A cell the plot draws: blank, a Braille pattern, a dot or a half
