@@ -115,6 +115,17 @@ rows go to stdout and the best case and feasible region to stderr.")]
         #[arg(long)]
         json: bool,
     },
+    /// Reproduce the paper's study: its twelve cases, its four conclusions
+    /// checked against the numbers, and the best surface position and
+    /// inclination from a sweep, as DIR/report.md with figures.
+    Report {
+        /// The directory to write into (created if missing).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Override a parameter of every case (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
     /// Validate a preset (and overrides) without solving it.
     Check {
         /// Preset file path or embedded preset name.
@@ -190,6 +201,7 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             csv.as_deref(),
             json,
         ),
+        Some(Command::Report { out, set }) => write_report(&out, &set),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
             let title = match (p.name.is_empty(), p.description.is_empty()) {
@@ -440,6 +452,34 @@ fn sweep(
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
         _ => Ok(()),
     }
+}
+
+/// `flexarm report`: see [`Command::Report`].
+fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
+    use crate::study;
+    if out.exists() && !out.is_dir() {
+        return Err(bad(format!(
+            "--out {}: exists and is not a directory",
+            out.display()
+        )));
+    }
+    // the study first: a bad --set leaves no directory behind
+    let started = std::time::Instant::now();
+    let done = study::run(set).map_err(bad)?;
+    std::fs::create_dir_all(out)
+        .map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
+    let figures = study::Figures::default();
+    let report = out.join("report.md");
+    export::write_atomic(&report, |w| {
+        w.write_all(study::markdown(&done, &figures).as_bytes())
+    })
+    .map_err(|e| bad(format!("{}: {e}", report.display())))?;
+    emit(&format!(
+        "report written to {} in {:.1} s\n{}\n",
+        report.display(),
+        started.elapsed().as_secs_f64(),
+        study::answer(&done)
+    ))
 }
 
 /// A progress bar on stderr for a long sweep: shown only when stderr is a

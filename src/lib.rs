@@ -10,5 +10,6 @@ pub mod export;
 pub mod params;
 pub mod presets;
 pub mod report;
+pub mod study;
 pub mod sweep;
 pub mod tui;
