@@ -466,8 +466,7 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     // the study first: a bad --set leaves no directory behind
     let started = std::time::Instant::now();
     let done = study::run(set).map_err(bad)?;
-    std::fs::create_dir_all(out)
-        .map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
+    std::fs::create_dir_all(out).map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
     let figures = study::Figures::default();
     let report = out.join("report.md");
     export::write_atomic(&report, |w| {

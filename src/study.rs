@@ -120,10 +120,7 @@ pub fn run(set: &[String]) -> Result<Study, String> {
         }
     }
     let conclusions = conclusions(&cases);
-    let base = cases
-        .first()
-        .map(|c| c.params.clone())
-        .unwrap_or_default();
+    let base = cases.first().map(|c| c.params.clone()).unwrap_or_default();
     let axes = SWEEP_AXES
         .iter()
         .map(|a| Axis::parse(a))
@@ -162,7 +159,11 @@ fn falls(values: &[f64]) -> bool {
 
 /// `a, b, c, d` of numbers to three significant digits.
 fn list(values: &[f64]) -> String {
-    values.iter().map(|&v| sig3(v)).collect::<Vec<_>>().join(", ")
+    values
+        .iter()
+        .map(|&v| sig3(v))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// What happens to contact in a case, in words.
@@ -203,18 +204,13 @@ fn conclusions(cases: &[PaperCase]) -> Vec<Conclusion> {
         let zero = f0(&r13).iter().all(|f| f.abs() < 1e-6);
         let pattern = r13.iter().all(|c| {
             let above = c.alpha_deg > 90.0;
-            separates(&c) == above
-                && (!above || c.in_contact_at_end() == (c.alpha_deg < 120.0))
+            separates(&c) == above && (!above || c.in_contact_at_end() == (c.alpha_deg < 120.0))
         });
         Conclusion {
             claim: "rx = 1.3 m: the tip starts on the surface with zero force; for alpha > 90° it \
                     loses contact and, except at 120°, regains it before the end",
             holds: zero && pattern,
-            evidence: format!(
-                "initial force {} N; {}",
-                list(&f0(&r13)),
-                stories(&r13)
-            ),
+            evidence: format!("initial force {} N; {}", list(&f0(&r13)), stories(&r13)),
         }
     };
     // 2. rx = 1.4: 100 N at the start; force and torques fall with alpha;
@@ -276,7 +272,8 @@ fn conclusions(cases: &[PaperCase]) -> Vec<Conclusion> {
                 let s: Vec<f64> = r.iter().map(|c| peak(c, key)).collect();
                 // a case that never touches has zero force at every alpha past it
                 let ok = if key == "force_n" {
-                    s.windows(2).all(|w| w[1] < w[0] || (w[0] == 0.0 && w[1] == 0.0))
+                    s.windows(2)
+                        .all(|w| w[1] < w[0] || (w[0] == 0.0 && w[1] == 0.0))
                 } else {
                     falls(&s)
                 };
@@ -347,7 +344,11 @@ pub fn markdown(study: &Study, figures: &Figures) -> String {
             sig3(peak(c, "tau2_rigid")),
             sig3(peak(c, "tau2_flex")),
             sig3(s.max_w_over_l2),
-            if s.flex_valid { "valid" } else { "outside validity" }
+            if s.flex_valid {
+                "valid"
+            } else {
+                "outside validity"
+            }
         );
     }
     if !figures.per_rx.is_empty() {
@@ -367,7 +368,10 @@ pub fn markdown(study: &Study, figures: &Figures) -> String {
             c.evidence
         );
     }
-    let _ = writeln!(md, "## Which surface position and inclination perform best\n");
+    let _ = writeln!(
+        md,
+        "## Which surface position and inclination perform best\n"
+    );
     let n = study.swept.len();
     let (rx_axis, alpha_axis) = (&study.sweep.axes[0], &study.sweep.axes[1]);
     let _ = writeln!(
