@@ -204,7 +204,7 @@ fn conclusions(cases: &[PaperCase]) -> Vec<Conclusion> {
         let zero = f0(&r13).iter().all(|f| f.abs() < 1e-6);
         let pattern = r13.iter().all(|c| {
             let above = c.alpha_deg > 90.0;
-            separates(&c) == above && (!above || c.in_contact_at_end() == (c.alpha_deg < 120.0))
+            separates(c) == above && (!above || c.in_contact_at_end() == (c.alpha_deg < 120.0))
         });
         Conclusion {
             claim: "rx = 1.3 m: the tip starts on the surface with zero force; for alpha > 90° it \
@@ -219,7 +219,7 @@ fn conclusions(cases: &[PaperCase]) -> Vec<Conclusion> {
         let start = f0(&r14).iter().all(|f| (f - 100.0).abs() < 0.5);
         let pattern = r14.iter().all(|c| {
             let at120 = c.alpha_deg == 120.0;
-            separates(&c) == at120 && (!at120 || c.in_contact_at_end())
+            separates(c) == at120 && (!at120 || c.in_contact_at_end())
         });
         let series = ["force_n", "tau1_flex", "tau2_flex"]
             .map(|k| r14.iter().map(|c| peak(c, k)).collect::<Vec<_>>());
