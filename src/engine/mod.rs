@@ -30,7 +30,7 @@ use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
 use std::f64::consts::TAU;
-pub use summary::{Peak, Summary, VALIDITY_LIMIT};
+pub use summary::{separations, Peak, Summary, VALIDITY_LIMIT};
 use trajectory::{JointState, Motion};
 
 /// The time series of a run, one entry per sample, SI units (docs/model.md

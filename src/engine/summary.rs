@@ -94,6 +94,24 @@ pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
     out
 }
 
+/// The stretches of `[0, duration]` (s) outside every contact interval, of
+/// non-zero length: where the tip is off the surface. `contact` are
+/// [`Summary::contact_intervals`], s, in time order.
+pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut t = 0.0;
+    for (a, b) in contact {
+        if *a > t {
+            out.push((t, *a));
+        }
+        t = t.max(*b);
+    }
+    if duration > t {
+        out.push((t, duration));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -106,5 +124,19 @@ mod tests {
         let g = [1.0, -3.0, -1.0, 1.0, 2.0];
         assert_eq!(contact_intervals(&t, &g), vec![(0.0, 0.25), (2.5, 4.0)]);
         assert!(contact_intervals(&t, &[0.0; 5]).is_empty());
+    }
+
+    #[test]
+    fn separations_fill_between_contacts() {
+        assert_eq!(separations(&[(0.0, 2.0)], 2.0), vec![]);
+        assert_eq!(
+            separations(&[(0.0, 0.5), (1.5, 2.0)], 2.0),
+            vec![(0.5, 1.5)]
+        );
+        assert_eq!(separations(&[], 2.0), vec![(0.0, 2.0)]);
+        assert_eq!(
+            separations(&[(0.2, 1.0)], 2.0),
+            vec![(0.0, 0.2), (1.0, 2.0)]
+        );
     }
 }

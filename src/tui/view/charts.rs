@@ -8,7 +8,7 @@
 
 use super::chart_key::{self, KeyEntry};
 use super::layout::{plot_area, Y_LABEL_WIDTH};
-use crate::engine::Series;
+use crate::engine::{separations, Series};
 use crate::report::sig3;
 use crate::tui::app::{App, ChartId};
 use crate::tui::theme::Theme;
@@ -123,23 +123,6 @@ fn y_bounds(curves: &[Curve<'_>], from_zero: bool) -> [f64; 2] {
 fn time_label(x: f64) -> String {
     let s = format!("{x:.2}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-/// The stretches of `[0, duration]` outside every contact interval, of
-/// non-zero length: where the tip is off the surface.
-pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    let mut t = 0.0;
-    for (a, b) in contact {
-        if *a > t {
-            out.push((t, *a));
-        }
-        t = t.max(*b);
-    }
-    if duration > t {
-        out.push((t, duration));
-    }
-    out
 }
 
 /// Draw chart `id` in `rect`.
@@ -340,20 +323,6 @@ mod tests {
         assert!(d.contains(&(517.0, 5.0)));
         assert!(d.contains(&(3.0, -2.0)));
         assert!(d.windows(2).all(|w| w[0].0 <= w[1].0));
-    }
-
-    #[test]
-    fn separations_fill_between_contacts() {
-        assert_eq!(separations(&[(0.0, 2.0)], 2.0), vec![]);
-        assert_eq!(
-            separations(&[(0.0, 0.5), (1.5, 2.0)], 2.0),
-            vec![(0.5, 1.5)]
-        );
-        assert_eq!(separations(&[], 2.0), vec![(0.0, 2.0)]);
-        assert_eq!(
-            separations(&[(0.2, 1.0)], 2.0),
-            vec![(0.0, 0.2), (1.0, 2.0)]
-        );
     }
 
     /// A cell the plot draws: blank, a Braille pattern, a dot or a half
