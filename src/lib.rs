@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod engine;
 pub mod export;
+pub mod figure;
 pub mod params;
 pub mod presets;
 pub mod report;

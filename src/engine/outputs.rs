@@ -20,6 +20,24 @@ pub enum Plot {
 }
 
 impl Plot {
+    /// Every chart, in the workbench's order (and a figure's default order).
+    pub const ALL: [Plot; 4] = [Plot::Force, Plot::Tau1, Plot::Tau2, Plot::Deflection];
+
+    /// Its name on the command line (`flexarm plot --series force,tau1,tau2,w`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Plot::Force => "force",
+            Plot::Tau1 => "tau1",
+            Plot::Tau2 => "tau2",
+            Plot::Deflection => "w",
+        }
+    }
+
+    /// The chart named `name` (see [`Plot::name`]).
+    pub fn from_name(name: &str) -> Option<Plot> {
+        Plot::ALL.into_iter().find(|p| p.name() == name)
+    }
+
     /// The chart's title.
     pub fn title(self) -> &'static str {
         match self {
@@ -39,6 +57,17 @@ impl Plot {
             Plot::Deflection => &["w_max", "w_mid"],
         };
         keys.iter().filter_map(|k| output(k))
+    }
+
+    /// The one series a figure that compares several cases draws of this
+    /// chart (the flexible torques, the force, w_max).
+    pub fn compared(self) -> Option<&'static Output> {
+        output(match self {
+            Plot::Force => "force_n",
+            Plot::Tau1 => "tau1_flex",
+            Plot::Tau2 => "tau2_flex",
+            Plot::Deflection => "w_max",
+        })
     }
 
     /// The unit of its vertical axis (that of its series).
@@ -169,6 +198,19 @@ mod tests {
             "t,theta1,theta2,dtheta1,dtheta2,ddtheta1,ddtheta2,tip_x,tip_y,gap,contact,\
              force_n,force_x,force_y,tau1_rigid,tau2_rigid,tau1_flex,tau2_flex,w_mid,w_max"
         );
+    }
+
+    #[test]
+    fn every_chart_has_a_name_its_series_and_a_compared_one_among_them() {
+        for p in Plot::ALL {
+            assert_eq!(Plot::from_name(p.name()), Some(p));
+            let keys: Vec<&str> = p.series().map(|o| o.key).collect();
+            assert!(!keys.is_empty(), "{p:?}");
+            assert!(p.series().all(|o| o.unit == p.unit()), "{p:?}");
+            let c = p.compared().map(|o| o.key);
+            assert!(c.is_some_and(|k| keys.contains(&k)), "{p:?}: {c:?}");
+        }
+        assert_eq!(Plot::from_name("deflection"), None);
     }
 
     #[test]

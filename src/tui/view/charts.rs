@@ -9,6 +9,7 @@
 use super::chart_key::{self, KeyEntry};
 use super::layout::{plot_area, Y_LABEL_WIDTH};
 use crate::engine::{separations, Series};
+use crate::figure::{self, decimate};
 use crate::report::sig3;
 use crate::tui::app::{App, ChartId};
 use crate::tui::theme::Theme;
@@ -52,72 +53,9 @@ fn curves<'a>(
     (id.title(), id.unit(), curves)
 }
 
-/// Min and max of each bucket of samples, in time order: enough points to
-/// draw every peak at `buckets` columns of resolution.
-fn decimate(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
-    let n = t.len().min(y.len());
-    if n <= buckets * 2 || buckets == 0 {
-        return t.iter().zip(y).map(|(a, b)| (*a, *b)).collect();
-    }
-    let mut out = Vec::with_capacity(buckets * 2);
-    for b in 0..buckets {
-        let lo = b * n / buckets;
-        let hi = ((b + 1) * n / buckets).max(lo + 1).min(n);
-        let (mut imin, mut imax) = (lo, lo);
-        for i in lo..hi {
-            if y[i] < y[imin] {
-                imin = i;
-            }
-            if y[i] > y[imax] {
-                imax = i;
-            }
-        }
-        let (a, b2) = if imin <= imax {
-            (imin, imax)
-        } else {
-            (imax, imin)
-        };
-        out.push((t[a], y[a]));
-        if b2 != a {
-            out.push((t[b2], y[b2]));
-        }
-    }
-    out
-}
-
 /// Lower and upper y bound over `curves`, padded, never empty.
 fn y_bounds(curves: &[Curve<'_>], from_zero: bool) -> [f64; 2] {
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for c in curves {
-        for v in c.data.iter().filter(|v| v.is_finite()) {
-            lo = lo.min(*v);
-            hi = hi.max(*v);
-        }
-    }
-    if !lo.is_finite() || !hi.is_finite() {
-        return [-1.0, 1.0];
-    }
-    if from_zero {
-        lo = lo.min(0.0);
-        if hi <= 0.0 && lo == 0.0 {
-            return [0.0, 1.0];
-        }
-    }
-    let span = hi - lo;
-    if span <= 1e-12 * hi.abs().max(lo.abs()).max(1e-300) {
-        let d = if hi.abs() > 0.0 { hi.abs() * 0.1 } else { 1.0 };
-        return [lo - d, hi + d];
-    }
-    let pad = span * 0.06;
-    [
-        if from_zero && lo == 0.0 {
-            0.0
-        } else {
-            lo - pad
-        },
-        hi + pad,
-    ]
+    figure::y_bounds(curves.iter().map(|c| c.data), from_zero)
 }
 
 fn time_label(x: f64) -> String {
@@ -311,19 +249,6 @@ fn key_style(c: &Curve<'_>, theme: &Theme) -> Style {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn decimation_keeps_extremes() {
-        let t: Vec<f64> = (0..1000).map(f64::from).collect();
-        let mut y = vec![0.0; 1000];
-        y[517] = 5.0;
-        y[3] = -2.0;
-        let d = decimate(&t, &y, 10);
-        assert!(d.len() <= 20);
-        assert!(d.contains(&(517.0, 5.0)));
-        assert!(d.contains(&(3.0, -2.0)));
-        assert!(d.windows(2).all(|w| w[0].0 <= w[1].0));
-    }
 
     /// A cell the plot draws: blank, a Braille pattern, a dot or a half
     /// block; never a letter, digit or box-drawing character.
