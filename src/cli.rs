@@ -1,8 +1,9 @@
-//! The command line: `flexarm [tui] [PRESET]`, `run`, `check`, `presets`, `keys`.
+//! The command line: `flexarm [tui] [PRESET]`, `run`, `plot`, `check`, `presets`, `keys`.
 //! Every user error is one line on stderr and exit code 2.
 
 use crate::engine;
 use crate::export;
+use crate::figure;
 use crate::params::{self, Params};
 use crate::presets::{self, Origin};
 use crate::report;
@@ -35,6 +36,9 @@ flexarm run fig4d                        print fig4d's summary\n  \
 flexarm run fig4d --set surface.alpha_deg=100 --json\n  \
 flexarm run my-case.toml --csv out.csv   write the time series\n  \
 flexarm run fig4d --csv - | head         CSV to stdout\n  \
+flexarm plot fig4d --svg fig4d.svg       SVG figure: force, torques, deflection\n  \
+flexarm plot fig5d --series force,w --svg -   chosen panels, SVG to stdout\n  \
+flexarm plot fig4d --compare surface.alpha_deg=90,100,110,120 --svg alpha.svg\n  \
 flexarm keys                             every parameter key, unit and range\n\n\
 Workbench keys: ? help · q quit · Tab panel · j/k field · h/l step (H/L ten) · Enter type a value · \
 u undo · r reset · [ ] time cursor · Space play · z zoom · p presets · s save · e export CSV · \
@@ -83,6 +87,27 @@ pub enum Command {
         /// Print the summary as one JSON object instead of text.
         #[arg(long)]
         json: bool,
+    },
+    /// Solve a preset (or several that differ in one parameter) and draw an
+    /// SVG figure: one panel per series, on a shared time axis, with the
+    /// separation intervals shaded.
+    Plot {
+        /// Preset file path or embedded preset name.
+        preset: String,
+        /// Override a parameter, e.g. --set surface.alpha_deg=100 (repeatable; see `flexarm keys`).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Write the SVG to FILE, or to stdout with `-` (required).
+        #[arg(long, value_name = "FILE|-")]
+        svg: Option<String>,
+        /// The panels, top to bottom: force (contact force), tau1, tau2 (hub
+        /// torques, rigid and flexible), w (deflection w_max and w_mid).
+        #[arg(long, value_name = "LIST", default_value = "force,tau1,tau2,w")]
+        series: String,
+        /// Overlay 2 to 8 cases that differ in one numeric parameter, e.g.
+        /// surface.alpha_deg=90,100,110,120 (flexible torques, force and w_max only).
+        #[arg(long, value_name = "KEY=V1,V2,...")]
+        compare: Option<String>,
     },
     /// Validate a preset (and overrides) without solving it.
     Check {
@@ -144,6 +169,13 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             csv,
             json,
         }) => run(&preset, &set, csv.as_deref(), json),
+        Some(Command::Plot {
+            preset,
+            set,
+            svg,
+            series,
+            compare,
+        }) => plot(&preset, &set, svg.as_deref(), &series, compare.as_deref()),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
             let title = match (p.name.is_empty(), p.description.is_empty()) {
@@ -215,27 +247,7 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     }
     let csv_path = match csv {
         Some("-") | None => None,
-        Some(path) => {
-            let path = PathBuf::from(path);
-            if path.is_dir() {
-                return Err(bad(format!("--csv {}: is a directory", path.display())));
-            }
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                if !dir.is_dir() {
-                    let what = if dir.exists() {
-                        "is not a directory"
-                    } else {
-                        "does not exist"
-                    };
-                    return Err(bad(format!(
-                        "--csv {}: {} {what}",
-                        path.display(),
-                        dir.display()
-                    )));
-                }
-            }
-            Some(path)
-        }
+        Some(path) => Some(output_path("--csv", path)?),
     };
     let (p, origin) = load_with_overrides(spec, set)?;
     let sol = engine::solve(&p);
@@ -255,34 +267,7 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
         };
     }
     if let Some(path) = &csv_path {
-        // a signal while the file is written stops the write, whose
-        // temporary file is then removed, instead of killing the process
-        // with the temporary file left behind
-        let signal = Arc::new(AtomicUsize::new(0));
-        for s in [SIGTERM, SIGHUP, SIGINT] {
-            signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize)
-                .map_err(io_fail)?;
-        }
-        let written = export::write_atomic(path, |w| {
-            export::csv::write(
-                &mut Interruptible {
-                    inner: w,
-                    signal: &signal,
-                },
-                &sol,
-            )
-        });
-        let s = signal.load(Ordering::Relaxed);
-        if s != 0 {
-            return Err(Failure {
-                code: 128 + s as i32,
-                message: format!(
-                    "--csv {}: interrupted by a signal; nothing written",
-                    path.display()
-                ),
-            });
-        }
-        written.map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
+        write_file("--csv", path, |w| export::csv::write(w, &sol))?;
     }
     let printed = if json {
         writeln!(out, "{}", report::json(&p, &sol))
@@ -296,6 +281,192 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     match printed {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
         _ => Ok(()),
+    }
+}
+
+/// The path an option (`--csv`, `--svg`) names, checked before any work:
+/// not a directory, in a directory that exists.
+fn output_path(option: &str, path: &str) -> Result<PathBuf, Failure> {
+    let path = PathBuf::from(path);
+    if path.is_dir() {
+        return Err(bad(format!("{option} {}: is a directory", path.display())));
+    }
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        if !dir.is_dir() {
+            let what = if dir.exists() {
+                "is not a directory"
+            } else {
+                "does not exist"
+            };
+            return Err(bad(format!(
+                "{option} {}: {} {what}",
+                path.display(),
+                dir.display()
+            )));
+        }
+    }
+    Ok(path)
+}
+
+/// Write the file an option names, atomically ([`export::write_atomic`]).
+/// A signal while the file is written stops the write, whose temporary file
+/// is then removed, instead of killing the process with the temporary file
+/// left behind.
+fn write_file(
+    option: &str,
+    path: &std::path::Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), Failure> {
+    let signal = Arc::new(AtomicUsize::new(0));
+    for s in [SIGTERM, SIGHUP, SIGINT] {
+        signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize).map_err(|e| {
+            Failure {
+                code: 1,
+                message: format!("{option} {}: {e}", path.display()),
+            }
+        })?;
+    }
+    let written = export::write_atomic(path, |w| {
+        fill(&mut Interruptible {
+            inner: w,
+            signal: &signal,
+        })
+    });
+    let s = signal.load(Ordering::Relaxed);
+    if s != 0 {
+        return Err(Failure {
+            code: 128 + s as i32,
+            message: format!(
+                "{option} {}: interrupted by a signal; nothing written",
+                path.display()
+            ),
+        });
+    }
+    written.map_err(|e| bad(format!("{option} {}: {e}", path.display())))
+}
+
+/// The cases of `--compare KEY=V1,V2,...`: `base` with KEY set to each value
+/// in turn, and KEY's field.
+fn compare_cases(
+    base: &Params,
+    spec: &str,
+) -> Result<(&'static params::Field, Vec<Params>), Failure> {
+    let whole = params::shown(spec);
+    let fail = |why: String| bad(format!("--compare {whole}: {why}"));
+    let (key, values) = spec.split_once('=').ok_or_else(|| {
+        fail("expected KEY=V1,V2,..., e.g. surface.alpha_deg=90,100,110,120".to_string())
+    })?;
+    let field = params::lookup(key.trim()).map_err(|e| fail(e.to_string()))?;
+    if !figure::is_numeric(field) {
+        return Err(fail(format!(
+            "{} is not a number (allowed {}); --compare varies a numeric parameter",
+            field.key,
+            field.allowed()
+        )));
+    }
+    let mut cases: Vec<Params> = Vec::new();
+    for value in values.split(',') {
+        if value.trim().is_empty() {
+            return Err(fail(format!(
+                "an empty value; give {} values separated by commas (allowed {})",
+                field.key,
+                field.allowed()
+            )));
+        }
+        let mut p = base.clone();
+        p.set_text(field.key, value)
+            .map_err(|e| fail(e.to_string()))?;
+        if cases.iter().any(|c| field.get(c) == field.get(&p)) {
+            return Err(fail(format!(
+                "{} = {} is given twice",
+                field.key,
+                params::shown(value.trim())
+            )));
+        }
+        cases.push(p);
+    }
+    if !(2..=figure::MAX_CASES).contains(&cases.len()) {
+        return Err(fail(format!(
+            "{} value{}; give from 2 to {} values",
+            cases.len(),
+            if cases.len() == 1 { "" } else { "s" },
+            figure::MAX_CASES
+        )));
+    }
+    Ok((field, cases))
+}
+
+fn plot(
+    spec: &str,
+    set: &[String],
+    svg: Option<&str>,
+    series: &str,
+    compare: Option<&str>,
+) -> Result<(), Failure> {
+    let svg = svg.ok_or_else(|| {
+        bad("--svg FILE is required: the file to write the figure to, or - for stdout")
+    })?;
+    let path = match svg {
+        "-" => None,
+        path => Some(output_path("--svg", path)?),
+    };
+    let plots = figure::parse_series(series)
+        .map_err(|e| bad(format!("--series {}: {e}", params::shown(series))))?;
+    let (p, origin) = load_with_overrides(spec, set)?;
+    let (compared, cases) = match compare {
+        None => (None, vec![p]),
+        Some(c) => {
+            let (field, cases) = compare_cases(&p, c)?;
+            (Some(field), cases)
+        }
+    };
+    let mut solutions = Vec::with_capacity(cases.len());
+    for case in &cases {
+        let sol = engine::solve(case);
+        if let Some((column, t)) = sol.first_non_finite() {
+            let message = report::non_finite_message(case, column, t);
+            return Err(bad(match compared {
+                Some(f) => format!("--compare {}: {message}", figure::field_text(f, case)),
+                None => message,
+            }));
+        }
+        solutions.push(sol);
+    }
+    let origin = origin.to_string();
+    let figure_cases: Vec<figure::Case> = cases
+        .iter()
+        .zip(&solutions)
+        .map(|(params, solution)| figure::Case {
+            origin: &origin,
+            params,
+            solution,
+        })
+        .collect();
+    let fig = figure::build(
+        &figure_cases,
+        &plots,
+        compared,
+        figure::svg::PLOT_WIDTH as usize,
+    );
+    let text = figure::svg::render(&fig).map_err(|message| Failure { code: 1, message })?;
+    match &path {
+        None => match std::io::stdout().lock().write_all(text.as_bytes()) {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
+                code: 1,
+                message: format!("writing output: {e}"),
+            }),
+            _ => Ok(()),
+        },
+        Some(path) => {
+            write_file("--svg", path, |w| w.write_all(text.as_bytes()))?;
+            let (w, h) = figure::svg::size(&fig);
+            emit(&format!(
+                "figure written to {} ({} panel{}, {w}×{h} px)\n",
+                path.display(),
+                fig.panels.len(),
+                if fig.panels.len() == 1 { "" } else { "s" }
+            ))
+        }
     }
 }
 
