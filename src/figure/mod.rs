@@ -666,7 +666,7 @@ fn panel(
         axis_label: format!("{} [{unit}]", plot.title()),
         unit,
         scale,
-        y: Axis::new(range, 5),
+        y: Axis::new(range, 6),
         curves,
         bands,
         band_label,
