@@ -440,6 +440,24 @@ fn a_failed_write_leaves_no_temporary_file() {
     assert!(names(d).is_empty(), "{:?}", names(d));
 }
 
+/// The README's figure is what the command draws now.
+#[test]
+fn docs_fig4d_svg_is_the_figure_of_fig4d() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = flexarm(&["plot", "fig4d", "--svg", "-"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let now = String::from_utf8_lossy(&o.stdout).into_owned();
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/fig4d.svg"))
+        .expect("docs/fig4d.svg");
+    let svg = parse(&doc);
+    assert_eq!(svg.curves_per_panel(), [1, 2, 2, 2]);
+    assert!(
+        doc == now,
+        "docs/fig4d.svg is not what `flexarm plot fig4d` draws now: run \
+         `cargo run --release -- plot fig4d --svg docs/fig4d.svg` and look at it"
+    );
+}
+
 #[test]
 fn help_names_the_command_and_its_options() {
     let dir = tempfile::tempdir().unwrap();
