@@ -94,8 +94,9 @@ pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
     out
 }
 
-/// The stretches of `[0, duration]` outside every contact interval, of
-/// non-zero length: where the tip is off the surface.
+/// The stretches of `[0, duration]` (s) outside every contact interval, of
+/// non-zero length: where the tip is off the surface. `contact` are
+/// [`Summary::contact_intervals`], s, in time order.
 pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     let mut t = 0.0;
