@@ -640,7 +640,10 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     let started = std::time::Instant::now();
     let done = study::run(set).map_err(bad)?;
     std::fs::create_dir_all(out).map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
-    let figures = study::Figures::default();
+    let (figures, files) = study::figures(&done).map_err(|message| Failure { code: 1, message })?;
+    for (name, text) in &files {
+        write_file("--out", &out.join(name), |w| w.write_all(text.as_bytes()))?;
+    }
     let report = out.join("report.md");
     export::write_atomic(&report, |w| {
         w.write_all(study::markdown(&done, &figures).as_bytes())

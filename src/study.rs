@@ -474,3 +474,48 @@ pub struct Figures {
     /// The heat map of peak τ1 over the sweep.
     pub heat_map: Option<String>,
 }
+
+/// The report's figures as (file name, SVG text): one per rx with its four
+/// inclinations overlaid (`fig3.svg` …), one per case (`fig3a.svg` …), and
+/// the heat map of peak τ1 over the sweep (`heatmap.svg`).
+pub fn figures(study: &Study) -> Result<(Figures, Vec<(String, String)>), String> {
+    use crate::engine::outputs::Plot;
+    use crate::figure::{self, heatmap, svg};
+    let width = svg::PLOT_WIDTH as usize;
+    fn case(c: &PaperCase) -> figure::Case<'_> {
+        figure::Case {
+            origin: &c.id,
+            params: &c.params,
+            solution: &c.solution,
+        }
+    }
+    let mut files = Vec::new();
+    let mut names = Figures::default();
+    let alpha = crate::params::field("surface.alpha_deg");
+    for (i, &rx) in RXS.iter().enumerate() {
+        let cases: Vec<figure::Case> = row(&study.cases, rx).into_iter().map(case).collect();
+        let mut fig = figure::build(&cases, &Plot::ALL, alpha, width);
+        fig.title = format!(
+            "Fig. {}: the surface at rx = {rx} m, inclined at alpha = 90, 100, 110, 120°",
+            i + 3
+        );
+        let name = format!("fig{}.svg", i + 3);
+        files.push((name.clone(), svg::render(&fig)?));
+        names.per_rx.push(name);
+    }
+    for c in &study.cases {
+        let fig = figure::build(&[case(c)], &Plot::ALL, None, width);
+        let name = format!("{}.svg", c.id);
+        files.push((name.clone(), svg::render(&fig)?));
+        names.per_case.push(name);
+    }
+    if let Some((objective, _)) = study.best.first() {
+        let title = "Which surface performs best: peak τ1 over rx × alpha";
+        if let Some(map) = heatmap::HeatMap::of(&study.sweep, &study.swept, objective, title) {
+            let name = "heatmap.svg".to_string();
+            files.push((name.clone(), heatmap::render(&map)?));
+            names.heat_map = Some(name);
+        }
+    }
+    Ok((names, files))
+}

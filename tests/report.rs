@@ -141,6 +141,35 @@ fn the_report_names_every_case_and_conclusion_and_its_verdicts_follow_from_its_n
     assert!(md.contains("1271 cases"), "{md}");
     assert!(md.contains("| peak_tau1_flex | rx = "), "{md}");
     assert!(md.contains("surface.rx = 1.6 m: 90–120 deg"), "{md}");
+    // the figures: one per rx, one per case, the heat map; each parses as
+    // SVG and is linked from the report
+    let out = dir.path().join("paper-report");
+    let mut names: Vec<String> = ["fig3", "fig4", "fig5"].map(String::from).to_vec();
+    names.extend(ids.iter().map(|s| s.to_string()));
+    names.push("heatmap".to_string());
+    for name in &names {
+        let file = format!("{name}.svg");
+        let text = std::fs::read_to_string(out.join(&file)).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "svg", "{file}");
+        assert!(md.contains(&format!("({file})")), "{file} not linked");
+    }
+    let heat = std::fs::read_to_string(out.join("heatmap.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&heat).unwrap();
+    // every case is a filled cell and a cell border
+    let rects = doc.descendants().filter(|n| n.has_tag_name("rect")).count();
+    assert!(rects >= 2 * 1271, "{rects} rects");
+    assert!(heat.contains("tip leaves the surface"));
+    assert!(
+        heat.contains("best: rx 1.49 m"),
+        "the sweep's best case is named"
+    );
+    let entries = std::fs::read_dir(&out).unwrap().count();
+    assert_eq!(
+        entries,
+        names.len() + 1,
+        "the figures and report.md, nothing else"
+    );
 }
 
 #[test]

@@ -11,6 +11,7 @@
 //! same axes. Where the tip is off the surface ([`separations`]) the panel
 //! is shaded.
 
+pub mod heatmap;
 pub mod svg;
 
 pub use crate::engine::outputs::Plot;

@@ -65,9 +65,9 @@ const LINE_WIDTH: u32 = 2;
 /// Half size of a marker, px.
 const MARKER_R: i32 = 5;
 
-const GRID: RGBColor = RGBColor(0xE3, 0xE3, 0xE3);
-const TEXT: RGBColor = RGBColor(0x11, 0x11, 0x11);
-const MUTED: RGBColor = RGBColor(0x55, 0x55, 0x55);
+pub(super) const GRID: RGBColor = RGBColor(0xE3, 0xE3, 0xE3);
+pub(super) const TEXT: RGBColor = RGBColor(0x11, 0x11, 0x11);
+pub(super) const MUTED: RGBColor = RGBColor(0x55, 0x55, 0x55);
 const WARN: RGBColor = RGBColor(0xA0, 0x1C, 0x00);
 
 fn colour(c: Rgb) -> RGBColor {
@@ -76,7 +76,7 @@ fn colour(c: Rgb) -> RGBColor {
 
 /// A font of `px` pixels as the SVG writes it (plotters writes a size
 /// divided by 1.24).
-fn font(px: f64, style: FontStyle) -> TextStyle<'static> {
+pub(super) fn font(px: f64, style: FontStyle) -> TextStyle<'static> {
     // the size whose quotient by 1.24 is `px` itself, where one is near
     // (so that the SVG reads font-size="15", not "15.000000000000002")
     let mut size = px * 1.24;
