@@ -19,6 +19,26 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
+/// A COUNT for `--vary surface.rx=1.2:1.6:COUNT` that makes a sweep of fig4a
+/// with `overrides` last about `seconds` on this machine's cores, in this
+/// build (debug or release: the test and the binary share the profile),
+/// from the time of one solve here.
+fn count_lasting(seconds: f64, overrides: &[&str]) -> usize {
+    let mut p = presets::load_embedded("fig4a").unwrap();
+    for o in overrides {
+        p.apply_assignment(o).unwrap();
+    }
+    let once = (0..3)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            std::hint::black_box(engine::solve(&p));
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
+    ((seconds * cores / once).ceil() as usize).clamp(8, flexarm::sweep::MAX_COUNT)
+}
+
 /// Parse a CSV field: empty is None.
 fn field(s: &str) -> Option<f64> {
     (!s.is_empty()).then(|| s.parse().expect("a number"))
@@ -187,26 +207,19 @@ fn when_no_case_keeps_contact_it_says_so() {
 #[test]
 fn no_progress_bar_when_stderr_is_not_a_terminal() {
     let dir = tempfile::tempdir().unwrap();
-    // about a second of work, past the half second the bar waits for
+    // about two seconds of work, past the half second the bar waits for
+    let n = count_lasting(2.0, &[]);
+    let vary = format!("surface.rx=1.2:1.6:{n}");
     let o = flexarm(
-        &[
-            "sweep",
-            "fig4a",
-            "--vary",
-            "surface.rx=1.2:1.6:41",
-            "--vary",
-            "surface.alpha_deg=90:120:31",
-            "--csv",
-            "out.csv",
-        ],
+        &["sweep", "fig4a", "--vary", &vary, "--csv", "out.csv"],
         dir.path(),
     );
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(text(&o.stderr), "");
     let csv = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 1271);
+    assert_eq!(csv.lines().count(), 1 + n);
     let out = text(&o.stdout);
-    assert!(out.contains("1271 cases in"), "{out}");
+    assert!(out.contains(&format!("{n} cases in")), "{out}");
     assert!(out.contains("CSV written to out.csv"), "{out}");
 }
 
@@ -292,26 +305,17 @@ fn a_long_sweep_shows_its_progress_on_a_terminal_and_clears_it() {
     use expectrl::session::OsSession as Session;
     let dir = tempfile::tempdir().unwrap();
     let bin = env!("CARGO_BIN_EXE_flexarm");
-    // 3 111 cases of 8 modes: well over the half second the bar waits for
+    // about three seconds of work: well over the half second the bar waits for
+    let n = count_lasting(3.0, &[]);
+    let vary = format!("surface.rx=1.2:1.6:{n}");
     let mut cmd = Command::new(bin);
-    cmd.args([
-        "sweep",
-        "fig4a",
-        "--vary",
-        "surface.rx=1.2:1.6:61",
-        "--vary",
-        "surface.alpha_deg=90:120:51",
-        "--set",
-        "flex.modes=8",
-        "--csv",
-        "out.csv",
-    ])
-    .current_dir(dir.path())
-    .env("TERM", "xterm-256color");
+    cmd.args(["sweep", "fig4a", "--vary", &vary, "--csv", "out.csv"])
+        .current_dir(dir.path())
+        .env("TERM", "xterm-256color");
     let mut session = Session::spawn(cmd).expect("spawn in a pty");
     let mut raw = Vec::new();
     let mut buf = [0u8; 8192];
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
     while std::time::Instant::now() < deadline {
         match session.try_read(&mut buf) {
             Ok(0) => break,
@@ -323,8 +327,11 @@ fn a_long_sweep_shows_its_progress_on_a_terminal_and_clears_it() {
         }
     }
     let out = text(&raw);
-    assert!(out.contains("/3111 cases"), "no progress bar in {out:?}");
-    assert!(out.contains("3111 cases in"), "{out:?}");
+    assert!(
+        out.contains(&format!("/{n} cases")),
+        "no progress bar in {out:?}"
+    );
+    assert!(out.contains(&format!("{n} cases in")), "{out:?}");
     let csv = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 3111);
+    assert_eq!(csv.lines().count(), 1 + n);
 }
