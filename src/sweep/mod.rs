@@ -12,6 +12,7 @@ pub use columns::{column_names, CaseSummary};
 use crate::engine::{self, Solution, Workspace};
 use crate::params::{self, Kind, ParamError, Params, Value};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Most values one `--vary` may take.
 pub const MAX_COUNT: usize = 10_000;
@@ -195,7 +196,7 @@ pub fn short(x: f64) -> String {
 
 /// A grid of cases: a base case and one or two axes (the first varies
 /// slowest).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
     /// The case every grid point starts from.
     pub base: Params,
@@ -271,17 +272,41 @@ impl Sweep {
     /// Solve every case on every core, calling `done` after each one, and
     /// return them in grid order.
     pub fn run(&self, done: &(dyn Fn() + Sync)) -> Vec<Case> {
-        (0..self.len())
+        // never told to stop, so every case is there
+        self.run_while(&|| {
+            done();
+            true
+        })
+        .unwrap_or_default()
+    }
+
+    /// Solve the cases as [`Sweep::run`] does while `go_on` (called after
+    /// each case, from any thread) returns true: the cases in grid order, or
+    /// None once it has returned false (the cases not started by then are
+    /// not solved). The workbench stops a sweep whose parameters are no
+    /// longer current this way.
+    pub fn run_while(&self, go_on: &(dyn Fn() -> bool + Sync)) -> Option<Vec<Case>> {
+        let stop = AtomicBool::new(false);
+        let cases: Vec<Case> = (0..self.len())
             .into_par_iter()
             .map_init(
                 || (Workspace::default(), Solution::default()),
                 |(ws, sol), i| {
+                    if stop.load(Ordering::Relaxed) {
+                        return Case {
+                            values: self.values_of(i),
+                            result: Err("not solved: the sweep was stopped".to_string()),
+                        };
+                    }
                     let case = self.solve_case(i, ws, sol);
-                    done();
+                    if !go_on() {
+                        stop.store(true, Ordering::Relaxed);
+                    }
                     case
                 },
             )
-            .collect()
+            .collect();
+        (!stop.load(Ordering::Relaxed)).then_some(cases)
     }
 
     fn solve_case(&self, i: usize, ws: &mut Workspace, sol: &mut Solution) -> Case {
@@ -352,6 +377,25 @@ mod tests {
         assert_eq!(sweep.values_of(5), [1.5, 120.0]);
         let p = sweep.params_of(3).unwrap();
         assert_eq!((p.surface.rx, p.surface.alpha_deg), (1.4, 120.0));
+    }
+
+    #[test]
+    fn a_sweep_told_to_stop_returns_nothing_and_solves_few_cases() {
+        use std::sync::atomic::AtomicUsize;
+        let axes = vec![
+            Axis::parse("surface.rx=1.3:1.5:5").unwrap(),
+            Axis::parse("surface.alpha_deg=90:120:4").unwrap(),
+        ];
+        let sweep = Sweep::new(Params::default(), axes).unwrap();
+        let solved = AtomicUsize::new(0);
+        let out = sweep.run_while(&|| solved.fetch_add(1, Ordering::Relaxed) < 2);
+        assert!(out.is_none());
+        // each thread finishes the case it is on, no more
+        let n = solved.load(Ordering::Relaxed);
+        assert!(n < sweep.len(), "{n} of {}", sweep.len());
+        // and one never told to stop is the same as run
+        let all = sweep.run_while(&|| true).unwrap();
+        assert_eq!(all, sweep.run(&|| {}));
     }
 
     #[test]
