@@ -180,6 +180,23 @@ impl Theme {
         }
     }
 
+    /// The `k`-th of the cases overlaid in a compare view (four colours,
+    /// then again); without colours, bold (their markers tell them apart).
+    pub fn case(&self, k: usize) -> Style {
+        let palette = [
+            (Color::LightRed, Color::Red),
+            (Color::Cyan, Color::Blue),
+            (Color::Yellow, Color::Magenta),
+            (Color::LightGreen, Color::Green),
+        ];
+        let (dark, light) = palette[k % palette.len()];
+        if self.color {
+            Style::new().fg(self.pick(dark, light))
+        } else {
+            Style::new().add_modifier(Modifier::BOLD)
+        }
+    }
+
     /// The separation band on the time axis.
     pub fn band(&self) -> Style {
         self.fg(self.pick(Color::Magenta, Color::DarkGray))

@@ -23,7 +23,7 @@ const BAND_KEYS: [&str; 2] = ["separated", "sep."];
 pub(crate) struct KeyEntry {
     /// The curve's name (e.g. `rigid`, `w_max`).
     pub name: &'static str,
-    /// Its value at the cursor, as shown.
+    /// Its value at the cursor, as shown (empty: the name alone).
     pub value: String,
     /// The curve's style.
     pub style: Style,
@@ -76,8 +76,10 @@ impl KeyEntry {
     fn width(&self, form: Form) -> usize {
         self.glyph(form).map_or(0, |g| g.chars().count() + 1)
             + self.name(form).chars().count()
-            + 1
-            + self.value.chars().count()
+            + match self.value.chars().count() {
+                0 => 0,
+                n => n + 1,
+            }
     }
 
     fn spans(&self, form: Form) -> Vec<Span<'static>> {
@@ -86,7 +88,9 @@ impl KeyEntry {
             out.push(Span::styled(format!("{g} "), self.style));
         }
         out.push(Span::styled(self.name(form), self.style));
-        out.push(Span::raw(format!(" {}", self.value)));
+        if !self.value.is_empty() {
+            out.push(Span::raw(format!(" {}", self.value)));
+        }
         out
     }
 }

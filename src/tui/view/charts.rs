@@ -54,7 +54,7 @@ fn curves<'a>(
 
 /// Min and max of each bucket of samples, in time order: enough points to
 /// draw every peak at `buckets` columns of resolution.
-fn decimate(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
+pub(crate) fn decimate(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
     let n = t.len().min(y.len());
     if n <= buckets * 2 || buckets == 0 {
         return t.iter().zip(y).map(|(a, b)| (*a, *b)).collect();
@@ -85,12 +85,13 @@ fn decimate(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
     out
 }
 
-/// Lower and upper y bound over `curves`, padded, never empty.
-fn y_bounds(curves: &[Curve<'_>], from_zero: bool) -> [f64; 2] {
+/// Lower and upper y bound over the series `data`, padded, never empty
+/// (from zero up where `from_zero`, as for a force).
+pub(crate) fn y_bounds<'a>(data: impl IntoIterator<Item = &'a [f64]>, from_zero: bool) -> [f64; 2] {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
-    for c in curves {
-        for v in c.data.iter().filter(|v| v.is_finite()) {
+    for c in data {
+        for v in c.iter().filter(|v| v.is_finite()) {
             lo = lo.min(*v);
             hi = hi.max(*v);
         }
@@ -169,7 +170,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     let plot = plot_area(rect);
     let buckets = (plot.width as usize * 2).max(2);
     let duration = s.t.last().copied().unwrap_or(1.0).max(1e-12);
-    let bounds = y_bounds(&curves, id == ChartId::Force);
+    let bounds = y_bounds(curves.iter().map(|c| c.data), id == ChartId::Force);
     let i = app.cursor_index();
     let tc = s.t.get(i).copied().unwrap_or(0.0);
 
@@ -253,46 +254,71 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
                 .style(key_style(c, theme)),
         );
     }
-    let w = Y_LABEL_WIDTH as usize;
-    let mid = 0.5 * (bounds[0] + bounds[1]);
-    let y_labels: Vec<Line> = [bounds[0], mid, bounds[1]]
-        .iter()
-        .map(|v| Line::from(format!("{:>w$}", sig3(*v))))
-        .collect();
-    // the time unit on the last label: axis titles would be drawn inside
-    // the plot, over the data (the value unit is in the chart's title)
-    let x_labels = vec![
-        Line::from("0"),
-        Line::from(time_label(duration / 2.0)),
-        Line::from(format!("{} s", time_label(duration))),
-    ];
     let chart = Chart::new(datasets)
         .block(block)
-        .x_axis(
-            Axis::default()
-                .bounds([0.0, duration])
-                .labels(x_labels)
-                .style(theme.dim()),
-        )
-        .y_axis(
-            Axis::default()
-                .bounds(bounds)
-                .labels(y_labels)
-                .style(theme.dim()),
-        )
+        .x_axis(time_axis(duration, theme))
+        .y_axis(value_axis(bounds, theme))
         .legend_position(None);
     chart.render(rect, buf);
     // the separation intervals again on the time axis itself, where no curve
     // can cover them (in the force chart the zero force lies on the band)
     let axis_y = plot.y + plot.height;
-    if axis_y < rect.bottom() && !gaps.is_empty() {
-        for col in 0..plot.width {
-            let t = (f64::from(col) + 0.5) / f64::from(plot.width) * duration;
-            if gaps.iter().any(|(a, b)| t >= *a && t <= *b) {
-                if let Some(cell) = buf.cell_mut((plot.x + col, axis_y)) {
-                    if cell.symbol() == "─" {
-                        cell.set_symbol("━").set_style(theme.band());
-                    }
+    if axis_y < rect.bottom() {
+        mark_separations(buf, plot.x, axis_y, plot.width, &gaps, duration, theme);
+    }
+}
+
+/// The time axis of a chart `duration` s long: three labels, the unit on
+/// the last (an axis title would be drawn inside the plot, over the data;
+/// the value unit is in the chart's title).
+pub(crate) fn time_axis(duration: f64, theme: &Theme) -> Axis<'static> {
+    Axis::default()
+        .bounds([0.0, duration])
+        .labels(vec![
+            Line::from("0"),
+            Line::from(time_label(duration / 2.0)),
+            Line::from(format!("{} s", time_label(duration))),
+        ])
+        .style(theme.dim())
+}
+
+/// The value axis over `bounds`: three labels padded to [`Y_LABEL_WIDTH`],
+/// so that the plot's place is known ([`plot_area`]).
+pub(crate) fn value_axis(bounds: [f64; 2], theme: &Theme) -> Axis<'static> {
+    let w = Y_LABEL_WIDTH as usize;
+    let mid = 0.5 * (bounds[0] + bounds[1]);
+    let labels: Vec<Line> = [bounds[0], mid, bounds[1]]
+        .iter()
+        .map(|v| Line::from(format!("{:>w$}", sig3(*v))))
+        .collect();
+    Axis::default()
+        .bounds(bounds)
+        .labels(labels)
+        .style(theme.dim())
+}
+
+/// Mark the separation intervals `gaps` (s, of a run `duration` s long) on
+/// the line drawn along row `y` from column `x`, `width` cells wide (a time
+/// axis or a border, plain or double): a heavy `━` where the tip is off
+/// the surface.
+pub(crate) fn mark_separations(
+    buf: &mut Buffer,
+    x: u16,
+    y: u16,
+    width: u16,
+    gaps: &[(f64, f64)],
+    duration: f64,
+    theme: &Theme,
+) {
+    if gaps.is_empty() || width == 0 {
+        return;
+    }
+    for col in 0..width {
+        let t = (f64::from(col) + 0.5) / f64::from(width) * duration;
+        if gaps.iter().any(|(a, b)| t >= *a && t <= *b) {
+            if let Some(cell) = buf.cell_mut((x + col, y)) {
+                if matches!(cell.symbol(), "─" | "═") {
+                    cell.set_symbol("━").set_style(theme.band());
                 }
             }
         }
@@ -412,7 +438,7 @@ mod tests {
                 let plot = plot_area(rect);
                 let s = &app.solution.series;
                 let (_, _, cs) = curves(id, s, &theme);
-                let bounds = y_bounds(&cs, id == ChartId::Force);
+                let bounds = y_bounds(cs.iter().map(|c| c.data), id == ChartId::Force);
                 let duration = app.duration();
                 for c in &cs {
                     for (t, y) in decimate(&s.t, c.data, plot.width as usize * 2) {
@@ -443,6 +469,6 @@ mod tests {
             style: Style::new(),
             marker: Marker::Braille,
         }];
-        assert_eq!(y_bounds(&c, false), [-1.0, 1.0]);
+        assert_eq!(y_bounds(c.iter().map(|c| c.data), false), [-1.0, 1.0]);
     }
 }

@@ -58,7 +58,7 @@ struct Part {
 /// characters (continuation lines indented by two spaces), never breaking
 /// an item where it fits a line. At most `max_lines` lines: where items are
 /// left over, the last line says how many (`+2 more`).
-fn wrap_items(items: &[String], sep: &str, w: usize, max_lines: usize) -> Vec<String> {
+pub(crate) fn wrap_items(items: &[String], sep: &str, w: usize, max_lines: usize) -> Vec<String> {
     let mut lines: Vec<Vec<&str>> = Vec::new();
     for item in items {
         let fits = lines.last().is_some_and(|l| {
