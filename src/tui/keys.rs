@@ -67,6 +67,14 @@ pub const HELP: &[KeyHelp] = &[
         action: "enlarge one chart / the schematic (cycles)",
     },
     KeyHelp {
+        keys: "c",
+        action: "compare views: 4 alphas → paper grid → vs loaded",
+    },
+    KeyHelp {
+        keys: "g",
+        action: "heat map over rx × alpha (g again or Esc: back)",
+    },
+    KeyHelp {
         keys: "p",
         action: "preset picker: embedded and *.toml files",
     },
@@ -84,7 +92,7 @@ pub const HELP: &[KeyHelp] = &[
     },
     KeyHelp {
         keys: "Esc",
-        action: "cancel; clear the message; back to all charts",
+        action: "cancel; clear message; back: single case, all charts",
     },
     KeyHelp {
         keys: "?",
@@ -195,6 +203,8 @@ fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
         KeyCode::Char('u') => Msg::Undo,
         KeyCode::Char('m') => Msg::ToggleMouse,
         KeyCode::Char('z') => Msg::Zoom,
+        KeyCode::Char('c') => Msg::Compare,
+        KeyCode::Char('g') => Msg::HeatMap,
         _ => return None,
     })
 }

@@ -3,6 +3,7 @@
 //! [`super::update()`] applies.
 
 use super::effect::{WriteError, WriteFile};
+use super::views::ViewsDone;
 use crate::engine::Solution;
 use crate::params::Params;
 use crate::presets::Entry;
@@ -68,6 +69,11 @@ pub enum Msg {
     ToggleMouse,
     /// `z`: cycle the enlarged chart.
     Zoom,
+    /// `c`: the next compare view (single → the alphas of this rx → the
+    /// paper's grid → edited against loaded → single).
+    Compare,
+    /// `g`: show the heat map over rx × alpha, or leave it.
+    HeatMap,
     /// `y` in a dialog.
     Yes,
     /// `n` in a dialog.
@@ -84,6 +90,10 @@ pub enum Msg {
     Mouse(Mouse),
     /// A background solve finished.
     Solved(Box<Solved>),
+    /// The view worker finished a request.
+    ViewsDone(Box<ViewsDone>),
+    /// The view worker's progress: request id, cases done.
+    ViewsProgress(u64, usize),
     /// The answer to [`Effect::FindPresets`](super::Effect::FindPresets): the presets found.
     PresetsFound(Vec<Entry>),
     /// The answer to [`Effect::ReadPreset`](super::Effect::ReadPreset).

@@ -11,7 +11,9 @@
 //! it is deterministic except for the clock (to measure a solve) and the
 //! choice between solving inline and leaving the solve to the event loop's
 //! worker thread ([`App::pending`]), made from the last solve's measured
-//! time.
+//! time. The compare views and the heat map (`views.rs`) are kept up to
+//! date at the end of every [`update()`] the same way, with their own worker
+//! for what is too long to do inline (the heat map always).
 
 mod edits;
 mod effect;
@@ -21,6 +23,7 @@ mod mode;
 mod panels;
 mod state;
 mod update;
+mod views;
 
 pub use effect::{Content, Effect, WriteError, WriteFile};
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
@@ -28,3 +31,8 @@ pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};
 pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
 pub use update::update;
+pub use views::{
+    cell_index, compare_cases, compute, current, figures, map_sweep, solve_cases, wanted, Answer,
+    CaseRun, Computed, Pending, View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX, PAPER_ALPHAS,
+    PAPER_RX,
+};

@@ -3,7 +3,7 @@
 //! is part of the state: a change of parameters is solved here (inline, or
 //! left pending for the event loop's worker).
 
-use super::{panel_fields, InputMode, Mode, PANELS};
+use super::{panel_fields, InputMode, Mode, Views, PANELS};
 use crate::engine::{self, Solution, Workspace};
 use crate::params::{Field, Panel, Params, FIELDS};
 use crate::presets::{self, Origin};
@@ -165,13 +165,20 @@ pub struct App {
     /// When false, every solve is done inline (tests); when true, a solve
     /// expected to exceed [`INLINE_BUDGET`] is left pending for a worker.
     pub background: bool,
-    workspace: Workspace,
+    /// The inline solver's buffers (the single case's and the compare
+    /// views' solves).
+    pub(super) workspace: Workspace,
+    /// The compare views and the heat map: which is shown, what they hold
+    /// and what they wait for.
+    pub views: Views,
     /// A second solution buffer: a new run is solved here and swapped in
     /// only if it is finite.
     spare: Solution,
 }
 
-fn solve_cost(p: &Params) -> f64 {
+/// The relative cost of solving `p` (samples times the flexible passes'
+/// work), to scale the last solve's time by.
+pub(super) fn solve_cost(p: &Params) -> f64 {
     let n = p.trajectory.samples as f64;
     if p.flex.enabled {
         n * (1.0 + 0.5 * (p.flex.modes * p.flex.iterations) as f64)
@@ -209,6 +216,7 @@ impl App {
             recovered: None,
             background: false,
             workspace: Workspace::default(),
+            views: Views::default(),
             spare: Solution::default(),
         };
         app.solve_now();
@@ -338,8 +346,7 @@ impl App {
     /// event loop's worker.
     pub(super) fn request_solve(&mut self) {
         self.generation += 1;
-        let estimate = self.solve_time.as_secs_f64() * solve_cost(&self.params)
-            / solve_cost(&self.solved_params).max(1.0);
+        let estimate = self.estimate(&self.params);
         if !self.background || estimate < INLINE_BUDGET.as_secs_f64() {
             self.solve_now();
         } else {

@@ -3,6 +3,7 @@
 //! asked for as [`Effect`]s).
 
 use super::files::{preset_read, presets_found, written};
+use super::views::{self, View};
 use super::{
     App, Confirm, Editor, Effect, Mode, Mouse, MouseKind, Msg, Notice, Picker, Prompt, PromptKind,
     Solved, Zoom, PANELS,
@@ -25,8 +26,12 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
         Msg::PresetsFound(entries) => presets_found(app, entries),
         Msg::PresetRead(read) => preset_read(app, *read),
         Msg::Written(w) => written(app, *w),
+        Msg::ViewsDone(d) => views::done(app, *d),
+        Msg::ViewsProgress(id, done) => views::progress(app, id, done),
         msg => keyed(app, msg, &mut effects),
     }
+    // whatever changed, the view shown is brought up to date
+    views::sync(app);
     effects
 }
 
@@ -120,13 +125,35 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     if !matches!(msg, Msg::Redraw) {
         app.notice = None;
     }
+    // the heat map takes the arrows, Tab and Enter for its cells
+    let msg = match app.views.view {
+        View::HeatMap => match views::heat_map_key(app, msg) {
+            Some(msg) => msg,
+            None => return,
+        },
+        _ => msg,
+    };
     match msg {
         Msg::Quit => app.quit_requested(),
         Msg::Help => app.mode = Mode::Help(0),
         Msg::Cancel => {
             app.notice = None;
-            app.zoom = Zoom::Grid;
+            // back to the single case, then to all its charts
+            if app.views.view == View::Single {
+                app.zoom = Zoom::Grid;
+            } else {
+                views::show(app, View::Single);
+            }
         }
+        Msg::Compare => views::show(app, app.views.view.next_compare()),
+        Msg::HeatMap => views::show(
+            app,
+            if app.views.view == View::HeatMap {
+                View::Single
+            } else {
+                View::HeatMap
+            },
+        ),
         Msg::NextPanel => app.panel = (app.panel + 1) % PANELS.len(),
         Msg::PrevPanel => app.panel = (app.panel + PANELS.len() - 1) % PANELS.len(),
         Msg::Up => app.move_field(-1),

@@ -36,6 +36,18 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
         theme.dim(),
     ));
     out.push(Line::styled(
+        "Compare views (c): the panels still edit, and every case shown is recomputed.",
+        theme.dim(),
+    ));
+    out.push(Line::styled(
+        "Heat map (g): ← → ↑ ↓ or h l k j move the cell cursor, Tab / Shift-Tab change",
+        theme.dim(),
+    ));
+    out.push(Line::styled(
+        "the figure, Enter loads the cell's rx and alpha (u undoes), g or Esc go back.",
+        theme.dim(),
+    ));
+    out.push(Line::styled(
         "* marks values the paper does not give (assumed). Any key closes this help.",
         theme.dim(),
     ));

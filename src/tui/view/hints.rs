@@ -7,7 +7,7 @@
 
 use super::fit;
 use crate::params::Kind;
-use crate::tui::app::{App, Confirm, Mode};
+use crate::tui::app::{App, Confirm, Mode, View};
 use crate::tui::theme::Theme;
 use ratatui::text::{Line, Span};
 
@@ -22,6 +22,16 @@ fn hint(priority: u8, key: &'static str, action: impl Into<String>) -> KeyHint {
 /// The keys of the current mode, in the order they are listed.
 fn mode_keys(app: &App) -> Vec<KeyHint> {
     match &app.mode {
+        Mode::Normal if app.views.view == View::HeatMap => vec![
+            hint(2, "←→↑↓ hjkl", "move"),
+            hint(3, "Enter", "load cell"),
+            hint(4, "g/Esc", "back"),
+            hint(5, "Tab", "figure"),
+            hint(6, "c", "compare"),
+            hint(7, "u", "undo"),
+            hint(0, "?", "help"),
+            hint(1, "q", "quit"),
+        ],
         Mode::Normal => {
             let f = app.focused_field();
             let choice = matches!(f.kind, Kind::Choice(_) | Kind::Bool);
@@ -40,6 +50,12 @@ fn mode_keys(app: &App) -> Vec<KeyHint> {
             ]);
             if app.recovered.is_some() {
                 keys.push(hint(2, "R", "load kept edits"));
+            }
+            if app.views.view == View::Single {
+                keys.extend([hint(10, "c", "compare"), hint(11, "g", "heat map")]);
+            } else {
+                // a compare view: its own keys before the panel's
+                keys.splice(0..0, [hint(2, "c", "view"), hint(3, "Esc", "back")]);
             }
             keys.extend([hint(0, "?", "help"), hint(1, "q", "quit")]);
             keys
@@ -107,13 +123,21 @@ struct Context {
 
 fn context(app: &App) -> Option<Context> {
     match &app.mode {
+        // the heat map has the keys, not the panels
+        Mode::Normal if app.views.view == View::HeatMap => None,
         Mode::Normal => {
             let f = app.focused_field();
             let assumed = if f.assumed { " · assumed" } else { "" };
             let cut = format!(" {}: {}{assumed}", f.key, f.help);
+            // the key and a few words of the help (in a compare view, whose
+            // own keys come first, the key alone)
+            let words = if app.views.view == View::Single {
+                10
+            } else {
+                1
+            };
             Some(Context {
-                // the key and a few words of the help
-                min_cut: cut.chars().count().min(f.key.chars().count() + 10),
+                min_cut: cut.chars().count().min(f.key.chars().count() + words),
                 cut,
                 kept: format!(" · {}", f.allowed()),
             })

@@ -3,7 +3,7 @@
 //! so a click lands on what is drawn.
 
 use super::readout;
-use crate::tui::app::{panel_len, App, ChartId, Mode, Zoom, PANELS};
+use crate::tui::app::{panel_len, App, ChartId, Mode, View, Zoom, PANELS};
 use ratatui::layout::Rect;
 
 /// Smallest usable terminal width.
@@ -42,6 +42,10 @@ pub struct Screen {
     pub schematic: Option<Rect>,
     /// The values at the cursor, if shown apart from the charts.
     pub readout: Option<Rect>,
+    /// A compare view (right of the panels) or the heat map (the whole
+    /// screen above the status bar), in place of the charts, the arm and the
+    /// readout.
+    pub view: Option<Rect>,
     /// The status bar.
     pub status: Rect,
 }
@@ -65,6 +69,26 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     };
     let left = Rect::new(area.x, area.y, left_w, main_h);
     let right = Rect::new(area.x + left_w, area.y, area.width - left_w, main_h);
+    // the heat map takes the keys the panels would, so it takes their room
+    // too; a compare view is beside the panels, whose edits it follows
+    match app.views.view {
+        View::HeatMap => {
+            return Screen {
+                view: Some(Rect::new(area.x, area.y, area.width, main_h)),
+                status,
+                ..Screen::default()
+            }
+        }
+        v if v.is_compare() => {
+            return Screen {
+                panels: panel_areas(left, app, 0).0,
+                view: Some(right),
+                status,
+                ..Screen::default()
+            }
+        }
+        _ => {}
+    }
 
     // the readout goes at the bottom of the right side where that is tall
     // enough, else under the panels, which leave it room for that
@@ -171,6 +195,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
         charts,
         schematic,
         readout,
+        view: None,
         status,
     }
 }

@@ -3,17 +3,20 @@
 
 pub(crate) mod chart_key;
 pub mod charts;
+pub(crate) mod compare;
+pub mod heatmap;
 pub mod help;
 pub(crate) mod hints;
 pub mod layout;
 pub mod panels;
+pub(crate) mod paper_grid;
 pub mod picker;
 pub mod prompt;
 pub mod readout;
 pub mod schematic;
 pub mod status;
 
-use super::app::{App, Confirm, Mode};
+use super::app::{App, Confirm, Mode, View};
 use super::theme::Theme;
 use crate::params::{fmt_real, Value};
 use ratatui::buffer::Buffer;
@@ -46,6 +49,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
     if let Some(r) = screen.readout {
         readout::render(app, r, &theme, buf);
+    }
+    if let Some(r) = screen.view {
+        match app.views.view {
+            View::HeatMap => heatmap::render(app, r, &theme, buf),
+            View::Grid => paper_grid::render(app, r, &theme, buf),
+            View::Alphas | View::Loaded => compare::render(app, r, &theme, buf),
+            View::Single => {}
+        }
     }
     status::render(app, screen.status, &theme, buf);
     if app.mode == Mode::Normal {
@@ -191,6 +202,17 @@ pub fn compact_real(x: f64) -> String {
     }
 }
 
+/// A value on a scale or in a range, to three significant digits without
+/// trailing zeros (`0`, `180`, `-92.2`, `0.05`).
+pub fn scale_value(x: f64) -> String {
+    let s = crate::report::sig3(x);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// Cut `s` to at most `w` characters, marking the cut with `…`.
 pub fn fit(s: &str, w: usize) -> String {
     if s.chars().count() <= w {
@@ -215,6 +237,15 @@ mod tests {
         assert_eq!(compact_real(5.0e-4), "0.0005");
         assert_eq!(compact_real(1000.0), "1000.0");
         assert_eq!(compact_real(0.00012345678), "1.235e-4");
+    }
+
+    #[test]
+    fn scale_values_drop_trailing_zeros() {
+        assert_eq!(scale_value(0.0), "0");
+        assert_eq!(scale_value(180.2), "180");
+        assert_eq!(scale_value(-92.2), "-92.2");
+        assert_eq!(scale_value(0.050), "0.05");
+        assert_eq!(scale_value(1.5e-5), "1.50e-5");
     }
 
     #[test]

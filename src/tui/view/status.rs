@@ -1,10 +1,12 @@
 //! The status bar: what is loaded (with a mark when edited), the validity
-//! verdict, the last solve's compute time, the time cursor, then the last
+//! verdict, the last solve's compute time (or the name of the view shown
+//! when it is not the single case), the time cursor, then the last
 //! error or message, or the hint row ([`super::hints`]).
 
 use super::fit;
 use crate::report::validity_line;
-use crate::tui::app::{App, Mode, Notice};
+use crate::sweep::short;
+use crate::tui::app::{App, Mode, Notice, View};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -25,6 +27,28 @@ pub fn solve_time_text(d: Duration) -> String {
     }
 }
 
+/// The name of the view shown, long and short, unless it is the single
+/// case.
+fn view_names(app: &App) -> Option<[String; 2]> {
+    let names = match app.views.view {
+        View::Single => return None,
+        View::Alphas => [
+            format!("4 alphas at rx {} m", short(app.params.surface.rx)),
+            "4 alphas".to_string(),
+        ],
+        View::Grid => ["paper grid".to_string(), "grid".to_string()],
+        View::Loaded => ["edited vs loaded".to_string(), "vs loaded".to_string()],
+        View::HeatMap => {
+            let done = match &app.views.pending {
+                Some(p) => format!(" {}/{}", p.done, p.work.len()),
+                None => String::new(),
+            };
+            [format!("heat map{done}"), format!("map{done}")]
+        }
+    };
+    Some(names)
+}
+
 /// Draw the status bar in `rect` (two rows).
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let w = rect.width as usize;
@@ -34,6 +58,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let mut verdict = validity_line(p, sm);
     let heavy_damping = crate::report::caution(p).is_some();
     let valid = (!p.flex.enabled || sm.flex_valid) && !heavy_damping;
+    let view_names = view_names(app);
     let solve = if app.pending {
         "computing…".to_string()
     } else {
@@ -63,7 +88,18 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     } else {
         &[""]
     };
-    let fixed = label.chars().count() + 2 + solve.len() + t.chars().count() + 9;
+    // a view other than the single case is named in place of the solve
+    // time (the longer name where it fits)
+    let mut solve = solve;
+    if let Some([long, short]) = &view_names {
+        let base = label.chars().count() + 2 + t.chars().count() + 9 + verdict.chars().count();
+        solve = if base + long.chars().count() <= w {
+            long.clone()
+        } else {
+            short.clone()
+        };
+    }
+    let fixed = label.chars().count() + 2 + solve.chars().count() + t.chars().count() + 9;
     let fits =
         |verdict: &str, suffix: &str| fixed + verdict.chars().count() + suffix.chars().count() <= w;
     let mut suffix = suffixes[0];
@@ -105,7 +141,11 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         if valid { theme.ok() } else { theme.warn() },
     ));
     spans.push(sep());
-    spans.push(Span::raw(solve));
+    spans.push(if view_names.is_some() {
+        Span::styled(solve, theme.title(true))
+    } else {
+        Span::raw(solve)
+    });
     spans.push(sep());
     spans.push(Span::raw(t));
     if !app.mouse_capture {

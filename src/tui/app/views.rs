@@ -1,0 +1,642 @@
+//! The views beside the single case: the compare views that `c` cycles (the
+//! four alpha cases of the current rx, the paper's grid of twelve cases, the
+//! edited parameters against the loaded ones) and the heat map of a summary
+//! figure over rx × alpha that `g` shows.
+//!
+//! What a view shows is computed from the current parameters: the cases it
+//! needs ([`Work`]) are worked out after every message ([`sync`]) and
+//! compared with what is held. Cases that are quick enough are solved
+//! inline, as a single edit is ([`super::INLINE_BUDGET`]); anything longer,
+//! and the heat map always, is left pending for the event loop's view
+//! worker, which answers with [`Msg::ViewsDone`](super::Msg::ViewsDone).
+//! A newer request replaces the pending one (its id changes), so an answer
+//! for parameters that are no longer current is dropped, never shown.
+
+use super::{App, Msg, INLINE_BUDGET};
+use crate::engine::{self, Solution, Workspace};
+use crate::params::{Params, Value};
+use crate::sweep::{self, Axis, Case, Sweep};
+use crate::tui::view::heatmap;
+
+/// The paper's positions of the surface, m (the rows of its grid).
+pub const PAPER_RX: [f64; 3] = [1.3, 1.4, 1.5];
+
+/// The paper's inclinations of the surface, deg (the columns of its grid),
+/// with their names in a chart's key.
+pub const PAPER_ALPHAS: [(f64, &str); 4] = [
+    (90.0, "90°"),
+    (100.0, "100°"),
+    (110.0, "110°"),
+    (120.0, "120°"),
+];
+
+/// The heat map's range of rx, m: START:STOP of a sweep axis.
+pub const MAP_RX: (f64, f64) = (1.2, 1.6);
+
+/// The heat map's range of alpha, deg.
+pub const MAP_ALPHA: (f64, f64) = (90.0, 120.0);
+
+/// What the screen shows beside the panels (or, for the heat map, in
+/// place of everything but the status bar).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum View {
+    /// The single case: the charts, the arm and the readout.
+    #[default]
+    Single,
+    /// The paper's figure layout: the four alpha cases of the current rx
+    /// overlaid, force, τ1 and τ2 flexible.
+    Alphas,
+    /// The paper's grid: all twelve cases (rx × alpha) as small multiples.
+    Grid,
+    /// The edited parameters against the ones loaded (or last saved).
+    Loaded,
+    /// A summary figure over rx × alpha, shaded.
+    HeatMap,
+}
+
+impl View {
+    /// The view `c` goes to: single → alphas → grid → loaded → single (from
+    /// the heat map, the first compare view).
+    pub(super) fn next_compare(self) -> View {
+        match self {
+            View::Single | View::HeatMap => View::Alphas,
+            View::Alphas => View::Grid,
+            View::Grid => View::Loaded,
+            View::Loaded => View::Single,
+        }
+    }
+
+    /// True for the three views that compare cases (`c` cycles them).
+    pub fn is_compare(self) -> bool {
+        matches!(self, View::Alphas | View::Grid | View::Loaded)
+    }
+}
+
+/// What a view needs computed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Work {
+    /// Solve each of these cases, keeping their series (the compare views).
+    Cases(Vec<Params>),
+    /// Solve a sweep's grid, keeping each case's summary (the heat map).
+    Map(Box<Sweep>),
+}
+
+impl Work {
+    /// How many cases it solves.
+    pub fn len(&self) -> usize {
+        match self {
+            Work::Cases(c) => c.len(),
+            Work::Map(s) => s.len(),
+        }
+    }
+
+    /// True when there is nothing to solve.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// One solved case of a compare view, or why its run could not be computed
+/// (one line).
+pub type CaseRun = Result<Solution, String>;
+
+/// What a [`Work`] came to.
+#[derive(Debug, Clone)]
+pub enum Answer {
+    /// The compare cases, in the order asked.
+    Cases(Vec<CaseRun>),
+    /// The sweep's cases, in grid order.
+    Map(Vec<Case>),
+}
+
+/// Results held, with the work they answer.
+#[derive(Debug, Clone)]
+pub struct Computed {
+    /// What was computed (the parameters of every case).
+    pub work: Work,
+    /// The results.
+    pub answer: Answer,
+}
+
+/// Work asked for and not answered yet: the event loop's view worker
+/// does it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pending {
+    /// This request's id: an answer with another id is stale.
+    pub id: u64,
+    /// What to compute.
+    pub work: Work,
+    /// How many of its cases are done (from the worker's progress).
+    pub done: usize,
+}
+
+/// A view worker's answer.
+#[derive(Debug, Clone)]
+pub struct ViewsDone {
+    /// The [`Pending::id`] it answers.
+    pub id: u64,
+    /// The results.
+    pub answer: Answer,
+}
+
+/// The state of the views.
+#[derive(Debug, Clone, Default)]
+pub struct Views {
+    /// The view shown.
+    pub view: View,
+    /// The compare view's results, for the work they answer.
+    pub compare: Option<Computed>,
+    /// The heat map's results, for the work they answer.
+    pub map: Option<Computed>,
+    /// Work waiting for the view worker, if any.
+    pub pending: Option<Pending>,
+    /// The heat map's cursor: the cell nearest (rx m, alpha deg).
+    pub cell: (f64, f64),
+    /// Index into [`figures`] of the figure the heat map shades.
+    pub figure: usize,
+    /// The id of the newest request.
+    last_id: u64,
+}
+
+/// The summary figures the heat map can shade: every numeric column of a
+/// sweep ([`sweep::column_names`]; the verdict is shown per cell instead),
+/// with its unit.
+pub fn figures() -> Vec<(String, &'static str)> {
+    sweep::column_names()
+        .into_iter()
+        .filter(|(n, _)| n != "flex_valid")
+        .collect()
+}
+
+/// `p` with the surface at `rx` m inclined at `alpha` deg.
+pub fn at(p: &Params, rx: f64, alpha: f64) -> Result<Params, crate::params::ParamError> {
+    let mut q = p.clone();
+    q.set("surface.rx", Value::Real(rx))?;
+    q.set("surface.alpha_deg", Value::Real(alpha))?;
+    Ok(q)
+}
+
+/// The cases of a compare view, in the order they are drawn: the alphas of
+/// the current rx; the grid row by row (rx slowest); edited then loaded.
+pub fn compare_cases(app: &App, view: View) -> Vec<Params> {
+    let p = &app.params;
+    match view {
+        View::Alphas => PAPER_ALPHAS
+            .iter()
+            .filter_map(|(a, _)| at(p, p.surface.rx, *a).ok())
+            .collect(),
+        View::Grid => PAPER_RX
+            .iter()
+            .flat_map(|rx| PAPER_ALPHAS.iter().map(move |(a, _)| (*rx, *a)))
+            .filter_map(|(rx, a)| at(p, rx, a).ok())
+            .collect(),
+        View::Loaded => vec![p.clone(), app.baseline.clone()],
+        View::Single | View::HeatMap => Vec::new(),
+    }
+}
+
+/// The heat map's sweep of the current parameters, over a grid of
+/// `rows` values of rx by `cols` values of alpha.
+pub fn map_sweep(p: &Params, rows: usize, cols: usize) -> Option<Sweep> {
+    let axis =
+        |key: &str, (a, b): (f64, f64), n: usize| Axis::parse(&format!("{key}={a}:{b}:{n}")).ok();
+    let axes = vec![
+        axis("surface.rx", MAP_RX, rows)?,
+        axis("surface.alpha_deg", MAP_ALPHA, cols)?,
+    ];
+    Sweep::new(p.clone(), axes).ok()
+}
+
+/// What the view shown needs computed, if anything.
+pub fn wanted(app: &App) -> Option<Work> {
+    match app.views.view {
+        View::Single => None,
+        View::HeatMap => {
+            let (rows, cols) = heatmap::grid_size(app.size.0, app.size.1)?;
+            map_sweep(&app.params, rows, cols).map(|s| Work::Map(Box::new(s)))
+        }
+        v => Some(Work::Cases(compare_cases(app, v))),
+    }
+}
+
+/// The results held for the view shown, if they answer its work for the
+/// current parameters (never results of older ones).
+pub fn current(app: &App) -> Option<&Computed> {
+    let want = wanted(app)?;
+    let held = match want {
+        Work::Cases(_) => app.views.compare.as_ref(),
+        Work::Map(_) => app.views.map.as_ref(),
+    }?;
+    (held.work == want).then_some(held)
+}
+
+/// Solve `cases` one after the other in `ws`, calling `go_on` with how many
+/// are done after each; None as soon as it returns false.
+pub fn solve_cases(
+    cases: &[Params],
+    ws: &mut Workspace,
+    go_on: &dyn Fn(usize) -> bool,
+) -> Option<Vec<CaseRun>> {
+    let mut out = Vec::with_capacity(cases.len());
+    for (k, p) in cases.iter().enumerate() {
+        let mut sol = Solution::default();
+        engine::solve_with(p, ws, &mut sol);
+        out.push(match sol.first_non_finite() {
+            Some((column, t)) => Err(crate::report::non_finite_message(p, column, t)),
+            None => Ok(sol),
+        });
+        if !go_on(k + 1) {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+/// Do `work`: the compare cases in `ws`, a sweep on every core. `go_on` is
+/// called with how many cases are done after each one (from any thread);
+/// None once it has returned false.
+pub fn compute(
+    work: &Work,
+    ws: &mut Workspace,
+    go_on: &(dyn Fn(usize) -> bool + Sync),
+) -> Option<Answer> {
+    match work {
+        Work::Cases(cases) => solve_cases(cases, ws, go_on).map(Answer::Cases),
+        Work::Map(sweep) => {
+            let done = std::sync::atomic::AtomicUsize::new(0);
+            sweep
+                .run_while(&|| go_on(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1))
+                .map(Answer::Map)
+        }
+    }
+}
+
+impl App {
+    /// How long solving `p` is expected to take, s, from the last solve.
+    pub(super) fn estimate(&self, p: &Params) -> f64 {
+        self.solve_time.as_secs_f64() * super::state::solve_cost(p)
+            / super::state::solve_cost(&self.solved_params).max(1.0)
+    }
+
+    /// Hold `answer` for `work`, where it belongs.
+    fn hold(&mut self, work: Work, answer: Answer) {
+        let slot = match answer {
+            Answer::Map(_) => &mut self.views.map,
+            Answer::Cases(_) => &mut self.views.compare,
+        };
+        *slot = Some(Computed { work, answer });
+    }
+}
+
+/// Bring the views up to date after a message: what the view shown needs is
+/// held, being computed, solved now (quick compare cases, or anything when
+/// [`App::background`] is off) or asked of the view worker; a request for
+/// older parameters is dropped.
+pub(super) fn sync(app: &mut App) {
+    let Some(want) = wanted(app) else {
+        app.views.pending = None;
+        return;
+    };
+    if current(app).is_some() {
+        app.views.pending = None;
+        return;
+    }
+    if app.views.pending.as_ref().is_some_and(|p| p.work == want) && app.background {
+        return;
+    }
+    let inline = !app.background
+        || match &want {
+            Work::Cases(cases) => {
+                cases.iter().map(|p| app.estimate(p)).sum::<f64>() < INLINE_BUDGET.as_secs_f64()
+            }
+            Work::Map(_) => false,
+        };
+    if inline {
+        app.views.pending = None;
+        if let Some(answer) = compute(&want, &mut app.workspace, &|_| true) {
+            app.hold(want, answer);
+        }
+    } else {
+        app.views.last_id += 1;
+        app.views.pending = Some(Pending {
+            id: app.views.last_id,
+            work: want,
+            done: 0,
+        });
+    }
+}
+
+/// The view worker's answer: held if it answers the pending request, else
+/// dropped (its parameters are no longer current).
+pub(super) fn done(app: &mut App, d: ViewsDone) {
+    match app.views.pending.take() {
+        Some(p) if p.id == d.id => app.hold(p.work, d.answer),
+        other => app.views.pending = other,
+    }
+}
+
+/// The view worker's progress on request `id`.
+pub(super) fn progress(app: &mut App, id: u64, done: usize) {
+    if let Some(p) = app.views.pending.as_mut().filter(|p| p.id == id) {
+        p.done = done;
+    }
+}
+
+/// Show `view` (from `c`, `g` or Esc); the heat map's cursor starts on the
+/// current case.
+pub(super) fn show(app: &mut App, view: View) {
+    if view == View::HeatMap && app.views.view != View::HeatMap {
+        app.views.cell = (app.params.surface.rx, app.params.surface.alpha_deg);
+    }
+    app.views.view = view;
+}
+
+/// A key in the heat map: the arrows and hjkl move the cursor, Enter loads
+/// its case, Tab and Shift-Tab change the figure. Other keys are given back.
+pub(super) fn heat_map_key(app: &mut App, msg: Msg) -> Option<Msg> {
+    let Some((rows, cols)) = heatmap::grid_size(app.size.0, app.size.1) else {
+        return Some(msg);
+    };
+    let Some(sweep) = map_sweep(&app.params, rows, cols) else {
+        return Some(msg);
+    };
+    let (r, c) = cell_index(&sweep, app.views.cell);
+    let n_fig = figures().len().max(1);
+    let moved =
+        |i: usize, by: i32, n: usize| (i as i64 + i64::from(by)).clamp(0, n as i64 - 1) as usize;
+    let (r, c) = match msg {
+        Msg::Up => (moved(r, -1, rows), c),
+        Msg::Down => (moved(r, 1, rows), c),
+        Msg::Step(n) => (r, moved(c, n, cols)),
+        Msg::NextPanel => {
+            app.views.figure = (app.views.figure + 1) % n_fig;
+            return None;
+        }
+        Msg::PrevPanel => {
+            app.views.figure = (app.views.figure + n_fig - 1) % n_fig;
+            return None;
+        }
+        Msg::Enter => {
+            load_cell(app, &sweep, r, c);
+            return None;
+        }
+        other => return Some(other),
+    };
+    app.views.cell = (sweep.axes[0].values[r], sweep.axes[1].values[c]);
+    None
+}
+
+/// The (row, column) of the cell of `sweep` nearest `(rx, alpha)`.
+pub fn cell_index(sweep: &Sweep, (rx, alpha): (f64, f64)) -> (usize, usize) {
+    let nearest = |values: &[f64], v: f64| {
+        values
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1 - v).abs().total_cmp(&(b.1 - v).abs()))
+            .map_or(0, |(i, _)| i)
+    };
+    let axis = |k: usize| sweep.axes.get(k).map_or(&[][..], |a| a.values.as_slice());
+    (nearest(axis(0), rx), nearest(axis(1), alpha))
+}
+
+/// Load the case of cell (`r`, `c`) into the panels, as one edit `u` takes
+/// back, and go back to the single case.
+fn load_cell(app: &mut App, sweep: &Sweep, r: usize, c: usize) {
+    let (rx, alpha) = (sweep.axes[0].values[r], sweep.axes[1].values[c]);
+    match at(&app.params, rx, alpha) {
+        Ok(p) => {
+            let same = p == app.params;
+            app.accept(p);
+            app.views.view = View::Single;
+            app.info(if same {
+                format!(
+                    "rx = {} m, alpha = {} deg is the case loaded already",
+                    sweep::short(rx),
+                    sweep::short(alpha)
+                )
+            } else {
+                format!(
+                    "loaded the cell rx = {} m, alpha = {} deg (u undoes)",
+                    sweep::short(rx),
+                    sweep::short(alpha)
+                )
+            });
+        }
+        Err(e) => app.error(e),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tui::app::update;
+    use std::time::Duration;
+
+    fn app() -> App {
+        App::with_preset("fig4d").unwrap()
+    }
+
+    /// The answer the view worker would give to what is pending.
+    fn answer(a: &App) -> ViewsDone {
+        let p = a.views.pending.clone().expect("a request is pending");
+        let answer = compute(&p.work, &mut Workspace::default(), &|_| true).unwrap();
+        ViewsDone { id: p.id, answer }
+    }
+
+    #[test]
+    fn c_cycles_the_compare_views_and_esc_goes_back_to_the_single_case() {
+        let mut a = app();
+        let mut seen = Vec::new();
+        for _ in 0..4 {
+            update(&mut a, Msg::Compare);
+            seen.push(a.views.view);
+        }
+        assert_eq!(seen, [View::Alphas, View::Grid, View::Loaded, View::Single]);
+        for presses in 1..=3 {
+            for _ in 0..presses {
+                update(&mut a, Msg::Compare);
+            }
+            assert!(a.views.view.is_compare());
+            update(&mut a, Msg::Cancel);
+            assert_eq!(a.views.view, View::Single, "after {presses} c");
+        }
+        // g shows the heat map and leaves it; c from it goes to the first
+        // compare view, Esc back to the single case
+        update(&mut a, Msg::HeatMap);
+        assert_eq!(a.views.view, View::HeatMap);
+        update(&mut a, Msg::HeatMap);
+        assert_eq!(a.views.view, View::Single);
+        update(&mut a, Msg::HeatMap);
+        update(&mut a, Msg::Compare);
+        assert_eq!(a.views.view, View::Alphas);
+        update(&mut a, Msg::HeatMap);
+        update(&mut a, Msg::Cancel);
+        assert_eq!(a.views.view, View::Single);
+        // Esc in the single case still goes back to all charts
+        update(&mut a, Msg::Zoom);
+        update(&mut a, Msg::Cancel);
+        assert_eq!(a.zoom, crate::tui::app::Zoom::Grid);
+    }
+
+    #[test]
+    fn a_compare_view_shows_its_cases_for_the_edited_parameters() {
+        let mut a = app();
+        update(&mut a, Msg::Compare);
+        update(&mut a, Msg::Compare);
+        let held = current(&a).expect("solved inline");
+        let Work::Cases(cases) = &held.work else {
+            panic!("cases")
+        };
+        assert_eq!(cases.len(), 12);
+        assert_eq!(
+            (cases[0].surface.rx, cases[0].surface.alpha_deg),
+            (1.3, 90.0)
+        );
+        assert_eq!(
+            (cases[11].surface.rx, cases[11].surface.alpha_deg),
+            (1.5, 120.0)
+        );
+        // an edit of a shared parameter (the tip mass) recomputes them all
+        for _ in 0..8 {
+            update(&mut a, Msg::Down);
+        }
+        assert_eq!(a.focused_field().key, "arm.tip_mass");
+        update(&mut a, Msg::Step(1));
+        let held = current(&a).expect("solved inline again");
+        let Work::Cases(cases) = &held.work else {
+            panic!("cases")
+        };
+        assert!(cases
+            .iter()
+            .all(|p| p.arm.tip_mass == a.params.arm.tip_mass));
+        // the alphas keep the edited rx; edited against loaded is the pair
+        assert_eq!(compare_cases(&a, View::Alphas).len(), 4);
+        let pair = compare_cases(&a, View::Loaded);
+        assert_eq!((&pair[0], &pair[1]), (&a.params, &a.baseline));
+    }
+
+    #[test]
+    fn quick_cases_are_solved_inline_and_slow_ones_left_to_the_worker() {
+        let mut a = app();
+        a.background = true;
+        a.solve_time = Duration::from_micros(300);
+        update(&mut a, Msg::Compare);
+        assert!(current(&a).is_some() && a.views.pending.is_none());
+        // twelve cases of 1 ms each are more than a frame's budget
+        a.solve_time = Duration::from_millis(1);
+        update(&mut a, Msg::Compare);
+        assert!(current(&a).is_none());
+        assert_eq!(a.views.pending.as_ref().map(|p| p.work.len()), Some(12));
+        // the heat map always goes to the worker
+        a.solve_time = Duration::from_micros(1);
+        update(&mut a, Msg::HeatMap);
+        let p = a.views.pending.clone().expect("pending");
+        assert!(matches!(p.work, Work::Map(_)));
+        assert_eq!(p.work.len(), 21 * 16);
+        // progress is taken for the pending request only
+        update(&mut a, Msg::ViewsProgress(p.id + 7, 5));
+        assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(0));
+        update(&mut a, Msg::ViewsProgress(p.id, 120));
+        assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(120));
+        // and leaving the view drops the request
+        update(&mut a, Msg::Cancel);
+        assert!(a.views.pending.is_none());
+    }
+
+    #[test]
+    fn results_for_parameters_no_longer_current_are_dropped() {
+        let mut a = app();
+        a.background = true;
+        a.solve_time = Duration::from_micros(1);
+        update(&mut a, Msg::HeatMap);
+        let old = answer(&a);
+        // the parameters change while the map is computed (as an undo or a
+        // preset loaded would change them)
+        a.params.arm.tip_mass = 0.3;
+        update(&mut a, Msg::Tick(Duration::ZERO));
+        let newer = a.views.pending.clone().expect("a newer request");
+        assert_ne!(newer.id, old.id);
+        update(&mut a, Msg::ViewsDone(Box::new(old)));
+        assert!(a.views.map.is_none(), "the stale map is not held");
+        assert!(current(&a).is_none());
+        assert_eq!(a.views.pending.as_ref().map(|p| p.id), Some(newer.id));
+        // the answer to the newer request is held and shown
+        let fresh = answer(&a);
+        update(&mut a, Msg::ViewsDone(Box::new(fresh)));
+        assert!(a.views.pending.is_none());
+        let held = current(&a).expect("the map of the current parameters");
+        let Work::Map(sweep) = &held.work else {
+            panic!("a map")
+        };
+        assert_eq!(sweep.base.arm.tip_mass, 0.3);
+        // a map held for older parameters is not current either
+        a.params.arm.tip_mass = 0.2;
+        assert!(current(&a).is_none());
+    }
+
+    #[test]
+    fn the_heat_map_cursor_moves_over_the_cells_and_enter_loads_one_undoably() {
+        let mut a = app();
+        let before = a.params.clone();
+        update(&mut a, Msg::HeatMap);
+        let sweep = map_sweep(&a.params, 21, 16).unwrap();
+        // it starts on the case loaded: rx 1.4 m, alpha 120 deg
+        assert_eq!(cell_index(&sweep, a.views.cell), (10, 15));
+        update(&mut a, Msg::Up);
+        update(&mut a, Msg::Step(-1));
+        update(&mut a, Msg::Step(-1));
+        assert_eq!(a.views.cell, (1.38, 116.0));
+        // the edges hold
+        update(&mut a, Msg::Step(50));
+        assert_eq!(a.views.cell.1, 120.0);
+        for _ in 0..30 {
+            update(&mut a, Msg::Down);
+        }
+        assert_eq!(a.views.cell.0, 1.6);
+        update(&mut a, Msg::Step(-10));
+        assert_eq!(a.views.cell, (1.6, 100.0));
+        // the panels did not move, nothing was edited
+        assert_eq!(a.params, before);
+        assert_eq!(a.focused_field().key, "arm.l1");
+        // Tab and Shift-Tab cycle the figure shaded
+        update(&mut a, Msg::PrevPanel);
+        assert_eq!(a.views.figure, figures().len() - 1);
+        update(&mut a, Msg::NextPanel);
+        update(&mut a, Msg::NextPanel);
+        assert_eq!(a.views.figure, 1);
+        assert_eq!(a.panel, 0);
+        // Enter loads the cell as one edit and goes back to the single case
+        update(&mut a, Msg::Enter);
+        assert_eq!(a.views.view, View::Single);
+        assert_eq!(
+            (a.params.surface.rx, a.params.surface.alpha_deg),
+            (1.6, 100.0)
+        );
+        assert_eq!(a.solved_params, a.params, "solved at once");
+        assert!(a.modified());
+        update(&mut a, Msg::Undo);
+        assert_eq!(a.params, before);
+        assert!(a.history.is_empty());
+    }
+
+    #[test]
+    fn a_screen_too_small_takes_no_view_key() {
+        let mut a = app();
+        update(&mut a, Msg::Resize(70, 20));
+        update(&mut a, Msg::Compare);
+        update(&mut a, Msg::HeatMap);
+        assert_eq!(a.views.view, View::Single);
+        // a view open when the screen shrinks: its keys do nothing unseen
+        update(&mut a, Msg::Resize(120, 40));
+        update(&mut a, Msg::HeatMap);
+        update(&mut a, Msg::Resize(70, 20));
+        let before = a.params.clone();
+        for msg in [Msg::Up, Msg::Enter, Msg::Cancel, Msg::HeatMap] {
+            update(&mut a, msg);
+        }
+        assert_eq!(a.views.view, View::HeatMap);
+        assert_eq!(a.params, before);
+        // nothing is computed for a map that cannot be drawn
+        assert!(wanted(&a).is_none() && a.views.pending.is_none());
+    }
+}

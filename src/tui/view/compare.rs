@@ -1,0 +1,363 @@
+//! The compare views that overlay cases on shared axes: the paper's figure
+//! layout (the four alpha cases of the current rx: force, τ1 and τ2
+//! flexible) and the edited parameters against the loaded ones (force, τ1,
+//! τ2, w_max, with the list of what differs).
+//!
+//! Each curve has its colour and, drawn on it every few columns, its marker
+//! (`•`, `o`, `+`, `x`), so that the curves are told apart without colours
+//! too. The key, naming each case with its value at the time cursor, is in
+//! the chart's border rows ([`super::chart_key`]), never over the data.
+
+use super::chart_key::{self, KeyEntry, Placed};
+use super::charts::{decimate, time_axis, value_axis, y_bounds};
+use super::layout::plot_area;
+use super::{fit, show_value};
+use crate::engine::outputs::{output, Plot};
+use crate::engine::Series;
+use crate::report::sig3;
+use crate::tui::app::{current, Answer, App, View, PAPER_ALPHAS};
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Modifier, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Chart, Dataset, GraphType, Paragraph, Widget, Wrap};
+
+/// The markers drawn on the overlaid curves, in case order.
+pub(crate) const GLYPHS: [&str; 4] = ["•", "o", "+", "x"];
+
+/// The charts of the alpha view: each chart's plot and the series drawn.
+const ALPHA_CHARTS: [(Plot, &str); 3] = [
+    (Plot::Force, "force_n"),
+    (Plot::Tau1, "tau1_flex"),
+    (Plot::Tau2, "tau2_flex"),
+];
+
+/// The charts of the edited-against-loaded view.
+const LOADED_CHARTS: [(Plot, &str); 4] = [
+    (Plot::Force, "force_n"),
+    (Plot::Tau1, "tau1_flex"),
+    (Plot::Tau2, "tau2_flex"),
+    (Plot::Deflection, "w_max"),
+];
+
+/// One overlaid curve.
+struct Curve<'a> {
+    name: &'static str,
+    glyph: &'static str,
+    style: Style,
+    series: &'a Series,
+    data: &'a [f64],
+}
+
+/// Draw the compare view of `app` (the alphas, or edited against loaded)
+/// in `rect`.
+pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+    let w = usize::from(rect.width);
+    let names: Vec<&'static str> = match app.views.view {
+        View::Loaded => vec!["edited", "loaded"],
+        _ => PAPER_ALPHAS.iter().map(|(_, n)| *n).collect(),
+    };
+    let runs = current(app).and_then(|h| match &h.answer {
+        Answer::Cases(runs) => Some(runs),
+        Answer::Map(_) => None,
+    });
+    let mut header: Vec<String> = match app.views.view {
+        View::Loaded => changes(app, w),
+        _ => {
+            let rx = crate::sweep::short(app.params.surface.rx);
+            let forms = [
+                format!(" The paper's figure at rx = {rx} m: alpha = 90°, 100°, 110°, 120°; the rest as edited"),
+                format!(" rx = {rx} m, alpha = 90°, 100°, 110°, 120°; every other parameter as edited"),
+                format!(" rx = {rx} m; alpha 90–120°; the rest as edited"),
+            ];
+            let chosen = forms.iter().find(|f| f.chars().count() <= w);
+            vec![fit(chosen.unwrap_or(&forms[2]), w)]
+        }
+    };
+    // a case whose run is not finite is named, with why, instead of drawn
+    let base = header.len();
+    for (name, run) in names.iter().zip(runs.into_iter().flatten()) {
+        if let Err(e) = run {
+            header.push(fit(&format!(" {name} not drawn: {e}"), w));
+        }
+    }
+    let rows = (header.len() as u16).min(rect.height);
+    for (k, l) in header.iter().enumerate().take(usize::from(rows)) {
+        let style = if k < base {
+            theme.text()
+        } else {
+            theme.error()
+        };
+        Line::styled(l.clone(), style)
+            .render(Rect::new(rect.x, rect.y + k as u16, rect.width, 1), buf);
+    }
+    let body = Rect::new(rect.x, rect.y + rows, rect.width, rect.height - rows);
+    let Some(runs) = runs else {
+        computing(app, body, theme, buf);
+        return;
+    };
+    let charts: &[(Plot, &str)] = match app.views.view {
+        View::Loaded => &LOADED_CHARTS,
+        _ => &ALPHA_CHARTS,
+    };
+    let rects = chart_rects(body, charts.len());
+    for ((plot, key), r) in charts.iter().zip(rects) {
+        let Some(o) = output(key) else { continue };
+        let curves: Vec<Curve> = runs
+            .iter()
+            .zip(&names)
+            .enumerate()
+            .filter_map(|(k, (run, name))| {
+                let sol = run.as_ref().ok()?;
+                Some(Curve {
+                    name,
+                    glyph: GLYPHS[k % GLYPHS.len()],
+                    style: theme.case(k),
+                    series: &sol.series,
+                    data: o.slice(&sol.series),
+                })
+            })
+            .collect();
+        let long = match plot {
+            Plot::Force => plot.title().to_string(),
+            _ => format!("{} ({})", plot.title(), o.legend),
+        };
+        let title = if r.width < 34 {
+            o.label.to_string()
+        } else {
+            long
+        };
+        overlay(
+            app,
+            &title,
+            o.unit,
+            *plot == Plot::Force,
+            &curves,
+            r,
+            theme,
+            buf,
+        );
+    }
+}
+
+/// Where the charts go: three stacked (the alphas, whose keys need the
+/// width), four as a 2 × 2 grid.
+fn chart_rects(body: Rect, n: usize) -> Vec<Rect> {
+    if n == 4 {
+        let (hw, hh) = (body.width / 2, body.height / 2);
+        (0..4u16)
+            .map(|k| {
+                let (cx, cy) = (k % 2, k / 2);
+                let w = if cx == 0 { hw } else { body.width - hw };
+                let h = if cy == 0 { hh } else { body.height - hh };
+                Rect::new(body.x + cx * hw, body.y + cy * hh, w, h)
+            })
+            .collect()
+    } else {
+        let n16 = n.max(1) as u16;
+        let h = body.height / n16;
+        (0..n16)
+            .map(|k| {
+                let rh = if k + 1 == n16 { body.height - h * k } else { h };
+                Rect::new(body.x, body.y + h * k, body.width, rh)
+            })
+            .collect()
+    }
+}
+
+/// The header of the edited-against-loaded view: what differs from the
+/// loaded preset, old → new, wrapped to at most two rows of `w` columns.
+fn changes(app: &App, w: usize) -> Vec<String> {
+    let label = app.preset_label();
+    let diff = app.params.changes_from(&app.baseline);
+    if diff.is_empty() {
+        return vec![fit(
+            &format!(" edited = loaded {label}: no edits, the curves coincide"),
+            w,
+        )];
+    }
+    let mut items: Vec<String> = diff
+        .iter()
+        .map(|(f, v)| {
+            let unit = if f.unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {}", f.unit)
+            };
+            format!(
+                "{} {} → {}{unit}",
+                f.key,
+                show_value(&f.get(&app.baseline)),
+                show_value(v)
+            )
+        })
+        .collect();
+    let lead = if w >= 60 {
+        format!(" edited vs loaded {label}:")
+    } else {
+        format!(" vs {label}:")
+    };
+    items[0] = format!("{lead} {}", items[0]);
+    super::readout::wrap_items(&items, " · ", w.saturating_sub(1), 2)
+}
+
+/// Where the view's cases are being computed: how far along.
+pub(crate) fn computing(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+    let text = match &app.views.pending {
+        Some(p) => format!("computing {}/{} cases…", p.done, p.work.len()),
+        None => "computing…".to_string(),
+    };
+    Paragraph::new(vec![Line::raw(""), Line::styled(text, theme.dim())])
+        .wrap(Wrap { trim: true })
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .border_style(theme.dim()),
+        )
+        .render(rect, buf);
+}
+
+/// The sample of `s` nearest time `t`, s (the samples are evenly spaced).
+fn sample_at(s: &Series, t: f64) -> usize {
+    let n = s.len();
+    let end = s.t.last().copied().unwrap_or(0.0);
+    if n < 2 || end <= 0.0 {
+        return 0;
+    }
+    (((t / end).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize).min(n - 1)
+}
+
+/// Place every curve's key: with its value at the cursor where that fits,
+/// else the names alone (a case is never left unnamed where names fit).
+fn place_every(entries: &mut [KeyEntry], width: u16, title_w: usize) -> Placed {
+    let named = |p: &Placed, es: &[KeyEntry]| {
+        let text: String = [&p.top_right, &p.bottom_left]
+            .iter()
+            .filter_map(|l| l.as_ref().map(Line::to_string))
+            .collect();
+        es.iter()
+            .all(|e| text.contains(&format!("{} {}", e.glyph.unwrap_or(""), e.name)))
+    };
+    let placed = chart_key::place(entries, None, width, title_w);
+    if named(&placed, entries) {
+        return placed;
+    }
+    for e in entries.iter_mut() {
+        e.value.clear();
+    }
+    chart_key::place(entries, None, width, title_w)
+}
+
+/// One chart of `curves` overlaid on shared axes, with the time cursor.
+#[allow(clippy::too_many_arguments)]
+fn overlay(
+    app: &App,
+    title: &str,
+    unit: &str,
+    from_zero: bool,
+    curves: &[Curve<'_>],
+    rect: Rect,
+    theme: &Theme,
+    buf: &mut Buffer,
+) {
+    let title = Line::from(Span::styled(
+        format!(" {title} [{unit}] "),
+        theme.title(false),
+    ));
+    let title_w = title.width();
+    let mut block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(theme.dim())
+        .title(title);
+    if curves.is_empty() {
+        Paragraph::new("no data").block(block).render(rect, buf);
+        return;
+    }
+    let plot = plot_area(rect);
+    let duration = curves
+        .iter()
+        .filter_map(|c| c.series.t.last().copied())
+        .fold(1e-12, f64::max);
+    let bounds = y_bounds(curves.iter().map(|c| c.data), from_zero);
+    let tc = app.cursor_t.clamp(0.0, duration);
+    let style = |c: &Curve<'_>| {
+        if theme.has_color() {
+            c.style
+        } else {
+            c.style.add_modifier(Modifier::BOLD)
+        }
+    };
+    let mut entries: Vec<KeyEntry> = curves
+        .iter()
+        .map(|c| KeyEntry {
+            name: c.name,
+            value: sig3(
+                c.data
+                    .get(sample_at(c.series, tc))
+                    .copied()
+                    .unwrap_or(f64::NAN),
+            ),
+            style: style(c),
+            glyph: Some(c.glyph),
+        })
+        .collect();
+    let placed = place_every(&mut entries, rect.width, title_w);
+    if let Some(l) = placed.top_right {
+        block = block.title(l.right_aligned());
+    }
+    if let Some(l) = placed.bottom_left {
+        block = block.title_bottom(l);
+    }
+    let buckets = (plot.width as usize * 2).max(2);
+    let points: Vec<Vec<(f64, f64)>> = curves
+        .iter()
+        .map(|c| decimate(&c.series.t, c.data, buckets))
+        .collect();
+    let cursor = [(tc, bounds[0]), (tc, bounds[1])];
+    let mut datasets = vec![Dataset::default()
+        .data(&cursor)
+        .graph_type(GraphType::Line)
+        .marker(Marker::Braille)
+        .style(theme.cursor())];
+    for (c, pts) in curves.iter().zip(&points) {
+        datasets.push(
+            Dataset::default()
+                .data(pts)
+                .graph_type(GraphType::Line)
+                .marker(Marker::Braille)
+                .style(style(c)),
+        );
+    }
+    Chart::new(datasets)
+        .block(block)
+        .x_axis(time_axis(duration, theme))
+        .y_axis(value_axis(bounds, theme))
+        .legend_position(None)
+        .render(rect, buf);
+    // each curve's marker on it, every few columns, the curves' columns
+    // staggered so that no marker hides another
+    let n = curves.len();
+    let spacing = usize::from(plot.width / 6).clamp(2 * n.max(2), 12);
+    for (k, c) in curves.iter().enumerate() {
+        let first = spacing / 2 + k * spacing / n.max(1);
+        for col in (first..usize::from(plot.width)).step_by(spacing) {
+            let t = (col as f64 + 0.5) / f64::from(plot.width) * duration;
+            if t > c.series.t.last().copied().unwrap_or(0.0) {
+                break;
+            }
+            let Some(y) = c.data.get(sample_at(c.series, t)).copied() else {
+                continue;
+            };
+            if !y.is_finite() || plot.height == 0 {
+                continue;
+            }
+            let fy = (bounds[1] - y) / (bounds[1] - bounds[0]) * f64::from(4 * plot.height - 1);
+            let row = ((fy.max(0.0) as u16) / 4).min(plot.height - 1);
+            if let Some(cell) = buf.cell_mut((plot.x + col as u16, plot.y + row)) {
+                cell.set_symbol(c.glyph).set_style(style(c));
+            }
+        }
+    }
+}
