@@ -7,7 +7,8 @@
 //! so that playback animates), turn it into a [`app::Msg`], [`dispatch`] it
 //! ([`app::update`], then the file I/O it asks for, answered by messages),
 //! draw. A solve that would take longer than a frame goes to a worker
-//! thread, so input is never blocked.
+//! thread, so input is never blocked; so do the compare views' cases when
+//! they would, and the heat map's sweep always ([`view_worker`]).
 //!
 //! Terminal events are read on a thread of their own. crossterm's reader
 //! spins without returning once the terminal is gone (crossterm issue #793:
@@ -21,6 +22,7 @@ pub mod keys;
 mod perform;
 pub mod theme;
 pub mod view;
+mod view_worker;
 
 pub use perform::dispatch;
 
@@ -217,8 +219,11 @@ fn event_loop(
     signal: &AtomicUsize,
 ) -> anyhow::Result<()> {
     let (jobs, done) = spawn_worker()?;
+    let views = view_worker::ViewWorker::spawn()?;
     let input = spawn_input()?;
     let mut in_flight: Option<u64> = None;
+    // the view request sent to the view worker, and its progress shown
+    let mut views_sent: Option<(u64, usize)> = None;
     let mut mouse_on = true;
     let size = terminal.size()?;
     dispatch(app, Msg::Resize(size.width, size.height));
@@ -260,7 +265,8 @@ fn event_loop(
                 solver_lost(app);
             }
         }
-        let timeout = if app.playing || in_flight.is_some() {
+        views_sent = send_views(app, &views, views_sent);
+        let timeout = if app.playing || in_flight.is_some() || views_sent.is_some() {
             FRAME
         } else {
             IDLE
@@ -304,10 +310,78 @@ fn event_loop(
                 }
             }
         }
+        views_sent = views_answered(app, &views, views_sent);
         let now = Instant::now();
         dispatch(app, Msg::Tick(now - last));
         last = now;
     }
+}
+
+/// Hand the view worker the request the state waits for, if it is new, or
+/// stop it when nothing is waited for; the request in flight after.
+fn send_views(
+    app: &mut App,
+    views: &view_worker::ViewWorker,
+    sent: Option<(u64, usize)>,
+) -> Option<(u64, usize)> {
+    match (&app.views.pending, sent) {
+        (Some(p), Some((id, _))) if p.id == id => sent,
+        (Some(p), _) => {
+            if views.send(p.id, p.work.clone()) {
+                Some((p.id, 0))
+            } else {
+                views_lost(app);
+                None
+            }
+        }
+        (None, Some(_)) => {
+            views.cancel();
+            None
+        }
+        (None, None) => None,
+    }
+}
+
+/// Pass on the view worker's answers and its progress on the request in
+/// flight; the request still in flight after.
+fn views_answered(
+    app: &mut App,
+    views: &view_worker::ViewWorker,
+    mut sent: Option<(u64, usize)>,
+) -> Option<(u64, usize)> {
+    loop {
+        match views.done.try_recv() {
+            Ok(d) => {
+                if sent.is_some_and(|(id, _)| id == d.id) {
+                    sent = None;
+                }
+                dispatch(app, Msg::ViewsDone(Box::new(d)));
+            }
+            Err(mpsc::TryRecvError::Empty) => break,
+            Err(mpsc::TryRecvError::Disconnected) => {
+                if sent.take().is_some() {
+                    views_lost(app);
+                }
+                break;
+            }
+        }
+    }
+    if let Some((id, shown)) = sent {
+        if let Some(n) = views.progress(id).filter(|n| *n != shown) {
+            dispatch(app, Msg::ViewsProgress(id, n));
+            sent = Some((id, n));
+        }
+    }
+    sent
+}
+
+/// The view worker is gone (it panicked): say so, and compute inline from
+/// now on, as for the solver.
+fn views_lost(app: &mut App) {
+    app.background = false;
+    app.notice = Some(app::Notice::Error(
+        "the background view worker stopped unexpectedly; computing inline from now on".to_string(),
+    ));
 }
 
 /// Read the terminal's events on a thread of their own, and hand each on,
