@@ -173,10 +173,13 @@ fn changes(app: &App, w: usize) -> Vec<String> {
     let label = app.preset_label();
     let diff = app.params.changes_from(&app.baseline);
     if diff.is_empty() {
-        return vec![fit(
-            &format!(" edited = loaded {label}: no edits, the curves coincide"),
-            w,
-        )];
+        let forms = [
+            format!(" edited = loaded {label}: no edits, the curves coincide"),
+            format!(" no edits since {label}: the curves coincide"),
+            format!(" no edits since {label}"),
+        ];
+        let chosen = forms.iter().find(|f| f.chars().count() <= w);
+        return vec![fit(chosen.unwrap_or(&forms[2]), w)];
     }
     let mut items: Vec<String> = diff
         .iter()

@@ -121,9 +121,11 @@ fn with_unit(label: &str, unit: &str) -> String {
     }
 }
 
-/// `value unit`, without a unit of 1.
+/// `value unit`, without a unit of 1 (`never` for a time that has none:
+/// the first separation of a case that keeps contact).
 fn value_unit(v: Option<f64>, unit: &str) -> String {
     match v {
+        None if unit == "s" => "never".to_string(),
         None => "-".to_string(),
         Some(v) if unit == "1" || unit.is_empty() => sig3(v),
         Some(v) => format!("{} {unit}", sig3(v)),
@@ -154,6 +156,7 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let title = [
         format!(" Heat map: {figure} over rx × alpha ({k}/{n}, Tab: next figure) "),
         format!(" Heat map: {figure} ({k}/{n}, Tab: next) "),
+        format!(" Heat map: {figure} ({k}/{n}) "),
         format!(" {figure} ({k}/{n}) "),
     ]
     .into_iter()
@@ -285,7 +288,7 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
         }
     }
     if values.iter().any(Option::is_none) {
-        items.push(format!("{NO_VALUE} none"));
+        items.push(format!("{NO_VALUE} never"));
     }
     match items.first_mut() {
         Some(first) => *first = format!("{name_unit} {first}"),
