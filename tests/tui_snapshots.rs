@@ -365,3 +365,110 @@ fn the_selected_field_is_reversed_and_an_error_is_red() {
     assert_eq!(buf[(1, 2)].symbol(), "✗");
     assert_eq!(buf[(1, 2)].fg, Color::LightRed);
 }
+
+/// `app` after `c` pressed `presses` times (1: the four alphas of this
+/// rx, 2: the paper's grid, 3: edited against loaded), the time cursor at
+/// `t` s.
+fn compare_view(id: &str, presses: usize, t: f64) -> App {
+    let mut a = app(id);
+    a.cursor_t = t;
+    for _ in 0..presses {
+        update(&mut a, Msg::Compare);
+    }
+    a
+}
+
+#[test]
+fn compare_alphas() {
+    // fig4d: rx = 1.4 m, the paper's Fig. 4 in one figure
+    let mut a = compare_view("fig4d", 1, 1.0);
+    snap("compare_alphas_fig4d_120x40", &mut a, 120, 40);
+    snap("compare_alphas_fig4d_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn compare_paper_grid() {
+    let mut a = compare_view("fig4d", 2, 1.0);
+    snap("compare_grid_fig4d_120x40", &mut a, 120, 40);
+    snap("compare_grid_fig4d_80x24", &mut a, 80, 24);
+}
+
+/// fig4d with a heavier tip and a stiffer surface, against fig4d as loaded.
+fn edited_fig4d() -> App {
+    let mut a = app("fig4d");
+    a.cursor_t = 1.0;
+    // Link panel: the tip mass is its ninth field
+    for _ in 0..8 {
+        update(&mut a, Msg::Down);
+    }
+    assert_eq!(a.focused_field().key, "arm.tip_mass");
+    update(&mut a, Msg::Step(10));
+    // Surface panel: stiffness is its third field
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::Down);
+    update(&mut a, Msg::Down);
+    assert_eq!(a.focused_field().key, "surface.stiffness");
+    update(&mut a, Msg::Step(2));
+    a
+}
+
+#[test]
+fn compare_edited_against_loaded() {
+    let mut a = edited_fig4d();
+    for _ in 0..3 {
+        update(&mut a, Msg::Compare);
+    }
+    snap("compare_loaded_fig4d_120x40", &mut a, 120, 40);
+    snap("compare_loaded_fig4d_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn heat_map() {
+    let mut a = app("fig4d");
+    update(&mut a, Msg::HeatMap);
+    // the cursor starts on the case loaded (1.4 m, 120 deg); two cells up
+    // and one left
+    update(&mut a, Msg::Up);
+    update(&mut a, Msg::Up);
+    update(&mut a, Msg::Step(-1));
+    snap("heat_map_fig4d_120x40", &mut a, 120, 40);
+    snap("heat_map_fig4d_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn the_views_draw_no_colour_without_colours_and_only_the_16_ansi_ones_with() {
+    let mut apps: Vec<App> = (1..=3)
+        .map(|presses| {
+            let mut a = edited_fig4d();
+            for _ in 0..presses {
+                update(&mut a, Msg::Compare);
+            }
+            a
+        })
+        .collect();
+    let mut map = app("fig4d");
+    update(&mut map, Msg::HeatMap);
+    apps.push(map);
+    for a in &mut apps {
+        for (w, h) in [(120, 40), (80, 24)] {
+            a.color = ColorMode::None;
+            let t = draw(a, w, h);
+            let at = format!("{:?} {w}x{h}", a.views.view);
+            for cell in t.backend().buffer().content() {
+                assert_eq!(cell.fg, Color::Reset, "{at}: fg at {:?}", cell.symbol());
+                assert_eq!(cell.bg, Color::Reset, "{at}: bg at {:?}", cell.symbol());
+            }
+            a.color = ColorMode::Ansi16;
+            let t = draw(a, w, h);
+            for cell in t.backend().buffer().content() {
+                for c in [cell.fg, cell.bg] {
+                    assert!(
+                        !matches!(c, Color::Rgb(..) | Color::Indexed(_)),
+                        "{at}: {c:?}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -38,7 +38,7 @@ pub const MAP_ALPHA: (f64, f64) = (90.0, 120.0);
 
 /// What the screen shows beside the panels (or, for the heat map, in
 /// place of everything but the status bar).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum View {
     /// The single case: the charts, the arm and the readout.
     #[default]
