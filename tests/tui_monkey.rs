@@ -1,9 +1,12 @@
 //! A monkey test: thousands of random key presses (Ctrl combinations
 //! among them), mouse events, resizes (to the sizes where the layout changes
 //! and to any size) and ticks from fixed seeds never panic, never leave
-//! invalid parameters, and every screen they lead to can be drawn.
+//! invalid parameters, and every screen they lead to can be drawn; and the
+//! same in the compare views and the heat map, whose background answers
+//! (some of them stale) come in at random.
 
-use flexarm::tui::app::{App, Mouse, MouseKind, Msg};
+use flexarm::engine::Workspace;
+use flexarm::tui::app::{compute, current, App, Mouse, MouseKind, Msg, View, ViewsDone};
 use flexarm::tui::{dispatch, keys};
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
@@ -28,7 +31,7 @@ impl Rng {
 /// Characters the monkey types: every command key, digits and signs for
 /// entries; no path separators, so that a save or an export it confirms can
 /// only write inside its temporary directory.
-const CHARS: &str = "qQ?hjklHJKLpserumz[]{} yYnN0123456789.-+eEaAtx_";
+const CHARS: &str = "qQ?hjklHJKLpserumzcg[]{} yYnN0123456789.-+eEaAtx_";
 
 /// Letters the monkey presses with Ctrl: the command keys and the entry's
 /// Ctrl-U, Ctrl-C (quit) and Ctrl-L (redraw).
@@ -212,4 +215,113 @@ fn random_keys_never_panic_and_params_stay_valid() {
     for seed in [1, 0x5eed, 0xdead_beef] {
         drive(seed, 4000);
     }
+}
+
+/// A key press of the views: `c`, `g`, Enter, Esc, Tab, the arrows and
+/// hjkl, undo, reset, help, quit and the answers of a dialog; or a resize.
+fn views_event(rng: &mut Rng) -> Event {
+    let chars: Vec<char> = "cgcgcghjklHLurq?yn".chars().collect();
+    let codes = [
+        KeyCode::Enter,
+        KeyCode::Enter,
+        KeyCode::Esc,
+        KeyCode::Tab,
+        KeyCode::BackTab,
+        KeyCode::Up,
+        KeyCode::Down,
+        KeyCode::Left,
+        KeyCode::Right,
+    ];
+    match rng.below(100) {
+        0..=54 => key(
+            KeyCode::Char(chars[rng.below(chars.len())]),
+            KeyModifiers::NONE,
+        ),
+        55..=94 => key(codes[rng.below(codes.len())], KeyModifiers::NONE),
+        _ => {
+            let sizes = [
+                (120, 40),
+                (80, 24),
+                (100, 30),
+                (79, 24),
+                (160, 50),
+                (90, 26),
+            ];
+            let (w, h) = sizes[rng.below(sizes.len())];
+            Event::Other(Msg::Resize(w, h))
+        }
+    }
+}
+
+#[test]
+fn random_keys_in_the_compare_views_and_the_heat_map() {
+    let dir = std::env::temp_dir().join(format!("flexarm-monkey-views-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let fresh = || {
+        let mut a = App::with_preset("fig4d").expect("preset");
+        // a tenth of the samples, so that the monkey's sweeps stay quick
+        a.params.trajectory.samples = 201;
+        a.baseline = a.params.clone();
+        a.solve_now();
+        a.cwd = dir.clone();
+        // the views' slow work is left pending, answered below as the
+        // view worker would
+        a.background = true;
+        a
+    };
+    let mut ws = Workspace::default();
+    for seed in [7, 0xc0ffee] {
+        let mut app = fresh();
+        let mut rng = Rng(seed);
+        let mut seen = std::collections::HashSet::new();
+        let mut answered = 0;
+        let mut stale: Option<ViewsDone> = None;
+        for n in 0..1500 {
+            // the worker answers what is pending now and then; an answer
+            // kept from an older request comes in late
+            if let Some(p) = app.views.pending.clone() {
+                if rng.below(4) == 0 {
+                    let answer = compute(&p.work, &mut ws, &|_| true).expect("not stopped");
+                    let done = ViewsDone { id: p.id, answer };
+                    if rng.below(3) == 0 {
+                        stale = Some(done.clone());
+                    }
+                    dispatch(&mut app, Msg::ViewsDone(Box::new(done)));
+                    answered += 1;
+                }
+            }
+            if let (Some(old), true) = (&stale, rng.below(20) == 0) {
+                let old_id = old.id;
+                let held = current(&app).is_some();
+                dispatch(&mut app, Msg::ViewsDone(Box::new(old.clone())));
+                // an old answer never replaces or becomes the current one
+                if app.views.pending.as_ref().is_some_and(|p| p.id != old_id) {
+                    assert_eq!(current(&app).is_some(), held, "seed {seed}, event {n}");
+                }
+                stale = None;
+            }
+            let msg = match views_event(&mut rng) {
+                Event::Key(ev) => match keys::to_msg(&ev, app.input_mode()) {
+                    Some(m) => m,
+                    None => continue,
+                },
+                Event::Other(m) => m,
+            };
+            dispatch(&mut app, msg);
+            seen.insert(app.views.view);
+            assert!(app.params.validate().is_ok(), "seed {seed}, event {n}");
+            if n % 7 == 0 || app.views.view != View::Single {
+                let (w, h) = app.size;
+                let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
+                t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
+            }
+            if app.quit {
+                app = fresh();
+            }
+        }
+        assert!(seen.len() == 5, "seed {seed}: views seen {seen:?}");
+        assert!(answered > 0, "seed {seed}: no answer given");
+        eprintln!("seed {seed}: {answered} answers");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
