@@ -197,6 +197,40 @@ fn keys_edit_save_and_quit_leave_the_terminal_clean() {
 }
 
 #[test]
+fn the_heat_map_is_computed_in_the_background_and_enter_loads_a_cell() {
+    let dir = temp_dir("heatmap");
+    let mut t = Term::spawn(&dir, "tui fig4d", &[]);
+    t.wait_for("Inclination alpha");
+    // the paper's grid, solved for the edited parameters
+    t.send("cc");
+    t.wait_for("paper grid");
+    t.wait_for("the edited case");
+    // the heat map: computed by the view worker while keys still work
+    t.send("g");
+    t.wait_for("Heat map: peak F_n");
+    t.wait_for("★ best keeping contact");
+    t.send("\t");
+    t.wait_for("peak τ1 rig [N·m]");
+    // one cell up (rx 1.38 m), Enter loads it
+    t.send("k");
+    t.wait_for("1.38 m");
+    t.send("\r");
+    t.wait_for("loaded the cell rx = 1.38 m, alpha = 120 deg");
+    t.wait_for("1.38 m");
+    // u takes it back; nothing is edited, so q quits at once
+    t.send("u");
+    t.wait_for("undone (0 more)");
+    t.send("q");
+    let status = t.finish();
+    assert!(
+        matches!(status, WaitStatus::Exited(_, 0)),
+        "exit status {status:?}"
+    );
+    assert!(!t.screen.screen().alternate_screen());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn quitting_with_unsaved_edits_asks_first() {
     let dir = temp_dir("ask");
     let mut t = Term::spawn(&dir, "tui fig3a", &[]);
