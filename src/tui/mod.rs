@@ -23,6 +23,7 @@ mod perform;
 pub mod theme;
 pub mod view;
 mod view_worker;
+mod worker;
 
 pub use perform::dispatch;
 
@@ -44,6 +45,7 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{mpsc, Arc};
 use std::time::{Duration, Instant};
+use worker::Worker;
 
 /// Frame period while playing.
 const FRAME: Duration = Duration::from_millis(33);
@@ -184,33 +186,19 @@ struct Job {
 }
 
 /// A thread that solves the jobs it is sent, reusing its buffers.
-fn spawn_worker() -> io::Result<(mpsc::Sender<Job>, mpsc::Receiver<app::Solved>)> {
-    let (job_tx, job_rx) = mpsc::channel::<Job>();
-    let (done_tx, done_rx) = mpsc::channel();
-    std::thread::Builder::new()
-        .name("solver".to_string())
-        .spawn(move || {
-            let mut ws = Workspace::default();
-            while let Ok(mut job) = job_rx.recv() {
-                // only the newest job matters
-                while let Ok(newer) = job_rx.try_recv() {
-                    job = newer;
-                }
-                let start = Instant::now();
-                let mut solution = Solution::default();
-                engine::solve_with(&job.params, &mut ws, &mut solution);
-                let done = app::Solved {
-                    generation: job.generation,
-                    params: job.params,
-                    solution,
-                    elapsed: start.elapsed(),
-                };
-                if done_tx.send(done).is_err() {
-                    break;
-                }
-            }
-        })?;
-    Ok((job_tx, done_rx))
+fn spawn_solver() -> io::Result<Worker<Job, app::Solved>> {
+    let mut ws = Workspace::default();
+    Worker::spawn("solver", move |job: Job| {
+        let start = Instant::now();
+        let mut solution = Solution::default();
+        engine::solve_with(&job.params, &mut ws, &mut solution);
+        Some(app::Solved {
+            generation: job.generation,
+            params: job.params,
+            solution,
+            elapsed: start.elapsed(),
+        })
+    })
 }
 
 fn event_loop(
@@ -218,7 +206,7 @@ fn event_loop(
     app: &mut App,
     signal: &AtomicUsize,
 ) -> anyhow::Result<()> {
-    let (jobs, done) = spawn_worker()?;
+    let solver = spawn_solver()?;
     let views = view_worker::ViewWorker::spawn()?;
     let input = spawn_input()?;
     let mut in_flight: Option<u64> = None;
@@ -259,7 +247,7 @@ fn event_loop(
                 generation: app.generation,
                 params: app.params.clone(),
             };
-            if jobs.send(job).is_ok() {
+            if solver.send(job) {
                 in_flight = Some(app.generation);
             } else {
                 solver_lost(app);
@@ -295,20 +283,13 @@ fn event_loop(
                 next = input.try_recv().ok();
             }
         }
-        loop {
-            match done.try_recv() {
-                Ok(s) => {
-                    in_flight = None;
-                    dispatch(app, Msg::Solved(Box::new(s)));
-                }
-                Err(mpsc::TryRecvError::Empty) => break,
-                Err(mpsc::TryRecvError::Disconnected) => {
-                    if in_flight.take().is_some() {
-                        solver_lost(app);
-                    }
-                    break;
-                }
-            }
+        let (solved, gone) = solver.answers();
+        for s in solved {
+            in_flight = None;
+            dispatch(app, Msg::Solved(Box::new(s)));
+        }
+        if gone && in_flight.take().is_some() {
+            solver_lost(app);
         }
         views_sent = views_answered(app, &views, views_sent);
         let now = Instant::now();
@@ -349,22 +330,15 @@ fn views_answered(
     views: &view_worker::ViewWorker,
     mut sent: Option<(u64, usize)>,
 ) -> Option<(u64, usize)> {
-    loop {
-        match views.done.try_recv() {
-            Ok(d) => {
-                if sent.is_some_and(|(id, _)| id == d.id) {
-                    sent = None;
-                }
-                dispatch(app, Msg::ViewsDone(Box::new(d)));
-            }
-            Err(mpsc::TryRecvError::Empty) => break,
-            Err(mpsc::TryRecvError::Disconnected) => {
-                if sent.take().is_some() {
-                    views_lost(app);
-                }
-                break;
-            }
+    let (answers, gone) = views.answers();
+    for d in answers {
+        if sent.is_some_and(|(id, _)| id == d.id) {
+            sent = None;
         }
+        dispatch(app, Msg::ViewsDone(Box::new(d)));
+    }
+    if gone && sent.take().is_some() {
+        views_lost(app);
     }
     if let Some((id, shown)) = sent {
         if let Some(n) = views.progress(id).filter(|n| *n != shown) {
@@ -378,10 +352,7 @@ fn views_answered(
 /// The view worker is gone (it panicked): say so, and compute inline from
 /// now on, as for the solver.
 fn views_lost(app: &mut App) {
-    app.background = false;
-    app.notice = Some(app::Notice::Error(
-        "the background view worker stopped unexpectedly; computing inline from now on".to_string(),
-    ));
+    worker_lost(app, "view worker", "computing");
 }
 
 /// Read the terminal's events on a thread of their own, and hand each on,
@@ -422,11 +393,17 @@ fn terminal_hung_up() -> bool {
 /// The solver thread is gone (it panicked): say so, and solve inline from
 /// now on.
 fn solver_lost(app: &mut App) {
-    app.background = false;
-    app.notice = Some(app::Notice::Error(
-        "the background solver stopped unexpectedly; solving inline from now on".to_string(),
-    ));
+    worker_lost(app, "solver", "solving");
     app.solve_now();
+}
+
+/// A worker thread is gone: every solve is done inline from now on, and
+/// the status line says so.
+fn worker_lost(app: &mut App, worker: &str, doing: &str) {
+    app.background = false;
+    app.notice = Some(app::Notice::Error(format!(
+        "the background {worker} stopped unexpectedly; {doing} inline from now on"
+    )));
 }
 
 fn to_msg(ev: Event, app: &App) -> Option<Msg> {
