@@ -328,10 +328,15 @@ pub(crate) fn mark_separations(
 /// A curve's style; bold without colours, where only the markers and the
 /// weight tell the curves apart.
 fn key_style(c: &Curve<'_>, theme: &Theme) -> Style {
+    curve_style(c.style, theme)
+}
+
+/// A curve's `style` as drawn: bold without colours.
+pub(crate) fn curve_style(style: Style, theme: &Theme) -> Style {
     if theme.has_color() {
-        c.style
+        style
     } else {
-        c.style.add_modifier(Modifier::BOLD)
+        style.add_modifier(Modifier::BOLD)
     }
 }
 

@@ -9,7 +9,7 @@
 //! the chart's border rows ([`super::chart_key`]), never over the data.
 
 use super::chart_key::{self, KeyEntry, Placed};
-use super::charts::{decimate, time_axis, value_axis, y_bounds};
+use super::charts::{curve_style, decimate, time_axis, value_axis, y_bounds};
 use super::layout::plot_area;
 use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
@@ -19,7 +19,7 @@ use crate::tui::app::{current, Answer, App, View, PAPER_ALPHAS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::{Modifier, Style};
+use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Chart, Dataset, GraphType, Paragraph, Widget, Wrap};
@@ -285,13 +285,7 @@ fn overlay(
         .fold(1e-12, f64::max);
     let bounds = y_bounds(curves.iter().map(|c| c.data), from_zero);
     let tc = app.cursor_t.clamp(0.0, duration);
-    let style = |c: &Curve<'_>| {
-        if theme.has_color() {
-            c.style
-        } else {
-            c.style.add_modifier(Modifier::BOLD)
-        }
-    };
+    let style = |c: &Curve<'_>| curve_style(c.style, theme);
     let mut entries: Vec<KeyEntry> = curves
         .iter()
         .map(|c| KeyEntry {

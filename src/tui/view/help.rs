@@ -9,6 +9,18 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 
+/// The notes under the keys, one line each (at most 78 columns: the help
+/// is as wide as an 80-column terminal).
+const NOTES: [&str; 7] = [
+    "In an entry: type, Backspace, Ctrl-U clears, Enter accepts, Esc cancels.",
+    "Charts: a ▄ band and a heavy ━ axis mark where the tip is off the surface;",
+    "the vertical line is the time cursor; the borders give each value at it.",
+    "Compare views (c): the panels still edit, and every case shown is recomputed.",
+    "Heat map (g): ← → ↑ ↓ or h l k j move the cell cursor, Tab / Shift-Tab change",
+    "the figure, Enter loads the cell's rx and alpha (u undoes), g or Esc go back.",
+    "* marks values the paper does not give (assumed). Any key closes this help.",
+];
+
 /// The lines of the help text.
 pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
     let mut out = vec![Line::styled(
@@ -23,34 +35,7 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
         ]));
     }
     out.push(Line::raw(""));
-    out.push(Line::styled(
-        "In an entry: type, Backspace, Ctrl-U clears, Enter accepts, Esc cancels.",
-        theme.dim(),
-    ));
-    out.push(Line::styled(
-        "Charts: a ▄ band and a heavy ━ axis mark where the tip is off the surface;",
-        theme.dim(),
-    ));
-    out.push(Line::styled(
-        "the vertical line is the time cursor; the borders give each value at it.",
-        theme.dim(),
-    ));
-    out.push(Line::styled(
-        "Compare views (c): the panels still edit, and every case shown is recomputed.",
-        theme.dim(),
-    ));
-    out.push(Line::styled(
-        "Heat map (g): ← → ↑ ↓ or h l k j move the cell cursor, Tab / Shift-Tab change",
-        theme.dim(),
-    ));
-    out.push(Line::styled(
-        "the figure, Enter loads the cell's rx and alpha (u undoes), g or Esc go back.",
-        theme.dim(),
-    ));
-    out.push(Line::styled(
-        "* marks values the paper does not give (assumed). Any key closes this help.",
-        theme.dim(),
-    ));
+    out.extend(NOTES.iter().map(|n| Line::styled(*n, theme.dim())));
     out
 }
 

@@ -8,7 +8,7 @@
 use super::charts::{decimate, mark_separations, y_bounds};
 use super::compare::computing;
 use super::{fit, scale_value};
-use crate::engine::outputs::output;
+use crate::engine::outputs::{output, Output};
 use crate::engine::summary::separations;
 use crate::engine::Solution;
 use crate::sweep::short;
@@ -58,21 +58,18 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         .filter_map(|s| s.series.t.last().copied())
         .fold(1e-12, f64::max);
     // the key: what each half shows, on the scales every case shares
+    let range = |half: &str, o: &Output, [lo, hi]: [f64; 2]| {
+        format!(
+            "{half} {} {}–{} {}",
+            o.label,
+            scale_value(lo),
+            scale_value(hi),
+            o.unit
+        )
+    };
     let items = [
-        format!(
-            " upper {} {}–{} {}",
-            force.label,
-            scale_value(f_bounds[0]),
-            scale_value(f_bounds[1]),
-            force.unit
-        ),
-        format!(
-            "lower {} {}–{} {}",
-            tau2.label,
-            scale_value(t_bounds[0]),
-            scale_value(t_bounds[1]),
-            tau2.unit
-        ),
+        range(" upper", force, f_bounds),
+        range("lower", tau2, t_bounds),
         format!("time 0–{} s", short(duration)),
         "━ separated".to_string(),
         "═ the edited case".to_string(),
