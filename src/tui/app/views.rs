@@ -362,8 +362,9 @@ pub(super) fn heat_map_key(app: &mut App, msg: Msg) -> Option<Msg> {
     };
     let (r, c) = cell_index(&sweep, app.views.cell);
     let n_fig = figures().len().max(1);
-    let moved =
-        |i: usize, by: i32, n: usize| (i as i64 + i64::from(by)).clamp(0, n as i64 - 1) as usize;
+    let moved = |i: usize, by: i32, n: usize| {
+        (i as i64 + i64::from(by)).clamp(0, (n as i64 - 1).max(0)) as usize
+    };
     let (r, c) = match msg {
         Msg::Up => (moved(r, -1, rows), c),
         Msg::Down => (moved(r, 1, rows), c),

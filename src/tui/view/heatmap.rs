@@ -354,8 +354,7 @@ fn detail(
         None => lines.push(Line::styled("computing…", theme.dim())),
     }
     lines.push(Line::raw(""));
-    let (name, unit) = &figs[shown];
-    if let Some((b, bc)) = best {
+    if let (Some((b, bc)), Some((name, unit))) = (best, figs.get(shown)) {
         let at = format!(
             "rx {} m, alpha {} deg",
             short(bc.values[0]),

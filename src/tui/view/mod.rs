@@ -4,7 +4,7 @@
 pub(crate) mod chart_key;
 pub mod charts;
 pub(crate) mod compare;
-pub mod heatmap;
+pub(crate) mod heatmap;
 pub mod help;
 pub(crate) mod hints;
 pub mod layout;
