@@ -32,7 +32,7 @@ pub use panels::{panel_fields, panel_len, panel_title, PANELS};
 pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
 pub use update::update;
 pub use views::{
-    cell_index, compare_cases, compute, current, figures, map_sweep, solve_cases, wanted, Answer,
-    CaseRun, Computed, Pending, View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX, PAPER_ALPHAS,
-    PAPER_RX,
+    cell_index, compare_cases, compute, current, figures, map_sweep, previous, solve_cases, wanted,
+    Answer, CaseRun, Computed, Pending, View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX,
+    PAPER_ALPHAS, PAPER_RX,
 };

@@ -230,6 +230,23 @@ pub fn current(app: &App) -> Option<&Computed> {
     (held.work == want).then_some(held)
 }
 
+/// While a compare view's cases for the current parameters are being
+/// computed by the worker: the results held for the same view (as many
+/// cases) of the parameters before, which the view shows marked as such
+/// until the new ones come, as the charts show the last run. None for the
+/// heat map, which never shows a map of other parameters.
+pub fn previous(app: &App) -> Option<&Computed> {
+    let Some(Work::Cases(want)) = wanted(app) else {
+        return None;
+    };
+    app.views.pending.as_ref()?;
+    let held = app.views.compare.as_ref()?;
+    match &held.work {
+        Work::Cases(had) if had.len() == want.len() && *had != want => Some(held),
+        _ => None,
+    }
+}
+
 /// Solve `cases` one after the other in `ws`, calling `go_on` with how many
 /// are done after each; None as soon as it returns false.
 pub fn solve_cases(
@@ -542,6 +559,34 @@ mod tests {
         // and leaving the view drops the request
         update(&mut a, Msg::Cancel);
         assert!(a.views.pending.is_none());
+    }
+
+    #[test]
+    fn a_slow_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
+        let mut a = app();
+        a.background = true;
+        a.solve_time = Duration::from_micros(300);
+        update(&mut a, Msg::Compare);
+        update(&mut a, Msg::Compare);
+        assert!(current(&a).is_some());
+        // an edit whose twelve cases are too slow to solve inline: ten
+        // times the samples
+        let mut p = a.params.clone();
+        p.trajectory.samples = 20_001;
+        a.accept(p);
+        update(&mut a, Msg::Tick(Duration::ZERO));
+        assert!(current(&a).is_none());
+        let before = previous(&a).expect("the cases before the edit");
+        let Work::Cases(cases) = &before.work else {
+            panic!("cases")
+        };
+        assert_eq!(cases[0].trajectory.samples, 2001);
+        let done = answer(&a);
+        update(&mut a, Msg::ViewsDone(Box::new(done)));
+        assert!(current(&a).is_some() && previous(&a).is_none());
+        // another view's cases are never shown as this one's
+        update(&mut a, Msg::Compare);
+        assert!(current(&a).is_none() && previous(&a).is_none());
     }
 
     #[test]

@@ -15,7 +15,7 @@ use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
 use crate::engine::Series;
 use crate::report::sig3;
-use crate::tui::app::{current, Answer, App, View, PAPER_ALPHAS};
+use crate::tui::app::{current, previous, Answer, App, Computed, View, PAPER_ALPHAS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -59,7 +59,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         View::Loaded => vec!["edited", "loaded"],
         _ => PAPER_ALPHAS.iter().map(|(_, n)| *n).collect(),
     };
-    let runs = current(app).and_then(|h| match &h.answer {
+    let (held, note) = shown(app, w);
+    let runs = held.and_then(|h| match &h.answer {
         Answer::Cases(runs) => Some(runs),
         Answer::Map(_) => None,
     });
@@ -76,6 +77,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             vec![fit(chosen.unwrap_or(&forms[2]), w)]
         }
     };
+    let note_row = note.as_ref().map(|_| header.len());
+    header.extend(note);
     // a case whose run is not finite is named, with why, instead of drawn
     let base = header.len();
     for (name, run) in names.iter().zip(runs.into_iter().flatten()) {
@@ -85,10 +88,12 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     }
     let rows = (header.len() as u16).min(rect.height);
     for (k, l) in header.iter().enumerate().take(usize::from(rows)) {
-        let style = if k < base {
-            theme.text()
-        } else {
+        let style = if k >= base {
             theme.error()
+        } else if Some(k) == note_row {
+            theme.warn()
+        } else {
+            theme.text()
         };
         Line::styled(l.clone(), style)
             .render(Rect::new(rect.x, rect.y + k as u16, rect.width, 1), buf);
@@ -204,6 +209,30 @@ fn changes(app: &App, w: usize) -> Vec<String> {
     };
     items[0] = format!("{lead} {}", items[0]);
     super::readout::wrap_items(&items, " · ", w.saturating_sub(1), 2)
+}
+
+/// The results a compare view draws: those of the current parameters, or
+/// while the worker computes them those of the parameters before, with a
+/// line saying so (`w` columns).
+pub(crate) fn shown(app: &App, w: usize) -> (Option<&Computed>, Option<String>) {
+    if let Some(h) = current(app) {
+        return (Some(h), None);
+    }
+    let Some(h) = previous(app) else {
+        return (None, None);
+    };
+    let (done, of) = app
+        .views
+        .pending
+        .as_ref()
+        .map_or((0, 0), |p| (p.done, p.work.len()));
+    let forms = [
+        format!(" computing {done}/{of} cases…: the curves are of the parameters before the edit"),
+        format!(" computing {done}/{of}…: curves of the parameters before"),
+        format!(" computing {done}/{of}…"),
+    ];
+    let chosen = forms.iter().find(|f| f.chars().count() <= w);
+    (Some(h), Some(fit(chosen.unwrap_or(&forms[2]), w)))
 }
 
 /// Where the view's cases are being computed: how far along.

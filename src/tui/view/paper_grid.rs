@@ -6,13 +6,13 @@
 //! it is one of the twelve, has a double border.
 
 use super::charts::{decimate, mark_separations, y_bounds};
-use super::compare::computing;
+use super::compare::{computing, shown};
 use super::{fit, scale_value};
 use crate::engine::outputs::{output, Output};
 use crate::engine::summary::separations;
 use crate::engine::Solution;
 use crate::sweep::short;
-use crate::tui::app::{current, Answer, App, Work, PAPER_ALPHAS, PAPER_RX};
+use crate::tui::app::{Answer, App, Work, PAPER_ALPHAS, PAPER_RX};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -31,7 +31,8 @@ const KEY_ROWS: usize = 3;
 /// Draw the paper's grid of `app` in `rect`.
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let w = usize::from(rect.width);
-    let held = current(app).and_then(|h| match (&h.work, &h.answer) {
+    let (held, note) = shown(app, w);
+    let held = held.and_then(|h| match (&h.work, &h.answer) {
         (Work::Cases(params), Answer::Cases(runs)) => Some((params, runs)),
         _ => None,
     });
@@ -74,10 +75,17 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         "━ separated".to_string(),
         "═ the edited case".to_string(),
     ];
-    let key = super::readout::wrap_items(&items, " · ", w.saturating_sub(1), KEY_ROWS);
+    let mut key = super::readout::wrap_items(&items, " · ", w.saturating_sub(1), KEY_ROWS);
+    let computing = note.is_some();
+    key.splice(0..0, note);
     let key_rows = key.len() as u16;
     for (k, l) in key.iter().enumerate() {
-        Line::styled(l.clone(), theme.text())
+        let style = if computing && k == 0 {
+            theme.warn()
+        } else {
+            theme.text()
+        };
+        Line::styled(l.clone(), style)
             .render(Rect::new(rect.x, rect.y + k as u16, rect.width, 1), buf);
     }
     // the column labels, then 3 rows of 4 cells
