@@ -1,0 +1,78 @@
+//! The view worker: a thread that computes what the compare views and the
+//! heat map wait for ([`app::Pending`]), off the input path. Only the newest
+//! request matters: the event loop says which one that is
+//! ([`ViewWorker::send`], [`ViewWorker::cancel`]) and a request that stops
+//! being the newest stops between two cases, its answer never sent. The
+//! cases done so far are shared for the progress shown.
+
+use super::app::{self, Work};
+use super::worker::Worker;
+use crate::engine::Workspace;
+use std::io;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, PoisonError};
+
+struct Job {
+    id: u64,
+    work: Work,
+}
+
+/// The event loop's end of the view worker.
+pub(crate) struct ViewWorker {
+    worker: Worker<Job, app::ViewsDone>,
+    /// The id of the request that is wanted (0: none).
+    newest: Arc<AtomicU64>,
+    /// The request being computed and how many of its cases are done.
+    progress: Arc<Mutex<(u64, usize)>>,
+}
+
+impl ViewWorker {
+    /// Start the thread.
+    pub(crate) fn spawn() -> io::Result<ViewWorker> {
+        let newest = Arc::new(AtomicU64::new(0));
+        let progress = Arc::new(Mutex::new((0, 0)));
+        let (want, shared) = (Arc::clone(&newest), Arc::clone(&progress));
+        let mut ws = Workspace::default();
+        let worker = Worker::spawn("views", move |job: Job| {
+            let id = job.id;
+            let go_on = |n: usize| {
+                *shared.lock().unwrap_or_else(PoisonError::into_inner) = (id, n);
+                want.load(Ordering::Relaxed) == id
+            };
+            if !go_on(0) {
+                return None;
+            }
+            let answer = app::compute(&job.work, &mut ws, &go_on)?;
+            Some(app::ViewsDone { id, answer })
+        })?;
+        Ok(ViewWorker {
+            worker,
+            newest,
+            progress,
+        })
+    }
+
+    /// Compute `work` for request `id`, stopping any older one. False when
+    /// the thread is gone.
+    pub(crate) fn send(&self, id: u64, work: Work) -> bool {
+        self.newest.store(id, Ordering::Relaxed);
+        self.worker.send(Job { id, work })
+    }
+
+    /// Stop whatever is being computed: nothing is wanted.
+    pub(crate) fn cancel(&self) {
+        self.newest.store(0, Ordering::Relaxed);
+    }
+
+    /// The answers in so far, and whether the thread is gone.
+    pub(crate) fn answers(&self) -> (Vec<app::ViewsDone>, bool) {
+        self.worker.answers()
+    }
+
+    /// How many cases of request `id` are done, if it is the one being
+    /// computed.
+    pub(crate) fn progress(&self, id: u64) -> Option<usize> {
+        let (at, n) = *self.progress.lock().unwrap_or_else(PoisonError::into_inner);
+        (at == id).then_some(n)
+    }
+}
