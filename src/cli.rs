@@ -41,7 +41,7 @@ flexarm plot fig5d --series force,w --svg -   chosen panels, SVG to stdout\n  \
 flexarm plot fig4d --compare surface.alpha_deg=90,100,110,120 --svg alpha.svg\n  \
 flexarm keys                             every parameter key, unit and range\n\n\
 Workbench keys: ? help · q quit · Tab panel · j/k field · h/l step (H/L ten) · Enter type a value · \
-u undo · r reset · [ ] time cursor · Space play · z zoom · p presets · s save · e export CSV · \
+u undo · r reset · [ ] time cursor · Space play · z zoom · p presets · s save · e export CSV · x SVG figure · \
 Ctrl-L redraw"
 )]
 pub struct Cli {

@@ -601,3 +601,76 @@ fn ctrl_c_quits_from_every_mode() {
     press(&mut app, "n");
     assert!(!app.quit);
 }
+
+#[test]
+fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
+    let dir = temp_dir("figure");
+    let mut app = App::with_preset("fig4d").unwrap();
+    app.cwd = dir.clone();
+    // each view has its own default name, beside where e writes the CSV
+    for (keys, name, panels) in [
+        ("", "fig4d.svg", 4),
+        ("c", "fig4d-alphas.svg", 3),
+        ("c", "fig4d-grid.svg", 6),
+    ] {
+        press(&mut app, keys);
+        press(&mut app, "x");
+        match &app.mode {
+            Mode::Prompt(p) => assert_eq!(p.text, name),
+            other => panic!("{other:?}"),
+        }
+        press(&mut app, "<Enter>");
+        assert_eq!(app.mode, Mode::Normal, "{name}: the prompt closes");
+        let notice = format!("{:?}", app.notice);
+        assert!(
+            notice.contains(&format!("figure written to {}", dir.join(name).display())),
+            "{notice}"
+        );
+        let text = std::fs::read_to_string(dir.join(name)).unwrap();
+        assert!(text.starts_with("<svg"), "{name}");
+        // a panel's axis frame per chart: its vertical axis label
+        let labels = [
+            "Contact force",
+            "Hub torque τ1",
+            "Hub torque τ2",
+            "Deflection",
+        ];
+        let found: usize = labels.iter().map(|l| text.matches(l).count()).sum();
+        assert_eq!(found, panels, "{name}: panels");
+    }
+    // edited against loaded: nothing edited yet is said in the prompt
+    press(&mut app, "c");
+    press(&mut app, "x<Enter>");
+    match &app.mode {
+        Mode::Prompt(p) => {
+            let e = p.error.as_deref().unwrap_or("");
+            assert!(e.contains("nothing is edited"), "{e}");
+        }
+        other => panic!("{other:?}"),
+    }
+    press(&mut app, "<Esc>");
+    // the heat map, once computed: its cells and the best case
+    press(&mut app, "<Esc>g");
+    app.settle();
+    press(&mut app, "x");
+    match &app.mode {
+        Mode::Prompt(p) => assert_eq!(p.text, "fig4d-heatmap.svg"),
+        other => panic!("{other:?}"),
+    }
+    press(&mut app, "<Enter>");
+    let text = std::fs::read_to_string(dir.join("fig4d-heatmap.svg")).unwrap();
+    assert!(text.contains("tip leaves the surface"), "a heat map");
+    assert!(text.contains("best: rx"), "its best case named");
+    // a map still on the worker is not drawn: the prompt says to wait
+    let mut waiting = App::with_preset("fig4d").unwrap();
+    waiting.cwd = dir.clone();
+    waiting.background = true;
+    press(&mut waiting, "gx<Enter>");
+    let Mode::Prompt(p) = &waiting.mode else {
+        panic!("{:?}", waiting.mode)
+    };
+    let e = p.error.as_deref().unwrap_or("");
+    assert!(e.contains("still being computed"), "{e}");
+    assert!(!dir.join("fig4d-heatmap.svg.tmp").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

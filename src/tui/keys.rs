@@ -87,6 +87,10 @@ pub const HELP: &[KeyHelp] = &[
         action: "export the run as CSV (docs/model.md §10)",
     },
     KeyHelp {
+        keys: "x",
+        action: "write the view on screen as an SVG figure",
+    },
+    KeyHelp {
         keys: "m",
         action: "mouse capture on / off (off: select text)",
     },
@@ -198,6 +202,7 @@ fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
         KeyCode::Char('p') => Msg::OpenPicker,
         KeyCode::Char('s') => Msg::Save,
         KeyCode::Char('e') => Msg::Export,
+        KeyCode::Char('x') => Msg::Figure,
         KeyCode::Char('r') => Msg::Reset,
         KeyCode::Char('R') => Msg::LoadRecovered,
         KeyCode::Char('u') => Msg::Undo,

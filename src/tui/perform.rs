@@ -58,6 +58,7 @@ fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
             export::write_atomic(path, |w| w.write_all(text.as_bytes()))
         }
         Content::Csv => export::write_atomic(path, |w| export::csv::write(w, &app.solution)),
+        Content::Svg(text) => export::write_atomic(path, |w| w.write_all(text.as_bytes())),
     }
     .map_err(|e| WriteError::Failed(format!("{}: cannot write: {e}", path.display())))
 }

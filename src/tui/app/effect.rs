@@ -43,6 +43,8 @@ pub enum Content {
     Preset(Box<Params>),
     /// The current run ([`super::App::solution`]) as CSV.
     Csv,
+    /// The view on screen as an SVG figure (drawn when it was asked for).
+    Svg(String),
 }
 
 impl Content {
@@ -51,6 +53,7 @@ impl Content {
         match self {
             Content::Preset(_) => PromptKind::Save,
             Content::Csv => PromptKind::Export,
+            Content::Svg(_) => PromptKind::Figure,
         }
     }
 }

@@ -37,26 +37,31 @@ impl App {
         Ok(())
     }
 
-    /// The effect that writes `path` for a save or an export (a pending
-    /// solve is done first, so that an export has the current run).
+    /// The effect that writes `path` for a save, an export or a figure (a
+    /// pending solve is done first, so that an export has the current run),
+    /// or why the figure cannot be drawn yet.
     pub(super) fn write_request(
         &mut self,
         kind: PromptKind,
         path: PathBuf,
         overwrite: bool,
-    ) -> Effect {
+    ) -> Result<Effect, String> {
         let content = match kind {
             PromptKind::Save => Content::Preset(Box::new(self.to_save(&path))),
             PromptKind::Export => {
                 self.settle();
                 Content::Csv
             }
+            PromptKind::Figure => {
+                self.settle();
+                Content::Svg(self.view_svg()?)
+            }
         };
-        Effect::WriteFile(WriteFile {
+        Ok(Effect::WriteFile(WriteFile {
             path,
             content,
             overwrite,
-        })
+        }))
     }
 
     /// The path a save or export prompt starts with: the preset file loaded
@@ -75,6 +80,17 @@ impl App {
             // beside the preset file it came from
             (PromptKind::Export, Origin::File(p)) => p.with_extension("csv").display().to_string(),
             (PromptKind::Export, Origin::Embedded(_)) => format!("{stem}.csv"),
+            // where the CSV goes, named after the view
+            (PromptKind::Figure, origin) => {
+                let name = format!(
+                    "{stem}{}.svg",
+                    super::figure_export::file_suffix(self.views.view)
+                );
+                match origin {
+                    Origin::File(p) => p.with_file_name(name).display().to_string(),
+                    Origin::Embedded(_) => name,
+                }
+            }
         }
     }
 
@@ -198,6 +214,7 @@ pub(super) fn written(app: &mut App, written: Written) {
                     "exported {} samples to {shown}",
                     app.solution.series.len()
                 )),
+                Content::Svg(_) => app.info(format!("figure written to {shown}")),
             }
             if matches!(app.mode, Mode::Prompt(_)) {
                 app.mode = Mode::Normal;

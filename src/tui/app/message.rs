@@ -61,6 +61,8 @@ pub enum Msg {
     Save,
     /// `e`: export the run as CSV.
     Export,
+    /// `x`: write the view on screen as an SVG figure.
+    Figure,
     /// `r`: reset to the loaded preset.
     Reset,
     /// `u`: undo the last edit.

@@ -17,6 +17,7 @@
 
 mod edits;
 mod effect;
+mod figure_export;
 mod files;
 mod message;
 mod mode;

@@ -26,6 +26,8 @@ pub enum PromptKind {
     Save,
     /// Export the run as CSV.
     Export,
+    /// Write the view on screen as an SVG figure.
+    Figure,
 }
 
 /// A path being typed.

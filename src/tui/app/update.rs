@@ -210,11 +210,11 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             });
             effects.push(Effect::FindPresets(app.cwd.clone()));
         }
-        Msg::Save | Msg::Export => {
-            let kind = if matches!(msg, Msg::Save) {
-                PromptKind::Save
-            } else {
-                PromptKind::Export
+        Msg::Save | Msg::Export | Msg::Figure => {
+            let kind = match msg {
+                Msg::Save => PromptKind::Save,
+                Msg::Export => PromptKind::Export,
+                _ => PromptKind::Figure,
             };
             app.mode = Mode::Prompt(Prompt {
                 kind,
@@ -366,7 +366,10 @@ fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) ->
             }
             // the answer, Msg::Written, closes the prompt, shows why not, or
             // asks before replacing a file
-            effects.push(app.write_request(pr.kind, path, false));
+            match app.write_request(pr.kind, path, false) {
+                Ok(effect) => effects.push(effect),
+                Err(e) => pr.error = Some(e),
+            }
             Mode::Prompt(pr)
         }
         _ => Mode::Prompt(pr),
@@ -381,13 +384,15 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
         }
         (Msg::Yes, Confirm::Overwrite { kind, path }) => {
             let text = path.display().to_string();
-            effects.push(app.write_request(kind, path, true));
             // back in the prompt until the answer, Msg::Written
-            Mode::Prompt(Prompt {
-                kind,
-                text,
-                error: None,
-            })
+            let error = match app.write_request(kind, path, true) {
+                Ok(effect) => {
+                    effects.push(effect);
+                    None
+                }
+                Err(e) => Some(e),
+            };
+            Mode::Prompt(Prompt { kind, text, error })
         }
         // not overwriting closes the prompt: the next key is a key again,
         // not a letter of the file name

@@ -30,6 +30,10 @@ pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
             " Save preset ",
             "Save the parameters as a preset TOML file:",
         ),
+        PromptKind::Figure => (
+            " Export figure ",
+            "Write the view on screen as an SVG figure to:",
+        ),
         PromptKind::Export => (
             " Export CSV ",
             "Write the run's time series (docs/model.md §10) to:",

@@ -1,0 +1,149 @@
+//! `x`: the view on screen as an SVG figure ([`crate::figure`]): the single
+//! case's four charts, a compare view's cases overlaid, or the heat map.
+
+use super::views::{current, figures, Answer, View, Work};
+use super::App;
+use crate::engine::outputs::Plot;
+use crate::engine::Solution;
+use crate::figure::{self, heatmap, svg};
+use crate::params::{self, Params};
+use crate::sweep::Objective;
+
+/// What the prompt's default file name adds to the preset's stem for `view`.
+pub(super) fn file_suffix(view: View) -> &'static str {
+    match view {
+        View::Single => "",
+        View::Alphas => "-alphas",
+        View::Grid => "-grid",
+        View::Loaded => "-edited-vs-loaded",
+        View::HeatMap => "-heatmap",
+    }
+}
+
+/// The compare view's solved cases with their parameters, or why there are
+/// none yet.
+fn solved_cases(app: &App) -> Result<Vec<(&Params, &Solution)>, String> {
+    let computed = current(app).ok_or_else(|| {
+        "the view is still being computed: press x again when it is drawn".to_string()
+    })?;
+    match (&computed.work, &computed.answer) {
+        (Work::Cases(params), Answer::Cases(runs)) => Ok(params
+            .iter()
+            .zip(runs)
+            .filter_map(|(p, r)| r.as_ref().ok().map(|s| (p, s)))
+            .collect()),
+        _ => Err("the view has no cases to draw".to_string()),
+    }
+}
+
+impl App {
+    /// The view on screen as SVG text, or why it cannot be drawn yet (one
+    /// line).
+    pub(super) fn view_svg(&self) -> Result<String, String> {
+        let width = svg::PLOT_WIDTH as usize;
+        let origin = self.preset_label();
+        let alpha = params::field("surface.alpha_deg");
+        match self.views.view {
+            View::Single => {
+                let c = figure::Case {
+                    origin: &origin,
+                    params: &self.params,
+                    solution: &self.solution,
+                };
+                svg::render(&figure::build(&[c], &Plot::ALL, None, width))
+            }
+            View::Alphas => {
+                let solved = solved_cases(self)?;
+                let cases: Vec<figure::Case> = solved
+                    .iter()
+                    .map(|(p, s)| figure::Case {
+                        origin: &origin,
+                        params: p,
+                        solution: s,
+                    })
+                    .collect();
+                svg::render(&figure::build(
+                    &cases,
+                    &[Plot::Force, Plot::Tau1, Plot::Tau2],
+                    alpha,
+                    width,
+                ))
+            }
+            View::Grid => {
+                // one pair of panels (force, τ2) per rx, its alphas overlaid
+                let solved = solved_cases(self)?;
+                let mut rows = Vec::new();
+                let mut rxs: Vec<f64> = solved.iter().map(|(p, _)| p.surface.rx).collect();
+                rxs.dedup();
+                for rx in rxs {
+                    let cases: Vec<figure::Case> = solved
+                        .iter()
+                        .filter(|(p, _)| p.surface.rx == rx)
+                        .map(|(p, s)| figure::Case {
+                            origin: &origin,
+                            params: p,
+                            solution: s,
+                        })
+                        .collect();
+                    let mut fig = figure::build(&cases, &[Plot::Force, Plot::Tau2], alpha, width);
+                    for panel in &mut fig.panels {
+                        panel.axis_label = format!("rx {rx} m: {}", panel.axis_label);
+                    }
+                    rows.push(fig);
+                }
+                let mut first = rows
+                    .first()
+                    .cloned()
+                    .ok_or_else(|| "the grid has no cases to draw".to_string())?;
+                first.title =
+                    format!("{origin}: the paper's grid, rx = 1.3, 1.4, 1.5 m × alpha = 90–120°");
+                first.panels = rows.into_iter().flat_map(|f| f.panels).collect();
+                svg::render(&first)
+            }
+            View::Loaded => {
+                let solved = solved_cases(self)?;
+                let changed = self.params.changes_from(&self.baseline);
+                // the first field edited names the two curves; the subtitle
+                // lists every edit
+                let Some(&(first_edit, _)) = changed.first() else {
+                    return Err("nothing is edited: the edited case is the loaded one".to_string());
+                };
+                let cases: Vec<figure::Case> = solved
+                    .iter()
+                    .map(|(p, s)| figure::Case {
+                        origin: &origin,
+                        params: p,
+                        solution: s,
+                    })
+                    .collect();
+                let mut fig = figure::build(&cases, &Plot::ALL, Some(first_edit), width);
+                let what: Vec<String> = changed
+                    .iter()
+                    .map(|(f, v)| format!("{} = {}", f.key, figure::value_text(v)))
+                    .collect();
+                fig.title = format!("{origin}: edited (first) against loaded");
+                fig.subtitle = format!("edited: {}", what.join(", "));
+                svg::render(&fig)
+            }
+            View::HeatMap => {
+                let computed = current(self).ok_or_else(|| {
+                    "the heat map is still being computed: press x again when it is drawn"
+                        .to_string()
+                })?;
+                let (Work::Map(sweep), Answer::Map(cases)) = (&computed.work, &computed.answer)
+                else {
+                    return Err("the heat map has no cases to draw".to_string());
+                };
+                let name = figures()
+                    .get(self.views.figure)
+                    .map(|(n, _)| n.clone())
+                    .unwrap_or_default();
+                let objective = Objective::parse(&name)?;
+                let title = format!("{origin}: {name} over rx × alpha");
+                let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
+                    .ok_or_else(|| "the heat map needs two axes".to_string())?;
+                heatmap::render(&map)
+            }
+        }
+    }
+}
