@@ -86,8 +86,10 @@ impl App {
                         })
                         .collect();
                     let mut fig = figure::build(&cases, &[Plot::Force, Plot::Tau2], alpha, width);
+                    // which row of the grid: at the head of each legend
                     for panel in &mut fig.panels {
-                        panel.axis_label = format!("rx {rx} m: {}", panel.axis_label);
+                        let note = panel.series_note.take().unwrap_or_default();
+                        panel.series_note = Some(format!("rx = {rx} m · {note}"));
                     }
                     rows.push(fig);
                 }
@@ -97,6 +99,11 @@ impl App {
                     .ok_or_else(|| "the grid has no cases to draw".to_string())?;
                 first.title =
                     format!("{origin}: the paper's grid, rx = 1.3, 1.4, 1.5 m × alpha = 90–120°");
+                // the parameters shared by every row (rx is each legend's)
+                if let (Some(f), Some((p, _))) = (params::field("surface.rx"), solved.first()) {
+                    let rx = format!("{}, ", figure::field_text(f, p));
+                    first.subtitle = first.subtitle.replace(&rx, "");
+                }
                 first.panels = rows.into_iter().flat_map(|f| f.panels).collect();
                 svg::render(&first)
             }
@@ -119,7 +126,13 @@ impl App {
                 let mut fig = figure::build(&cases, &Plot::ALL, Some(first_edit), width);
                 let what: Vec<String> = changed
                     .iter()
-                    .map(|(f, v)| format!("{} = {}", f.key, figure::value_text(v)))
+                    .map(|(f, v)| {
+                        let was = figure::value_text(&f.get(&self.baseline));
+                        let unit = if f.unit.is_empty() { "" } else { f.unit };
+                        format!("{} {was} → {} {unit}", f.key, figure::value_text(v))
+                            .trim_end()
+                            .to_string()
+                    })
                     .collect();
                 fig.title = format!("{origin}: edited (first) against loaded");
                 fig.subtitle = format!("edited: {}", what.join(", "));
