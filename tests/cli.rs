@@ -1,16 +1,10 @@
 //! The headless command line as a user runs it: outputs, and bad input that
 //! gives one clear line, exit code 2 and no output file.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
+use common::flexarm;
 
-fn flexarm(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::Output;
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

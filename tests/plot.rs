@@ -3,17 +3,12 @@
 //! surface, axis labels with units and a legend; bad input is one line,
 //! exit 2 and no file, not even a temporary one.
 
+mod common;
+use common::flexarm;
+
 use flexarm::figure::{self, BAND_COLOUR, COMPARE_STYLES, SEPARATED, SINGLE_STYLES};
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn flexarm(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::Output;
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

@@ -2,16 +2,8 @@
 //! the paper's four conclusions, and each verdict follows from the numbers
 //! printed in its own table (re-judged here from that table alone).
 
-use std::path::Path;
-use std::process::{Command, Output};
-
-fn flexarm(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::flexarm;
 
 /// One row of the report's case table.
 struct Row {

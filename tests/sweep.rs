@@ -2,18 +2,12 @@
 //! feasible region against a brute-force scan written here, the progress bar
 //! only on a terminal, and bad input that gives one line and exit code 2.
 
+mod common;
+use common::flexarm;
+
 use flexarm::engine;
 use flexarm::presets;
-use std::path::Path;
-use std::process::{Command, Output};
-
-fn flexarm(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::Command;
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()

@@ -3,6 +3,17 @@
 
 use flexarm::params::Params;
 use flexarm::presets;
+use std::path::Path;
+use std::process::{Command, Output};
+
+/// Run the built binary with `args` in `dir`, to its end.
+pub fn flexarm(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
 
 /// An embedded preset with `key=value` overrides applied.
 pub fn preset(id: &str, overrides: &[&str]) -> Params {

@@ -36,6 +36,21 @@ fn solved_cases(app: &App) -> Result<Vec<(&Params, &Solution)>, String> {
     }
 }
 
+/// The figure cases of `solved`, all from `origin`.
+fn as_cases<'a>(
+    solved: impl IntoIterator<Item = &'a (&'a Params, &'a Solution)>,
+    origin: &'a str,
+) -> Vec<figure::Case<'a>> {
+    solved
+        .into_iter()
+        .map(|&(params, solution)| figure::Case {
+            origin,
+            params,
+            solution,
+        })
+        .collect()
+}
+
 impl App {
     /// The view on screen as SVG text, or why it cannot be drawn yet (one
     /// line).
@@ -54,14 +69,7 @@ impl App {
             }
             View::Alphas => {
                 let solved = solved_cases(self)?;
-                let cases: Vec<figure::Case> = solved
-                    .iter()
-                    .map(|(p, s)| figure::Case {
-                        origin: &origin,
-                        params: p,
-                        solution: s,
-                    })
-                    .collect();
+                let cases = as_cases(&solved, &origin);
                 svg::render(&figure::build(
                     &cases,
                     &[Plot::Force, Plot::Tau1, Plot::Tau2],
@@ -76,15 +84,8 @@ impl App {
                 let mut rxs: Vec<f64> = solved.iter().map(|(p, _)| p.surface.rx).collect();
                 rxs.dedup();
                 for rx in rxs {
-                    let cases: Vec<figure::Case> = solved
-                        .iter()
-                        .filter(|(p, _)| p.surface.rx == rx)
-                        .map(|(p, s)| figure::Case {
-                            origin: &origin,
-                            params: p,
-                            solution: s,
-                        })
-                        .collect();
+                    let row = solved.iter().filter(|(p, _)| p.surface.rx == rx);
+                    let cases = as_cases(row, &origin);
                     let mut fig = figure::build(&cases, &[Plot::Force, Plot::Tau2], alpha, width);
                     // which row of the grid: at the head of each legend
                     for panel in &mut fig.panels {
@@ -115,14 +116,7 @@ impl App {
                 let Some(&(first_edit, _)) = changed.first() else {
                     return Err("nothing is edited: the edited case is the loaded one".to_string());
                 };
-                let cases: Vec<figure::Case> = solved
-                    .iter()
-                    .map(|(p, s)| figure::Case {
-                        origin: &origin,
-                        params: p,
-                        solution: s,
-                    })
-                    .collect();
+                let cases = as_cases(&solved, &origin);
                 let mut fig = figure::build(&cases, &Plot::ALL, Some(first_edit), width);
                 let what: Vec<String> = changed
                     .iter()
