@@ -17,6 +17,7 @@ pub mod outputs;
 #[cfg(test)]
 mod quadrature;
 pub(crate) mod rigid;
+pub(crate) mod root_model;
 pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;

@@ -1,0 +1,319 @@
+//! The hub on the root slope (docs/model.md §13, `flex.hub = "root"`): the
+//! basis of the N pinned–pinned sines plus the two static shapes, its mass
+//! and stiffness matrices with the hub and tip inertias on the end slopes,
+//! and the coupled system's own modes (a symmetric-definite generalised
+//! eigenproblem).
+//!
+//! With the chord prescribed, the hub free and the tip held on the chord,
+//! the beam obeys `M c'' + K c = Q(t)` (13.4) for `W = Σ β_k(x) c_k(t)`, with
+//!
+//! ```text
+//! M = ∫ ρ2 β βᵀ dx + ih2 β'(0) β'(0)ᵀ + tip_inertia β'(l2) β'(l2)ᵀ
+//! K = ∫ ei2 β'' β''ᵀ dx
+//! ```
+//!
+//! The sines alone cannot carry a root or tip moment (`φ_n'' = 0` at both
+//! ends), so their frequencies converge only like 1/N; the two static shapes
+//! (13.5) `B(x) = −l2 x/3 + x²/2 − x³/(6 l2)` (unit root moment) and
+//! `C(x) = x³/(6 l2) − l2 x/6` (unit tip moment), made ρ-orthonormal to the
+//! sines and to each other, carry them.
+
+use super::quadrature::gauss_legendre;
+use crate::params::Arm;
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use std::f64::consts::PI;
+
+/// One basis shape: a cubic polynomial plus a combination of the sines,
+/// `β(x) = Σ_j poly_j x^j + Σ_n sines_n φ_n(x)`.
+#[derive(Debug, Clone, PartialEq)]
+struct Shape {
+    /// Coefficients of 1, x, x², x³.
+    poly: [f64; 4],
+    /// Coefficients of φ_1 … φ_N.
+    sines: Vec<f64>,
+}
+
+/// The basis of §13 on link 2, with its matrices and the coupled modes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RootBasis {
+    /// Length l2, m.
+    pub len: f64,
+    /// Number of sines N (the basis holds N + 2 shapes).
+    pub sines: usize,
+    /// Mass matrix M (13.4), kg (per unit coefficient²).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix K (13.4), N·m per unit coefficient².
+    pub stiffness: DMatrix<f64>,
+    /// Natural frequencies of `K v = ω² M v`, rad/s, ascending.
+    pub omega: DVector<f64>,
+    /// The modes, column k for `omega[k]`, M-normalised (`VᵀMV = I`).
+    pub modes: DMatrix<f64>,
+    shapes: Vec<Shape>,
+    amplitude: f64,
+}
+
+impl Shape {
+    /// `[β, β', β'']` at `x` for sines of wave numbers `k_n = nπ/L` and
+    /// amplitude `a`.
+    fn eval(&self, x: f64, a: f64, len: f64) -> [f64; 3] {
+        let p = &self.poly;
+        let mut d = [
+            p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+            p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
+            2.0 * p[2] + 6.0 * x * p[3],
+        ];
+        for (i, c) in self.sines.iter().enumerate() {
+            if *c == 0.0 {
+                continue;
+            }
+            let k = (i + 1) as f64 * PI / len;
+            let (s, co) = (k * x).sin_cos();
+            d[0] += c * a * s;
+            d[1] += c * a * k * co;
+            d[2] -= c * a * k * k * s;
+        }
+        d
+    }
+
+    /// `self − f · other`.
+    fn minus(&self, f: f64, other: &Shape) -> Shape {
+        let mut out = self.clone();
+        for j in 0..4 {
+            out.poly[j] -= f * other.poly[j];
+        }
+        for (a, b) in out.sines.iter_mut().zip(&other.sines) {
+            *a -= f * b;
+        }
+        out
+    }
+
+    /// `f · self`.
+    fn scaled(&self, f: f64) -> Shape {
+        Shape {
+            poly: self.poly.map(|p| f * p),
+            sines: self.sines.iter().map(|s| f * s).collect(),
+        }
+    }
+}
+
+/// Quadrature nodes and weights on [0, len] fine enough for products of
+/// sines up to mode `n` with cubics: 16-point Gauss on `4 (n + 2)` panels.
+fn nodes(len: f64, n: usize) -> Vec<(f64, f64)> {
+    let panels = 4 * (n + 2);
+    let h = len / panels as f64;
+    (0..panels)
+        .flat_map(|p| gauss_legendre(16, p as f64 * h, (p + 1) as f64 * h))
+        .collect()
+}
+
+impl RootBasis {
+    /// The basis of `arm`'s link 2 with `n` sines, the hub inertia `ih2`
+    /// (kg·m²) on the root slope and the tip inertia on the tip slope.
+    pub fn new(arm: &Arm, n: usize, ih2: f64) -> Self {
+        let (len, rho, ei, tip) = (arm.l2, arm.rho2, arm.ei2, arm.tip_inertia);
+        let amplitude = (2.0 / (rho * len)).sqrt();
+        let q = nodes(len, n);
+        let sine = |i: usize| {
+            let mut sines = vec![0.0; n];
+            sines[i] = 1.0;
+            Shape {
+                poly: [0.0; 4],
+                sines,
+            }
+        };
+        let inner = |a: &Shape, b: &Shape, order: usize| -> f64 {
+            q.iter()
+                .map(|&(x, w)| w * a.eval(x, amplitude, len)[order] * b.eval(x, amplitude, len)[order])
+                .sum()
+        };
+        let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
+        // (13.5) the static shapes B and C, made ρ-orthonormal to the sines
+        // and to each other (Gram–Schmidt, twice for rounding)
+        let statics = [
+            [0.0, -len / 3.0, 0.5, -1.0 / (6.0 * len)],
+            [0.0, -len / 6.0, 0.0, 1.0 / (6.0 * len)],
+        ];
+        for poly in statics {
+            let mut s = Shape {
+                poly,
+                sines: vec![0.0; n],
+            };
+            for _ in 0..2 {
+                for b in shapes.clone().iter() {
+                    let f = rho * inner(&s, b, 0);
+                    s = s.minus(f, b);
+                }
+            }
+            let norm = (rho * inner(&s, &s, 0)).sqrt();
+            shapes.push(s.scaled(1.0 / norm));
+        }
+        let k = shapes.len();
+        let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len)[1]);
+        let (d0, dl) = (slope(0.0), slope(len));
+        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&shapes[i], &shapes[j], 0));
+        let mass = gram + &d0 * d0.transpose() * ih2 + &dl * dl.transpose() * tip;
+        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&shapes[i], &shapes[j], 2));
+        let (omega, modes) = generalised_modes(&mass, &stiffness);
+        RootBasis {
+            len,
+            sines: n,
+            mass,
+            stiffness,
+            omega,
+            modes,
+            shapes,
+            amplitude,
+        }
+    }
+
+    /// `[W, W_x, W_xx]` at `x` (m) for basis coefficients `c`.
+    pub fn deflection(&self, c: &[f64], x: f64) -> [f64; 3] {
+        let mut d = [0.0; 3];
+        for (s, ck) in self.shapes.iter().zip(c) {
+            let e = s.eval(x, self.amplitude, self.len);
+            for j in 0..3 {
+                d[j] += ck * e[j];
+            }
+        }
+        d
+    }
+}
+
+/// `K v = ω² M v` for symmetric K and symmetric positive-definite M: with
+/// `M = L Lᵀ`, the symmetric `L⁻¹ K L⁻ᵀ = Q Λ Qᵀ`, and `V = L⁻ᵀ Q`
+/// (`VᵀMV = I`, `VᵀKV = Λ`). Frequencies ascending.
+fn generalised_modes(m: &DMatrix<f64>, k: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
+    let n = m.nrows();
+    let Some(chol) = m.clone().cholesky() else {
+        return (DVector::zeros(n), DMatrix::identity(n, n));
+    };
+    let l = chol.l();
+    let l_inv = l
+        .clone()
+        .try_inverse()
+        .unwrap_or_else(|| DMatrix::identity(n, n));
+    let s = &l_inv * k * l_inv.transpose();
+    let s = (&s + s.transpose()) * 0.5;
+    let eig = SymmetricEigen::new(s);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let omega = DVector::from_fn(n, |i, _| eig.eigenvalues[order[i]].max(0.0).sqrt());
+    let q = DMatrix::from_fn(n, n, |r, c| eig.eigenvectors[(r, order[c])]);
+    let v = l_inv.transpose() * q;
+    (omega, v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    #[test]
+    fn the_basis_is_rho_orthonormal_and_the_modes_diagonalise_m_and_k() {
+        let arm = Params::default().arm;
+        let b = RootBasis::new(&arm, 5, arm.ih2_used());
+        let (m, k, v) = (&b.mass, &b.stiffness, &b.modes);
+        let vmv = v.transpose() * m * v;
+        let vkv = v.transpose() * k * v;
+        for i in 0..7 {
+            for j in 0..7 {
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((vmv[(i, j)] - want).abs() < 1e-9, "VᵀMV[{i},{j}] = {}", vmv[(i, j)]);
+                let lam = if i == j { b.omega[i] * b.omega[i] } else { 0.0 };
+                assert!((vkv[(i, j)] - lam).abs() < 1e-7 * (1.0 + lam), "VᵀKV[{i},{j}]");
+            }
+        }
+        // without hub and tip inertia the Gram part alone: the identity
+        let mut bare = arm.clone();
+        bare.tip_inertia = 0.0;
+        let b0 = RootBasis::new(&bare, 5, 0.0);
+        assert!((&b0.mass - DMatrix::identity(7, 7)).abs().max() < 1e-10);
+    }
+
+    #[test]
+    fn without_hub_and_tip_inertia_the_sines_are_the_pinned_pinned_modes() {
+        // ω_n = (nπ/L)² sqrt(EI/ρ) (docs/model.md (7.2)); the static shapes
+        // then only add modes above (they resolve higher sines)
+        let mut arm = Params::default().arm;
+        arm.tip_inertia = 0.0;
+        let b = RootBasis::new(&arm, 4, 0.0);
+        for n in 1..=4 {
+            let exact = (n as f64 * PI / arm.l2).powi(2) * (arm.ei2 / arm.rho2).sqrt();
+            let got = b.omega[n - 1];
+            assert!((got - exact).abs() < 1e-8 * exact, "mode {n}: {got} vs {exact}");
+        }
+    }
+
+    /// The roots below `top` (rad/s) of the continuum's frequency
+    /// determinant for link 2 pinned at both ends to the chord, the hub
+    /// inertia `ih2` on the root slope and `j` on the tip slope, tau2 = 0:
+    /// `w = a sin βx + b cos βx + c sinh βx + d cosh βx`, `β⁴ = ρ ω²/EI`,
+    /// with `w(0) = w(L) = 0`, `EI w''(0) = −ih2 ω² w'(0)` and
+    /// `EI w''(L) = j ω² w'(L)` (docs/model.md §13's boundary conditions
+    /// for a harmonic motion). Written here from the continuum, apart from
+    /// the basis under test.
+    fn continuum_roots(arm: &crate::params::Arm, ih2: f64, j: f64, top: f64) -> Vec<f64> {
+        let (l, rho, ei) = (arm.l2, arm.rho2, arm.ei2);
+        let det = |w: f64| {
+            let b = (rho * w * w / ei).powf(0.25);
+            let (s, c, sh, ch) = ((b * l).sin(), (b * l).cos(), (b * l).sinh(), (b * l).cosh());
+            let m = nalgebra::Matrix4::new(
+                0.0, 1.0, 0.0, 1.0,
+                ih2 * w * w * b, -ei * b * b, ih2 * w * w * b, ei * b * b,
+                s, c, sh, ch,
+                ei * b * b * -s - j * w * w * b * c,
+                ei * b * b * -c + j * w * w * b * s,
+                ei * b * b * sh - j * w * w * b * ch,
+                ei * b * b * ch - j * w * w * b * sh,
+            );
+            m.determinant() / ch
+        };
+        let mut roots = Vec::new();
+        let step = 0.01;
+        let mut w = 0.05;
+        while w < top {
+            let (a, b) = (det(w), det(w + step));
+            if a.signum() != b.signum() {
+                let (mut lo, mut hi) = (w, w + step);
+                for _ in 0..80 {
+                    let mid = 0.5 * (lo + hi);
+                    if det(mid).signum() == det(lo).signum() {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                roots.push(0.5 * (lo + hi));
+            }
+            w += step;
+        }
+        roots
+    }
+
+    #[test]
+    fn hub_free_tip_pinned_frequencies_are_the_continuums() {
+        // docs/model.md §13: 5.315, 78.983, 205.841 rad/s for the paper's arm
+        let arm = Params::default().arm;
+        let ih2 = arm.ih2_used();
+        let exact = continuum_roots(&arm, ih2, arm.tip_inertia, 250.0);
+        assert_eq!(exact.len(), 3, "{exact:?}");
+        for (got, want) in exact.iter().zip([5.315, 78.983, 205.841]) {
+            assert!((got - want).abs() < 5e-4 * want, "continuum {got} vs the spec's {want}");
+        }
+        // the basis with N = 3 sines and the two static shapes: 4 digits
+        let b = RootBasis::new(&arm, 3, ih2);
+        for (k, want) in exact.iter().enumerate() {
+            let got = b.omega[k];
+            assert!((got - want).abs() < 1e-4 * want, "mode {k}: {got} vs {want}");
+        }
+        // the sines alone converge only like 1/N: well off at N = 3
+        let mut sines_only = RootBasis::new(&arm, 3, ih2);
+        let n = sines_only.sines;
+        let (m, k) = (
+            sines_only.mass.view((0, 0), (n, n)).into_owned(),
+            sines_only.stiffness.view((0, 0), (n, n)).into_owned(),
+        );
+        (sines_only.omega, sines_only.modes) = generalised_modes(&m, &k);
+        assert!(sines_only.omega[0] > 1.01 * exact[0], "{}", sines_only.omega[0]);
+    }
+}
