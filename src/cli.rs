@@ -151,6 +151,19 @@ rows go to stdout and the best case and feasible region to stderr.")]
         #[arg(long, value_name = "KEY=V1,V2,...")]
         compare: Option<String>,
     },
+    /// The arm's natural frequencies at its start pose (linearised, no
+    /// gravity) in five configurations, for the paper's chord model and the
+    /// hub-on-root-slope model (docs/model.md §13).
+    Modes {
+        /// Preset file path or embedded preset name (default: fig3a).
+        preset: Option<String>,
+        /// Override a parameter (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// How many frequencies of each configuration (1 to 8).
+        #[arg(long, default_value_t = 3, value_name = "N")]
+        count: usize,
+    },
     /// Validate a preset (and overrides) without solving it.
     Check {
         /// Preset file path or embedded preset name.
@@ -234,6 +247,11 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             series,
             compare,
         }) => plot(&preset, &set, svg.as_deref(), &series, compare.as_deref()),
+        Some(Command::Modes { preset, set, count }) => modes(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &set,
+            count,
+        ),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
             let title = match (p.name.is_empty(), p.description.is_empty()) {
@@ -655,6 +673,60 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
         started.elapsed().as_secs_f64(),
         study::answer(&done)
     ))
+}
+
+/// `flexarm modes`: see [`Command::Modes`].
+fn modes(spec: &str, set: &[String], count: usize) -> Result<(), Failure> {
+    use crate::engine::arm_modes::{frequencies, Configuration, HubModel};
+    if !(1..=8).contains(&count) {
+        return Err(bad(format!(
+            "--count {count}: allowed a whole number from 1 to 8"
+        )));
+    }
+    let (p, origin) = load_with_overrides(spec, set)?;
+    // sines enough that the first `count` frequencies have converged
+    let n = (count + 5).max(p.flex.modes).min(32);
+    let mut text = format!(
+        "{origin}: natural frequencies at the start pose (linearised, no gravity), {n} sines\n\
+         chord: the paper's model (hub and tip inertia turn with the chord, sines alone)\n\
+         root:  the hub on the beam's root slope, the tip inertia on the tip slope, sines and two static shapes (docs/model.md §13)\n\n"
+    );
+    let lines = |hub: HubModel, c: Configuration| {
+        let w = frequencies(&p, hub, c, n);
+        let w: Vec<f64> = w.into_iter().take(count).collect();
+        let rad: Vec<String> = w
+            .iter()
+            .map(|v| format!("{:>9}", report::sig3(*v)))
+            .collect();
+        let hz: Vec<String> = w
+            .iter()
+            .map(|v| format!("{:>9}", report::sig3(v / std::f64::consts::TAU)))
+            .collect();
+        (rad.join(""), hz.join(""))
+    };
+    text.push_str(&format!(
+        "{:<36} {:<6} {:<width$}   {}\n",
+        "configuration",
+        "model",
+        "rad/s",
+        "Hz",
+        width = 9 * count
+    ));
+    for c in Configuration::ALL {
+        for hub in [HubModel::Chord, HubModel::Root] {
+            if c == Configuration::PinnedPinned && hub == HubModel::Root {
+                continue; // the same sines, no hub: one line
+            }
+            let (rad, hz) = lines(hub, c);
+            let (label, model) = match (c, hub) {
+                (Configuration::PinnedPinned, _) => (c.describe(), "both"),
+                (_, HubModel::Chord) => (c.describe(), "chord"),
+                (_, HubModel::Root) => ("", "root"),
+            };
+            text.push_str(&format!("{label:<36} {model:<6} {rad}   {hz}\n"));
+        }
+    }
+    emit(&text)
 }
 
 /// A progress bar on stderr for a long sweep: shown only when stderr is a

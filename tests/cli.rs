@@ -248,3 +248,38 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("does not exist"));
 }
+
+#[test]
+fn modes_prints_both_hub_models_in_every_configuration() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = flexarm(&["modes", "free-motion"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    for needle in [
+        "pinned-pinned chord modes",
+        "hub free, tip held on the chord",
+        "hub locked, tip held on the chord",
+        "hub free on a fixed elbow",
+        "whole arm, both joints free",
+        "rad/s",
+        "Hz",
+    ] {
+        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+    }
+    // docs/model.md §13's figures for the paper's arm, three digits
+    let root_line = |after: &str| {
+        let i = text.find(after).expect("the configuration");
+        text[i..].lines().nth(1).expect("its root line").to_string()
+    };
+    assert!(
+        root_line("hub free, tip held").contains("5.31     79.0      206"),
+        "{text}"
+    );
+    assert!(
+        root_line("whole arm").contains("13.9     85.7      208"),
+        "{text}"
+    );
+    let o = flexarm(&["modes", "--count", "9"], dir.path());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--count 9: allowed a whole number from 1 to 8"));
+}

@@ -7,6 +7,7 @@
 //! flexible torques and Asada passes (§8), the deflection's peak (§10) and
 //! the summary (§9).
 
+pub mod arm_modes;
 pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;
@@ -14,7 +15,6 @@ pub(crate) mod flexible;
 pub(crate) mod kinematics;
 pub(crate) mod oscillator;
 pub mod outputs;
-#[cfg(test)]
 mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod root_model;

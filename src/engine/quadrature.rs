@@ -1,4 +1,5 @@
-//! Gauss–Legendre quadrature, used to set up polynomial integrals of the beam.
+//! Gauss–Legendre quadrature: the integrals of the hub-on-root basis
+//! (docs/model.md §13) and the unit tests' integrals.
 
 /// Nodes and weights of the `n`-point Gauss–Legendre rule on `[a, b]`
 /// (exact for polynomials of degree up to 2n − 1).
@@ -47,6 +48,7 @@ fn legendre(n: usize, x: f64) -> (f64, f64) {
 }
 
 /// ∫ₐᵇ f(x) dx by an `n`-point Gauss rule.
+#[cfg(test)]
 pub fn integrate(n: usize, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
     gauss_legendre(n, a, b).iter().map(|&(x, w)| w * f(x)).sum()
 }

@@ -48,6 +48,14 @@ pub struct RootBasis {
     pub omega: DVector<f64>,
     /// The modes, column k for `omega[k]`, M-normalised (`VᵀMV = I`).
     pub modes: DMatrix<f64>,
+    /// `∫ρ2 β dx`, kg per unit coefficient.
+    pub mass_vector: DVector<f64>,
+    /// `∫ρ2 x β dx`, kg·m per unit coefficient.
+    pub moment_vector: DVector<f64>,
+    /// `β'(0)` and `β'(l2)`, per unit coefficient.
+    pub slope_root: DVector<f64>,
+    /// See `slope_root`.
+    pub slope_tip: DVector<f64>,
     shapes: Vec<Shape>,
     amplitude: f64,
 }
@@ -123,7 +131,9 @@ impl RootBasis {
         };
         let inner = |a: &Shape, b: &Shape, order: usize| -> f64 {
             q.iter()
-                .map(|&(x, w)| w * a.eval(x, amplitude, len)[order] * b.eval(x, amplitude, len)[order])
+                .map(|&(x, w)| {
+                    w * a.eval(x, amplitude, len)[order] * b.eval(x, amplitude, len)[order]
+                })
                 .sum()
         };
         let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
@@ -150,6 +160,14 @@ impl RootBasis {
         let k = shapes.len();
         let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len)[1]);
         let (d0, dl) = (slope(0.0), slope(len));
+        let moment = |power: i32| {
+            DVector::from_fn(k, |i, _| {
+                q.iter()
+                    .map(|&(x, w)| w * rho * x.powi(power) * shapes[i].eval(x, amplitude, len)[0])
+                    .sum::<f64>()
+            })
+        };
+        let (mass_vector, moment_vector) = (moment(0), moment(1));
         let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&shapes[i], &shapes[j], 0));
         let mass = gram + &d0 * d0.transpose() * ih2 + &dl * dl.transpose() * tip;
         let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&shapes[i], &shapes[j], 2));
@@ -161,28 +179,23 @@ impl RootBasis {
             stiffness,
             omega,
             modes,
+            mass_vector,
+            moment_vector,
+            slope_root: d0,
+            slope_tip: dl,
             shapes,
             amplitude,
         }
-    }
-
-    /// `[W, W_x, W_xx]` at `x` (m) for basis coefficients `c`.
-    pub fn deflection(&self, c: &[f64], x: f64) -> [f64; 3] {
-        let mut d = [0.0; 3];
-        for (s, ck) in self.shapes.iter().zip(c) {
-            let e = s.eval(x, self.amplitude, self.len);
-            for j in 0..3 {
-                d[j] += ck * e[j];
-            }
-        }
-        d
     }
 }
 
 /// `K v = ω² M v` for symmetric K and symmetric positive-definite M: with
 /// `M = L Lᵀ`, the symmetric `L⁻¹ K L⁻ᵀ = Q Λ Qᵀ`, and `V = L⁻ᵀ Q`
 /// (`VᵀMV = I`, `VᵀKV = Λ`). Frequencies ascending.
-fn generalised_modes(m: &DMatrix<f64>, k: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
+pub(crate) fn generalised_modes(
+    m: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+) -> (DVector<f64>, DMatrix<f64>) {
     let n = m.nrows();
     let Some(chol) = m.clone().cholesky() else {
         return (DVector::zeros(n), DMatrix::identity(n, n));
@@ -204,7 +217,7 @@ fn generalised_modes(m: &DMatrix<f64>, k: &DMatrix<f64>) -> (DVector<f64>, DMatr
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::params::Params;
 
@@ -218,9 +231,16 @@ mod tests {
         for i in 0..7 {
             for j in 0..7 {
                 let want = if i == j { 1.0 } else { 0.0 };
-                assert!((vmv[(i, j)] - want).abs() < 1e-9, "VᵀMV[{i},{j}] = {}", vmv[(i, j)]);
+                assert!(
+                    (vmv[(i, j)] - want).abs() < 1e-9,
+                    "VᵀMV[{i},{j}] = {}",
+                    vmv[(i, j)]
+                );
                 let lam = if i == j { b.omega[i] * b.omega[i] } else { 0.0 };
-                assert!((vkv[(i, j)] - lam).abs() < 1e-7 * (1.0 + lam), "VᵀKV[{i},{j}]");
+                assert!(
+                    (vkv[(i, j)] - lam).abs() < 1e-7 * (1.0 + lam),
+                    "VᵀKV[{i},{j}]"
+                );
             }
         }
         // without hub and tip inertia the Gram part alone: the identity
@@ -240,7 +260,10 @@ mod tests {
         for n in 1..=4 {
             let exact = (n as f64 * PI / arm.l2).powi(2) * (arm.ei2 / arm.rho2).sqrt();
             let got = b.omega[n - 1];
-            assert!((got - exact).abs() < 1e-8 * exact, "mode {n}: {got} vs {exact}");
+            assert!(
+                (got - exact).abs() < 1e-8 * exact,
+                "mode {n}: {got} vs {exact}"
+            );
         }
     }
 
@@ -252,15 +275,29 @@ mod tests {
     /// `EI w''(L) = j ω² w'(L)` (docs/model.md §13's boundary conditions
     /// for a harmonic motion). Written here from the continuum, apart from
     /// the basis under test.
-    fn continuum_roots(arm: &crate::params::Arm, ih2: f64, j: f64, top: f64) -> Vec<f64> {
+    pub(crate) fn continuum_roots(
+        arm: &crate::params::Arm,
+        ih2: f64,
+        j: f64,
+        top: f64,
+    ) -> Vec<f64> {
         let (l, rho, ei) = (arm.l2, arm.rho2, arm.ei2);
         let det = |w: f64| {
             let b = (rho * w * w / ei).powf(0.25);
             let (s, c, sh, ch) = ((b * l).sin(), (b * l).cos(), (b * l).sinh(), (b * l).cosh());
             let m = nalgebra::Matrix4::new(
-                0.0, 1.0, 0.0, 1.0,
-                ih2 * w * w * b, -ei * b * b, ih2 * w * w * b, ei * b * b,
-                s, c, sh, ch,
+                0.0,
+                1.0,
+                0.0,
+                1.0,
+                ih2 * w * w * b,
+                -ei * b * b,
+                ih2 * w * w * b,
+                ei * b * b,
+                s,
+                c,
+                sh,
+                ch,
                 ei * b * b * -s - j * w * w * b * c,
                 ei * b * b * -c + j * w * w * b * s,
                 ei * b * b * sh - j * w * w * b * ch,
@@ -298,13 +335,19 @@ mod tests {
         let exact = continuum_roots(&arm, ih2, arm.tip_inertia, 250.0);
         assert_eq!(exact.len(), 3, "{exact:?}");
         for (got, want) in exact.iter().zip([5.315, 78.983, 205.841]) {
-            assert!((got - want).abs() < 5e-4 * want, "continuum {got} vs the spec's {want}");
+            assert!(
+                (got - want).abs() < 5e-4 * want,
+                "continuum {got} vs the spec's {want}"
+            );
         }
         // the basis with N = 3 sines and the two static shapes: 4 digits
         let b = RootBasis::new(&arm, 3, ih2);
         for (k, want) in exact.iter().enumerate() {
             let got = b.omega[k];
-            assert!((got - want).abs() < 1e-4 * want, "mode {k}: {got} vs {want}");
+            assert!(
+                (got - want).abs() < 1e-4 * want,
+                "mode {k}: {got} vs {want}"
+            );
         }
         // the sines alone converge only like 1/N: well off at N = 3
         let mut sines_only = RootBasis::new(&arm, 3, ih2);
@@ -314,6 +357,10 @@ mod tests {
             sines_only.stiffness.view((0, 0), (n, n)).into_owned(),
         );
         (sines_only.omega, sines_only.modes) = generalised_modes(&m, &k);
-        assert!(sines_only.omega[0] > 1.01 * exact[0], "{}", sines_only.omega[0]);
+        assert!(
+            sines_only.omega[0] > 1.01 * exact[0],
+            "{}",
+            sines_only.omega[0]
+        );
     }
 }

@@ -584,7 +584,10 @@ mod tests {
         let done = answer(&a);
         update(&mut a, Msg::ViewsDone(Box::new(done)));
         assert!(current(&a).is_some() && previous(&a).is_none());
-        // another view's cases are never shown as this one's
+        // another view's cases are never shown as this one's (its cases
+        // left to the worker whatever this machine's speed: the last solve
+        // taken as slow)
+        a.solve_time = Duration::from_millis(100);
         update(&mut a, Msg::Compare);
         assert!(current(&a).is_none() && previous(&a).is_none());
     }

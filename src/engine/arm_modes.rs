@@ -1,0 +1,215 @@
+//! The arm's natural frequencies at its start pose (docs/model.md §13),
+//! linearised, without gravity, for the configurations a student asks
+//! about, under either hub model.
+//!
+//! Generalised coordinates `(θ1, θ2, c)`: the joint angles and the beam's
+//! basis coefficients. Linearised about the start pose, with `D = θ2 − θ1`,
+//! the kinetic energy is `½ q'ᵀ M q'` with
+//!
+//! ```text
+//! M11 = ib1 + ih1 + (ρ2 l2 + tip_mass) l1²
+//! M12 = l1 cos D (ρ2 l2²/2 + tip_mass l2)        M1c = l1 cos D ∫ρ2 β
+//! M22 = ρ2 l2³/3 + tip_mass l2² + ih2 + tip_inertia
+//! M2c = ∫ρ2 x β + ih2 β'(0) + tip_inertia β'(l2)   (root; chord: ∫ρ2 x β)
+//! Mcc = ∫ρ2 β βᵀ + ih2 β'(0)β'(0)ᵀ + tip_inertia β'(l2)β'(l2)ᵀ   (root; chord: ∫ρ2 β βᵀ)
+//! ```
+//!
+//! and the only stiffness is the beam's, `Kcc = ∫ei2 β'' β''ᵀ`. The chord
+//! model (the paper's) turns the hub and the tip inertia with the chord and
+//! expands W in the pinned–pinned sines alone; the root model puts them on
+//! the end slopes and adds the two static shapes (`RootBasis`).
+
+use super::root_model::{generalised_modes, RootBasis};
+use crate::params::Params;
+use nalgebra::{DMatrix, DVector};
+
+/// Where the elbow hub (and the tip inertia) turns (docs/model.md §13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HubModel {
+    /// With the chord θ2: the paper's model.
+    Chord,
+    /// With the beam's root slope θ2 + W_x(0) (and the tip inertia with
+    /// the tip slope).
+    Root,
+}
+
+/// Which joints are free, and what holds the beam.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Configuration {
+    /// The beam alone, pinned at both ends to a held chord, hub and tip
+    /// inertia left out: the pinned–pinned modes ω_n (7.2).
+    PinnedPinned,
+    /// The chord held (the tip kept on it), the hub free to turn: the zero
+    /// dynamics of tip tracking.
+    TipHeld,
+    /// The chord held and the hub locked to it.
+    HubLocked,
+    /// Link 1 held, joint 2 free (no motor torque).
+    ElbowFixed,
+    /// Both joints free: the whole arm.
+    Free,
+}
+
+impl Configuration {
+    /// Every configuration, in the order `flexarm modes` prints them.
+    pub const ALL: [Configuration; 5] = [
+        Configuration::PinnedPinned,
+        Configuration::TipHeld,
+        Configuration::HubLocked,
+        Configuration::ElbowFixed,
+        Configuration::Free,
+    ];
+
+    /// What it is, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Configuration::PinnedPinned => "pinned-pinned chord modes",
+            Configuration::TipHeld => "hub free, tip held on the chord",
+            Configuration::HubLocked => "hub locked, tip held on the chord",
+            Configuration::ElbowFixed => "hub free on a fixed elbow",
+            Configuration::Free => "whole arm, both joints free",
+        }
+    }
+}
+
+/// The lowest flexible frequencies (rad/s, ascending, rigid modes left out)
+/// of `p`'s arm in `config`, under hub model `hub`, with `n` sines.
+pub fn frequencies(p: &Params, hub: HubModel, config: Configuration, n: usize) -> Vec<f64> {
+    let arm = &p.arm;
+    let (ih2, tip_j) = (arm.ih2_used(), arm.tip_inertia);
+    let root = hub == HubModel::Root;
+    let basis = RootBasis::new(arm, n, if root { ih2 } else { 0.0 });
+    // the chord model: the sines alone, nothing on the slopes
+    let k = if root { n + 2 } else { n };
+    let (mcc, kcc) = if root {
+        (basis.mass.clone(), basis.stiffness.clone())
+    } else {
+        (
+            DMatrix::identity(n, n),
+            basis.stiffness.view((0, 0), (n, n)).into_owned(),
+        )
+    };
+    let beam = |v: &DVector<f64>| v.rows(0, k).into_owned();
+    let (mass_v, moment_v) = (beam(&basis.mass_vector), beam(&basis.moment_vector));
+    let (d0, dl) = (beam(&basis.slope_root), beam(&basis.slope_tip));
+    if config == Configuration::PinnedPinned {
+        let (omega, _) = generalised_modes(
+            &DMatrix::identity(n, n),
+            &basis.stiffness.view((0, 0), (n, n)).into_owned(),
+        );
+        return omega.iter().copied().collect();
+    }
+    let (l1, l2, rho2, tip_m) = (arm.l1, arm.l2, arm.rho2, arm.tip_mass);
+    let cos_d = (p.trajectory.joint2.start - p.trajectory.joint1.start).cos();
+    let size = 2 + k;
+    let mut m = DMatrix::zeros(size, size);
+    let mut kk = DMatrix::zeros(size, size);
+    m[(0, 0)] = arm.ib1() + arm.ih1_used() + (rho2 * l2 + tip_m) * l1 * l1;
+    m[(0, 1)] = l1 * cos_d * (rho2 * l2 * l2 / 2.0 + tip_m * l2);
+    m[(1, 1)] = rho2 * l2.powi(3) / 3.0 + tip_m * l2 * l2 + ih2 + tip_j;
+    let m2c = if root {
+        &moment_v + &d0 * ih2 + &dl * tip_j
+    } else {
+        moment_v.clone()
+    };
+    for i in 0..k {
+        m[(0, 2 + i)] = l1 * cos_d * mass_v[i];
+        m[(1, 2 + i)] = m2c[i];
+        for j in 0..k {
+            m[(2 + i, 2 + j)] = mcc[(i, j)];
+            kk[(2 + i, 2 + j)] = kcc[(i, j)];
+        }
+    }
+    for i in 0..size {
+        for j in 0..i {
+            m[(i, j)] = m[(j, i)];
+        }
+    }
+    // the coordinates kept: the held ones dropped, a locked hub imposed
+    // as W_x(0) = 0 on the coefficients
+    let keep: Vec<usize> = match config {
+        Configuration::Free => (0..size).collect(),
+        Configuration::ElbowFixed => (1..size).collect(),
+        _ => (2..size).collect(),
+    };
+    let held = DMatrix::from_fn(size, keep.len(), |r, c| f64::from(u8::from(r == keep[c])));
+    let t = if config == Configuration::HubLocked && root {
+        held * constraint_free(&d0)
+    } else {
+        held
+    };
+    let (mr, kr) = (t.transpose() * &m * &t, t.transpose() * &kk * &t);
+    let (omega, _) = generalised_modes(&mr, &kr);
+    let rigid = match config {
+        Configuration::Free => 2,
+        Configuration::ElbowFixed => 1,
+        _ => 0,
+    };
+    omega.iter().skip(rigid).copied().collect()
+}
+
+/// An orthonormal basis (columns) of the coefficient vectors `c` with
+/// `d · c = 0`.
+fn constraint_free(d: &DVector<f64>) -> DMatrix<f64> {
+    let k = d.len();
+    let unit = d / d.norm();
+    // the projector I − u uᵀ has rank k − 1; its leading k − 1 columns,
+    // orthonormalised (QR), span the constraint's null space unless u is
+    // almost the last axis, in which case the trailing ones do
+    let projector = DMatrix::identity(k, k) - &unit * unit.transpose();
+    let (skip, _) = unit.iamax_full();
+    let cols: Vec<usize> = (0..k).filter(|&c| c != skip).collect();
+    let pick = DMatrix::from_fn(k, k - 1, |r, c| projector[(r, cols[c])]);
+    pick.qr().q()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_paper_arms_frequencies_match_the_spec() {
+        // docs/model.md §13: hub free and tip pinned 5.315, 78.983, 205.841;
+        // whole arm torque-free 13.87, 85.73, 208.34 rad/s (the root model)
+        let p = Params::default();
+        let tip = frequencies(&p, HubModel::Root, Configuration::TipHeld, 3);
+        for (got, want) in tip.iter().zip([5.315, 78.983, 205.841]) {
+            assert!(
+                (got - want).abs() < 1e-3 * want,
+                "tip held: {got} vs {want}"
+            );
+        }
+        let free = frequencies(&p, HubModel::Root, Configuration::Free, 8);
+        for (got, want) in free.iter().zip([13.87, 85.73, 208.34]) {
+            assert!(
+                (got - want).abs() < 1e-3 * want,
+                "free arm: {got} vs {want}"
+            );
+        }
+        // the chord model's lowest is near the pinned-pinned ω_1 = 55 rad/s
+        let chord = frequencies(&p, HubModel::Chord, Configuration::Free, 8);
+        assert!((40.0..70.0).contains(&chord[0]), "{chord:?}");
+    }
+
+    #[test]
+    fn a_locked_hub_is_the_continuum_with_a_clamped_root() {
+        // the continuum of the tip-held case with a hub so heavy that the
+        // root cannot turn (w'(0) -> 0): clamped at the root, pinned at the
+        // tip with the tip inertia on its slope
+        let p = Params::default();
+        let arm = &p.arm;
+        let exact =
+            crate::engine::root_model::tests::continuum_roots(arm, 1e9, arm.tip_inertia, 400.0);
+        let got = frequencies(&p, HubModel::Root, Configuration::HubLocked, 8);
+        assert!(exact.len() >= 3, "{exact:?}");
+        for (g, w) in got.iter().zip(&exact) {
+            assert!((g - w).abs() < 1e-3 * w, "{got:?} vs {exact:?}");
+        }
+        // the chord model's hub and tip inertia turn with the held chord:
+        // every held configuration is the pinned-pinned beam
+        let pinned = frequencies(&p, HubModel::Chord, Configuration::PinnedPinned, 8);
+        for c in [Configuration::TipHeld, Configuration::HubLocked] {
+            assert_eq!(frequencies(&p, HubModel::Chord, c, 8), pinned, "{c:?}");
+        }
+    }
+}
