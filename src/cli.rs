@@ -677,7 +677,8 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
 
 /// `flexarm modes`: see [`Command::Modes`].
 fn modes(spec: &str, set: &[String], count: usize) -> Result<(), Failure> {
-    use crate::engine::arm_modes::{frequencies, Configuration, HubModel};
+    use crate::engine::arm_modes::{frequencies, Configuration};
+    use crate::params::HubModel;
     if !(1..=8).contains(&count) {
         return Err(bad(format!(
             "--count {count}: allowed a whole number from 1 to 8"

@@ -53,7 +53,8 @@ pub fn validity_line(p: &Params, s: &Summary) -> String {
 /// "How far the model can be trusted").
 pub fn hub_caveat(p: &Params) -> Option<String> {
     let (ih2, ib2) = (p.arm.ih2_used(), p.arm.ib2());
-    (p.flex.enabled && ib2 > 0.0 && ih2 >= ib2).then(|| {
+    let chord = p.flex.hub == crate::params::HubModel::Chord;
+    (p.flex.enabled && chord && ib2 > 0.0 && ih2 >= ib2).then(|| {
         format!(
             "the elbow hub is {}× the beam's inertia: for so heavy a hub the flexible correction is below the model's own error (docs/model.md §9)",
             sig3(ih2 / ib2)
@@ -99,6 +100,13 @@ pub fn passes_text(p: &Params, s: &Summary) -> String {
     if p.flex.iterations <= 1 {
         return "1 (the paper's method)".to_string();
     }
+    if p.flex.hub == crate::params::HubModel::Root {
+        // docs/model.md §13: passes beyond the first diverge for this model
+        return format!(
+            "1 (the hub-on-root model runs one pass; {} asked)",
+            p.flex.iterations
+        );
+    }
     let changes = s
         .iteration_changes
         .iter()
@@ -118,7 +126,12 @@ pub fn passes_text(p: &Params, s: &Summary) -> String {
 /// The readable summary `flexarm run` prints.
 pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
     let s = &sol.summary;
-    let flex = if p.flex.enabled {
+    let flex = if p.flex.enabled && p.flex.hub == crate::params::HubModel::Root {
+        format!(
+            "hub on the root slope (docs/model.md §13), {} sines + 2 static shapes, zeta {}",
+            p.flex.modes, p.flex.damping_ratio
+        )
+    } else if p.flex.enabled {
         format!(
             "{}, {} modes, zeta {}",
             method_word(p.flex.method),
@@ -173,7 +186,9 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
 /// A warning about settings where the chosen method is known to be
 /// unreliable, if any.
 pub fn caution(p: &Params) -> Option<String> {
-    (p.flex.enabled && p.flex.method == Method::Shifting && p.flex.damping_ratio > 3.0).then(|| {
+    let shifting =
+        p.flex.method == Method::Shifting && p.flex.hub == crate::params::HubModel::Chord;
+    (p.flex.enabled && shifting && p.flex.damping_ratio > 3.0).then(|| {
         format!(
             "zeta = {} is above 3: the shifting method follows the modes above N only quasi-statically, which loses accuracy with damping this heavy (at N = 3 the two methods differ by up to half the correction); compare flex.method=assumed-modes",
             p.flex.damping_ratio
@@ -186,6 +201,7 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
     let s = &sol.summary;
     let mut out = serde_json::json!({
         "name": p.name,
+        "hub": crate::params::Words::word(p.flex.hub),
         "contact_intervals": s.contact_intervals.iter().map(|(a, b)| [*a, *b]).collect::<Vec<_>>(),
         "min_gap": s.min_gap,
         "min_gap_t": s.min_gap_t,

@@ -14,8 +14,8 @@
 //! tip about the elbow sum to zero) and none at the base (likewise about the
 //! base, with link 1 and its hub).
 
-use flexarm::engine::arm_modes::{frequencies, Configuration, HubModel};
-use flexarm::params::Params;
+use flexarm::engine::arm_modes::{frequencies, Configuration};
+use flexarm::params::{HubModel, Params};
 use nalgebra::DMatrix;
 
 /// `[u, u', u'']` of the four functions sin, cos, sinh, cosh of βx at x.

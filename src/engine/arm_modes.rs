@@ -20,18 +20,8 @@
 //! the end slopes and adds the two static shapes (`RootBasis`).
 
 use super::root_model::{generalised_modes, RootBasis};
-use crate::params::Params;
+use crate::params::{HubModel, Params};
 use nalgebra::{DMatrix, DVector};
-
-/// Where the elbow hub (and the tip inertia) turns (docs/model.md §13).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum HubModel {
-    /// With the chord θ2: the paper's model.
-    Chord,
-    /// With the beam's root slope θ2 + W_x(0) (and the tip inertia with
-    /// the tip slope).
-    Root,
-}
 
 /// Which joints are free, and what holds the beam.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -31,8 +31,8 @@ struct Sample<'a> {
 
 /// The basis tabulated on the search grid, prepared once per solve.
 #[derive(Debug, Clone)]
-pub(crate) struct DeflectionGrid {
-    beam: BeamModel,
+pub(crate) struct DeflectionGrid<B> {
+    beam: B,
     /// Grid points x_j, m.
     x: Vec<f64>,
     /// β_k(x_j): column k holds basis shape k on the grid.
@@ -66,18 +66,52 @@ struct OnGrid {
 /// first modes above N, so its grid is that of mode N + 2 (random
 /// comparisons with a dense search, and the regression cases in
 /// tests/flexible.rs, find no miss with it; with the grid of mode N they do).
-pub(crate) fn grid_points(beam: &BeamModel) -> usize {
-    let n = beam.modes.len();
-    let waves = if beam.residual.is_some() { n + 2 } else { n };
-    (4 * waves + 1).max(9)
+pub(crate) fn grid_points(beam: &impl Basis) -> usize {
+    (4 * beam.waves() + 1).max(9)
 }
 
-impl DeflectionGrid {
+/// A basis of shapes β_k that W is expanded on, `W = Σ β_k c_k`: the chord
+/// model's ([`BeamModel`], docs/model.md (7.10)) or the hub-on-root one
+/// (docs/model.md (13.3)).
+pub(crate) trait Basis {
+    /// The beam's length, m.
+    fn length(&self) -> f64;
+    /// Number of shapes.
+    fn basis_len(&self) -> usize;
+    /// The half-waves of the shortest wave W can hold (10.3).
+    fn waves(&self) -> usize;
+    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x` (m) for coefficients `c`.
+    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5];
+    /// For each shape an upper bound of `max |β_k^(j)|` over the beam, j = 0..=4.
+    fn derivative_bounds(&self) -> Vec<[f64; 5]>;
+}
+
+impl Basis for BeamModel {
+    fn length(&self) -> f64 {
+        self.len
+    }
+    fn basis_len(&self) -> usize {
+        BeamModel::basis_len(self)
+    }
+    fn waves(&self) -> usize {
+        // the shifting method's orthogonalised boundary shapes wiggle like
+        // the first modes above N
+        self.modes.len() + if self.residual.is_some() { 2 } else { 0 }
+    }
+    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+        BeamModel::deflection(self, c, x)
+    }
+    fn derivative_bounds(&self) -> Vec<[f64; 5]> {
+        BeamModel::derivative_bounds(self)
+    }
+}
+
+impl<B: Basis + Clone> DeflectionGrid<B> {
     /// Tabulate the basis of `beam`.
-    pub(crate) fn new(beam: &BeamModel) -> Self {
+    pub(crate) fn new(beam: &B) -> Self {
         let g = grid_points(beam);
         let k = beam.basis_len();
-        let step = beam.len / (g - 1) as f64;
+        let step = beam.length() / (g - 1) as f64;
         let x: Vec<f64> = (0..g).map(|j| j as f64 * step).collect();
         let units: Vec<Vec<f64>> = (0..k)
             .map(|col| (0..k).map(|c| f64::from(c == col)).collect())
@@ -88,7 +122,7 @@ impl DeflectionGrid {
             beam: beam.clone(),
             basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[0]),
             basis_x: DMatrix::from_fn(k, g, |c, j| at(c, x[j])[1]),
-            mid: DVector::from_fn(k, |c, _| at(c, beam.len / 2.0)[0]),
+            mid: DVector::from_fn(k, |c, _| at(c, beam.length() / 2.0)[0]),
             bound2: bounds.iter().map(|b| b[2]).collect(),
             bound4: bounds.iter().map(|b| b[4]).collect(),
             x,
@@ -255,7 +289,7 @@ impl DeflectionGrid {
             } else {
                 x = 0.5 * (lo + hi);
             }
-            if hi - lo <= 4.0 * f64::EPSILON * self.beam.len {
+            if hi - lo <= 4.0 * f64::EPSILON * self.beam.length() {
                 break;
             }
         }
@@ -333,7 +367,7 @@ mod tests {
     }
 
     /// w_max of each coefficient vector of `cs` by [`DeflectionGrid::fill`].
-    fn w_max_of(grid: &DeflectionGrid, cs: &[Vec<f64>]) -> Vec<f64> {
+    fn w_max_of(grid: &DeflectionGrid<BeamModel>, cs: &[Vec<f64>]) -> Vec<f64> {
         let (mut mid, mut max) = (vec![0.0; cs.len()], vec![0.0; cs.len()]);
         grid.fill(|i, c| c.copy_from_slice(&cs[i]), &mut mid, &mut max);
         max

@@ -155,7 +155,7 @@ impl Pass<'_> {
                 integrals.w_w += c.dot(&(r.gram * c));
                 integrals.w_w_t += c.dot(&(r.gram * c_t));
             }
-            emit(i, self.flex_terms(&sample, &integrals));
+            emit(i, flex_terms(self.l1, self.gravity, &sample, &integrals));
         }
     }
 
@@ -167,21 +167,21 @@ impl Pass<'_> {
             Initial::Rest => Vector2::zeros(),
         }
     }
+}
 
-    /// The flexible terms of E1 and E2 from the beam integrals (docs/model.md
-    /// (8.1), (8.2)).
-    fn flex_terms(&self, s: &ArmSample, w: &BeamIntegrals) -> FlexTerms {
-        let (d1, dd1) = (s.q1.dtheta, s.q1.ddtheta);
-        let (d2, dd2) = (s.q2.dtheta, s.q2.ddtheta);
-        let (sd, cd) = (s.sin_d, s.cos_d);
-        // (8.1) l1 ∫ρ2 [(W_tt − W θ2'²) cos D − (W θ2'' + 2 W_t θ2') sin D]
-        let e1 = self.l1 * ((w.w_tt - w.w * d2 * d2) * cd - (w.w * dd2 + 2.0 * w.w_t * d2) * sd);
-        // (8.2) ∫ρ2 [W² θ2'' + 2 W W_t θ2' + x W_tt + l1 W (θ1'² cos D − θ1'' sin D) − g W sin θ2]
-        let e2 =
-            w.w_w * dd2 + 2.0 * w.w_w_t * d2 + w.x_w_tt + self.l1 * w.w * (d1 * d1 * cd - dd1 * sd)
-                - self.gravity * w.w * s.sin2;
-        FlexTerms { e1, e2 }
-    }
+/// The flexible terms of E1 and E2 from the beam integrals (docs/model.md
+/// (8.1), (8.2)), for link 1 of length `l1` (m) under gravity `gravity`
+/// (m/s²).
+pub(crate) fn flex_terms(l1: f64, gravity: f64, s: &ArmSample, w: &BeamIntegrals) -> FlexTerms {
+    let (d1, dd1) = (s.q1.dtheta, s.q1.ddtheta);
+    let (d2, dd2) = (s.q2.dtheta, s.q2.ddtheta);
+    let (sd, cd) = (s.sin_d, s.cos_d);
+    // (8.1) l1 ∫ρ2 [(W_tt − W θ2'²) cos D − (W θ2'' + 2 W_t θ2') sin D]
+    let e1 = l1 * ((w.w_tt - w.w * d2 * d2) * cd - (w.w * dd2 + 2.0 * w.w_t * d2) * sd);
+    // (8.2) ∫ρ2 [W² θ2'' + 2 W W_t θ2' + x W_tt + l1 W (θ1'² cos D − θ1'' sin D) − g W sin θ2]
+    let e2 = w.w_w * dd2 + 2.0 * w.w_w_t * d2 + w.x_w_tt + l1 * w.w * (d1 * d1 * cd - dd1 * sd)
+        - gravity * w.w * s.sin2;
+    FlexTerms { e1, e2 }
 }
 
 /// `(M_b', M_b'')` at sample `i` of the sampled root moment `m` with step

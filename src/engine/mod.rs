@@ -18,11 +18,12 @@ pub mod outputs;
 mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod root_model;
+pub(crate) mod root_pass;
 pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;
 
-use crate::params::{Params, Profile};
+use crate::params::{HubModel, Params, Profile};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
@@ -152,8 +153,11 @@ pub struct Solution {
     pub series: Series,
     /// Intervals, peaks, validity, Asada passes.
     pub summary: Summary,
-    /// The beam model used (None when the flexible link is off).
+    /// The beam model used (None when the flexible link is off or the hub
+    /// turns with the root slope).
     pub(crate) beam: Option<BeamModel>,
+    /// The basis of the hub-on-root model (docs/model.md §13), when in use.
+    pub(crate) root: Option<root_model::RootBasis>,
     /// The elastic coordinates e_n of the returned pass, N per sample (row
     /// per sample).
     elastic: Vec<f64>,
@@ -198,6 +202,14 @@ impl Solution {
     /// Deflection W(x) (m) of link 2 at sample `i` and `x` m from the elbow; 0
     /// when the flexible link is off.
     pub fn deflection_at(&self, i: usize, x: f64) -> f64 {
+        if let Some(r) = &self.root {
+            use deflection::Basis;
+            let k = r.basis_len();
+            return match self.elastic.get(i * k..(i + 1) * k) {
+                Some(c) => r.deflection(c, x)[0],
+                None => 0.0,
+            };
+        }
         match &self.beam {
             Some(b) => {
                 // at most 32 modes and the two boundary shapes: no allocation
@@ -248,6 +260,12 @@ pub fn solve(p: &Params) -> Solution {
 
 /// As [`solve`], reusing the buffers of `ws` and `sol`.
 pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
+    solve_inner(p, ws, sol, true);
+}
+
+/// As [`solve_with`]; with the hub on the root slope, `statics` false leaves
+/// the two static shapes out of the basis (the sines alone, for checks).
+fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool) {
     let n = p.trajectory.samples.max(2);
     let duration = p.trajectory.duration;
     let h = duration / (n - 1) as f64;
@@ -317,7 +335,12 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         passes_run: 0,
         ..Summary::default()
     };
-    if p.flex.enabled {
+    if p.flex.enabled && p.flex.hub == HubModel::Root {
+        let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
+        root_solve(p, h, &ws.angles, sol, basis);
+        summary.passes_run = 1;
+    } else if p.flex.enabled {
+        sol.root = None;
         let beam = BeamModel::new(arm, p.flex.modes, p.flex.method);
         let oscillators: Vec<Oscillator> = beam
             .modes
@@ -356,11 +379,82 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
         s.tau1_flex.copy_from_slice(&s.tau1_rigid);
         s.tau2_flex.copy_from_slice(&s.tau2_rigid);
         sol.beam = None;
+        sol.root = None;
         sol.elastic.clear();
         sol.root_moment.clear();
     }
     fill_summary(&mut summary, &sol.series, arm.l2);
     sol.summary = summary;
+}
+
+/// The flexible pass with the hub on the root slope (docs/model.md §13):
+/// one pass driven by the rigid τ2, w_mid and w_max on its basis.
+fn root_solve(
+    p: &Params,
+    h: f64,
+    angles: &[Angles],
+    sol: &mut Solution,
+    basis: root_model::RootBasis,
+) {
+    let arm = &p.arm;
+    let oscillators: Vec<Oscillator> = basis
+        .omega
+        .iter()
+        .map(|&w| Oscillator::new(w, p.flex.damping_ratio, h))
+        .collect();
+    let pass = root_pass::RootPass {
+        basis: &basis,
+        oscillators: &oscillators,
+        zeta: p.flex.damping_ratio,
+        initial: p.flex.initial,
+        l1: arm.l1,
+        gravity: arm.gravity,
+        ih2: arm.ih2_used(),
+        tip_inertia: arm.tip_inertia,
+    };
+    let s = &mut sol.series;
+    let mut tau1 = std::mem::take(&mut s.tau1_flex);
+    let mut tau2 = std::mem::take(&mut s.tau2_flex);
+    tau1.copy_from_slice(&s.tau1_rigid);
+    tau2.copy_from_slice(&s.tau2_rigid);
+    let samples = angles.iter().enumerate().map(|(i, a)| {
+        let (sin_d, cos_d) = a.d();
+        ArmSample {
+            q1: s.joint1(i),
+            q2: s.joint2(i),
+            sin_d,
+            cos_d,
+            sin2: a.sin2,
+            cos2: a.cos2,
+        }
+    });
+    // (8.3) τ2_flex = τ2_rigid + e2, τ1_flex = τ1_rigid + e1 + e2
+    pass.run(samples, &s.tau2_rigid, &mut sol.elastic, |i, terms| {
+        tau1[i] += terms.e1 + terms.e2;
+        tau2[i] += terms.e2;
+    });
+    s.tau1_flex = tau1;
+    s.tau2_flex = tau2;
+    sol.root_moment.clear();
+    sol.root_moment.extend_from_slice(&sol.series.tau2_rigid);
+    let k = deflection::Basis::basis_len(&basis);
+    let grid = DeflectionGrid::new(&basis);
+    let (mut w_mid, mut w_max) = (
+        std::mem::take(&mut sol.series.w_mid),
+        std::mem::take(&mut sol.series.w_max),
+    );
+    let elastic = &sol.elastic;
+    grid.fill(
+        |i, c| match elastic.get(i * k..(i + 1) * k) {
+            Some(row) => c.copy_from_slice(row),
+            None => c.fill(0.0),
+        },
+        &mut w_mid,
+        &mut w_max,
+    );
+    (sol.series.w_mid, sol.series.w_max) = (w_mid, w_max);
+    sol.beam = None;
+    sol.root = Some(basis);
 }
 
 /// What Asada's passes came to.
@@ -487,4 +581,53 @@ fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
     sm.max_w_over_l2 = w.value / l2;
     sm.max_w_t = w.t;
     sm.flex_valid = sm.max_w_over_l2 <= VALIDITY_LIMIT;
+}
+
+#[cfg(test)]
+mod root_tests {
+    use super::*;
+    use crate::params::Method;
+
+    /// The largest |a − b| over two series.
+    fn gap(a: &[f64], b: &[f64]) -> f64 {
+        a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+    }
+
+    #[test]
+    fn without_hub_and_tip_inertia_the_root_model_on_sines_is_the_assumed_modes_method() {
+        // docs/model.md §13: ih2 = 0, tip inertia 0, the sine basis alone
+        for id in ["gentle-contact", "fig4d", "free-motion"] {
+            let mut p = crate::presets::load_embedded(id).unwrap();
+            p.arm.ih2 = Some(0.0);
+            p.arm.tip_inertia = 0.0;
+            p.flex.method = Method::AssumedModes;
+            let chord = solve(&p);
+            p.flex.hub = HubModel::Root;
+            let (mut ws, mut root) = (Workspace::default(), Solution::default());
+            solve_inner(&p, &mut ws, &mut root, false);
+            let (c, r) = (&chord.series, &root.series);
+            let scale = c.tau1_flex.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(gap(&c.tau1_flex, &r.tau1_flex) <= 1e-10 * scale, "{id} τ1");
+            assert!(gap(&c.tau2_flex, &r.tau2_flex) <= 1e-10 * scale, "{id} τ2");
+            let w = c.w_max.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(gap(&c.w_max, &r.w_max) <= 1e-9 * w, "{id} w_max");
+            assert!(gap(&c.w_mid, &r.w_mid) <= 1e-9 * w, "{id} w_mid");
+        }
+    }
+
+    #[test]
+    fn the_root_models_correction_falls_towards_zero_as_the_link_stiffens() {
+        // the rigid limit, without the shifting method's floor
+        let mut last = f64::INFINITY;
+        for ei in [1.831, 1e2, 1e4, 1e6, 1e8] {
+            let mut p = crate::presets::load_embedded("gentle-contact").unwrap();
+            p.arm.ei2 = ei;
+            p.flex.hub = HubModel::Root;
+            let s = solve(&p);
+            let c = s.summary.max_flex_correction;
+            assert!(c < last, "EI {ei}: correction {c} after {last}");
+            last = c;
+        }
+        assert!(last < 1e-5, "EI 1e8: {last}");
+    }
 }

@@ -61,14 +61,16 @@ pub struct RootBasis {
 }
 
 impl Shape {
-    /// `[β, β', β'']` at `x` for sines of wave numbers `k_n = nπ/L` and
-    /// amplitude `a`.
-    fn eval(&self, x: f64, a: f64, len: f64) -> [f64; 3] {
+    /// `[β, β', β'', β⁽³⁾, β⁽⁴⁾]` at `x` for sines of wave numbers
+    /// `k_n = nπ/L` and amplitude `a`.
+    fn eval(&self, x: f64, a: f64, len: f64) -> [f64; 5] {
         let p = &self.poly;
         let mut d = [
             p[0] + x * (p[1] + x * (p[2] + x * p[3])),
             p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
             2.0 * p[2] + 6.0 * x * p[3],
+            6.0 * p[3],
+            0.0,
         ];
         for (i, c) in self.sines.iter().enumerate() {
             if *c == 0.0 {
@@ -76,11 +78,33 @@ impl Shape {
             }
             let k = (i + 1) as f64 * PI / len;
             let (s, co) = (k * x).sin_cos();
-            d[0] += c * a * s;
-            d[1] += c * a * k * co;
-            d[2] -= c * a * k * k * s;
+            let (ak, k2) = (c * a, k * k);
+            d[0] += ak * s;
+            d[1] += ak * k * co;
+            d[2] -= ak * k2 * s;
+            d[3] -= ak * k2 * k * co;
+            d[4] += ak * k2 * k2 * s;
         }
         d
+    }
+
+    /// Upper bounds of `max |β⁽ʲ⁾|` over [0, len], j = 0..=4: the
+    /// polynomial's from its coefficients, the sines' exactly (the triangle
+    /// inequality between the parts).
+    fn bounds(&self, a: f64, len: f64) -> [f64; 5] {
+        let mut b = [0.0; 5];
+        for (j, bj) in b.iter_mut().enumerate() {
+            // |d^j x^i| <= i!/(i−j)! len^(i−j) on [0, len]
+            for (i, p) in self.poly.iter().enumerate().skip(j) {
+                let falling: f64 = ((i - j + 1)..=i).map(|f| f as f64).product();
+                *bj += p.abs() * falling * len.powi((i - j) as i32);
+            }
+            for (n, c) in self.sines.iter().enumerate() {
+                let k = (n + 1) as f64 * PI / len;
+                *bj += c.abs() * a * k.powi(j as i32);
+            }
+        }
+        b
     }
 
     /// `self − f · other`.
@@ -118,6 +142,12 @@ impl RootBasis {
     /// The basis of `arm`'s link 2 with `n` sines, the hub inertia `ih2`
     /// (kg·m²) on the root slope and the tip inertia on the tip slope.
     pub fn new(arm: &Arm, n: usize, ih2: f64) -> Self {
+        Self::with_statics(arm, n, ih2, true)
+    }
+
+    /// As [`RootBasis::new`], with the two static shapes or (`statics`
+    /// false, for checks) the sines alone.
+    pub(crate) fn with_statics(arm: &Arm, n: usize, ih2: f64, statics: bool) -> Self {
         let (len, rho, ei, tip) = (arm.l2, arm.rho2, arm.ei2, arm.tip_inertia);
         let amplitude = (2.0 / (rho * len)).sqrt();
         let q = nodes(len, n);
@@ -139,11 +169,12 @@ impl RootBasis {
         let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
         // (13.5) the static shapes B and C, made ρ-orthonormal to the sines
         // and to each other (Gram–Schmidt, twice for rounding)
+        let with = statics;
         let statics = [
             [0.0, -len / 3.0, 0.5, -1.0 / (6.0 * len)],
             [0.0, -len / 6.0, 0.0, 1.0 / (6.0 * len)],
         ];
-        for poly in statics {
+        for poly in statics.into_iter().take(if with { 2 } else { 0 }) {
             let mut s = Shape {
                 poly,
                 sines: vec![0.0; n],
@@ -186,6 +217,35 @@ impl RootBasis {
             shapes,
             amplitude,
         }
+    }
+}
+
+impl super::deflection::Basis for RootBasis {
+    fn length(&self) -> f64 {
+        self.len
+    }
+    fn basis_len(&self) -> usize {
+        self.shapes.len()
+    }
+    fn waves(&self) -> usize {
+        // the static shapes' remainders wiggle like the first sines above N
+        self.shapes.len()
+    }
+    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+        let mut d = [0.0; 5];
+        for (s, ck) in self.shapes.iter().zip(c) {
+            let e = s.eval(x, self.amplitude, self.len);
+            for (dj, ej) in d.iter_mut().zip(e) {
+                *dj += ck * ej;
+            }
+        }
+        d
+    }
+    fn derivative_bounds(&self) -> Vec<[f64; 5]> {
+        self.shapes
+            .iter()
+            .map(|s| s.bounds(self.amplitude, self.len))
+            .collect()
     }
 }
 

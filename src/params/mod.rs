@@ -28,7 +28,7 @@ pub use lookup::{field, lookup};
 pub use table::FIELDS;
 pub(crate) use table::SECTIONS;
 pub use types::{
-    Arm, Flex, GapKind, Initial, Joint, Method, Params, Profile, Surface, Trajectory,
+    Arm, Flex, GapKind, HubModel, Initial, Joint, Method, Params, Profile, Surface, Trajectory,
     PAPER_TRAVEL1_RAD,
 };
 pub use words::Words;

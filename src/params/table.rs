@@ -3,7 +3,7 @@
 //! writer and the workbench's panels all work from this table.
 
 use super::field::{word, Bound, Field, Kind, Panel, Value};
-use super::{GapKind, Initial, Method, Params, Profile, Words};
+use super::{GapKind, HubModel, Initial, Method, Params, Profile, Words};
 
 const POS: Kind = Kind::Real {
     lo: Bound::Open(0.0),
@@ -449,6 +449,20 @@ pub static FIELDS: &[Field] = &[
         "how the deflection is expanded (the default is the paper's)",
         |p| chosen(p.flex.method),
         |p, v| p.flex.method = choice(v, p.flex.method)
+    ),
+    field!(
+        "flex.hub",
+        "Hub turns with",
+        "",
+        Kind::Choice(HubModel::WORDS),
+        1.0,
+        false,
+        // not yet a row of the workbench's panel (which has no room left at
+        // 120×40): set by TOML or --set, named in the status bar
+        Meta,
+        "chord: the paper's model; root: the hub on the beam's root slope (docs/model.md §13; method then unused)",
+        |p| chosen(p.flex.hub),
+        |p, v| p.flex.hub = choice(v, p.flex.hub)
     ),
     field!(
         "flex.modes",

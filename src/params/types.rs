@@ -37,6 +37,17 @@ words! {
 }
 
 words! {
+    /// Where the elbow hub and the tip inertia turn (docs/model.md §13).
+    pub enum HubModel {
+        /// With the chord θ2: the paper's model.
+        Chord = "chord",
+        /// With the beam's end slopes: the hub on θ2 + W_x(0), the tip
+        /// inertia on θ2 + W_x(l2).
+        Root = "root",
+    }
+}
+
+words! {
     /// The beam's initial state (docs/model.md §7).
     pub enum Initial {
         /// At rest in static equilibrium under the loads at t = 0.
@@ -118,8 +129,11 @@ pub struct Surface {
 pub struct Flex {
     /// Include the flexible correction.
     pub enabled: bool,
-    /// Expansion method.
+    /// Expansion method (for `hub = "chord"`).
     pub method: Method,
+    /// Where the elbow hub turns: with the chord (the paper) or with the
+    /// root slope (docs/model.md §13).
+    pub hub: HubModel,
     /// Number of modes N.
     pub modes: usize,
     /// Modal damping ratio zeta (assumed: the paper gives no value).
@@ -196,6 +210,7 @@ impl Default for Params {
                 damping_ratio: 0.02,
                 iterations: 1,
                 initial: Initial::Static,
+                hub: HubModel::Chord,
             },
         }
     }

@@ -65,7 +65,7 @@ pub(crate) use words;
 
 #[cfg(test)]
 mod tests {
-    use crate::params::{GapKind, Initial, Method, Profile, Words};
+    use crate::params::{GapKind, HubModel, Initial, Method, Profile, Words};
 
     fn round_trips<T: Words + std::fmt::Debug>() {
         assert_eq!(T::ALL.len(), T::WORDS.len());
@@ -82,6 +82,7 @@ mod tests {
         round_trips::<GapKind>();
         round_trips::<Method>();
         round_trips::<Initial>();
+        round_trips::<HubModel>();
         assert_eq!(Method::WORDS, ["shifting", "assumed-modes"]);
     }
 }

@@ -77,7 +77,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let label = app.preset_label();
     let name = &app.params.name;
     // the caveat after the verdict, shorter where the bar is narrow
-    let suffixes: &[&str] = if heavy_damping {
+    let suffixes: &[&str] = if p.flex.enabled && p.flex.hub == crate::params::HubModel::Root {
+        &[" · hub on the root slope (§13)", " · hub on root", ""]
+    } else if heavy_damping {
         &[" · shifting less accurate at zeta > 3", " · zeta > 3", ""]
     } else if valid && crate::report::hub_caveat(p).is_some() {
         &[

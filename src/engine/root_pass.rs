@@ -1,0 +1,104 @@
+//! Asada's one pass with the hub on the root slope (docs/model.md §13): the
+//! rigid τ2 drives the coupled hub and beam, `M c'' + C c' + K c = Q(t)`,
+//! solved in its own modes, each with §7's exact oscillator; the flexible
+//! joint terms are §8's plus the hub's and the tip inertia's shares.
+//!
+//! ```text
+//! Q = (f/ρ2) ∫ρ2 β − θ2'' ∫ρ2 x β + β'(0) (τ2 − ih2 θ2'') − tip_inertia β'(l2) θ2''
+//! E2_flex(root) = E2_flex(8.2) + ih2 W_xtt(0) + tip_inertia W_xtt(l2)
+//! ```
+
+use super::flexible::{flex_terms, ArmSample, BeamIntegrals, FlexTerms};
+use super::oscillator::Oscillator;
+use super::root_model::RootBasis;
+use crate::params::Initial;
+use nalgebra::{DVector, Vector2};
+
+/// The constants of a root-model pass.
+pub(crate) struct RootPass<'a> {
+    /// The basis and its coupled modes.
+    pub basis: &'a RootBasis,
+    /// One exact step map per coupled mode.
+    pub oscillators: &'a [Oscillator],
+    /// Modal damping ratio ζ (on the coupled modes).
+    pub zeta: f64,
+    /// The beam's initial state.
+    pub initial: Initial,
+    /// Link 1 length, m.
+    pub l1: f64,
+    /// g, m/s².
+    pub gravity: f64,
+    /// Hub inertia of joint 2, kg·m².
+    pub ih2: f64,
+    /// Tip rotary inertia, kg·m².
+    pub tip_inertia: f64,
+}
+
+impl RootPass<'_> {
+    /// Run the pass over the samples of `arm` with the motor torque `tau2`
+    /// (the rigid τ2, N·m per sample). Writes the basis coefficients c (one
+    /// row of N + 2 per sample) into `coefficients` and hands each sample's
+    /// flexible terms to `emit`.
+    pub(crate) fn run(
+        &self,
+        arm: impl Iterator<Item = ArmSample>,
+        tau2: &[f64],
+        coefficients: &mut Vec<f64>,
+        mut emit: impl FnMut(usize, FlexTerms),
+    ) {
+        let b = self.basis;
+        let k = b.omega.len();
+        coefficients.clear();
+        coefficients.reserve(tau2.len() * k);
+        // (η_k, η_k') of each coupled mode and its forcing f = Vᵀ Q before
+        let mut state = vec![Vector2::zeros(); k];
+        let mut forcing_before = DVector::zeros(k);
+        for (i, s) in arm.enumerate().take(tau2.len()) {
+            // (7.1) the distributed load over density
+            let load = -(self.gravity * s.cos2
+                + self.l1 * (s.q1.ddtheta * s.cos_d + s.q1.dtheta * s.q1.dtheta * s.sin_d));
+            let dd2 = s.q2.ddtheta;
+            // (13.4) the generalised forces on the basis, then on the modes
+            let q = &b.mass_vector * load - &b.moment_vector * dd2
+                + &b.slope_root * (tau2[i] - self.ih2 * dd2)
+                - &b.slope_tip * (self.tip_inertia * dd2);
+            let forcing = b.modes.transpose() * q;
+            let mut eta = DVector::zeros(k);
+            let mut eta_t = DVector::zeros(k);
+            let mut eta_tt = DVector::zeros(k);
+            for m in 0..k {
+                let omega = b.omega[m];
+                state[m] = if i == 0 {
+                    match self.initial {
+                        Initial::Static => Vector2::new(forcing[m] / (omega * omega), 0.0),
+                        Initial::Rest => Vector2::zeros(),
+                    }
+                } else {
+                    self.oscillators[m].step(state[m], forcing_before[m], forcing[m])
+                };
+                let (e, de) = (state[m][0], state[m][1]);
+                eta[m] = e;
+                eta_t[m] = de;
+                eta_tt[m] = forcing[m] - 2.0 * self.zeta * omega * de - omega * omega * e;
+            }
+            forcing_before = forcing;
+            // c = V η and its rates
+            let (c, c_t, c_tt) = (&b.modes * eta, &b.modes * eta_t, &b.modes * eta_tt);
+            coefficients.extend(c.iter());
+            // (8.4) on the ρ-orthonormal basis: ∫ρ2 W² = |c|²
+            let integrals = BeamIntegrals {
+                w: b.mass_vector.dot(&c),
+                w_t: b.mass_vector.dot(&c_t),
+                w_tt: b.mass_vector.dot(&c_tt),
+                x_w_tt: b.moment_vector.dot(&c_tt),
+                w_w: c.dot(&c),
+                w_w_t: c.dot(&c_t),
+            };
+            let mut terms = flex_terms(self.l1, self.gravity, &s, &integrals);
+            // (13.6) the hub's and the tip inertia's shares of E2
+            terms.e2 +=
+                self.ih2 * b.slope_root.dot(&c_tt) + self.tip_inertia * b.slope_tip.dot(&c_tt);
+            emit(i, terms);
+        }
+    }
+}
