@@ -22,6 +22,11 @@ fn one_case(c: &mut Criterion) {
     g.bench_function("rigid only", |b| {
         b.iter(|| solve_with(black_box(&rigid), &mut ws, &mut sol))
     });
+    let root = preset("fig4d", &["flex.hub=root".to_string()]);
+    let (mut ws_root, mut sol_root) = (Workspace::default(), Solution::default());
+    g.bench_function("hub on the root slope, 3 sines", |b| {
+        b.iter(|| solve_with(black_box(&root), &mut ws_root, &mut sol_root))
+    });
     for modes in [3, 8] {
         let p = preset("fig4d", &[format!("flex.modes={modes}")]);
         let (mut ws, mut sol) = (Workspace::default(), Solution::default());

@@ -64,28 +64,7 @@ impl Shape {
     /// `[β, β', β'', β⁽³⁾, β⁽⁴⁾]` at `x` for sines of wave numbers
     /// `k_n = nπ/L` and amplitude `a`.
     fn eval(&self, x: f64, a: f64, len: f64) -> [f64; 5] {
-        let p = &self.poly;
-        let mut d = [
-            p[0] + x * (p[1] + x * (p[2] + x * p[3])),
-            p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
-            2.0 * p[2] + 6.0 * x * p[3],
-            6.0 * p[3],
-            0.0,
-        ];
-        for (i, c) in self.sines.iter().enumerate() {
-            if *c == 0.0 {
-                continue;
-            }
-            let k = (i + 1) as f64 * PI / len;
-            let (s, co) = (k * x).sin_cos();
-            let (ak, k2) = (c * a, k * k);
-            d[0] += ak * s;
-            d[1] += ak * k * co;
-            d[2] -= ak * k2 * s;
-            d[3] -= ak * k2 * k * co;
-            d[4] += ak * k2 * k2 * s;
-        }
-        d
+        series(&self.poly, &self.sines, x, a, len)
     }
 
     /// Upper bounds of `max |β⁽ʲ⁾|` over [0, len], j = 0..=4: the
@@ -128,6 +107,33 @@ impl Shape {
     }
 }
 
+/// `[w, w', w'', w⁽³⁾, w⁽⁴⁾]` at `x` of the cubic `poly` plus the sine series
+/// `Σ sines_n a sin(nπx/len)`.
+fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> [f64; 5] {
+    let p = poly;
+    let mut d = [
+        p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+        p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
+        2.0 * p[2] + 6.0 * x * p[3],
+        6.0 * p[3],
+        0.0,
+    ];
+    for (i, c) in sines.iter().enumerate() {
+        if *c == 0.0 {
+            continue;
+        }
+        let k = (i + 1) as f64 * PI / len;
+        let (s, co) = (k * x).sin_cos();
+        let (ak, k2) = (c * a, k * k);
+        d[0] += ak * s;
+        d[1] += ak * k * co;
+        d[2] -= ak * k2 * s;
+        d[3] -= ak * k2 * k * co;
+        d[4] += ak * k2 * k2 * s;
+    }
+    d
+}
+
 /// Quadrature nodes and weights on [0, len] fine enough for products of
 /// sines up to mode `n` with cubics: 16-point Gauss on `4 (n + 2)` panels.
 fn nodes(len: f64, n: usize) -> Vec<(f64, f64)> {
@@ -159,14 +165,46 @@ impl RootBasis {
                 sines,
             }
         };
-        let inner = |a: &Shape, b: &Shape, order: usize| -> f64 {
+        // every shape is tabulated once at the quadrature nodes: its value
+        // and second derivative there (the sines' from one table of sin, so
+        // that no trigonometry is repeated per inner product)
+        let sine_table: Vec<Vec<[f64; 2]>> = (0..n)
+            .map(|i| {
+                let kw = (i + 1) as f64 * PI / len;
+                q.iter()
+                    .map(|&(x, _)| {
+                        let s = amplitude * (kw * x).sin();
+                        [s, -kw * kw * s]
+                    })
+                    .collect()
+            })
+            .collect();
+        let tabulate = |sh: &Shape| -> Vec<[f64; 2]> {
             q.iter()
-                .map(|&(x, w)| {
-                    w * a.eval(x, amplitude, len)[order] * b.eval(x, amplitude, len)[order]
+                .enumerate()
+                .map(|(j, &(x, _))| {
+                    let p = &sh.poly;
+                    let mut v = [
+                        p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+                        2.0 * p[2] + 6.0 * x * p[3],
+                    ];
+                    for (c, table) in sh.sines.iter().zip(&sine_table) {
+                        v[0] += c * table[j][0];
+                        v[1] += c * table[j][1];
+                    }
+                    v
                 })
+                .collect()
+        };
+        // ∫ a b dx (order 0) or ∫ a'' b'' dx (order 1) from two tables
+        let inner = |a: &[[f64; 2]], b: &[[f64; 2]], order: usize| -> f64 {
+            q.iter()
+                .zip(a.iter().zip(b))
+                .map(|(&(_, w), (u, v))| w * u[order] * v[order])
                 .sum()
         };
         let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
+        let mut tables: Vec<Vec<[f64; 2]>> = shapes.iter().map(&tabulate).collect();
         // (13.5) the static shapes B and C, made ρ-orthonormal to the sines
         // and to each other (Gram–Schmidt, twice for rounding)
         let with = statics;
@@ -180,13 +218,16 @@ impl RootBasis {
                 sines: vec![0.0; n],
             };
             for _ in 0..2 {
-                for b in shapes.clone().iter() {
-                    let f = rho * inner(&s, b, 0);
+                for (b, tb) in shapes.iter().zip(&tables) {
+                    let f = rho * inner(&tabulate(&s), tb, 0);
                     s = s.minus(f, b);
                 }
             }
-            let norm = (rho * inner(&s, &s, 0)).sqrt();
-            shapes.push(s.scaled(1.0 / norm));
+            let ts = tabulate(&s);
+            let norm = (rho * inner(&ts, &ts, 0)).sqrt();
+            let s = s.scaled(1.0 / norm);
+            tables.push(tabulate(&s));
+            shapes.push(s);
         }
         let k = shapes.len();
         let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len)[1]);
@@ -194,14 +235,15 @@ impl RootBasis {
         let moment = |power: i32| {
             DVector::from_fn(k, |i, _| {
                 q.iter()
-                    .map(|&(x, w)| w * rho * x.powi(power) * shapes[i].eval(x, amplitude, len)[0])
+                    .zip(&tables[i])
+                    .map(|(&(x, w), v)| w * rho * x.powi(power) * v[0])
                     .sum::<f64>()
             })
         };
         let (mass_vector, moment_vector) = (moment(0), moment(1));
-        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&shapes[i], &shapes[j], 0));
+        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&tables[i], &tables[j], 0));
         let mass = gram + &d0 * d0.transpose() * ih2 + &dl * dl.transpose() * tip;
-        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&shapes[i], &shapes[j], 2));
+        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&tables[i], &tables[j], 1));
         let (omega, modes) = generalised_modes(&mass, &stiffness);
         RootBasis {
             len,
@@ -232,14 +274,20 @@ impl super::deflection::Basis for RootBasis {
         self.shapes.len()
     }
     fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
-        let mut d = [0.0; 5];
+        // W = Σ c_k β_k is itself a cubic plus a sine series: combine the
+        // coefficients, then evaluate once (at most 32 sines: no allocation)
+        let mut poly = [0.0; 4];
+        let mut sines = [0.0; 32];
         for (s, ck) in self.shapes.iter().zip(c) {
-            let e = s.eval(x, self.amplitude, self.len);
-            for (dj, ej) in d.iter_mut().zip(e) {
-                *dj += ck * ej;
+            for (p, q) in poly.iter_mut().zip(&s.poly) {
+                *p += ck * q;
+            }
+            for (a, b) in sines.iter_mut().zip(&s.sines) {
+                *a += ck * b;
             }
         }
-        d
+        let n = self.sines.min(32);
+        series(&poly, &sines[..n], x, self.amplitude, self.len)
     }
     fn derivative_bounds(&self) -> Vec<[f64; 5]> {
         self.shapes

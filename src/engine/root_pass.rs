@@ -53,19 +53,23 @@ impl RootPass<'_> {
         // (η_k, η_k') of each coupled mode and its forcing f = Vᵀ Q before
         let mut state = vec![Vector2::zeros(); k];
         let mut forcing_before = DVector::zeros(k);
+        // the vectors of one sample, reused
+        let (mut q, mut forcing) = (DVector::zeros(k), DVector::zeros(k));
+        let (mut eta, mut eta_t, mut eta_tt) =
+            (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
+        let (mut c, mut c_t, mut c_tt) = (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
         for (i, s) in arm.enumerate().take(tau2.len()) {
             // (7.1) the distributed load over density
             let load = -(self.gravity * s.cos2
                 + self.l1 * (s.q1.ddtheta * s.cos_d + s.q1.dtheta * s.q1.dtheta * s.sin_d));
             let dd2 = s.q2.ddtheta;
-            // (13.4) the generalised forces on the basis, then on the modes
-            let q = &b.mass_vector * load - &b.moment_vector * dd2
-                + &b.slope_root * (tau2[i] - self.ih2 * dd2)
-                - &b.slope_tip * (self.tip_inertia * dd2);
-            let forcing = b.modes.transpose() * q;
-            let mut eta = DVector::zeros(k);
-            let mut eta_t = DVector::zeros(k);
-            let mut eta_tt = DVector::zeros(k);
+            // (13.6) the generalised forces on the basis, then on the modes
+            q.copy_from(&b.mass_vector);
+            q *= load;
+            q.axpy(-dd2, &b.moment_vector, 1.0);
+            q.axpy(tau2[i] - self.ih2 * dd2, &b.slope_root, 1.0);
+            q.axpy(-self.tip_inertia * dd2, &b.slope_tip, 1.0);
+            forcing.gemv_tr(1.0, &b.modes, &q, 0.0);
             for m in 0..k {
                 let omega = b.omega[m];
                 state[m] = if i == 0 {
@@ -81,9 +85,11 @@ impl RootPass<'_> {
                 eta_t[m] = de;
                 eta_tt[m] = forcing[m] - 2.0 * self.zeta * omega * de - omega * omega * e;
             }
-            forcing_before = forcing;
+            forcing_before.copy_from(&forcing);
             // c = V η and its rates
-            let (c, c_t, c_tt) = (&b.modes * eta, &b.modes * eta_t, &b.modes * eta_tt);
+            c.gemv(1.0, &b.modes, &eta, 0.0);
+            c_t.gemv(1.0, &b.modes, &eta_t, 0.0);
+            c_tt.gemv(1.0, &b.modes, &eta_tt, 0.0);
             coefficients.extend(c.iter());
             // (8.4) on the ρ-orthonormal basis: ∫ρ2 W² = |c|²
             let integrals = BeamIntegrals {
