@@ -78,6 +78,9 @@ pub(crate) struct Pass<'a> {
     pub zeta: f64,
     /// The beam's initial state.
     pub initial: Initial,
+    /// For `Initial::Gravity`: the load over density (m/s²) and the root
+    /// moment (N·m) with the joints at rest in the start pose.
+    pub at_rest: (f64, f64),
     /// Sample step, s.
     pub h_s: f64,
     /// Link 1 length, m.
@@ -125,7 +128,9 @@ impl Pass<'_> {
                 let force =
                     drive.load * mode.p - mode.x * drive.ddtheta2 + mode.dphi0 * drive.root_moment;
                 state[n] = if i == 0 {
-                    self.initial_state(mode.omega, force)
+                    let (load, moment) = self.at_rest;
+                    let at_rest = load * mode.p + mode.dphi0 * moment;
+                    self.initial_state(mode.omega, force, at_rest)
                 } else {
                     self.oscillators[n].step(state[n], forcing_before[n], force)
                 };
@@ -161,10 +166,11 @@ impl Pass<'_> {
 
     /// The state (e_n, e_n') at the first sample, where the modal forcing is
     /// `force` (docs/model.md (7.6)): static equilibrium or rest.
-    fn initial_state(&self, omega: f64, force: f64) -> Vector2<f64> {
+    fn initial_state(&self, omega: f64, force: f64, at_rest: f64) -> Vector2<f64> {
         match self.initial {
             Initial::Static => Vector2::new(force / (omega * omega), 0.0),
             Initial::Rest => Vector2::zeros(),
+            Initial::Gravity => Vector2::new(at_rest / (omega * omega), 0.0),
         }
     }
 }

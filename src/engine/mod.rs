@@ -331,13 +331,40 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         s.wrist_y[i] = arm.tip_mass * (tip.a[1] + arm.gravity) - contact.force[1];
     }
 
+    // the joints held at rest in the start pose (flex.initial = gravity):
+    // the beam's load and the holding torque of joint 2, gravity and
+    // contact alone
+    let at_rest = match ws.angles.first() {
+        Some(a) => {
+            let rest = |q: JointState| JointState {
+                theta: q.theta,
+                dtheta: 0.0,
+                ddtheta: 0.0,
+            };
+            let (r1, r2) = (rest(s.joint1(0)), rest(s.joint2(0)));
+            let tip = kinematics::tip_from_trig(
+                arm.l1,
+                arm.l2,
+                &r1,
+                &r2,
+                (a.sin1, a.cos1),
+                (a.sin2, a.cos2),
+            );
+            let contact = surface.evaluate(tip.p, tip.v);
+            let e = rigid.generalized(&r1, &r2, a.d(), a.cos1, a.cos2);
+            let (_, tau2) = rigid::hub_torques(e, &tip, contact.force);
+            // (7.1) with the joints at rest: f/ρ2 = −g cos θ2
+            (-arm.gravity * a.cos2, tau2)
+        }
+        None => (0.0, 0.0),
+    };
     let mut summary = Summary {
         passes_run: 0,
         ..Summary::default()
     };
     if p.flex.enabled && p.flex.hub == HubModel::Root {
         let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
-        root_solve(p, h, &ws.angles, sol, basis);
+        root_solve(p, h, &ws.angles, sol, basis, at_rest);
         summary.passes_run = 1;
     } else if p.flex.enabled {
         sol.root = None;
@@ -352,6 +379,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
             oscillators: &oscillators,
             zeta: p.flex.damping_ratio,
             initial: p.flex.initial,
+            at_rest,
             h_s: h,
             l1: arm.l1,
             gravity: arm.gravity,
@@ -395,6 +423,7 @@ fn root_solve(
     angles: &[Angles],
     sol: &mut Solution,
     basis: root_model::RootBasis,
+    at_rest: (f64, f64),
 ) {
     let arm = &p.arm;
     let oscillators: Vec<Oscillator> = basis
@@ -407,6 +436,7 @@ fn root_solve(
         oscillators: &oscillators,
         zeta: p.flex.damping_ratio,
         initial: p.flex.initial,
+        at_rest,
         l1: arm.l1,
         gravity: arm.gravity,
         ih2: arm.ih2_used(),
@@ -586,7 +616,7 @@ fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
 #[cfg(test)]
 mod root_tests {
     use super::*;
-    use crate::params::Method;
+    use crate::params::{Initial, Method};
 
     /// The largest |a − b| over two series.
     fn gap(a: &[f64], b: &[f64]) -> f64 {
@@ -629,5 +659,60 @@ mod root_tests {
             last = c;
         }
         assert!(last < 1e-5, "EI 1e8: {last}");
+    }
+
+    #[test]
+    fn at_rest_under_gravity_the_beam_sags_as_the_cantilever_measured_from_the_chord() {
+        // docs/model.md §13: link 2 horizontal, joints held, the uniform
+        // load ρ2 g and the tip load tip_mass g; the cantilever's deflection
+        // v(x) = q x²(6L² − 4Lx + x²)/(24 EI) + P x²(3L − x)/(6 EI), taken
+        // from the chord through its ends: v(L/2) − v(L)/2 (14.86 mm)
+        let mut p = crate::presets::load_embedded("free-motion").unwrap();
+        p.trajectory.joint1.travel = 0.0;
+        p.trajectory.joint2.travel = 0.0;
+        p.flex.initial = Initial::Gravity;
+        let a = &p.arm;
+        let (l, ei) = (a.l2, a.ei2);
+        let (q, f) = (a.rho2 * a.gravity, a.tip_mass * a.gravity);
+        let v = |x: f64| {
+            q * x * x * (6.0 * l * l - 4.0 * l * x + x * x) / (24.0 * ei)
+                + f * x * x * (3.0 * l - x) / (6.0 * ei)
+        };
+        let sag = (v(l / 2.0) - v(l) / 2.0).abs();
+        assert!((sag - 0.01486).abs() < 1e-5, "{sag}");
+        for (hub, method) in [
+            (HubModel::Root, Method::Shifting),
+            (HubModel::Chord, Method::Shifting),
+        ] {
+            p.flex.hub = hub;
+            p.flex.method = method;
+            let s = solve(&p);
+            let w = s.series.w_mid[0].abs();
+            assert!((w - sag).abs() < 2e-3 * sag, "{hub:?}: {w} vs {sag}");
+            // at rest it stays so
+            let last = s.series.w_mid.last().copied().unwrap_or(0.0).abs();
+            assert!(
+                (last - sag).abs() < 2e-3 * sag,
+                "{hub:?} at the end: {last}"
+            );
+        }
+    }
+
+    #[test]
+    fn without_an_acceleration_jump_the_gravity_start_is_the_static_one() {
+        // the quintic profile starts with zero acceleration: the loads at
+        // t = 0 are those at rest
+        for hub in [HubModel::Chord, HubModel::Root] {
+            let mut p = crate::presets::load_embedded("quintic-profile").unwrap();
+            p.flex.hub = hub;
+            let stat = solve(&p);
+            p.flex.initial = Initial::Gravity;
+            let grav = solve(&p);
+            let scale = stat.series.w_max.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(
+                gap(&stat.series.w_max, &grav.series.w_max) <= 1e-9 * scale,
+                "{hub:?}"
+            );
+        }
     }
 }

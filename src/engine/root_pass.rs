@@ -24,6 +24,9 @@ pub(crate) struct RootPass<'a> {
     pub zeta: f64,
     /// The beam's initial state.
     pub initial: Initial,
+    /// For `Initial::Gravity`: the load over density (m/s²) and the motor
+    /// torque τ2 (N·m) with the joints at rest in the start pose.
+    pub at_rest: (f64, f64),
     /// Link 1 length, m.
     pub l1: f64,
     /// g, m/s².
@@ -76,6 +79,13 @@ impl RootPass<'_> {
                     match self.initial {
                         Initial::Static => Vector2::new(forcing[m] / (omega * omega), 0.0),
                         Initial::Rest => Vector2::zeros(),
+                        Initial::Gravity => {
+                            // Q with the joints at rest: the load and τ2 alone
+                            let (load, torque) = self.at_rest;
+                            let q_rest = &b.mass_vector * load + &b.slope_root * torque;
+                            let f: f64 = b.modes.column(m).dot(&q_rest);
+                            Vector2::new(f / (omega * omega), 0.0)
+                        }
                     }
                 } else {
                     self.oscillators[m].step(state[m], forcing_before[m], forcing[m])

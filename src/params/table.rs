@@ -508,7 +508,7 @@ pub static FIELDS: &[Field] = &[
         1.0,
         false,
         Flexible,
-        "the beam at t = 0: in static equilibrium, or straight and at rest",
+        "the beam at t = 0: static (equilibrium under the loads at t = 0), rest (straight), gravity (equilibrium at rest)",
         |p| chosen(p.flex.initial),
         |p, v| p.flex.initial = choice(v, p.flex.initial)
     ),

@@ -54,6 +54,10 @@ words! {
         Static = "static",
         /// Straight and at rest.
         Rest = "rest",
+        /// At rest in static equilibrium under gravity and contact alone,
+        /// the joints held at rest in the start pose (docs/model.md §13):
+        /// the state an arm at rest is really in.
+        Gravity = "gravity",
     }
 }
 
