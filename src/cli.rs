@@ -152,8 +152,9 @@ rows go to stdout and the best case and feasible region to stderr.")]
         compare: Option<String>,
     },
     /// The arm's natural frequencies at its start pose (linearised, no
-    /// gravity) in five configurations, for the paper's chord model and the
-    /// hub-on-root-slope model (docs/model.md §13).
+    /// gravity) in five configurations, for the hub model in use (flex.hub),
+    /// or with --compare the paper's chord model and the hub on the root
+    /// slope side by side (docs/model.md §13).
     Modes {
         /// Preset file path or embedded preset name (default: fig3a).
         preset: Option<String>,
@@ -163,6 +164,10 @@ rows go to stdout and the best case and feasible region to stderr.")]
         /// How many frequencies of each configuration (1 to 8).
         #[arg(long, default_value_t = 3, value_name = "N")]
         count: usize,
+        /// Print the chord and root models side by side (else the model in
+        /// use, flex.hub).
+        #[arg(long)]
+        compare: bool,
     },
     /// Validate a preset (and overrides) without solving it.
     Check {
@@ -247,10 +252,16 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             series,
             compare,
         }) => plot(&preset, &set, svg.as_deref(), &series, compare.as_deref()),
-        Some(Command::Modes { preset, set, count }) => modes(
+        Some(Command::Modes {
+            preset,
+            set,
+            count,
+            compare,
+        }) => modes(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
             &set,
             count,
+            compare,
         ),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
@@ -676,9 +687,9 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
 }
 
 /// `flexarm modes`: see [`Command::Modes`].
-fn modes(spec: &str, set: &[String], count: usize) -> Result<(), Failure> {
+fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), Failure> {
     use crate::engine::arm_modes::{frequencies, Configuration};
-    use crate::params::HubModel;
+    use crate::params::{HubModel, Words};
     if !(1..=8).contains(&count) {
         return Err(bad(format!(
             "--count {count}: allowed a whole number from 1 to 8"
@@ -687,45 +698,57 @@ fn modes(spec: &str, set: &[String], count: usize) -> Result<(), Failure> {
     let (p, origin) = load_with_overrides(spec, set)?;
     // sines enough that the first `count` frequencies have converged
     let n = (count + 5).max(p.flex.modes).min(32);
+    let models: Vec<HubModel> = if compare {
+        vec![HubModel::Chord, HubModel::Root]
+    } else {
+        vec![p.flex.hub]
+    };
+    let about = |hub: HubModel| {
+        match hub {
+        HubModel::Chord => "chord: the paper's model (hub and tip inertia turn with the chord, sines alone)",
+        HubModel::Root => "root:  the hub on the beam's root slope, the tip inertia on the tip slope, sines and two static shapes (docs/model.md §13)",
+    }
+    };
     let mut text = format!(
-        "{origin}: natural frequencies at the start pose (linearised, no gravity), {n} sines\n\
-         chord: the paper's model (hub and tip inertia turn with the chord, sines alone)\n\
-         root:  the hub on the beam's root slope, the tip inertia on the tip slope, sines and two static shapes (docs/model.md §13)\n\n"
+        "{origin}: natural frequencies at the start pose (linearised, no gravity), {n} sines\n"
     );
-    let lines = |hub: HubModel, c: Configuration| {
-        let w = frequencies(&p, hub, c, n);
-        let w: Vec<f64> = w.into_iter().take(count).collect();
-        let rad: Vec<String> = w
+    for hub in &models {
+        text.push_str(about(*hub));
+        text.push('\n');
+    }
+    let cells = |hub: HubModel, c: Configuration| {
+        let w: Vec<f64> = frequencies(&p, hub, c, n).into_iter().take(count).collect();
+        let rad: String = w
             .iter()
             .map(|v| format!("{:>9}", report::sig3(*v)))
             .collect();
-        let hz: Vec<String> = w
+        let hz: String = w
             .iter()
             .map(|v| format!("{:>9}", report::sig3(v / std::f64::consts::TAU)))
             .collect();
-        (rad.join(""), hz.join(""))
+        (rad, hz)
     };
-    text.push_str(&format!(
-        "{:<36} {:<6} {:<width$}   {}\n",
-        "configuration",
-        "model",
-        "rad/s",
-        "Hz",
-        width = 9 * count
-    ));
+    // one block of columns per model: rad/s, then Hz
+    let width = 9 * count;
+    text.push_str(&format!("\n{:<36}", "configuration"));
+    for hub in &models {
+        let name = hub.word();
+        text.push_str(&format!(
+            " {:<width$}  {:<width$}",
+            format!("{name}: rad/s"),
+            "Hz"
+        ));
+    }
+    text = text.trim_end().to_string();
+    text.push('\n');
     for c in Configuration::ALL {
-        for hub in [HubModel::Chord, HubModel::Root] {
-            if c == Configuration::PinnedPinned && hub == HubModel::Root {
-                continue; // the same sines, no hub: one line
-            }
-            let (rad, hz) = lines(hub, c);
-            let (label, model) = match (c, hub) {
-                (Configuration::PinnedPinned, _) => (c.describe(), "both"),
-                (_, HubModel::Chord) => (c.describe(), "chord"),
-                (_, HubModel::Root) => ("", "root"),
-            };
-            text.push_str(&format!("{label:<36} {model:<6} {rad}   {hz}\n"));
+        text.push_str(&format!("{:<36}", c.describe()));
+        for hub in &models {
+            let (rad, hz) = cells(*hub, c);
+            text.push_str(&format!(" {rad:<width$}  {hz:<width$}"));
         }
+        text = text.trim_end().to_string();
+        text.push('\n');
     }
     emit(&text)
 }

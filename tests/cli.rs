@@ -250,33 +250,50 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
 }
 
 #[test]
-fn modes_prints_both_hub_models_in_every_configuration() {
+fn modes_prints_the_model_in_use_or_both_side_by_side() {
     let dir = tempfile::tempdir().unwrap();
-    let o = flexarm(&["modes", "free-motion"], dir.path());
+    let o = flexarm(&["modes", "free-motion", "--compare"], dir.path());
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
-    for needle in [
+    let line = |start: &str| {
+        text.lines()
+            .find(|l| l.starts_with(start))
+            .unwrap_or_else(|| panic!("no {start:?} in\n{text}"))
+            .to_string()
+    };
+    for c in [
         "pinned-pinned chord modes",
         "hub free, tip held on the chord",
         "hub locked, tip held on the chord",
         "hub free on a fixed elbow",
         "whole arm, both joints free",
-        "rad/s",
-        "Hz",
     ] {
-        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+        line(c);
     }
-    // docs/model.md §13's figures for the paper's arm, three digits
-    let root_line = |after: &str| {
-        let i = text.find(after).expect("the configuration");
-        text[i..].lines().nth(1).expect("its root line").to_string()
-    };
     assert!(
-        root_line("hub free, tip held").contains("5.31     79.0      206"),
+        text.contains("chord: rad/s") && text.contains("root: rad/s"),
         "{text}"
     );
+    // docs/model.md §13's figures for the paper's arm, three digits: the
+    // chord model's columns first, then the root model's
+    let tip = line("hub free, tip held");
     assert!(
-        root_line("whole arm").contains("13.9     85.7      208"),
+        tip.contains("55.5") && tip.contains("5.31     79.0      206"),
+        "{tip}"
+    );
+    let arm = line("whole arm");
+    assert!(
+        arm.contains("61.2") && arm.contains("13.9     85.7      208"),
+        "{arm}"
+    );
+    // without --compare: the model in use alone
+    let o = flexarm(
+        &["modes", "free-motion", "--set", "flex.hub=root"],
+        dir.path(),
+    );
+    let text = stdout(&o);
+    assert!(
+        text.contains("root: rad/s") && !text.contains("chord: rad/s"),
         "{text}"
     );
     let o = flexarm(&["modes", "--count", "9"], dir.path());
