@@ -27,7 +27,7 @@ use crate::params::{HubModel, Params, Profile};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
-use flexible::{ArmSample, Pass};
+use flexible::{ArmSample, FlexTerms, Pass};
 use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
@@ -178,11 +178,21 @@ impl Solution {
         })
     }
 
-    /// Write into `c` (of `beam.basis_len()`) the basis coefficients of W at
-    /// sample `i` (docs/model.md (7.10)): the elastic coordinates, then for
-    /// the shifting method θ2 − θ2(0) and M_b. Zeros past the last sample.
-    fn coefficients_into(&self, beam: &BeamModel, i: usize, c: &mut [f64]) {
+    /// Write into `c` (of the basis' length) the basis coefficients of W at
+    /// sample `i`: with the hub on the root slope, the row of `elastic`
+    /// (docs/model.md (13.4)); else (docs/model.md (7.10)) the elastic
+    /// coordinates, then for the shifting method θ2 − θ2(0) and M_b. Zeros
+    /// past the last sample or with the flexible link off.
+    fn coefficients_into(&self, i: usize, c: &mut [f64]) {
         c.fill(0.0);
+        if self.root.is_some() {
+            let k = c.len();
+            if let Some(row) = self.elastic.get(i * k..(i + 1) * k) {
+                c.copy_from_slice(row);
+            }
+            return;
+        }
+        let Some(beam) = &self.beam else { return };
         let n = beam.modes.len();
         let theta2 = &self.series.theta2;
         if let (Some(e), Some(th), Some(&th0), Some(&mb)) = (
@@ -202,24 +212,28 @@ impl Solution {
     /// Deflection W(x) (m) of link 2 at sample `i` and `x` m from the elbow; 0
     /// when the flexible link is off.
     pub fn deflection_at(&self, i: usize, x: f64) -> f64 {
-        if let Some(r) = &self.root {
-            use deflection::Basis;
-            let k = r.basis_len();
-            return match self.elastic.get(i * k..(i + 1) * k) {
-                Some(c) => r.deflection(c, x)[0],
-                None => 0.0,
-            };
-        }
-        match &self.beam {
-            Some(b) => {
-                // at most 32 modes and the two boundary shapes: no allocation
-                let mut c = [0.0; 34];
-                let c = &mut c[..b.basis_len().min(34)];
-                self.coefficients_into(b, i, c);
-                b.deflection(c, x)[0]
-            }
-            None => 0.0,
-        }
+        use deflection::Basis;
+        let basis: &dyn Basis = match (&self.root, &self.beam) {
+            (Some(r), _) => r,
+            (None, Some(b)) => b,
+            (None, None) => return 0.0,
+        };
+        // at most 32 sines and two further shapes: no allocation
+        let mut c = [0.0; 34];
+        let c = &mut c[..basis.basis_len().min(34)];
+        self.coefficients_into(i, c);
+        basis.deflection(c, x)[0]
+    }
+
+    /// §10 w_mid and w_max of every sample from its basis coefficients, on
+    /// the grid of the basis in use.
+    fn fill_deflections<B: deflection::Basis + Clone>(&mut self, grid: &DeflectionGrid<B>) {
+        let (mut w_mid, mut w_max) = (
+            std::mem::take(&mut self.series.w_mid),
+            std::mem::take(&mut self.series.w_max),
+        );
+        grid.fill(|i, c| self.coefficients_into(i, c), &mut w_mid, &mut w_max);
+        (self.series.w_mid, self.series.w_max) = (w_mid, w_max);
     }
 }
 
@@ -388,19 +402,9 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         summary.iteration_changes = passes.changes;
         summary.passes_diverged = passes.diverged;
         summary.passes_run = passes.run;
-        // §10 w_mid and w_max from the basis coefficients of each sample
         let grid = DeflectionGrid::new(&beam);
-        let (mut w_mid, mut w_max) = (
-            std::mem::take(&mut sol.series.w_mid),
-            std::mem::take(&mut sol.series.w_max),
-        );
-        grid.fill(
-            |i, c| sol.coefficients_into(&beam, i, c),
-            &mut w_mid,
-            &mut w_max,
-        );
-        (sol.series.w_mid, sol.series.w_max) = (w_mid, w_max);
         sol.beam = Some(beam);
+        sol.fill_deflections(&grid);
     } else {
         s.w_mid.fill(0.0);
         s.w_max.fill(0.0);
@@ -442,49 +446,21 @@ fn root_solve(
         ih2: arm.ih2_used(),
         tip_inertia: arm.tip_inertia,
     };
-    let s = &mut sol.series;
-    let mut tau1 = std::mem::take(&mut s.tau1_flex);
-    let mut tau2 = std::mem::take(&mut s.tau2_flex);
-    tau1.copy_from_slice(&s.tau1_rigid);
-    tau2.copy_from_slice(&s.tau2_rigid);
-    let samples = angles.iter().enumerate().map(|(i, a)| {
-        let (sin_d, cos_d) = a.d();
-        ArmSample {
-            q1: s.joint1(i),
-            q2: s.joint2(i),
-            sin_d,
-            cos_d,
-            sin2: a.sin2,
-            cos2: a.cos2,
-        }
+    // the rigid τ2 drives the hub (docs/model.md §13)
+    add_flex_terms(&mut sol.series, |s, emit| {
+        pass.run(
+            arm_samples(s, angles),
+            &s.tau2_rigid,
+            &mut sol.elastic,
+            emit,
+        )
     });
-    // (8.3) τ2_flex = τ2_rigid + e2, τ1_flex = τ1_rigid + e1 + e2
-    pass.run(samples, &s.tau2_rigid, &mut sol.elastic, |i, terms| {
-        tau1[i] += terms.e1 + terms.e2;
-        tau2[i] += terms.e2;
-    });
-    s.tau1_flex = tau1;
-    s.tau2_flex = tau2;
     sol.root_moment.clear();
     sol.root_moment.extend_from_slice(&sol.series.tau2_rigid);
-    let k = deflection::Basis::basis_len(&basis);
     let grid = DeflectionGrid::new(&basis);
-    let (mut w_mid, mut w_max) = (
-        std::mem::take(&mut sol.series.w_mid),
-        std::mem::take(&mut sol.series.w_max),
-    );
-    let elastic = &sol.elastic;
-    grid.fill(
-        |i, c| match elastic.get(i * k..(i + 1) * k) {
-            Some(row) => c.copy_from_slice(row),
-            None => c.fill(0.0),
-        },
-        &mut w_mid,
-        &mut w_max,
-    );
-    (sol.series.w_mid, sol.series.w_max) = (w_mid, w_max);
     sol.beam = None;
     sol.root = Some(basis);
+    sol.fill_deflections(&grid);
 }
 
 /// What Asada's passes came to.
@@ -546,15 +522,21 @@ fn asada(pass: &Pass, iterations: usize, angles: &[Angles], sol: &mut Solution) 
 }
 
 /// One pass with `sol.root_moment` as M_b: fills `sol.elastic` and the
-/// flexible torques, `τ2_flex = τ2_rigid + e2` and `τ1_flex = τ1_rigid + e1
-/// + e2` (docs/model.md (8.3)).
+/// flexible torques.
 fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
-    let s = &mut sol.series;
-    let mut tau1 = std::mem::take(&mut s.tau1_flex);
-    let mut tau2 = std::mem::take(&mut s.tau2_flex);
-    tau1.copy_from_slice(&s.tau1_rigid);
-    tau2.copy_from_slice(&s.tau2_rigid);
-    let samples = angles.iter().enumerate().map(|(i, a)| {
+    add_flex_terms(&mut sol.series, |s, emit| {
+        pass.run(
+            arm_samples(s, angles),
+            &sol.root_moment,
+            &mut sol.elastic,
+            emit,
+        )
+    });
+}
+
+/// The joint states and angle functions of each sample, for a flexible pass.
+fn arm_samples<'a>(s: &'a Series, angles: &'a [Angles]) -> impl Iterator<Item = ArmSample> + 'a {
+    angles.iter().enumerate().map(|(i, a)| {
         let (sin_d, cos_d) = a.d();
         ArmSample {
             q1: s.joint1(i),
@@ -564,8 +546,19 @@ fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
             sin2: a.sin2,
             cos2: a.cos2,
         }
-    });
-    pass.run(samples, &sol.root_moment, &mut sol.elastic, |i, terms| {
+    })
+}
+
+/// Run a flexible pass, `run(series, emit)`, which hands each sample's
+/// terms to `emit`, and set the flexible torques from them:
+/// `τ2_flex = τ2_rigid + e2`, `τ1_flex = τ1_rigid + e1 + e2` (docs/model.md
+/// (8.3)).
+fn add_flex_terms(s: &mut Series, run: impl FnOnce(&Series, &mut dyn FnMut(usize, FlexTerms))) {
+    let mut tau1 = std::mem::take(&mut s.tau1_flex);
+    let mut tau2 = std::mem::take(&mut s.tau2_flex);
+    tau1.copy_from_slice(&s.tau1_rigid);
+    tau2.copy_from_slice(&s.tau2_rigid);
+    run(s, &mut |i, terms| {
         tau1[i] += terms.e1 + terms.e2;
         tau2[i] += terms.e2;
     });
