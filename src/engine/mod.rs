@@ -321,19 +321,18 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
     // §4–§6 tip, contact and rigid torques
     let surface = SurfaceModel::new(&p.surface);
     let rigid = RigidModel::new(arm);
+    // the tip, its contact and the rigid hub torques (τ1, τ2) of a state
+    let rigid_state = |q1: &JointState, q2: &JointState, a: &Angles| {
+        let tip =
+            kinematics::tip_from_trig(arm.l1, arm.l2, q1, q2, (a.sin1, a.cos1), (a.sin2, a.cos2));
+        let contact = surface.evaluate(tip.p, tip.v);
+        let e = rigid.generalized(q1, q2, a.d(), a.cos1, a.cos2);
+        let torques = rigid::hub_torques(e, &tip, contact.force);
+        (tip, contact, torques)
+    };
     for (i, angles) in ws.angles.iter().enumerate() {
         let (q1, q2) = (s.joint1(i), s.joint2(i));
-        let tip = kinematics::tip_from_trig(
-            arm.l1,
-            arm.l2,
-            &q1,
-            &q2,
-            (angles.sin1, angles.cos1),
-            (angles.sin2, angles.cos2),
-        );
-        let contact = surface.evaluate(tip.p, tip.v);
-        let e = rigid.generalized(&q1, &q2, angles.d(), angles.cos1, angles.cos2);
-        let (tau1, tau2) = rigid::hub_torques(e, &tip, contact.force);
+        let (tip, contact, (tau1, tau2)) = rigid_state(&q1, &q2, angles);
         (s.tip_x[i], s.tip_y[i]) = (tip.p[0], tip.p[1]);
         s.gap[i] = contact.gap;
         s.contact[i] = contact.in_contact;
@@ -356,17 +355,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
                 ddtheta: 0.0,
             };
             let (r1, r2) = (rest(s.joint1(0)), rest(s.joint2(0)));
-            let tip = kinematics::tip_from_trig(
-                arm.l1,
-                arm.l2,
-                &r1,
-                &r2,
-                (a.sin1, a.cos1),
-                (a.sin2, a.cos2),
-            );
-            let contact = surface.evaluate(tip.p, tip.v);
-            let e = rigid.generalized(&r1, &r2, a.d(), a.cos1, a.cos2);
-            let (_, tau2) = rigid::hub_torques(e, &tip, contact.force);
+            let (_, _, (_, tau2)) = rigid_state(&r1, &r2, a);
             // (7.1) with the joints at rest: f/ρ2 = −g cos θ2
             (-arm.gravity * a.cos2, tau2)
         }
