@@ -169,6 +169,38 @@ rows go to stdout and the best case and feasible region to stderr.")]
         #[arg(long)]
         compare: bool,
     },
+    /// The forward check: feed the computed torques to the arm's equations
+    /// of motion (the hub on the root slope, both joints free, docs/model.md
+    /// §13) and report how far the simulated tip strays from the commanded
+    /// path, for each torque set.
+    #[command(after_help = "Examples:\n  \
+flexarm simulate gentle-contact                      rigid and flexible torques, open loop\n  \
+flexarm simulate free-motion --set flex.hub=root --torques flex\n  \
+flexarm simulate fig4d --pd 20 --csv fig4d-sim.csv   with a joint PD of 20 rad/s\n\n\
+The arm starts at rest in the start pose with the beam in equilibrium under gravity and \
+contact. The tip error is the distance of the simulated tip from the commanded one; the chord \
+error is the simulated chord angle theta2 less the commanded one.")]
+    Simulate {
+        /// Preset file path or embedded preset name (default: fig3a).
+        preset: Option<String>,
+        /// Override a parameter (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Which torques drive the arm: rigid, flex (the flexible torques of
+        /// the model in use) or both.
+        #[arg(long, default_value = "both", value_name = "rigid|flex|both")]
+        torques: String,
+        /// Add a joint-level PD of natural frequency OMEGA rad/s (critically
+        /// damped) to the torques (else open loop).
+        #[arg(long, value_name = "OMEGA")]
+        pd: Option<String>,
+        /// Write the simulated series as CSV to FILE, or to stdout with `-`.
+        #[arg(long, value_name = "FILE|-")]
+        csv: Option<String>,
+        /// Print the figures as one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Validate a preset (and overrides) without solving it.
     Check {
         /// Preset file path or embedded preset name.
@@ -262,6 +294,21 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             &set,
             count,
             compare,
+        ),
+        Some(Command::Simulate {
+            preset,
+            set,
+            torques,
+            pd,
+            csv,
+            json,
+        }) => simulate(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &set,
+            &torques,
+            pd.as_deref(),
+            csv.as_deref(),
+            json,
         ),
         Some(Command::Check { preset, set }) => {
             let (p, origin) = load_with_overrides(&preset, &set)?;
@@ -684,6 +731,86 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
         started.elapsed().as_secs_f64(),
         study::answer(&done)
     ))
+}
+
+/// The allowed natural frequencies of `--pd`, rad/s.
+const PD_OMEGA_RANGE: std::ops::RangeInclusive<f64> = 0.1..=1000.0;
+
+/// `flexarm simulate`: see [`Command::Simulate`].
+fn simulate(
+    spec: &str,
+    set: &[String],
+    torques: &str,
+    pd: Option<&str>,
+    csv: Option<&str>,
+    json: bool,
+) -> Result<(), Failure> {
+    use crate::simulate::{self as sim, TorqueSet};
+    let sets = match torques {
+        "rigid" => vec![TorqueSet::Rigid],
+        "flex" => vec![TorqueSet::Flexible],
+        "both" => vec![TorqueSet::Rigid, TorqueSet::Flexible],
+        other => {
+            return Err(bad(format!(
+                "--torques {}: allowed rigid, flex or both",
+                params::shown(other)
+            )))
+        }
+    };
+    let pd_omega = match pd {
+        None => None,
+        Some(text) => {
+            let range = format!(
+                "allowed a number from {} to {} rad/s",
+                PD_OMEGA_RANGE.start(),
+                PD_OMEGA_RANGE.end()
+            );
+            match text.trim().parse::<f64>() {
+                Ok(w) if PD_OMEGA_RANGE.contains(&w) => Some(w),
+                _ => return Err(bad(format!("--pd {}: {range}", params::shown(text)))),
+            }
+        }
+    };
+    if json && csv == Some("-") {
+        return Err(bad(
+            "--json and --csv - would both write to stdout: give --csv a file name",
+        ));
+    }
+    let csv_path = csv_file(csv)?;
+    let (p, origin) = load_with_overrides(spec, set)?;
+    let sol = engine::solve(&p);
+    if let Some((column, t)) = sol.first_non_finite() {
+        return Err(bad(report::non_finite_message(&p, column, t)));
+    }
+    let done = sim::simulate(&p, &sol, &sets, pd_omega).map_err(bad)?;
+    let origin = origin.to_string();
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let io_fail = |e: std::io::Error| Failure {
+        code: 1,
+        message: format!("writing output: {e}"),
+    };
+    if csv == Some("-") {
+        return match sim::output::write_csv(&mut out, &done) {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+            other => other.map_err(io_fail),
+        };
+    }
+    if let Some(path) = &csv_path {
+        write_file("--csv", path, |w| sim::output::write_csv(w, &done))?;
+    }
+    let printed = if json {
+        writeln!(out, "{}", sim::output::json(&origin, &done))
+    } else {
+        write!(out, "{}", sim::output::text(&origin, &done)).and_then(|_| match &csv_path {
+            Some(path) => writeln!(out, "CSV written to {}", path.display()),
+            None => Ok(()),
+        })
+    };
+    match printed {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
+        _ => Ok(()),
+    }
 }
 
 /// `flexarm modes`: see [`Command::Modes`].

@@ -11,6 +11,7 @@ pub mod figure;
 pub mod params;
 pub mod presets;
 pub mod report;
+pub mod simulate;
 pub mod study;
 pub mod sweep;
 pub mod tui;

@@ -12,6 +12,8 @@ pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;
 pub(crate) mod flexible;
+pub(crate) mod forward;
+pub(crate) mod generalised_alpha;
 pub(crate) mod kinematics;
 pub(crate) mod oscillator;
 pub mod outputs;

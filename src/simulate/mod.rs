@@ -1,0 +1,446 @@
+//! The forward check (`flexarm simulate`, docs/model.md §13 "The forward
+//! check"): the torques flexarm computed drive the arm's equations of motion
+//! with both joints free (the hub on the root slope, (13.8)–(13.9)), open
+//! loop or with a joint-level PD, and the simulated tip is compared with the
+//! commanded one.
+//!
+//! - **Start**: at rest in the start pose, the beam in static equilibrium
+//!   under gravity and the contact with the joints held (13.10).
+//! - **Torques**: the computed series, linear between samples.
+//! - **Integrator**: generalised-α with `ρ∞ =` [`RHO_INF`]. The step is
+//!   halved until halving it once more moves the simulated tip by less than
+//!   [`HALVING_TOLERANCE`] of the largest tip error (or 0.1 µm); the change
+//!   seen at the last halving is reported.
+
+pub mod output;
+
+use crate::engine::forward::{ForwardModel, Torques};
+use crate::engine::generalised_alpha::{GeneralisedAlpha, SecondOrder, StepError};
+use crate::engine::{self, trajectory, Solution};
+use crate::params::{Joint, Params};
+use nalgebra::{DMatrix, DVector};
+
+/// Spectral radius at infinite frequency of the integrator: the stiff modes
+/// the step cannot resolve are damped by this factor per step, the resolved
+/// ones keep their amplitude (numerical damping of order (ωh)³).
+pub const RHO_INF: f64 = 0.8;
+/// The step is accepted when halving it moves the tip by less than this
+/// fraction of the largest tip error.
+pub const HALVING_TOLERANCE: f64 = 1e-3;
+/// The floor of the halving test, m: a tip that moves by less is unchanged.
+pub const HALVING_FLOOR_M: f64 = 1e-7;
+/// Steps per sample interval tried first.
+const FIRST_SUBSTEPS: usize = 2;
+/// At most this many steps per sample interval.
+const MAX_SUBSTEPS: usize = 256;
+
+/// Which computed torques drive the arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TorqueSet {
+    /// The rigid hub torques (§6).
+    Rigid,
+    /// The flexible hub torques of the model in use (Asada's one pass, §8
+    /// or §13).
+    Flexible,
+}
+
+impl TorqueSet {
+    /// Its name in the CLI, the CSV and the JSON.
+    pub fn word(self) -> &'static str {
+        match self {
+            TorqueSet::Rigid => "rigid",
+            TorqueSet::Flexible => "flex",
+        }
+    }
+
+    fn torques(self, sol: &Solution) -> (&[f64], &[f64]) {
+        let s = &sol.series;
+        match self {
+            TorqueSet::Rigid => (&s.tau1_rigid, &s.tau2_rigid),
+            TorqueSet::Flexible => (&s.tau1_flex, &s.tau2_flex),
+        }
+    }
+}
+
+/// A joint-level PD added to the feedforward torques, on what each motor
+/// turns (collocated): θ1, and the hub's angle `θ2 + W_x(0) − θ1` measured
+/// from its value at rest in the start pose (the encoder zeroed there):
+/// `τ_i += kp_i (ref_i − q_i) + kd_i (ref_i' − q_i')`, the references the
+/// commanded joint angles. (A PD on the chord angle instead is not
+/// collocated, and the unstable zero dynamics of tip tracking make it
+/// diverge at moderate gains.)
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pd {
+    /// Natural frequency of each joint's loop, rad/s.
+    pub omega: f64,
+    /// Proportional gains of joints 1 and 2, N·m/rad: `I_i ω²`.
+    pub kp: [f64; 2],
+    /// Derivative gains, N·m·s/rad: `2 I_i ω` (critically damped).
+    pub kd: [f64; 2],
+}
+
+impl Pd {
+    /// Gains of natural frequency `omega` (rad/s) for `p`'s arm: `I_i` is
+    /// the inertia joint i sees with the other locked, from the rigid mass
+    /// matrix at the start pose in joint coordinates: `I1 = J1t + 2 hc cos D
+    /// + J2t`, `I2 = J2t`.
+    pub fn new(p: &Params, omega: f64) -> Self {
+        let r = engine::rigid::RigidModel::new(&p.arm);
+        let cos_d = (p.trajectory.joint2.start - p.trajectory.joint1.start).cos();
+        let inertia = [r.j1t + 2.0 * r.hc * cos_d + r.j2t, r.j2t];
+        Pd {
+            omega,
+            kp: inertia.map(|i| i * omega * omega),
+            kd: inertia.map(|i| 2.0 * i * omega),
+        }
+    }
+}
+
+/// The figures of one tracking error.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ErrorFigures {
+    /// Root mean square over the samples of [0, T].
+    pub rms: f64,
+    /// Largest magnitude.
+    pub max: f64,
+    /// At the sample nearest T/4.
+    pub quarter: f64,
+    /// At the sample nearest T/2.
+    pub half: f64,
+    /// At T.
+    pub end: f64,
+}
+
+impl ErrorFigures {
+    fn of(values: &[f64]) -> Self {
+        let n = values.len();
+        let at = |f: f64| {
+            let i = ((n.saturating_sub(1)) as f64 * f).round() as usize;
+            values.get(i).map_or(0.0, |v| v.abs())
+        };
+        let squares: f64 = values.iter().map(|v| v * v).sum();
+        ErrorFigures {
+            rms: (squares / n.max(1) as f64).sqrt(),
+            max: values.iter().fold(0.0, |m, v| m.max(v.abs())),
+            quarter: at(0.25),
+            half: at(0.5),
+            end: at(1.0),
+        }
+    }
+}
+
+/// One simulated run, at the sample times of the solution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The torques that drove it.
+    pub set: TorqueSet,
+    /// Simulated tip x, m.
+    pub tip_x: Vec<f64>,
+    /// Simulated tip y, m.
+    pub tip_y: Vec<f64>,
+    /// Distance of the simulated tip from the commanded one, m.
+    pub tip_error: Vec<f64>,
+    /// θ1 simulated − commanded, rad.
+    pub theta1_error: Vec<f64>,
+    /// θ2 (the chord) simulated − commanded, rad.
+    pub theta2_error: Vec<f64>,
+    /// Normal contact force of the simulated tip, N.
+    pub force_n: Vec<f64>,
+    /// Figures of `tip_error`, m.
+    pub tip: ErrorFigures,
+    /// Figures of `theta2_error`, rad.
+    pub chord: ErrorFigures,
+    /// Largest |θ1 error|, rad.
+    pub theta1_max: f64,
+    /// Integration steps per sample interval.
+    pub substeps: usize,
+    /// The step, s.
+    pub step_s: f64,
+    /// How far the last halving of the step moved the tip (largest over
+    /// the samples), m.
+    pub halving_change_m: f64,
+    /// True when the step met the halving test within the step limit.
+    pub converged: bool,
+}
+
+/// The forward check of a solution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// Sample times, s.
+    pub t: Vec<f64>,
+    /// Commanded tip x, m.
+    pub tip_x: Vec<f64>,
+    /// Commanded tip y, m.
+    pub tip_y: Vec<f64>,
+    /// The PD, if any.
+    pub pd: Option<Pd>,
+    /// Number of sines of the forward model's basis.
+    pub sines: usize,
+    /// The torques that hold the arm at rest in the start pose, N·m.
+    pub holding: (f64, f64),
+    /// One run per torque set asked for.
+    pub runs: Vec<Run>,
+}
+
+/// Why a simulation could not be finished.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimulateError {
+    /// The integrator's equation had no solution at some time.
+    #[error("the forward simulation failed at t = {t_s:.4} s ({why}): the arm leaves the range the model can carry")]
+    Failed {
+        /// Time of the failing step, s.
+        t_s: f64,
+        /// What failed.
+        why: &'static str,
+    },
+    /// The beam's static problem at the start pose is singular.
+    #[error("the beam has no static equilibrium at the start pose")]
+    NoEquilibrium,
+}
+
+/// The arm of the forward model driven by sampled torques and an optional
+/// PD: `M(q) q'' − f(q, q', τ(t, q, q')) = 0`.
+struct DrivenArm<'a> {
+    model: &'a ForwardModel,
+    /// τ2's direction in the coordinates, `(−1, 1, β'(0))`.
+    tau2_direction: DVector<f64>,
+    tau1: &'a [f64],
+    tau2: &'a [f64],
+    sample_s: f64,
+    duration_s: f64,
+    joints: (&'a Joint, &'a Joint),
+    pd: Option<Pd>,
+    /// The hub's angle at rest less the chord's, `W_x(0)` of the start, rad.
+    hub_offset: f64,
+}
+
+impl DrivenArm<'_> {
+    /// The torques at time `t` for the state `(q, v)`.
+    fn torques(&self, t: f64, q: &DVector<f64>, v: &DVector<f64>) -> Torques {
+        let n = self.tau1.len();
+        let x = (t / self.sample_s).clamp(0.0, (n - 1) as f64);
+        let i = (x.floor() as usize).min(n.saturating_sub(2));
+        let w = x - i as f64;
+        let lerp = |s: &[f64]| s[i] + w * (s[(i + 1).min(n - 1)] - s[i]);
+        let mut tau = Torques {
+            tau1: lerp(self.tau1),
+            tau2: lerp(self.tau2),
+        };
+        if let Some(pd) = self.pd {
+            let r1 = trajectory::evaluate(self.joints.0, self.duration_s, t);
+            let r2 = trajectory::evaluate(self.joints.1, self.duration_s, t);
+            tau.tau1 += pd.kp[0] * (r1.theta - q[0]) + pd.kd[0] * (r1.dtheta - v[0]);
+            let (hub, hub_rate) = self.model.hub_angle(q, v);
+            tau.tau2 += pd.kp[1] * (r2.theta - r1.theta + self.hub_offset - hub)
+                + pd.kd[1] * (r2.dtheta - r1.dtheta - hub_rate);
+        }
+        tau
+    }
+}
+
+impl SecondOrder for DrivenArm<'_> {
+    fn dim(&self) -> usize {
+        self.model.dim()
+    }
+
+    fn residual(
+        &self,
+        t: f64,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        a: &DVector<f64>,
+        r: &mut DVector<f64>,
+    ) {
+        let n = self.dim();
+        let mut m = DMatrix::zeros(n, n);
+        self.model.mass_matrix(q, &mut m);
+        let mut f = DVector::zeros(n);
+        self.model.forces(q, v, self.torques(t, q, v), &mut f);
+        r.gemv(1.0, &m, a, 0.0);
+        *r -= f;
+    }
+
+    fn iteration_matrix(
+        &self,
+        _t: f64,
+        q: &DVector<f64>,
+        _v: &DVector<f64>,
+        gamma_h: f64,
+        beta_h2: f64,
+        s: &mut DMatrix<f64>,
+    ) {
+        self.model.mass_matrix(q, s);
+        self.model.add_beam_jacobian(gamma_h, beta_h2, s);
+        if let Some(pd) = self.pd {
+            // −∂f/∂q and −∂f/∂v of the PD: its torques are linear in q, v
+            // (the hub's angle changes along τ2's direction)
+            let mut e1 = DVector::zeros(self.dim());
+            e1[0] = 1.0;
+            let d2 = &self.tau2_direction;
+            let gain = |kp: f64, kd: f64| beta_h2 * kp + gamma_h * kd;
+            s.ger(gain(pd.kp[0], pd.kd[0]), &e1, &e1, 1.0);
+            s.ger(gain(pd.kp[1], pd.kd[1]), d2, d2, 1.0);
+        }
+    }
+}
+
+/// The tip positions and angles of one integration, at the samples.
+struct Path {
+    tip_x: Vec<f64>,
+    tip_y: Vec<f64>,
+    theta1: Vec<f64>,
+    theta2: Vec<f64>,
+    force_n: Vec<f64>,
+}
+
+/// Integrate `arm` from `start` over the samples with `substeps` steps per
+/// sample interval.
+fn integrate(
+    arm: &DrivenArm,
+    start: &DVector<f64>,
+    samples: usize,
+    substeps: usize,
+) -> Result<Path, SimulateError> {
+    let method = GeneralisedAlpha::new(RHO_INF);
+    let fail = |t_s: f64| {
+        move |e: StepError| SimulateError::Failed {
+            t_s,
+            why: match e {
+                StepError::Singular => "singular iteration matrix",
+                StepError::NoConvergence => "Newton's iteration did not converge",
+            },
+        }
+    };
+    let n = arm.dim();
+    let mut state = method
+        .start(arm, 0.0, start.clone(), DVector::zeros(n))
+        .map_err(fail(0.0))?;
+    let mut path = Path {
+        tip_x: Vec::with_capacity(samples),
+        tip_y: Vec::with_capacity(samples),
+        theta1: Vec::with_capacity(samples),
+        theta2: Vec::with_capacity(samples),
+        force_n: Vec::with_capacity(samples),
+    };
+    for i in 0..samples {
+        if i > 0 {
+            for j in 1..=substeps {
+                // land exactly on the sample time
+                let target = if j == substeps {
+                    i as f64 * arm.sample_s
+                } else {
+                    ((i - 1) as f64 + j as f64 / substeps as f64) * arm.sample_s
+                };
+                let dt = target - state.t;
+                method.step(arm, &mut state, dt).map_err(fail(target))?;
+            }
+        }
+        let tip = arm.model.tip(&state.q, &state.v);
+        path.tip_x.push(tip.p[0]);
+        path.tip_y.push(tip.p[1]);
+        path.theta1.push(state.q[0]);
+        path.theta2.push(state.q[1]);
+        path.force_n
+            .push(arm.model.contact(&state.q, &state.v).force_n);
+    }
+    Ok(path)
+}
+
+/// The forward check of `sol` (the solution of `p`) for each torque set of
+/// `sets`, with the PD of natural frequency `pd_omega` (rad/s) if given.
+pub fn simulate(
+    p: &Params,
+    sol: &Solution,
+    sets: &[TorqueSet],
+    pd_omega: Option<f64>,
+) -> Result<Simulation, SimulateError> {
+    let model = ForwardModel::new(p);
+    let s = &sol.series;
+    let samples = s.len();
+    let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
+    let (start, holding) = model.at_rest(t1, t2).ok_or(SimulateError::NoEquilibrium)?;
+    let pd = pd_omega.map(|w| Pd::new(p, w));
+    let still = DVector::zeros(model.dim());
+    let sample_s = if samples > 1 {
+        p.trajectory.duration / (samples - 1) as f64
+    } else {
+        p.trajectory.duration
+    };
+    let mut runs = Vec::new();
+    for &set in sets {
+        let (tau1, tau2) = set.torques(sol);
+        let arm = DrivenArm {
+            model: &model,
+            tau2_direction: model.tau2_direction(),
+            tau1,
+            tau2,
+            sample_s,
+            duration_s: p.trajectory.duration,
+            joints: (&p.trajectory.joint1, &p.trajectory.joint2),
+            pd,
+            hub_offset: model.hub_angle(&start, &still).0 - (t2 - t1),
+        };
+        runs.push(converged_run(&arm, &start, sol, set)?);
+    }
+    Ok(Simulation {
+        t: s.t.clone(),
+        tip_x: s.tip_x.clone(),
+        tip_y: s.tip_y.clone(),
+        pd,
+        sines: p.flex.modes,
+        holding: (holding.tau1, holding.tau2),
+        runs,
+    })
+}
+
+/// Integrate with the step halved until halving it again changes the tip
+/// by less than the tolerance; the run of the finer step.
+fn converged_run(
+    arm: &DrivenArm,
+    start: &DVector<f64>,
+    sol: &Solution,
+    set: TorqueSet,
+) -> Result<Run, SimulateError> {
+    let s = &sol.series;
+    let samples = s.len();
+    let tip_error = |path: &Path| -> Vec<f64> {
+        (0..samples)
+            .map(|i| (path.tip_x[i] - s.tip_x[i]).hypot(path.tip_y[i] - s.tip_y[i]))
+            .collect()
+    };
+    let mut substeps = FIRST_SUBSTEPS;
+    let mut coarse = integrate(arm, start, samples, substeps)?;
+    loop {
+        let fine = integrate(arm, start, samples, 2 * substeps)?;
+        substeps *= 2;
+        let change = (0..samples)
+            .map(|i| (fine.tip_x[i] - coarse.tip_x[i]).hypot(fine.tip_y[i] - coarse.tip_y[i]))
+            .fold(0.0, f64::max);
+        let error = tip_error(&fine);
+        let largest = error.iter().fold(0.0, |m: f64, e| m.max(*e));
+        let converged = change <= (HALVING_TOLERANCE * largest).max(HALVING_FLOOR_M);
+        if converged || 2 * substeps > MAX_SUBSTEPS {
+            let theta1_error: Vec<f64> =
+                (0..samples).map(|i| fine.theta1[i] - s.theta1[i]).collect();
+            let theta2_error: Vec<f64> =
+                (0..samples).map(|i| fine.theta2[i] - s.theta2[i]).collect();
+            return Ok(Run {
+                set,
+                tip: ErrorFigures::of(&error),
+                chord: ErrorFigures::of(&theta2_error),
+                theta1_max: theta1_error.iter().fold(0.0, |m: f64, e| m.max(e.abs())),
+                tip_error: error,
+                theta1_error,
+                theta2_error,
+                tip_x: fine.tip_x,
+                tip_y: fine.tip_y,
+                force_n: fine.force_n,
+                substeps,
+                step_s: arm.sample_s / substeps as f64,
+                halving_change_m: change,
+                converged,
+            });
+        }
+        coarse = fine;
+    }
+}
