@@ -17,7 +17,7 @@ pub(crate) mod generalised_alpha;
 pub(crate) mod kinematics;
 pub(crate) mod oscillator;
 pub mod outputs;
-mod quadrature;
+pub(crate) mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod root_model;
 pub(crate) mod root_pass;

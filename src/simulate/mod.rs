@@ -444,3 +444,272 @@ fn converged_run(
         coarse = fine;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::deflection::Basis;
+    use crate::engine::quadrature::gauss_legendre;
+    use std::f64::consts::PI;
+
+    fn preset(id: &str, set: &[&str]) -> Params {
+        let mut p = crate::presets::load_embedded(id).expect("an embedded preset");
+        for a in set {
+            p.apply_assignment(a).expect("a valid assignment");
+        }
+        p
+    }
+
+    /// The arm of `p` driven by no torque at all.
+    fn unforced<'a>(p: &'a Params, model: &'a ForwardModel, zeros: &'a [f64]) -> DrivenArm<'a> {
+        DrivenArm {
+            model,
+            tau2_direction: model.tau2_direction(),
+            tau1: zeros,
+            tau2: zeros,
+            sample_s: p.trajectory.duration,
+            duration_s: p.trajectory.duration,
+            joints: (&p.trajectory.joint1, &p.trajectory.joint2),
+            pd: None,
+            hub_offset: 0.0,
+        }
+    }
+
+    /// The total energy of state `(q, v)`, J, written here from the
+    /// positions of §1 and the energies of §6 and (13.1)–(13.2), by
+    /// quadrature along both links: not from the equations of motion.
+    fn energy(
+        p: &Params,
+        basis: &crate::engine::root_model::RootBasis,
+        q: &[f64],
+        v: &[f64],
+    ) -> f64 {
+        let a = &p.arm;
+        let (g, l1, l2) = (a.gravity, a.l1, a.l2);
+        let (c, c_t) = (&q[2..], &v[2..]);
+        let e = |t: f64| [t.cos(), t.sin()];
+        let n = |t: f64| [-t.sin(), t.cos()];
+        let (e1, n1, e2, n2) = (e(q[0]), n(q[0]), e(q[1]), n(q[1]));
+        let (w1, w2) = (v[0], v[1]);
+        // link 1, a rigid rod turning about the base, and its hub
+        let ib1 = a.rho1 * l1.powi(3) / 3.0;
+        let mut kinetic = 0.5 * (ib1 + a.ih1_used()) * w1 * w1;
+        let mut potential = a.rho1 * l1 * g * (l1 / 2.0) * e1[1];
+        // link 2: r = l1 e1 + x e2 + W n2, r_t = l1 θ1' n1 + x θ2' n2 + W_t n2 − W θ2' e2
+        let nodes: Vec<(f64, f64)> = (0..4)
+            .flat_map(|k| gauss_legendre(12, k as f64 * l2 / 4.0, (k + 1) as f64 * l2 / 4.0))
+            .collect();
+        for (x, wq) in nodes {
+            let [w, _, w_xx, ..] = basis.deflection(c, x);
+            let w_t = basis.deflection(c_t, x)[0];
+            let r_y = l1 * e1[1] + x * e2[1] + w * n2[1];
+            let r_t: Vec<f64> = (0..2)
+                .map(|i| l1 * w1 * n1[i] + (x * w2 + w_t) * n2[i] - w * w2 * e2[i])
+                .collect();
+            kinetic += wq * 0.5 * a.rho2 * (r_t[0] * r_t[0] + r_t[1] * r_t[1]);
+            potential += wq * (a.rho2 * g * r_y + 0.5 * a.ei2 * w_xx * w_xx);
+        }
+        // the hub on the root slope, the tip body on the tip (W(l2) = 0)
+        let slope_t = |x: f64| basis.deflection(c_t, x)[1];
+        kinetic += 0.5 * a.ih2_used() * (w2 + slope_t(0.0)).powi(2);
+        let p_t: Vec<f64> = (0..2).map(|i| l1 * w1 * n1[i] + l2 * w2 * n2[i]).collect();
+        kinetic += 0.5 * a.tip_mass * (p_t[0] * p_t[0] + p_t[1] * p_t[1]);
+        kinetic += 0.5 * a.tip_inertia * (w2 + slope_t(l2)).powi(2);
+        potential += a.tip_mass * g * (l1 * e1[1] + l2 * e2[1]);
+        kinetic + potential
+    }
+
+    /// The largest drift of the energy over 1 s of the arm falling freely
+    /// from rest (no torque, no damping, no contact), and the largest
+    /// kinetic energy reached, with step `h`.
+    fn energy_drift(h: f64) -> (f64, f64) {
+        let p = preset(
+            "free-motion",
+            &["flex.damping_ratio=0", "surface.rx=-10", "flex.modes=3"],
+        );
+        let model = ForwardModel::new(&p);
+        let zeros = [0.0; 2];
+        let arm = unforced(&p, &model, &zeros);
+        let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
+        let (start, _) = model.at_rest(t1, t2).expect("an equilibrium");
+        let method = GeneralisedAlpha::new(RHO_INF);
+        let n = model.dim();
+        let mut s = method
+            .start(&arm, 0.0, start, DVector::zeros(n))
+            .expect("a regular mass matrix");
+        let e0 = energy(&p, &model.basis, s.q.as_slice(), s.v.as_slice());
+        let still = vec![0.0; n];
+        let (mut drift, mut moving) = (0.0f64, 0.0f64);
+        for i in 1..=(1.0 / h).round() as usize {
+            method.step(&arm, &mut s, h).expect("a step");
+            if i % 20 != 0 {
+                continue;
+            }
+            let e = energy(&p, &model.basis, s.q.as_slice(), s.v.as_slice());
+            drift = drift.max((e - e0).abs());
+            // the kinetic energy: the energy less that of the same pose at rest
+            let rest = energy(&p, &model.basis, s.q.as_slice(), &still);
+            moving = moving.max(e - rest);
+        }
+        (drift, moving)
+    }
+
+    #[test]
+    fn energy_is_conserved_to_the_integrators_accuracy() {
+        // the arm falls from rest and swings through large angles, the
+        // beam vibrating: every term of (13.8)–(13.9) works
+        let (coarse, moving) = energy_drift(2e-4);
+        let (fine, _) = energy_drift(1e-4);
+        assert!(moving > 1.0, "the arm must move: {moving} J");
+        assert!(fine < 1e-5 * moving, "drift {fine} J of {moving} J");
+        // second order: halving the step cuts the drift about 4×
+        assert!(coarse / fine > 3.0, "{coarse} → {fine}");
+    }
+
+    #[test]
+    fn the_free_arm_rings_at_the_whole_arm_frequency_of_the_continuum() {
+        // no gravity, no torque, no damping, linearised at θ = 0 (a small
+        // deflection): the lowest peak of θ2's spectrum is the whole arm's
+        // first flexible frequency, 13.87 rad/s from the continuum with
+        // link 1's and the hub's inertia in the boundary conditions (the
+        // 6×6 determinant of tests/arm_modes.rs and the independent model)
+        let p = preset(
+            "free-motion",
+            &[
+                "flex.damping_ratio=0",
+                "surface.rx=-10",
+                "flex.modes=8",
+                "arm.gravity=0",
+                "trajectory.joint1.start=0",
+                "trajectory.joint2.start=0",
+            ],
+        );
+        let model = ForwardModel::new(&p);
+        let zeros = [0.0; 2];
+        let arm = unforced(&p, &model, &zeros);
+        let n = model.dim();
+        let mut q = DVector::zeros(n);
+        // a small deflection in the root-moment shape
+        q[2 + 8] = 1e-6;
+        let method = GeneralisedAlpha::new(RHO_INF);
+        let mut s = method
+            .start(&arm, 0.0, q, DVector::zeros(n))
+            .expect("a regular mass matrix");
+        let (h, steps) = (2e-3, 15_000);
+        let mut theta2 = Vec::with_capacity(steps);
+        for _ in 0..steps {
+            method.step(&arm, &mut s, h).expect("a step");
+            theta2.push(s.q[1]);
+        }
+        let mean = theta2.iter().sum::<f64>() / steps as f64;
+        // |Σ w(t) (θ2 − mean) e^{−iωt}| with a Hann window
+        let spectrum = |omega: f64| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (k, th) in theta2.iter().enumerate() {
+                let t = (k + 1) as f64 * h;
+                let w = 0.5 - 0.5 * (2.0 * PI * k as f64 / steps as f64).cos();
+                re += w * (th - mean) * (omega * t).cos();
+                im -= w * (th - mean) * (omega * t).sin();
+            }
+            re.hypot(im)
+        };
+        // the peak between 5 and 40 rad/s: scan, then golden section
+        let coarse = (0..=350)
+            .map(|i| 5.0 + 0.1 * i as f64)
+            .max_by(|a, b| spectrum(*a).total_cmp(&spectrum(*b)))
+            .expect("a scan");
+        let (mut lo, mut hi) = (coarse - 0.1, coarse + 0.1);
+        let golden = (5f64.sqrt() - 1.0) / 2.0;
+        while hi - lo > 1e-5 {
+            let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+            if spectrum(a) > spectrum(b) {
+                hi = b;
+            } else {
+                lo = a;
+            }
+        }
+        let omega = (lo + hi) / 2.0;
+        assert!((omega / 13.87 - 1.0).abs() < 1e-3, "{omega} rad/s");
+    }
+
+    #[test]
+    fn a_very_stiff_link_driven_by_the_rigid_torques_tracks_to_micrometres() {
+        for id in ["gentle-contact", "free-motion"] {
+            let p = preset(id, &["arm.ei2=1e6"]);
+            let sol = engine::solve(&p);
+            let sim = simulate(&p, &sol, &[TorqueSet::Rigid], None).expect("a run");
+            let run = &sim.runs[0];
+            assert!(run.converged, "{id}");
+            // what remains is the torques' sampling (linear between 1 ms
+            // samples): 2 µm on free-motion, 0.02 µm with 4× the samples
+            assert!(run.tip.max < 5e-6, "{id}: {} m", run.tip.max);
+            assert!(run.chord.max < 5e-6, "{id}: {} rad", run.chord.max);
+        }
+    }
+
+    #[test]
+    fn halving_the_step_again_changes_nothing_measurable() {
+        // the accepted run against one with a quarter of its step
+        let p = preset("gentle-contact", &[]);
+        let sol = engine::solve(&p);
+        let sim = simulate(&p, &sol, &[TorqueSet::Flexible], None).expect("a run");
+        let run = &sim.runs[0];
+        assert!(run.halving_change_m <= HALVING_TOLERANCE * run.tip.max);
+        let model = ForwardModel::new(&p);
+        let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
+        let (start, _) = model.at_rest(t1, t2).expect("an equilibrium");
+        let (tau1, tau2) = TorqueSet::Flexible.torques(&sol);
+        let arm = DrivenArm {
+            tau1,
+            tau2,
+            sample_s: p.trajectory.duration / (sol.series.len() - 1) as f64,
+            ..unforced(&p, &model, &[])
+        };
+        let finer = integrate(&arm, &start, sol.series.len(), 4 * run.substeps).expect("a run");
+        let moved = (0..sol.series.len())
+            .map(|i| (finer.tip_x[i] - run.tip_x[i]).hypot(finer.tip_y[i] - run.tip_y[i]))
+            .fold(0.0, f64::max);
+        assert!(moved < 1e-3 * run.tip.max, "{moved} m of {} m", run.tip.max);
+        // and the figures a user reads do not move in their third digit
+        let error: Vec<f64> = (0..sol.series.len())
+            .map(|i| (finer.tip_x[i] - sim.tip_x[i]).hypot(finer.tip_y[i] - sim.tip_y[i]))
+            .collect();
+        let rms = ErrorFigures::of(&error).rms;
+        assert!(
+            (rms / run.tip.rms - 1.0).abs() < 1e-3,
+            "{rms} {}",
+            run.tip.rms
+        );
+    }
+
+    #[test]
+    fn held_by_its_holding_torques_the_arm_stays_at_rest() {
+        // no motion commanded, the holding torques of (13.10) applied
+        // throughout, in contact: the start is an equilibrium of (13.8)
+        let p = preset(
+            "fig4d",
+            &["trajectory.joint1.travel=0", "trajectory.joint2.travel=0"],
+        );
+        let model = ForwardModel::new(&p);
+        let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
+        let (start, hold) = model.at_rest(t1, t2).expect("an equilibrium");
+        assert!(
+            model
+                .contact(&start, &DVector::zeros(model.dim()))
+                .in_contact
+        );
+        let (tau1, tau2) = ([hold.tau1; 2], [hold.tau2; 2]);
+        let arm = DrivenArm {
+            tau1: &tau1,
+            tau2: &tau2,
+            sample_s: 1e-3,
+            ..unforced(&p, &model, &[])
+        };
+        let path = integrate(&arm, &start, 1001, 2).expect("a run");
+        let tip = model.tip(&start, &DVector::zeros(model.dim())).p;
+        let moved = (0..1001)
+            .map(|i| (path.tip_x[i] - tip[0]).hypot(path.tip_y[i] - tip[1]))
+            .fold(0.0, f64::max);
+        assert!(moved < 1e-9, "{moved} m");
+    }
+}
