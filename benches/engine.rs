@@ -1,5 +1,5 @@
-//! Engine benchmarks: one paper case at 3 and 8 modes, all twelve cases, and
-//! scaling over samples and modes.
+//! Engine benchmarks: one paper case at 3 and 8 modes, all twelve cases,
+//! scaling over samples and modes, and the forward check (`flexarm simulate`).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use flexarm::engine::{solve_with, Solution, Workspace};
@@ -78,5 +78,28 @@ fn scaling(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, one_case, all_twelve, scaling);
+/// The forward check of a paper case, both torque sets, open loop: the
+/// solve it checks is not timed.
+fn forward_check(c: &mut Criterion) {
+    use flexarm::simulate::{simulate, TorqueSet};
+    let mut g = c.benchmark_group("simulate");
+    g.sample_size(20);
+    for id in ["fig4d", "gentle-contact"] {
+        let p = preset(id, &[]);
+        let sol = flexarm::engine::solve(&p);
+        g.bench_function(BenchmarkId::new("rigid and flex torques", id), |b| {
+            b.iter(|| {
+                simulate(
+                    black_box(&p),
+                    &sol,
+                    &[TorqueSet::Rigid, TorqueSet::Flexible],
+                    None,
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, one_case, all_twelve, scaling, forward_check);
 criterion_main!(benches);

@@ -815,7 +815,7 @@ fn simulate(
 
 /// `flexarm modes`: see [`Command::Modes`].
 fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), Failure> {
-    use crate::engine::arm_modes::{frequencies, Configuration};
+    use crate::engine::arm_modes::{frequencies, zero_dynamics, Configuration};
     use crate::params::{HubModel, Words};
     if !(1..=8).contains(&count) {
         return Err(bad(format!(
@@ -876,6 +876,30 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
         }
         text = text.trim_end().to_string();
         text.push('\n');
+    }
+    // the zero dynamics: eigenvalues, not frequencies
+    text.push_str(
+        "\nzero dynamics of chord tracking (link 1 held, the motor torque holding the chord still), eigenvalues s in 1/s:\n",
+    );
+    for hub in &models {
+        let s: Vec<String> = zero_dynamics(&p, *hub, n)
+            .into_iter()
+            .take(count)
+            .map(|z| {
+                if z.im == 0.0 {
+                    format!("±{} (real: unstable)", report::sig3(z.re))
+                } else if z.re == 0.0 {
+                    format!("±{}i", report::sig3(z.im))
+                } else {
+                    format!("±({} ± {}i)", report::sig3(z.re), report::sig3(z.im))
+                }
+            })
+            .collect();
+        text.push_str(&format!(
+            "  {:<6} {}\n",
+            format!("{}:", hub.word()),
+            s.join(", ")
+        ));
     }
     emit(&text)
 }

@@ -286,6 +286,14 @@ fn modes_prints_the_model_in_use_or_both_side_by_side() {
         arm.contains("61.2") && arm.contains("13.9     85.7      208"),
         "{arm}"
     );
+    // the zero dynamics of chord tracking: the root model's unstable pair
+    // (docs/model.md (13.5z))
+    let zero = line("  root:");
+    assert!(
+        zero.contains("±70.8 (real: unstable), ±178i, ±421"),
+        "{zero}"
+    );
+    assert!(line("  chord:").contains("±62.9 (real: unstable)"), "{text}");
     // without --compare: the model in use alone
     let o = flexarm(
         &["modes", "free-motion", "--set", "flex.hub=root"],

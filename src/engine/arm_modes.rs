@@ -21,7 +21,7 @@
 
 use super::root_model::{generalised_modes, RootBasis};
 use crate::params::{HubModel, Params};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Complex, DMatrix, DVector};
 
 /// Which joints are free, and what holds the beam.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,8 +29,9 @@ pub enum Configuration {
     /// The beam alone, pinned at both ends to a held chord, hub and tip
     /// inertia left out: the pinned–pinned modes ω_n (7.2).
     PinnedPinned,
-    /// The chord held (the tip kept on it), the hub free to turn: the zero
-    /// dynamics of tip tracking.
+    /// The chord held (the tip pinned on it), the hub free to turn, no motor
+    /// torque. (Not the zero dynamics of tip tracking, where the motor
+    /// torque holds the chord: see [`zero_dynamics`].)
     TipHeld,
     /// The chord held and the hub locked to it.
     HubLocked,
@@ -153,6 +154,70 @@ fn constraint_free(d: &DVector<f64>) -> DMatrix<f64> {
     pick.qr().q()
 }
 
+/// The zero dynamics of chord tracking at the start pose (linearised, no
+/// gravity, link 1 held): the motion the beam is left with when joint 2's
+/// motor holds the chord exactly still (docs/model.md §13, "How the models
+/// compare"). With `theta2'' = 0` the θ2 row of (13.5) gives the motor
+/// torque, `tau2 = M2cᵀ c''`; put into the beam's rows it removes the hub:
+///
+/// ```text
+/// Mz c'' + K c = 0,   Mz = Mcc − beta'(0) M2cᵀ
+/// ```
+///
+/// (`Mz = I + tip_inertia beta'(l2) beta'(l2)ᵀ − beta'(0) (mx + tip_inertia
+/// beta'(l2))ᵀ` for the root model; `I − phi'(0) mxᵀ` on the sines for the
+/// chord model). Returns the eigenvalues `s` (1/s) of `Mz c'' + K c = 0`, one
+/// of each `±` pair (`Re s >= 0`, then `Im s >= 0`), ascending in |s|. A real
+/// `s` is an unstable pair: the output is non-minimum-phase.
+pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
+    let arm = &p.arm;
+    let root = hub == HubModel::Root;
+    let (ih2, tip_j) = if root {
+        (arm.ih2_used(), arm.tip_inertia)
+    } else {
+        (0.0, 0.0)
+    };
+    let basis = RootBasis::new(arm, n, ih2);
+    let k = if root { n + 2 } else { n };
+    let part = |v: &DVector<f64>| v.rows(0, k).into_owned();
+    let (d0, dl) = (part(&basis.slope_root), part(&basis.slope_tip));
+    let m2c = part(&basis.moment_vector) + &d0 * ih2 + &dl * tip_j;
+    let mcc = if root {
+        basis.mass.clone()
+    } else {
+        // the chord model: the sines, nothing on the slopes
+        DMatrix::identity(n, n)
+    };
+    let kcc = basis.stiffness.view((0, 0), (k, k)).into_owned();
+    let mz = mcc - &d0 * m2c.transpose();
+    // s² are the eigenvalues of −Mz⁻¹ K
+    let Some(a) = mz.lu().solve(&kcc) else {
+        return Vec::new();
+    };
+    let mut s: Vec<Complex<f64>> = (-a)
+        .complex_eigenvalues()
+        .iter()
+        .map(|s2| {
+            let r = s2.sqrt();
+            // one of the pair: Re >= 0, and Im >= 0 on the imaginary axis
+            let r = if r.re < 0.0 || (r.re == 0.0 && r.im < 0.0) {
+                -r
+            } else {
+                r
+            };
+            if r.re.abs() < 1e-9 * r.norm() {
+                Complex::new(0.0, r.im.abs())
+            } else if r.im.abs() < 1e-9 * r.norm() {
+                Complex::new(r.re, 0.0)
+            } else {
+                r
+            }
+        })
+        .collect();
+    s.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,5 +266,67 @@ mod tests {
         for c in [Configuration::TipHeld, Configuration::HubLocked] {
             assert_eq!(frequencies(&p, HubModel::Chord, c, 8), pinned, "{c:?}");
         }
+    }
+
+    #[test]
+    fn the_zero_dynamics_are_the_zeros_of_the_elbow_transfer_function() {
+        // the paper's arm at θ = 0: a real pair about ±70.8 s⁻¹ (docs/model.md
+        // §13); found here independently as the real s > 0 where the
+        // Rosenbrock matrix of joint 2 (link 1 held), input τ2 and output θ2,
+        // is singular: det [[M s² + K, −b], [eᵀ, 0]] with q = (θ2, c),
+        // b = (1, β'(0)), e = (1, 0)
+        let mut p = Params::default();
+        p.trajectory.joint1.start = 0.0;
+        p.trajectory.joint2.start = 0.0;
+        let n = 3;
+        let s = zero_dynamics(&p, HubModel::Root, n);
+        let real: Vec<f64> = s.iter().filter(|z| z.im == 0.0).map(|z| z.re).collect();
+        assert!(!real.is_empty(), "{s:?}");
+        let arm = &p.arm;
+        let basis = RootBasis::new(arm, n, arm.ih2_used());
+        let k = n + 2;
+        let m2c = &basis.moment_vector
+            + &basis.slope_root * arm.ih2_used()
+            + &basis.slope_tip * arm.tip_inertia;
+        let j22 = arm.rho2 * arm.l2.powi(3) / 3.0
+            + arm.tip_mass * arm.l2 * arm.l2
+            + arm.ih2_used()
+            + arm.tip_inertia;
+        let det = |s: f64| {
+            let size = k + 2;
+            let mut r = DMatrix::zeros(size, size);
+            r[(0, 0)] = j22 * s * s;
+            for i in 0..k {
+                r[(0, 1 + i)] = m2c[i] * s * s;
+                r[(1 + i, 0)] = m2c[i] * s * s;
+                for j in 0..k {
+                    r[(1 + i, 1 + j)] = basis.mass[(i, j)] * s * s + basis.stiffness[(i, j)];
+                }
+                r[(1 + i, k + 1)] = -basis.slope_root[i];
+            }
+            r[(0, k + 1)] = -1.0;
+            r[(k + 1, 0)] = 1.0;
+            r.determinant()
+        };
+        // the first sign change of det on (1, 200) s⁻¹, then bisection
+        let (mut lo, mut hi) = (1.0, 1.0);
+        while hi < 200.0 {
+            lo = hi;
+            hi += 0.5;
+            if det(lo).signum() != det(hi).signum() {
+                break;
+            }
+        }
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if det(lo).signum() == det(mid).signum() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let zero = 0.5 * (lo + hi);
+        assert!((zero - 70.8).abs() < 0.1, "the zero at {zero} s⁻¹");
+        assert!((real[0] / zero - 1.0).abs() < 1e-9, "{real:?} vs {zero}");
     }
 }

@@ -22,7 +22,7 @@ pub fn text(origin: &str, sim: &Simulation) -> String {
     let mut out = String::new();
     let drive = match sim.pd {
         Some(pd) => format!(
-            "with a joint PD of {} rad/s (kp {}, {} N·m/rad; kd {}, {} N·m·s/rad)",
+            "with a PD on the motor angles of {} rad/s (kp {}, {} N·m/rad; kd {}, {} N·m·s/rad)",
             sig3(pd.omega),
             sig3(pd.kp[0]),
             sig3(pd.kp[1]),
