@@ -186,9 +186,11 @@ error is the simulated chord angle theta2 less the commanded one.")]
         /// Override a parameter (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
-        /// Which torques drive the arm: rigid, flex (the flexible torques of
-        /// the model in use) or both.
-        #[arg(long, default_value = "both", value_name = "rigid|flex|both")]
+        /// Which torques drive the arm: rigid, flex (Asada's one-pass
+        /// flexible torques of the hub model in use), exact (the exact
+        /// inverse, docs/model.md §14: flex.hub = root, quintic or cycloidal
+        /// profiles) or both (all that apply).
+        #[arg(long, default_value = "both", value_name = "rigid|flex|exact|both")]
         torques: String,
         /// Add a joint-level PD of natural frequency OMEGA rad/s (critically
         /// damped) to the torques (else open loop).
@@ -239,6 +241,8 @@ pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Params, Origin
         p.apply_assignment(a)
             .map_err(|e| bad(format!("--set {}: {e}", params::shown(a))))?;
     }
+    p.check_combination()
+        .map_err(|e| bad(format!("{origin}: {e}")))?;
     Ok((p, origin))
 }
 
@@ -749,10 +753,11 @@ fn simulate(
     let sets = match torques {
         "rigid" => vec![TorqueSet::Rigid],
         "flex" => vec![TorqueSet::Flexible],
-        "both" => vec![TorqueSet::Rigid, TorqueSet::Flexible],
+        "exact" => vec![TorqueSet::Exact],
+        "both" => vec![TorqueSet::Rigid, TorqueSet::Flexible, TorqueSet::Exact],
         other => {
             return Err(bad(format!(
-                "--torques {}: allowed rigid, flex or both",
+                "--torques {}: allowed rigid, flex, exact or both",
                 params::shown(other)
             )))
         }
@@ -778,6 +783,14 @@ fn simulate(
     }
     let csv_path = csv_file(csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
+    // `both`: the exact torques too wherever they apply
+    let sets: Vec<TorqueSet> = if torques == "both" && !sim::exact_applies(&p) {
+        sets.into_iter()
+            .filter(|s| *s != TorqueSet::Exact)
+            .collect()
+    } else {
+        sets
+    };
     let sol = engine::solve(&p);
     if let Some((column, t)) = sol.first_non_finite() {
         return Err(bad(report::non_finite_message(&p, column, t)));

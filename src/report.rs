@@ -173,13 +173,39 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
     }
     out.push_str("Flexible link\n");
     out.push_str(&format!("  {}\n", validity_line(p, s)));
-    out.push_str(&format!("  Asada passes: {}\n", passes_text(p, s)));
+    match &s.exact {
+        Some(w) => out.push_str(&exact_text(w)),
+        None => out.push_str(&format!("  Asada passes: {}\n", passes_text(p, s))),
+    }
     if let Some(c) = caution(p) {
         out.push_str(&format!("  caution: {c}\n"));
     }
     if let Some(c) = hub_caveat(p) {
         out.push_str(&format!("  caveat: {c}\n"));
     }
+    out
+}
+
+/// The exact inverse's lines of the summary (docs/model.md §14): its
+/// window, and when the torques leave their values at rest.
+pub fn exact_text(w: &crate::engine::ExactWindow) -> String {
+    let mut out = format!(
+        "  exact inverse (docs/model.md §14): the torques act from -{} s to T + {} s",
+        sig3(w.preactuation_s),
+        sig3(w.preactuation_s)
+    );
+    if w.slowest_unstable > 0.0 {
+        out.push_str(&format!(
+            " (20/λ, λ = {} 1/s the slowest unstable eigenvalue of the zero dynamics)",
+            sig3(w.slowest_unstable)
+        ));
+    }
+    out.push('\n');
+    out.push_str(&format!(
+        "  the torques leave their values at rest at t = {} s, before the motion starts at 0 ({} fixed-point iterations)\n",
+        sig3(w.departs_s),
+        w.iterations
+    ));
     out
 }
 

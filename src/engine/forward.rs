@@ -97,10 +97,7 @@ impl ForwardModel {
         let coupling2 = &basis.moment_vector
             + &basis.slope_root * arm.ih2_used()
             + &basis.slope_tip * arm.tip_inertia;
-        // C = Mcc V diag(2ζω) Vᵀ Mcc: VᵀCV = diag(2ζω) on the modes VᵀMV = I
-        let mv = &basis.mass * &basis.modes;
-        let rates = basis.omega.map(|w| 2.0 * p.flex.damping_ratio * w);
-        let damping = &mv * DMatrix::from_diagonal(&rates) * mv.transpose();
+        let damping = basis.damping(p.flex.damping_ratio);
         ForwardModel {
             rigid: RigidModel::new(arm),
             surface: SurfaceModel::new(&p.surface),

@@ -11,6 +11,7 @@ pub mod arm_modes;
 pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;
+pub mod exact_inverse;
 pub(crate) mod flexible;
 pub(crate) mod forward;
 pub(crate) mod generalised_alpha;
@@ -34,7 +35,7 @@ use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
 use std::f64::consts::TAU;
-pub use summary::{separations, Peak, Summary, VALIDITY_LIMIT};
+pub use summary::{separations, ExactWindow, Peak, Summary, VALIDITY_LIMIT};
 use trajectory::{JointState, Motion};
 
 /// The time series of a run, one entry per sample, SI units (docs/model.md
@@ -282,17 +283,26 @@ pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
 /// As [`solve_with`]; with the hub on the root slope, `statics` false leaves
 /// the two static shapes out of the basis (the sines alone, for checks).
 fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool) {
-    let n = p.trajectory.samples.max(2);
+    let motion = p.trajectory.samples.max(2);
     let duration = p.trajectory.duration;
-    let h = duration / (n - 1) as f64;
+    let h = duration / (motion - 1) as f64;
     let arm = &p.arm;
+    // §14 the exact inverse acts over [−T_pre, T + T_post]: n_pre samples
+    // before the motion and as many after it
+    let exact = exact_window(p, h, statics);
+    let n_pre = exact.as_ref().map_or(0, |w| w.n_pre);
+    let n = motion + 2 * n_pre;
     let s = &mut sol.series;
     s.resize(n);
     ws.angles.clear();
 
-    // §3 the joint states, at t_i = i h (the last exactly at T)
+    // §3 the joint states, at t_i = i h (T exactly at its sample)
     for (i, t) in s.t.iter_mut().enumerate() {
-        *t = if i == n - 1 { duration } else { i as f64 * h };
+        *t = if i == n_pre + motion - 1 {
+            duration
+        } else {
+            (i as f64 - n_pre as f64) * h
+        };
     }
     let (joint1, joint2) = (&p.trajectory.joint1, &p.trajectory.joint2);
     // the cycloid's sin 2πs and cos 2πs (s = t/T), the same for both joints,
@@ -367,7 +377,10 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         passes_run: 0,
         ..Summary::default()
     };
-    if p.flex.enabled && p.flex.hub == HubModel::Root {
+    if let Some(window) = exact {
+        summary.exact = Some(exact_solve(p, h, &ws.angles, sol, window, at_rest));
+        summary.passes_run = 1;
+    } else if p.flex.enabled && p.flex.hub == HubModel::Root {
         let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
         root_solve(p, h, &ws.angles, sol, basis, at_rest);
         summary.passes_run = 1;
@@ -452,6 +465,133 @@ fn root_solve(
     sol.beam = None;
     sol.root = Some(basis);
     sol.fill_deflections(&grid);
+}
+
+/// The exact inverse's basis, zero dynamics and window (docs/model.md §14).
+struct Window {
+    basis: root_model::RootBasis,
+    /// None when Mz is singular or A's eigenvectors are not independent.
+    zero: Option<exact_inverse::ZeroDynamics>,
+    /// Samples before the motion (and after it).
+    n_pre: usize,
+    /// The slowest unstable eigenvalue, 1/s.
+    slowest: f64,
+}
+
+/// The window of the exact inverse for `p` with sample step `h`, when
+/// `flex.inverse = "exact"` (with the hub on the root slope): T_pre is
+/// `flex.preactuation_s`, or [`exact_inverse::WINDOW_DECAYS`] over the
+/// slowest unstable eigenvalue, rounded up to whole samples.
+fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
+    let exact = p.flex.enabled
+        && p.flex.hub == HubModel::Root
+        && p.flex.inverse == crate::params::Inverse::Exact;
+    if !exact {
+        return None;
+    }
+    let arm = &p.arm;
+    let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
+    let zero = exact_inverse::ZeroDynamics::new(
+        &basis,
+        arm.ih2_used(),
+        arm.tip_inertia,
+        p.flex.damping_ratio,
+    );
+    let slowest = zero
+        .as_ref()
+        .and_then(|z| z.slowest_unstable())
+        .unwrap_or(0.0);
+    let t_pre = p.flex.preactuation_s.unwrap_or(if slowest > 0.0 {
+        exact_inverse::WINDOW_DECAYS / slowest
+    } else {
+        0.0
+    });
+    // at most a million samples either side
+    let n_pre = ((t_pre / h).ceil().max(0.0) as usize).min(1_000_000);
+    Some(Window {
+        basis,
+        zero,
+        n_pre,
+        slowest,
+    })
+}
+
+/// The exact inverse (docs/model.md §14) over the window: the rigid τ2 and
+/// the joints' motion drive the zero dynamics (14.1), solved by stable
+/// inversion; the flexible torques are read off (8.1), (8.2), (13.7).
+/// If it cannot be computed the flexible torques are not finite, and the
+/// run is refused.
+fn exact_solve(
+    p: &Params,
+    h: f64,
+    angles: &[Angles],
+    sol: &mut Solution,
+    window: Window,
+    at_rest: (f64, f64),
+) -> ExactWindow {
+    let arm = &p.arm;
+    let root = root_pass::RootPass {
+        basis: &window.basis,
+        oscillators: &[],
+        zeta: p.flex.damping_ratio,
+        initial: p.flex.initial,
+        at_rest,
+        l1: arm.l1,
+        gravity: arm.gravity,
+        ih2: arm.ih2_used(),
+        tip_inertia: arm.tip_inertia,
+    };
+    let samples: Vec<ArmSample> = arm_samples(&sol.series, angles).collect();
+    let mut iterations = 0;
+    add_flex_terms(&mut sol.series, |s, emit| {
+        let done = window.zero.as_ref().map(|zero| {
+            let pass = exact_inverse::ExactPass {
+                root: &root,
+                zero,
+                h_s: h,
+            };
+            pass.run(&samples, &s.tau2_rigid, &mut sol.elastic, &mut *emit)
+        });
+        match done {
+            Some(Ok(k)) => iterations = k,
+            _ => {
+                for i in 0..s.len() {
+                    emit(
+                        i,
+                        FlexTerms {
+                            e1: f64::NAN,
+                            e2: f64::NAN,
+                        },
+                    );
+                }
+            }
+        }
+    });
+    sol.root_moment.clear();
+    sol.root_moment.extend_from_slice(&sol.series.tau2_flex);
+    let grid = DeflectionGrid::new(&window.basis);
+    sol.beam = None;
+    sol.root = Some(window.basis);
+    sol.fill_deflections(&grid);
+    // when the torques leave their values at rest
+    let s = &sol.series;
+    let departs = [&s.tau1_flex, &s.tau2_flex]
+        .iter()
+        .filter_map(|tau| {
+            let rest = *tau.first()?;
+            let largest = tau.iter().fold(0.0f64, |m, v| m.max((v - rest).abs()));
+            let i = tau
+                .iter()
+                .position(|v| (v - rest).abs() > summary::DEPARTURE * largest)?;
+            Some(s.t[i])
+        })
+        .fold(f64::INFINITY, f64::min);
+    ExactWindow {
+        preactuation_s: window.n_pre as f64 * h,
+        slowest_unstable: window.slowest,
+        departs_s: if departs.is_finite() { departs } else { 0.0 },
+        iterations,
+    }
 }
 
 /// What Asada's passes came to.

@@ -145,6 +145,15 @@ fn nodes(len: f64, n: usize) -> Vec<(f64, f64)> {
 }
 
 impl RootBasis {
+    /// The damping matrix `C = M V diag(2 ζ ω_k) Vᵀ M` that puts the modal
+    /// damping ratio `zeta` on each coupled mode (`VᵀCV = diag(2ζω)` where
+    /// `VᵀMV = I`).
+    pub(crate) fn damping(&self, zeta: f64) -> DMatrix<f64> {
+        let mv = &self.mass * &self.modes;
+        let rates = self.omega.map(|w| 2.0 * zeta * w);
+        &mv * DMatrix::from_diagonal(&rates) * mv.transpose()
+    }
+
     /// The basis of `arm`'s link 2 with `n` sines, the hub inertia `ih2`
     /// (kg·m²) on the root slope and the tip inertia on the tip slope.
     pub fn new(arm: &Arm, n: usize, ih2: f64) -> Self {

@@ -101,20 +101,32 @@ impl RootPass<'_> {
             c_t.gemv(1.0, &b.modes, &eta_t, 0.0);
             c_tt.gemv(1.0, &b.modes, &eta_tt, 0.0);
             coefficients.extend(c.iter());
-            // (8.4) on the ρ-orthonormal basis: ∫ρ2 W² = |c|²
-            let integrals = BeamIntegrals {
-                w: b.mass_vector.dot(&c),
-                w_t: b.mass_vector.dot(&c_t),
-                w_tt: b.mass_vector.dot(&c_tt),
-                x_w_tt: b.moment_vector.dot(&c_tt),
-                w_w: c.dot(&c),
-                w_w_t: c.dot(&c_t),
-            };
-            let mut terms = flex_terms(self.l1, self.gravity, &s, &integrals);
-            // (13.6) the hub's and the tip inertia's shares of E2
-            terms.e2 +=
-                self.ih2 * b.slope_root.dot(&c_tt) + self.tip_inertia * b.slope_tip.dot(&c_tt);
-            emit(i, terms);
+            emit(i, self.terms(&s, &c, &c_t, &c_tt));
         }
+    }
+
+    /// The flexible terms of E1 and E2 at sample `s` of the coefficients
+    /// `c` and their rates: (8.1), (8.2) on the basis, plus (13.7).
+    pub(crate) fn terms(
+        &self,
+        s: &ArmSample,
+        c: &DVector<f64>,
+        c_t: &DVector<f64>,
+        c_tt: &DVector<f64>,
+    ) -> FlexTerms {
+        let b = self.basis;
+        // (8.4) on the ρ-orthonormal basis: ∫ρ2 W² = |c|²
+        let integrals = BeamIntegrals {
+            w: b.mass_vector.dot(c),
+            w_t: b.mass_vector.dot(c_t),
+            w_tt: b.mass_vector.dot(c_tt),
+            x_w_tt: b.moment_vector.dot(c_tt),
+            w_w: c.dot(c),
+            w_w_t: c.dot(c_t),
+        };
+        let mut terms = flex_terms(self.l1, self.gravity, s, &integrals);
+        // (13.7) the hub's and the tip inertia's shares of E2
+        terms.e2 += self.ih2 * b.slope_root.dot(c_tt) + self.tip_inertia * b.slope_tip.dot(c_tt);
+        terms
     }
 }

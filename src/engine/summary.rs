@@ -49,7 +49,29 @@ pub struct Summary {
     pub passes_diverged: bool,
     /// How many passes were run.
     pub passes_run: usize,
+    /// With the exact inverse (docs/model.md §14): the window before and
+    /// after the motion, its torques, and when they leave their values at
+    /// rest.
+    pub exact: Option<ExactWindow>,
 }
+
+/// What the exact inverse's window came to (docs/model.md §14).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ExactWindow {
+    /// T_pre = T_post, s: the series run over [−T_pre, T + T_post].
+    pub preactuation_s: f64,
+    /// The slowest unstable eigenvalue of the zero dynamics, 1/s.
+    pub slowest_unstable: f64,
+    /// The first time a flexible torque departs from its value at −T_pre by
+    /// more than [`DEPARTURE`] of its largest departure, s.
+    pub departs_s: f64,
+    /// Fixed-point iterations of the bracket.
+    pub iterations: usize,
+}
+
+/// The fraction of a torque's largest change from its value at rest that
+/// counts as having left it.
+pub const DEPARTURE: f64 = 1e-3;
 
 impl Summary {
     /// The last recorded pass-to-pass change, N·m (None for one pass).

@@ -1,7 +1,7 @@
 //! Changing [`Params`] through the field table: one field by key, from typed
 //! text or a `key=value` assignment; checking every field; listing changes.
 
-use super::{lookup, Field, Panel, ParamError, Params, Value, FIELDS};
+use super::{lookup, Field, HubModel, Inverse, Panel, ParamError, Params, Profile, Value, FIELDS};
 
 impl Params {
     /// Set one field by key. The value is checked first; on error `self` is
@@ -42,9 +42,35 @@ impl Params {
             .collect()
     }
 
-    /// Check every field's range (for values built in code).
+    /// Check every field's range (for values built in code), then that
+    /// the values work together ([`Params::check_combination`]).
     pub fn validate(&self) -> Result<(), ParamError> {
-        FIELDS.iter().try_for_each(|f| f.check(&f.get(self)))
+        FIELDS.iter().try_for_each(|f| f.check(&f.get(self)))?;
+        self.check_combination()
+    }
+
+    /// Check the values that must agree with each other: the exact inverse
+    /// (docs/model.md §14) needs the hub on the root slope, and joint
+    /// profiles whose acceleration does not jump (a cubic that moves needs
+    /// an impulsive torque, whose peak grows without bound with N).
+    pub fn check_combination(&self) -> Result<(), ParamError> {
+        if self.flex.inverse != Inverse::Exact {
+            return Ok(());
+        }
+        if !self.flex.enabled || self.flex.hub != HubModel::Root {
+            return Err(ParamError::Combination(
+                "flex.inverse = exact needs flex.enabled = true and flex.hub = root (the exact inverse of docs/model.md §14 is built on the hub-on-root model)".to_string(),
+            ));
+        }
+        let t = &self.trajectory;
+        for (key, j) in [("joint1", &t.joint1), ("joint2", &t.joint2)] {
+            if j.profile == Profile::Cubic && j.travel != 0.0 {
+                return Err(ParamError::Combination(format!(
+                    "flex.inverse = exact refuses trajectory.{key}.profile = cubic: its acceleration jumps at t = 0 and T, which needs an impulsive torque whose peak grows without bound with N; use quintic or cycloidal"
+                )));
+            }
+        }
+        Ok(())
     }
 }
 

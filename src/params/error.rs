@@ -64,6 +64,9 @@ pub enum ParamError {
         /// The parser's message (one line).
         message: String,
     },
+    /// Values that are each in range but do not work together.
+    #[error("{0}")]
+    Combination(String),
     /// A `--set` argument without `=`.
     #[error("`{}`: expected key=value, e.g. surface.alpha_deg=100", shown(.0))]
     NotAssignment(String),

@@ -28,8 +28,8 @@ pub use lookup::{field, lookup};
 pub use table::FIELDS;
 pub(crate) use table::SECTIONS;
 pub use types::{
-    Arm, Flex, GapKind, HubModel, Initial, Joint, Method, Params, Profile, Surface, Trajectory,
-    PAPER_TRAVEL1_RAD,
+    Arm, Flex, GapKind, HubModel, Initial, Inverse, Joint, Method, Params, Profile, Surface,
+    Trajectory, PAPER_TRAVEL1_RAD,
 };
 pub use words::Words;
 

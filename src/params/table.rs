@@ -3,7 +3,7 @@
 //! writer and the workbench's panels all work from this table.
 
 use super::field::{word, Bound, Field, Kind, Panel, Value};
-use super::{GapKind, HubModel, Initial, Method, Params, Profile, Words};
+use super::{GapKind, HubModel, Initial, Inverse, Method, Params, Profile, Words};
 
 const POS: Kind = Kind::Real {
     lo: Bound::Open(0.0),
@@ -511,6 +511,34 @@ pub static FIELDS: &[Field] = &[
         "the beam at t = 0: static (equilibrium under the loads at t = 0), rest (straight), gravity (equilibrium at rest)",
         |p| chosen(p.flex.initial),
         |p, v| p.flex.initial = choice(v, p.flex.initial)
+    ),
+    field!(
+        "flex.inverse",
+        "Inverse",
+        "",
+        Kind::Choice(Inverse::WORDS),
+        1.0,
+        false,
+        Meta,
+        "one-pass: Asada's (the paper's); exact: the torques that make the chord follow exactly, by stable inversion, starting before the motion (docs/model.md §14; needs hub = root and quintic or cycloidal profiles)",
+        |p| chosen(p.flex.inverse),
+        |p, v| p.flex.inverse = choice(v, p.flex.inverse)
+    ),
+    field!(
+        "flex.preactuation_s",
+        "Pre-actuation",
+        "s",
+        Kind::OptionalReal {
+            lo: Bound::Closed(0.0),
+            hi: Bound::Closed(10.0)
+        },
+        0.01,
+        false,
+        Meta,
+        "exact inverse: how long the torques act before and after the motion; auto = 20/λ, λ the slowest unstable eigenvalue of the zero dynamics",
+        |p| opt(p.flex.preactuation_s),
+        |p, v| p.flex.preactuation_s = opt_real(v),
+        auto = |p| crate::engine::exact_inverse::auto_preactuation_s(p)
     ),
 ];
 

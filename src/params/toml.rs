@@ -18,6 +18,7 @@ impl Params {
             ..Params::default()
         };
         apply_table(&mut p, "", &table)?;
+        p.check_combination()?;
         Ok(p)
     }
 

@@ -61,6 +61,17 @@ words! {
     }
 }
 
+words! {
+    /// Which inverse gives the flexible torques (docs/model.md §14).
+    pub enum Inverse {
+        /// Asada's one pass (§8, §13): the paper's method.
+        OnePass = "one-pass",
+        /// The exact inverse by stable inversion of the zero dynamics
+        /// (needs `hub = root` and profiles without an acceleration jump).
+        Exact = "exact",
+    }
+}
+
 /// Link properties (table `[arm]`). Lengths in m, mass per length in kg/m,
 /// `ei2` in N·m², inertias in kg·m², masses in kg, gravity in m/s².
 #[derive(Debug, Clone, PartialEq)]
@@ -146,6 +157,12 @@ pub struct Flex {
     pub iterations: usize,
     /// Initial state of the beam.
     pub initial: Initial,
+    /// One pass or the exact inverse (docs/model.md §14).
+    pub inverse: Inverse,
+    /// With the exact inverse, the time the torques may act before the
+    /// motion and after it, s (None: chosen from the slowest unstable
+    /// eigenvalue of the zero dynamics, 20/λ).
+    pub preactuation_s: Option<f64>,
 }
 
 /// Every parameter of a run. `Params::default()` is the paper's Fig. 3a case.
@@ -215,6 +232,8 @@ impl Default for Params {
                 iterations: 1,
                 initial: Initial::Static,
                 hub: HubModel::Chord,
+                inverse: Inverse::OnePass,
+                preactuation_s: None,
             },
         }
     }

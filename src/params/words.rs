@@ -65,7 +65,7 @@ pub(crate) use words;
 
 #[cfg(test)]
 mod tests {
-    use crate::params::{GapKind, HubModel, Initial, Method, Profile, Words};
+    use crate::params::{GapKind, HubModel, Initial, Inverse, Method, Profile, Words};
 
     fn round_trips<T: Words + std::fmt::Debug>() {
         assert_eq!(T::ALL.len(), T::WORDS.len());
@@ -83,6 +83,7 @@ mod tests {
         round_trips::<Method>();
         round_trips::<Initial>();
         round_trips::<HubModel>();
+        round_trips::<Inverse>();
         assert_eq!(Method::WORDS, ["shifting", "assumed-modes"]);
     }
 }

@@ -17,7 +17,7 @@ pub mod output;
 use crate::engine::forward::{ForwardModel, Torques};
 use crate::engine::generalised_alpha::{GeneralisedAlpha, SecondOrder, StepError};
 use crate::engine::{self, trajectory, Solution};
-use crate::params::{Joint, Params};
+use crate::params::{Inverse, Joint, Params};
 use nalgebra::{DMatrix, DVector};
 
 /// Spectral radius at infinite frequency of the integrator: the stiff modes
@@ -39,9 +39,13 @@ const MAX_SUBSTEPS: usize = 256;
 pub enum TorqueSet {
     /// The rigid hub torques (§6).
     Rigid,
-    /// The flexible hub torques of the model in use (Asada's one pass, §8
-    /// or §13).
+    /// Asada's one-pass flexible torques of the hub model in use (§8 or
+    /// §13).
     Flexible,
+    /// The exact inverse (docs/model.md §14; the hub on the root slope,
+    /// profiles without an acceleration jump), acting from before the
+    /// motion.
+    Exact,
 }
 
 impl TorqueSet {
@@ -50,16 +54,27 @@ impl TorqueSet {
         match self {
             TorqueSet::Rigid => "rigid",
             TorqueSet::Flexible => "flex",
+            TorqueSet::Exact => "exact",
         }
     }
 
+    /// The torques (N·m) of this set in a solution that holds them: the
+    /// rigid ones, or the flexible ones of its inverse.
     fn torques(self, sol: &Solution) -> (&[f64], &[f64]) {
         let s = &sol.series;
         match self {
             TorqueSet::Rigid => (&s.tau1_rigid, &s.tau2_rigid),
-            TorqueSet::Flexible => (&s.tau1_flex, &s.tau2_flex),
+            TorqueSet::Flexible | TorqueSet::Exact => (&s.tau1_flex, &s.tau2_flex),
         }
     }
+}
+
+/// True when the exact inverse applies to `p` (the hub on the root slope,
+/// no moving cubic profile).
+pub fn exact_applies(p: &Params) -> bool {
+    let mut q = p.clone();
+    q.flex.inverse = Inverse::Exact;
+    q.check_combination().is_ok()
 }
 
 /// A joint-level PD added to the feedforward torques, on what each motor
@@ -101,9 +116,9 @@ impl Pd {
 pub struct ErrorFigures {
     /// Root mean square over the samples of [0, T].
     pub rms: f64,
-    /// Largest magnitude.
+    /// Largest magnitude over the motion [0, T].
     pub max: f64,
-    /// At the sample nearest T/4.
+    /// At the sample nearest T/4 (like `rms` and `max`, the absolute value).
     pub quarter: f64,
     /// At the sample nearest T/2.
     pub half: f64,
@@ -112,16 +127,30 @@ pub struct ErrorFigures {
 }
 
 impl ErrorFigures {
-    fn of(values: &[f64]) -> Self {
-        let n = values.len();
+    /// The figures of `values` at sample times `t` (s) of a motion lasting
+    /// `duration_s`: the RMS and the largest over the motion [0, T] (after
+    /// it the open-loop arm is held by constant torques, which is not what
+    /// is checked), the values at the samples nearest T/4, T/2 and T.
+    fn of(values: &[f64], t: &[f64], duration_s: f64) -> Self {
         let at = |f: f64| {
-            let i = ((n.saturating_sub(1)) as f64 * f).round() as usize;
+            let target = f * duration_s;
+            let i = t
+                .iter()
+                .enumerate()
+                .min_by(|a, b| (a.1 - target).abs().total_cmp(&(b.1 - target).abs()))
+                .map_or(0, |(i, _)| i);
             values.get(i).map_or(0.0, |v| v.abs())
         };
-        let squares: f64 = values.iter().map(|v| v * v).sum();
+        let motion: Vec<f64> = values
+            .iter()
+            .zip(t)
+            .filter(|(_, &t)| (0.0..=duration_s).contains(&t))
+            .map(|(v, _)| *v)
+            .collect();
+        let squares: f64 = motion.iter().map(|v| v * v).sum();
         ErrorFigures {
-            rms: (squares / n.max(1) as f64).sqrt(),
-            max: values.iter().fold(0.0, |m, v| m.max(v.abs())),
+            rms: (squares / motion.len().max(1) as f64).sqrt(),
+            max: motion.iter().fold(0.0, |m, v| m.max(v.abs())),
             quarter: at(0.25),
             half: at(0.5),
             end: at(1.0),
@@ -146,7 +175,7 @@ pub struct Run {
     pub theta2_error: Vec<f64>,
     /// Normal contact force of the simulated tip, N.
     pub force_n: Vec<f64>,
-    /// Figures of `tip_error`, m.
+    /// Figures of `tip_error`, m (RMS over the motion, max over the run).
     pub tip: ErrorFigures,
     /// Figures of `theta2_error`, rad.
     pub chord: ErrorFigures,
@@ -166,7 +195,7 @@ pub struct Run {
 /// The forward check of a solution.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulation {
-    /// Sample times, s.
+    /// Sample times, s: from −T_pre when the exact torques are simulated.
     pub t: Vec<f64>,
     /// Commanded tip x, m.
     pub tip_x: Vec<f64>,
@@ -193,6 +222,9 @@ pub enum SimulateError {
         /// What failed.
         why: &'static str,
     },
+    /// The exact torques were asked for where they do not apply.
+    #[error("--torques exact needs flex.hub = root and quintic or cycloidal profiles (the exact inverse of docs/model.md §14)")]
+    NoExact,
     /// The beam's static problem at the start pose is singular.
     #[error("the beam has no static equilibrium at the start pose")]
     NoEquilibrium,
@@ -206,6 +238,8 @@ struct DrivenArm<'a> {
     tau2_direction: DVector<f64>,
     tau1: &'a [f64],
     tau2: &'a [f64],
+    /// The time of the first torque sample, s.
+    t0: f64,
     sample_s: f64,
     duration_s: f64,
     joints: (&'a Joint, &'a Joint),
@@ -218,7 +252,8 @@ impl DrivenArm<'_> {
     /// The torques at time `t` for the state `(q, v)`.
     fn torques(&self, t: f64, q: &DVector<f64>, v: &DVector<f64>) -> Torques {
         let n = self.tau1.len();
-        let x = (t / self.sample_s).clamp(0.0, (n - 1) as f64);
+        // constant before the first sample and after the last
+        let x = ((t - self.t0) / self.sample_s).clamp(0.0, (n - 1) as f64);
         let i = (x.floor() as usize).min(n.saturating_sub(2));
         let w = x - i as f64;
         let lerp = |s: &[f64]| s[i] + w * (s[(i + 1).min(n - 1)] - s[i]);
@@ -293,14 +328,18 @@ struct Path {
     force_n: Vec<f64>,
 }
 
-/// Integrate `arm` from `start` over the samples with `substeps` steps per
-/// sample interval.
+/// Integrate `arm` from `start` at rest at `times[from]` over the sample
+/// times `times` (s) with `substeps` steps per sample interval; before
+/// `from` the arm is held at rest in `start`.
 fn integrate(
     arm: &DrivenArm,
     start: &DVector<f64>,
-    samples: usize,
+    times: &[f64],
+    from: usize,
     substeps: usize,
 ) -> Result<Path, SimulateError> {
+    let samples = times.len();
+    let t_start = times.get(from).copied().unwrap_or(0.0);
     let method = GeneralisedAlpha::new(RHO_INF);
     let fail = |t_s: f64| {
         move |e: StepError| SimulateError::Failed {
@@ -313,8 +352,8 @@ fn integrate(
     };
     let n = arm.dim();
     let mut state = method
-        .start(arm, 0.0, start.clone(), DVector::zeros(n))
-        .map_err(fail(0.0))?;
+        .start(arm, t_start, start.clone(), DVector::zeros(n))
+        .map_err(fail(t_start))?;
     let mut path = Path {
         tip_x: Vec::with_capacity(samples),
         tip_y: Vec::with_capacity(samples),
@@ -323,13 +362,14 @@ fn integrate(
         force_n: Vec::with_capacity(samples),
     };
     for i in 0..samples {
-        if i > 0 {
+        if i > from {
             for j in 1..=substeps {
                 // land exactly on the sample time
+                let (t0, t1) = (times[i - 1], times[i]);
                 let target = if j == substeps {
-                    i as f64 * arm.sample_s
+                    t1
                 } else {
-                    ((i - 1) as f64 + j as f64 / substeps as f64) * arm.sample_s
+                    t0 + (t1 - t0) * j as f64 / substeps as f64
                 };
                 let dt = target - state.t;
                 method.step(arm, &mut state, dt).map_err(fail(target))?;
@@ -348,40 +388,73 @@ fn integrate(
 
 /// The forward check of `sol` (the solution of `p`) for each torque set of
 /// `sets`, with the PD of natural frequency `pd_omega` (rad/s) if given.
+/// The one-pass or exact torques that `sol` does not hold are solved for
+/// here (the exact ones only where [`exact_applies`]). With the exact
+/// torques the run covers their window, from −T_pre.
 pub fn simulate(
     p: &Params,
     sol: &Solution,
     sets: &[TorqueSet],
     pd_omega: Option<f64>,
 ) -> Result<Simulation, SimulateError> {
+    let exact_in_sol = sol.summary.exact.is_some();
+    let variant = |inverse: Inverse| {
+        let mut q = p.clone();
+        q.flex.inverse = inverse;
+        engine::solve(&q)
+    };
+    let wants = |set: TorqueSet| sets.contains(&set);
+    if wants(TorqueSet::Exact) && !exact_in_sol && !exact_applies(p) {
+        return Err(SimulateError::NoExact);
+    }
+    let exact = (wants(TorqueSet::Exact) && !exact_in_sol).then(|| variant(Inverse::Exact));
+    let one_pass = (wants(TorqueSet::Flexible) && exact_in_sol).then(|| variant(Inverse::OnePass));
+    // the grid of the run: the exact torques' window if they are simulated
+    let main = match (&exact, wants(TorqueSet::Exact)) {
+        (Some(e), _) => e,
+        _ => sol,
+    };
+    let source = |set: TorqueSet| match set {
+        TorqueSet::Rigid => main,
+        TorqueSet::Flexible => one_pass.as_ref().unwrap_or(sol),
+        TorqueSet::Exact => exact.as_ref().unwrap_or(sol),
+    };
+    if let Some(bad) = [exact.as_ref(), one_pass.as_ref()]
+        .into_iter()
+        .flatten()
+        .find_map(|s| s.first_non_finite())
+    {
+        return Err(SimulateError::Failed {
+            t_s: bad.1,
+            why: "the torques are not finite",
+        });
+    }
     let model = ForwardModel::new(p);
-    let s = &sol.series;
-    let samples = s.len();
     let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
     let (start, holding) = model.at_rest(t1, t2).ok_or(SimulateError::NoEquilibrium)?;
     let pd = pd_omega.map(|w| Pd::new(p, w));
     let still = DVector::zeros(model.dim());
-    let sample_s = if samples > 1 {
-        p.trajectory.duration / (samples - 1) as f64
-    } else {
-        p.trajectory.duration
-    };
+    let motion = p.trajectory.samples.max(2);
+    let sample_s = p.trajectory.duration / (motion - 1) as f64;
     let mut runs = Vec::new();
     for &set in sets {
-        let (tau1, tau2) = set.torques(sol);
+        let from = source(set);
+        let (tau1, tau2) = set.torques(from);
         let arm = DrivenArm {
             model: &model,
             tau2_direction: model.tau2_direction(),
             tau1,
             tau2,
+            t0: from.series.t.first().copied().unwrap_or(0.0),
             sample_s,
             duration_s: p.trajectory.duration,
             joints: (&p.trajectory.joint1, &p.trajectory.joint2),
             pd,
             hub_offset: model.hub_angle(&start, &still).0 - (t2 - t1),
         };
-        runs.push(converged_run(&arm, &start, sol, set)?);
+        runs.push(converged_run(&arm, &start, main, set)?);
     }
+    let s = &main.series;
     Ok(Simulation {
         t: s.t.clone(),
         tip_x: s.tip_x.clone(),
@@ -403,15 +476,22 @@ fn converged_run(
 ) -> Result<Run, SimulateError> {
     let s = &sol.series;
     let samples = s.len();
+    let figures = |v: &[f64]| ErrorFigures::of(v, &s.t, arm.duration_s);
     let tip_error = |path: &Path| -> Vec<f64> {
         (0..samples)
             .map(|i| (path.tip_x[i] - s.tip_x[i]).hypot(path.tip_y[i] - s.tip_y[i]))
             .collect()
     };
+    // the exact torques act from the window's start, the others from the
+    // motion's (before it the arm is held at rest)
+    let from = match set {
+        TorqueSet::Exact => 0,
+        _ => s.t.iter().position(|&t| t >= 0.0).unwrap_or(0),
+    };
     let mut substeps = FIRST_SUBSTEPS;
-    let mut coarse = integrate(arm, start, samples, substeps)?;
+    let mut coarse = integrate(arm, start, &s.t, from, substeps)?;
     loop {
-        let fine = integrate(arm, start, samples, 2 * substeps)?;
+        let fine = integrate(arm, start, &s.t, from, 2 * substeps)?;
         substeps *= 2;
         let change = (0..samples)
             .map(|i| (fine.tip_x[i] - coarse.tip_x[i]).hypot(fine.tip_y[i] - coarse.tip_y[i]))
@@ -426,8 +506,8 @@ fn converged_run(
                 (0..samples).map(|i| fine.theta2[i] - s.theta2[i]).collect();
             return Ok(Run {
                 set,
-                tip: ErrorFigures::of(&error),
-                chord: ErrorFigures::of(&theta2_error),
+                tip: figures(&error),
+                chord: figures(&theta2_error),
                 theta1_max: theta1_error.iter().fold(0.0, |m: f64, e| m.max(e.abs())),
                 tip_error: error,
                 theta1_error,
@@ -467,6 +547,7 @@ mod tests {
             tau2_direction: model.tau2_direction(),
             tau1: zeros,
             tau2: zeros,
+            t0: 0.0,
             sample_s: p.trajectory.duration,
             duration_s: p.trajectory.duration,
             joints: (&p.trajectory.joint1, &p.trajectory.joint2),
@@ -665,7 +746,7 @@ mod tests {
             sample_s: p.trajectory.duration / (sol.series.len() - 1) as f64,
             ..unforced(&p, &model, &[])
         };
-        let finer = integrate(&arm, &start, sol.series.len(), 4 * run.substeps).expect("a run");
+        let finer = integrate(&arm, &start, &sol.series.t, 0, 4 * run.substeps).expect("a run");
         let moved = (0..sol.series.len())
             .map(|i| (finer.tip_x[i] - run.tip_x[i]).hypot(finer.tip_y[i] - run.tip_y[i]))
             .fold(0.0, f64::max);
@@ -674,7 +755,7 @@ mod tests {
         let error: Vec<f64> = (0..sol.series.len())
             .map(|i| (finer.tip_x[i] - sim.tip_x[i]).hypot(finer.tip_y[i] - sim.tip_y[i]))
             .collect();
-        let rms = ErrorFigures::of(&error).rms;
+        let rms = ErrorFigures::of(&error, &sol.series.t, p.trajectory.duration).rms;
         assert!(
             (rms / run.tip.rms - 1.0).abs() < 1e-3,
             "{rms} {}",
@@ -705,7 +786,8 @@ mod tests {
             sample_s: 1e-3,
             ..unforced(&p, &model, &[])
         };
-        let path = integrate(&arm, &start, 1001, 2).expect("a run");
+        let times: Vec<f64> = (0..1001).map(|i| i as f64 * 1e-3).collect();
+        let path = integrate(&arm, &start, &times, 0, 2).expect("a run");
         let tip = model.tip(&start, &DVector::zeros(model.dim())).p;
         let moved = (0..1001)
             .map(|i| (path.tip_x[i] - tip[0]).hypot(path.tip_y[i] - tip[1]))

@@ -57,7 +57,7 @@ impl App {
             return;
         }
         let mut p = self.params.clone();
-        match p.set(f.key, v.clone()) {
+        match p.set(f.key, v.clone()).and_then(|()| p.check_combination()) {
             Ok(()) => {
                 self.accept(p);
                 if cut {

@@ -318,7 +318,10 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
                 return Mode::Normal;
             };
             let mut p = app.params.clone();
-            match p.set_text(f.key, &ed.text) {
+            match p
+                .set_text(f.key, &ed.text)
+                .and_then(|()| p.check_combination())
+            {
                 Ok(()) => {
                     app.accept(p);
                     Mode::Normal
