@@ -123,7 +123,19 @@ fn bad_input_is_one_line_with_exit_code_2_and_no_file() {
     for (args, says) in [
         (
             vec!["--torques", "all"],
-            "--torques all: allowed rigid, flex or both",
+            "--torques all: allowed rigid, flex, exact or both",
+        ),
+        (
+            vec!["--torques", "exact"],
+            "--torques exact needs flex.hub = root",
+        ),
+        (
+            vec!["--set", "flex.hub=root", "--set", "flex.inverse=exact"],
+            "flex.inverse = exact refuses trajectory.joint2.profile = cubic",
+        ),
+        (
+            vec!["--set", "flex.inverse=exact"],
+            "flex.inverse = exact needs flex.enabled = true and flex.hub = root",
         ),
         (
             vec!["--pd", "0"],
