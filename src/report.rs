@@ -238,6 +238,13 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
         "last_iteration_change": s.last_iteration_change(),
         "iteration_changes": s.iteration_changes,
         "passes_diverged": s.passes_diverged,
+        "inverse": crate::params::Words::word(p.flex.inverse),
+        "exact": s.exact.map(|w| serde_json::json!({
+            "preactuation_s": w.preactuation_s,
+            "slowest_unstable_per_s": w.slowest_unstable,
+            "torques_depart_s": w.departs_s,
+            "iterations": w.iterations,
+        })),
     });
     // peak_<key> and peak_<key>_t of every output series with a peak
     for o in OUTPUTS {

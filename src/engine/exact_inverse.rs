@@ -54,9 +54,13 @@ pub(crate) struct ZeroDynamics {
     pub lambda: Vec<C64>,
     /// The eigenvectors of A, column j for `lambda[j]`.
     vectors: DMatrix<C64>,
-    /// `V⁻¹ [0; I]`: the modal forcing of a beam load g is `V⁻¹ [0; Mz⁻¹ g]`,
-    /// this times `Mz⁻¹ g`.
+    /// `V⁻¹ [0; I/s]`: the modal forcing of a beam load g is
+    /// `V⁻¹ [0; Mz⁻¹ g / s]`, this times `Mz⁻¹ g`.
     load_to_modes: DMatrix<C64>,
+    /// The rate scale s of the state `x = (c, c'/s)`, 1/s: it balances A
+    /// (`s = sqrt|Mz⁻¹K|`), whose entries would otherwise span ω², so that
+    /// its eigenvectors come out accurate for stiff links too.
+    rate_scale: f64,
 }
 
 /// Why the exact inverse could not be computed.
@@ -75,15 +79,18 @@ impl ZeroDynamics {
         let mz = &basis.mass - &basis.slope_root * m2c.transpose();
         let mz_inv = mz.try_inverse()?;
         let damping = basis.damping(zeta);
+        // A in the state (c, c'/s): [[0, s I], [−Mz⁻¹K/s, −Mz⁻¹C]]
+        let stiff = -&mz_inv * &basis.stiffness;
+        let rate_scale = stiff.norm().sqrt().max(1.0);
         let mut a = DMatrix::zeros(2 * k, 2 * k);
         a.view_mut((0, k), (k, k)).fill_with_identity();
-        a.view_mut((k, 0), (k, k))
-            .copy_from(&(-&mz_inv * &basis.stiffness));
+        a.view_mut((0, k), (k, k)).scale_mut(rate_scale);
+        a.view_mut((k, 0), (k, k)).copy_from(&(stiff / rate_scale));
         a.view_mut((k, k), (k, k)).copy_from(&(-&mz_inv * &damping));
         let lambda: Vec<C64> = a.complex_eigenvalues().iter().copied().collect();
         let vectors = eigenvectors(&a, &lambda)?;
         let inverse = vectors.clone().try_inverse()?;
-        let load_to_modes = inverse.columns(k, k).into_owned();
+        let load_to_modes = inverse.columns(k, k).map(|x| x / rate_scale);
         Some(ZeroDynamics {
             k,
             mz_inv,
@@ -92,6 +99,7 @@ impl ZeroDynamics {
             lambda,
             vectors,
             load_to_modes,
+            rate_scale,
         })
     }
 
@@ -133,11 +141,10 @@ fn eigenvectors(a: &DMatrix<f64>, lambda: &[C64]) -> Option<DMatrix<C64>> {
         }
         v.set_column(j, &x);
     }
-    // a check: A V = V Λ
-    let residual =
-        (&ac * &v - &v * DMatrix::from_diagonal(&DVector::from_column_slice(lambda))).norm();
-    let scale = lambda.iter().map(|l| l.norm()).fold(1.0, f64::max);
-    (residual <= 1e-6 * scale).then_some(v)
+    // a check: A V = V Λ, to rounding of A
+    let lambdas = DMatrix::from_diagonal(&DVector::from_column_slice(lambda));
+    let residual = (&ac * &v - &v * lambdas).norm();
+    (residual <= 1e-8 * a.norm()).then_some(v)
 }
 
 /// `φ_k(x) = Σ_n xⁿ/(n + k)!` for k = 1..=4 (`φ_0 = e^x`,
@@ -351,7 +358,8 @@ impl ExactPass<'_> {
             for i in 0..n {
                 let (re_z, im_z) = (state[i].map(|x| x.re), state[i].map(|x| x.im));
                 let x = &re_v * re_z - &im_v * im_z;
-                let (new_c, new_ct) = (x.rows(0, k).into_owned(), x.rows(k, k).into_owned());
+                let new_c = x.rows(0, k).into_owned();
+                let new_ct = x.rows(k, k) * z.rate_scale;
                 change = change.max((&new_c - &c[i]).amax());
                 size = size.max(new_c.amax());
                 (c[i], c_t[i]) = (new_c, new_ct);

@@ -1,0 +1,150 @@
+//! The exact inverse (docs/model.md §14, issue 11): each check independent
+//! of the code under test — the forward model integrated with the torques,
+//! the decay of the window error, the rigid limit, the refusals.
+
+mod common;
+use common::{max_abs, preset};
+use flexarm::engine::solve;
+use flexarm::params::Params;
+use flexarm::simulate::{simulate, TorqueSet};
+
+/// A case with the hub on the root slope, quintic profiles, the exact
+/// inverse, and `extra` overrides.
+fn exact(id: &str, extra: &[&str]) -> Params {
+    let mut set = vec![
+        "flex.hub=root",
+        "trajectory.joint1.profile=quintic",
+        "trajectory.joint2.profile=quintic",
+        "flex.inverse=exact",
+    ];
+    set.extend_from_slice(extra);
+    preset(id, &set)
+}
+
+#[test]
+fn the_forward_model_driven_by_the_exact_torques_follows_the_chord() {
+    // docs/model.md §14: the chord to about 1e-5 rad with the exact torques;
+    // the one-pass torques miss by about 3e-2 rad
+    for id in ["free-motion", "gentle-contact"] {
+        let p = exact(id, &["flex.damping_ratio=0"]);
+        let sol = solve(&p);
+        assert!(sol.first_non_finite().is_none(), "{id}");
+        let sim = simulate(&p, &sol, &[TorqueSet::Exact, TorqueSet::Flexible], None)
+            .expect("a forward run");
+        let (exact, one_pass) = (&sim.runs[0], &sim.runs[1]);
+        assert!(
+            exact.chord.max < 1e-5,
+            "{id}: exact {} rad",
+            exact.chord.max
+        );
+        assert!(exact.tip.max < 1e-5, "{id}: exact {} m", exact.tip.max);
+        assert!(
+            one_pass.chord.max > 1e-2,
+            "{id}: one pass {} rad",
+            one_pass.chord.max
+        );
+        // the run starts before the motion: the torques already move there
+        assert!(sim.t[0] < -0.2, "{id}: starts at {}", sim.t[0]);
+    }
+}
+
+#[test]
+fn the_torques_start_before_the_motion() {
+    // free-motion, ζ = 0 (docs/model.md §14): the window 20/70.8 s, peak
+    // torques 5.76 / 2.32 N·m against the rigid 5.41 / 1.97
+    let p = exact("free-motion", &["flex.damping_ratio=0"]);
+    let sol = solve(&p);
+    let w = sol.summary.exact.expect("the exact window");
+    assert!((w.slowest_unstable - 70.8).abs() < 0.1, "{w:?}");
+    assert!((w.preactuation_s - 20.0 / 70.83).abs() < 2e-3, "{w:?}");
+    assert!((-0.2..-0.05).contains(&w.departs_s), "{w:?}");
+    let s = &sol.series;
+    // the joints hold still before t = 0 while the torques already move
+    let before: Vec<usize> = (0..s.len()).filter(|&i| s.t[i] < 0.0).collect();
+    assert!(before
+        .iter()
+        .all(|&i| s.dtheta1[i] == 0.0 && s.dtheta2[i] == 0.0));
+    let moved = before
+        .iter()
+        .map(|&i| (s.tau2_flex[i] - s.tau2_flex[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(moved > 1e-3, "τ2 moves by {moved} N·m before the motion");
+    let peak = |v: &[f64]| max_abs(v.iter().copied());
+    assert!(
+        (peak(&s.tau1_flex) - 5.76).abs() < 0.02,
+        "{}",
+        peak(&s.tau1_flex)
+    );
+    assert!(
+        (peak(&s.tau2_flex) - 2.32).abs() < 0.02,
+        "{}",
+        peak(&s.tau2_flex)
+    );
+    assert!((peak(&s.tau1_rigid) - 5.41).abs() < 0.01);
+    assert!((peak(&s.tau2_rigid) - 1.97).abs() < 0.01);
+}
+
+#[test]
+fn the_window_error_falls_as_the_exponential_of_the_unstable_eigenvalue() {
+    // a window of ΔT before the motion leaves out the torque's pre-actuation
+    // tail before −ΔT; fed to the forward model, the chord then misses by an
+    // error that falls as e^(−λ ΔT), λ = 70.8 1/s (docs/model.md §14)
+    let chord_error = |window: f64| {
+        let set = format!("flex.preactuation_s={window}");
+        let p = exact("free-motion", &["flex.damping_ratio=0", &set]);
+        let sol = solve(&p);
+        let w = sol.summary.exact.expect("the exact window");
+        assert!((w.preactuation_s - window).abs() < 1e-3 + 1e-9, "{w:?}");
+        simulate(&p, &sol, &[TorqueSet::Exact], None)
+            .expect("a run")
+            .runs[0]
+            .chord
+            .max
+    };
+    let errors: Vec<f64> = [0.04, 0.06, 0.08].iter().map(|&w| chord_error(w)).collect();
+    for e in errors.windows(2) {
+        let rate = (e[0] / e[1]).ln() / 0.02;
+        assert!(
+            (rate - 70.8).abs() < 7.0,
+            "decay rate {rate} 1/s: {errors:?}"
+        );
+    }
+}
+
+#[test]
+fn as_the_link_stiffens_the_exact_torques_tend_to_the_rigid_ones() {
+    let gap = |ei: f64| {
+        let set = format!("arm.ei2={ei}");
+        let sol = solve(&exact("gentle-contact", &[&set]));
+        assert!(sol.first_non_finite().is_none(), "EI {ei}");
+        let s = &sol.series;
+        let d1 = max_abs(s.tau1_flex.iter().zip(&s.tau1_rigid).map(|(a, b)| a - b));
+        let d2 = max_abs(s.tau2_flex.iter().zip(&s.tau2_rigid).map(|(a, b)| a - b));
+        d1.max(d2)
+    };
+    let gaps: Vec<f64> = [1.831, 1e2, 1e4, 1e6].iter().map(|&ei| gap(ei)).collect();
+    for w in gaps.windows(2) {
+        assert!(w[1] < 0.5 * w[0], "{gaps:?}");
+    }
+    assert!(gaps[3] < 1e-3 * gaps[0], "{gaps:?}");
+}
+
+#[test]
+fn a_cubic_profile_or_the_chord_model_is_refused() {
+    let mut p = preset(
+        "gentle-contact",
+        &["flex.hub=root", "trajectory.joint1.profile=quintic"],
+    );
+    p.flex.inverse = flexarm::params::Inverse::Exact;
+    let e = p.check_combination().unwrap_err().to_string();
+    assert!(
+        e.contains("trajectory.joint2.profile = cubic") && e.contains("quintic or cycloidal"),
+        "{e}"
+    );
+    // a cubic that does not move is no jump
+    p.trajectory.joint2.travel = 0.0;
+    assert!(p.check_combination().is_ok());
+    p.flex.hub = flexarm::params::HubModel::Chord;
+    let e = p.check_combination().unwrap_err().to_string();
+    assert!(e.contains("flex.hub = root"), "{e}");
+}
