@@ -2,8 +2,8 @@
 //! among them), mouse events, resizes (to the sizes where the layout changes
 //! and to any size) and ticks from fixed seeds never panic, never leave
 //! invalid parameters, and every screen they lead to can be drawn; and the
-//! same in the compare views and the heat map, whose background answers
-//! (some of them stale) come in at random.
+//! same in the compare views, the heat map and the forward check, whose
+//! background answers (some of them stale) come in at random.
 
 use flexarm::engine::Workspace;
 use flexarm::tui::app::{compute, current, App, Mouse, MouseKind, Msg, View, ViewsDone};
@@ -275,9 +275,18 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
         let mut app = fresh();
         let mut rng = Rng(seed);
         let mut answered = 0;
+        let mut forward_drawn = 0;
         let mut stale: Option<ViewsDone> = None;
-        // every view once, then at random
-        let tour = [Msg::Compare, Msg::Compare, Msg::Compare, Msg::HeatMap];
+        // every view once, then at random (the forward check last: the
+        // monkey's keys edit in it until one leaves it, and never press v,
+        // each of its answers being a simulation)
+        let tour = [
+            Msg::Compare,
+            Msg::Compare,
+            Msg::Compare,
+            Msg::HeatMap,
+            Msg::Forward,
+        ];
         let script = tour
             .into_iter()
             .map(Some)
@@ -317,6 +326,9 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
                 },
             };
             dispatch(&mut app, msg);
+            if app.views.view == View::Forward && current(&app).is_some() {
+                forward_drawn += 1;
+            }
             seen.insert(app.views.view);
             assert!(app.params.validate().is_ok(), "seed {seed}, event {n}");
             if n % 7 == 0 || app.views.view != View::Single {
@@ -329,8 +341,11 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
             }
         }
         assert!(answered > 0, "seed {seed}: no answer given");
-        eprintln!("seed {seed}: {answered} answers, views seen {seen:?}");
+        eprintln!(
+            "seed {seed}: {answered} answers, views seen {seen:?}, \
+             {forward_drawn} forward checks drawn"
+        );
     }
-    assert_eq!(seen.len(), 5, "views seen {seen:?}");
+    assert_eq!(seen.len(), 6, "views seen {seen:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -450,6 +450,7 @@ fn the_views_draw_no_colour_without_colours_and_only_the_16_ansi_ones_with() {
     let mut map = app("fig4d");
     update(&mut map, Msg::HeatMap);
     apps.push(map);
+    apps.push(forward_view("gentle-contact", 1.0));
     for a in &mut apps {
         for (w, h) in [(120, 40), (80, 24)] {
             a.color = ColorMode::None;
@@ -471,4 +472,68 @@ fn the_views_draw_no_colour_without_colours_and_only_the_16_ansi_ones_with() {
             }
         }
     }
+}
+
+/// gentle-contact's forward check with the time cursor at `t` s: the view
+/// asks the view worker for the simulation, and the test answers as the
+/// worker would (the same `compute`), so the snapshot is the view with the
+/// simulation's result, whatever the machine's speed.
+fn forward_view(id: &str, t: f64) -> App {
+    use flexarm::engine::Workspace;
+    use flexarm::tui::app::{compute, ViewsDone};
+    let mut a = app(id);
+    a.cursor_t = t;
+    a.background = true;
+    update(&mut a, Msg::Forward);
+    let p = a
+        .views
+        .pending
+        .clone()
+        .expect("the simulation is asked of the worker");
+    // until the answer comes the view says so, in place
+    let t80 = draw(&mut a, 80, 24);
+    let text = format!("{}", t80.backend());
+    assert!(text.contains("simulating…"), "{text}");
+    let answer = compute(&p.work, &mut Workspace::default(), &|_| true).expect("not stopped");
+    update(
+        &mut a,
+        Msg::ViewsDone(Box::new(ViewsDone { id: p.id, answer })),
+    );
+    assert!(a.views.pending.is_none());
+    a
+}
+
+#[test]
+fn forward_check() {
+    let mut a = forward_view("gentle-contact", 1.0);
+    snap("forward_gentle_contact_120x40", &mut a, 120, 40);
+    snap("forward_gentle_contact_80x24", &mut a, 80, 24);
+}
+
+#[test]
+fn a_forward_check_that_fails_says_why_in_place() {
+    // a surface a thousand times stiffer than fig4d's: the simulated tip
+    // hits it and Newton's iteration gives up part way
+    let mut a = app("fig4d");
+    a.params
+        .set_text("surface.stiffness", "1e7")
+        .expect("in range");
+    a.solve_now();
+    update(&mut a, Msg::Forward);
+    for (w, h) in [(120, 40), (80, 24)] {
+        let t = draw(&mut a, w, h);
+        let text = format!("{}", t.backend());
+        assert!(
+            text.contains("forward check failed: rigid torques:"),
+            "{w}x{h}:\n{text}"
+        );
+        assert!(text.contains("not simulated"), "{w}x{h}:\n{text}");
+        assert!(!text.contains("simulating…"), "{w}x{h}:\n{text}");
+    }
+    let t = draw(&mut a, 120, 40);
+    let text = format!("{}", t.backend());
+    assert!(
+        text.contains("the forward simulation failed at t = 0.6475 s"),
+        "{text}"
+    );
 }

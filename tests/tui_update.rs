@@ -674,3 +674,149 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     assert!(!dir.join("fig4d-heatmap.svg.tmp").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation() {
+    use flexarm::engine::Workspace;
+    use flexarm::tui::app::{compute, current, Answer, View, ViewsDone, Work};
+    let mut app = App::with_preset("gentle-contact").unwrap();
+    // as in the workbench: the simulation goes to the view worker
+    app.background = true;
+    press(&mut app, "v");
+    assert_eq!(app.views.view, View::Forward);
+    let first = app
+        .views
+        .pending
+        .clone()
+        .expect("a simulation asked of the worker");
+    assert_eq!(first.work, Work::Forward(Box::new(app.params.clone())));
+    assert!(
+        current(&app).is_none(),
+        "nothing simulated on the input path"
+    );
+    // an edit while it runs (Tab to the Surface panel, l: rx one step up)
+    // asks for the simulation of the new parameters
+    press(&mut app, "<Tab><Tab>l");
+    assert_eq!(app.focused_field().key, "surface.rx");
+    let second = app.views.pending.clone().expect("a newer request");
+    assert_ne!(second.id, first.id);
+    assert_eq!(second.work, Work::Forward(Box::new(app.params.clone())));
+    assert_ne!(second.work, first.work);
+    // the first answer, coming late, is dropped: never shown for the
+    // edited parameters
+    let mut ws = Workspace::default();
+    let late = compute(&first.work, &mut ws, &|_| true).expect("not stopped");
+    update(
+        &mut app,
+        Msg::ViewsDone(Box::new(ViewsDone {
+            id: first.id,
+            answer: late,
+        })),
+    );
+    assert!(current(&app).is_none());
+    assert_eq!(app.views.pending.as_ref().map(|p| p.id), Some(second.id));
+    // the newest one's is held: both torque sets, errors in metres
+    let answer = compute(&second.work, &mut ws, &|_| true).expect("not stopped");
+    update(
+        &mut app,
+        Msg::ViewsDone(Box::new(ViewsDone {
+            id: second.id,
+            answer,
+        })),
+    );
+    assert!(app.views.pending.is_none());
+    let held = current(&app).expect("the simulation of the edited parameters");
+    let Answer::Forward(run) = &held.answer else {
+        panic!("a forward check")
+    };
+    let sim = run.as_ref().as_ref().expect("simulated");
+    let words: Vec<&str> = sim.runs.iter().map(|r| r.set.word()).collect();
+    assert_eq!(words, ["rigid", "flex"]);
+    assert!(sim.runs.iter().all(|r| r.tip.max > 0.0 && r.tip.max < 1.0));
+    // Esc goes back to the single case and asks for nothing
+    press(&mut app, "<Esc>");
+    assert_eq!(app.views.view, View::Single);
+    assert!(app.views.pending.is_none());
+    // v again, nothing edited since: the held simulation at once; v leaves
+    press(&mut app, "v");
+    assert!(current(&app).is_some() && app.views.pending.is_none());
+    press(&mut app, "v");
+    assert_eq!(app.views.view, View::Single);
+    // an edit in the single case asks for nothing; v then asks again
+    press(&mut app, "l");
+    assert!(app.views.pending.is_none());
+    press(&mut app, "v");
+    let third = app
+        .views
+        .pending
+        .clone()
+        .expect("the edited parameters' simulation");
+    assert!(third.id > second.id);
+}
+
+#[test]
+fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
+    let dir = temp_dir("forward-figure");
+    let mut app = App::with_preset("gentle-contact").unwrap();
+    app.cwd = dir.clone();
+    // simulated inline (background off), as the worker would
+    press(&mut app, "v}x");
+    match &app.mode {
+        Mode::Prompt(p) => assert_eq!(p.text, "gentle-contact-forward.svg"),
+        other => panic!("{other:?}"),
+    }
+    press(&mut app, "<Enter>");
+    assert_eq!(app.mode, Mode::Normal);
+    let path = dir.join("gentle-contact-forward.svg");
+    let notice = format!("{:?}", app.notice);
+    assert!(
+        notice.contains(&format!("figure written to {}", path.display())),
+        "{notice}"
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+    let texts: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect();
+    for want in [
+        "Tip x [m]",
+        "Tip y [m]",
+        "Tip error [mm]",
+        "Time t [s]",
+        "commanded",
+        "rigid",
+        "flex",
+        "surface",
+        "the arm at t = 0.200 s",
+    ] {
+        assert!(texts.iter().any(|t| t == want), "{want}: {texts:?}");
+    }
+    // each set's figures in its legend, as the view shows them
+    assert!(
+        texts.iter().any(|t| t == "tip error: RMS 14.4 mm"),
+        "{texts:?}"
+    );
+    // the paths and errors: a polyline of many points per curve
+    let long = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .filter(|n| {
+            n.attribute("points")
+                .is_some_and(|p| p.split(' ').count() > 100)
+        })
+        .count();
+    assert!(long >= 5, "{long} long polylines");
+    // while a simulation is on the worker, the prompt says to wait
+    let mut waiting = App::with_preset("gentle-contact").unwrap();
+    waiting.cwd = dir.clone();
+    waiting.background = true;
+    press(&mut waiting, "vx<Enter>");
+    let Mode::Prompt(p) = &waiting.mode else {
+        panic!("{:?}", waiting.mode)
+    };
+    let e = p.error.as_deref().unwrap_or("");
+    assert!(e.contains("still being simulated"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

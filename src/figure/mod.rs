@@ -11,6 +11,7 @@
 //! same axes. Where the tip is off the surface ([`separations`]) the panel
 //! is shaded.
 
+pub mod forward;
 pub mod heatmap;
 pub mod svg;
 

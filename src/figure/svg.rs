@@ -235,17 +235,17 @@ pub fn size(fig: &Figure) -> (u32, u32) {
     (WIDTH, title_height(fig) + panels + MARGIN_BOTTOM)
 }
 
-type Failed = DrawingAreaErrorKind<std::io::Error>;
+pub(super) type Failed = DrawingAreaErrorKind<std::io::Error>;
 
 /// A linear axis whose ticks are exactly those of an [`Axis`] (plotters'
 /// own choice of ticks is not used).
-struct Ticked {
+pub(super) struct Ticked {
     linear: RangedCoordf64,
     ticks: Vec<f64>,
 }
 
 impl Ticked {
-    fn new(a: &Axis) -> Ticked {
+    pub(super) fn new(a: &Axis) -> Ticked {
         Ticked {
             linear: (a.range[0]..a.range[1]).into(),
             ticks: a.ticks.clone(),
@@ -438,7 +438,7 @@ fn draw_legend(
 
 /// Draw marker `m` centred on pixel `at`: a filled shape, or for an open
 /// one the shape with a white inside.
-fn marker(
+pub(super) fn marker(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
     at: (i32, i32),
     m: Marker,

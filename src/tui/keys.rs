@@ -75,6 +75,10 @@ pub const HELP: &[KeyHelp] = &[
         action: "heat map over rx × alpha (g again or Esc: back)",
     },
     KeyHelp {
+        keys: "v",
+        action: "forward check: torques fed to the arm (v or Esc: back)",
+    },
+    KeyHelp {
         keys: "p",
         action: "preset picker: embedded and *.toml files",
     },
@@ -210,6 +214,7 @@ fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
         KeyCode::Char('z') => Msg::Zoom,
         KeyCode::Char('c') => Msg::Compare,
         KeyCode::Char('g') => Msg::HeatMap,
+        KeyCode::Char('v') => Msg::Forward,
         _ => return None,
     })
 }

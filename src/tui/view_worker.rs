@@ -76,3 +76,41 @@ impl ViewWorker {
         (at == id).then_some(n)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tui::app::Answer;
+    use std::time::{Duration, Instant};
+
+    #[test]
+    fn a_newer_forward_check_replaces_the_one_asked_before_and_is_answered() {
+        let worker = ViewWorker::spawn().expect("thread");
+        let p = crate::presets::load_embedded("gentle-contact").expect("preset");
+        let mut q = p.clone();
+        q.surface.rx = 1.35;
+        assert!(worker.send(1, Work::Forward(Box::new(p))));
+        // an edit at once: the first simulation stops after its first
+        // torque set (if the worker took it at all), the second is done
+        assert!(worker.send(2, Work::Forward(Box::new(q))));
+        let start = Instant::now();
+        let mut got = Vec::new();
+        while !got.iter().any(|d: &app::ViewsDone| d.id == 2) {
+            assert!(start.elapsed() < Duration::from_secs(300), "no answer");
+            let (answers, gone) = worker.answers();
+            assert!(!gone, "the worker died");
+            got.extend(answers);
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let newest = got.iter().find(|d| d.id == 2).expect("answered");
+        let Answer::Forward(run) = &newest.answer else {
+            panic!("a forward check")
+        };
+        let sim = run.as_ref().as_ref().expect("simulated");
+        assert_eq!(sim.runs.len(), 2);
+        // an answer to the first request, if any came, came before
+        assert!(got.iter().all(|d| d.id == 1 || d.id == 2));
+        assert_eq!(got.last().map(|d| d.id), Some(2));
+        assert_eq!(worker.progress(2), Some(2));
+    }
+}

@@ -1,11 +1,12 @@
 //! `x`: the view on screen as an SVG figure ([`crate::figure`]): the single
-//! case's four charts, a compare view's cases overlaid, or the heat map.
+//! case's four charts, a compare view's cases overlaid, the heat map, or
+//! the forward check's tip paths and tip error.
 
 use super::views::{current, figures, Answer, View, Work};
 use super::App;
 use crate::engine::outputs::Plot;
 use crate::engine::Solution;
-use crate::figure::{self, heatmap, svg};
+use crate::figure::{self, forward, heatmap, svg};
 use crate::params::{self, Params};
 use crate::sweep::Objective;
 
@@ -17,6 +18,7 @@ pub(super) fn file_suffix(view: View) -> &'static str {
         View::Grid => "-grid",
         View::Loaded => "-edited-vs-loaded",
         View::HeatMap => "-heatmap",
+        View::Forward => "-forward",
     }
 }
 
@@ -150,6 +152,27 @@ impl App {
                 let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
                     .ok_or_else(|| "the heat map needs two axes".to_string())?;
                 heatmap::render(&map)
+            }
+            View::Forward => {
+                let computed = current(self).ok_or_else(|| {
+                    "the forward check is still being simulated: press x again when it is drawn"
+                        .to_string()
+                })?;
+                let Answer::Forward(run) = &computed.answer else {
+                    return Err("the forward check has no simulation to draw".to_string());
+                };
+                let sim = run
+                    .as_ref()
+                    .as_ref()
+                    .map_err(|e| format!("nothing to draw: the forward check failed: {e}"))?;
+                let fig = forward::ForwardFigure::of(
+                    &origin,
+                    &self.params,
+                    &self.solution,
+                    sim,
+                    self.cursor_t,
+                );
+                forward::render(&fig)
             }
         }
     }

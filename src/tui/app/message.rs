@@ -76,6 +76,9 @@ pub enum Msg {
     Compare,
     /// `g`: show the heat map over rx × alpha, or leave it.
     HeatMap,
+    /// `v`: show the forward check (the computed torques fed to the arm),
+    /// or leave it.
+    Forward,
     /// `y` in a dialog.
     Yes,
     /// `n` in a dialog.

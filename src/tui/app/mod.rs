@@ -13,7 +13,8 @@
 //! worker thread ([`App::pending`]), made from the last solve's measured
 //! time. The compare views and the heat map (`views.rs`) are kept up to
 //! date at the end of every [`update()`] the same way, with their own worker
-//! for what is too long to do inline (the heat map always).
+//! for what is too long to do inline (the heat map and the forward check
+//! always).
 
 mod edits;
 mod effect;
@@ -33,7 +34,7 @@ pub use panels::{panel_fields, panel_len, panel_title, PANELS};
 pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
 pub use update::update;
 pub use views::{
-    cell_index, compare_cases, compute, current, figures, map_sweep, previous, solve_cases, wanted,
-    Answer, CaseRun, Computed, Pending, View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX,
-    PAPER_ALPHAS, PAPER_RX,
+    cell_index, compare_cases, compute, current, figures, forward_check, map_sweep, previous,
+    solve_cases, wanted, Answer, CaseRun, Computed, ForwardRun, Pending, View, Views, ViewsDone,
+    Work, FORWARD_SETS, MAP_ALPHA, MAP_RX, PAPER_ALPHAS, PAPER_RX,
 };

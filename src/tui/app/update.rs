@@ -154,6 +154,14 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
                 View::HeatMap
             },
         ),
+        Msg::Forward => views::show(
+            app,
+            if app.views.view == View::Forward {
+                View::Single
+            } else {
+                View::Forward
+            },
+        ),
         Msg::NextPanel => app.panel = (app.panel + 1) % PANELS.len(),
         Msg::PrevPanel => app.panel = (app.panel + PANELS.len() - 1) % PANELS.len(),
         Msg::Up => app.move_field(-1),

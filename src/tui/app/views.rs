@@ -1,20 +1,23 @@
 //! The views beside the single case: the compare views that `c` cycles (the
 //! four alpha cases of the current rx, the paper's grid of twelve cases, the
-//! edited parameters against the loaded ones) and the heat map of a summary
-//! figure over rx × alpha that `g` shows.
+//! edited parameters against the loaded ones), the heat map of a summary
+//! figure over rx × alpha that `g` shows, and the forward check that `v`
+//! shows (the computed torques fed to the arm, [`crate::simulate`]).
 //!
 //! What a view shows is computed from the current parameters: the cases it
 //! needs ([`Work`]) are worked out after every message ([`sync`]) and
 //! compared with what is held. Cases that are quick enough are solved
 //! inline, as a single edit is ([`super::INLINE_BUDGET`]); anything longer,
-//! and the heat map always, is left pending for the event loop's view
-//! worker, which answers with [`Msg::ViewsDone`](super::Msg::ViewsDone).
+//! and the heat map and the forward simulation always, is left pending for
+//! the event loop's view worker, which answers with
+//! [`Msg::ViewsDone`](super::Msg::ViewsDone).
 //! A newer request replaces the pending one (its id changes), so an answer
 //! for parameters that are no longer current is dropped, never shown.
 
 use super::{App, Msg, INLINE_BUDGET};
 use crate::engine::{self, Solution, Workspace};
 use crate::params::{Params, Value};
+use crate::simulate::{self, Simulation, TorqueSet};
 use crate::sweep::{self, Axis, Case, Sweep};
 use crate::tui::view::heatmap;
 
@@ -52,6 +55,9 @@ pub enum View {
     Loaded,
     /// A summary figure over rx × alpha, shaded.
     HeatMap,
+    /// The forward check: the computed torques fed to the arm with both
+    /// joints free, the simulated tip paths against the commanded one.
+    Forward,
 }
 
 impl View {
@@ -59,7 +65,7 @@ impl View {
     /// the heat map, the first compare view).
     pub(super) fn next_compare(self) -> View {
         match self {
-            View::Single | View::HeatMap => View::Alphas,
+            View::Single | View::HeatMap | View::Forward => View::Alphas,
             View::Alphas => View::Grid,
             View::Grid => View::Loaded,
             View::Loaded => View::Single,
@@ -70,6 +76,12 @@ impl View {
     pub fn is_compare(self) -> bool {
         matches!(self, View::Alphas | View::Grid | View::Loaded)
     }
+
+    /// True for the views drawn beside the panels, whose edits they follow
+    /// (the compare views and the forward check).
+    pub fn beside_panels(self) -> bool {
+        self.is_compare() || self == View::Forward
+    }
 }
 
 /// What a view needs computed.
@@ -79,14 +91,19 @@ pub enum Work {
     Cases(Vec<Params>),
     /// Solve a sweep's grid, keeping each case's summary (the heat map).
     Map(Box<Sweep>),
+    /// Solve these parameters and feed the rigid, then the flexible
+    /// torques to the arm with both joints free (the forward check).
+    Forward(Box<Params>),
 }
 
 impl Work {
-    /// How many cases it solves.
+    /// How many cases it solves (for the forward check: how many torque
+    /// sets it simulates).
     pub fn len(&self) -> usize {
         match self {
             Work::Cases(c) => c.len(),
             Work::Map(s) => s.len(),
+            Work::Forward(_) => FORWARD_SETS.len(),
         }
     }
 
@@ -100,6 +117,14 @@ impl Work {
 /// (one line).
 pub type CaseRun = Result<Solution, String>;
 
+/// The torque sets the forward check feeds to the arm, in order.
+pub const FORWARD_SETS: [TorqueSet; 2] = [TorqueSet::Rigid, TorqueSet::Flexible];
+
+/// The forward check of the parameters asked for, or why it could not be
+/// finished (one line: a [`simulate::SimulateError`], or a run that is not
+/// finite).
+pub type ForwardRun = Result<Simulation, String>;
+
 /// What a [`Work`] came to.
 #[derive(Debug, Clone)]
 pub enum Answer {
@@ -107,6 +132,8 @@ pub enum Answer {
     Cases(Vec<CaseRun>),
     /// The sweep's cases, in grid order.
     Map(Vec<Case>),
+    /// The forward check (boxed: a simulation is larger than a list).
+    Forward(Box<ForwardRun>),
 }
 
 /// Results held, with the work they answer.
@@ -148,6 +175,8 @@ pub struct Views {
     pub compare: Option<Computed>,
     /// The heat map's results, for the work they answer.
     pub map: Option<Computed>,
+    /// The forward check's results, for the work they answer.
+    pub forward: Option<Computed>,
     /// Work waiting for the view worker, if any.
     pub pending: Option<Pending>,
     /// The heat map's cursor: the cell nearest (rx m, alpha deg).
@@ -191,7 +220,7 @@ pub fn compare_cases(app: &App, view: View) -> Vec<Params> {
             .filter_map(|(rx, a)| at(p, rx, a).ok())
             .collect(),
         View::Loaded => vec![p.clone(), app.baseline.clone()],
-        View::Single | View::HeatMap => Vec::new(),
+        View::Single | View::HeatMap | View::Forward => Vec::new(),
     }
 }
 
@@ -215,6 +244,7 @@ pub fn wanted(app: &App) -> Option<Work> {
             let (rows, cols) = heatmap::grid_size(app.size.0, app.size.1)?;
             map_sweep(&app.params, rows, cols).map(|s| Work::Map(Box::new(s)))
         }
+        View::Forward => Some(Work::Forward(Box::new(app.params.clone()))),
         v => Some(Work::Cases(compare_cases(app, v))),
     }
 }
@@ -226,6 +256,7 @@ pub fn current(app: &App) -> Option<&Computed> {
     let held = match want {
         Work::Cases(_) => app.views.compare.as_ref(),
         Work::Map(_) => app.views.map.as_ref(),
+        Work::Forward(_) => app.views.forward.as_ref(),
     }?;
     (held.work == want).then_some(held)
 }
@@ -269,9 +300,39 @@ pub fn solve_cases(
     Some(out)
 }
 
-/// Do `work`: the compare cases in `ws`, a sweep on every core. `go_on` is
-/// called with how many cases are done after each one (from any thread);
-/// None once it has returned false.
+/// The forward check of `p`: solve it in `ws`, then feed each torque set
+/// of [`FORWARD_SETS`] to the arm, calling `go_on` with how many sets are
+/// done after each; None as soon as it returns false (a simulation of one
+/// set cannot be stopped inside: it takes some 30 ms in a release build).
+pub fn forward_check(
+    p: &Params,
+    ws: &mut Workspace,
+    go_on: &dyn Fn(usize) -> bool,
+) -> Option<ForwardRun> {
+    let mut sol = Solution::default();
+    engine::solve_with(p, ws, &mut sol);
+    if let Some((column, t)) = sol.first_non_finite() {
+        return Some(Err(crate::report::non_finite_message(p, column, t)));
+    }
+    let mut whole: Option<Simulation> = None;
+    for (k, set) in FORWARD_SETS.iter().enumerate() {
+        match simulate::simulate(p, &sol, &[*set], None) {
+            Ok(sim) => match whole.as_mut() {
+                Some(w) => w.runs.extend(sim.runs),
+                None => whole = Some(sim),
+            },
+            Err(e) => return Some(Err(format!("{} torques: {e}", set.word()))),
+        }
+        if !go_on(k + 1) {
+            return None;
+        }
+    }
+    whole.map(Ok)
+}
+
+/// Do `work`: the compare cases in `ws`, a sweep on every core, the
+/// forward check in `ws`. `go_on` is called with how many cases are done
+/// after each one (from any thread); None once it has returned false.
 pub fn compute(
     work: &Work,
     ws: &mut Workspace,
@@ -279,6 +340,7 @@ pub fn compute(
 ) -> Option<Answer> {
     match work {
         Work::Cases(cases) => solve_cases(cases, ws, go_on).map(Answer::Cases),
+        Work::Forward(p) => forward_check(p, ws, go_on).map(|r| Answer::Forward(Box::new(r))),
         Work::Map(sweep) => {
             let done = std::sync::atomic::AtomicUsize::new(0);
             sweep
@@ -300,6 +362,7 @@ impl App {
         let slot = match answer {
             Answer::Map(_) => &mut self.views.map,
             Answer::Cases(_) => &mut self.views.compare,
+            Answer::Forward(_) => &mut self.views.forward,
         };
         *slot = Some(Computed { work, answer });
     }
@@ -326,7 +389,9 @@ pub(super) fn sync(app: &mut App) {
             Work::Cases(cases) => {
                 cases.iter().map(|p| app.estimate(p)).sum::<f64>() < INLINE_BUDGET.as_secs_f64()
             }
-            Work::Map(_) => false,
+            // a simulation takes tens of milliseconds even in a release
+            // build: never on the input path
+            Work::Map(_) | Work::Forward(_) => false,
         };
     if inline {
         app.views.pending = None;
@@ -359,8 +424,8 @@ pub(super) fn progress(app: &mut App, id: u64, done: usize) {
     }
 }
 
-/// Show `view` (from `c`, `g` or Esc); the heat map's cursor starts on the
-/// current case.
+/// Show `view` (from `c`, `g`, `v` or Esc); the heat map's cursor starts on
+/// the current case.
 pub(super) fn show(app: &mut App, view: View) {
     if view == View::HeatMap && app.views.view != View::HeatMap {
         app.views.cell = (app.params.surface.rx, app.params.surface.alpha_deg);
@@ -558,6 +623,41 @@ mod tests {
         assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(120));
         // and leaving the view drops the request
         update(&mut a, Msg::Cancel);
+        assert!(a.views.pending.is_none());
+    }
+
+    #[test]
+    fn the_forward_check_always_goes_to_the_worker_and_follows_every_edit() {
+        let mut a = App::with_preset("gentle-contact").unwrap();
+        a.background = true;
+        // however quick the last solve: a simulation is never inline
+        a.solve_time = Duration::from_micros(1);
+        update(&mut a, Msg::Forward);
+        assert_eq!(a.views.view, View::Forward);
+        let p = a.views.pending.clone().expect("pending");
+        assert_eq!(p.work, Work::Forward(Box::new(a.params.clone())));
+        assert_eq!(p.work.len(), FORWARD_SETS.len());
+        assert!(current(&a).is_none() && previous(&a).is_none());
+        update(&mut a, Msg::ViewsProgress(p.id, 1));
+        assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(1));
+        // the answer is held for these parameters only
+        let done = answer(&a);
+        update(&mut a, Msg::ViewsDone(Box::new(done)));
+        assert!(matches!(
+            current(&a).map(|c| &c.answer),
+            Some(Answer::Forward(r)) if r.is_ok()
+        ));
+        a.params.arm.tip_mass = 0.2;
+        update(&mut a, Msg::Tick(Duration::ZERO));
+        assert!(current(&a).is_none());
+        let newer = a.views.pending.clone().expect("a newer request");
+        assert!(newer.id > p.id);
+        // c from it goes to the first compare view, Esc back
+        update(&mut a, Msg::Compare);
+        assert_eq!(a.views.view, View::Alphas);
+        update(&mut a, Msg::Forward);
+        update(&mut a, Msg::Cancel);
+        assert_eq!(a.views.view, View::Single);
         assert!(a.views.pending.is_none());
     }
 

@@ -13,7 +13,6 @@ use super::charts::{curve_style, time_axis, value_axis};
 use super::layout::plot_area;
 use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
-use crate::engine::Series;
 use crate::figure::{decimate, y_bounds};
 use crate::report::sig3;
 use crate::tui::app::{current, previous, Answer, App, Computed, View, PAPER_ALPHAS};
@@ -43,13 +42,19 @@ const LOADED_CHARTS: [(Plot, &str); 4] = [
     (Plot::Deflection, "w_max"),
 ];
 
-/// One overlaid curve.
-struct Curve<'a> {
-    name: &'static str,
-    glyph: &'static str,
-    style: Style,
-    series: &'a Series,
-    data: &'a [f64],
+/// One overlaid curve (of a compare view, or of the forward check's tip
+/// error).
+pub(crate) struct Curve<'a> {
+    /// Its name in the key.
+    pub name: &'static str,
+    /// The glyph drawn on it every few columns and before its name.
+    pub glyph: &'static str,
+    /// Its style.
+    pub style: Style,
+    /// Sample times, s (evenly spaced).
+    pub t: &'a [f64],
+    /// Its values at the samples, in the chart's unit.
+    pub data: &'a [f64],
 }
 
 /// Draw the compare view of `app` (the alphas, or edited against loaded)
@@ -63,7 +68,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let (held, note) = shown(app, w);
     let runs = held.and_then(|h| match &h.answer {
         Answer::Cases(runs) => Some(runs),
-        Answer::Map(_) => None,
+        Answer::Map(_) | Answer::Forward(_) => None,
     });
     let mut header: Vec<String> = match app.views.view {
         View::Loaded => changes(app, w),
@@ -121,7 +126,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                     name,
                     glyph: GLYPHS[k % GLYPHS.len()],
                     style: theme.case(k),
-                    series: &sol.series,
+                    t: &sol.series.t,
                     data: o.slice(&sol.series),
                 })
             })
@@ -252,10 +257,10 @@ pub(crate) fn computing(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) 
         .render(rect, buf);
 }
 
-/// The sample of `s` nearest time `t`, s (the samples are evenly spaced).
-fn sample_at(s: &Series, t: f64) -> usize {
-    let n = s.len();
-    let end = s.t.last().copied().unwrap_or(0.0);
+/// The sample of the times `ts` (s, evenly spaced) nearest time `t`, s.
+fn sample_at(ts: &[f64], t: f64) -> usize {
+    let n = ts.len();
+    let end = ts.last().copied().unwrap_or(0.0);
     if n < 2 || end <= 0.0 {
         return 0;
     }
@@ -285,7 +290,7 @@ fn place_every(entries: &mut [KeyEntry], width: u16, title_w: usize) -> Placed {
 
 /// One chart of `curves` overlaid on shared axes, with the time cursor.
 #[allow(clippy::too_many_arguments)]
-fn overlay(
+pub(crate) fn overlay(
     app: &App,
     title: &str,
     unit: &str,
@@ -311,7 +316,7 @@ fn overlay(
     let plot = plot_area(rect);
     let duration = curves
         .iter()
-        .filter_map(|c| c.series.t.last().copied())
+        .filter_map(|c| c.t.last().copied())
         .fold(1e-12, f64::max);
     let bounds = y_bounds(curves.iter().map(|c| c.data), from_zero);
     let tc = app.cursor_t.clamp(0.0, duration);
@@ -320,12 +325,7 @@ fn overlay(
         .iter()
         .map(|c| KeyEntry {
             name: c.name,
-            value: sig3(
-                c.data
-                    .get(sample_at(c.series, tc))
-                    .copied()
-                    .unwrap_or(f64::NAN),
-            ),
+            value: sig3(c.data.get(sample_at(c.t, tc)).copied().unwrap_or(f64::NAN)),
             style: style(c),
             glyph: Some(c.glyph),
         })
@@ -340,7 +340,7 @@ fn overlay(
     let buckets = (plot.width as usize * 2).max(2);
     let points: Vec<Vec<(f64, f64)>> = curves
         .iter()
-        .map(|c| decimate(&c.series.t, c.data, buckets))
+        .map(|c| decimate(c.t, c.data, buckets))
         .collect();
     let cursor = [(tc, bounds[0]), (tc, bounds[1])];
     let mut datasets = vec![Dataset::default()
@@ -371,10 +371,10 @@ fn overlay(
         let first = spacing / 2 + k * spacing / n.max(1);
         for col in (first..usize::from(plot.width)).step_by(spacing) {
             let t = (col as f64 + 0.5) / f64::from(plot.width) * duration;
-            if t > c.series.t.last().copied().unwrap_or(0.0) {
+            if t > c.t.last().copied().unwrap_or(0.0) {
                 break;
             }
-            let Some(y) = c.data.get(sample_at(c.series, t)).copied() else {
+            let Some(y) = c.data.get(sample_at(c.t, t)).copied() else {
                 continue;
             };
             if !y.is_finite() || plot.height == 0 {

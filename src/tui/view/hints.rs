@@ -53,6 +53,9 @@ fn mode_keys(app: &App) -> Vec<KeyHint> {
             }
             if app.views.view == View::Single {
                 keys.extend([hint(10, "c", "compare"), hint(11, "g", "heat map")]);
+            } else if app.views.view == View::Forward {
+                // the forward check: its own keys before the panel's
+                keys.splice(0..0, [hint(2, "v/Esc", "back"), hint(3, "x", "SVG")]);
             } else {
                 // a compare view: its own keys before the panel's
                 keys.splice(0..0, [hint(2, "c", "view"), hint(3, "Esc", "back")]);

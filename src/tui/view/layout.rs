@@ -42,9 +42,9 @@ pub struct Screen {
     pub schematic: Option<Rect>,
     /// The values at the cursor, if shown apart from the charts.
     pub readout: Option<Rect>,
-    /// A compare view (right of the panels) or the heat map (the whole
-    /// screen above the status bar), in place of the charts, the arm and the
-    /// readout.
+    /// A compare view or the forward check (right of the panels) or the
+    /// heat map (the whole screen above the status bar), in place of the
+    /// charts, the arm and the readout.
     pub view: Option<Rect>,
     /// The status bar.
     pub status: Rect,
@@ -70,7 +70,8 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     let left = Rect::new(area.x, area.y, left_w, main_h);
     let right = Rect::new(area.x + left_w, area.y, area.width - left_w, main_h);
     // the heat map takes the keys the panels would, so it takes their room
-    // too; a compare view is beside the panels, whose edits it follows
+    // too; a compare view and the forward check are beside the panels,
+    // whose edits they follow
     match app.views.view {
         View::HeatMap => {
             return Screen {
@@ -79,7 +80,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
                 ..Screen::default()
             }
         }
-        v if v.is_compare() => {
+        v if v.beside_panels() => {
             return Screen {
                 panels: panel_areas(left, app, 0).0,
                 view: Some(right),

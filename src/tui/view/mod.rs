@@ -4,6 +4,7 @@
 pub(crate) mod chart_key;
 pub mod charts;
 pub(crate) mod compare;
+pub(crate) mod forward;
 pub(crate) mod heatmap;
 pub mod help;
 pub(crate) mod hints;
@@ -55,6 +56,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             View::HeatMap => heatmap::render(app, r, &theme, buf),
             View::Grid => paper_grid::render(app, r, &theme, buf),
             View::Alphas | View::Loaded => compare::render(app, r, &theme, buf),
+            View::Forward => forward::render(app, r, &theme, buf),
             View::Single => {}
         }
     }

@@ -2,6 +2,10 @@
 //! (scaled when it is too large or too small to see, and the scale printed),
 //! the tip mass, the surface line with hatching on its compliant side, the
 //! contact-force arrow and, faintly, the path of the tip over the run.
+//!
+//! The forward check ([`render_with_paths`]) draws the same arm, dimmed,
+//! under the commanded tip path and the simulated ones ([`TipPaths`]), each
+//! in its colour with its glyph along it, keyed in the bottom border.
 
 use crate::engine::contact::SurfaceModel;
 use crate::report::sig3;
@@ -9,7 +13,7 @@ use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Style};
+use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line as TextLine, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Line};
@@ -17,6 +21,59 @@ use ratatui::widgets::{Block, Borders, Widget};
 
 /// Points along link 2 drawn.
 const BEAM_POINTS: usize = 24;
+
+/// Points of the drawing, (x m, y m).
+type Points = Vec<(f64, f64)>;
+
+/// Glyphs drawn along each simulated path ([`TipPaths`]).
+const PATH_MARKS: usize = 5;
+
+/// One simulated tip path drawn over the arm.
+pub(crate) struct TipPath<'a> {
+    /// Its name in the key (`rigid`, `flex`).
+    pub name: &'static str,
+    /// The glyph drawn along it and before its name in the key, so that
+    /// the paths are told apart without colours.
+    pub glyph: &'static str,
+    /// Its style (the colour of its line and glyphs).
+    pub style: Style,
+    /// Tip x, m, at the samples.
+    pub x: &'a [f64],
+    /// Tip y, m, at the samples.
+    pub y: &'a [f64],
+}
+
+/// What the forward check draws over the arm: the commanded tip path (in
+/// the terminal's own foreground) and the simulated ones.
+pub(crate) struct TipPaths<'a> {
+    /// The commanded tip path: x and y, m, at the samples.
+    pub commanded: (&'a [f64], &'a [f64]),
+    /// The simulated paths (none while they are being computed).
+    pub simulated: Vec<TipPath<'a>>,
+    /// Said after the key where there is room (e.g. `simulating…`).
+    pub note: Option<(String, Style)>,
+}
+
+/// The key of `paths` in a border `room` cells wide: each path's glyph and
+/// name, the note where it fits.
+fn paths_key(paths: &TipPaths<'_>, room: usize, theme: &Theme) -> TextLine<'static> {
+    let mut spans = vec![
+        Span::raw(" "),
+        Span::styled("⠒ commanded", theme.text().add_modifier(Modifier::BOLD)),
+    ];
+    for p in &paths.simulated {
+        spans.push(Span::raw("  "));
+        spans.push(Span::styled(format!("{} {}", p.glyph, p.name), p.style));
+    }
+    spans.push(Span::raw(" "));
+    if let Some((note, style)) = &paths.note {
+        let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        if used + note.chars().count() + 2 <= room {
+            spans.push(Span::styled(format!("{note} "), *style));
+        }
+    }
+    TextLine::from(spans)
+}
 
 /// The factor the drawn deflection is multiplied by: 1 when the largest
 /// deflection of the run is between 2 % and 20 % of l2, else the factor that
@@ -75,6 +132,22 @@ fn inner_width(rect: Rect) -> u16 {
 
 /// Draw the schematic in `rect`.
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+    draw(app, rect, theme, buf, None);
+}
+
+/// Draw the schematic in `rect` with `paths` over the arm, which is dimmed
+/// (the forward check).
+pub(crate) fn render_with_paths(
+    app: &App,
+    rect: Rect,
+    theme: &Theme,
+    buf: &mut Buffer,
+    paths: &TipPaths<'_>,
+) {
+    draw(app, rect, theme, buf, Some(paths));
+}
+
+fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&TipPaths<'_>>) {
     let p = &app.solved_params;
     let s = &app.solution.series;
     let i = app.cursor_index();
@@ -100,10 +173,17 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         .unwrap_or_else(|| format!("W ×{k} "));
         title.push(Span::styled(words, theme.warn()));
     }
-    let block = Block::default()
+    let mut block = Block::default()
         .borders(Borders::ALL)
         .border_style(theme.dim())
         .title(TextLine::from(title));
+    if let Some(paths) = paths {
+        block = block.title_bottom(paths_key(
+            paths,
+            usize::from(rect.width.saturating_sub(2)),
+            theme,
+        ));
+    }
     let inner = block.inner(rect);
     if s.is_empty() || inner.width < 4 || inner.height < 3 {
         block.render(rect, buf);
@@ -123,6 +203,22 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             xmax = xmax.max(x);
             ymin = ymin.min(y);
             ymax = ymax.max(y);
+        }
+    }
+    // the paths drawn over the arm: the simulated tip may stray far from
+    // the commanded one, and is drawn wherever it goes
+    let over = paths.into_iter().flat_map(|ps| {
+        std::iter::once(ps.commanded).chain(ps.simulated.iter().map(|q| (q.x, q.y)))
+    });
+    for (xs, ys) in over {
+        let n = xs.len().min(ys.len());
+        for k in (0..n).step_by((n / 200).max(1)) {
+            if xs[k].is_finite() && ys[k].is_finite() {
+                xmin = xmin.min(xs[k]);
+                xmax = xmax.max(xs[k]);
+                ymin = ymin.min(ys[k]);
+                ymax = ymax.max(ys[k]);
+            }
         }
     }
     let pad = 0.12 * (xmax - xmin).max(ymax - ymin);
@@ -168,17 +264,60 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let touching = !in_contact && s.gap[i] == 0.0;
     let span = (x1 - x0).min(y1 - y0);
 
-    let c_path = theme.color(Color::DarkGray);
     let c_surface = theme.color(Color::Magenta);
-    // the terminal's own foreground: visible on a dark or a light background
-    let c_link1 = Color::Reset;
-    let c_link2 = theme.shade(Color::Cyan, Color::Blue);
-    let c_tip = theme.shade(Color::Yellow, Color::Magenta);
     let c_force = theme.shade(Color::LightRed, Color::Red);
-    let path_step = (s.len() / 120).max(1);
-    let path: Vec<(f64, f64)> = (0..s.len())
-        .step_by(path_step)
-        .map(|k| (s.tip_x[k], s.tip_y[k]))
+    // under the forward check's paths the arm is dimmed and the commanded
+    // path is in the terminal's own foreground (visible on a dark or a light
+    // background); the simulated paths take the colours
+    let (c_path, c_link1, c_link2, c_tip) = if paths.is_some() {
+        let dim = theme.color(Color::DarkGray);
+        (Color::Reset, dim, dim, dim)
+    } else {
+        (
+            theme.color(Color::DarkGray),
+            Color::Reset,
+            theme.shade(Color::Cyan, Color::Blue),
+            theme.shade(Color::Yellow, Color::Magenta),
+        )
+    };
+    let (path_x, path_y) = paths.map_or((&s.tip_x[..], &s.tip_y[..]), |ps| ps.commanded);
+    let along = |xs: &[f64], ys: &[f64]| -> Vec<(f64, f64)> {
+        let n = xs.len().min(ys.len());
+        (0..n)
+            .step_by((n / 120).max(1))
+            .map(|k| (xs[k], ys[k]))
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .collect()
+    };
+    let path = along(path_x, path_y);
+    let forward = paths.is_some();
+    // each simulated path: its colour, its line, and its glyphs at a few
+    // places along it (staggered from one path to the next)
+    let simulated: Vec<(Color, Points, Points)> = paths
+        .map(|ps| ps.simulated.as_slice())
+        .unwrap_or_default()
+        .iter()
+        .enumerate()
+        .map(|(k, q)| {
+            let n = q.x.len().min(q.y.len());
+            let count = paths.map_or(1, |ps| ps.simulated.len()) as f64;
+            let marks = (0..PATH_MARKS)
+                .map(|m| {
+                    let f = (m as f64 + (k as f64 + 1.0) / (count + 1.0)) / PATH_MARKS as f64;
+                    ((f * n as f64) as usize).min(n.saturating_sub(1))
+                })
+                .filter(|&i| i < n)
+                .map(|i| (q.x[i], q.y[i]))
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            (q.style.fg.unwrap_or(Color::Reset), along(q.x, q.y), marks)
+        })
+        .collect();
+    let glyphs: Vec<(&'static str, Style)> = paths
+        .map(|ps| ps.simulated.as_slice())
+        .unwrap_or_default()
+        .iter()
+        .map(|q| (q.glyph, q.style))
         .collect();
 
     // names on the parts (told apart without colour, without a key), each
@@ -226,7 +365,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             Style::new().fg(c_surface),
         ));
     }
-    if let (Some(&x), Some(&y)) = (s.tip_x.get(s.len() / 4), s.tip_y.get(s.len() / 4)) {
+    // under the forward check's paths the key names the tip path
+    let quarter = (s.tip_x.get(s.len() / 4), s.tip_y.get(s.len() / 4));
+    if let (Some(&x), Some(&y), None) = (quarter.0, quarter.1, paths) {
         wanted.push((
             name("tip path", "path").to_string(),
             (x, y),
@@ -266,10 +407,14 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         .x_bounds([x0, x1])
         .y_bounds([y0, y1])
         .paint(move |ctx| {
-            for w in path.windows(2) {
-                ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, c_path));
+            // the tip's path faintly under the arm; the forward check's
+            // paths over it (below)
+            if !forward {
+                for w in path.windows(2) {
+                    ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, c_path));
+                }
+                ctx.layer();
             }
-            ctx.layer();
             // the surface line and its compliant side (towards the base)
             ctx.draw(&Line::new(
                 rx - reach * ux,
@@ -316,6 +461,23 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                     let (cs, sn) = (0.9f64, 0.43f64 * sgn);
                     let (bx, by) = (-dx * cs + dy * sn, -dy * cs - dx * sn);
                     ctx.draw(&Line::new(ex, ey, ex + h * bx, ey + h * by, c_force));
+                }
+            }
+            if forward {
+                ctx.layer();
+                for w in path.windows(2) {
+                    ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, c_path));
+                }
+                for (colour, line, _) in &simulated {
+                    ctx.layer();
+                    for w in line.windows(2) {
+                        ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, *colour));
+                    }
+                }
+            }
+            for ((_, _, marks), (glyph, style)) in simulated.iter().zip(&glyphs) {
+                for (x, y) in marks {
+                    ctx.print(*x, *y, TextLine::styled(*glyph, *style));
                 }
             }
             for (x, y, text, style) in &labels {

@@ -45,6 +45,7 @@ fn view_names(app: &App) -> Option<[String; 2]> {
             };
             [format!("heat map{done}"), format!("map{done}")]
         }
+        View::Forward => ["forward check".to_string(), "forward".to_string()],
     };
     Some(names)
 }
