@@ -293,7 +293,10 @@ fn modes_prints_the_model_in_use_or_both_side_by_side() {
         zero.contains("±70.8 (real: unstable), ±178i, ±421"),
         "{zero}"
     );
-    assert!(line("  chord:").contains("±62.9 (real: unstable)"), "{text}");
+    assert!(
+        line("  chord:").contains("±62.9 (real: unstable)"),
+        "{text}"
+    );
     // without --compare: the model in use alone
     let o = flexarm(
         &["modes", "free-motion", "--set", "flex.hub=root"],
