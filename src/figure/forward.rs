@@ -98,6 +98,7 @@ pub fn set_style(set: TorqueSet) -> Style {
     match set {
         TorqueSet::Rigid => COMPARE_STYLES[1],
         TorqueSet::Flexible => COMPARE_STYLES[2],
+        TorqueSet::Exact => COMPARE_STYLES[3],
     }
 }
 

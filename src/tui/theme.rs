@@ -158,6 +158,11 @@ impl Theme {
         self.fg(self.pick(Color::Yellow, Color::Magenta))
     }
 
+    /// The exact inverse's torques (docs/model.md §14).
+    pub fn exact(&self) -> Style {
+        self.fg(self.pick(Color::LightMagenta, Color::Green))
+    }
+
     /// w_max.
     pub fn w_max(&self) -> Style {
         self.fg(self.pick(Color::LightGreen, Color::Green))

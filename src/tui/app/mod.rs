@@ -34,7 +34,7 @@ pub use panels::{panel_fields, panel_len, panel_title, PANELS};
 pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
 pub use update::update;
 pub use views::{
-    cell_index, compare_cases, compute, current, figures, forward_check, map_sweep, previous,
-    solve_cases, wanted, Answer, CaseRun, Computed, ForwardRun, Pending, View, Views, ViewsDone,
-    Work, FORWARD_SETS, MAP_ALPHA, MAP_RX, PAPER_ALPHAS, PAPER_RX,
+    cell_index, compare_cases, compute, current, figures, forward_check, forward_sets, map_sweep,
+    previous, solve_cases, wanted, Answer, CaseRun, Computed, ForwardRun, Pending, View, Views,
+    ViewsDone, Work, MAP_ALPHA, MAP_RX, PAPER_ALPHAS, PAPER_RX,
 };

@@ -103,7 +103,7 @@ impl Work {
         match self {
             Work::Cases(c) => c.len(),
             Work::Map(s) => s.len(),
-            Work::Forward(_) => FORWARD_SETS.len(),
+            Work::Forward(p) => forward_sets(p).len(),
         }
     }
 
@@ -117,8 +117,16 @@ impl Work {
 /// (one line).
 pub type CaseRun = Result<Solution, String>;
 
-/// The torque sets the forward check feeds to the arm, in order.
-pub const FORWARD_SETS: [TorqueSet; 2] = [TorqueSet::Rigid, TorqueSet::Flexible];
+/// The torque sets the forward check feeds to the arm, in order: the rigid
+/// and the one-pass flexible torques, and with `flex.inverse = "exact"` the
+/// exact ones (docs/model.md §14).
+pub fn forward_sets(p: &Params) -> Vec<TorqueSet> {
+    let mut sets = vec![TorqueSet::Rigid, TorqueSet::Flexible];
+    if p.flex.inverse == crate::params::Inverse::Exact {
+        sets.push(TorqueSet::Exact);
+    }
+    sets
+}
 
 /// The forward check of the parameters asked for, or why it could not be
 /// finished (one line: a [`simulate::SimulateError`], or a run that is not
@@ -301,7 +309,7 @@ pub fn solve_cases(
 }
 
 /// The forward check of `p`: solve it in `ws`, then feed each torque set
-/// of [`FORWARD_SETS`] to the arm, calling `go_on` with how many sets are
+/// of [`forward_sets`] to the arm, calling `go_on` with how many sets are
 /// done after each; None as soon as it returns false (a simulation of one
 /// set cannot be stopped inside: it takes some 30 ms in a release build).
 pub fn forward_check(
@@ -315,7 +323,7 @@ pub fn forward_check(
         return Some(Err(crate::report::non_finite_message(p, column, t)));
     }
     let mut whole: Option<Simulation> = None;
-    for (k, set) in FORWARD_SETS.iter().enumerate() {
+    for (k, set) in forward_sets(p).iter().enumerate() {
         match simulate::simulate(p, &sol, &[*set], None) {
             Ok(sim) => match whole.as_mut() {
                 Some(w) => w.runs.extend(sim.runs),
@@ -636,7 +644,7 @@ mod tests {
         assert_eq!(a.views.view, View::Forward);
         let p = a.views.pending.clone().expect("pending");
         assert_eq!(p.work, Work::Forward(Box::new(a.params.clone())));
-        assert_eq!(p.work.len(), FORWARD_SETS.len());
+        assert_eq!(p.work.len(), forward_sets(&a.params).len());
         assert!(current(&a).is_none() && previous(&a).is_none());
         update(&mut a, Msg::ViewsProgress(p.id, 1));
         assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(1));

@@ -38,9 +38,6 @@ const ABOUT: [&str; 4] = [
     "Open loop, both joints free, hub on root (§13)",
 ];
 
-/// Rows of the figures: a header and one row per torque set.
-const TABLE_ROWS: u16 = 3;
-
 /// The forward check held for the current parameters, if it has come.
 pub(crate) fn held(app: &App) -> Option<&ForwardRun> {
     match &current(app)?.answer {
@@ -55,10 +52,12 @@ pub(crate) fn set_style(set: TorqueSet, theme: &Theme) -> (&'static str, Style) 
     let style = match set {
         TorqueSet::Rigid => theme.rigid(),
         TorqueSet::Flexible => theme.flex(),
+        TorqueSet::Exact => theme.exact(),
     };
     let glyph = match set {
         TorqueSet::Rigid => GLYPHS[0],
         TorqueSet::Flexible => GLYPHS[1],
+        TorqueSet::Exact => GLYPHS[2],
     };
     (glyph, super::charts::curve_style(style, theme))
 }
@@ -163,7 +162,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         Some(p) => format!("simulating… {}/{} torque sets done", p.done, p.work.len()),
         None => "simulating…".to_string(),
     };
-    // the figures, or what is in their place
+    // the figures, or what is in their place: a header and one row per set
+    let sets = crate::tui::app::forward_sets(&app.solved_params);
+    let table_rows = 1 + sets.len() as u16;
     let c = columns(w);
     let table_top = y;
     match run {
@@ -172,19 +173,19 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                 &format!("forward check failed: {e}"),
                 w.saturating_sub(2).max(1),
             );
-            for l in lines.into_iter().take(usize::from(TABLE_ROWS)) {
+            for l in lines.into_iter().take(usize::from(table_rows)) {
                 put(Line::styled(format!(" {l}"), theme.error()), &mut y);
             }
         }
         _ => {
             put(Line::styled(fit(&header(&c), w), theme.dim()), &mut y);
-            for set in crate::tui::app::FORWARD_SETS {
+            for set in sets {
                 let r = sim.and_then(|s| s.runs.iter().find(|r| r.set == set));
                 put(row(&c, set, r, "simulating…", theme), &mut y);
             }
         }
     }
-    let y = (table_top + TABLE_ROWS).min(bottom);
+    let y = (table_top + table_rows).min(bottom);
     let body_h = bottom - y;
     let drawing_h = body_h.div_ceil(2);
     let drawing = Rect::new(rect.x, y, rect.width, drawing_h);
