@@ -101,5 +101,38 @@ fn forward_check(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, one_case, all_twelve, scaling, forward_check);
+/// The exact inverse (docs/model.md §14) beside the one-pass solve of the
+/// same case: gentle-contact with the hub on the root slope and quintic
+/// profiles, at ζ = 0 (window 0.28 s) and the default ζ = 0.02 (4.67 s).
+fn exact_inverse(c: &mut Criterion) {
+    let mut g = c.benchmark_group("exact inverse");
+    g.sample_size(20);
+    let base = [
+        "flex.hub=root".to_string(),
+        "trajectory.joint1.profile=quintic".to_string(),
+        "trajectory.joint2.profile=quintic".to_string(),
+    ];
+    for zeta in ["0", "0.02"] {
+        for inverse in ["one-pass", "exact"] {
+            let mut set = base.to_vec();
+            set.push(format!("flex.damping_ratio={zeta}"));
+            set.push(format!("flex.inverse={inverse}"));
+            let p = preset("gentle-contact", &set);
+            let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+            g.bench_function(BenchmarkId::new(format!("zeta {zeta}"), inverse), |b| {
+                b.iter(|| solve_with(black_box(&p), &mut ws, &mut sol))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    one_case,
+    all_twelve,
+    scaling,
+    forward_check,
+    exact_inverse
+);
 criterion_main!(benches);
