@@ -3,24 +3,26 @@
 //! torques under which the chord follows its path exactly.
 //!
 //! With the joints prescribed, the θ2 row of the equations of motion (13.8)
-//! gives the motor torque, `τ2 = τ2_rigid + M2cᵀ c'' + κ (m·c) + θ2'' c·c +
-//! 2 θ2' c·c'`; put into the beam's rows it removes τ2 and the hub:
+//! gives the motor torque, and put into the beam's rows it removes τ2 and
+//! the hub:
 //!
 //! ```text
-//! (14.1) Mz c'' + C c' + K c = Q0(t) + β'(0) [κ m·c + θ2'' c·c + 2 θ2' c·c'] + θ2'² c
-//!        Mz = Mcc − β'(0) M2cᵀ,   κ = l1 (θ1'² cos D − θ1'' sin D) − g sin θ2
+//! (14.1) τ2 = τ2_rigid + M2cᵀ c'' + κ (m·c) + θ2'' c·c + 2 θ2' c·c',
+//!        κ = l1 (θ1'² cos D − θ1'' sin D) − g sin θ2
+//! (14.2) Mz c'' + C c' + K c = Q0(t) + β'(0) [κ m·c + θ2'' c·c + 2 θ2' c·c'] + θ2'² c,
+//!        Mz = Mcc − β'(0) M2cᵀ
 //! ```
 //!
 //! with `Q0` the forcing (13.6) with `τ2_rigid` as motor torque. These zero
 //! dynamics are unstable (a real pair ±70.8 s⁻¹ for the paper's arm), so
-//! they are integrated by stable, non-causal inversion (14.2): in the
-//! eigenbasis of `A = [[0, I], [−Mz⁻¹K, −Mz⁻¹C]]` (`x = (c, c')`,
+//! they are integrated by stable, non-causal inversion (14.3): in the
+//! eigenbasis of `A = [[0, s I], [−Mz⁻¹K/s, −Mz⁻¹C]]` (`x = (c, c'/s)`,
 //! `x' = A x + b`), the modes with `Re λ > 0` run backward in time from
 //! their equilibrium at the end of the window, the others forward from
 //! theirs at its start, each step exact for `b` cubic between samples (the
-//! Lagrange cubic through the four samples around the step, (14.3)). The small bracket of (14.1) is taken by a fixed point from
-//! `c = 0`. The joints rest outside [0, T]; the torques act over
-//! [−T_pre, T + T_post].
+//! Lagrange cubic through the four samples around the step). The small
+//! bracket of (14.2) is taken by a fixed point from `c = 0`. The joints rest
+//! outside [0, T]; the torques act over [−T_pre, T + T_post].
 
 use super::flexible::{ArmSample, FlexTerms};
 use super::root_model::RootBasis;
@@ -31,7 +33,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 /// The window is chosen so that the slowest unstable mode decays by
 /// e^(−WINDOW_DECAYS) across it: 2e-9.
 pub const WINDOW_DECAYS: f64 = 20.0;
-/// Fixed-point iterations allowed for the bracket of (14.1).
+/// Fixed-point iterations allowed for the bracket of (14.2).
 const MAX_ITERATIONS: usize = 60;
 /// The fixed point has converged when the coefficients change by less
 /// than this, relative to their largest magnitude.
@@ -39,7 +41,7 @@ const CONVERGED: f64 = 1e-13;
 
 type C64 = Complex<f64>;
 
-/// The linear part of the zero dynamics (14.1) in the eigenbasis of A.
+/// The linear part of the zero dynamics (14.2) in the eigenbasis of A.
 #[derive(Debug, Clone)]
 pub(crate) struct ZeroDynamics {
     /// Number of basis coefficients k.
@@ -274,7 +276,7 @@ pub(crate) struct ExactPass<'a> {
 }
 
 impl ExactPass<'_> {
-    /// The beam load of (14.1) at sample `s` for coefficients `c`, `c_t`
+    /// The beam load of (14.2) at sample `s` for coefficients `c`, `c_t`
     /// with the rigid motor torque `tau2_rigid` (N·m).
     fn load(
         &self,
@@ -377,7 +379,7 @@ impl ExactPass<'_> {
         coefficients.clear();
         coefficients.reserve(n * k);
         for i in 0..n {
-            // c'' from (14.1) itself
+            // c'' from (14.2) itself
             let g = self.load(&samples[i], tau2_rigid[i], &c[i], &c_t[i]);
             let c_tt = &z.mz_inv * (g - &z.damping * &c_t[i] - &z.stiffness * &c[i]);
             coefficients.extend(c[i].iter());

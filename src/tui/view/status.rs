@@ -78,7 +78,19 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let label = app.preset_label();
     let name = &app.params.name;
     // the caveat after the verdict, shorter where the bar is narrow
-    let suffixes: &[&str] = if p.flex.enabled && p.flex.hub == crate::params::HubModel::Root {
+    let exact = app.solution.summary.exact.map(|w| w.preactuation_s);
+    let window: Vec<String>;
+    let suffixes: &[&str] = if let Some(t_pre) = exact {
+        // which torques are drawn: the exact inverse's, from before t = 0
+        let t = crate::report::sig3(t_pre);
+        window = vec![
+            format!(" · exact-inverse torques from -{t} s (§14)"),
+            format!(" · exact torques from -{t} s"),
+            " · exact torques".to_string(),
+            String::new(),
+        ];
+        &[&window[0], &window[1], &window[2], &window[3]]
+    } else if p.flex.enabled && p.flex.hub == crate::params::HubModel::Root {
         &[" · hub on the root slope (§13)", " · hub on root", ""]
     } else if heavy_damping {
         &[" · shifting less accurate at zeta > 3", " · zeta > 3", ""]
