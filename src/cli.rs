@@ -1015,8 +1015,11 @@ fn list_keys() -> Result<(), Failure> {
         } else {
             ""
         };
+        let unused = f
+            .unused_rule()
+            .map_or(String::new(), |u| format!("  ({})", u.reason));
         text.push_str(&format!(
-            "{:<28} {:<8} {:<40} {}{mark}\n",
+            "{:<28} {:<8} {:<40} {}{mark}{unused}\n",
             f.key,
             unit,
             f.allowed(),

@@ -132,6 +132,26 @@ fn presets_check_and_help() {
     }
 }
 
+#[test]
+fn keys_says_the_method_is_not_used_with_the_hub_on_the_root_slope() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = flexarm(&["keys"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let line = |key: &str| {
+        text.lines()
+            .find(|l| l.split_whitespace().next() == Some(key))
+            .unwrap_or_else(|| panic!("no {key} in\n{text}"))
+            .to_string()
+    };
+    let method = line("flex.method");
+    assert!(
+        method.contains("not used with flex.hub = root") && method.contains("§13"),
+        "{method}"
+    );
+    assert!(line("flex.hub").contains("one of chord, root"));
+}
+
 /// Each bad input: exit 2, one line on stderr with the message, nothing on
 /// stdout, and the existing output file neither created nor truncated.
 #[test]

@@ -114,6 +114,22 @@ pub struct Field {
     pub(super) put: fn(&mut Params, Value),
     /// For an `OptionalReal`: the value in use when it is `auto`.
     pub(super) auto: Option<fn(&Params) -> f64>,
+    /// For a field that another setting can make unused: when, and what is
+    /// used instead.
+    pub(super) unused: Option<Unused>,
+}
+
+/// When a field has no effect on a run, and what is used in its place
+/// (`flex.method` with `flex.hub = root`). The value is kept, and used again
+/// once the other setting changes back.
+#[derive(Debug, Clone, Copy)]
+pub struct Unused {
+    /// True when the field has no effect on a run of these parameters.
+    pub(super) when: fn(&Params) -> bool,
+    /// Why, in words, e.g. `not used with flex.hub = root: ...`.
+    pub reason: &'static str,
+    /// What a panel shows in place of the value, e.g. `§13 (root)`.
+    pub shown: &'static str,
 }
 
 impl fmt::Debug for Field {
@@ -152,6 +168,18 @@ impl Field {
     /// The current value of this field in `p`.
     pub fn get(&self, p: &Params) -> Value {
         (self.get)(p)
+    }
+
+    /// Why this field has no effect on a run of `p`, if another setting
+    /// makes it unused there.
+    pub fn unused(&self, p: &Params) -> Option<&Unused> {
+        self.unused_rule().filter(|u| (u.when)(p))
+    }
+
+    /// The setting that can make this field unused, if any (for the list
+    /// of keys).
+    pub fn unused_rule(&self) -> Option<&Unused> {
+        self.unused.as_ref()
     }
 
     /// The allowed values, in words, e.g. `0 < alpha_deg < 180 deg`.
@@ -410,6 +438,22 @@ mod tests {
         assert_eq!(g.step_within(&p, -1).0, Value::Text("quintic".into()));
         let r = field("surface.rx").unwrap();
         assert_eq!(r.step_within(&p, 3).0, Value::Real(1.33));
+    }
+
+    #[test]
+    fn the_method_is_unused_with_the_hub_on_the_root_slope_and_nothing_else_is() {
+        let mut p = Params::default();
+        let method = field("flex.method").unwrap();
+        assert!(method.unused(&p).is_none());
+        p.flex.hub = crate::params::HubModel::Root;
+        let u = method.unused(&p).expect("unused with the root model");
+        assert_eq!(u.shown, "§13 (root)");
+        let others = crate::params::FIELDS
+            .iter()
+            .filter(|f| f.key != "flex.method");
+        for f in others {
+            assert!(f.unused_rule().is_none(), "{}", f.key);
+        }
     }
 
     #[test]

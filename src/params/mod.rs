@@ -23,7 +23,7 @@ mod words;
 
 pub use error::{shown, ParamError};
 pub(crate) use field::fmt_real;
-pub use field::{Bound, Field, Kind, Panel, Value};
+pub use field::{Bound, Field, Kind, Panel, Unused, Value};
 pub use lookup::{field, lookup};
 pub use table::FIELDS;
 pub(crate) use table::SECTIONS;

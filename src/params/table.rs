@@ -2,7 +2,7 @@
 //! TOML tables they are grouped in. The CLI's `--set`, the TOML reader and
 //! writer and the workbench's panels all work from this table.
 
-use super::field::{word, Bound, Field, Kind, Panel, Value};
+use super::field::{word, Bound, Field, Kind, Panel, Unused, Value};
 use super::{GapKind, HubModel, Initial, Inverse, Method, Params, Profile, Words};
 
 const POS: Kind = Kind::Real {
@@ -80,9 +80,28 @@ macro_rules! field {
         }
     };
     ($key:literal, $label:literal, $unit:literal, $kind:expr, $step:expr, $assumed:expr, $panel:ident, $help:literal,
+     |$p:ident| $get:expr, |$q:ident, $v:ident| $put:expr, unused = $unused:expr) => {
+        Field {
+            unused: Some($unused),
+            ..field!(
+                $key,
+                $label,
+                $unit,
+                $kind,
+                $step,
+                $assumed,
+                $panel,
+                $help,
+                |$p| $get,
+                |$q, $v| $put
+            )
+        }
+    };
+    ($key:literal, $label:literal, $unit:literal, $kind:expr, $step:expr, $assumed:expr, $panel:ident, $help:literal,
      |$p:ident| $get:expr, |$q:ident, $v:ident| $put:expr) => {
         Field {
             auto: None,
+            unused: None,
             key: $key,
             label: $label,
             unit: $unit,
@@ -446,9 +465,14 @@ pub static FIELDS: &[Field] = &[
         1.0,
         false,
         Flexible,
-        "how the deflection is expanded (the default is the paper's)",
+        "how the deflection is expanded (the default is the paper's); flex.hub = chord only",
         |p| chosen(p.flex.method),
-        |p, v| p.flex.method = choice(v, p.flex.method)
+        |p, v| p.flex.method = choice(v, p.flex.method),
+        unused = Unused {
+            when: |p| p.flex.hub == HubModel::Root,
+            reason: "not used with flex.hub = root, which uses the method of docs/model.md §13",
+            shown: "§13 (root)",
+        }
     ),
     field!(
         "flex.hub",
@@ -460,7 +484,7 @@ pub static FIELDS: &[Field] = &[
         // not yet a row of the workbench's panel (which has no room left at
         // 120×40): set by TOML or --set, named in the status bar
         Meta,
-        "chord: the paper's model; root: the hub on the beam's root slope (docs/model.md §13; method then unused)",
+        "chord: the paper's model; root: the hub on the beam's root slope, with its own method (docs/model.md §13; flex.method unused)",
         |p| chosen(p.flex.hub),
         |p, v| p.flex.hub = choice(v, p.flex.hub)
     ),
