@@ -828,7 +828,7 @@ fn simulate(
 
 /// `flexarm modes`: see [`Command::Modes`].
 fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), Failure> {
-    use crate::engine::arm_modes::{frequencies, zero_dynamics, Configuration};
+    use crate::engine::arm_modes::{frequencies, sines_for, zero_dynamics, Configuration};
     use crate::params::{HubModel, Words};
     if !(1..=8).contains(&count) {
         return Err(bad(format!(
@@ -836,8 +836,7 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
         )));
     }
     let (p, origin) = load_with_overrides(spec, set)?;
-    // sines enough that the first `count` frequencies have converged
-    let n = (count + 5).max(p.flex.modes).min(32);
+    let n = sines_for(count, p.flex.modes);
     let models: Vec<HubModel> = if compare {
         vec![HubModel::Chord, HubModel::Root]
     } else {

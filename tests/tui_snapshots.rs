@@ -537,3 +537,31 @@ fn a_forward_check_that_fails_says_why_in_place() {
         "{text}"
     );
 }
+
+/// fig4d with the hub turned to the root slope from the keyboard (Tab to
+/// the Flexible panel, j to its "Hub turns with" row, l): the method row
+/// says the §13 method is used in its place, the last row gives the
+/// whole arm's lowest frequency for this model (13.9 rad/s, against the
+/// chord model's 61.2), and the status bar names the model.
+fn hub_on_the_root_slope(w: u16, h: u16) {
+    let mut a = app("fig4d");
+    a.cursor_t = 1.0;
+    for _ in 0..3 {
+        update(&mut a, Msg::NextPanel);
+    }
+    update(&mut a, Msg::Down);
+    update(&mut a, Msg::Down);
+    update(&mut a, Msg::Step(1));
+    assert_eq!(a.params.flex.hub, flexarm::params::HubModel::Root);
+    snap(&format!("hub_root_fig4d_{w}x{h}"), &mut a, w, h);
+}
+
+#[test]
+fn hub_on_the_root_slope_120x40() {
+    hub_on_the_root_slope(120, 40);
+}
+
+#[test]
+fn hub_on_the_root_slope_80x24() {
+    hub_on_the_root_slope(80, 24);
+}

@@ -577,6 +577,7 @@ fn slow_solves_are_left_to_the_worker_and_results_applied() {
     let s = Solved {
         generation: app.generation,
         solution: engine::solve(&p),
+        arm_omega1: None,
         params: p,
         elapsed: Duration::from_millis(2),
     };
@@ -819,4 +820,40 @@ fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
     let e = p.error.as_deref().unwrap_or("");
     assert!(e.contains("still being simulated"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_hub_model_is_chosen_in_the_flexible_panel_like_any_other_choice() {
+    use flexarm::params::{HubModel, Method};
+    use flexarm::tui::app::Notice;
+    let mut app = App::with_preset("fig4d").unwrap();
+    update(&mut app, Msg::Resize(120, 40));
+    let chord = app.arm_omega1.expect("the arm's frequency");
+    // the Flexible panel, its "Hub turns with" row, the next choice
+    press(&mut app, "<Tab><Tab><Tab>jj");
+    assert_eq!(app.focused_field().key, "flex.hub");
+    press(&mut app, "l");
+    assert_eq!(app.params.flex.hub, HubModel::Root);
+    // solved with it, and the arm's lowest frequency is the root model's
+    // (docs/model.md §13: 61.2 rad/s with the chord, 13.9 on the root slope)
+    assert_eq!(app.solved_params.flex.hub, HubModel::Root);
+    let root = app.arm_omega1.expect("the arm's frequency");
+    assert!((chord - 61.2).abs() < 0.05, "{chord}");
+    assert!((root - 13.9).abs() < 0.05, "{root}");
+    // the method is kept but not used with the root model: a step says so
+    press(&mut app, "k");
+    assert_eq!(app.focused_field().key, "flex.method");
+    press(&mut app, "l");
+    assert_eq!(app.params.flex.method, Method::AssumedModes);
+    assert!(
+        matches!(&app.notice, Some(Notice::Info(m)) if m.contains("not used with flex.hub = root")),
+        "{:?}",
+        app.notice
+    );
+    // back to the chord with h, and u undoes it
+    press(&mut app, "jh");
+    assert_eq!(app.params.flex.hub, HubModel::Chord);
+    assert_eq!(app.arm_omega1, Some(chord));
+    press(&mut app, "u");
+    assert_eq!(app.params.flex.hub, HubModel::Root);
 }

@@ -63,6 +63,13 @@ impl Configuration {
     }
 }
 
+/// How many sines [`frequencies`] is given for its first `count`
+/// frequencies to have converged (`flexarm modes`, the workbench's panel):
+/// five more than asked for, and at least the solve's own `modes`, at most 32.
+pub fn sines_for(count: usize, modes: usize) -> usize {
+    (count + 5).max(modes).min(32)
+}
+
 /// The lowest flexible frequencies (rad/s, ascending, rigid modes left out)
 /// of `p`'s arm in `config`, under hub model `hub`, with `n` sines.
 pub fn frequencies(p: &Params, hub: HubModel, config: Configuration, n: usize) -> Vec<f64> {

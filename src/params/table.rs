@@ -481,9 +481,7 @@ pub static FIELDS: &[Field] = &[
         Kind::Choice(HubModel::WORDS),
         1.0,
         false,
-        // not yet a row of the workbench's panel (which has no room left at
-        // 120×40): set by TOML or --set, named in the status bar
-        Meta,
+        Flexible,
         "chord: the paper's model; root: the hub on the beam's root slope, with its own method (docs/model.md §13; flex.method unused)",
         |p| chosen(p.flex.hub),
         |p, v| p.flex.hub = choice(v, p.flex.hub)

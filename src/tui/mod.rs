@@ -188,14 +188,17 @@ struct Job {
 /// A thread that solves the jobs it is sent, reusing its buffers.
 fn spawn_solver() -> io::Result<Worker<Job, app::Solved>> {
     let mut ws = Workspace::default();
+    let mut frequency = app::ArmFrequency::default();
     Worker::spawn("solver", move |job: Job| {
         let start = Instant::now();
         let mut solution = Solution::default();
         engine::solve_with(&job.params, &mut ws, &mut solution);
+        let arm_omega1 = frequency.of(&job.params);
         Some(app::Solved {
             generation: job.generation,
             params: job.params,
             solution,
+            arm_omega1,
             elapsed: start.elapsed(),
         })
     })

@@ -3,7 +3,7 @@
 //! show a notice, ask to quit.
 
 use super::{panel_len, App, Confirm, Mode, Notice, Undo, HISTORY_LIMIT, PANELS};
-use crate::params::Params;
+use crate::params::{Field, Params};
 
 impl App {
     /// Keep `undo` for `u`, dropping the oldest beyond [`HISTORY_LIMIT`].
@@ -66,9 +66,20 @@ impl App {
                         f.key,
                         f.allowed()
                     ));
+                } else {
+                    self.say_if_unused(f);
                 }
             }
             Err(e) => self.error(e),
+        }
+    }
+
+    /// After an edit of `f`: if another setting makes it unused, say that
+    /// the value is kept but not used (the panel shows what is used).
+    pub(super) fn say_if_unused(&mut self, f: &Field) {
+        if let Some(u) = f.unused(&self.params) {
+            let v = f.get(&self.params);
+            self.info(format!("{} = {v} is kept but {}", f.key, u.reason));
         }
     }
 

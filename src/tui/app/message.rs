@@ -140,6 +140,9 @@ pub struct Solved {
     pub params: Params,
     /// The result.
     pub solution: Solution,
+    /// The lowest flexible natural frequency of the whole arm, rad/s
+    /// ([`App::arm_omega1`](super::App::arm_omega1)).
+    pub arm_omega1: Option<f64>,
     /// How long the solve took.
     pub elapsed: Duration,
 }

@@ -20,6 +20,7 @@ mod edits;
 mod effect;
 mod figure_export;
 mod files;
+mod frequency;
 mod message;
 mod mode;
 mod panels;
@@ -28,6 +29,7 @@ mod update;
 mod views;
 
 pub use effect::{Content, Effect, WriteError, WriteFile};
+pub use frequency::ArmFrequency;
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};

@@ -3,7 +3,7 @@
 //! is part of the state: a change of parameters is solved here (inline, or
 //! left pending for the event loop's worker).
 
-use super::{panel_fields, InputMode, Mode, Views, PANELS};
+use super::{panel_fields, ArmFrequency, InputMode, Mode, Views, PANELS};
 use crate::engine::{self, Solution, Workspace};
 use crate::params::{Field, Panel, Params, FIELDS};
 use crate::presets::{self, Origin};
@@ -130,7 +130,12 @@ pub struct App {
     /// The parameters `solution` was computed from (differs from `params`
     /// while a solve is pending).
     pub solved_params: Params,
-    /// How long the last solve took.
+    /// The lowest flexible natural frequency of `solved_params`' whole arm
+    /// (both joints free, linearised at the start pose, for its hub model),
+    /// rad/s: worked out with the solution, shown in the Flexible panel.
+    pub arm_omega1: Option<f64>,
+    /// How long the last solve took (with the arm's frequency, when that
+    /// had to be worked out again).
     pub solve_time: Duration,
     /// Incremented on every parameter change.
     pub generation: u64,
@@ -168,6 +173,9 @@ pub struct App {
     /// The inline solver's buffers (the single case's and the compare
     /// views' solves).
     pub(super) workspace: Workspace,
+    /// The inline solves' [`App::arm_omega1`], kept while what it depends
+    /// on is unchanged.
+    pub(super) arm_frequency: ArmFrequency,
     /// The compare views and the heat map: which is shown, what they hold
     /// and what they wait for.
     pub views: Views,
@@ -207,6 +215,7 @@ impl App {
         let mut app = App {
             baseline: params.clone(),
             solved_params: params.clone(),
+            arm_omega1: None,
             params,
             origin,
             history: Vec::new(),
@@ -230,6 +239,7 @@ impl App {
             recovered: None,
             background: false,
             workspace: Workspace::default(),
+            arm_frequency: ArmFrequency::default(),
             views: Views::default(),
             spare: Solution::default(),
         };
@@ -318,8 +328,9 @@ impl App {
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }
 
-    /// Solve `params` now, inline. A run that is not finite is refused: the
-    /// edit is undone and the error shown (the charts keep the last run).
+    /// Solve `params` now, inline, with the arm's frequency. A run that is
+    /// not finite is refused: the edit is undone and the error shown (the
+    /// charts keep the last run).
     pub fn solve_now(&mut self) {
         let start = Instant::now();
         engine::solve_with(&self.params, &mut self.workspace, &mut self.spare);
@@ -328,6 +339,7 @@ impl App {
             return;
         }
         std::mem::swap(&mut self.solution, &mut self.spare);
+        self.arm_omega1 = self.arm_frequency.of(&self.params);
         self.solve_time = start.elapsed();
         self.solved_params = self.params.clone();
         self.solved_generation = self.generation;

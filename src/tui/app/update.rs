@@ -113,6 +113,7 @@ fn solved(app: &mut App, s: Solved) {
         return;
     }
     app.solution = s.solution;
+    app.arm_omega1 = s.arm_omega1;
     app.solved_params = s.params;
     app.solve_time = s.elapsed;
     app.solved_generation = s.generation;
@@ -332,6 +333,7 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
             {
                 Ok(()) => {
                     app.accept(p);
+                    app.say_if_unused(f);
                     Mode::Normal
                 }
                 Err(e) => {
@@ -614,6 +616,7 @@ mod tests {
             generation: 3,
             params: a.params.clone(),
             solution: Solution::default(),
+            arm_omega1: None,
             elapsed: Duration::ZERO,
         };
         update(&mut a, Msg::Solved(Box::new(old)));

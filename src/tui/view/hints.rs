@@ -131,7 +131,9 @@ fn context(app: &App) -> Option<Context> {
         Mode::Normal => {
             let f = app.focused_field();
             let assumed = if f.assumed { " · assumed" } else { "" };
-            let cut = format!(" {}: {}{assumed}", f.key, f.help);
+            // a field another setting makes unused says so in place of its help
+            let help = f.unused(&app.params).map_or(f.help, |u| u.reason);
+            let cut = format!(" {}: {help}{assumed}", f.key);
             // the key and a few words of the help (in a compare view, whose
             // own keys come first, the key alone)
             let words = if app.views.view == View::Single {

@@ -3,6 +3,7 @@
 //! so a click lands on what is drawn.
 
 use super::readout;
+use crate::params::Panel;
 use crate::tui::app::{panel_len, App, ChartId, Mode, View, Zoom, PANELS};
 use ratatui::layout::Rect;
 
@@ -27,6 +28,22 @@ pub struct PanelArea {
     pub rect: Rect,
     /// Shown as one summary line because there is no room for its fields.
     pub collapsed: bool,
+    /// One of a column of panels shown whole, each one's bottom border the
+    /// next one's top (the last one's the column's foot).
+    pub joined: bool,
+}
+
+/// The rows a panel needs inside its border: its fields, and for the
+/// Flexible panel the line of the arm's lowest frequency under them.
+pub fn panel_rows(p: Panel) -> u16 {
+    panel_len(p) as u16 + footer_rows(p, u16::MAX)
+}
+
+/// The rows at the foot of a panel `inner_height` rows high (inside its
+/// border) that are not fields: the Flexible panel's frequency line, where
+/// the panel has a row for a field besides.
+pub fn footer_rows(p: Panel, inner_height: u16) -> u16 {
+    u16::from(p == Panel::Flexible && inner_height >= 2)
 }
 
 /// The places of every part of the screen.
@@ -203,23 +220,42 @@ pub fn screen(area: Rect, app: &App) -> Screen {
 
 /// The panels' places, and the room left under them (at least `reserve`
 /// rows: the focused panel scrolls where it would take them).
+///
+/// Where every panel fits whole they are one column, each panel's bottom
+/// border the next one's top, so that the four panels' fields and the
+/// Flexible panel's frequency line fit in 120×40; else every panel but the
+/// focused one is one summary line.
 fn panel_areas(left: Rect, app: &App, reserve: u16) -> (Vec<PanelArea>, Option<Rect>) {
-    let natural: Vec<u16> = PANELS.iter().map(|p| panel_len(*p) as u16 + 2).collect();
-    let total: u16 = natural.iter().sum();
+    let natural: Vec<u16> = PANELS.iter().map(|p| panel_rows(*p) + 2).collect();
+    let joined: u16 = natural.iter().map(|h| h - 1).sum::<u16>() + 1;
     let mut y = left.y;
     let mut out = Vec::new();
     let spare =
         |y: u16| (y < left.bottom()).then(|| Rect::new(left.x, y, left.width, left.bottom() - y));
-    if total + reserve <= left.height {
+    if joined + reserve <= left.height {
+        // rows too few for anything below go to the last panel, so that the
+        // column ends where the screen's right side does
+        let left_over = left.height - joined;
+        let stretch = if reserve == 0 && left_over < SCHEMATIC_MIN_HEIGHT {
+            left_over
+        } else {
+            0
+        };
         for (i, h) in natural.iter().enumerate() {
+            let h = if i + 1 == natural.len() {
+                h + stretch
+            } else {
+                *h
+            };
             out.push(PanelArea {
                 index: i,
-                rect: Rect::new(left.x, y, left.width, *h),
+                rect: Rect::new(left.x, y, left.width, h),
                 collapsed: false,
+                joined: true,
             });
-            y += h;
+            y += h - 1;
         }
-        return (out, spare(y));
+        return (out, spare(y + 1));
     }
     let others = (PANELS.len() as u16 - 1).min(left.height.saturating_sub(3));
     let focused_nat = natural[app.panel % PANELS.len()];
@@ -244,6 +280,7 @@ fn panel_areas(left: Rect, app: &App, reserve: u16) -> (Vec<PanelArea>, Option<R
             index: i,
             rect: Rect::new(left.x, y, left.width, h),
             collapsed: !focused,
+            joined: false,
         });
         y += h;
     }
@@ -311,12 +348,15 @@ pub fn hit(screen: &Screen, app: &App, col: u16, row: u16) -> Hit {
                 field: None,
             };
         }
-        let len = panel_len(PANELS[pa.index]);
-        let visible = pa.rect.height.saturating_sub(2) as usize;
+        let panel = PANELS[pa.index];
+        let len = panel_len(panel);
+        let inner_h = pa.rect.height.saturating_sub(2);
+        let visible = inner_h.saturating_sub(footer_rows(panel, inner_h)) as usize;
         let sel = app.field[pa.index];
         let off = scroll_offset(sel, len, visible);
-        let field = (row > pa.rect.y && row < pa.rect.bottom() - 1)
-            .then(|| off + (row - pa.rect.y - 1) as usize)
+        // a field's row, not the border or the frequency line
+        let field = (row > pa.rect.y && usize::from(row - pa.rect.y - 1) < visible)
+            .then(|| off + usize::from(row - pa.rect.y - 1))
             .filter(|f| *f < len && !matches!(app.mode, Mode::Editing(_)));
         return Hit::Field {
             panel: pa.index,
@@ -354,6 +394,38 @@ mod tests {
     }
 
     #[test]
+    fn at_120x40_the_panels_share_their_borders_and_fill_the_column() {
+        let app = App::with_preset("fig4d").unwrap();
+        let s = screen(Rect::new(0, 0, 120, 40), &app);
+        for pair in s.panels.windows(2) {
+            assert_eq!(pair[1].rect.y, pair[0].rect.bottom() - 1, "{pair:?}");
+        }
+        // every field and the frequency line have their rows
+        for pa in &s.panels {
+            assert!(pa.joined && !pa.collapsed);
+            assert!(pa.rect.height >= panel_rows(PANELS[pa.index]) + 2, "{pa:?}");
+        }
+        assert_eq!(s.panels[3].rect.bottom(), 40 - STATUS_HEIGHT);
+        // a click on the frequency line is on no field; one on the third
+        // row on the third field
+        let flex = s.panels[3].rect;
+        assert_eq!(
+            hit(&s, &app, flex.x + 2, flex.bottom() - 2),
+            Hit::Field {
+                panel: 3,
+                field: None
+            }
+        );
+        assert_eq!(
+            hit(&s, &app, flex.x + 2, flex.y + 3),
+            Hit::Field {
+                panel: 3,
+                field: Some(2)
+            }
+        );
+    }
+
+    #[test]
     fn the_readout_has_a_place_at_every_size_and_nothing_overlaps() {
         use crate::tui::app::Editor;
         let zooms = [
@@ -388,7 +460,20 @@ mod tests {
                             let r = s.readout.unwrap_or_else(|| panic!("{at}: no readout"));
                             assert!(r.height >= readout::MIN_HEIGHT, "{at}: {r:?}");
                             assert!(r.width >= readout::MIN_INNER_WIDTH + 2, "{at}: {r:?}");
-                            let mut rects: Vec<Rect> = s.panels.iter().map(|p| p.rect).collect();
+                            // a joined panel's bottom border is the next
+                            // one's top: that row alone is shared
+                            let mut rects: Vec<Rect> = s
+                                .panels
+                                .iter()
+                                .enumerate()
+                                .map(|(k, p)| {
+                                    let shared = p.joined && k + 1 < s.panels.len();
+                                    Rect {
+                                        height: p.rect.height - u16::from(shared),
+                                        ..p.rect
+                                    }
+                                })
+                                .collect();
                             rects.extend(s.charts.iter().map(|c| c.1));
                             rects.extend(s.schematic);
                             rects.push(r);

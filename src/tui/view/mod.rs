@@ -39,6 +39,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         too_small(app, area, buf, &theme);
         return;
     }
+    // the focused panel's border last: where panels share a border line,
+    // it is drawn as the focused one's
+    let focused = app.panel % super::app::PANELS.len();
+    let (others, focus): (Vec<_>, Vec<_>) =
+        screen.panels.iter().partition(|pa| pa.index != focused);
+    for pa in others.iter().chain(&focus) {
+        panels::frame(app, pa, &theme, buf);
+    }
     for pa in &screen.panels {
         panels::render(app, pa, &theme, buf);
     }

@@ -1,30 +1,35 @@
 //! The editable panels, drawn from the field table (`params::FIELDS`,
 //! filtered by panel): label, value, unit, and a `*` on values the paper does
 //! not give. A field being typed shows the entry, and a refused entry its
-//! error beneath it.
+//! error beneath it. A field another setting makes unused shows, dimmed,
+//! what is used instead. The Flexible panel ends with the arm's lowest
+//! flexible frequency.
 
-use super::layout::{scroll_offset, PanelArea};
+use super::layout::{footer_rows, scroll_offset, PanelArea};
 use super::{fit, show_value};
-use crate::params::Field;
+use crate::params::{Field, Panel};
+use crate::report::sig3;
 use crate::tui::app::{panel_fields, panel_title, App, Mode, PANELS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Modifier, Style};
+use ratatui::symbols::merge::MergeStrategy;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, BorderType, Borders, Widget};
 
-/// Draw one panel.
-pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
-    let panel = PANELS[pa.index];
-    let focused = pa.index == app.panel % PANELS.len();
-    let fields: Vec<&'static Field> = panel_fields(panel).collect();
+/// The note under the panels for values marked `*`.
+const ASSUMED_NOTE: &str = " * assumed, not in the paper ";
+
+/// Draw one panel's border (none for a collapsed one), merged with what is
+/// there: panels shown whole share their border lines, and the focused one,
+/// drawn last, draws the shared lines of its box.
+pub fn frame(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
     if pa.collapsed {
-        collapsed(app, pa.rect, panel_title(panel), &fields, theme, buf);
         return;
     }
-    let any_assumed = fields.iter().any(|f| f.assumed);
-    let mut block = Block::default()
+    let focused = pa.index == app.panel % PANELS.len();
+    Block::default()
         .borders(Borders::ALL)
         .border_type(if focused {
             BorderType::Thick
@@ -32,21 +37,60 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
             BorderType::Plain
         })
         .border_style(theme.border(focused))
-        .title(Span::styled(
-            format!(" {} ", panel_title(panel)),
-            theme.title(focused),
-        ));
-    if any_assumed {
-        block = block.title_bottom(Line::styled(
-            " * assumed, not in the paper ",
-            theme.assumed(),
-        ));
+        .merge_borders(MergeStrategy::Exact)
+        .render(pa.rect, buf);
+}
+
+/// Draw one panel's title, note and fields (its border is [`frame`]'s).
+pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
+    let panel = PANELS[pa.index];
+    let focused = pa.index == app.panel % PANELS.len();
+    let fields: Vec<&'static Field> = panel_fields(panel).collect();
+    if pa.collapsed {
+        collapsed(app, pa.rect, panel, &fields, theme, buf);
+        return;
     }
-    let inner = block.inner(pa.rect);
-    block.render(pa.rect, buf);
+    let r = pa.rect;
+    if r.width < 2 || r.height < 2 {
+        return;
+    }
+    // the titles go on the border lines, over whatever border another panel
+    // drew there, in this panel's own border style
+    let on_border = |text: &str, y: u16, style: Style, buf: &mut Buffer| {
+        let text = fit(text, usize::from(r.width - 2));
+        let at = Rect::new(r.x + 1, y, text.chars().count() as u16, 1);
+        buf.set_style(at, Style::reset().patch(theme.border(focused)));
+        Line::styled(text, style).render(at, buf);
+    };
+    on_border(
+        &format!(" {} ", panel_title(panel)),
+        r.y,
+        theme.title(focused),
+        buf,
+    );
+    // one note for a column of panels, at its foot
+    let noted = if pa.joined {
+        pa.index + 1 == PANELS.len() && PANELS.iter().any(|p| panel_fields(*p).any(|f| f.assumed))
+    } else {
+        fields.iter().any(|f| f.assumed)
+    };
+    if noted {
+        on_border(ASSUMED_NOTE, r.bottom() - 1, theme.assumed(), buf);
+    }
+    let inner = Rect::new(r.x + 1, r.y + 1, r.width - 2, r.height - 2);
     if inner.width < 4 || inner.height == 0 {
         return;
     }
+    let footer = footer_rows(panel, inner.height);
+    if footer > 0 {
+        frequency_line(
+            app,
+            Rect::new(inner.x, inner.bottom() - 1, inner.width, 1),
+            theme,
+            buf,
+        );
+    }
+    let fields_bottom = inner.bottom() - footer;
 
     let selected = app.field[pa.index].min(fields.len().saturating_sub(1));
     let editor = match &app.mode {
@@ -58,17 +102,14 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         .and_then(|e| e.error.as_ref())
         .map(|e| wrap(&format!("✗ {e}"), w))
         .unwrap_or_default();
-    let visible = (inner.height as usize)
+    let visible = usize::from(inner.height - footer)
         .saturating_sub(error_lines.len())
         .max(1);
     let off = scroll_offset(selected, fields.len(), visible);
 
     // columns sized to this panel's values and units, so that labels keep
     // as much room as they can
-    let values: Vec<String> = fields
-        .iter()
-        .map(|f| show_value(&f.get(&app.params)))
-        .collect();
+    let values: Vec<String> = fields.iter().map(|f| shown(app, f)).collect();
     let unit_w = fields
         .iter()
         .map(|f| f.unit.chars().count())
@@ -84,9 +125,10 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         .clamp(4, 10);
     let mut y = inner.y;
     for (i, f) in fields.iter().enumerate().skip(off) {
-        if y >= inner.bottom() {
+        if y >= fields_bottom {
             break;
         }
+        let unused = f.unused(&app.params).is_some();
         let is_sel = i == selected;
         let row = Rect::new(inner.x, y, inner.width, 1);
         // the right part: the value right-aligned in its column and the unit,
@@ -126,7 +168,9 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         let room = w.saturating_sub(right.chars().count() + 1 + mark.len());
         let label = fit(f.label, room);
         let pad = " ".repeat(room.saturating_sub(label.chars().count()) + 1);
-        let label_style = if f.assumed {
+        let label_style = if unused {
+            theme.dim()
+        } else if f.assumed {
             theme.assumed()
         } else {
             theme.text()
@@ -154,7 +198,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                 Span::styled(label, label_style),
                 Span::styled(mark, theme.assumed()),
                 Span::raw(pad),
-                Span::raw(value),
+                Span::styled(value, if unused { theme.dim() } else { theme.text() }),
                 Span::styled(unit, theme.dim()),
             ])
             .style(if is_sel {
@@ -167,7 +211,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         y += 1;
         if is_sel && editor.is_some() {
             for e in &error_lines {
-                if y >= inner.bottom() {
+                if y >= fields_bottom {
                     break;
                 }
                 Line::styled(e.clone(), theme.error())
@@ -178,22 +222,74 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
     }
 }
 
-/// A panel with no room for its fields: one line with its title and values.
+/// A field's value as a panel shows it: what is used instead where another
+/// setting makes the field unused.
+fn shown(app: &App, f: &Field) -> String {
+    match f.unused(&app.params) {
+        Some(u) => u.shown.to_string(),
+        None => show_value(&f.get(&app.params)),
+    }
+}
+
+/// The arm's lowest flexible frequency, in rad/s and, where there is room,
+/// Hz: with both joints free, linearised at the start pose, for the hub
+/// model in use (docs/model.md §13). A readout, not a field.
+fn frequency_text(app: &App, w: usize) -> (String, String) {
+    let Some(omega) = app.arm_omega1 else {
+        return ("ω1 arm".to_string(), "–".to_string());
+    };
+    let rad = format!("{} rad/s", sig3(omega));
+    let both = format!("{rad}  {} Hz", sig3(omega / std::f64::consts::TAU));
+    let fits = |label: &str, value: &str| label.chars().count() + 1 + value.chars().count() <= w;
+    let (label, value) = [("ω1 whole arm", &both), ("ω1 arm", &both), ("ω1 arm", &rad)]
+        .into_iter()
+        .find(|(label, value)| fits(label, value))
+        .unwrap_or(("ω1", &rad));
+    (label.to_string(), value.clone())
+}
+
+/// The Flexible panel's last line: [`frequency_text`], the label dimmed
+/// (it is not a field) and the unit as the fields' units are.
+fn frequency_line(app: &App, row: Rect, theme: &Theme, buf: &mut Buffer) {
+    let w = usize::from(row.width);
+    let (label, value) = frequency_text(app, w);
+    let value = fit(&value, w.saturating_sub(label.chars().count() + 1));
+    let pad = w.saturating_sub(label.chars().count() + value.chars().count());
+    // the number plain, its units dim
+    let (number, units) = value.split_at(value.find(' ').unwrap_or(value.len()));
+    Line::from(vec![
+        Span::styled(label, theme.dim()),
+        Span::raw(" ".repeat(pad)),
+        Span::styled(number.to_string(), theme.text()),
+        Span::styled(units.to_string(), theme.dim()),
+    ])
+    .render(row, buf);
+}
+
+/// A panel with no room for its fields: one line with its title and values
+/// (the Flexible panel's first the arm's lowest frequency).
 fn collapsed(
     app: &App,
     rect: Rect,
-    title: &str,
+    panel: Panel,
     fields: &[&Field],
     theme: &Theme,
     buf: &mut Buffer,
 ) {
-    let values = fields
-        .iter()
-        .map(|f| format!("{} {}", f.short(), show_value(&f.get(&app.params))))
-        .collect::<Vec<_>>()
-        .join(" · ");
+    let mut items: Vec<String> = Vec::new();
+    if panel == Panel::Flexible {
+        if let Some(omega) = app.arm_omega1 {
+            items.push(format!("ω1 {} rad/s", sig3(omega)));
+        }
+    }
+    items.extend(
+        fields
+            .iter()
+            .map(|f| format!("{} {}", f.short(), shown(app, f))),
+    );
+    let values = items.join(" · ");
     let w = rect.width as usize;
-    let head = format!("▸ {title} ");
+    let head = format!("▸ {} ", panel_title(panel));
     let rest = fit(&values, w.saturating_sub(head.chars().count()));
     Line::from(vec![
         Span::styled(head, theme.title(false)),
