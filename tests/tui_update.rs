@@ -857,3 +857,41 @@ fn the_hub_model_is_chosen_in_the_flexible_panel_like_any_other_choice() {
     press(&mut app, "u");
     assert_eq!(app.params.flex.hub, HubModel::Root);
 }
+
+#[test]
+fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwise() {
+    use flexarm::params::{Inverse, Profile};
+    use flexarm::tui::app::Notice;
+    // fig4d's joint 2 is cubic: the exact inverse is refused, the old value stays
+    let mut app = App::with_preset("fig4d").unwrap();
+    update(&mut app, Msg::Resize(120, 40));
+    press(&mut app, "<Tab><Tab><Tab>jj");
+    assert_eq!(app.focused_field().key, "flex.hub");
+    press(&mut app, "l");
+    press(&mut app, "j");
+    assert_eq!(app.focused_field().key, "flex.inverse");
+    press(&mut app, "l");
+    assert_eq!(app.params.flex.inverse, Inverse::OnePass);
+    assert!(
+        matches!(&app.notice, Some(Notice::Error(m)) if m.contains("cubic") && m.contains("quintic or cycloidal")),
+        "{:?}",
+        app.notice
+    );
+    // with quintic profiles it is taken, and the run starts before t = 0
+    let mut p = app.params.clone();
+    p.trajectory.joint1.profile = Profile::Quintic;
+    p.trajectory.joint2.profile = Profile::Quintic;
+    let mut app = App::new(p, flexarm::presets::Origin::Embedded("fig4d".into()));
+    update(&mut app, Msg::Resize(120, 40));
+    press(&mut app, "<Tab><Tab><Tab>jjj");
+    assert_eq!(app.focused_field().key, "flex.inverse");
+    press(&mut app, "l");
+    assert_eq!(app.params.flex.inverse, Inverse::Exact);
+    assert_eq!(app.solved_params.flex.inverse, Inverse::Exact);
+    let window = app.solution.summary.exact.expect("the exact window");
+    assert!(app.solution.series.t[0] < 0.0 && window.preactuation_s > 0.0);
+    // the hub cannot go back to the chord while the inverse is exact
+    press(&mut app, "kh");
+    assert_eq!(app.params.flex.hub, flexarm::params::HubModel::Root);
+    assert!(matches!(&app.notice, Some(Notice::Error(m)) if m.contains("flex.hub = root")));
+}

@@ -441,16 +441,20 @@ mod tests {
     }
 
     #[test]
-    fn the_method_is_unused_with_the_hub_on_the_root_slope_and_nothing_else_is() {
+    fn the_method_is_unused_with_the_hub_on_the_root_slope_the_inverse_with_the_chord() {
         let mut p = Params::default();
         let method = field("flex.method").unwrap();
+        let inverse = field("flex.inverse").unwrap();
         assert!(method.unused(&p).is_none());
+        let u = inverse.unused(&p).expect("unused with the chord model");
+        assert_eq!(u.shown, "one-pass (chord)");
         p.flex.hub = crate::params::HubModel::Root;
         let u = method.unused(&p).expect("unused with the root model");
         assert_eq!(u.shown, "§13 (root)");
+        assert!(inverse.unused(&p).is_none());
         let others = crate::params::FIELDS
             .iter()
-            .filter(|f| f.key != "flex.method");
+            .filter(|f| f.key != "flex.method" && f.key != "flex.inverse");
         for f in others {
             assert!(f.unused_rule().is_none(), "{}", f.key);
         }

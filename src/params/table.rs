@@ -487,6 +487,23 @@ pub static FIELDS: &[Field] = &[
         |p, v| p.flex.hub = choice(v, p.flex.hub)
     ),
     field!(
+        "flex.inverse",
+        "Inverse",
+        "",
+        Kind::Choice(Inverse::WORDS),
+        1.0,
+        false,
+        Flexible,
+        "one-pass: Asada's (the paper's); exact: the torques that make the chord follow exactly, by stable inversion, starting before the motion (docs/model.md §14; needs hub = root and quintic or cycloidal profiles)",
+        |p| chosen(p.flex.inverse),
+        |p, v| p.flex.inverse = choice(v, p.flex.inverse),
+        unused = Unused {
+            when: |p| p.flex.hub == HubModel::Chord,
+            reason: "not used with flex.hub = chord, whose flexible torques are Asada's one pass; the exact inverse needs flex.hub = root",
+            shown: "one-pass (chord)",
+        }
+    ),
+    field!(
         "flex.modes",
         "Modes N",
         "",
@@ -533,18 +550,6 @@ pub static FIELDS: &[Field] = &[
         "the beam at t = 0: static (equilibrium under the loads at t = 0), rest (straight), gravity (equilibrium at rest)",
         |p| chosen(p.flex.initial),
         |p, v| p.flex.initial = choice(v, p.flex.initial)
-    ),
-    field!(
-        "flex.inverse",
-        "Inverse",
-        "",
-        Kind::Choice(Inverse::WORDS),
-        1.0,
-        false,
-        Meta,
-        "one-pass: Asada's (the paper's); exact: the torques that make the chord follow exactly, by stable inversion, starting before the motion (docs/model.md §14; needs hub = root and quintic or cycloidal profiles)",
-        |p| chosen(p.flex.inverse),
-        |p, v| p.flex.inverse = choice(v, p.flex.inverse)
     ),
     field!(
         "flex.preactuation_s",
