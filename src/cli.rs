@@ -389,29 +389,47 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     if let Some((column, t)) = sol.first_non_finite() {
         return Err(bad(report::non_finite_message(&p, column, t)));
     }
+    let summary = || {
+        if json {
+            format!("{}\n", report::json(&p, &sol))
+        } else {
+            let note = csv_path
+                .as_ref()
+                .map(|path| format!("\nCSV written to {}\n", path.display()))
+                .unwrap_or_default();
+            format!("{}{note}", report::text(&p, &origin.to_string(), &sol))
+        }
+    };
+    print_results(
+        csv,
+        csv_path.as_deref(),
+        |w| export::csv::write(w, &sol),
+        summary,
+    )
+}
+
+/// What `run` and `simulate` print: with `--csv -` the CSV alone on
+/// stdout; else the CSV into its file (if any), then the `summary` (text or
+/// JSON). A closed stdout (a pipe into `head`) is not an error.
+fn print_results(
+    csv: Option<&str>,
+    csv_path: Option<&std::path::Path>,
+    write_csv: impl Fn(&mut dyn Write) -> std::io::Result<()>,
+    summary: impl FnOnce() -> String,
+) -> Result<(), Failure> {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let io_fail = |e: std::io::Error| Failure {
         code: 1,
         message: format!("writing output: {e}"),
     };
-    if csv == Some("-") {
-        return match export::csv::write(&mut out, &sol) {
-            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-            other => other.map_err(io_fail),
-        };
-    }
-    if let Some(path) = &csv_path {
-        write_file("--csv", path, |w| export::csv::write(w, &sol))?;
-    }
-    let printed = if json {
-        writeln!(out, "{}", report::json(&p, &sol))
+    let printed = if csv == Some("-") {
+        write_csv(&mut out)
     } else {
-        write!(out, "{}", report::text(&p, &origin.to_string(), &sol)).and_then(|_| match &csv_path
-        {
-            Some(path) => writeln!(out, "\nCSV written to {}", path.display()),
-            None => Ok(()),
-        })
+        if let Some(path) = csv_path {
+            write_file("--csv", path, |w| write_csv(w))?;
+        }
+        out.write_all(summary().as_bytes())
     };
     match printed {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
@@ -797,33 +815,23 @@ fn simulate(
     }
     let done = sim::simulate(&p, &sol, &sets, pd_omega).map_err(bad)?;
     let origin = origin.to_string();
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
-    let io_fail = |e: std::io::Error| Failure {
-        code: 1,
-        message: format!("writing output: {e}"),
+    let summary = || {
+        if json {
+            format!("{}\n", sim::output::json(&origin, &done))
+        } else {
+            let note = csv_path
+                .as_ref()
+                .map(|path| format!("CSV written to {}\n", path.display()))
+                .unwrap_or_default();
+            format!("{}{note}", sim::output::text(&origin, &done))
+        }
     };
-    if csv == Some("-") {
-        return match sim::output::write_csv(&mut out, &done) {
-            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-            other => other.map_err(io_fail),
-        };
-    }
-    if let Some(path) = &csv_path {
-        write_file("--csv", path, |w| sim::output::write_csv(w, &done))?;
-    }
-    let printed = if json {
-        writeln!(out, "{}", sim::output::json(&origin, &done))
-    } else {
-        write!(out, "{}", sim::output::text(&origin, &done)).and_then(|_| match &csv_path {
-            Some(path) => writeln!(out, "CSV written to {}", path.display()),
-            None => Ok(()),
-        })
-    };
-    match printed {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
-        _ => Ok(()),
-    }
+    print_results(
+        csv,
+        csv_path.as_deref(),
+        |w| sim::output::write_csv(w, &done),
+        summary,
+    )
 }
 
 /// `flexarm modes`: see [`Command::Modes`].

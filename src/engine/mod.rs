@@ -433,23 +433,12 @@ fn root_solve(
     basis: root_model::RootBasis,
     at_rest: (f64, f64),
 ) {
-    let arm = &p.arm;
     let oscillators: Vec<Oscillator> = basis
         .omega
         .iter()
         .map(|&w| Oscillator::new(w, p.flex.damping_ratio, h))
         .collect();
-    let pass = root_pass::RootPass {
-        basis: &basis,
-        oscillators: &oscillators,
-        zeta: p.flex.damping_ratio,
-        initial: p.flex.initial,
-        at_rest,
-        l1: arm.l1,
-        gravity: arm.gravity,
-        ih2: arm.ih2_used(),
-        tip_inertia: arm.tip_inertia,
-    };
+    let pass = root_pass::RootPass::new(p, &basis, &oscillators, at_rest);
     // the rigid τ2 drives the hub (docs/model.md §13)
     add_flex_terms(&mut sol.series, |s, emit| {
         pass.run(
@@ -529,18 +518,8 @@ fn exact_solve(
     window: Window,
     at_rest: (f64, f64),
 ) -> ExactWindow {
-    let arm = &p.arm;
-    let root = root_pass::RootPass {
-        basis: &window.basis,
-        oscillators: &[],
-        zeta: p.flex.damping_ratio,
-        initial: p.flex.initial,
-        at_rest,
-        l1: arm.l1,
-        gravity: arm.gravity,
-        ih2: arm.ih2_used(),
-        tip_inertia: arm.tip_inertia,
-    };
+    // the root model's joint terms (13.7); its oscillators are not used
+    let root = root_pass::RootPass::new(p, &window.basis, &[], at_rest);
     let samples: Vec<ArmSample> = arm_samples(&sol.series, angles).collect();
     let mut iterations = 0;
     add_flex_terms(&mut sol.series, |s, emit| {

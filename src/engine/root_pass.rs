@@ -37,7 +37,30 @@ pub(crate) struct RootPass<'a> {
     pub tip_inertia: f64,
 }
 
-impl RootPass<'_> {
+impl<'a> RootPass<'a> {
+    /// The pass of `p`'s arm on `basis`, with one oscillator per coupled
+    /// mode and the state at rest `at_rest` (load over density, m/s², and
+    /// τ2, N·m) for `Initial::Gravity`.
+    pub(crate) fn new(
+        p: &crate::params::Params,
+        basis: &'a RootBasis,
+        oscillators: &'a [Oscillator],
+        at_rest: (f64, f64),
+    ) -> Self {
+        let arm = &p.arm;
+        RootPass {
+            basis,
+            oscillators,
+            zeta: p.flex.damping_ratio,
+            initial: p.flex.initial,
+            at_rest,
+            l1: arm.l1,
+            gravity: arm.gravity,
+            ih2: arm.ih2_used(),
+            tip_inertia: arm.tip_inertia,
+        }
+    }
+
     /// Run the pass over the samples of `arm` with the motor torque `tau2`
     /// (the rigid τ2, N·m per sample). Writes the basis coefficients c (one
     /// row of N + 2 per sample) into `coefficients` and hands each sample's
