@@ -6,7 +6,9 @@
 mod common;
 use common::flexarm;
 
-use flexarm::figure::{self, BAND_COLOUR, COMPARE_STYLES, SEPARATED, SINGLE_STYLES};
+use flexarm::figure::{
+    self, BAND_COLOUR, BEYOND_MOTION, COMPARE_STYLES, SEPARATED, SINGLE_STYLES, WINDOW_COLOUR,
+};
 use std::path::Path;
 use std::process::Output;
 
@@ -32,8 +34,14 @@ struct Svg {
     frames: Vec<[f64; 4]>,
     /// Filled rects of the band colour: x, y, width, height.
     bands: Vec<[f64; 4]>,
+    /// Filled rects of the colour before and after the motion: x, y,
+    /// width, height.
+    windows: Vec<[f64; 4]>,
     /// Every text element's text, trimmed.
     texts: Vec<String>,
+    /// Centred text elements (the time axis' tick labels among them):
+    /// text, x, y.
+    centred: Vec<(String, f64, f64)>,
 }
 
 fn num(n: roxmltree::Node<'_, '_>, a: &str) -> f64 {
@@ -54,7 +62,9 @@ fn parse(text: &str) -> Svg {
         curves: Vec::new(),
         frames: Vec::new(),
         bands: Vec::new(),
+        windows: Vec::new(),
         texts: Vec::new(),
+        centred: Vec::new(),
     };
     for n in root.descendants().filter(|n| n.is_element()) {
         match n.tag_name().name() {
@@ -74,13 +84,22 @@ fn parse(text: &str) -> Svg {
                 }
             }
             "rect" if n.attribute("fill") == Some(&BAND_COLOUR.hex()) => svg.bands.push(rect(n)),
+            "rect" if n.attribute("fill") == Some(&WINDOW_COLOUR.hex()) => {
+                svg.windows.push(rect(n))
+            }
             "rect"
                 if n.attribute("fill") == Some("none")
                     && n.attribute("stroke") == Some("#111111") =>
             {
                 svg.frames.push(rect(n))
             }
-            "text" => svg.texts.push(n.text().unwrap_or("").trim().to_string()),
+            "text" => {
+                let text = n.text().unwrap_or("").trim().to_string();
+                if n.attribute("text-anchor") == Some("middle") {
+                    svg.centred.push((text.clone(), num(n, "x"), num(n, "y")));
+                }
+                svg.texts.push(text)
+            }
             _ => {}
         }
     }
@@ -117,6 +136,19 @@ impl Svg {
             })
             .copied()
             .collect()
+    }
+
+    /// The time axis' tick labels under `frame`, left to right: text and x.
+    fn time_ticks(&self, frame: [f64; 4]) -> Vec<(String, f64)> {
+        let bottom = frame[1] + frame[3];
+        let mut ticks: Vec<(String, f64)> = self
+            .centred
+            .iter()
+            .filter(|(t, _, y)| *y > bottom && *y < bottom + 30.0 && t.parse::<f64>().is_ok())
+            .map(|(t, x, _)| (t.clone(), *x))
+            .collect();
+        ticks.sort_by(|a, b| a.1.total_cmp(&b.1));
+        ticks
     }
 
     fn count_text(&self, s: &str) -> usize {
@@ -232,6 +264,94 @@ fn free_motion_is_shaded_throughout_and_a_case_in_contact_not_at_all() {
     // fig4d: one separation (0.56-1.52 s) in each of its four panels
     let svg = plot(&["fig4d"], dir.path());
     assert_eq!(svg.plot_bands().len(), 4);
+}
+
+/// The exact inverse's free motion (hub on the root slope, quintic
+/// profiles, zeta 0): its series cover [−T_pre, T + T_post].
+const EXACT: [&str; 10] = [
+    "--set",
+    "flex.hub=root",
+    "--set",
+    "flex.inverse=exact",
+    "--set",
+    "trajectory.joint1.profile=quintic",
+    "--set",
+    "trajectory.joint2.profile=quintic",
+    "--set",
+    "flex.damping_ratio=0",
+];
+
+#[test]
+fn an_exact_inverse_figure_starts_before_zero_with_the_torques_already_moving() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = vec!["free-motion", "--series", "tau1"];
+    args.extend(EXACT);
+    let svg = plot(&args, dir.path());
+    let [frame] = svg.frames[..] else {
+        panic!("one panel: {:?}", svg.frames)
+    };
+    let (left, right) = (frame[0], frame[0] + frame[2]);
+    // the time axis starts below 0: its 0 tick lies inside the plot, a
+    // tenth of the way along (T_pre = 0.283 s of 2.57 s)
+    let ticks = svg.time_ticks(frame);
+    let zero = ticks
+        .iter()
+        .find(|(t, _)| t.parse::<f64>() == Ok(0.0))
+        .map(|(_, x)| *x)
+        .unwrap_or_else(|| panic!("a tick at 0: {ticks:?}"));
+    let share = (zero - left) / frame[2];
+    assert!(share > 0.08 && share < 0.14, "0 at {share} of the axis");
+    assert_eq!(
+        ticks.first().map(|(t, _)| t.as_str()),
+        Some("0.0"),
+        "{ticks:?}"
+    );
+    // the pre-actuation band, from the axis' start to 0, and the settling
+    // band, from T to the end, in their own colour, under their own name
+    let inside: Vec<[f64; 4]> = svg
+        .windows
+        .iter()
+        .filter(|w| w[0] >= left - 1.0 && w[0] + w[2] <= right + 1.0 && w[1] >= frame[1] - 1.0)
+        .copied()
+        .collect();
+    assert_eq!(inside.len(), 2, "{:?}", svg.windows);
+    let pre = inside
+        .iter()
+        .find(|w| (w[0] - left).abs() <= 1.0)
+        .expect("pre");
+    assert!(
+        (pre[0] + pre[2] - zero).abs() <= 1.5,
+        "{pre:?} ends at 0 ({zero})"
+    );
+    let post = inside.iter().find(|w| (w[0] + w[2] - right).abs() <= 1.0);
+    assert!(post.is_some(), "{inside:?}");
+    assert_eq!(svg.count_text(BEYOND_MOTION), 1, "{:?}", svg.texts);
+    assert_ne!(WINDOW_COLOUR, BAND_COLOUR);
+    // free motion is separated throughout: the separation band is there too
+    assert_eq!(svg.count_text(SEPARATED), 1);
+    // before t = 0 the joints rest, so the rigid torque is flat, while the
+    // exact torque already moves
+    let before = |colour: &str| -> Vec<f64> {
+        svg.curves
+            .iter()
+            .filter(|(stroke, _)| stroke == colour)
+            .flat_map(|(_, pts)| pts.iter().filter(|(x, _)| *x < zero - 2.0).map(|p| p.1))
+            .collect()
+    };
+    let spread = |ys: &[f64]| {
+        ys.iter().copied().fold(f64::MIN, f64::max) - ys.iter().copied().fold(f64::MAX, f64::min)
+    };
+    let rigid = before(&SINGLE_STYLES[0].colour.hex());
+    let exact = before(&SINGLE_STYLES[1].colour.hex());
+    assert!(rigid.len() > 10 && exact.len() > 10);
+    assert!(spread(&rigid) < 0.5, "rigid {}", spread(&rigid));
+    assert!(spread(&exact) > 3.0, "exact {}", spread(&exact));
+    // a one-pass run's axis starts at 0, without those bands
+    let svg = plot(&["free-motion", "--series", "tau1"], dir.path());
+    let ticks = svg.time_ticks(svg.frames[0]);
+    assert!((ticks[0].1 - svg.frames[0][0]).abs() <= 1.0, "{ticks:?}");
+    assert!(svg.windows.is_empty());
+    assert_eq!(svg.count_text(BEYOND_MOTION), 0);
 }
 
 #[test]

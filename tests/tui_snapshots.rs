@@ -565,3 +565,43 @@ fn hub_on_the_root_slope_120x40() {
 fn hub_on_the_root_slope_80x24() {
     hub_on_the_root_slope(80, 24);
 }
+
+/// free-motion with the exact inverse (`flexarm free-motion --set
+/// flex.hub=root --set flex.inverse=exact --set
+/// trajectory.joint1.profile=quintic --set trajectory.joint2.profile=quintic
+/// --set flex.damping_ratio=0`): its series cover [−T_pre, T + T_post].
+fn exact_free_motion() -> App {
+    let mut p = flexarm::presets::load_embedded("free-motion").expect("embedded preset");
+    for (key, value) in [
+        ("flex.hub", "root"),
+        ("flex.inverse", "exact"),
+        ("trajectory.joint1.profile", "quintic"),
+        ("trajectory.joint2.profile", "quintic"),
+        ("flex.damping_ratio", "0"),
+    ] {
+        p.set_text(key, value).expect(key);
+    }
+    p.check_combination().expect("the exact inverse applies");
+    let mut a = App::new(p, flexarm::presets::Origin::Embedded("free-motion".into()));
+    a.solve_time = Duration::from_micros(420);
+    a
+}
+
+/// The exact inverse's charts: the time axes run from −T_pre (labelled at
+/// the start, at 0 and at the end), the stretches before and after the
+/// motion are a dashed `┄` on each time axis, keyed in the bottom border;
+/// the cursor before t = 0, where the joints rest and the torques already
+/// move.
+#[test]
+fn main_exact_inverse() {
+    let mut a = exact_free_motion();
+    let [t0, t1] = a.time_span();
+    assert!(t0 < -0.2 && t1 > 2.2, "{t0} {t1}");
+    a.cursor_t = -0.1;
+    snap("main_exact_free_motion_120x40", &mut a, 120, 40);
+    let text = format!("{}", draw(&mut a, 120, 40).backend());
+    assert!(text.contains("-0.283"), "{text}");
+    assert!(text.contains("┄ before/after"), "{text}");
+    assert!(text.contains("t -0.100 s"), "{text}");
+    snap("main_exact_free_motion_80x24", &mut a, 80, 24);
+}

@@ -35,7 +35,10 @@ use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
 use std::f64::consts::TAU;
-pub use summary::{separations, ExactWindow, Peak, Summary, VALIDITY_LIMIT};
+pub use summary::{
+    beyond_motion, separations, separations_over, time_span, ExactWindow, Peak, Summary,
+    VALIDITY_LIMIT,
+};
 use trajectory::{JointState, Motion};
 
 /// The time series of a run, one entry per sample, SI units (docs/model.md

@@ -118,18 +118,53 @@ pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
 
 /// The stretches of `[0, duration]` (s) outside every contact interval, of
 /// non-zero length: where the tip is off the surface. `contact` are
-/// [`Summary::contact_intervals`], s, in time order.
+/// [`Summary::contact_intervals`], s, in time order. A run whose series
+/// do not start at 0 (the exact inverse's) takes [`separations_over`].
 pub fn separations(contact: &[(f64, f64)], duration: f64) -> Vec<(f64, f64)> {
+    separations_over(contact, [0.0, duration])
+}
+
+/// The stretches of the time span `[start, end]` (s) outside every contact
+/// interval, of non-zero length: [`separations`] over a run's own span,
+/// such as the exact inverse's `[−T_pre, T + T_post]` ([`time_span`]).
+pub fn separations_over(contact: &[(f64, f64)], span: [f64; 2]) -> Vec<(f64, f64)> {
+    let [start, end] = span;
     let mut out = Vec::new();
-    let mut t = 0.0;
+    let mut t = start;
     for (a, b) in contact {
         if *a > t {
-            out.push((t, *a));
+            out.push((t, a.min(end)));
         }
         t = t.max(*b);
     }
-    if duration > t {
-        out.push((t, duration));
+    if end > t {
+        out.push((t, end));
+    }
+    out.retain(|(a, b)| b > a);
+    out
+}
+
+/// The first and last of the sample times `t` (s, ascending): `[0, T]` for
+/// a one-pass run, `[−T_pre, T + T_post]` with the exact inverse
+/// (docs/model.md §14). None for fewer than two samples or a span that is
+/// not a positive, finite length.
+pub fn time_span(t: &[f64]) -> Option<[f64; 2]> {
+    let (&first, &last) = (t.first()?, t.last()?);
+    (last > first && (last - first).is_finite()).then_some([first, last])
+}
+
+/// The stretches of the time span `span` (s) outside the motion `[0,
+/// duration]`: with the exact inverse, the pre-actuation `[−T_pre, 0]`, where
+/// the torques already move while the joints rest, and the settling `[T, T +
+/// T_post]`. Empty for a span that is the motion itself (a one-pass run).
+pub fn beyond_motion(span: [f64; 2], duration: f64) -> Vec<(f64, f64)> {
+    let [start, end] = span;
+    let mut out = Vec::new();
+    if start < 0.0 {
+        out.push((start, end.min(0.0)));
+    }
+    if end > duration {
+        out.push((start.max(duration), end));
     }
     out
 }
@@ -159,6 +194,43 @@ mod tests {
         assert_eq!(
             separations(&[(0.2, 1.0)], 2.0),
             vec![(0.0, 0.2), (1.0, 2.0)]
+        );
+    }
+
+    #[test]
+    fn separations_over_a_span_that_starts_before_zero() {
+        // the exact inverse's span [−0.3, 2.3]: the stretches before the
+        // first contact and after the last start and end with the span
+        let span = [-0.3, 2.3];
+        assert_eq!(separations_over(&[], span), vec![(-0.3, 2.3)]);
+        assert_eq!(
+            separations_over(&[(0.2, 1.0)], span),
+            vec![(-0.3, 0.2), (1.0, 2.3)]
+        );
+        assert_eq!(separations_over(&[(-0.3, 2.3)], span), vec![]);
+        assert_eq!(
+            separations_over(&[(-0.3, 0.5), (1.5, 2.3)], span),
+            vec![(0.5, 1.5)]
+        );
+        // over [0, T] it is `separations`
+        let contact = [(0.2, 1.0), (1.5, 1.8)];
+        assert_eq!(
+            separations_over(&contact, [0.0, 2.0]),
+            separations(&contact, 2.0)
+        );
+    }
+
+    #[test]
+    fn the_span_and_what_lies_beyond_the_motion() {
+        assert_eq!(time_span(&[0.0, 1.0, 2.0]), Some([0.0, 2.0]));
+        assert_eq!(time_span(&[-0.25, 0.0, 2.25]), Some([-0.25, 2.25]));
+        assert_eq!(time_span(&[1.0]), None);
+        assert_eq!(time_span(&[]), None);
+        // one pass: the span is the motion, nothing beyond it
+        assert!(beyond_motion([0.0, 2.0], 2.0).is_empty());
+        assert_eq!(
+            beyond_motion([-0.25, 2.25], 2.0),
+            vec![(-0.25, 0.0), (2.0, 2.25)]
         );
     }
 }

@@ -10,7 +10,7 @@
 
 use super::svg::{font, marker, Failed, Ticked, GRID, MUTED, PLOT_WIDTH, TEXT, WIDTH};
 use super::{decimate, y_bounds, Axis, Rgb, Style, COMPARE_STYLES};
-use crate::engine::Solution;
+use crate::engine::{time_span, Solution};
 use crate::params::Params;
 use crate::report::sig3;
 use crate::simulate::{Simulation, TorqueSet};
@@ -171,11 +171,14 @@ impl ForwardFigure {
     ) -> ForwardFigure {
         let s = &solution.series;
         let n = s.len();
-        let t_end = sim.t.last().copied().filter(|t| *t > 0.0).unwrap_or(1.0);
-        let i = if n > 1 {
-            ((cursor_t / t_end).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize
-        } else {
-            0
+        // the simulation's span: from −T_pre where the exact torques are
+        // simulated
+        let span = time_span(&sim.t).unwrap_or([0.0, 1.0]);
+        let i = match time_span(&s.t) {
+            Some([t0, t1]) if n > 1 => {
+                (((cursor_t - t0) / (t1 - t0)).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize
+            }
+            _ => 0,
         };
         // the arm at the cursor, its deflection to scale
         let (l1, l2) = (params.arm.l1, params.arm.l2);
@@ -278,9 +281,9 @@ impl ForwardFigure {
             x: Axis::new([x0, x1], 8),
             y: Axis::new([y0, y1], 6),
             errors,
-            time: Axis::new([0.0, t_end], 8),
+            time: Axis::new(span, 8),
             error_axis: Axis::new(error_range, 5),
-            cursor_t: cursor_t.clamp(0.0, t_end),
+            cursor_t: cursor_t.clamp(span[0], span[1]),
         }
     }
 }

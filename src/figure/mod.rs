@@ -4,19 +4,22 @@
 //! table ([`FIELDS`](crate::params::FIELDS)). Nothing here draws: [`svg`]
 //! draws a [`Figure`] with plotters, so the model can be tested without it.
 //!
-//! One panel per [`Plot`], stacked, sharing the time axis `[0, t_end]`.
+//! One panel per [`Plot`], stacked, sharing the time axis over the cases'
+//! series: `[0, t_end]`, or from −T_pre with the exact inverse, whose
+//! torques start before the motion and settle after it.
 //! A figure of one case overlays every series of a panel (τ1 rigid and
 //! flexible, …); a figure comparing cases that differ in one parameter draws
 //! only [`Plot::compared`] of each panel, once per case, all cases on the
-//! same axes. Where the tip is off the surface ([`separations`]) the panel
-//! is shaded.
+//! same axes. Where the tip is off the surface ([`separations_over`]) the
+//! panel is shaded grey; before and after the motion ([`beyond_motion`]) in
+//! [`WINDOW_COLOUR`], with a legend entry of its own.
 
 pub mod forward;
 pub mod heatmap;
 pub mod svg;
 
 pub use crate::engine::outputs::Plot;
-use crate::engine::{separations, Output, Solution};
+use crate::engine::{beyond_motion, separations_over, time_span, Output, Solution};
 use crate::params::{self, Field, Kind, Params, Value};
 use crate::report;
 
@@ -147,6 +150,21 @@ pub const SEPARATED: &str = "separated";
 /// What the shades of a comparison's bands mean.
 pub const COMPARE_BAND_HINT: &str = "one shade per case: darker where more cases separate";
 
+/// The colour of the stretches before and after the motion (the exact
+/// inverse's pre-actuation and settling), drawn at [`Band::opacity`]: a
+/// light blue, apart from the separation's grey.
+pub const WINDOW_COLOUR: Rgb = Rgb(0x56, 0xB4, 0xE9);
+
+/// Opacity of a one-case figure's bands before and after the motion.
+pub const WINDOW_OPACITY: f64 = 0.25;
+
+/// The legend entry of the stretches before and after the motion.
+pub const BEYOND_MOTION: &str = "before/after motion";
+
+/// What they are, under their legend entry.
+pub const BEYOND_MOTION_HINT: &str =
+    "exact inverse: the torques act before the motion starts (t = 0) and settle after it ends (T)";
+
 /// One solved case of a figure.
 #[derive(Debug, Clone, Copy)]
 pub struct Case<'a> {
@@ -269,6 +287,15 @@ pub struct Panel {
     /// A line under it in a comparison, where the bands of the cases
     /// overlap ([`COMPARE_BAND_HINT`]).
     pub band_hint: Option<&'static str>,
+    /// The stretches of every case before and after its motion, shaded in
+    /// [`WINDOW_COLOUR`] (none for one-pass runs, whose series are the
+    /// motion).
+    pub windows: Vec<Band>,
+    /// Where each case's motion starts and ends, s (drawn as thin lines
+    /// where a window meets it).
+    pub motion_edges: Vec<f64>,
+    /// The windows' legend entry (None where there are none).
+    pub window_label: Option<&'static str>,
     /// The series' key and description, for a legend that names one series
     /// for all its curves (a comparison), e.g. `tau1_flex: hub torque 1 …`.
     pub series_note: Option<String>,
@@ -439,6 +466,11 @@ fn end_time(sol: &Solution) -> f64 {
     sol.series.t.last().copied().unwrap_or(0.0)
 }
 
+/// The run's time span, s: `[0, T]`, or from −T_pre with the exact inverse.
+fn span_of(sol: &Solution) -> [f64; 2] {
+    time_span(&sol.series.t).unwrap_or([0.0, end_time(sol)])
+}
+
 /// The display unit and scale of a panel: deflections below 10 cm in mm.
 fn display_unit(unit: &'static str, largest: f64) -> (&'static str, f64) {
     if unit == "m" && largest < 0.1 {
@@ -510,15 +542,21 @@ pub fn build(
         .map(|c| end_time(c.solution))
         .fold(0.0, f64::max);
     let t_end = if t_end > 0.0 { t_end } else { 1.0 };
+    // from the earliest start: before 0 with the exact inverse
+    let t_start = cases
+        .iter()
+        .map(|c| span_of(c.solution)[0])
+        .fold(0.0, f64::min);
+    let span = [t_start, t_end];
     let panels = plots
         .iter()
-        .map(|&plot| panel(cases, plot, compared, buckets, t_end))
+        .map(|&plot| panel(cases, plot, compared, buckets, span))
         .collect();
     let (title, subtitle) = titles(cases, compared);
     Figure {
         title,
         subtitle,
-        time: Axis::new([0.0, t_end], 8),
+        time: Axis::new(span, 8),
         panels,
     }
 }
@@ -563,7 +601,7 @@ fn panel(
     plot: Plot,
     compared: Option<&'static Field>,
     buckets: usize,
-    t_end: f64,
+    [t_start, t_end]: [f64; 2],
 ) -> Panel {
     // (case, series, style, legend name)
     let mut drawn: Vec<(&Case<'_>, &'static Output, Style, String)> = Vec::new();
@@ -616,10 +654,11 @@ fn panel(
                     // spread along the run, each curve's set shifted so
                     // that the markers of two curves do not coincide
                     let shift = (k as f64 + 1.0) / (drawn.len() as f64 + 1.0);
-                    let end = end_time(case.solution);
+                    let [start, end] = span_of(case.solution);
                     (0..MARKERS_PER_CURVE)
                         .map(|m| {
-                            let t = (m as f64 + shift) / MARKERS_PER_CURVE as f64 * end;
+                            let t = start
+                                + (m as f64 + shift) / MARKERS_PER_CURVE as f64 * (end - start);
                             (t, interpolate(&s.t, y, t))
                         })
                         .collect()
@@ -646,15 +685,42 @@ fn panel(
     };
     let bands: Vec<Band> = banded
         .iter()
-        .flat_map(|c| separations(&c.solution.summary.contact_intervals, end_time(c.solution)))
+        .flat_map(|c| separations_over(&c.solution.summary.contact_intervals, span_of(c.solution)))
         .map(|(start, end)| Band {
-            start,
+            start: start.max(t_start),
             end: end.min(t_end),
             opacity,
         })
         .collect();
     let band_label = (!bands.is_empty()).then(|| SEPARATED.to_string());
     let band_hint = (compared.is_some() && !bands.is_empty()).then_some(COMPARE_BAND_HINT);
+    // before and after each case's motion [0, T]: the exact inverse's
+    // pre-actuation and settling
+    let window_opacity = if compared.is_some() {
+        COMPARE_BAND_OPACITY
+    } else {
+        WINDOW_OPACITY
+    };
+    let mut windows = Vec::new();
+    let mut motion_edges = Vec::new();
+    for c in banded {
+        let duration = c.params.trajectory.duration;
+        let beyond = beyond_motion(span_of(c.solution), duration);
+        if beyond.is_empty() {
+            continue;
+        }
+        windows.extend(beyond.into_iter().map(|(start, end)| Band {
+            start: start.max(t_start),
+            end: end.min(t_end),
+            opacity: window_opacity,
+        }));
+        for edge in [0.0, duration] {
+            if !motion_edges.contains(&edge) {
+                motion_edges.push(edge);
+            }
+        }
+    }
+    let window_label = (!windows.is_empty()).then_some(BEYOND_MOTION);
     let series_note = compared
         .and(plot.compared())
         .map(|o| format!("{}: {}", o.key, o.description));
@@ -673,6 +739,9 @@ fn panel(
         bands,
         band_label,
         band_hint,
+        windows,
+        motion_edges,
+        window_label,
         series_note,
         notes,
     }
@@ -842,6 +911,58 @@ mod tests {
                 opacity: BAND_OPACITY
             }]
         );
+    }
+
+    #[test]
+    fn an_exact_runs_figure_covers_its_window_and_shades_it() {
+        let (mut p, _) = case_of("gentle-contact");
+        for (k, v) in [
+            ("flex.hub", "root"),
+            ("flex.inverse", "exact"),
+            ("trajectory.joint1.profile", "quintic"),
+            ("trajectory.joint2.profile", "quintic"),
+            ("flex.damping_ratio", "0"),
+        ] {
+            p.set_text(k, v).expect(k);
+        }
+        let s = solve(&p);
+        let (t0, t1) = (s.series.t[0], *s.series.t.last().unwrap());
+        let pre = s.summary.exact.expect("the exact window").preactuation_s;
+        assert!((t0 + pre).abs() < 1e-12 && pre > 0.2, "{t0} {pre}");
+        let case = Case {
+            origin: "gentle-contact",
+            params: &p,
+            solution: &s,
+        };
+        let fig = build(&[case], &Plot::ALL, None, 500);
+        assert_eq!(fig.time.range, [t0, t1]);
+        assert!(fig.time.ticks.contains(&0.0));
+        for panel in &fig.panels {
+            let spans: Vec<(f64, f64)> = panel.windows.iter().map(|b| (b.start, b.end)).collect();
+            assert_eq!(spans, [(t0, 0.0), (2.0, t1)], "{:?}", panel.plot);
+            assert!(panel.windows.iter().all(|b| b.opacity == WINDOW_OPACITY));
+            assert_eq!(panel.motion_edges, [0.0, 2.0]);
+            assert_eq!(panel.window_label, Some(BEYOND_MOTION));
+            // the curves start at the window's start
+            for c in &panel.curves {
+                assert_eq!(c.points.first().map(|p| p.0), Some(t0));
+                assert!(c.style.marker.is_none() || c.markers.iter().any(|m| m.0 < 0.0));
+            }
+            // the separations lie inside the axis
+            assert!(panel.bands.iter().all(|b| b.start >= t0 && b.end <= t1));
+        }
+        // one pass: the motion alone, nothing beyond it
+        let (q, r) = case_of("gentle-contact");
+        let one = Case {
+            origin: "gentle-contact",
+            params: &q,
+            solution: &r,
+        };
+        let fig = build(&[one], &Plot::ALL, None, 500);
+        assert_eq!(fig.time.range, [0.0, 2.0]);
+        assert!(fig.panels.iter().all(|p| p.windows.is_empty()
+            && p.motion_edges.is_empty()
+            && p.window_label.is_none()));
     }
 
     #[test]

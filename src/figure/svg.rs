@@ -7,9 +7,14 @@
 //! In the SVG, each curve is one `<polyline>` of more than two points; grid
 //! lines, axes, ticks and legend samples are two-point polylines; markers
 //! are `<circle>`, `<rect>` and `<polygon>` elements; separation bands are
-//! filled `<rect>`s of [`BAND_COLOUR`].
+//! filled `<rect>`s of [`BAND_COLOUR`], the stretches before and after the
+//! motion (the exact inverse's) filled `<rect>`s of [`WINDOW_COLOUR`], with
+//! a thin line of it where the motion starts and ends.
 
-use super::{Axis, Curve, Figure, Marker, Panel, Rgb, BAND_COLOUR, BAND_OPACITY};
+use super::{
+    Axis, Curve, Figure, Marker, Panel, Rgb, BAND_COLOUR, BAND_OPACITY, BEYOND_MOTION_HINT,
+    WINDOW_COLOUR,
+};
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -135,8 +140,8 @@ pub fn wrap(text: &str, max: usize) -> Vec<String> {
 enum Row<'a> {
     /// A curve: its sample and name.
     Curve(&'a Curve),
-    /// The separation bands' swatch and name.
-    Band(&'a str, f64),
+    /// A band's swatch (its colour and opacity) and name.
+    Band(&'a str, Rgb, f64),
     /// A line of small text, its colour and its indent, px.
     Text(String, RGBColor, i32),
     /// Empty space, px.
@@ -179,11 +184,18 @@ fn legend_rows(panel: &Panel) -> Vec<Row<'_>> {
     }
     if let Some(label) = &panel.band_label {
         let opacity = panel.bands.first().map_or(BAND_OPACITY, |b| b.opacity);
-        rows.push(Row::Band(label, opacity));
+        rows.push(Row::Band(label, BAND_COLOUR, opacity));
         if let Some(hint) = panel.band_hint {
             for l in wrap(hint, note_chars()) {
                 rows.push(Row::Text(l, MUTED, 6));
             }
+        }
+    }
+    if let Some(label) = panel.window_label {
+        let opacity = panel.windows.first().map_or(BAND_OPACITY, |b| b.opacity);
+        rows.push(Row::Band(label, WINDOW_COLOUR, opacity));
+        for l in wrap(BEYOND_MOTION_HINT, note_chars()) {
+            rows.push(Row::Text(l, MUTED, 6));
         }
     }
     for n in &panel.notes {
@@ -332,7 +344,20 @@ fn draw_panel(
         .x_label_area_size(X_LABEL_AREA)
         .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(Ticked::new(&fig.time), Ticked::new(&panel.y))?;
-    // the bands first: under the grid and the curves
+    // the bands first: under the grid and the curves; the stretches before
+    // and after the motion, then the separations
+    for b in &panel.windows {
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(b.start, y0), (b.end, y1)],
+            colour(WINDOW_COLOUR).mix(b.opacity).filled(),
+        )))?;
+    }
+    for &t in &panel.motion_edges {
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(t, y0), (t, y1)],
+            colour(WINDOW_COLOUR).stroke_width(1),
+        )))?;
+    }
     for b in &panel.bands {
         chart.draw_series(std::iter::once(Rectangle::new(
             [(b.start, y0), (b.end, y1)],
@@ -409,11 +434,11 @@ fn draw_legend(
                     font(LEGEND_PX, FontStyle::Normal).color(&TEXT),
                 ))?;
             }
-            Row::Band(label, opacity) => {
+            Row::Band(label, fill, opacity) => {
                 let corners = [(x + 6, y + 2), (x + 44, y + 17)];
                 root.draw(&Rectangle::new(
                     corners,
-                    colour(BAND_COLOUR).mix(*opacity).filled(),
+                    colour(*fill).mix(*opacity).filled(),
                 ))?;
                 root.draw(&Rectangle::new(corners, MUTED.stroke_width(1)))?;
                 root.draw(&Text::new(

@@ -207,6 +207,13 @@ impl Theme {
         self.fg(self.pick(Color::Magenta, Color::DarkGray))
     }
 
+    /// The stretches before and after the motion on the time axis (the
+    /// exact inverse's pre-actuation and settling): dim, like the axis,
+    /// told apart by their dashed glyph.
+    pub fn beyond_motion(&self) -> Style {
+        self.dim()
+    }
+
     /// The time cursor line.
     pub fn cursor(&self) -> Style {
         // the terminal's own foreground: visible on any background

@@ -92,10 +92,12 @@ impl App {
         }
     }
 
-    /// Move the time cursor by hundredths of the duration.
+    /// Move the time cursor by hundredths of the solved series' span
+    /// ([`App::time_span`]), within it.
     pub(super) fn move_cursor(&mut self, hundredths: i32) {
-        let t = self.duration();
-        self.cursor_t = (self.cursor_t + f64::from(hundredths) * t / 100.0).clamp(0.0, t);
+        let [t0, t1] = self.time_span();
+        let t = t1 - t0;
+        self.cursor_t = (self.cursor_t + f64::from(hundredths) * t / 100.0).clamp(t0, t1);
     }
 
     /// Quit, or ask first when there are unsaved edits.

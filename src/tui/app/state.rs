@@ -265,6 +265,25 @@ impl App {
         Ok(App::new(p, Origin::Embedded(id.to_string())))
     }
 
+    /// A workbench on an embedded preset with the exact inverse (hub on
+    /// the root slope, quintic profiles, zeta 0): its series cover
+    /// [−T_pre, T + T_post]. For tests.
+    #[cfg(test)]
+    pub(crate) fn with_exact_inverse(id: &str) -> App {
+        let mut p = presets::load_embedded(id).expect("embedded preset");
+        for (key, value) in [
+            ("flex.hub", "root"),
+            ("flex.inverse", "exact"),
+            ("trajectory.joint1.profile", "quintic"),
+            ("trajectory.joint2.profile", "quintic"),
+            ("flex.damping_ratio", "0"),
+        ] {
+            p.set_text(key, value).expect(key);
+        }
+        p.check_combination().expect("the exact inverse applies");
+        App::new(p, Origin::Embedded(id.to_string()))
+    }
+
     /// The focused panel.
     pub fn focused_panel(&self) -> Panel {
         PANELS[self.panel % PANELS.len()]
@@ -318,13 +337,28 @@ impl App {
         self.solved_params.trajectory.duration
     }
 
+    /// The time span of the solved series, s: `[0, T]` for a one-pass run,
+    /// `[−T_pre, T + T_post]` with the exact inverse (docs/model.md §14),
+    /// whose torques act before the motion and settle after it. What the
+    /// time cursor, its keys and the charts' time axes cover.
+    pub fn time_span(&self) -> [f64; 2] {
+        engine::time_span(&self.solution.series.t).unwrap_or([0.0, self.duration().max(1e-12)])
+    }
+
+    /// The stretches of [`App::time_span`] outside the motion `[0, T]`, s:
+    /// the exact inverse's pre-actuation and settling (none for one pass).
+    pub fn beyond_motion(&self) -> Vec<(f64, f64)> {
+        engine::beyond_motion(self.time_span(), self.duration())
+    }
+
     /// The sample nearest the time cursor in the solved series.
     pub fn cursor_index(&self) -> usize {
         let n = self.solution.series.len();
         if n < 2 {
             return 0;
         }
-        let frac = (self.cursor_t / self.duration()).clamp(0.0, 1.0);
+        let [t0, t1] = self.time_span();
+        let frac = ((self.cursor_t - t0) / (t1 - t0)).clamp(0.0, 1.0);
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }
 

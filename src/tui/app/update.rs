@@ -93,7 +93,9 @@ fn tick(app: &mut App, dt: Duration) {
     if !app.playing {
         return;
     }
-    let t = app.duration();
+    // to the end of the solved series (after T with the exact inverse,
+    // whose torques settle after the motion)
+    let [_, t] = app.time_span();
     app.cursor_t += dt.as_secs_f64();
     if app.cursor_t >= t {
         app.cursor_t = t;
@@ -183,11 +185,14 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             }
         }
         Msg::Cursor(n) => app.move_cursor(n),
-        Msg::CursorStart => app.cursor_t = 0.0,
-        Msg::CursorEnd => app.cursor_t = app.duration(),
+        // the ends of the solved series: with the exact inverse −T_pre,
+        // where the torques start before the motion, and T + T_post
+        Msg::CursorStart => app.cursor_t = app.time_span()[0],
+        Msg::CursorEnd => app.cursor_t = app.time_span()[1],
         Msg::TogglePlay => {
-            if !app.playing && app.cursor_t >= app.duration() - 1e-9 {
-                app.cursor_t = 0.0;
+            let [t0, t1] = app.time_span();
+            if !app.playing && app.cursor_t >= t1 - 1e-9 {
+                app.cursor_t = t0;
             }
             app.playing = !app.playing;
         }
@@ -487,7 +492,8 @@ fn mouse(app: &mut App, m: Mouse) {
         },
         layout::Hit::Chart(frac) => match m.kind {
             MouseKind::Down | MouseKind::Drag => {
-                app.cursor_t = frac.clamp(0.0, 1.0) * app.duration();
+                let [t0, t1] = app.time_span();
+                app.cursor_t = t0 + frac.clamp(0.0, 1.0) * (t1 - t0);
             }
             MouseKind::ScrollUp => app.move_cursor(1),
             MouseKind::ScrollDown => app.move_cursor(-1),
@@ -566,6 +572,70 @@ mod tests {
         // space at the end replays from the start
         update(&mut a, Msg::TogglePlay);
         assert_eq!(a.cursor_t, 0.0);
+    }
+
+    #[test]
+    fn the_cursor_covers_the_exact_inverses_whole_span() {
+        // the series run over [−T_pre, T + T_post]: Home, End, the steps,
+        // play and a click reach both ends, and cursor_index follows
+        let mut a = App::with_exact_inverse("free-motion");
+        let s = &a.solution.series;
+        let (n, t_first, t_last) = (s.len(), s.t[0], s.t[s.len() - 1]);
+        assert!(t_first < -0.2 && t_last > 2.2, "{t_first} {t_last}");
+        assert_eq!(a.time_span(), [t_first, t_last]);
+        update(&mut a, Msg::CursorStart);
+        assert_eq!(a.cursor_t, t_first);
+        assert_eq!(a.cursor_index(), 0);
+        update(&mut a, Msg::CursorEnd);
+        assert_eq!(a.cursor_t, t_last);
+        assert_eq!(a.cursor_index(), n - 1);
+        // each sample's own time finds that sample
+        for i in [0, 1, n / 7, n / 2, n - 2, n - 1] {
+            a.cursor_t = a.solution.series.t[i];
+            assert_eq!(a.cursor_index(), i, "t = {}", a.cursor_t);
+        }
+        // t = 0, where the motion starts, is a sample inside the span
+        a.cursor_t = 0.0;
+        assert_eq!(a.solution.series.t[a.cursor_index()], 0.0);
+        // the steps stop at the ends of the span, not at 0 and T
+        update(&mut a, Msg::Cursor(-5));
+        assert!(a.cursor_t < 0.0);
+        for _ in 0..30 {
+            update(&mut a, Msg::Cursor(-5));
+        }
+        assert_eq!(a.cursor_t, t_first);
+        for _ in 0..30 {
+            update(&mut a, Msg::Cursor(5));
+        }
+        assert_eq!(a.cursor_t, t_last);
+        // play from the start runs past T to the end of the settling
+        update(&mut a, Msg::CursorStart);
+        update(&mut a, Msg::TogglePlay);
+        update(&mut a, Msg::Tick(Duration::from_millis(100)));
+        assert!((a.cursor_t - (t_first + 0.1)).abs() < 1e-12);
+        update(&mut a, Msg::Tick(Duration::from_secs(5)));
+        assert!(!a.playing);
+        assert_eq!(a.cursor_t, t_last);
+        // space at the end replays from the start of the pre-actuation
+        update(&mut a, Msg::TogglePlay);
+        assert_eq!(a.cursor_t, t_first);
+        // a click at the plot's left edge is the span's start
+        a.playing = false;
+        let area = ratatui::layout::Rect::new(0, 0, a.size.0, a.size.1);
+        let screen = layout::screen(area, &a);
+        let (_, chart) = screen.charts[0];
+        let plot = crate::tui::view::layout::plot_area(chart);
+        mouse(
+            &mut a,
+            Mouse {
+                kind: MouseKind::Down,
+                column: plot.x,
+                row: plot.y,
+            },
+        );
+        let cols = f64::from(plot.width);
+        let want = t_first + 0.5 / cols * (t_last - t_first);
+        assert!((a.cursor_t - want).abs() < 1e-12, "{} {want}", a.cursor_t);
     }
 
     #[test]

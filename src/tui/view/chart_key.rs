@@ -4,18 +4,65 @@
 //! a curve or the cursor line, wherever they are, at any size.
 //!
 //! Where it goes: the first curve at the right of the top border (after the
-//! title), the other curves at the left of the bottom border, the band's key
-//! at the right of the bottom border. What does not fit where it belongs
-//! moves to the bottom row; names shorten (`w_max` → `max`, `rigid` →
-//! `rig`), then the
+//! title), the other curves at the left of the bottom border, the keys of
+//! the marks on the time axis (the separation band, the stretches before and
+//! after the motion) at the right of the bottom border. What does not fit
+//! where it belongs moves to the bottom row; names shorten (`w_max` → `max`,
+//! `rigid` → `rig`), then the
 //! markers drawn before names without colours go, before anything is left
-//! out; the band's key (explained in the help too) goes first.
+//! out; the marks' keys (explained in the help too) shorten, then the band's
+//! goes first.
 
+use crate::tui::theme::Theme;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
 /// The band's key, long and short.
 const BAND_KEYS: [&str; 2] = ["separated", "sep."];
+
+/// The key of the stretches before and after the motion, long to short.
+const BEYOND_KEYS: [&str; 3] = ["before/after the motion", "before/after", "pre/post"];
+
+/// A mark on a chart's time axis and its key in the bottom border: the
+/// glyph as drawn, then its words, longest first.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Mark {
+    /// The glyph drawn on the axis (`▄`, `┄`).
+    pub glyph: &'static str,
+    /// The glyph's style.
+    pub style: Style,
+    /// What it means, longest first.
+    pub words: &'static [&'static str],
+    /// The words' style.
+    pub word_style: Style,
+    /// True for the mark left out first where the keys do not fit.
+    pub first_to_go: bool,
+}
+
+impl Mark {
+    /// The separation band's key: `▄ separated`.
+    pub fn separated(theme: &Theme) -> Mark {
+        Mark {
+            glyph: "▄",
+            style: theme.band(),
+            words: &BAND_KEYS,
+            word_style: theme.dim(),
+            first_to_go: true,
+        }
+    }
+
+    /// The key of the stretches before and after the motion (the exact
+    /// inverse's window): `┄ before/after the motion`.
+    pub fn beyond_motion(theme: &Theme) -> Mark {
+        Mark {
+            glyph: super::charts::BEYOND_GLYPH,
+            style: theme.beyond_motion(),
+            words: &BEYOND_KEYS,
+            word_style: theme.dim(),
+            first_to_go: false,
+        }
+    }
+}
 
 /// One entry of the key: a curve's name, its value at the cursor, and how
 /// it is drawn.
@@ -115,12 +162,12 @@ fn padded(spans: Vec<Span<'static>>) -> Line<'static> {
     Line::from(out)
 }
 
-/// Place `entries` (and the band's key when `band` is Some: the band's
-/// style and the style of its word) in the borders of a chart `width` cells
-/// wide whose title takes `title_w` cells of the top border.
-pub(crate) fn place(
+/// Place `entries` and the keys of `marks` (in their order, two spaces
+/// apart) in the borders of a chart `width` cells wide whose title takes
+/// `title_w` cells of the top border.
+pub(crate) fn place_marks(
     entries: &[KeyEntry],
-    band: Option<(Style, Style)>,
+    marks: &[Mark],
     width: u16,
     title_w: usize,
 ) -> Placed {
@@ -210,26 +257,77 @@ pub(crate) fn place(
         }),
         bottom_right: None,
     };
-    if let Some((band_style, dim)) = band {
-        // one cell of border after the curves, then " ▄ word "
-        let used = bottom_w(bottom, form);
-        let gap = usize::from(used > 0);
-        placed.bottom_right = BAND_KEYS
-            .iter()
-            .find(|word| used + gap + word.chars().count() + 4 <= room)
-            .map(|word| {
-                padded(vec![
-                    Span::styled("▄", band_style),
-                    Span::styled(format!(" {word}"), dim),
-                ])
-            });
-    }
+    // one cell of border after the curves, then " ▄ word  ┄ words "
+    let used = bottom_w(bottom, form);
+    let gap = usize::from(used > 0);
+    placed.bottom_right = marks_key(marks, room.saturating_sub(used + gap));
     placed
+}
+
+/// The keys of `marks` in at most `room` cells, padded: each in its longest
+/// words that fit with the others in theirs (shortening them all together),
+/// else without the marks that go first.
+fn marks_key(marks: &[Mark], room: usize) -> Option<Line<'static>> {
+    let mut shown: Vec<&Mark> = marks.iter().collect();
+    while !shown.is_empty() {
+        let levels = shown.iter().map(|m| m.words.len()).max().unwrap_or(0);
+        for level in 0..levels {
+            let word = |m: &Mark| m.words[level.min(m.words.len() - 1)];
+            // " ▄ word" per mark, two spaces between, a space either side
+            let w: usize = shown
+                .iter()
+                .map(|m| m.glyph.chars().count() + 1 + word(m).chars().count())
+                .sum::<usize>()
+                + 2 * (shown.len() - 1)
+                + 2;
+            if w <= room {
+                let mut spans = Vec::new();
+                for (k, m) in shown.iter().enumerate() {
+                    if k > 0 {
+                        spans.push(Span::raw("  "));
+                    }
+                    spans.push(Span::styled(m.glyph, m.style));
+                    spans.push(Span::styled(format!(" {}", word(m)), m.word_style));
+                }
+                return Some(padded(spans));
+            }
+        }
+        match shown.iter().position(|m| m.first_to_go) {
+            Some(k) => {
+                shown.remove(k);
+            }
+            None => {
+                shown.pop();
+            }
+        }
+    }
+    None
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`place_marks`] with the band's key alone when `band` is Some (the
+    /// band's style and the style of its word).
+    fn place(
+        entries: &[KeyEntry],
+        band: Option<(Style, Style)>,
+        width: u16,
+        title_w: usize,
+    ) -> Placed {
+        let marks: Vec<Mark> = band
+            .map(|(style, word_style)| Mark {
+                glyph: "▄",
+                style,
+                words: &BAND_KEYS,
+                word_style,
+                first_to_go: true,
+            })
+            .into_iter()
+            .collect();
+        place_marks(entries, &marks, width, title_w)
+    }
 
     fn entry(name: &'static str, value: &str) -> KeyEntry {
         KeyEntry {
@@ -287,10 +385,51 @@ mod tests {
     }
 
     #[test]
+    fn the_band_and_the_stretches_beyond_the_motion_share_the_bottom_right() {
+        let theme = Theme::new(crate::tui::app::ColorMode::None);
+        let marks = [Mark::separated(&theme), Mark::beyond_motion(&theme)];
+        let e = [entry("rigid", "3.48"), entry("flex", "5.54")];
+        // a zoomed chart: both in full
+        let p = place_marks(&e, &marks, 80, 21);
+        assert_eq!(
+            text(&p.bottom_right),
+            " ▄ separated  ┄ before/after the motion "
+        );
+        // 120x40: both shortened together
+        let p = place_marks(&e, &marks, 40, 21);
+        assert_eq!(text(&p.bottom_right), " ▄ sep.  ┄ before/after ");
+        // narrower: the band's key goes first, the motion's stays, short
+        let p = place_marks(&e, &marks, 26, 10);
+        assert_eq!(text(&p.bottom_right), " ┄ pre/post ");
+        // 80x24's torque charts: neither fits beside the second curve (the
+        // force chart, with room, keys them on the same screen)
+        let p = place_marks(&e, &marks, 24, 10);
+        assert!(p.bottom_right.is_none());
+        let p = place_marks(&e[..1], &marks, 24, 10);
+        assert_eq!(text(&p.bottom_right), " ▄ sep.  ┄ pre/post ");
+        // alone, in full where it fits
+        let p = place_marks(&e, &marks[1..], 40, 21);
+        assert_eq!(text(&p.bottom_right), " ┄ before/after ");
+        let p = place_marks(&e, &marks[1..], 41, 21);
+        assert_eq!(text(&p.bottom_right), " ┄ before/after the motion ");
+    }
+
+    #[test]
     fn every_part_fits_its_row() {
         let e = [entry("rigid", "-66.8"), entry("flex", "-1.23e-5")];
         for width in 10..60u16 {
             for title_w in [5, 10, 21, 30] {
+                let theme = Theme::new(crate::tui::app::ColorMode::None);
+                let marks = [Mark::separated(&theme), Mark::beyond_motion(&theme)];
+                let two = place_marks(&e, &marks, width, title_w);
+                let left = two.bottom_left.as_ref().map_or(0, Line::width);
+                let right = two.bottom_right.as_ref().map_or(0, Line::width);
+                assert!(
+                    left + usize::from(left > 0 && right > 0) + right <= usize::from(width - 2),
+                    "{width} {title_w}: {:?} {:?}",
+                    two.bottom_left.as_ref().map(Line::to_string),
+                    two.bottom_right.as_ref().map(Line::to_string)
+                );
                 let p = place(&e, Some((Style::new(), Style::new())), width, title_w);
                 let room = usize::from(width - 2);
                 let top = p.top_right.as_ref().map_or(0, Line::width);

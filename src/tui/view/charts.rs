@@ -5,10 +5,17 @@
 //! nothing is drawn inside the plot but the curves, the cursor as a vertical
 //! line, and the separation intervals, where the tip is off the surface, as a
 //! band along the time axis).
+//!
+//! The time axis covers the solved series' span ([`App::time_span`]): `[0,
+//! T]` for one pass, `[−T_pre, T + T_post]` with the exact inverse, whose
+//! torques start before the motion and settle after it. Those stretches
+//! beyond the motion are marked `┄` on the time axis row (keyed `┄
+//! before/after the motion` in the border), and the axis is labelled at its
+//! start, at 0 where the motion starts, and at its end.
 
 use super::chart_key::{self, KeyEntry};
 use super::layout::{plot_area, Y_LABEL_WIDTH};
-use crate::engine::{separations, Series};
+use crate::engine::{separations_over, Series};
 use crate::figure::{decimate, y_bounds};
 use crate::report::sig3;
 use crate::tui::app::{App, ChartId};
@@ -101,7 +108,8 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     }
     let plot = plot_area(rect);
     let buckets = (plot.width as usize * 2).max(2);
-    let duration = s.t.last().copied().unwrap_or(1.0).max(1e-12);
+    let span = app.time_span();
+    let [t0, t1] = span;
     let bounds = y_bounds(curves.iter().map(|c| c.data), id == ChartId::Force);
     let i = app.cursor_index();
     let tc = s.t.get(i).copied().unwrap_or(0.0);
@@ -112,11 +120,12 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .collect();
     // the separation intervals (between the summary's contact intervals),
     // one point per half column along the bottom of the plot
-    let gaps = separations(&app.solution.summary.contact_intervals, duration);
+    let gaps = separations_over(&app.solution.summary.contact_intervals, span);
+    let beyond = app.beyond_motion();
     let band: Vec<(f64, f64)> = {
         let cols = plot.width.max(1) as usize * 2;
         (0..cols)
-            .map(|c| (c as f64 + 0.5) / cols as f64 * duration)
+            .map(|c| t0 + (c as f64 + 0.5) / cols as f64 * (t1 - t0))
             .filter(|t| gaps.iter().any(|(a, b)| t >= a && t <= b))
             .map(|t| (t, bounds[0]))
             .collect()
@@ -139,12 +148,14 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
             }),
         })
         .collect();
-    let placed = chart_key::place(
-        &entries,
-        (!band.is_empty()).then(|| (theme.band(), theme.dim())),
-        rect.width,
-        title_w,
-    );
+    let mut marks = Vec::new();
+    if !band.is_empty() {
+        marks.push(chart_key::Mark::separated(theme));
+    }
+    if !beyond.is_empty() {
+        marks.push(chart_key::Mark::beyond_motion(theme));
+    }
+    let placed = chart_key::place_marks(&entries, &marks, rect.width, title_w);
     if let Some(l) = placed.top_right {
         block = block.title(l.right_aligned());
     }
@@ -187,30 +198,69 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     }
     let chart = Chart::new(datasets)
         .block(block)
-        .x_axis(time_axis(duration, theme))
+        .x_axis(time_axis(span, theme))
         .y_axis(value_axis(bounds, theme))
         .legend_position(None);
     chart.render(rect, buf);
     // the separation intervals again on the time axis itself, where no curve
-    // can cover them (in the force chart the zero force lies on the band)
+    // can cover them (in the force chart the zero force lies on the band),
+    // and the stretches before and after the motion
     let axis_y = plot.y + plot.height;
     if axis_y < rect.bottom() {
-        mark_separations(buf, plot.x, axis_y, plot.width, &gaps, duration, theme);
+        mark_separations(buf, plot.x, axis_y, plot.width, &gaps, span, theme);
+        mark_beyond_motion(buf, plot.x, axis_y, plot.width, &beyond, span, theme);
+    }
+    if axis_y + 1 < rect.bottom() {
+        label_zero(buf, plot, axis_y + 1, span, theme);
     }
 }
 
-/// The time axis of a chart `duration` s long: three labels, the unit on
-/// the last (an axis title would be drawn inside the plot, over the data;
-/// the value unit is in the chart's title).
-pub(crate) fn time_axis(duration: f64, theme: &Theme) -> Axis<'static> {
+/// The time axis of a chart over `span` (s), the unit on the last label (an
+/// axis title would be drawn inside the plot, over the data; the value unit
+/// is in the chart's title). A span from 0 has three labels: 0, the middle
+/// and the end. A span from before 0 (the exact inverse's) has its start
+/// and end: ratatui spaces labels evenly, so the 0 inside it is written at
+/// its own column by [`label_zero`].
+pub(crate) fn time_axis(span: [f64; 2], theme: &Theme) -> Axis<'static> {
+    let [t0, t1] = span;
+    let end = Line::from(format!("{} s", time_label(t1)));
+    let labels = if t0 < 0.0 && t1 > 0.0 {
+        vec![Line::from(sig3(t0)), end]
+    } else {
+        vec![
+            Line::from(time_label(t0)),
+            Line::from(time_label(0.5 * (t0 + t1))),
+            end,
+        ]
+    };
     Axis::default()
-        .bounds([0.0, duration])
-        .labels(vec![
-            Line::from("0"),
-            Line::from(time_label(duration / 2.0)),
-            Line::from(format!("{} s", time_label(duration))),
-        ])
+        .bounds(span)
+        .labels(labels)
         .style(theme.dim())
+}
+
+/// The column, from a plot's left, `width` cells wide over `span` (s), that
+/// time `t` falls in (as a Braille chart places a point there).
+pub(crate) fn time_column(t: f64, span: [f64; 2], width: u16) -> u16 {
+    let [t0, t1] = span;
+    let frac = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+    ((frac * f64::from(2 * width.max(1) - 1)) as u16 / 2).min(width.saturating_sub(1))
+}
+
+/// Write `0` on row `y` (the time labels' row) under the column of t = 0 of
+/// `plot`, when the `span` (s) starts before 0 and the cells there and either
+/// side are free (not under the first or last label).
+pub(crate) fn label_zero(buf: &mut Buffer, plot: Rect, y: u16, span: [f64; 2], theme: &Theme) {
+    if !(span[0] < 0.0 && span[1] > 0.0) || plot.width < 3 {
+        return;
+    }
+    let x = plot.x + time_column(0.0, span, plot.width);
+    let free = |x: u16| buf.cell((x, y)).is_some_and(|c| c.symbol() == " ");
+    if x > plot.x && free(x - 1) && free(x) && free(x + 1) {
+        if let Some(cell) = buf.cell_mut((x, y)) {
+            cell.set_symbol("0").set_style(theme.dim());
+        }
+    }
 }
 
 /// The value axis over `bounds`: three labels padded to [`Y_LABEL_WIDTH`],
@@ -228,28 +278,80 @@ pub(crate) fn value_axis(bounds: [f64; 2], theme: &Theme) -> Axis<'static> {
         .style(theme.dim())
 }
 
-/// Mark the separation intervals `gaps` (s, of a run `duration` s long) on
-/// the line drawn along row `y` from column `x`, `width` cells wide (a time
-/// axis or a border, plain or double): a heavy `━` where the tip is off
-/// the surface.
+/// Mark the separation intervals `gaps` (s, of a run over `span`, s) on the
+/// line drawn along row `y` from column `x`, `width` cells wide (a time axis
+/// or a border, plain or double): a heavy `━` where the tip is off the
+/// surface.
 pub(crate) fn mark_separations(
     buf: &mut Buffer,
     x: u16,
     y: u16,
     width: u16,
     gaps: &[(f64, f64)],
-    duration: f64,
+    span: [f64; 2],
     theme: &Theme,
 ) {
-    if gaps.is_empty() || width == 0 {
+    mark_line(
+        buf,
+        (x, y, width),
+        gaps,
+        span,
+        &["─", "═"],
+        "━",
+        theme.band(),
+    );
+}
+
+/// Mark the stretches `beyond` the motion (s, of a run over `span`, s: the
+/// exact inverse's pre-actuation and settling) on the line drawn along row
+/// `y` from column `x`, `width` cells wide (a time axis or a plain border):
+/// a dashed `┄` in the dim style, over a separation's `━` too (the band in
+/// the plot still shows the separation).
+pub(crate) fn mark_beyond_motion(
+    buf: &mut Buffer,
+    x: u16,
+    y: u16,
+    width: u16,
+    beyond: &[(f64, f64)],
+    span: [f64; 2],
+    theme: &Theme,
+) {
+    mark_line(
+        buf,
+        (x, y, width),
+        beyond,
+        span,
+        &["─", "━"],
+        BEYOND_GLYPH,
+        theme.beyond_motion(),
+    );
+}
+
+/// The glyph of the stretches before and after the motion on a time axis.
+pub(crate) const BEYOND_GLYPH: &str = "┄";
+
+/// Replace each cell of the line `(x, y, width)` whose column's middle time
+/// (over `span`, s) lies in one of `intervals` (s), and whose symbol is one
+/// of `over`, with `glyph` in `style`.
+fn mark_line(
+    buf: &mut Buffer,
+    (x, y, width): (u16, u16, u16),
+    intervals: &[(f64, f64)],
+    span: [f64; 2],
+    over: &[&str],
+    glyph: &str,
+    style: Style,
+) {
+    if intervals.is_empty() || width == 0 {
         return;
     }
+    let [t0, t1] = span;
     for col in 0..width {
-        let t = (f64::from(col) + 0.5) / f64::from(width) * duration;
-        if gaps.iter().any(|(a, b)| t >= *a && t <= *b) {
+        let t = t0 + (f64::from(col) + 0.5) / f64::from(width) * (t1 - t0);
+        if intervals.iter().any(|(a, b)| t >= *a && t <= *b) {
             if let Some(cell) = buf.cell_mut((x + col, y)) {
-                if matches!(cell.symbol(), "─" | "═") {
-                    cell.set_symbol("━").set_style(theme.band());
+                if over.contains(&cell.symbol()) {
+                    cell.set_symbol(glyph).set_style(style);
                 }
             }
         }
@@ -294,21 +396,31 @@ mod tests {
         ];
         // the chart sizes of 80x24, 100x30, 120x40 and a zoomed chart
         let sizes = [(24, 11), (32, 14), (40, 13), (80, 38)];
-        for preset in ["gentle-contact", "fig3a", "fig4d", "fig5d", "free-motion"] {
+        // the paper's and teaching cases, and two with the exact inverse,
+        // whose time axes start before 0
+        let cases = ["gentle-contact", "fig3a", "fig4d", "fig5d", "free-motion"]
+            .map(|id| (id, false))
+            .into_iter()
+            .chain([("free-motion", true), ("gentle-contact", true)]);
+        for (preset, exact) in cases {
             for color in [ColorMode::Ansi16, ColorMode::None] {
-                let mut app = App::with_preset(preset).unwrap();
+                let mut app = if exact {
+                    App::with_exact_inverse(preset)
+                } else {
+                    App::with_preset(preset).unwrap()
+                };
                 app.color = color;
                 let theme = Theme::new(color);
-                let duration = app.duration();
+                let [t0, t1] = app.time_span();
                 for frac in [0.0, 0.37, 1.0] {
-                    app.cursor_t = frac * duration;
+                    app.cursor_t = t0 + frac * (t1 - t0);
                     for id in ids {
                         for (w, h) in sizes {
                             let rect = Rect::new(0, 0, w, h);
                             let mut buf = Buffer::empty(rect);
                             render(&app, id, rect, &theme, &mut buf);
                             let plot = plot_area(rect);
-                            let at = format!("{preset} {id:?} {w}x{h} t = {frac} T");
+                            let at = format!("{preset} (exact {exact}) {id:?} {w}x{h} at {frac}");
                             // nothing but plotted marks inside the plot
                             for y in plot.top()..plot.bottom() {
                                 for x in plot.left()..plot.right() {
@@ -320,8 +432,9 @@ mod tests {
                             // to bottom at the cursor's place
                             let tc = app.solution.series.t[app.cursor_index()];
                             let col = plot.x
-                                + ((tc / duration * f64::from(2 * plot.width - 1)) as u16 / 2)
-                                    .min(plot.width - 1);
+                                + (((tc - t0) / (t1 - t0) * f64::from(2 * plot.width - 1)) as u16
+                                    / 2)
+                                .min(plot.width - 1);
                             let whole = |x: u16| {
                                 (plot.top()..plot.bottom()).all(|y| buf[(x, y)].symbol() != " ")
                             };
@@ -351,21 +464,29 @@ mod tests {
     fn every_data_point_is_drawn() {
         // each decimated point lands on a marked cell (within the rounding
         // of the Braille grid): no key or label hides one
-        let app = App::with_preset("gentle-contact").unwrap();
+        for app in [
+            App::with_preset("gentle-contact").unwrap(),
+            App::with_exact_inverse("gentle-contact"),
+        ] {
+            drawn_where_they_are(&app);
+        }
+    }
+
+    fn drawn_where_they_are(app: &App) {
         let theme = Theme::new(app.color);
         for id in [ChartId::Tau1, ChartId::Force] {
             for (w, h) in [(24, 11), (40, 13)] {
                 let rect = Rect::new(0, 0, w, h);
                 let mut buf = Buffer::empty(rect);
-                render(&app, id, rect, &theme, &mut buf);
+                render(app, id, rect, &theme, &mut buf);
                 let plot = plot_area(rect);
                 let s = &app.solution.series;
                 let (_, _, cs) = curves(id, s, &theme);
                 let bounds = y_bounds(cs.iter().map(|c| c.data), id == ChartId::Force);
-                let duration = app.duration();
+                let [t0, t1] = app.time_span();
                 for c in &cs {
                     for (t, y) in decimate(&s.t, c.data, plot.width as usize * 2) {
-                        let fx = t / duration * f64::from(2 * plot.width - 1);
+                        let fx = (t - t0) / (t1 - t0) * f64::from(2 * plot.width - 1);
                         let fy = (bounds[1] - y) / (bounds[1] - bounds[0])
                             * f64::from(4 * plot.height - 1);
                         let (cx, cy) = (fx as u16 / 2, fy as u16 / 4);
@@ -381,6 +502,49 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn an_exact_runs_time_axis_starts_before_zero_and_marks_the_window() {
+        let app = App::with_exact_inverse("free-motion");
+        let theme = Theme::new(app.color);
+        let [t0, t1] = app.time_span();
+        let t_motion = app.duration();
+        let rect = Rect::new(0, 0, 40, 13);
+        let mut buf = Buffer::empty(rect);
+        render(&app, ChartId::Tau1, rect, &theme, &mut buf);
+        let plot = plot_area(rect);
+        let row = |y: u16| -> String {
+            (rect.left()..rect.right())
+                .map(|x| buf[(x, y)].symbol().to_string())
+                .collect()
+        };
+        let axis = plot.bottom();
+        // the labels: the span's start, 0 at its own column, the end
+        let labels = row(axis + 1);
+        assert!(labels.contains(&sig3(t0)), "{labels}");
+        assert!(
+            labels.contains(&format!("{} s", time_label(t1))),
+            "{labels}"
+        );
+        let zero = plot.x + time_column(0.0, [t0, t1], plot.width);
+        assert_eq!(buf[(zero, axis + 1)].symbol(), "0", "{labels}");
+        // the axis: ┄ exactly where the column's middle time is before 0
+        // or after T
+        for col in 0..plot.width {
+            let t = t0 + (f64::from(col) + 0.5) / f64::from(plot.width) * (t1 - t0);
+            let beyond = t < 0.0 || t > t_motion;
+            let sym = buf[(plot.x + col, axis)].symbol();
+            assert_eq!(sym == BEYOND_GLYPH, beyond, "column {col} (t = {t}): {sym}");
+        }
+        // and its key in the bottom border
+        assert!(row(rect.bottom() - 1).contains("┄ before/after"));
+        // a one-pass run has neither
+        let one = App::with_preset("free-motion").unwrap();
+        let mut buf = Buffer::empty(rect);
+        render(&one, ChartId::Tau1, rect, &theme, &mut buf);
+        let all: String = buf.content().iter().map(|c| c.symbol()).collect();
+        assert!(!all.contains(BEYOND_GLYPH), "{all}");
     }
 
     #[test]

@@ -9,13 +9,14 @@
 //! the chart's border rows ([`super::chart_key`]), never over the data.
 
 use super::chart_key::{self, KeyEntry, Placed};
-use super::charts::{curve_style, time_axis, value_axis};
+use super::charts::{curve_style, label_zero, mark_beyond_motion, time_axis, value_axis};
 use super::layout::plot_area;
 use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
+use crate::engine::{beyond_motion, time_span};
 use crate::figure::{decimate, y_bounds};
 use crate::report::sig3;
-use crate::tui::app::{current, previous, Answer, App, Computed, View, PAPER_ALPHAS};
+use crate::tui::app::{current, previous, Answer, App, Computed, View, Work, PAPER_ALPHAS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -51,10 +52,13 @@ pub(crate) struct Curve<'a> {
     pub glyph: &'static str,
     /// Its style.
     pub style: Style,
-    /// Sample times, s (evenly spaced).
+    /// Sample times, s (evenly spaced): from −T_pre with the exact inverse.
     pub t: &'a [f64],
     /// Its values at the samples, in the chart's unit.
     pub data: &'a [f64],
+    /// The duration T of its motion, s: its samples before 0 and after T
+    /// are the exact inverse's pre-actuation and settling.
+    pub motion_s: f64,
 }
 
 /// Draw the compare view of `app` (the alphas, or edited against loaded)
@@ -69,6 +73,10 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let runs = held.and_then(|h| match &h.answer {
         Answer::Cases(runs) => Some(runs),
         Answer::Map(_) | Answer::Forward(_) => None,
+    });
+    let cases = held.and_then(|h| match &h.work {
+        Work::Cases(params) => Some(params),
+        _ => None,
     });
     let mut header: Vec<String> = match app.views.view {
         View::Loaded => changes(app, w),
@@ -122,12 +130,18 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             .enumerate()
             .filter_map(|(k, (run, name))| {
                 let sol = run.as_ref().ok()?;
+                let motion_s = cases
+                    .and_then(|c| c.get(k))
+                    .unwrap_or(&app.params)
+                    .trajectory
+                    .duration;
                 Some(Curve {
                     name,
                     glyph: GLYPHS[k % GLYPHS.len()],
                     style: theme.case(k),
                     t: &sol.series.t,
                     data: o.slice(&sol.series),
+                    motion_s,
                 })
             })
             .collect();
@@ -257,19 +271,34 @@ pub(crate) fn computing(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) 
         .render(rect, buf);
 }
 
-/// The sample of the times `ts` (s, evenly spaced) nearest time `t`, s.
+/// The sample of the times `ts` (s, evenly spaced, from 0 or from −T_pre)
+/// nearest time `t`, s.
 fn sample_at(ts: &[f64], t: f64) -> usize {
     let n = ts.len();
-    let end = ts.last().copied().unwrap_or(0.0);
-    if n < 2 || end <= 0.0 {
+    let Some([t0, t1]) = time_span(ts) else {
         return 0;
-    }
-    (((t / end).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize).min(n - 1)
+    };
+    ((((t - t0) / (t1 - t0)).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize).min(n - 1)
 }
 
-/// Place every curve's key: with its value at the cursor where that fits,
-/// else the names alone (a case is never left unnamed where names fit).
-fn place_every(entries: &mut [KeyEntry], width: u16, title_w: usize) -> Placed {
+/// The time span shared by `curves`, s: from the earliest start to the
+/// latest end (`[0, T]` where none is an exact-inverse run).
+fn shared_span(curves: &[Curve<'_>]) -> [f64; 2] {
+    let spans = curves.iter().filter_map(|c| time_span(c.t));
+    let t0 = spans.clone().map(|s| s[0]).fold(0.0, f64::min);
+    let t1 = spans.map(|s| s[1]).fold(1e-12, f64::max);
+    [t0, t1]
+}
+
+/// Place every curve's key (and the keys of `marks`): with its value at
+/// the cursor where that fits, else the names alone (a case is never left
+/// unnamed where names fit).
+fn place_every(
+    entries: &mut [KeyEntry],
+    marks: &[chart_key::Mark],
+    width: u16,
+    title_w: usize,
+) -> Placed {
     let named = |p: &Placed, es: &[KeyEntry]| {
         let text: String = [&p.top_right, &p.bottom_left]
             .iter()
@@ -278,14 +307,14 @@ fn place_every(entries: &mut [KeyEntry], width: u16, title_w: usize) -> Placed {
         es.iter()
             .all(|e| text.contains(&format!("{} {}", e.glyph.unwrap_or(""), e.name)))
     };
-    let placed = chart_key::place(entries, None, width, title_w);
+    let placed = chart_key::place_marks(entries, marks, width, title_w);
     if named(&placed, entries) {
         return placed;
     }
     for e in entries.iter_mut() {
         e.value.clear();
     }
-    chart_key::place(entries, None, width, title_w)
+    chart_key::place_marks(entries, marks, width, title_w)
 }
 
 /// One chart of `curves` overlaid on shared axes, with the time cursor.
@@ -314,12 +343,17 @@ pub(crate) fn overlay(
         return;
     }
     let plot = plot_area(rect);
-    let duration = curves
+    let span = shared_span(curves);
+    let [t0, t1] = span;
+    // each curve's stretches before and after its motion (with the exact
+    // inverse), marked on the time axis
+    let beyond: Vec<(f64, f64)> = curves
         .iter()
-        .filter_map(|c| c.t.last().copied())
-        .fold(1e-12, f64::max);
+        .filter_map(|c| Some(beyond_motion(time_span(c.t)?, c.motion_s)))
+        .flatten()
+        .collect();
     let bounds = y_bounds(curves.iter().map(|c| c.data), from_zero);
-    let tc = app.cursor_t.clamp(0.0, duration);
+    let tc = app.cursor_t.clamp(t0, t1);
     let style = |c: &Curve<'_>| curve_style(c.style, theme);
     let mut entries: Vec<KeyEntry> = curves
         .iter()
@@ -330,7 +364,14 @@ pub(crate) fn overlay(
             glyph: Some(c.glyph),
         })
         .collect();
-    let placed = place_every(&mut entries, rect.width, title_w);
+    let marks: Vec<chart_key::Mark> = (!beyond.is_empty())
+        .then(|| chart_key::Mark::beyond_motion(theme))
+        .into_iter()
+        .collect();
+    let placed = place_every(&mut entries, &marks, rect.width, title_w);
+    if let Some(l) = placed.bottom_right {
+        block = block.title_bottom(l.right_aligned());
+    }
     if let Some(l) = placed.top_right {
         block = block.title(l.right_aligned());
     }
@@ -359,10 +400,17 @@ pub(crate) fn overlay(
     }
     Chart::new(datasets)
         .block(block)
-        .x_axis(time_axis(duration, theme))
+        .x_axis(time_axis(span, theme))
         .y_axis(value_axis(bounds, theme))
         .legend_position(None)
         .render(rect, buf);
+    let axis_y = plot.y + plot.height;
+    if axis_y < rect.bottom() {
+        mark_beyond_motion(buf, plot.x, axis_y, plot.width, &beyond, span, theme);
+    }
+    if axis_y + 1 < rect.bottom() {
+        label_zero(buf, plot, axis_y + 1, span, theme);
+    }
     // each curve's marker on it, every few columns, the curves' columns
     // staggered so that no marker hides another
     let n = curves.len();
@@ -370,7 +418,7 @@ pub(crate) fn overlay(
     for (k, c) in curves.iter().enumerate() {
         let first = spacing / 2 + k * spacing / n.max(1);
         for col in (first..usize::from(plot.width)).step_by(spacing) {
-            let t = (col as f64 + 0.5) / f64::from(plot.width) * duration;
+            let t = t0 + (col as f64 + 0.5) / f64::from(plot.width) * (t1 - t0);
             if t > c.t.last().copied().unwrap_or(0.0) {
                 break;
             }

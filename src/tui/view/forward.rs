@@ -250,6 +250,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                         style,
                         t: &s.t,
                         data,
+                        // the check held is of the current parameters
+                        motion_s: app.params.trajectory.duration,
                     }
                 })
                 .collect();

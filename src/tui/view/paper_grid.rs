@@ -3,13 +3,15 @@
 //! half) and τ2 flexible (lower half) on axes shared across the whole grid,
 //! the separation intervals as a heavy `━` on its bottom border (its time
 //! axis), and the validity verdict in its title. The case being edited, if
-//! it is one of the twelve, has a double border.
+//! it is one of the twelve, has a double border. With the exact inverse
+//! the time axes cover the series' span, from −T_pre, and the stretches
+//! before and after the motion are a dashed `┄` on a plain bottom border.
 
-use super::charts::mark_separations;
+use super::charts::{mark_beyond_motion, mark_separations, BEYOND_GLYPH};
 use super::compare::{computing, shown};
 use super::{fit, scale_value};
 use crate::engine::outputs::{output, Output};
-use crate::engine::summary::separations;
+use crate::engine::summary::{beyond_motion, separations_over, time_span};
 use crate::engine::Solution;
 use crate::figure::{decimate, y_bounds};
 use crate::sweep::short;
@@ -55,10 +57,17 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let solved: Vec<&Solution> = runs.iter().filter_map(|r| r.as_ref().ok()).collect();
     let f_bounds = y_bounds(solved.iter().map(|s| force.slice(&s.series)), true);
     let t_bounds = y_bounds(solved.iter().map(|s| tau2.slice(&s.series)), false);
-    let duration = solved
-        .iter()
-        .filter_map(|s| s.series.t.last().copied())
-        .fold(1e-12, f64::max);
+    let spans = solved.iter().filter_map(|s| time_span(&s.series.t));
+    let span = [
+        spans.clone().map(|s| s[0]).fold(0.0, f64::min),
+        spans.map(|s| s[1]).fold(1e-12, f64::max),
+    ];
+    let beyond = runs.iter().zip(params.iter()).any(|(r, p)| {
+        r.as_ref().is_ok_and(|s| {
+            time_span(&s.series.t)
+                .is_some_and(|sp| !beyond_motion(sp, p.trajectory.duration).is_empty())
+        })
+    });
     // the key: what each half shows, on the scales every case shares
     let range = |half: &str, o: &Output, [lo, hi]: [f64; 2]| {
         format!(
@@ -69,13 +78,21 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             o.unit
         )
     };
-    let items = [
+    let time = if span[0] < 0.0 {
+        format!("time {}–{} s", short(span[0]), short(span[1]))
+    } else {
+        format!("time 0–{} s", short(span[1]))
+    };
+    let mut items = vec![
         range(" upper", force, f_bounds),
         range("lower", tau2, t_bounds),
-        format!("time 0–{} s", short(duration)),
+        time,
         "━ separated".to_string(),
-        "═ the edited case".to_string(),
     ];
+    if beyond {
+        items.push(format!("{BEYOND_GLYPH} before/after the motion"));
+    }
+    items.push("═ the edited case".to_string());
     let mut key = super::readout::wrap_items(&items, " · ", w.saturating_sub(1), KEY_ROWS);
     let computing = note.is_some();
     key.splice(0..0, note);
@@ -132,8 +149,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                 run,
                 flex: params.get(k).is_some_and(|p| p.flex.enabled),
                 edited,
+                motion_s: params.get(k).map_or(0.0, |p| p.trajectory.duration),
             };
-            draw_cell(&case, [f_bounds, t_bounds], duration, cell, theme, buf);
+            draw_cell(&case, [f_bounds, t_bounds], span, cell, theme, buf);
         }
     }
 }
@@ -144,6 +162,8 @@ struct Case<'a> {
     run: Option<Result<&'a Solution, &'a String>>,
     flex: bool,
     edited: bool,
+    /// The duration T of its motion, s.
+    motion_s: f64,
 }
 
 /// The verdict in a cell's title, the longest form that fits `room` cells.
@@ -165,7 +185,7 @@ fn verdict(case: &Case<'_>, room: usize, theme: &Theme) -> Span<'static> {
 fn draw_cell(
     case: &Case<'_>,
     [f_bounds, t_bounds]: [[f64; 2]; 2],
-    duration: f64,
+    span: [f64; 2],
     cell: Rect,
     theme: &Theme,
     buf: &mut Buffer,
@@ -222,21 +242,16 @@ fn draw_cell(
             .graph_type(GraphType::Line)
             .marker(Marker::Braille)
             .style(style)])
-        .x_axis(Axis::default().bounds([0.0, duration]))
+        .x_axis(Axis::default().bounds(span))
         .y_axis(Axis::default().bounds(bounds))
         .legend_position(None)
         .render(r, buf);
     }
     // the separation intervals on the bottom border, the cell's time axis
-    let end = s.t.last().copied().unwrap_or(duration);
-    let gaps = separations(&sol.summary.contact_intervals, end);
-    mark_separations(
-        buf,
-        inner.x,
-        cell.bottom() - 1,
-        inner.width,
-        &gaps,
-        duration,
-        theme,
-    );
+    let own = time_span(&s.t).unwrap_or(span);
+    let gaps = separations_over(&sol.summary.contact_intervals, own);
+    let axis = cell.bottom() - 1;
+    mark_separations(buf, inner.x, axis, inner.width, &gaps, span, theme);
+    let beyond = beyond_motion(own, case.motion_s);
+    mark_beyond_motion(buf, inner.x, axis, inner.width, &beyond, span, theme);
 }
