@@ -588,10 +588,17 @@ fn titles(cases: &[Case<'_>], compared: Option<&Field>) -> (String, String) {
         .filter_map(|k| params::field(k))
         .filter(|f| compared.is_none_or(|c| c.key != f.key))
         .filter(|f| p.flex.enabled || !f.key.starts_with("flex."))
+        // a field these parameters do not use (the method under the root model)
+        .filter(|f| f.unused(p).is_none())
         .map(|f| field_text(f, p))
         .collect();
     if !p.flex.enabled {
         parts.push("flexible link off".to_string());
+    } else if p.flex.hub == crate::params::HubModel::Root {
+        parts.push("hub on the root slope".to_string());
+        if p.flex.inverse == crate::params::Inverse::Exact {
+            parts.push("exact inverse".to_string());
+        }
     }
     (title, parts.join(", "))
 }
