@@ -385,10 +385,7 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     }
     let csv_path = csv_file(csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
-    let sol = engine::solve(&p);
-    if let Some((column, t)) = sol.first_non_finite() {
-        return Err(bad(report::non_finite_message(&p, column, t)));
-    }
+    let sol = solved(&p, &origin.to_string())?;
     let summary = || {
         if json {
             format!("{}\n", report::json(&p, &sol))
@@ -406,6 +403,21 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
         |w| export::csv::write(w, &sol),
         summary,
     )
+}
+
+/// The solution of `p`, or a one-line refusal: the reason the exact
+/// inverse could not be computed, or where the run is not finite.
+fn solved(p: &Params, origin: &str) -> Result<engine::Solution, Failure> {
+    let sol = engine::solve(p);
+    if let Some(why) = sol.summary.exact.and_then(|w| w.failed) {
+        return Err(bad(format!(
+            "{origin}: the exact inverse (docs/model.md §14) cannot be computed: {why}"
+        )));
+    }
+    if let Some((column, t)) = sol.first_non_finite() {
+        return Err(bad(report::non_finite_message(p, column, t)));
+    }
+    Ok(sol)
 }
 
 /// What `run` and `simulate` print: with `--csv -` the CSV alone on
@@ -809,10 +821,7 @@ fn simulate(
     } else {
         sets
     };
-    let sol = engine::solve(&p);
-    if let Some((column, t)) = sol.first_non_finite() {
-        return Err(bad(report::non_finite_message(&p, column, t)));
-    }
+    let sol = solved(&p, &origin.to_string())?;
     let done = sim::simulate(&p, &sol, &sets, pd_omega).map_err(bad)?;
     let origin = origin.to_string();
     let summary = || {

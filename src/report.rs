@@ -189,23 +189,41 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
 /// The exact inverse's lines of the summary (docs/model.md §14): its
 /// window, and when the torques leave their values at rest.
 pub fn exact_text(w: &crate::engine::ExactWindow) -> String {
-    let mut out = format!(
-        "  exact inverse (docs/model.md §14): the torques act from -{} s to T + {} s",
-        sig3(w.preactuation_s),
-        sig3(w.preactuation_s)
-    );
-    if w.slowest_unstable > 0.0 {
-        out.push_str(&format!(
-            " (20/λ, λ = {} 1/s the slowest unstable eigenvalue of the zero dynamics)",
-            sig3(w.slowest_unstable)
-        ));
-    }
-    out.push('\n');
-    out.push_str(&format!(
-        "  the torques leave their values at rest at t = {} s, before the motion starts at 0 ({} fixed-point iterations)\n",
-        sig3(w.departs_s),
-        w.iterations
-    ));
+    use crate::engine::WindowChoice;
+    let t = sig3(w.preactuation_s);
+    let lambda = sig3(w.slowest_unstable);
+    let why = match w.chosen {
+        WindowChoice::Auto if w.slowest_unstable > 0.0 => format!(
+            " (20/λ, λ = {lambda} 1/s the slowest unstable eigenvalue of the zero dynamics)"
+        ),
+        WindowChoice::Auto => String::new(),
+        WindowChoice::Given => " (flex.preactuation_s)".to_string(),
+        WindowChoice::Capped => format!(
+            " (cut short: 20/λ = {} s for λ = {lambda} 1/s; the torque before the window, e^(-λ T_pre) = {} of the slowest mode, is left out: the damping ratio makes a slow mode unstable, set flex.damping_ratio = 0 or larger, or flex.preactuation_s)",
+            sig3(crate::engine::exact_inverse::WINDOW_DECAYS / w.slowest_unstable),
+            sig3((-w.slowest_unstable * w.preactuation_s).exp())
+        ),
+    };
+    let mut out = if w.preactuation_s > 0.0 {
+        format!(
+            "  exact inverse (docs/model.md §14): the torques act from -{t} s to T + {t} s{why}\n"
+        )
+    } else {
+        format!("  exact inverse (docs/model.md §14): no window, the torques act over the motion alone{why}\n")
+    };
+    out.push_str(&match w.departs_s {
+        Some(d) if d < 0.0 => format!(
+            "  the torques leave their values at rest at t = {} s, before the motion starts at 0 ({} fixed-point iterations)\n",
+            sig3(d),
+            w.iterations
+        ),
+        Some(d) => format!(
+            "  the torques leave their values at rest at t = {} s ({} fixed-point iterations)\n",
+            sig3(d),
+            w.iterations
+        ),
+        None => "  the torques do not leave their values at rest\n".to_string(),
+    });
     out
 }
 

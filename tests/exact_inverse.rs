@@ -57,7 +57,8 @@ fn the_torques_start_before_the_motion() {
     let w = sol.summary.exact.expect("the exact window");
     assert!((w.slowest_unstable - 70.8).abs() < 0.1, "{w:?}");
     assert!((w.preactuation_s - 20.0 / 70.83).abs() < 2e-3, "{w:?}");
-    assert!((-0.2..-0.05).contains(&w.departs_s), "{w:?}");
+    let departs = w.departs_s.expect("the torques leave rest");
+    assert!((-0.2..-0.05).contains(&departs), "{w:?}");
     let s = &sol.series;
     // the joints hold still before t = 0 while the torques already move
     let before: Vec<usize> = (0..s.len()).filter(|&i| s.t[i] < 0.0).collect();
@@ -147,4 +148,47 @@ fn a_cubic_profile_or_the_chord_model_is_refused() {
     p.flex.hub = flexarm::params::HubModel::Chord;
     let e = p.check_combination().unwrap_err().to_string();
     assert!(e.contains("flex.hub = root"), "{e}");
+}
+
+#[test]
+fn many_modes_a_long_window_and_a_failure_are_each_handled() {
+    // the fixed point stops at rounding with many modes (it once did not)
+    let sol = solve(&exact(
+        "gentle-contact",
+        &["flex.damping_ratio=0", "flex.modes=28"],
+    ));
+    assert!(sol.first_non_finite().is_none());
+    assert!(sol.summary.exact.is_some_and(|w| w.failed.is_none()));
+    // so little damping that 20/λ is hours: the window is cut to 10 s, and
+    // the summary says so
+    let sol = solve(&exact("gentle-contact", &["flex.damping_ratio=0.0001"]));
+    let w = sol.summary.exact.expect("the window");
+    assert_eq!(w.chosen, flexarm::engine::WindowChoice::Capped);
+    assert!((w.preactuation_s - 10.0).abs() < 1e-9, "{w:?}");
+    // a link too soft for the small bracket: refused with its reason
+    let dir = tempfile::tempdir().unwrap();
+    let o = common::flexarm(
+        &[
+            "run",
+            "gentle-contact",
+            "--set",
+            "flex.hub=root",
+            "--set",
+            "flex.inverse=exact",
+            "--set",
+            "trajectory.joint1.profile=quintic",
+            "--set",
+            "trajectory.joint2.profile=quintic",
+            "--set",
+            "arm.ei2=1e-3",
+        ],
+        dir.path(),
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("the exact inverse (docs/model.md §14) cannot be computed"),
+        "{err}"
+    );
 }

@@ -174,7 +174,8 @@ fn constraint_free(d: &DVector<f64>) -> DMatrix<f64> {
 /// (`Mz = I + tip_inertia beta'(l2) beta'(l2)ᵀ − beta'(0) (mx + tip_inertia
 /// beta'(l2))ᵀ` for the root model; `I − phi'(0) mxᵀ` on the sines for the
 /// chord model). Returns the eigenvalues `s` (1/s) of `Mz c'' + K c = 0`, one
-/// of each `±` pair (`Re s >= 0`, then `Im s >= 0`), ascending in |s|. A real
+/// of each `±` pair and one of each complex quadruple `±(a ± bi)` (`Re s >= 0`,
+/// `Im s >= 0`), ascending in |s|. A real
 /// `s` is an unstable pair: the output is non-minimum-phase.
 pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
     let arm = &p.arm;
@@ -221,6 +222,9 @@ pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
             }
         })
         .collect();
+    // a complex s² comes with its conjugate, whose roots are the same
+    // quadruple ±(a ± bi): keep the one with Im > 0
+    s.retain(|r| !(r.re > 0.0 && r.im < 0.0));
     s.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
     s
 }

@@ -36,8 +36,11 @@ pub const WINDOW_DECAYS: f64 = 20.0;
 /// Fixed-point iterations allowed for the bracket of (14.2).
 const MAX_ITERATIONS: usize = 60;
 /// The fixed point has converged when the coefficients change by less
-/// than this, relative to their largest magnitude.
+/// than this, relative to their largest magnitude,
 const CONVERGED: f64 = 1e-13;
+/// or once the changes stop shrinking (they have reached the rounding of
+/// the sums) below this.
+const ROUNDING: f64 = 1e-10;
 
 type C64 = Complex<f64>;
 
@@ -77,7 +80,7 @@ impl ZeroDynamics {
     /// `tip_inertia` (kg·m²) and modal damping ratio `zeta`.
     pub(crate) fn new(basis: &RootBasis, ih2: f64, tip_inertia: f64, zeta: f64) -> Option<Self> {
         let k = basis.omega.len();
-        let m2c = &basis.moment_vector + &basis.slope_root * ih2 + &basis.slope_tip * tip_inertia;
+        let m2c = basis.hub_coupling(ih2, tip_inertia);
         let mz = &basis.mass - &basis.slope_root * m2c.transpose();
         let mz_inv = mz.try_inverse()?;
         let damping = basis.damping(zeta);
@@ -322,7 +325,7 @@ impl ExactPass<'_> {
         let mut c_t = vec![DVector::zeros(k); n];
         let mut modal = vec![DVector::<C64>::zeros(2 * k); n];
         let mut state = vec![DVector::<C64>::zeros(2 * k); n];
-        let mut iterations = 0;
+        let (mut iterations, mut last_change) = (0, f64::INFINITY);
         loop {
             iterations += 1;
             // the modal forcing β_i = V⁻¹ [0; Mz⁻¹ g_i]
@@ -355,21 +358,25 @@ impl ExactPass<'_> {
                     }
                 }
             }
-            // x = Re(V z)
-            let (mut change, mut size) = (0.0f64, 0.0f64);
+            // x = Re(V z); a coefficient that is not finite ends it
+            let (mut change, mut size, mut finite) = (0.0f64, 0.0f64, true);
             for i in 0..n {
                 let (re_z, im_z) = (state[i].map(|x| x.re), state[i].map(|x| x.im));
                 let x = &re_v * re_z - &im_v * im_z;
                 let new_c = x.rows(0, k).into_owned();
                 let new_ct = x.rows(k, k) * z.rate_scale;
+                finite &= new_c.iter().chain(new_ct.iter()).all(|v| v.is_finite());
                 change = change.max((&new_c - &c[i]).amax());
                 size = size.max(new_c.amax());
                 (c[i], c_t[i]) = (new_c, new_ct);
             }
-            if !(change.is_finite() && size.is_finite()) {
+            if !(finite && change.is_finite() && size.is_finite()) {
                 return Err(ExactError::NoConvergence);
             }
-            if change <= CONVERGED * size.max(f64::MIN_POSITIVE) {
+            let scale = size.max(f64::MIN_POSITIVE);
+            let stalled = change >= last_change && change <= ROUNDING * scale;
+            last_change = change;
+            if change <= CONVERGED * scale || stalled {
                 break;
             }
             if iterations == MAX_ITERATIONS {

@@ -94,9 +94,7 @@ impl ForwardModel {
     pub(crate) fn new(p: &Params) -> Self {
         let arm = &p.arm;
         let basis = RootBasis::new(arm, p.flex.modes, arm.ih2_used());
-        let coupling2 = &basis.moment_vector
-            + &basis.slope_root * arm.ih2_used()
-            + &basis.slope_tip * arm.tip_inertia;
+        let coupling2 = basis.hub_coupling(arm.ih2_used(), arm.tip_inertia);
         let damping = basis.damping(p.flex.damping_ratio);
         ForwardModel {
             rigid: RigidModel::new(arm),

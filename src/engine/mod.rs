@@ -37,7 +37,7 @@ use rigid::RigidModel;
 use std::f64::consts::TAU;
 pub use summary::{
     beyond_motion, separations, separations_over, time_span, ExactWindow, Peak, Summary,
-    VALIDITY_LIMIT,
+    WindowChoice, VALIDITY_LIMIT,
 };
 use trajectory::{JointState, Motion};
 
@@ -468,7 +468,12 @@ struct Window {
     n_pre: usize,
     /// The slowest unstable eigenvalue, 1/s.
     slowest: f64,
+    /// How the window was chosen.
+    chosen: WindowChoice,
 }
+
+/// The most samples the exact inverse's window adds on either side.
+const MAX_PRE_SAMPLES: usize = 1_000_000;
 
 /// The window of the exact inverse for `p` with sample step `h`, when
 /// `flex.inverse = "exact"` (with the hub on the root slope): T_pre is
@@ -493,18 +498,28 @@ fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
         .as_ref()
         .and_then(|z| z.slowest_unstable())
         .unwrap_or(0.0);
-    let t_pre = p.flex.preactuation_s.unwrap_or(if slowest > 0.0 {
+    let auto = if slowest > 0.0 {
         exact_inverse::WINDOW_DECAYS / slowest
     } else {
         0.0
-    });
+    };
+    let (t_pre, mut chosen) = match p.flex.preactuation_s {
+        Some(t) => (t, WindowChoice::Given),
+        None if auto > summary::MAX_WINDOW_S => (summary::MAX_WINDOW_S, WindowChoice::Capped),
+        None => (auto, WindowChoice::Auto),
+    };
     // at most a million samples either side
-    let n_pre = ((t_pre / h).ceil().max(0.0) as usize).min(1_000_000);
+    let wanted = (t_pre / h).ceil().max(0.0);
+    if wanted > MAX_PRE_SAMPLES as f64 {
+        chosen = WindowChoice::Capped;
+    }
+    let n_pre = (wanted as usize).min(MAX_PRE_SAMPLES);
     Some(Window {
         basis,
         zero,
         n_pre,
         slowest,
+        chosen,
     })
 }
 
@@ -524,7 +539,7 @@ fn exact_solve(
     // the root model's joint terms (13.7); its oscillators are not used
     let root = root_pass::RootPass::new(p, &window.basis, &[], at_rest);
     let samples: Vec<ArmSample> = arm_samples(&sol.series, angles).collect();
-    let mut iterations = 0;
+    let (mut iterations, mut failed) = (0, None);
     add_flex_terms(&mut sol.series, |s, emit| {
         let done = window.zero.as_ref().map(|zero| {
             let pass = exact_inverse::ExactPass {
@@ -536,7 +551,11 @@ fn exact_solve(
         });
         match done {
             Some(Ok(k)) => iterations = k,
-            _ => {
+            other => {
+                failed = Some(match other {
+                    None => "the eigenvectors of its zero dynamics are not independent",
+                    _ => "the fixed point of the bracket of (14.2) does not converge: the deflection is not small",
+                });
                 for i in 0..s.len() {
                     emit(
                         i,
@@ -571,8 +590,10 @@ fn exact_solve(
     ExactWindow {
         preactuation_s: window.n_pre as f64 * h,
         slowest_unstable: window.slowest,
-        departs_s: if departs.is_finite() { departs } else { 0.0 },
+        chosen: window.chosen,
+        departs_s: departs.is_finite().then_some(departs),
         iterations,
+        failed,
     }
 }
 

@@ -145,6 +145,13 @@ fn nodes(len: f64, n: usize) -> Vec<(f64, f64)> {
 }
 
 impl RootBasis {
+    /// The coupling of the chord's acceleration into the beam,
+    /// `M2c = ∫ρ2 x β + ih2 β'(0) + tip_inertia β'(l2)` (13.5) (kg·m per unit
+    /// coefficient), for hub and tip inertias in kg·m².
+    pub(crate) fn hub_coupling(&self, ih2: f64, tip_inertia: f64) -> DVector<f64> {
+        &self.moment_vector + &self.slope_root * ih2 + &self.slope_tip * tip_inertia
+    }
+
     /// The damping matrix `C = M V diag(2 ζ ω_k) Vᵀ M` that puts the modal
     /// damping ratio `zeta` on each coupled mode (`VᵀCV = diag(2ζω)` where
     /// `VᵀMV = I`).

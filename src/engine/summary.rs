@@ -62,12 +62,35 @@ pub struct ExactWindow {
     pub preactuation_s: f64,
     /// The slowest unstable eigenvalue of the zero dynamics, 1/s.
     pub slowest_unstable: f64,
+    /// How the window was chosen.
+    pub chosen: WindowChoice,
     /// The first time a flexible torque departs from its value at −T_pre by
-    /// more than [`DEPARTURE`] of its largest departure, s.
-    pub departs_s: f64,
+    /// more than [`DEPARTURE`] of its largest departure, s (None: they never
+    /// do).
+    pub departs_s: Option<f64>,
     /// Fixed-point iterations of the bracket.
     pub iterations: usize,
+    /// Why the exact inverse could not be computed (then the flexible
+    /// torques are not finite and the run is refused).
+    pub failed: Option<&'static str>,
 }
+
+/// How the exact inverse's window was chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum WindowChoice {
+    /// 20/λ, λ the slowest unstable eigenvalue.
+    #[default]
+    Auto,
+    /// `flex.preactuation_s`.
+    Given,
+    /// 20/λ was longer than [`MAX_WINDOW_S`] (or than a million samples),
+    /// and the window was cut to it: the torque before it is left out.
+    Capped,
+}
+
+/// The longest window the exact inverse chooses by itself, s (the range of
+/// `flex.preactuation_s`).
+pub const MAX_WINDOW_S: f64 = 10.0;
 
 /// The fraction of a torque's largest change from its value at rest that
 /// counts as having left it.

@@ -175,18 +175,18 @@ pub struct Run {
     pub theta2_error: Vec<f64>,
     /// Normal contact force of the simulated tip, N.
     pub force_n: Vec<f64>,
-    /// Figures of `tip_error`, m (RMS over the motion, max over the run).
+    /// Figures of `tip_error`, m (over the motion [0, T]).
     pub tip: ErrorFigures,
     /// Figures of `theta2_error`, rad.
     pub chord: ErrorFigures,
-    /// Largest |θ1 error|, rad.
+    /// Largest |θ1 error| over the motion [0, T], rad.
     pub theta1_max: f64,
     /// Integration steps per sample interval.
     pub substeps: usize,
     /// The step, s.
     pub step_s: f64,
     /// How far the last halving of the step moved the tip (largest over
-    /// the samples), m.
+    /// the samples of the motion [0, T]), m.
     pub halving_change_m: f64,
     /// True when the step met the halving test within the step limit.
     pub converged: bool,
@@ -477,6 +477,7 @@ fn converged_run(
     let s = &sol.series;
     let samples = s.len();
     let figures = |v: &[f64]| ErrorFigures::of(v, &s.t, arm.duration_s);
+    let in_motion = |i: usize| (0.0..=arm.duration_s).contains(&s.t[i]);
     let tip_error = |path: &Path| -> Vec<f64> {
         (0..samples)
             .map(|i| (path.tip_x[i] - s.tip_x[i]).hypot(path.tip_y[i] - s.tip_y[i]))
@@ -493,11 +494,13 @@ fn converged_run(
     loop {
         let fine = integrate(arm, start, &s.t, from, 2 * substeps)?;
         substeps *= 2;
+        // over the motion [0, T], where the figures are taken
         let change = (0..samples)
+            .filter(|&i| in_motion(i))
             .map(|i| (fine.tip_x[i] - coarse.tip_x[i]).hypot(fine.tip_y[i] - coarse.tip_y[i]))
             .fold(0.0, f64::max);
         let error = tip_error(&fine);
-        let largest = error.iter().fold(0.0, |m: f64, e| m.max(*e));
+        let largest = figures(&error).max;
         let converged = change <= (HALVING_TOLERANCE * largest).max(HALVING_FLOOR_M);
         if converged || 2 * substeps > MAX_SUBSTEPS {
             let theta1_error: Vec<f64> =
@@ -508,7 +511,7 @@ fn converged_run(
                 set,
                 tip: figures(&error),
                 chord: figures(&theta2_error),
-                theta1_max: theta1_error.iter().fold(0.0, |m: f64, e| m.max(e.abs())),
+                theta1_max: figures(&theta1_error).max,
                 tip_error: error,
                 theta1_error,
                 theta2_error,
