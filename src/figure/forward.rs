@@ -8,7 +8,7 @@
 //! [`ForwardFigure::of`] builds what is drawn (testable without drawing);
 //! [`render`] draws it with plotters' SVG backend.
 
-use super::svg::{font, marker, Failed, Ticked, GRID, MUTED, PLOT_WIDTH, TEXT, WIDTH};
+use super::svg::{draw_mesh, font, marker, plot_on, Failed, MUTED, PLOT_WIDTH, TEXT, WIDTH};
 use super::{decimate, y_bounds, Axis, Rgb, Style, COMPARE_STYLES};
 use crate::engine::{time_span, Solution};
 use crate::params::Params;
@@ -336,27 +336,8 @@ fn draw_paths(
     top: i32,
 ) -> Result<(), Failed> {
     let area = panel_area(root, top, PATHS_HEIGHT);
-    let mut chart = ChartBuilder::on(&area)
-        .margin_top(MARGIN_TOP)
-        .margin_left(MARGIN_SIDE)
-        .margin_right(MARGIN_SIDE)
-        .x_label_area_size(X_LABEL_AREA)
-        .y_label_area_size(Y_LABEL_AREA)
-        .build_cartesian_2d(Ticked::new(&fig.x), Ticked::new(&fig.y))?;
-    let x_label = |v: &f64| fig.x.label(*v);
-    let y_label = |v: &f64| fig.y.label(*v);
-    chart
-        .configure_mesh()
-        .bold_line_style(GRID.stroke_width(1))
-        .light_line_style(TRANSPARENT)
-        .axis_style(TEXT.stroke_width(1))
-        .x_label_formatter(&x_label)
-        .y_label_formatter(&y_label)
-        .x_desc("Tip x [m]")
-        .y_desc("Tip y [m]")
-        .label_style(font(14.0, FontStyle::Normal).color(&TEXT))
-        .axis_desc_style(font(16.0, FontStyle::Normal).color(&TEXT))
-        .draw()?;
+    let mut chart = plot_on(&area, &fig.x, &fig.y, (MARGIN_SIDE, MARGIN_SIDE))?;
+    draw_mesh(&mut chart, (&fig.x, "Tip x [m]"), (&fig.y, "Tip y [m]"))?;
     if let Some(line) = fig.surface {
         chart.draw_series(std::iter::once(PathElement::new(
             line.to_vec(),
@@ -409,27 +390,17 @@ fn draw_errors(
     top: i32,
 ) -> Result<(), Failed> {
     let area = panel_area(root, top, ERROR_HEIGHT);
-    let mut chart = ChartBuilder::on(&area)
-        .margin_top(MARGIN_TOP)
-        .margin_left(MARGIN_SIDE)
-        .margin_right(MARGIN_SIDE)
-        .x_label_area_size(X_LABEL_AREA)
-        .y_label_area_size(Y_LABEL_AREA)
-        .build_cartesian_2d(Ticked::new(&fig.time), Ticked::new(&fig.error_axis))?;
-    let t_label = |v: &f64| fig.time.label(*v);
-    let e_label = |v: &f64| fig.error_axis.label(*v);
-    chart
-        .configure_mesh()
-        .bold_line_style(GRID.stroke_width(1))
-        .light_line_style(TRANSPARENT)
-        .axis_style(TEXT.stroke_width(1))
-        .x_label_formatter(&t_label)
-        .y_label_formatter(&e_label)
-        .x_desc(super::svg::TIME_LABEL)
-        .y_desc("Tip error [mm]")
-        .label_style(font(14.0, FontStyle::Normal).color(&TEXT))
-        .axis_desc_style(font(16.0, FontStyle::Normal).color(&TEXT))
-        .draw()?;
+    let mut chart = plot_on(
+        &area,
+        &fig.time,
+        &fig.error_axis,
+        (MARGIN_SIDE, MARGIN_SIDE),
+    )?;
+    draw_mesh(
+        &mut chart,
+        (&fig.time, super::svg::TIME_LABEL),
+        (&fig.error_axis, "Tip error [mm]"),
+    )?;
     let [t0, t1] = fig.time.range;
     let [e0, e1] = fig.error_axis.range;
     // the time cursor, dashed, under the curves

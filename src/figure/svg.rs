@@ -325,6 +325,49 @@ fn draw(fig: &Figure, out: &mut String) -> Result<(), Failed> {
     Ok(())
 }
 
+/// A plot of the figures: both axes ticked as [`Ticked`].
+pub(super) type Plot<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<Ticked, Ticked>>;
+
+/// A plot on `area` over the axes `x` and `y`, with side margins
+/// `(left, right)` px and the figures' top margin and label areas.
+pub(super) fn plot_on<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    x: &Axis,
+    y: &Axis,
+    (left, right): (u32, u32),
+) -> Result<Plot<'a, 'b>, Failed> {
+    ChartBuilder::on(area)
+        .margin_top(MARGIN_TOP)
+        .margin_left(left)
+        .margin_right(right)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
+        .build_cartesian_2d(Ticked::new(x), Ticked::new(y))
+}
+
+/// The grid, the ticks of `x` and `y` and the axis titles of a plot, in the
+/// figures' style.
+pub(super) fn draw_mesh(
+    chart: &mut Plot<'_, '_>,
+    (x, x_desc): (&Axis, &str),
+    (y, y_desc): (&Axis, &str),
+) -> Result<(), Failed> {
+    let x_label = |v: &f64| x.label(*v);
+    let y_label = |v: &f64| y.label(*v);
+    chart
+        .configure_mesh()
+        .bold_line_style(GRID.stroke_width(1))
+        .light_line_style(TRANSPARENT)
+        .axis_style(TEXT.stroke_width(1))
+        .x_label_formatter(&x_label)
+        .y_label_formatter(&y_label)
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(font(TICK_PX, FontStyle::Normal).color(&TEXT))
+        .axis_desc_style(font(AXIS_PX, FontStyle::Normal).color(&TEXT))
+        .draw()
+}
+
 fn draw_panel(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
     fig: &Figure,
@@ -337,13 +380,7 @@ fn draw_panel(
         .shrink((0, top), (WIDTH - LEGEND_WIDTH, height));
     let [t0, t1] = fig.time.range;
     let [y0, y1] = panel.y.range;
-    let mut chart = ChartBuilder::on(&area)
-        .margin_top(MARGIN_TOP)
-        .margin_left(MARGIN_LEFT)
-        .margin_right(MARGIN_RIGHT)
-        .x_label_area_size(X_LABEL_AREA)
-        .y_label_area_size(Y_LABEL_AREA)
-        .build_cartesian_2d(Ticked::new(&fig.time), Ticked::new(&panel.y))?;
+    let mut chart = plot_on(&area, &fig.time, &panel.y, (MARGIN_LEFT, MARGIN_RIGHT))?;
     // the bands first: under the grid and the curves; the stretches before
     // and after the motion, then the separations
     for b in &panel.windows {
@@ -364,20 +401,11 @@ fn draw_panel(
             colour(BAND_COLOUR).mix(b.opacity).filled(),
         )))?;
     }
-    let time_label = |v: &f64| fig.time.label(*v);
-    let y_label = |v: &f64| panel.y.label(*v);
-    chart
-        .configure_mesh()
-        .bold_line_style(GRID.stroke_width(1))
-        .light_line_style(TRANSPARENT)
-        .axis_style(TEXT.stroke_width(1))
-        .x_label_formatter(&time_label)
-        .y_label_formatter(&y_label)
-        .x_desc(TIME_LABEL)
-        .y_desc(panel.axis_label.as_str())
-        .label_style(font(TICK_PX, FontStyle::Normal).color(&TEXT))
-        .axis_desc_style(font(AXIS_PX, FontStyle::Normal).color(&TEXT))
-        .draw()?;
+    draw_mesh(
+        &mut chart,
+        (&fig.time, TIME_LABEL),
+        (&panel.y, panel.axis_label.as_str()),
+    )?;
     // a zero line where the axis crosses zero inside the plot
     if y0 < 0.0 && y1 > 0.0 {
         chart.draw_series(std::iter::once(PathElement::new(
