@@ -11,12 +11,7 @@ use flexarm::simulate::{simulate, TorqueSet};
 /// A case with the hub on the root slope, quintic profiles, the exact
 /// inverse, and `extra` overrides.
 fn exact(id: &str, extra: &[&str]) -> Params {
-    let mut set = vec![
-        "flex.hub=root",
-        "trajectory.joint1.profile=quintic",
-        "trajectory.joint2.profile=quintic",
-        "flex.inverse=exact",
-    ];
+    let mut set = common::EXACT.to_vec();
     set.extend_from_slice(extra);
     preset(id, &set)
 }
@@ -167,23 +162,10 @@ fn many_modes_a_long_window_and_a_failure_are_each_handled() {
     assert!((w.preactuation_s - 10.0).abs() < 1e-9, "{w:?}");
     // a link too soft for the small bracket: refused with its reason
     let dir = tempfile::tempdir().unwrap();
-    let o = common::flexarm(
-        &[
-            "run",
-            "gentle-contact",
-            "--set",
-            "flex.hub=root",
-            "--set",
-            "flex.inverse=exact",
-            "--set",
-            "trajectory.joint1.profile=quintic",
-            "--set",
-            "trajectory.joint2.profile=quintic",
-            "--set",
-            "arm.ei2=1e-3",
-        ],
-        dir.path(),
-    );
+    let mut args = vec!["run", "gentle-contact"];
+    args.extend(common::set_args(&common::EXACT));
+    args.extend(["--set", "arm.ei2=1e-3"]);
+    let o = common::flexarm(&args, dir.path());
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");

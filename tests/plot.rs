@@ -266,26 +266,14 @@ fn free_motion_is_shaded_throughout_and_a_case_in_contact_not_at_all() {
     assert_eq!(svg.plot_bands().len(), 4);
 }
 
-/// The exact inverse's free motion (hub on the root slope, quintic
-/// profiles, zeta 0): its series cover [−T_pre, T + T_post].
-const EXACT: [&str; 10] = [
-    "--set",
-    "flex.hub=root",
-    "--set",
-    "flex.inverse=exact",
-    "--set",
-    "trajectory.joint1.profile=quintic",
-    "--set",
-    "trajectory.joint2.profile=quintic",
-    "--set",
-    "flex.damping_ratio=0",
-];
-
 #[test]
 fn an_exact_inverse_figure_starts_before_zero_with_the_torques_already_moving() {
     let dir = tempfile::tempdir().unwrap();
+    // the exact inverse's free motion, zeta 0: its series cover
+    // [−T_pre, T + T_post]
     let mut args = vec!["free-motion", "--series", "tau1"];
-    args.extend(EXACT);
+    args.extend(common::set_args(&common::EXACT));
+    args.extend(["--set", "flex.damping_ratio=0"]);
     let svg = plot(&args, dir.path());
     let [frame] = svg.frames[..] else {
         panic!("one panel: {:?}", svg.frames)

@@ -2,6 +2,7 @@
 //! `TestBackend`. Each snapshot is the text a user would see; read them in
 //! `tests/snapshots/`.
 
+mod common;
 use flexarm::tui::app::{update, App, ColorMode, Msg};
 use flexarm::tui::dispatch;
 use ratatui::backend::TestBackend;
@@ -571,16 +572,9 @@ fn hub_on_the_root_slope_80x24() {
 /// trajectory.joint1.profile=quintic --set trajectory.joint2.profile=quintic
 /// --set flex.damping_ratio=0`): its series cover [−T_pre, T + T_post].
 fn exact_free_motion() -> App {
-    let mut p = flexarm::presets::load_embedded("free-motion").expect("embedded preset");
-    for (key, value) in [
-        ("flex.hub", "root"),
-        ("flex.inverse", "exact"),
-        ("trajectory.joint1.profile", "quintic"),
-        ("trajectory.joint2.profile", "quintic"),
-        ("flex.damping_ratio", "0"),
-    ] {
-        p.set_text(key, value).expect(key);
-    }
+    let mut set = common::EXACT.to_vec();
+    set.push("flex.damping_ratio=0");
+    let p = common::preset("free-motion", &set);
     p.check_combination().expect("the exact inverse applies");
     let mut a = App::new(p, flexarm::presets::Origin::Embedded("free-motion".into()));
     a.solve_time = Duration::from_micros(420);

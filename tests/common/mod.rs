@@ -33,3 +33,17 @@ pub fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
 pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
     max_abs(a.iter().zip(b).map(|(x, y)| x - y))
 }
+
+/// The overrides that make a preset an exact-inverse case (docs/model.md
+/// §14): the hub on the root slope, quintic profiles, `flex.inverse = exact`.
+pub const EXACT: [&str; 4] = [
+    "flex.hub=root",
+    "flex.inverse=exact",
+    "trajectory.joint1.profile=quintic",
+    "trajectory.joint2.profile=quintic",
+];
+
+/// `--set` arguments for `overrides`.
+pub fn set_args<'a>(overrides: &[&'a str]) -> Vec<&'a str> {
+    overrides.iter().flat_map(|o| ["--set", *o]).collect()
+}
