@@ -291,8 +291,7 @@ impl ExactPass<'_> {
         let r = self.root;
         let b = r.basis;
         let (d1, dd1, d2, dd2) = (s.q1.dtheta, s.q1.ddtheta, s.q2.dtheta, s.q2.ddtheta);
-        // (7.1) the distributed load over density
-        let load = -(r.gravity * s.cos2 + r.l1 * (dd1 * s.cos_d + d1 * d1 * s.sin_d));
+        let load = s.load_over_density(r.l1, r.gravity);
         let kappa = r.l1 * (d1 * d1 * s.cos_d - dd1 * s.sin_d) - r.gravity * s.sin2;
         let bracket = kappa * b.mass_vector.dot(c) + dd2 * c.dot(c) + 2.0 * d2 * c.dot(c_t);
         // Q0 (13.6) with τ2_rigid, the bracket through the hub, and W θ2'²

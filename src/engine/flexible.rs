@@ -27,6 +27,16 @@ pub(crate) struct ArmSample {
     pub cos2: f64,
 }
 
+impl ArmSample {
+    /// The beam's distributed load over density (7.1), m/s²:
+    /// `f/ρ2 = −[g cos θ2 + l1 (θ1'' cos D + θ1'² sin D)]`, for link 1 of
+    /// length `l1` (m) under gravity `gravity` (m/s²).
+    pub(crate) fn load_over_density(&self, l1: f64, gravity: f64) -> f64 {
+        let q1 = &self.q1;
+        -(gravity * self.cos2 + l1 * (q1.ddtheta * self.cos_d + q1.dtheta * q1.dtheta * self.sin_d))
+    }
+}
+
 /// What the beam equation is driven by at one sample (docs/model.md (7.1),
 /// (7.3)).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,10 +125,7 @@ impl Pass<'_> {
                 theta2_start = sample.q2.theta;
             }
             let drive = BeamDrive {
-                load: -(self.gravity * sample.cos2
-                    + self.l1
-                        * (sample.q1.ddtheta * sample.cos_d
-                            + sample.q1.dtheta * sample.q1.dtheta * sample.sin_d)),
+                load: sample.load_over_density(self.l1, self.gravity),
                 ddtheta2: sample.q2.ddtheta,
                 root_moment: root_moment[i],
             };

@@ -85,9 +85,7 @@ impl<'a> RootPass<'a> {
             (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
         let (mut c, mut c_t, mut c_tt) = (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
         for (i, s) in arm.enumerate().take(tau2.len()) {
-            // (7.1) the distributed load over density
-            let load = -(self.gravity * s.cos2
-                + self.l1 * (s.q1.ddtheta * s.cos_d + s.q1.dtheta * s.q1.dtheta * s.sin_d));
+            let load = s.load_over_density(self.l1, self.gravity);
             let dd2 = s.q2.ddtheta;
             // (13.6) the generalised forces on the basis, then on the modes
             q.copy_from(&b.mass_vector);
