@@ -3,16 +3,16 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use flexarm::engine::{solve_with, Solution, Workspace};
-use flexarm::params::Params;
+use flexarm::params::{Checked, Params};
 use flexarm::presets;
 use std::hint::black_box;
 
-fn preset(id: &str, overrides: &[String]) -> Params {
-    let mut p = presets::load_embedded(id).expect("embedded preset");
+fn preset(id: &str, overrides: &[String]) -> Checked {
+    let mut p: Params = presets::load_embedded(id).expect("embedded preset");
     for o in overrides {
         p.apply_assignment(o).expect("valid override");
     }
-    p
+    p.check().expect("the check passes")
 }
 
 fn one_case(c: &mut Criterion) {
@@ -38,7 +38,7 @@ fn one_case(c: &mut Criterion) {
 }
 
 fn all_twelve(c: &mut Criterion) {
-    let cases: Vec<Params> = presets::names()
+    let cases: Vec<Checked> = presets::names()
         .into_iter()
         .filter(|id| id.starts_with("fig"))
         .map(|id| preset(id, &[]))
@@ -48,7 +48,7 @@ fn all_twelve(c: &mut Criterion) {
     c.bench_function("all twelve paper cases", |b| {
         b.iter(|| {
             for p in &cases {
-                solve_with(black_box(p), &mut ws, &mut sol);
+                let _ = black_box(solve_with(black_box(p), &mut ws, &mut sol));
             }
         })
     });
@@ -86,7 +86,7 @@ fn forward_check(c: &mut Criterion) {
     g.sample_size(20);
     for id in ["fig4d", "gentle-contact"] {
         let p = preset(id, &[]);
-        let sol = flexarm::engine::solve(&p);
+        let sol = flexarm::engine::solve(&p).expect("a solution");
         g.bench_function(BenchmarkId::new("rigid and flex torques", id), |b| {
             b.iter(|| {
                 simulate(

@@ -22,7 +22,8 @@ fn key(code: KeyCode) -> KeyEvent {
 
 fn bench_modes(c: &mut Criterion, modes: usize) {
     let mut app = App::with_preset("fig4d").expect("preset");
-    app.params.flex.modes = modes;
+    app.modify_params(|p| p.flex.modes = modes)
+        .expect("checked");
     app.baseline = app.params.clone();
     app.solve_now();
     // focus alpha; every iteration steps it up or down by one degree

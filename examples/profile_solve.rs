@@ -18,8 +18,14 @@ fn main() {
         .filter_map(|a| a.parse().ok())
         .next()
         .unwrap_or(3000);
+    let p = match p.check() {
+        Ok(p) => p,
+        Err(e) => return eprintln!("{e}"),
+    };
     for _ in 0..count {
-        flexarm::engine::solve_with(&p, &mut ws, &mut sol);
+        if let Err(e) = flexarm::engine::solve_with(&p, &mut ws, &mut sol) {
+            return eprintln!("{e}");
+        }
     }
     println!("{}", sol.summary.max_flex_correction);
 }

@@ -4,7 +4,7 @@
 use crate::engine;
 use crate::export;
 use crate::figure;
-use crate::params::{self, Params};
+use crate::params::{self, Checked, Params};
 use crate::presets::{self, Origin};
 use crate::report;
 use clap::{Parser, Subcommand};
@@ -234,16 +234,17 @@ fn bad(message: impl std::fmt::Display) -> Failure {
     }
 }
 
-/// Load a preset and apply `--set` overrides, in order.
-pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Params, Origin), Failure> {
+/// Load a preset, apply `--set` overrides in order, and pass the result
+/// through the one check ([`Params::check`]), whose refusal is the same
+/// line from every command.
+pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Checked, Origin), Failure> {
     let (mut p, origin) = presets::load(spec).map_err(bad)?;
     for a in set {
         p.apply_assignment(a)
             .map_err(|e| bad(format!("--set {}: {e}", params::shown(a))))?;
     }
-    p.check_combination()
-        .map_err(|e| bad(format!("{origin}: {e}")))?;
-    Ok((p, origin))
+    let checked = p.check().map_err(bad)?;
+    Ok((checked, origin))
 }
 
 /// Run a parsed command line. `Ok(())` is exit 0.
@@ -385,7 +386,7 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     }
     let csv_path = csv_file(csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
-    let sol = solved(&p, &origin.to_string())?;
+    let sol = solved(&p)?;
     let summary = || {
         if json {
             format!("{}\n", report::json(&p, &sol))
@@ -405,19 +406,9 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
     )
 }
 
-/// The solution of `p`, or a one-line refusal: the reason the exact
-/// inverse could not be computed, or where the run is not finite.
-fn solved(p: &Params, origin: &str) -> Result<engine::Solution, Failure> {
-    let sol = engine::solve(p);
-    if let Some(why) = sol.summary.exact.and_then(|w| w.failed) {
-        return Err(bad(format!(
-            "{origin}: the exact inverse (docs/model.md §14) cannot be computed: {why}"
-        )));
-    }
-    if let Some((column, t)) = sol.first_non_finite() {
-        return Err(bad(report::non_finite_message(p, column, t)));
-    }
-    Ok(sol)
+/// The solution of `p`, or its failure in one line.
+fn solved(p: &Checked) -> Result<engine::Solution, Failure> {
+    engine::solve(p).map_err(bad)
 }
 
 /// What `run` and `simulate` print: with `--csv -` the CSV alone on
@@ -515,7 +506,7 @@ fn write_file(
 fn compare_cases(
     base: &Params,
     spec: &str,
-) -> Result<(&'static params::Field, Vec<Params>), Failure> {
+) -> Result<(&'static params::Field, Vec<Checked>), Failure> {
     let whole = params::shown(spec);
     let fail = |why: String| bad(format!("--compare {whole}: {why}"));
     let (key, values) = spec.split_once('=').ok_or_else(|| {
@@ -529,7 +520,7 @@ fn compare_cases(
             field.allowed()
         )));
     }
-    let mut cases: Vec<Params> = Vec::new();
+    let mut cases: Vec<Checked> = Vec::new();
     for value in values.split(',') {
         if value.trim().is_empty() {
             return Err(fail(format!(
@@ -541,6 +532,7 @@ fn compare_cases(
         let mut p = base.clone();
         p.set_text(field.key, value)
             .map_err(|e| fail(e.to_string()))?;
+        let p = p.check().map_err(|e| fail(e.to_string()))?;
         if cases.iter().any(|c| field.get(c) == field.get(&p)) {
             return Err(fail(format!(
                 "{} = {} is given twice",
@@ -587,14 +579,12 @@ fn plot(
     };
     let mut solutions = Vec::with_capacity(cases.len());
     for case in &cases {
-        let sol = engine::solve(case);
-        if let Some((column, t)) = sol.first_non_finite() {
-            let message = report::non_finite_message(case, column, t);
-            return Err(bad(match compared {
-                Some(f) => format!("--compare {}: {message}", figure::field_text(f, case)),
-                None => message,
-            }));
-        }
+        let sol = engine::solve(case).map_err(|e| {
+            bad(match compared {
+                Some(f) => format!("--compare {}: {e}", figure::field_text(f, case)),
+                None => e.to_string(),
+            })
+        })?;
         solutions.push(sol);
     }
     let origin = origin.to_string();
@@ -672,7 +662,7 @@ fn sweep(
         .map(|v| Axis::parse(v))
         .collect::<Result<Vec<_>, _>>()
         .map_err(bad)?;
-    let grid = Sweep::new(p, axes).map_err(bad)?;
+    let grid = Sweep::new(p.into_params(), axes).map_err(bad)?;
     let started = std::time::Instant::now();
     let cases = {
         let progress = Progress::new(grid.len());
@@ -821,7 +811,7 @@ fn simulate(
     } else {
         sets
     };
-    let sol = solved(&p, &origin.to_string())?;
+    let sol = solved(&p)?;
     let done = sim::simulate(&p, &sol, &sets, pd_omega).map_err(bad)?;
     let origin = origin.to_string();
     let summary = || {

@@ -1,32 +1,7 @@
 //! Human and JSON summaries of a run, shared by the CLI and the workbench.
 
 use crate::engine::{Solution, Summary, OUTPUTS, VALIDITY_LIMIT};
-use crate::params::{method_word, Method, Params, Value, FIELDS};
-
-/// Why a run that came out non-finite is refused, naming the extreme values
-/// (magnitudes above 1e12 or below 1e-12) most likely to blame.
-pub fn non_finite_message(p: &Params, column: &str, t: f64) -> String {
-    let suspects: Vec<String> = FIELDS
-        .iter()
-        .filter_map(|f| match f.get(p) {
-            Value::Real(x) if x != 0.0 && !(1e-12..=1e12).contains(&x.abs()) => {
-                Some(format!("{} = {x:e}", f.key))
-            }
-            _ => None,
-        })
-        .collect();
-    let blame = if suspects.is_empty() {
-        "check the parameters".to_string()
-    } else {
-        format!("extreme values: {}", suspects.join(", "))
-    };
-    let when = if t == 0.0 || t.abs() >= 1e-3 {
-        format!("{t:.4}")
-    } else {
-        format!("{t:e}")
-    };
-    format!("the solution is not finite ({column} at t = {when} s): the parameters are beyond what the model can compute; {blame}")
-}
+use crate::params::{method_word, Method, Params};
 
 /// The validity verdict in one line, e.g.
 /// `flexible model outside validity: max|W|/l2 = 7.49 (limit 0.05)`.

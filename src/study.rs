@@ -4,8 +4,8 @@
 //! sweep over rx × alpha. `flexarm report` writes it out.
 
 use crate::engine::summary::separations;
-use crate::engine::{self, Solution};
-use crate::params::Params;
+use crate::engine::{self, Solution, SolveError};
+use crate::params::{ParamError, Params};
 use crate::presets;
 use crate::report::sig3;
 use crate::sweep::{self, output, Axis, Best, Case, Objective, Region, Sweep, SweepError};
@@ -94,39 +94,69 @@ pub fn case_id(rx: usize, alpha: usize) -> String {
     format!("fig{}{}", rx + 3, ['a', 'b', 'c', 'd'][alpha])
 }
 
+/// Why the study could not be run, in one line.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// An embedded preset of the grid could not be read.
+    #[error(transparent)]
+    Preset(#[from] crate::presets::PresetError),
+    /// A `--set` argument was refused.
+    #[error("--set {arg}: {error}")]
+    Set {
+        /// The argument as given (escaped).
+        arg: String,
+        /// The parameter's own message.
+        error: ParamError,
+    },
+    /// A case of the grid did not pass the check: the same line as `run`'s.
+    #[error(transparent)]
+    Refused(ParamError),
+    /// The engine could not compute a case.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    /// The sweep of the study could not be set up.
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+}
+
 /// Run the study with `set` applied to every case (`key=value`, as `--set`).
-pub fn run(set: &[String]) -> Result<Study, String> {
-    let mut cases = Vec::new();
+/// Every case passes the one check before any is solved.
+pub fn run(set: &[String]) -> Result<Study, StudyError> {
+    let mut grid = Vec::new();
     for (i, &rx) in RXS.iter().enumerate() {
         for (j, &alpha_deg) in ALPHAS.iter().enumerate() {
             let id = case_id(i, j);
-            let mut params = presets::load_embedded(&id).map_err(|e| e.to_string())?;
+            let mut params = presets::load_embedded(&id)?;
             for a in set {
                 params
                     .apply_assignment(a)
-                    .map_err(|e| format!("--set {}: {e}", crate::params::shown(a)))?;
+                    .map_err(|error| StudyError::Set {
+                        arg: crate::params::shown(a),
+                        error,
+                    })?;
             }
-            let solution = engine::solve(&params);
-            if let Some((column, t)) = solution.first_non_finite() {
-                return Err(crate::report::non_finite_message(&params, column, t));
-            }
-            cases.push(PaperCase {
-                id,
-                rx,
-                alpha_deg,
-                params,
-                solution,
-            });
+            let checked = params.check().map_err(StudyError::Refused)?;
+            grid.push((id, rx, alpha_deg, checked));
         }
+    }
+    let mut cases = Vec::new();
+    for (id, rx, alpha_deg, checked) in grid {
+        let solution = engine::solve(&checked)?;
+        cases.push(PaperCase {
+            id,
+            rx,
+            alpha_deg,
+            params: checked.into_params(),
+            solution,
+        });
     }
     let conclusions = conclusions(&cases);
     let base = cases.first().map(|c| c.params.clone()).unwrap_or_default();
     let axes = SWEEP_AXES
         .iter()
         .map(|a| Axis::parse(a))
-        .collect::<Result<Vec<_>, SweepError>>()
-        .map_err(|e| e.to_string())?;
-    let sweep = Sweep::new(base, axes).map_err(|e| e.to_string())?;
+        .collect::<Result<Vec<_>, SweepError>>()?;
+    let sweep = Sweep::new(base, axes)?;
     let swept = sweep.run(&|| ());
     let best = ["tau1", "tau2", "force"]
         .iter()

@@ -38,8 +38,9 @@
 //! Lagrangian is the full one, so any term the engine leaves out shows.
 
 mod support;
-use flexarm::engine::{solve, Solution};
+use flexarm::engine::Solution;
 use flexarm::params::Params;
+use support::solve;
 use support::{composite_gl, preset};
 
 /// Quadrature nodes and weights along link 2 and link 1, and which

@@ -16,8 +16,9 @@
 //! stated with each test.
 
 mod support;
-use flexarm::engine::{solve, Solution};
+use flexarm::engine::Solution;
 use flexarm::params::Params;
+use support::solve;
 use support::{a_residual, floor_torques, max_abs_on, preset};
 
 /// The stiffnesses of both tests, N·m²: the paper's 1.831 up to 1e8

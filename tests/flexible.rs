@@ -3,8 +3,9 @@
 //! for convergence in time step and mode count.
 
 mod common;
+use common::solve;
 use common::{max_abs, max_diff, preset};
-use flexarm::engine::{solve, Solution};
+use flexarm::engine::Solution;
 use std::f64::consts::PI;
 
 /// A static case: no motion, gravity off, the tip pressed into an inclined

@@ -4,7 +4,8 @@
 
 mod common;
 use common::preset;
-use flexarm::engine::{solve, Solution};
+use common::solve;
+use flexarm::engine::Solution;
 use std::f64::consts::PI;
 
 const ALPHAS: [f64; 4] = [90.0, 100.0, 110.0, 120.0];

@@ -2,7 +2,8 @@
 //! numbers; any out-of-range value gives the intended error.
 
 mod common;
-use flexarm::engine::{solve, OUTPUTS};
+use common::solve;
+use flexarm::engine::OUTPUTS;
 use flexarm::params::{self, Bound, Kind, ParamError, Params, Value, FIELDS};
 use flexarm::presets;
 use proptest::prelude::*;
@@ -12,7 +13,7 @@ fn every_preset_loads_validates_and_round_trips() {
     assert!(presets::names().len() >= 15);
     for id in presets::names() {
         let p = presets::load_embedded(id).unwrap();
-        p.validate().unwrap();
+        p.check().unwrap();
         assert!(!p.name.is_empty() && !p.description.is_empty(), "{id}");
         let text = p.to_toml_string();
         let back = Params::from_toml_str(&text).unwrap();
@@ -167,7 +168,7 @@ proptest! {
         p.flex.method = [params::Method::Shifting, params::Method::AssumedModes][choices[2] % 2];
         p.flex.initial = [params::Initial::Static, params::Initial::Rest][choices[3] % 2];
         p.surface.gap = [params::GapKind::Horizontal, params::GapKind::Normal][choices[4] % 2];
-        p.validate().unwrap();
+        p.check().unwrap();
         let sol = solve(&p);
         for o in OUTPUTS {
             for i in 0..sol.series.len() {

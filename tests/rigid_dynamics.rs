@@ -4,7 +4,7 @@
 
 mod common;
 use common::preset;
-use flexarm::engine::solve;
+use common::solve;
 use std::f64::consts::PI;
 
 /// cross product of plane vectors (z component)

@@ -25,7 +25,7 @@ fn count_lasting(seconds: f64, overrides: &[&str]) -> usize {
     let once = (0..3)
         .map(|_| {
             let t = std::time::Instant::now();
-            std::hint::black_box(engine::solve(&p));
+            std::hint::black_box(common::solve(&p));
             t.elapsed().as_secs_f64()
         })
         .fold(f64::INFINITY, f64::min);
@@ -128,7 +128,7 @@ fn the_best_case_and_the_feasible_region_match_a_brute_force_scan() {
             p.surface.rx = rx;
             p.surface.alpha_deg = alpha;
             p.trajectory.samples = 801;
-            let sol = engine::solve(&p);
+            let sol = common::solve(&p);
             if keeps_contact(&sol) {
                 keep.push(alpha);
                 let peak = sol

@@ -188,9 +188,9 @@ fn drive(seed: u64, events: usize) {
         // the event loop does
         dispatch(&mut app, msg);
         assert!(
-            app.params.validate().is_ok(),
+            app.params.check().is_ok(),
             "seed {seed}, event {n}: invalid params {:?}",
-            app.params.validate()
+            app.params.check()
         );
         // every screen a resize leads to is drawn, and one in 97 others
         if n % 97 == 0 || matches!(msg_kind, Kind::Resize) {
@@ -205,7 +205,7 @@ fn drive(seed: u64, events: usize) {
     }
     // cheap solves were done inline throughout; the last state solves too
     app.settle();
-    assert!(app.params.validate().is_ok());
+    assert!(app.params.check().is_ok());
     let _ = std::fs::remove_dir_all(&dir);
     eprintln!("seed {seed}: {events} events, {quits} quits");
 }
@@ -260,7 +260,9 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
     let fresh = || {
         let mut a = App::with_preset("fig4d").expect("preset");
         // a tenth of the samples, so that the monkey's sweeps stay quick
-        a.params.trajectory.samples = 201;
+        let mut p = a.params.params().clone();
+        p.trajectory.samples = 201;
+        a.params = p.check().expect("checked");
         a.baseline = a.params.clone();
         a.solve_now();
         a.cwd = dir.clone();
@@ -330,7 +332,7 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
                 forward_drawn += 1;
             }
             seen.insert(app.views.view);
-            assert!(app.params.validate().is_ok(), "seed {seed}, event {n}");
+            assert!(app.params.check().is_ok(), "seed {seed}, event {n}");
             if n % 7 == 0 || app.views.view != View::Single {
                 let (w, h) = app.size;
                 let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");

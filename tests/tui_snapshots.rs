@@ -516,9 +516,8 @@ fn a_forward_check_that_fails_says_why_in_place() {
     // a surface a thousand times stiffer than fig4d's: the simulated tip
     // hits it and Newton's iteration gives up part way
     let mut a = app("fig4d");
-    a.params
-        .set_text("surface.stiffness", "1e7")
-        .expect("in range");
+    a.modify_params(|p| p.set_text("surface.stiffness", "1e7").expect("in range"))
+        .expect("checked");
     a.solve_now();
     update(&mut a, Msg::Forward);
     for (w, h) in [(120, 40), (80, 24)] {
@@ -575,7 +574,7 @@ fn exact_free_motion() -> App {
     let mut set = common::EXACT.to_vec();
     set.push("flex.damping_ratio=0");
     let p = common::preset("free-motion", &set);
-    p.check_combination().expect("the exact inverse applies");
+    let p = p.check().expect("the exact inverse applies");
     let mut a = App::new(p, flexarm::presets::Origin::Embedded("free-motion".into()));
     a.solve_time = Duration::from_micros(420);
     a

@@ -1,7 +1,7 @@
 //! The workbench's update logic, driven by key events as a user types them,
 //! without a terminal.
 
-use flexarm::engine;
+mod common;
 use flexarm::params::Params;
 use flexarm::presets;
 use flexarm::tui::app::{update, App, Confirm, Mode, Mouse, MouseKind, Msg, Solved};
@@ -109,12 +109,12 @@ fn raising_alpha_from_90_to_120_on_fig4a_changes_the_summary_as_the_engine_says(
     let mut expected = presets::load_embedded("fig4a").unwrap();
     expected.surface.alpha_deg = 120.0;
     assert_eq!(app.params, expected);
-    let sol = engine::solve(&expected);
+    let sol = common::solve(&expected);
     assert_eq!(app.solution.summary, sol.summary);
     assert_eq!(app.solution.series, sol.series);
     assert_ne!(app.solution.summary, before);
     // fig4d is the same case (rx = 1.4, alpha = 120)
-    let fig4d = engine::solve(&presets::load_embedded("fig4d").unwrap());
+    let fig4d = common::solve(&presets::load_embedded("fig4d").unwrap());
     assert_eq!(app.solution.summary, fig4d.summary);
     // the paper's conclusion 2: separation only at 120 degrees
     assert_eq!(before.contact_intervals.len(), 1);
@@ -152,8 +152,11 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     // a workbench that would open on such a run refuses to start, saying why
     let mut bad = presets::load_embedded("fig4a").unwrap();
     bad.arm.ei2 = 1e-200;
-    let refused = App::new(bad, flexarm::presets::Origin::Embedded("fig4a".into()));
-    let why = refused.start_error().expect("refused");
+    let refused = App::new(
+        bad.check().expect("in range"),
+        flexarm::presets::Origin::Embedded("fig4a".into()),
+    );
+    let why = refused.start_error().expect("refused").to_string();
     assert!(
         why.contains("not finite") && why.contains("arm.ei2 = 1e-200"),
         "{why}"
@@ -162,7 +165,6 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     // the workbench goes on working
     press(&mut app, "l");
     assert!((app.params.arm.ei2 - (1.831 + 0.1)).abs() < 1e-12);
-    assert!(app.solution.first_non_finite().is_none());
 }
 
 #[test]
@@ -188,7 +190,7 @@ fn an_invalid_typed_value_leaves_params_unchanged() {
     press(&mut app, "<Enter><C-u>95<Esc>");
     assert_eq!(app.params.surface.alpha_deg, 100.0);
     assert_eq!(app.mode, Mode::Normal);
-    assert!(app.params.validate().is_ok());
+    assert!(app.params.check().is_ok());
 }
 
 #[test]
@@ -348,7 +350,7 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     let edited = Params {
         name: back.name.clone(),
         description: back.description.clone(),
-        ..edited
+        ..edited.params().clone()
     };
     assert_eq!(back, edited);
 
@@ -410,7 +412,7 @@ fn saving_keeps_the_users_own_text_and_a_failed_save_changes_nothing() {
     mine.description = "stiff wall, hand-tuned".into();
     std::fs::write(&path, mine.to_toml_string()).unwrap();
     let (p, origin) = presets::load(path.to_str().unwrap()).unwrap();
-    let mut app = App::new(p, origin);
+    let mut app = App::new(p.check().unwrap(), origin);
     app.cwd = dir.clone();
     // a failed save first: nothing about the parameters changes
     press(&mut app, "l");
@@ -576,7 +578,7 @@ fn slow_solves_are_left_to_the_worker_and_results_applied() {
     let p = app.params.clone();
     let s = Solved {
         generation: app.generation,
-        solution: engine::solve(&p),
+        solution: Ok(common::solve(&p)),
         arm_omega1: None,
         params: p,
         elapsed: Duration::from_millis(2),
@@ -878,10 +880,13 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
         app.notice
     );
     // with quintic profiles it is taken, and the run starts before t = 0
-    let mut p = app.params.clone();
+    let mut p = app.params.params().clone();
     p.trajectory.joint1.profile = Profile::Quintic;
     p.trajectory.joint2.profile = Profile::Quintic;
-    let mut app = App::new(p, flexarm::presets::Origin::Embedded("fig4d".into()));
+    let mut app = App::new(
+        p.check().unwrap(),
+        flexarm::presets::Origin::Embedded("fig4d".into()),
+    );
     update(&mut app, Msg::Resize(120, 40));
     press(&mut app, "<Tab><Tab><Tab>jjj");
     assert_eq!(app.focused_field().key, "flex.inverse");

@@ -23,7 +23,8 @@
 //! surface inclination 30°–150° and rx 0.8–1.6 m.
 
 mod support;
-use flexarm::engine::{solve, Solution};
+use flexarm::engine::Solution;
+use support::solve;
 use support::{golden_max, preset, SplitMix64};
 
 const PRESETS: [&str; 15] = [

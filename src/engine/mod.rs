@@ -11,6 +11,7 @@ pub mod arm_modes;
 pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;
+pub mod error;
 pub mod exact_inverse;
 pub(crate) mod flexible;
 pub(crate) mod forward;
@@ -26,10 +27,11 @@ pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;
 
-use crate::params::{HubModel, Params, Profile};
+use crate::params::{Checked, HubModel, Params, Profile};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
+pub use error::{ExactFailure, SolveError};
 use flexible::{ArmSample, FlexTerms, Pass};
 use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
@@ -174,9 +176,9 @@ pub struct Solution {
 impl Solution {
     /// The first output column and time (s) where the run is not finite, if
     /// any: parameters in range can still be beyond what f64 arithmetic
-    /// carries (EI = 1e-200 N·m², a duration of 1e-50 s), and such a run
-    /// must be refused, not shown.
-    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+    /// carries, and such a run is refused ([`SolveError::NotFinite`]), not
+    /// shown.
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         let s = &self.series;
         OUTPUTS.iter().find_map(|o| {
             let i = (0..s.len()).find(|&i| !(o.read)(s, i).is_finite())?;
@@ -270,22 +272,41 @@ impl Angles {
     }
 }
 
-/// Solve the inverse dynamics of `p` (assumed valid: see [`Params::validate`]).
-pub fn solve(p: &Params) -> Solution {
+/// Solve the inverse dynamics of checked parameters ([`Params::check`]).
+pub fn solve(p: &Checked) -> Result<Solution, SolveError> {
     let mut ws = Workspace::default();
     let mut sol = Solution::default();
-    solve_with(p, &mut ws, &mut sol);
-    sol
+    solve_with(p, &mut ws, &mut sol)?;
+    Ok(sol)
 }
 
-/// As [`solve`], reusing the buffers of `ws` and `sol`.
-pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
-    solve_inner(p, ws, sol, true);
+/// The solution of `p` through the one check, for the unit tests: a
+/// refusal or a failure fails the test with its message.
+#[cfg(test)]
+pub(crate) fn solved(p: &Params) -> Solution {
+    let checked = p.check().unwrap_or_else(|e| panic!("refused: {e}"));
+    solve(&checked).unwrap_or_else(|e| panic!("failed: {e}"))
 }
 
-/// As [`solve_with`]; with the hub on the root slope, `statics` false leaves
-/// the two static shapes out of the basis (the sines alone, for checks).
-fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool) {
+/// As [`solve`], reusing the buffers of `ws` and `sol` (whose contents are
+/// not a solution when it fails).
+pub fn solve_with(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result<(), SolveError> {
+    solve_inner(p, ws, sol, true)?;
+    match sol.first_non_finite() {
+        Some((column, t)) => Err(SolveError::not_finite(p, column, t)),
+        None => Ok(()),
+    }
+}
+
+/// As [`solve_with`] (without the finiteness check); with the hub on the
+/// root slope, `statics` false leaves the two static shapes out of the
+/// basis (the sines alone, for checks).
+fn solve_inner(
+    p: &Params,
+    ws: &mut Workspace,
+    sol: &mut Solution,
+    statics: bool,
+) -> Result<(), SolveError> {
     let motion = p.trajectory.samples.max(2);
     let duration = p.trajectory.duration;
     let h = duration / (motion - 1) as f64;
@@ -381,7 +402,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         ..Summary::default()
     };
     if let Some(window) = exact {
-        summary.exact = Some(exact_solve(p, h, &ws.angles, sol, window, at_rest));
+        summary.exact = Some(exact_solve(p, h, &ws.angles, sol, window, at_rest)?);
         summary.passes_run = 1;
     } else if p.flex.enabled && p.flex.hub == HubModel::Root {
         let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
@@ -424,6 +445,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
     }
     fill_summary(&mut summary, &sol.series, arm.l2);
     sol.summary = summary;
+    Ok(())
 }
 
 /// The flexible pass with the hub on the root slope (docs/model.md §13):
@@ -526,8 +548,6 @@ fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
 /// The exact inverse (docs/model.md §14) over the window: the rigid τ2 and
 /// the joints' motion drive the zero dynamics (14.1), solved by stable
 /// inversion; the flexible torques are read off (8.1), (8.2), (13.7).
-/// If it cannot be computed the flexible torques are not finite, and the
-/// run is refused.
 fn exact_solve(
     p: &Params,
     h: f64,
@@ -535,39 +555,23 @@ fn exact_solve(
     sol: &mut Solution,
     window: Window,
     at_rest: (f64, f64),
-) -> ExactWindow {
+) -> Result<ExactWindow, SolveError> {
     // the root model's joint terms (13.7); its oscillators are not used
     let root = root_pass::RootPass::new(p, &window.basis, &[], at_rest);
     let samples: Vec<ArmSample> = arm_samples(&sol.series, angles).collect();
-    let (mut iterations, mut failed) = (0, None);
+    let zero = window.zero.as_ref().ok_or(SolveError::ExactInverse(
+        ExactFailure::DependentEigenvectors,
+    ))?;
+    let mut done = Ok(0);
     add_flex_terms(&mut sol.series, |s, emit| {
-        let done = window.zero.as_ref().map(|zero| {
-            let pass = exact_inverse::ExactPass {
-                root: &root,
-                zero,
-                h_s: h,
-            };
-            pass.run(&samples, &s.tau2_rigid, &mut sol.elastic, &mut *emit)
-        });
-        match done {
-            Some(Ok(k)) => iterations = k,
-            other => {
-                failed = Some(match other {
-                    None => "the eigenvectors of its zero dynamics are not independent",
-                    _ => "the fixed point of the bracket of (14.2) does not converge: the deflection is not small",
-                });
-                for i in 0..s.len() {
-                    emit(
-                        i,
-                        FlexTerms {
-                            e1: f64::NAN,
-                            e2: f64::NAN,
-                        },
-                    );
-                }
-            }
-        }
+        let pass = exact_inverse::ExactPass {
+            root: &root,
+            zero,
+            h_s: h,
+        };
+        done = pass.run(&samples, &s.tau2_rigid, &mut sol.elastic, &mut *emit);
     });
+    let iterations = done.map_err(|_| SolveError::ExactInverse(ExactFailure::FixedPoint))?;
     sol.root_moment.clear();
     sol.root_moment.extend_from_slice(&sol.series.tau2_flex);
     let grid = DeflectionGrid::new(&window.basis);
@@ -587,14 +591,13 @@ fn exact_solve(
             Some(s.t[i])
         })
         .fold(f64::INFINITY, f64::min);
-    ExactWindow {
+    Ok(ExactWindow {
         preactuation_s: window.n_pre as f64 * h,
         slowest_unstable: window.slowest,
         chosen: window.chosen,
         departs_s: departs.is_finite().then_some(departs),
         iterations,
-        failed,
-    }
+    })
 }
 
 /// What Asada's passes came to.
@@ -758,10 +761,10 @@ mod root_tests {
             p.arm.ih2 = Some(0.0);
             p.arm.tip_inertia = 0.0;
             p.flex.method = Method::AssumedModes;
-            let chord = solve(&p);
+            let chord = solved(&p);
             p.flex.hub = HubModel::Root;
             let (mut ws, mut root) = (Workspace::default(), Solution::default());
-            solve_inner(&p, &mut ws, &mut root, false);
+            solve_inner(&p, &mut ws, &mut root, false).unwrap();
             let (c, r) = (&chord.series, &root.series);
             let scale = c.tau1_flex.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(gap(&c.tau1_flex, &r.tau1_flex) <= 1e-10 * scale, "{id} τ1");
@@ -780,7 +783,7 @@ mod root_tests {
             let mut p = crate::presets::load_embedded("gentle-contact").unwrap();
             p.arm.ei2 = ei;
             p.flex.hub = HubModel::Root;
-            let s = solve(&p);
+            let s = solved(&p);
             let c = s.summary.max_flex_correction;
             assert!(c < last, "EI {ei}: correction {c} after {last}");
             last = c;
@@ -813,7 +816,7 @@ mod root_tests {
         ] {
             p.flex.hub = hub;
             p.flex.method = method;
-            let s = solve(&p);
+            let s = solved(&p);
             let w = s.series.w_mid[0].abs();
             assert!((w - sag).abs() < 2e-3 * sag, "{hub:?}: {w} vs {sag}");
             // at rest it stays so
@@ -832,9 +835,9 @@ mod root_tests {
         for hub in [HubModel::Chord, HubModel::Root] {
             let mut p = crate::presets::load_embedded("quintic-profile").unwrap();
             p.flex.hub = hub;
-            let stat = solve(&p);
+            let stat = solved(&p);
             p.flex.initial = Initial::Gravity;
-            let grav = solve(&p);
+            let grav = solved(&p);
             let scale = stat.series.w_max.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(
                 gap(&stat.series.w_max, &grav.series.w_max) <= 1e-9 * scale,

@@ -219,7 +219,7 @@ mod tests {
             assert!(OUTPUTS[..i].iter().all(|p| p.key != o.key), "{}", o.key);
             assert!(!o.unit.is_empty() && !o.description.is_empty());
         }
-        let sol = super::super::solve(&crate::params::Params::default());
+        let sol = super::super::solved(&crate::params::Params::default());
         let s = &sol.series;
         let i = 700;
         assert_eq!(

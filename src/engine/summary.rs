@@ -70,9 +70,6 @@ pub struct ExactWindow {
     pub departs_s: Option<f64>,
     /// Fixed-point iterations of the bracket.
     pub iterations: usize,
-    /// Why the exact inverse could not be computed (then the flexible
-    /// torques are not finite and the run is refused).
-    pub failed: Option<&'static str>,
 }
 
 /// How the exact inverse's window was chosen.

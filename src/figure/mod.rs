@@ -757,7 +757,7 @@ fn panel(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::solve;
+    use crate::engine::solved as solve;
     use crate::presets::load_embedded;
 
     fn case_of(id: &str) -> (Params, Solution) {

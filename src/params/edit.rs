@@ -42,18 +42,11 @@ impl Params {
             .collect()
     }
 
-    /// Check every field's range (for values built in code), then that
-    /// the values work together ([`Params::check_combination`]).
-    pub fn validate(&self) -> Result<(), ParamError> {
-        FIELDS.iter().try_for_each(|f| f.check(&f.get(self)))?;
-        self.check_combination()
-    }
-
     /// Check the values that must agree with each other: the exact inverse
     /// (docs/model.md §14) needs the hub on the root slope, and joint
     /// profiles whose acceleration does not jump (a cubic that moves needs
     /// an impulsive torque, whose peak grows without bound with N).
-    pub fn check_combination(&self) -> Result<(), ParamError> {
+    pub(crate) fn check_combination(&self) -> Result<(), ParamError> {
         if self.flex.inverse != Inverse::Exact {
             return Ok(());
         }

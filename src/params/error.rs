@@ -67,6 +67,10 @@ pub enum ParamError {
     /// Values that are each in range but do not work together.
     #[error("{0}")]
     Combination(String),
+    /// A run whose estimated cost is above the budget (see
+    /// [`crate::params::cost`]): the cost and the setting to change.
+    #[error("{0}")]
+    TooCostly(String),
     /// A `--set` argument without `=`.
     #[error("`{}`: expected key=value, e.g. surface.alpha_deg=100", shown(.0))]
     NotAssignment(String),

@@ -12,6 +12,8 @@
 //! field by key, changing `Params`), `toml` (reading and writing presets),
 //! `error` (why a value or a text was refused).
 
+mod checked;
+pub mod cost;
 mod edit;
 mod error;
 mod field;
@@ -21,6 +23,7 @@ mod toml;
 mod types;
 mod words;
 
+pub use checked::Checked;
 pub use error::{shown, ParamError};
 pub(crate) use field::fmt_real;
 pub use field::{Bound, Field, Kind, Panel, Unused, Value};

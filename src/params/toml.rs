@@ -165,7 +165,7 @@ mod tests {
     #[test]
     fn default_is_valid_and_round_trips() {
         let p = Params::default();
-        p.validate().unwrap();
+        p.check().unwrap();
         let back = Params::from_toml_str(&p.to_toml_string()).unwrap();
         assert_eq!(p, back);
     }

@@ -16,8 +16,8 @@ pub mod output;
 
 use crate::engine::forward::{ForwardModel, Torques};
 use crate::engine::generalised_alpha::{GeneralisedAlpha, SecondOrder, StepError};
-use crate::engine::{self, trajectory, Solution};
-use crate::params::{Inverse, Joint, Params};
+use crate::engine::{self, trajectory, Solution, SolveError};
+use crate::params::{Checked, Inverse, Joint, ParamError, Params};
 use nalgebra::{DMatrix, DVector};
 
 /// Spectral radius at infinite frequency of the integrator: the stiff modes
@@ -69,12 +69,18 @@ impl TorqueSet {
     }
 }
 
-/// True when the exact inverse applies to `p` (the hub on the root slope,
-/// no moving cubic profile).
-pub fn exact_applies(p: &Params) -> bool {
+/// `p` with the flexible torques of `inverse`, through the one check (the
+/// exact inverse needs the hub on the root slope and no moving cubic
+/// profile, and has its own cost).
+pub fn with_inverse(p: &Params, inverse: Inverse) -> Result<Checked, ParamError> {
     let mut q = p.clone();
-    q.flex.inverse = Inverse::Exact;
-    q.check_combination().is_ok()
+    q.flex.inverse = inverse;
+    q.check()
+}
+
+/// True when the exact inverse applies to `p`: [`with_inverse`] passes.
+pub fn exact_applies(p: &Params) -> bool {
+    with_inverse(p, Inverse::Exact).is_ok()
 }
 
 /// A joint-level PD added to the feedforward torques, on what each motor
@@ -222,9 +228,15 @@ pub enum SimulateError {
         /// What failed.
         why: &'static str,
     },
-    /// The exact torques were asked for where they do not apply.
-    #[error("--torques exact needs flex.hub = root and quintic or cycloidal profiles (the exact inverse of docs/model.md §14)")]
-    NoExact,
+    /// The exact torques were asked for where the check refuses them.
+    #[error("--torques exact: {0}")]
+    NoExact(ParamError),
+    /// The check refused the one-pass variant of the parameters.
+    #[error(transparent)]
+    Refused(ParamError),
+    /// The one-pass or exact torques could not be solved for.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
     /// The beam's static problem at the start pose is singular.
     #[error("the beam has no static equilibrium at the start pose")]
     NoEquilibrium,
@@ -392,23 +404,27 @@ fn integrate(
 /// here (the exact ones only where [`exact_applies`]). With the exact
 /// torques the run covers their window, from −T_pre.
 pub fn simulate(
-    p: &Params,
+    p: &Checked,
     sol: &Solution,
     sets: &[TorqueSet],
     pd_omega: Option<f64>,
 ) -> Result<Simulation, SimulateError> {
     let exact_in_sol = sol.summary.exact.is_some();
-    let variant = |inverse: Inverse| {
-        let mut q = p.clone();
-        q.flex.inverse = inverse;
-        engine::solve(&q)
-    };
     let wants = |set: TorqueSet| sets.contains(&set);
-    if wants(TorqueSet::Exact) && !exact_in_sol && !exact_applies(p) {
-        return Err(SimulateError::NoExact);
-    }
-    let exact = (wants(TorqueSet::Exact) && !exact_in_sol).then(|| variant(Inverse::Exact));
-    let one_pass = (wants(TorqueSet::Flexible) && exact_in_sol).then(|| variant(Inverse::OnePass));
+    let exact = match wants(TorqueSet::Exact) && !exact_in_sol {
+        true => {
+            let q = with_inverse(p, Inverse::Exact).map_err(SimulateError::NoExact)?;
+            Some(engine::solve(&q)?)
+        }
+        false => None,
+    };
+    let one_pass = match wants(TorqueSet::Flexible) && exact_in_sol {
+        true => {
+            let q = with_inverse(p, Inverse::OnePass).map_err(SimulateError::Refused)?;
+            Some(engine::solve(&q)?)
+        }
+        false => None,
+    };
     // the grid of the run: the exact torques' window if they are simulated
     let main = match (&exact, wants(TorqueSet::Exact)) {
         (Some(e), _) => e,
@@ -419,16 +435,6 @@ pub fn simulate(
         TorqueSet::Flexible => one_pass.as_ref().unwrap_or(sol),
         TorqueSet::Exact => exact.as_ref().unwrap_or(sol),
     };
-    if let Some(bad) = [exact.as_ref(), one_pass.as_ref()]
-        .into_iter()
-        .flatten()
-        .find_map(|s| s.first_non_finite())
-    {
-        return Err(SimulateError::Failed {
-            t_s: bad.1,
-            why: "the torques are not finite",
-        });
-    }
     let model = ForwardModel::new(p);
     let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
     let (start, holding) = model.at_rest(t1, t2).ok_or(SimulateError::NoEquilibrium)?;
@@ -535,12 +541,12 @@ mod tests {
     use crate::engine::quadrature::gauss_legendre;
     use std::f64::consts::PI;
 
-    fn preset(id: &str, set: &[&str]) -> Params {
+    fn preset(id: &str, set: &[&str]) -> Checked {
         let mut p = crate::presets::load_embedded(id).expect("an embedded preset");
         for a in set {
             p.apply_assignment(a).expect("a valid assignment");
         }
-        p
+        p.check().expect("checked")
     }
 
     /// The arm of `p` driven by no torque at all.
@@ -720,7 +726,7 @@ mod tests {
     fn a_very_stiff_link_driven_by_the_rigid_torques_tracks_to_micrometres() {
         for id in ["gentle-contact", "free-motion"] {
             let p = preset(id, &["arm.ei2=1e6"]);
-            let sol = engine::solve(&p);
+            let sol = engine::solved(&p);
             let sim = simulate(&p, &sol, &[TorqueSet::Rigid], None).expect("a run");
             let run = &sim.runs[0];
             assert!(run.converged, "{id}");
@@ -735,7 +741,7 @@ mod tests {
     fn halving_the_step_again_changes_nothing_measurable() {
         // the accepted run against one with a quarter of its step
         let p = preset("gentle-contact", &[]);
-        let sol = engine::solve(&p);
+        let sol = engine::solved(&p);
         let sim = simulate(&p, &sol, &[TorqueSet::Flexible], None).expect("a run");
         let run = &sim.runs[0];
         assert!(run.halving_change_m <= HALVING_TOLERANCE * run.tip.max);

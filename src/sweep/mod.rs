@@ -9,8 +9,8 @@ pub mod output;
 pub use choose::{best_case, feasible_region, Best, Objective, Region, Stretch};
 pub use columns::{column_names, CaseSummary};
 
-use crate::engine::{self, Solution, Workspace};
-use crate::params::{self, Kind, ParamError, Params, Value};
+use crate::engine::{self, Solution, SolveError, Workspace};
+use crate::params::{self, Checked, Kind, ParamError, Params, Value};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -53,6 +53,15 @@ pub enum SweepError {
         /// The whole `--vary` argument (escaped).
         spec: String,
         /// The parameter's own message (key, value, allowed range).
+        error: ParamError,
+    },
+    /// A case of the grid that the check refuses (combination or cost):
+    /// the first one in grid order, named by its axis values.
+    #[error("--vary {case}: {error}")]
+    Refused {
+        /// The case's axis values, e.g. `trajectory.joint2.travel = 1 rad`.
+        case: String,
+        /// The check's own line.
         error: ParamError,
     },
     /// More than two axes, one key twice, or too many cases.
@@ -209,12 +218,30 @@ pub struct Sweep {
 pub struct Case {
     /// The value of each axis, in axis order.
     pub values: Vec<f64>,
-    /// Its summary, or why it could not be computed (one line).
-    pub result: Result<CaseSummary, String>,
+    /// Its summary, or why it could not be computed.
+    pub result: Result<CaseSummary, CaseError>,
+}
+
+/// Why a case of a sweep has no summary.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CaseError {
+    /// The sweep was stopped before this case was solved.
+    #[error("not solved: the sweep was stopped")]
+    Stopped,
+    /// The check refused it (the parameters changed since the sweep was
+    /// made: never for a sweep made by [`Sweep::new`]).
+    #[error(transparent)]
+    Refused(#[from] ParamError),
+    /// The engine could not compute it.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
 }
 
 impl Sweep {
-    /// A sweep of `base` over `axes` (one or two, different keys).
+    /// A sweep of `base` over `axes` (one or two, different keys), every
+    /// case of which passes the check ([`Params::check`]): a grid holding a
+    /// refused case is refused before anything is solved, naming the first
+    /// such case.
     pub fn new(base: Params, axes: Vec<Axis>) -> Result<Sweep, SweepError> {
         if axes.is_empty() || axes.len() > 2 {
             return Err(SweepError::Shape(format!(
@@ -235,7 +262,24 @@ impl Sweep {
                 sweep.len()
             )));
         }
+        for i in 0..sweep.len() {
+            sweep.params_of(i).map_err(|error| SweepError::Refused {
+                case: sweep.describe(i),
+                error,
+            })?;
+        }
         Ok(sweep)
+    }
+
+    /// Case `i` in words: each axis' key and value, e.g.
+    /// `surface.rx = 1.3 m, surface.alpha_deg = 90 deg`.
+    pub fn describe(&self, i: usize) -> String {
+        self.axes
+            .iter()
+            .zip(self.values_of(i))
+            .map(|(axis, v)| axis.describe(v))
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 
     /// The number of cases.
@@ -260,13 +304,13 @@ impl Sweep {
         values
     }
 
-    /// The parameters of case `i`.
-    pub fn params_of(&self, i: usize) -> Result<Params, ParamError> {
+    /// The parameters of case `i`, checked.
+    pub fn params_of(&self, i: usize) -> Result<Checked, ParamError> {
         let mut p = self.base.clone();
         for (axis, v) in self.axes.iter().zip(self.values_of(i)) {
             p.set(axis.key, axis.value(v))?;
         }
-        Ok(p)
+        p.check()
     }
 
     /// Solve every case on every core, calling `done` after each one, and
@@ -295,7 +339,7 @@ impl Sweep {
                     if stop.load(Ordering::Relaxed) {
                         return Case {
                             values: self.values_of(i),
-                            result: Err("not solved: the sweep was stopped".to_string()),
+                            result: Err(CaseError::Stopped),
                         };
                     }
                     let case = self.solve_case(i, ws, sol);
@@ -311,16 +355,10 @@ impl Sweep {
 
     fn solve_case(&self, i: usize, ws: &mut Workspace, sol: &mut Solution) -> Case {
         let values = self.values_of(i);
-        let result = match self.params_of(i) {
-            Err(e) => Err(e.to_string()),
-            Ok(p) => {
-                engine::solve_with(&p, ws, sol);
-                match sol.first_non_finite() {
-                    Some((column, t)) => Err(crate::report::non_finite_message(&p, column, t)),
-                    None => Ok(CaseSummary::of(sol, p.trajectory.duration)),
-                }
-            }
-        };
+        let result = self.params_of(i).map_err(CaseError::from).and_then(|p| {
+            engine::solve_with(&p, ws, sol)?;
+            Ok(CaseSummary::of(sol, p.trajectory.duration))
+        });
         Case { values, result }
     }
 }

@@ -173,7 +173,11 @@ pub fn conclusion(sweep: &Sweep, cases: &[Case], objective: &Objective) -> Strin
             out,
             "{} case(s) could not be computed, the first: {}",
             failed.len(),
-            first.result.as_ref().err().map_or("", |e| e.as_str())
+            first
+                .result
+                .as_ref()
+                .err()
+                .map_or(String::new(), |e| e.to_string())
         );
     }
     out
@@ -200,7 +204,7 @@ pub fn json(sweep: &Sweep, cases: &[Case], objective: &Objective) -> serde_json:
                     }
                 }
                 Err(e) => {
-                    m.insert("error".to_string(), e.clone().into());
+                    m.insert("error".to_string(), e.to_string().into());
                 }
             }
             serde_json::Value::Object(m)

@@ -28,7 +28,7 @@ mod worker;
 pub use perform::dispatch;
 
 use crate::engine::{self, Solution, Workspace};
-use crate::params::Params;
+use crate::params::Checked;
 use app::{App, Msg};
 use ratatui::crossterm::event::{
     self, DisableMouseCapture, EnableMouseCapture, Event, MouseButton, MouseEventKind,
@@ -182,7 +182,7 @@ fn install_panic_hook() {
 
 struct Job {
     generation: u64,
-    params: Params,
+    params: Checked,
 }
 
 /// A thread that solves the jobs it is sent, reusing its buffers.
@@ -192,7 +192,7 @@ fn spawn_solver() -> io::Result<Worker<Job, app::Solved>> {
     Worker::spawn("solver", move |job: Job| {
         let start = Instant::now();
         let mut solution = Solution::default();
-        engine::solve_with(&job.params, &mut ws, &mut solution);
+        let solution = engine::solve_with(&job.params, &mut ws, &mut solution).map(|()| solution);
         let arm_omega1 = frequency.of(&job.params);
         Some(app::Solved {
             generation: job.generation,

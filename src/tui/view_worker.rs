@@ -89,10 +89,10 @@ mod tests {
         let p = crate::presets::load_embedded("gentle-contact").expect("preset");
         let mut q = p.clone();
         q.surface.rx = 1.35;
-        assert!(worker.send(1, Work::Forward(Box::new(p))));
+        assert!(worker.send(1, Work::Forward(Box::new(p.check().expect("checked")))));
         // an edit at once: the first simulation stops after its first
         // torque set (if the worker took it at all), the second is done
-        assert!(worker.send(2, Work::Forward(Box::new(q))));
+        assert!(worker.send(2, Work::Forward(Box::new(q.check().expect("checked")))));
         let start = Instant::now();
         let mut got = Vec::new();
         while !got.iter().any(|d: &app::ViewsDone| d.id == 2) {

@@ -24,6 +24,13 @@ pub fn preset(id: &str, overrides: &[&str]) -> Params {
     p
 }
 
+/// The solution of `p`, through the one check; a refusal or a failure
+/// fails the test with its message.
+pub fn solve(p: &Params) -> flexarm::engine::Solution {
+    let checked = p.check().unwrap_or_else(|e| panic!("refused: {e}"));
+    flexarm::engine::solve(&checked).unwrap_or_else(|e| panic!("failed: {e}"))
+}
+
 /// Largest absolute value of a slice.
 pub fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
     v.into_iter().fold(0.0, |m, x| m.max(x.abs()))

@@ -15,9 +15,16 @@ pub fn preset(id: &str, overrides: &[&str]) -> Params {
         p.apply_assignment(a)
             .unwrap_or_else(|e| panic!("{id}: override {a}: {e}"));
     }
-    p.validate()
+    p.check()
         .unwrap_or_else(|e| panic!("{id} {overrides:?}: {e}"));
     p
+}
+
+/// The solution of `p`, through the one check; a refusal or a failure
+/// fails the test with its message.
+pub fn solve(p: &Params) -> flexarm::engine::Solution {
+    let checked = p.check().unwrap_or_else(|e| panic!("refused: {e}"));
+    flexarm::engine::solve(&checked).unwrap_or_else(|e| panic!("failed: {e}"))
 }
 
 /// Gauss–Legendre rule of `n` points on [a, b]: (nodes, weights).

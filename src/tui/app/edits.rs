@@ -3,7 +3,7 @@
 //! show a notice, ask to quit.
 
 use super::{panel_len, App, Confirm, Mode, Notice, Undo, HISTORY_LIMIT, PANELS};
-use crate::params::{Field, Params};
+use crate::params::{Checked, Field};
 
 impl App {
     /// Keep `undo` for `u`, dropping the oldest beyond [`HISTORY_LIMIT`].
@@ -14,9 +14,9 @@ impl App {
         }
     }
 
-    /// Replace the parameters with `p` (already valid), remembering the old
-    /// ones for undo, and recompute.
-    pub(super) fn accept(&mut self, p: Params) {
+    /// Replace the parameters with `p`, remembering the old ones for undo,
+    /// and recompute.
+    pub(super) fn accept(&mut self, p: Checked) {
         if p == self.params {
             return;
         }
@@ -56,9 +56,8 @@ impl App {
             }
             return;
         }
-        let mut p = self.params.clone();
-        match p.set(f.key, v.clone()).and_then(|()| p.check_combination()) {
-            Ok(()) => {
+        match self.edited(f, v.clone()) {
+            Ok(p) => {
                 self.accept(p);
                 if cut {
                     self.info(format!(

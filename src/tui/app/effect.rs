@@ -4,7 +4,7 @@
 //! [`super::Msg::Written`]).
 
 use super::PromptKind;
-use crate::params::Params;
+use crate::params::Checked;
 use crate::presets::Entry;
 use std::path::PathBuf;
 
@@ -40,7 +40,7 @@ pub struct WriteFile {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Content {
     /// These parameters as a preset TOML.
-    Preset(Box<Params>),
+    Preset(Box<Checked>),
     /// The current run ([`super::App::solution`]) as CSV.
     Csv,
     /// The view on screen as an SVG figure (drawn when it was asked for).

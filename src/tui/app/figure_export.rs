@@ -32,7 +32,7 @@ fn solved_cases(app: &App) -> Result<Vec<(&Params, &Solution)>, String> {
         (Work::Cases(params), Answer::Cases(runs)) => Ok(params
             .iter()
             .zip(runs)
-            .filter_map(|(p, r)| r.as_ref().ok().map(|s| (p, s)))
+            .filter_map(|(p, r)| r.as_ref().ok().map(|s| (p.params(), s)))
             .collect()),
         _ => Err("the view has no cases to draw".to_string()),
     }

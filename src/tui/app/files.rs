@@ -6,22 +6,17 @@ use super::{
     App, Confirm, Content, Effect, Mode, PresetRead, PromptKind, Undo, WriteError, WriteFile,
     Written,
 };
-use crate::params::Params;
+use crate::params::{Checked, ParamError, Params};
 use crate::presets::{Entry, Origin};
-use crate::report;
 use std::path::{Path, PathBuf};
 
 impl App {
     /// Load parameters read from a picker entry: refused, with the reason,
-    /// when their run is not finite.
+    /// when the check refuses them or their run cannot be computed.
     fn load(&mut self, p: Params, entry: &Entry) -> Result<(), String> {
-        if let Some((column, t)) = self.trial_solve(&p) {
-            return Err(format!(
-                "{}: {}",
-                entry.label,
-                report::non_finite_message(&p, column, t)
-            ));
-        }
+        let p = p.check().map_err(|e| format!("{}: {e}", entry.label))?;
+        self.trial_solve(&p)
+            .map_err(|e| format!("{}: {e}", entry.label))?;
         // loading is a step `u` takes back, to the preset and edits before
         let before = Undo {
             params: std::mem::replace(&mut self.params, p.clone()),
@@ -47,7 +42,9 @@ impl App {
         overwrite: bool,
     ) -> Result<Effect, String> {
         let content = match kind {
-            PromptKind::Save => Content::Preset(Box::new(self.to_save(&path))),
+            PromptKind::Save => {
+                Content::Preset(Box::new(self.to_save(&path).map_err(|e| e.to_string())?))
+            }
             PromptKind::Export => {
                 self.settle();
                 Content::Csv
@@ -110,12 +107,12 @@ impl App {
     /// 102): its name gets "(edited)" and its description lists the changes.
     /// Saving back to the file it came from keeps the user's name and
     /// description as they are.
-    fn to_save(&self, path: &Path) -> Params {
-        let mut out = self.params.clone();
+    fn to_save(&self, path: &Path) -> Result<Checked, ParamError> {
+        let mut out: Params = self.params.params().clone();
         let same_file = matches!(&self.origin, Origin::File(p) if p == path);
         let changes = self.params.changes_from(&self.baseline);
         if changes.is_empty() {
-            return out;
+            return out.check();
         }
         const EDITED: &str = " (edited)";
         const LIST: &str = "; edited: ";
@@ -135,7 +132,7 @@ impl App {
         };
         if same_file && listed.is_empty() {
             // a case of its own, saved again: nothing to list
-            return out;
+            return out.check();
         }
         if !out.name.ends_with(EDITED) {
             out.name.push_str(EDITED);
@@ -162,7 +159,7 @@ impl App {
             _ => String::new(),
         };
         out.description = format!("{base}{LIST}{}{more}", shown.join(", "));
-        out
+        out.check()
     }
 }
 

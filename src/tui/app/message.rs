@@ -4,8 +4,8 @@
 
 use super::effect::{WriteError, WriteFile};
 use super::views::ViewsDone;
-use crate::engine::Solution;
-use crate::params::Params;
+use crate::engine::{Solution, SolveError};
+use crate::params::{Checked, Params};
 use crate::presets::Entry;
 use std::time::Duration;
 
@@ -137,9 +137,9 @@ pub struct Solved {
     /// The [`App::generation`](super::App::generation) the job was made for.
     pub generation: u64,
     /// The parameters solved.
-    pub params: Params,
-    /// The result.
-    pub solution: Solution,
+    pub params: Checked,
+    /// The result, or why it could not be computed.
+    pub solution: Result<Solution, SolveError>,
     /// The lowest flexible natural frequency of the whole arm, rad/s
     /// ([`App::arm_omega1`](super::App::arm_omega1)).
     pub arm_omega1: Option<f64>,

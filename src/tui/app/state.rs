@@ -4,10 +4,9 @@
 //! left pending for the event loop's worker).
 
 use super::{panel_fields, ArmFrequency, InputMode, Mode, Views, PANELS};
-use crate::engine::{self, Solution, Workspace};
-use crate::params::{Field, Panel, Params, FIELDS};
+use crate::engine::{self, Solution, SolveError, Workspace};
+use crate::params::{Checked, Field, Panel, ParamError, Params, FIELDS};
 use crate::presets::{self, Origin};
-use crate::report;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -56,9 +55,9 @@ impl Zoom {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Undo {
     /// The parameters.
-    pub params: Params,
+    pub params: Checked,
     /// Before a load: the origin and baseline to return to.
-    pub before_load: Option<Box<(Origin, Params)>>,
+    pub before_load: Option<Box<(Origin, Checked)>>,
 }
 
 /// The time charts (the output table's plot groups).
@@ -112,11 +111,11 @@ impl ColorMode {
 /// The whole state of the workbench.
 #[derive(Debug)]
 pub struct App {
-    /// The parameters being edited (always valid).
-    pub params: Params,
+    /// The parameters being edited: every edit passes the one check.
+    pub params: Checked,
     /// The parameters as loaded or last saved: what `r` returns to and what
     /// "modified" compares against.
-    pub baseline: Params,
+    pub baseline: Checked,
     /// Where the baseline came from.
     pub origin: Origin,
     /// The state before each accepted edit or loaded preset, newest last.
@@ -129,7 +128,7 @@ pub struct App {
     pub solution: Solution,
     /// The parameters `solution` was computed from (differs from `params`
     /// while a solve is pending).
-    pub solved_params: Params,
+    pub solved_params: Checked,
     /// The lowest flexible natural frequency of `solved_params`' whole arm
     /// (both joints free, linearised at the start pose, for its hub model),
     /// rad/s: worked out with the solution, shown in the Flexible panel.
@@ -182,6 +181,9 @@ pub struct App {
     /// A second solution buffer: a new run is solved here and swapped in
     /// only if it is finite.
     spare: Solution,
+    /// Why the last solve failed, while no run has been solved (the
+    /// workbench does not open on parameters that cannot be computed).
+    start_failure: Option<SolveError>,
 }
 
 /// The relative cost of solving `p` (samples times the flexible passes'
@@ -211,7 +213,7 @@ const EXACT_COST: f64 = 14.0;
 
 impl App {
     /// A workbench on `params` loaded from `origin`, solved once.
-    pub fn new(params: Params, origin: Origin) -> App {
+    pub fn new(params: Checked, origin: Origin) -> App {
         let mut app = App {
             baseline: params.clone(),
             solved_params: params.clone(),
@@ -242,27 +244,26 @@ impl App {
             arm_frequency: ArmFrequency::default(),
             views: Views::default(),
             spare: Solution::default(),
+            start_failure: None,
         };
         app.solve_now();
         app
     }
 
-    /// Why the workbench cannot open on its parameters (their run is not
-    /// finite), if so.
-    pub fn start_error(&self) -> Option<String> {
-        if !self.solution.series.is_empty() {
-            return None;
-        }
-        // the refused run is still in the spare buffer
-        self.spare
-            .first_non_finite()
-            .map(|(column, t)| report::non_finite_message(&self.params, column, t))
+    /// Why the workbench cannot open on its parameters (their run cannot be
+    /// computed), if so.
+    pub fn start_error(&self) -> Option<&SolveError> {
+        self.start_failure.as_ref()
     }
 
     /// A workbench on an embedded preset.
     pub fn with_preset(id: &str) -> Result<App, presets::PresetError> {
         let p = presets::load_embedded(id)?;
-        Ok(App::new(p, Origin::Embedded(id.to_string())))
+        let checked = p.check().map_err(|source| presets::PresetError::Invalid {
+            origin: id.to_string(),
+            source,
+        })?;
+        Ok(App::new(checked, Origin::Embedded(id.to_string())))
     }
 
     /// A workbench on an embedded preset with the exact inverse (hub on
@@ -280,7 +281,7 @@ impl App {
         ] {
             p.set_text(key, value).expect(key);
         }
-        p.check_combination().expect("the exact inverse applies");
+        let p = p.check().expect("the exact inverse applies");
         App::new(p, Origin::Embedded(id.to_string()))
     }
 
@@ -362,16 +363,19 @@ impl App {
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }
 
-    /// Solve `params` now, inline, with the arm's frequency. A run that is
-    /// not finite is refused: the edit is undone and the error shown (the
-    /// charts keep the last run).
+    /// Solve `params` now, inline, with the arm's frequency. A run that
+    /// cannot be computed is refused: the edit is undone and the error
+    /// shown (the charts keep the last run).
     pub fn solve_now(&mut self) {
         let start = Instant::now();
-        engine::solve_with(&self.params, &mut self.workspace, &mut self.spare);
-        if let Some((column, t)) = self.spare.first_non_finite() {
-            self.refuse_non_finite(column, t);
+        if let Err(e) = engine::solve_with(&self.params, &mut self.workspace, &mut self.spare) {
+            if self.solution.series.is_empty() {
+                self.start_failure = Some(e.clone());
+            }
+            self.refuse(&e);
             return;
         }
+        self.start_failure = None;
         std::mem::swap(&mut self.solution, &mut self.spare);
         self.arm_omega1 = self.arm_frequency.of(&self.params);
         self.solve_time = start.elapsed();
@@ -380,10 +384,9 @@ impl App {
         self.pending = false;
     }
 
-    /// Back to the last parameters that solved to finite numbers, with the
-    /// reason on the status line.
-    pub(super) fn refuse_non_finite(&mut self, column: &str, t: f64) {
-        let msg = report::non_finite_message(&self.params, column, t);
+    /// Back to the last parameters that could be computed, with the reason
+    /// on the status line.
+    pub(super) fn refuse(&mut self, e: &SolveError) {
         if self.history.last().map(|u| &u.params) == Some(&self.solved_params) {
             self.history.pop();
         }
@@ -391,7 +394,7 @@ impl App {
         self.generation += 1;
         self.solved_generation = self.generation;
         self.pending = false;
-        self.error(format!("{msg}; the edit was undone"));
+        self.error(format!("{e}; the edit was undone"));
     }
 
     /// If a solve is pending, do it now (tests, exports).
@@ -414,11 +417,28 @@ impl App {
         }
     }
 
-    /// Solve `p` into the spare buffer, leaving the shown run alone: where the
-    /// result is not finite (CSV column, time in s), if it is not. A preset
-    /// that cannot be computed is not loaded at all.
-    pub(super) fn trial_solve(&mut self, p: &Params) -> Option<(&'static str, f64)> {
-        engine::solve_with(p, &mut self.workspace, &mut self.spare);
-        self.spare.first_non_finite()
+    /// Solve `p` into the spare buffer, leaving the shown run alone: why it
+    /// cannot be computed, if so. A preset that cannot be computed is not
+    /// loaded at all.
+    pub(super) fn trial_solve(&mut self, p: &Checked) -> Result<(), SolveError> {
+        engine::solve_with(p, &mut self.workspace, &mut self.spare)
+    }
+
+    /// Change the parameters in place by `change`, through the one check
+    /// (no undo step, no solve: for setting a workbench up, as the tests
+    /// do). A refusal leaves them as they were.
+    pub fn modify_params(&mut self, change: impl FnOnce(&mut Params)) -> Result<(), ParamError> {
+        let mut p = self.params.params().clone();
+        change(&mut p);
+        self.params = p.check()?;
+        Ok(())
+    }
+
+    /// `p` with `f` set to `v`, through the one check: what every edit of
+    /// the workbench takes.
+    pub(super) fn edited(&self, f: &Field, v: crate::params::Value) -> Result<Checked, ParamError> {
+        let mut p: Params = self.params.params().clone();
+        p.set(f.key, v)?;
+        p.check()
     }
 }

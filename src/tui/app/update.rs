@@ -107,14 +107,17 @@ fn solved(app: &mut App, s: Solved) {
     if s.generation < app.solved_generation {
         return;
     }
-    if let Some((column, t)) = s.solution.first_non_finite() {
-        // only the newest request speaks for the current parameters
-        if s.generation == app.generation {
-            app.refuse_non_finite(column, t);
+    let solution = match s.solution {
+        Ok(solution) => solution,
+        Err(e) => {
+            // only the newest request speaks for the current parameters
+            if s.generation == app.generation {
+                app.refuse(&e);
+            }
+            return;
         }
-        return;
-    }
-    app.solution = s.solution;
+    };
+    app.solution = solution;
     app.arm_omega1 = s.arm_omega1;
     app.solved_params = s.params;
     app.solve_time = s.elapsed;
@@ -331,12 +334,8 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
             let Some(f) = FIELDS.get(ed.field) else {
                 return Mode::Normal;
             };
-            let mut p = app.params.clone();
-            match p
-                .set_text(f.key, &ed.text)
-                .and_then(|()| p.check_combination())
-            {
-                Ok(()) => {
+            match f.parse(&ed.text).and_then(|v| app.edited(f, v)) {
+                Ok(p) => {
                     app.accept(p);
                     app.say_if_unused(f);
                     Mode::Normal
@@ -645,7 +644,7 @@ mod tests {
         update(&mut a, Msg::Down);
         update(&mut a, Msg::Down);
         assert_eq!(a.focused_field().key, "arm.rho1");
-        a.params.arm.rho1 = 0.0048;
+        a.modify_params(|p| p.arm.rho1 = 0.0048).unwrap();
         update(&mut a, Msg::Step(-1));
         assert_eq!(a.params.arm.rho1, 0.0048, "the old value stays");
         let said = format!("{:?}", a.notice);
@@ -685,7 +684,7 @@ mod tests {
         let old = Solved {
             generation: 3,
             params: a.params.clone(),
-            solution: Solution::default(),
+            solution: Ok(Solution::default()),
             arm_omega1: None,
             elapsed: Duration::ZERO,
         };

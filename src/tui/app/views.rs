@@ -15,8 +15,8 @@
 //! for parameters that are no longer current is dropped, never shown.
 
 use super::{App, Msg, INLINE_BUDGET};
-use crate::engine::{self, Solution, Workspace};
-use crate::params::{Params, Value};
+use crate::engine::{self, Solution, SolveError, Workspace};
+use crate::params::{Checked, ParamError, Params, Value};
 use crate::simulate::{self, Simulation, TorqueSet};
 use crate::sweep::{self, Axis, Case, Sweep};
 use crate::tui::view::heatmap;
@@ -88,12 +88,12 @@ impl View {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Work {
     /// Solve each of these cases, keeping their series (the compare views).
-    Cases(Vec<Params>),
+    Cases(Vec<Checked>),
     /// Solve a sweep's grid, keeping each case's summary (the heat map).
     Map(Box<Sweep>),
     /// Solve these parameters and feed the rigid, then the flexible
     /// torques to the arm with both joints free (the forward check).
-    Forward(Box<Params>),
+    Forward(Box<Checked>),
 }
 
 impl Work {
@@ -115,7 +115,7 @@ impl Work {
 
 /// One solved case of a compare view, or why its run could not be computed
 /// (one line).
-pub type CaseRun = Result<Solution, String>;
+pub type CaseRun = Result<Solution, SolveError>;
 
 /// The torque sets the forward check feeds to the arm, in order: the rigid
 /// and the one-pass flexible torques, and with `flex.inverse = "exact"` the
@@ -205,17 +205,17 @@ pub fn figures() -> Vec<(String, &'static str)> {
         .collect()
 }
 
-/// `p` with the surface at `rx` m inclined at `alpha` deg.
-pub fn at(p: &Params, rx: f64, alpha: f64) -> Result<Params, crate::params::ParamError> {
+/// `p` with the surface at `rx` m inclined at `alpha` deg, checked.
+pub fn at(p: &Params, rx: f64, alpha: f64) -> Result<Checked, ParamError> {
     let mut q = p.clone();
     q.set("surface.rx", Value::Real(rx))?;
     q.set("surface.alpha_deg", Value::Real(alpha))?;
-    Ok(q)
+    q.check()
 }
 
 /// The cases of a compare view, in the order they are drawn: the alphas of
 /// the current rx; the grid row by row (rx slowest); edited then loaded.
-pub fn compare_cases(app: &App, view: View) -> Vec<Params> {
+pub fn compare_cases(app: &App, view: View) -> Vec<Checked> {
     let p = &app.params;
     match view {
         View::Alphas => PAPER_ALPHAS
@@ -289,18 +289,14 @@ pub fn previous(app: &App) -> Option<&Computed> {
 /// Solve `cases` one after the other in `ws`, calling `go_on` with how many
 /// are done after each; None as soon as it returns false.
 pub fn solve_cases(
-    cases: &[Params],
+    cases: &[Checked],
     ws: &mut Workspace,
     go_on: &dyn Fn(usize) -> bool,
 ) -> Option<Vec<CaseRun>> {
     let mut out = Vec::with_capacity(cases.len());
     for (k, p) in cases.iter().enumerate() {
         let mut sol = Solution::default();
-        engine::solve_with(p, ws, &mut sol);
-        out.push(match sol.first_non_finite() {
-            Some((column, t)) => Err(crate::report::non_finite_message(p, column, t)),
-            None => Ok(sol),
-        });
+        out.push(engine::solve_with(p, ws, &mut sol).map(|()| sol));
         if !go_on(k + 1) {
             return None;
         }
@@ -313,14 +309,13 @@ pub fn solve_cases(
 /// done after each; None as soon as it returns false (a simulation of one
 /// set cannot be stopped inside: it takes some 30 ms in a release build).
 pub fn forward_check(
-    p: &Params,
+    p: &Checked,
     ws: &mut Workspace,
     go_on: &dyn Fn(usize) -> bool,
 ) -> Option<ForwardRun> {
     let mut sol = Solution::default();
-    engine::solve_with(p, ws, &mut sol);
-    if let Some((column, t)) = sol.first_non_finite() {
-        return Some(Err(crate::report::non_finite_message(p, column, t)));
+    if let Err(e) = engine::solve_with(p, ws, &mut sol) {
+        return Some(Err(e.to_string()));
     }
     let mut whole: Option<Simulation> = None;
     for (k, set) in forward_sets(p).iter().enumerate() {
@@ -655,7 +650,7 @@ mod tests {
             current(&a).map(|c| &c.answer),
             Some(Answer::Forward(r)) if r.is_ok()
         ));
-        a.params.arm.tip_mass = 0.2;
+        a.modify_params(|p| p.arm.tip_mass = 0.2).unwrap();
         update(&mut a, Msg::Tick(Duration::ZERO));
         assert!(current(&a).is_none());
         let newer = a.views.pending.clone().expect("a newer request");
@@ -679,9 +674,9 @@ mod tests {
         assert!(current(&a).is_some());
         // an edit whose twelve cases are too slow to solve inline: ten
         // times the samples
-        let mut p = a.params.clone();
+        let mut p = a.params.params().clone();
         p.trajectory.samples = 20_001;
-        a.accept(p);
+        a.accept(p.check().expect("checked"));
         update(&mut a, Msg::Tick(Duration::ZERO));
         assert!(current(&a).is_none());
         let before = previous(&a).expect("the cases before the edit");
@@ -709,7 +704,7 @@ mod tests {
         let old = answer(&a);
         // the parameters change while the map is computed (as an undo or a
         // preset loaded would change them)
-        a.params.arm.tip_mass = 0.3;
+        a.modify_params(|p| p.arm.tip_mass = 0.3).unwrap();
         update(&mut a, Msg::Tick(Duration::ZERO));
         let newer = a.views.pending.clone().expect("a newer request");
         assert_ne!(newer.id, old.id);
@@ -727,7 +722,7 @@ mod tests {
         };
         assert_eq!(sweep.base.arm.tip_mass, 0.3);
         // a map held for older parameters is not current either
-        a.params.arm.tip_mass = 0.2;
+        a.modify_params(|p| p.arm.tip_mass = 0.2).unwrap();
         assert!(current(&a).is_none());
     }
 

@@ -350,7 +350,7 @@ fn detail(
                 },
             ));
         }
-        Some(Err(e)) => lines.push(Line::styled(fit(e, w), theme.error())),
+        Some(Err(e)) => lines.push(Line::styled(fit(&e.to_string(), w), theme.error())),
         None => lines.push(Line::styled("computing…", theme.dim())),
     }
     lines.push(Line::raw(""));

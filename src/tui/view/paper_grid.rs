@@ -159,7 +159,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
 /// One cell: a case's run (or why it has none), whether its flexible link
 /// is on, and whether it is the case being edited.
 struct Case<'a> {
-    run: Option<Result<&'a Solution, &'a String>>,
+    run: Option<Result<&'a Solution, &'a crate::engine::SolveError>>,
     flex: bool,
     edited: bool,
     /// The duration T of its motion, s.
@@ -209,7 +209,7 @@ fn draw_cell(
     let sol = match case.run {
         Some(Ok(s)) => s,
         Some(Err(e)) => {
-            Paragraph::new(fit(e, usize::from(inner.width)))
+            Paragraph::new(fit(&e.to_string(), usize::from(inner.width)))
                 .style(theme.error())
                 .render(inner, buf);
             return;
