@@ -178,6 +178,11 @@ pub fn exact_text(w: &crate::engine::ExactWindow) -> String {
             sig3(crate::engine::exact_inverse::WINDOW_DECAYS / w.slowest_unstable),
             sig3((-w.slowest_unstable * w.preactuation_s).exp())
         ),
+        WindowChoice::Budget => format!(
+            " (cut short to what the cost budget leaves: 20/λ = {} s for λ = {lambda} 1/s; the torque before the window, e^(-λ T_pre) = {} of the slowest mode, is left out: fewer trajectory.samples leave room for the whole window)",
+            sig3(crate::engine::exact_inverse::WINDOW_DECAYS / w.slowest_unstable.max(f64::MIN_POSITIVE)),
+            sig3((-w.slowest_unstable * w.preactuation_s).exp())
+        ),
     };
     let mut out = if w.preactuation_s > 0.0 {
         format!(

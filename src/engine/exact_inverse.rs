@@ -35,6 +35,10 @@ use nalgebra::{Complex, DMatrix, DVector};
 pub const WINDOW_DECAYS: f64 = 20.0;
 /// Fixed-point iterations allowed for the bracket of (14.2).
 const MAX_ITERATIONS: usize = 60;
+/// Successive iterations whose change grows (above [`ROUNDING`]) after
+/// which the fixed point is taken to diverge: a contraction shrinks its
+/// change at every round, and the paper's cases settle in 9.
+const GROWING: usize = 3;
 /// The fixed point has converged when the coefficients change by less
 /// than this, relative to their largest magnitude,
 const CONVERGED: f64 = 1e-13;
@@ -324,7 +328,7 @@ impl ExactPass<'_> {
         let mut c_t = vec![DVector::zeros(k); n];
         let mut modal = vec![DVector::<C64>::zeros(2 * k); n];
         let mut state = vec![DVector::<C64>::zeros(2 * k); n];
-        let (mut iterations, mut last_change) = (0, f64::INFINITY);
+        let (mut iterations, mut last_change, mut growing) = (0, f64::INFINITY, 0);
         loop {
             iterations += 1;
             // the modal forcing β_i = V⁻¹ [0; Mz⁻¹ g_i]
@@ -374,11 +378,12 @@ impl ExactPass<'_> {
             }
             let scale = size.max(f64::MIN_POSITIVE);
             let stalled = change >= last_change && change <= ROUNDING * scale;
+            growing = if change > last_change { growing + 1 } else { 0 };
             last_change = change;
             if change <= CONVERGED * scale || stalled {
                 break;
             }
-            if iterations == MAX_ITERATIONS {
+            if iterations == MAX_ITERATIONS || growing == GROWING {
                 return Err(ExactError::NoConvergence);
             }
         }

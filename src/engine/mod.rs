@@ -291,7 +291,7 @@ pub(crate) fn solved(p: &Params) -> Solution {
 /// As [`solve`], reusing the buffers of `ws` and `sol` (whose contents are
 /// not a solution when it fails).
 pub fn solve_with(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result<(), SolveError> {
-    solve_inner(p, ws, sol, true)?;
+    solve_inner(p, ws, sol, true, p.cost().window_samples_left())?;
     match sol.first_non_finite() {
         Some((column, t)) => Err(SolveError::not_finite(p, column, t)),
         None => Ok(()),
@@ -300,12 +300,14 @@ pub fn solve_with(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result
 
 /// As [`solve_with`] (without the finiteness check); with the hub on the
 /// root slope, `statics` false leaves the two static shapes out of the
-/// basis (the sines alone, for checks).
+/// basis (the sines alone, for checks). The exact inverse's window adds at
+/// most `window_cap` samples on either side (what the cost budget leaves).
 fn solve_inner(
     p: &Params,
     ws: &mut Workspace,
     sol: &mut Solution,
     statics: bool,
+    window_cap: usize,
 ) -> Result<(), SolveError> {
     let motion = p.trajectory.samples.max(2);
     let duration = p.trajectory.duration;
@@ -313,7 +315,7 @@ fn solve_inner(
     let arm = &p.arm;
     // §14 the exact inverse acts over [−T_pre, T + T_post]: n_pre samples
     // before the motion and as many after it
-    let exact = exact_window(p, h, statics);
+    let exact = exact_window(p, h, statics, window_cap);
     let n_pre = exact.as_ref().map_or(0, |w| w.n_pre);
     let n = motion + 2 * n_pre;
     let s = &mut sol.series;
@@ -494,14 +496,11 @@ struct Window {
     chosen: WindowChoice,
 }
 
-/// The most samples the exact inverse's window adds on either side.
-const MAX_PRE_SAMPLES: usize = 1_000_000;
-
 /// The window of the exact inverse for `p` with sample step `h`, when
 /// `flex.inverse = "exact"` (with the hub on the root slope): T_pre is
 /// `flex.preactuation_s`, or [`exact_inverse::WINDOW_DECAYS`] over the
 /// slowest unstable eigenvalue, rounded up to whole samples.
-fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
+fn exact_window(p: &Params, h: f64, statics: bool, cap: usize) -> Option<Window> {
     let exact = p.flex.enabled
         && p.flex.hub == HubModel::Root
         && p.flex.inverse == crate::params::Inverse::Exact;
@@ -532,10 +531,10 @@ fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
     };
     // at most a million samples either side
     let wanted = (t_pre / h).ceil().max(0.0);
-    if wanted > MAX_PRE_SAMPLES as f64 {
-        chosen = WindowChoice::Capped;
+    if wanted > cap as f64 {
+        chosen = WindowChoice::Budget;
     }
-    let n_pre = (wanted as usize).min(MAX_PRE_SAMPLES);
+    let n_pre = (wanted as usize).min(cap);
     Some(Window {
         basis,
         zero,
@@ -764,7 +763,7 @@ mod root_tests {
             let chord = solved(&p);
             p.flex.hub = HubModel::Root;
             let (mut ws, mut root) = (Workspace::default(), Solution::default());
-            solve_inner(&p, &mut ws, &mut root, false).unwrap();
+            solve_inner(&p, &mut ws, &mut root, false, 0).unwrap();
             let (c, r) = (&chord.series, &root.series);
             let scale = c.tau1_flex.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(gap(&c.tau1_flex, &r.tau1_flex) <= 1e-10 * scale, "{id} τ1");

@@ -80,9 +80,13 @@ pub enum WindowChoice {
     Auto,
     /// `flex.preactuation_s`.
     Given,
-    /// 20/λ was longer than [`MAX_WINDOW_S`] (or than a million samples),
-    /// and the window was cut to it: the torque before it is left out.
+    /// 20/λ was longer than [`MAX_WINDOW_S`], and the window was cut to
+    /// it: the torque before it is left out.
     Capped,
+    /// The window was longer than the samples the cost budget leaves
+    /// (`params::cost`), and was cut to them: the torque before it is left
+    /// out.
+    Budget,
 }
 
 /// The longest window the exact inverse chooses by itself, s (the range of

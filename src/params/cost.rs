@@ -11,19 +11,23 @@
 use super::{HubModel, Inverse, Method, ParamError, Params};
 
 /// The most one solve may take, s (one core, release build).
-pub const BUDGET_SECONDS: f64 = 5.0;
+pub const BUDGET_SECONDS: f64 = 10.0;
 
-/// The most memory one solve may hold, bytes.
-pub const BUDGET_BYTES: f64 = 512.0 * 1024.0 * 1024.0;
+/// The most memory one solve may hold, bytes (1 GiB).
+pub const BUDGET_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
 
 /// The motion, tip, contact and rigid torques of one sample, s.
 const RIGID_S: f64 = 40e-9;
 /// One basis function of a one-pass flexible model at one sample, s
 /// (pass, W on the w_max grid and the search).
 const FLEX_S: f64 = 70e-9;
-/// One basis function of the exact inverse at one sample, s (its fixed
-/// point included).
-const EXACT_S: f64 = 1.5e-6;
+/// One round of the exact inverse's fixed point at one sample, s, and what
+/// each basis function adds to it.
+const EXACT_ROUND_S: f64 = 0.5e-6;
+const EXACT_ROUND_BASIS_S: f64 = 0.5e-6;
+/// The rounds the estimate counts on: the paper's cases settle in 9 (a
+/// fixed point that does not settle stops at its own limit).
+const EXACT_ROUNDS: f64 = 12.0;
 /// The series, angle functions and root moment of one sample, bytes.
 const SAMPLE_BYTES: f64 = 240.0;
 /// One basis coefficient of one sample, bytes (the elastic coordinates).
@@ -58,8 +62,12 @@ pub struct Cost {
 impl Cost {
     /// Time per sample, s.
     fn seconds_per_sample(basis: usize, passes: usize, exact: bool) -> f64 {
-        let per_basis = if exact { EXACT_S } else { FLEX_S };
-        RIGID_S + passes as f64 * basis as f64 * per_basis
+        let b = basis as f64;
+        if exact {
+            RIGID_S + EXACT_ROUNDS * (EXACT_ROUND_S + EXACT_ROUND_BASIS_S * b)
+        } else {
+            RIGID_S + passes as f64 * b * FLEX_S
+        }
     }
 
     /// Memory per sample, bytes.
@@ -81,12 +89,11 @@ impl Cost {
         by_time.min(by_memory).floor() as usize
     }
 
-    /// The samples an automatic exact-inverse window may add on either side
-    /// and keep the solve within the budget.
+    /// The samples the exact inverse's window may add on either side and
+    /// keep the solve within the budget (a window given by
+    /// `flex.preactuation_s` was counted by the check, and fits).
     pub fn window_samples_left(&self) -> usize {
-        self.samples_within_budget()
-            .saturating_sub(self.samples + self.window_samples)
-            / 2
+        self.samples_within_budget().saturating_sub(self.samples) / 2
     }
 
     /// Refuse a cost above the budget, naming it and what to change.

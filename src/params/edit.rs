@@ -43,9 +43,10 @@ impl Params {
     }
 
     /// Check the values that must agree with each other: the exact inverse
-    /// (docs/model.md §14) needs the hub on the root slope, and joint
-    /// profiles whose acceleration does not jump (a cubic that moves needs
-    /// an impulsive torque, whose peak grows without bound with N).
+    /// (docs/model.md §14) needs the hub on the root slope, joint profiles
+    /// whose acceleration does not jump (a cubic that moves needs an
+    /// impulsive torque, whose peak grows without bound with N) and a
+    /// contact force that does not jump (no surface damping).
     pub(crate) fn check_combination(&self) -> Result<(), ParamError> {
         if self.flex.inverse != Inverse::Exact {
             return Ok(());
@@ -62,6 +63,12 @@ impl Params {
                     "flex.inverse = exact refuses trajectory.{key}.profile = cubic: its acceleration jumps at t = 0 and T, which needs an impulsive torque whose peak grows without bound with N; use quintic or cycloidal"
                 )));
             }
+        }
+        if self.surface.damping > 0.0 {
+            return Err(ParamError::Combination(format!(
+                "flex.inverse = exact refuses surface.damping = {}: the damper makes the contact force jump where the tip meets the surface, which needs an impulsive torque whose sampled peak grows without bound with the samples; use surface.damping = 0 or flex.inverse = one-pass",
+                crate::params::fmt_real(self.surface.damping)
+            )));
         }
         Ok(())
     }
