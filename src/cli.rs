@@ -409,6 +409,9 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
 /// inverse could not be computed, or where the run is not finite.
 fn solved(p: &Params, origin: &str) -> Result<engine::Solution, Failure> {
     let sol = engine::solve(p);
+    if let Some(e) = &sol.summary.modes_failed {
+        return Err(bad(format!("{origin}: the beam's modes cannot be computed: {e}")));
+    }
     if let Some(why) = sol.summary.exact.and_then(|w| w.failed) {
         return Err(bad(format!(
             "{origin}: the exact inverse (docs/model.md §14) cannot be computed: {why}"
@@ -873,7 +876,11 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
         text.push('\n');
     }
     let cells = |hub: HubModel, c: Configuration| {
-        let w: Vec<f64> = frequencies(&p, hub, c, n).into_iter().take(count).collect();
+        let w: Vec<f64> = frequencies(&p, hub, c, n)
+            .map_err(|e| bad(format!("{origin}: the arm's frequencies cannot be computed: {e}")))?
+            .into_iter()
+            .take(count)
+            .collect();
         let rad: String = w
             .iter()
             .map(|v| format!("{:>9}", report::sig3(*v)))
@@ -882,7 +889,7 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
             .iter()
             .map(|v| format!("{:>9}", report::sig3(v / std::f64::consts::TAU)))
             .collect();
-        (rad, hz)
+        Ok::<_, Failure>((rad, hz))
     };
     // one block of columns per model: rad/s, then Hz
     let width = 9 * count;
@@ -900,7 +907,7 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
     for c in Configuration::ALL {
         text.push_str(&format!("{:<36}", c.describe()));
         for hub in &models {
-            let (rad, hz) = cells(*hub, c);
+            let (rad, hz) = cells(*hub, c)?;
             text.push_str(&format!(" {rad:<width$}  {hz:<width$}"));
         }
         text = text.trim_end().to_string();
@@ -912,6 +919,7 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
     );
     for hub in &models {
         let s: Vec<String> = zero_dynamics(&p, *hub, n)
+            .map_err(|e| bad(format!("{origin}: the zero dynamics cannot be computed: {e}")))?
             .into_iter()
             .take(count)
             .map(|z| {

@@ -19,6 +19,7 @@
 //! expands W in the pinned–pinned sines alone; the root model puts them on
 //! the end slopes and adds the two static shapes (`RootBasis`).
 
+use super::eigen::{self, EigenError};
 use super::root_model::{generalised_modes, RootBasis};
 use crate::params::{HubModel, Params};
 use nalgebra::{Complex, DMatrix, DVector};
@@ -71,12 +72,18 @@ pub fn sines_for(count: usize, modes: usize) -> usize {
 }
 
 /// The lowest flexible frequencies (rad/s, ascending, rigid modes left out)
-/// of `p`'s arm in `config`, under hub model `hub`, with `n` sines.
-pub fn frequencies(p: &Params, hub: HubModel, config: Configuration, n: usize) -> Vec<f64> {
+/// of `p`'s arm in `config`, under hub model `hub`, with `n` sines; an error
+/// if the eigenvalue problem cannot be solved ([`EigenError`]).
+pub fn frequencies(
+    p: &Params,
+    hub: HubModel,
+    config: Configuration,
+    n: usize,
+) -> Result<Vec<f64>, EigenError> {
     let arm = &p.arm;
     let (ih2, tip_j) = (arm.ih2_used(), arm.tip_inertia);
     let root = hub == HubModel::Root;
-    let basis = RootBasis::new(arm, n, if root { ih2 } else { 0.0 });
+    let basis = RootBasis::new(arm, n, if root { ih2 } else { 0.0 })?;
     // the chord model: the sines alone, nothing on the slopes
     let k = if root { n + 2 } else { n };
     let (mcc, kcc) = if root {
@@ -94,8 +101,8 @@ pub fn frequencies(p: &Params, hub: HubModel, config: Configuration, n: usize) -
         let (omega, _) = generalised_modes(
             &DMatrix::identity(n, n),
             &basis.stiffness.view((0, 0), (n, n)).into_owned(),
-        );
-        return omega.iter().copied().collect();
+        )?;
+        return Ok(omega.iter().copied().collect());
     }
     let (l1, l2, rho2, tip_m) = (arm.l1, arm.l2, arm.rho2, arm.tip_mass);
     let cos_d = (p.trajectory.joint2.start - p.trajectory.joint1.start).cos();
@@ -137,13 +144,13 @@ pub fn frequencies(p: &Params, hub: HubModel, config: Configuration, n: usize) -
         held
     };
     let (mr, kr) = (t.transpose() * &m * &t, t.transpose() * &kk * &t);
-    let (omega, _) = generalised_modes(&mr, &kr);
+    let (omega, _) = generalised_modes(&mr, &kr)?;
     let rigid = match config {
         Configuration::Free => 2,
         Configuration::ElbowFixed => 1,
         _ => 0,
     };
-    omega.iter().skip(rigid).copied().collect()
+    Ok(omega.iter().skip(rigid).copied().collect())
 }
 
 /// An orthonormal basis (columns) of the coefficient vectors `c` with
@@ -176,8 +183,13 @@ fn constraint_free(d: &DVector<f64>) -> DMatrix<f64> {
 /// chord model). Returns the eigenvalues `s` (1/s) of `Mz c'' + K c = 0`, one
 /// of each `±` pair and one of each complex quadruple `±(a ± bi)` (`Re s >= 0`,
 /// `Im s >= 0`), ascending in |s|. A real
-/// `s` is an unstable pair: the output is non-minimum-phase.
-pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
+/// `s` is an unstable pair: the output is non-minimum-phase. An error if
+/// `Mz` is singular or the eigenvalues do not converge.
+pub fn zero_dynamics(
+    p: &Params,
+    hub: HubModel,
+    n: usize,
+) -> Result<Vec<Complex<f64>>, EigenError> {
     let arm = &p.arm;
     let root = hub == HubModel::Root;
     let (ih2, tip_j) = if root {
@@ -185,7 +197,7 @@ pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
     } else {
         (0.0, 0.0)
     };
-    let basis = RootBasis::new(arm, n, ih2);
+    let basis = RootBasis::new(arm, n, ih2)?;
     let k = if root { n + 2 } else { n };
     let part = |v: &DVector<f64>| v.rows(0, k).into_owned();
     let (d0, dl) = (part(&basis.slope_root), part(&basis.slope_tip));
@@ -199,11 +211,11 @@ pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
     let kcc = basis.stiffness.view((0, 0), (k, k)).into_owned();
     let mz = mcc - &d0 * m2c.transpose();
     // s² are the eigenvalues of −Mz⁻¹ K
-    let Some(a) = mz.lu().solve(&kcc) else {
-        return Vec::new();
-    };
-    let mut s: Vec<Complex<f64>> = (-a)
-        .complex_eigenvalues()
+    eigen::finite(&mz, "zero dynamics' mass")?;
+    let a = mz.lu().solve(&kcc).ok_or(EigenError::Singular {
+        what: "zero dynamics' mass",
+    })?;
+    let mut s: Vec<Complex<f64>> = eigen::complex_eigenvalues(&(-a), "zero dynamics")?
         .iter()
         .map(|s2| {
             let r = s2.sqrt();
@@ -226,7 +238,7 @@ pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Vec<Complex<f64>> {
     // quadruple ±(a ± bi): keep the one with Im > 0
     s.retain(|r| !(r.re > 0.0 && r.im < 0.0));
     s.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
-    s
+    Ok(s)
 }
 
 #[cfg(test)]
@@ -238,14 +250,16 @@ mod tests {
         // docs/model.md §13: hub free and tip pinned 5.315, 78.983, 205.841;
         // whole arm torque-free 13.87, 85.73, 208.34 rad/s (the root model)
         let p = Params::default();
-        let tip = frequencies(&p, HubModel::Root, Configuration::TipHeld, 3);
+        let tip = frequencies(&p, HubModel::Root, Configuration::TipHeld, 3)
+            .expect("converges");
         for (got, want) in tip.iter().zip([5.315, 78.983, 205.841]) {
             assert!(
                 (got - want).abs() < 1e-3 * want,
                 "tip held: {got} vs {want}"
             );
         }
-        let free = frequencies(&p, HubModel::Root, Configuration::Free, 8);
+        let free = frequencies(&p, HubModel::Root, Configuration::Free, 8)
+            .expect("converges");
         for (got, want) in free.iter().zip([13.87, 85.73, 208.34]) {
             assert!(
                 (got - want).abs() < 1e-3 * want,
@@ -253,7 +267,8 @@ mod tests {
             );
         }
         // the chord model's lowest is near the pinned-pinned ω_1 = 55 rad/s
-        let chord = frequencies(&p, HubModel::Chord, Configuration::Free, 8);
+        let chord = frequencies(&p, HubModel::Chord, Configuration::Free, 8)
+            .expect("converges");
         assert!((40.0..70.0).contains(&chord[0]), "{chord:?}");
     }
 
@@ -266,16 +281,18 @@ mod tests {
         let arm = &p.arm;
         let exact =
             crate::engine::root_model::tests::continuum_roots(arm, 1e9, arm.tip_inertia, 400.0);
-        let got = frequencies(&p, HubModel::Root, Configuration::HubLocked, 8);
+        let got = frequencies(&p, HubModel::Root, Configuration::HubLocked, 8)
+            .expect("converges");
         assert!(exact.len() >= 3, "{exact:?}");
         for (g, w) in got.iter().zip(&exact) {
             assert!((g - w).abs() < 1e-3 * w, "{got:?} vs {exact:?}");
         }
         // the chord model's hub and tip inertia turn with the held chord:
         // every held configuration is the pinned-pinned beam
-        let pinned = frequencies(&p, HubModel::Chord, Configuration::PinnedPinned, 8);
+        let pinned = frequencies(&p, HubModel::Chord, Configuration::PinnedPinned, 8)
+            .expect("converges");
         for c in [Configuration::TipHeld, Configuration::HubLocked] {
-            assert_eq!(frequencies(&p, HubModel::Chord, c, 8), pinned, "{c:?}");
+            assert_eq!(frequencies(&p, HubModel::Chord, c, 8), Ok(pinned.clone()), "{c:?}");
         }
     }
 
@@ -290,11 +307,11 @@ mod tests {
         p.trajectory.joint1.start = 0.0;
         p.trajectory.joint2.start = 0.0;
         let n = 3;
-        let s = zero_dynamics(&p, HubModel::Root, n);
+        let s = zero_dynamics(&p, HubModel::Root, n).expect("converges");
         let real: Vec<f64> = s.iter().filter(|z| z.im == 0.0).map(|z| z.re).collect();
         assert!(!real.is_empty(), "{s:?}");
         let arm = &p.arm;
-        let basis = RootBasis::new(arm, n, arm.ih2_used());
+        let basis = RootBasis::new(arm, n, arm.ih2_used()).expect("the basis");
         let k = n + 2;
         let m2c = &basis.moment_vector
             + &basis.slope_root * arm.ih2_used()

@@ -24,6 +24,7 @@
 //! bracket of (14.2) is taken by a fixed point from `c = 0`. The joints rest
 //! outside [0, T]; the torques act over [−T_pre, T + T_post].
 
+use super::eigen::{self, EigenError};
 use super::flexible::{ArmSample, FlexTerms};
 use super::root_model::RootBasis;
 use super::root_pass::RootPass;
@@ -69,20 +70,39 @@ pub(crate) struct ZeroDynamics {
 }
 
 /// Why the exact inverse could not be computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum ExactError {
-    /// The fixed point of the bracket did not converge.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ExactError {
+    /// The fixed point of the bracket did not converge within
+    /// its 60 iterations, or came to a coefficient that is not
+    /// finite.
+    #[error("the fixed point of the bracket of (14.2) does not converge: the deflection is not small")]
     NoConvergence,
+    /// The basis, `Mz` or the eigenvalues of the zero dynamics could not be
+    /// computed.
+    #[error("{0}")]
+    Eigen(#[from] EigenError),
+    /// The eigenvectors of the zero dynamics are not independent (a repeated
+    /// eigenvalue), or inverse iteration did not reach them.
+    #[error("the eigenvectors of its zero dynamics are not independent")]
+    DependentEigenvectors,
 }
 
 impl ZeroDynamics {
     /// The zero dynamics of `basis` with hub inertia `ih2`, tip inertia
     /// `tip_inertia` (kg·m²) and modal damping ratio `zeta`.
-    pub(crate) fn new(basis: &RootBasis, ih2: f64, tip_inertia: f64, zeta: f64) -> Option<Self> {
+    pub(crate) fn new(
+        basis: &RootBasis,
+        ih2: f64,
+        tip_inertia: f64,
+        zeta: f64,
+    ) -> Result<Self, ExactError> {
         let k = basis.omega.len();
         let m2c = basis.hub_coupling(ih2, tip_inertia);
         let mz = &basis.mass - &basis.slope_root * m2c.transpose();
-        let mz_inv = mz.try_inverse()?;
+        eigen::finite(&mz, "zero dynamics' mass")?;
+        let mz_inv = mz.try_inverse().ok_or(EigenError::Singular {
+            what: "zero dynamics' mass",
+        })?;
         let damping = basis.damping(zeta);
         // A in the state (c, c'/s): [[0, s I], [−Mz⁻¹K/s, −Mz⁻¹C]]
         let stiff = -&mz_inv * &basis.stiffness;
@@ -92,11 +112,14 @@ impl ZeroDynamics {
         a.view_mut((0, k), (k, k)).scale_mut(rate_scale);
         a.view_mut((k, 0), (k, k)).copy_from(&(stiff / rate_scale));
         a.view_mut((k, k), (k, k)).copy_from(&(-&mz_inv * &damping));
-        let lambda: Vec<C64> = a.complex_eigenvalues().iter().copied().collect();
-        let vectors = eigenvectors(&a, &lambda)?;
-        let inverse = vectors.clone().try_inverse()?;
+        let lambda = eigen::complex_eigenvalues(&a, "zero dynamics")?;
+        let vectors = eigenvectors(&a, &lambda).ok_or(ExactError::DependentEigenvectors)?;
+        let inverse = vectors
+            .clone()
+            .try_inverse()
+            .ok_or(ExactError::DependentEigenvectors)?;
         let load_to_modes = inverse.columns(k, k).map(|x| x / rate_scale);
-        Some(ZeroDynamics {
+        Ok(ZeroDynamics {
             k,
             mz_inv,
             stiffness: basis.stiffness.clone(),
@@ -125,8 +148,9 @@ fn unstable(l: C64) -> bool {
 }
 
 /// The eigenvectors of `a` for its eigenvalues `lambda`, by inverse
-/// iteration on `a − μ I` with μ next to each eigenvalue; None if they are
-/// not independent (a repeated eigenvalue).
+/// iteration on `a − μ I` with μ next to each eigenvalue, three solves each
+/// (a fixed count); None if they are not independent (a repeated
+/// eigenvalue) or not finite.
 fn eigenvectors(a: &DMatrix<f64>, lambda: &[C64]) -> Option<DMatrix<C64>> {
     let n = a.nrows();
     let ac = a.map(|x| C64::new(x, 0.0));
@@ -251,21 +275,26 @@ impl ModeStep {
 
 /// The window `T_pre = T_post` (s) for `p`: `flex.preactuation_s`, or
 /// [`WINDOW_DECAYS`] over the slowest unstable eigenvalue of its zero
-/// dynamics; 0 when the exact inverse does not apply.
+/// dynamics; 0 when the exact inverse does not apply, or (shown as the auto
+/// value only: a run reports why) when its zero dynamics cannot be computed.
 pub fn auto_preactuation_s(p: &Params) -> f64 {
     if p.flex.hub != HubModel::Root || !p.flex.enabled {
         return 0.0;
     }
     let arm = &p.arm;
-    let basis = RootBasis::new(arm, p.flex.modes, arm.ih2_used());
-    ZeroDynamics::new(
-        &basis,
-        arm.ih2_used(),
-        arm.tip_inertia,
-        p.flex.damping_ratio,
-    )
-    .and_then(|z| z.slowest_unstable())
-    .map_or(0.0, |l| WINDOW_DECAYS / l)
+    RootBasis::new(arm, p.flex.modes, arm.ih2_used())
+        .map_err(ExactError::from)
+        .and_then(|basis| {
+            ZeroDynamics::new(
+                &basis,
+                arm.ih2_used(),
+                arm.tip_inertia,
+                p.flex.damping_ratio,
+            )
+        })
+        .ok()
+        .and_then(|z| z.slowest_unstable())
+        .map_or(0.0, |l| WINDOW_DECAYS / l)
 }
 
 /// The exact inverse over the samples of a window.

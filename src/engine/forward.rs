@@ -33,6 +33,7 @@
 use super::contact::{ContactState, SurfaceModel};
 use super::kinematics::{dot, tip_from_trig, Tip};
 use super::rigid::RigidModel;
+use super::eigen::EigenError;
 use super::root_model::RootBasis;
 use super::trajectory::JointState;
 use crate::params::Params;
@@ -90,13 +91,14 @@ impl Pose {
 }
 
 impl ForwardModel {
-    /// The model of `p`'s arm and surface with `p.flex.modes` sines.
-    pub(crate) fn new(p: &Params) -> Self {
+    /// The model of `p`'s arm and surface with `p.flex.modes` sines; an
+    /// error if the beam's modes cannot be computed.
+    pub(crate) fn new(p: &Params) -> Result<Self, EigenError> {
         let arm = &p.arm;
-        let basis = RootBasis::new(arm, p.flex.modes, arm.ih2_used());
+        let basis = RootBasis::new(arm, p.flex.modes, arm.ih2_used())?;
         let coupling2 = basis.hub_coupling(arm.ih2_used(), arm.tip_inertia);
         let damping = basis.damping(p.flex.damping_ratio);
-        ForwardModel {
+        Ok(ForwardModel {
             rigid: RigidModel::new(arm),
             surface: SurfaceModel::new(&p.surface),
             l1: arm.l1,
@@ -105,7 +107,7 @@ impl ForwardModel {
             coupling2,
             damping,
             basis,
-        }
+        })
     }
 
     /// Number of coordinates, 2 + N + 2.

@@ -11,6 +11,7 @@ pub mod arm_modes;
 pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;
+pub mod eigen;
 pub mod exact_inverse;
 pub(crate) mod flexible;
 pub(crate) mod forward;
@@ -278,21 +279,33 @@ pub fn solve(p: &Params) -> Solution {
     sol
 }
 
-/// As [`solve`], reusing the buffers of `ws` and `sol`.
+/// As [`solve`], reusing the buffers of `ws` and `sol`. If the beam's modes
+/// cannot be computed, [`Summary::modes_failed`] says why (and the series
+/// hold no flexible result).
 pub fn solve_with(p: &Params, ws: &mut Workspace, sol: &mut Solution) {
-    solve_inner(p, ws, sol, true);
+    if let Err(e) = solve_inner(p, ws, sol, true) {
+        sol.summary = Summary {
+            modes_failed: Some(e),
+            ..Summary::default()
+        };
+    }
 }
 
 /// As [`solve_with`]; with the hub on the root slope, `statics` false leaves
 /// the two static shapes out of the basis (the sines alone, for checks).
-fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool) {
+fn solve_inner(
+    p: &Params,
+    ws: &mut Workspace,
+    sol: &mut Solution,
+    statics: bool,
+) -> Result<(), eigen::EigenError> {
     let motion = p.trajectory.samples.max(2);
     let duration = p.trajectory.duration;
     let h = duration / (motion - 1) as f64;
     let arm = &p.arm;
     // §14 the exact inverse acts over [−T_pre, T + T_post]: n_pre samples
     // before the motion and as many after it
-    let exact = exact_window(p, h, statics);
+    let exact = exact_window(p, h, statics)?;
     let n_pre = exact.as_ref().map_or(0, |w| w.n_pre);
     let n = motion + 2 * n_pre;
     let s = &mut sol.series;
@@ -384,7 +397,8 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         summary.exact = Some(exact_solve(p, h, &ws.angles, sol, window, at_rest));
         summary.passes_run = 1;
     } else if p.flex.enabled && p.flex.hub == HubModel::Root {
-        let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
+        let basis =
+            root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics)?;
         root_solve(p, h, &ws.angles, sol, basis, at_rest);
         summary.passes_run = 1;
     } else if p.flex.enabled {
@@ -424,6 +438,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
     }
     fill_summary(&mut summary, &sol.series, arm.l2);
     sol.summary = summary;
+    Ok(())
 }
 
 /// The flexible pass with the hub on the root slope (docs/model.md §13):
@@ -462,8 +477,9 @@ fn root_solve(
 /// The exact inverse's basis, zero dynamics and window (docs/model.md §14).
 struct Window {
     basis: root_model::RootBasis,
-    /// None when Mz is singular or A's eigenvectors are not independent.
-    zero: Option<exact_inverse::ZeroDynamics>,
+    /// Why not, when Mz is singular, A's eigenvalues do not converge or its
+    /// eigenvectors are not independent.
+    zero: Result<exact_inverse::ZeroDynamics, exact_inverse::ExactError>,
     /// Samples before the motion (and after it).
     n_pre: usize,
     /// The slowest unstable eigenvalue, 1/s.
@@ -479,15 +495,15 @@ const MAX_PRE_SAMPLES: usize = 1_000_000;
 /// `flex.inverse = "exact"` (with the hub on the root slope): T_pre is
 /// `flex.preactuation_s`, or [`exact_inverse::WINDOW_DECAYS`] over the
 /// slowest unstable eigenvalue, rounded up to whole samples.
-fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
+fn exact_window(p: &Params, h: f64, statics: bool) -> Result<Option<Window>, eigen::EigenError> {
     let exact = p.flex.enabled
         && p.flex.hub == HubModel::Root
         && p.flex.inverse == crate::params::Inverse::Exact;
     if !exact {
-        return None;
+        return Ok(None);
     }
     let arm = &p.arm;
-    let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
+    let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics)?;
     let zero = exact_inverse::ZeroDynamics::new(
         &basis,
         arm.ih2_used(),
@@ -496,6 +512,7 @@ fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
     );
     let slowest = zero
         .as_ref()
+        .ok()
         .and_then(|z| z.slowest_unstable())
         .unwrap_or(0.0);
     let auto = if slowest > 0.0 {
@@ -514,13 +531,13 @@ fn exact_window(p: &Params, h: f64, statics: bool) -> Option<Window> {
         chosen = WindowChoice::Capped;
     }
     let n_pre = (wanted as usize).min(MAX_PRE_SAMPLES);
-    Some(Window {
+    Ok(Some(Window {
         basis,
         zero,
         n_pre,
         slowest,
         chosen,
-    })
+    }))
 }
 
 /// The exact inverse (docs/model.md §14) over the window: the rigid τ2 and
@@ -541,7 +558,7 @@ fn exact_solve(
     let samples: Vec<ArmSample> = arm_samples(&sol.series, angles).collect();
     let (mut iterations, mut failed) = (0, None);
     add_flex_terms(&mut sol.series, |s, emit| {
-        let done = window.zero.as_ref().map(|zero| {
+        let done = window.zero.as_ref().map_err(Clone::clone).and_then(|zero| {
             let pass = exact_inverse::ExactPass {
                 root: &root,
                 zero,
@@ -550,11 +567,19 @@ fn exact_solve(
             pass.run(&samples, &s.tau2_rigid, &mut sol.elastic, &mut *emit)
         });
         match done {
-            Some(Ok(k)) => iterations = k,
-            other => {
-                failed = Some(match other {
-                    None => "the eigenvectors of its zero dynamics are not independent",
-                    _ => "the fixed point of the bracket of (14.2) does not converge: the deflection is not small",
+            Ok(k) => iterations = k,
+            Err(e) => {
+                use exact_inverse::ExactError;
+                failed = Some(match e {
+                    ExactError::DependentEigenvectors => {
+                        "the eigenvectors of its zero dynamics are not independent"
+                    }
+                    ExactError::Eigen(_) => {
+                        "the eigenvalues of its zero dynamics cannot be computed (a matrix that is singular, not finite, or whose eigenvalues do not converge)"
+                    }
+                    ExactError::NoConvergence => {
+                        "the fixed point of the bracket of (14.2) does not converge: the deflection is not small"
+                    }
                 });
                 for i in 0..s.len() {
                     emit(

@@ -6,6 +6,10 @@
 
 use nalgebra::{Matrix2, Matrix4, Vector2};
 
+/// The most halvings of the step [`Oscillator::by_series`] makes: enough for
+/// any finite ωh(1 + 2ζ) to come to 4 at most (f64 ends below 2^1024).
+const MAX_HALVINGS: i32 = 1023;
+
 /// One mode's step map: `[e, e']_(i+1) = Φ [e, e']_i + γ0 F_i + γ1 F_(i+1)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Oscillator {
@@ -19,9 +23,15 @@ pub(crate) struct Oscillator {
 
 impl Oscillator {
     /// The map for natural frequency `omega` (rad/s, > 0), damping ratio
-    /// `zeta` (≥ 0) and step `h_s` (s).
+    /// `zeta` (≥ 0) and step `h_s` (s), finite (the parameters' ranges
+    /// bound ωh(1 + 2ζ) by about 1e22, docs/model.md "Ranges").
+    ///
+    /// The closed form serves a long step of a mode damped at most
+    /// critically; the series every other: a short step, where the closed
+    /// form cancels, and an overdamped mode, whose hyperbolic terms cancel
+    /// in the closed form as ζ grows (to 1/(2ζ²) of their size).
     pub(crate) fn new(omega: f64, zeta: f64, h_s: f64) -> Self {
-        if omega * h_s < 1.0 {
+        if omega * h_s < 1.0 || zeta > 1.0 {
             Self::by_series(omega, zeta, h_s)
         } else {
             Self::closed_form(omega, zeta, h_s)
@@ -81,7 +91,10 @@ impl Oscillator {
     /// `A = [[0, 1, 0, 0], [−1, −2ζ, 1, 0], [0, 0, 0, 1], [0, 0, 0, 0]]`
     /// (F' constant over the step): exp(ωh A) by its Taylor series after
     /// halving the step until ωh(1 + 2ζ) ≤ 1/2, then squaring back. Every
-    /// term is computed directly, so nothing cancels for a short step.
+    /// term is computed directly, so nothing cancels for a short step; the
+    /// squarings carry the free response and the forcing's columns apart
+    /// (the map is block triangular), each to rounding of its own size.
+    /// At most [`MAX_HALVINGS`] halvings.
     fn by_series(omega: f64, zeta: f64, h_s: f64) -> Self {
         let a = Matrix4::new(
             0.0,
@@ -101,8 +114,10 @@ impl Oscillator {
             0.0,
             0.0,
         );
+        // ωh (1 + 2ζ) bounds the norm of ωh A; a finite size needs at most
+        // 1023 halvings to come to 4 or less: a bound of the loop below
         let size = omega * h_s * (1.0 + 2.0 * zeta);
-        let halvings = (size / 0.5).log2().ceil().max(0.0) as i32;
+        let halvings = (size / 0.5).log2().ceil().clamp(0.0, MAX_HALVINGS as f64) as i32;
         let x = a * (omega * h_s / 2f64.powi(halvings));
         // Σ x^k / k! to k = 20: the first left out is below (1/2)^21 / 21!
         let (mut term, mut exp) = (Matrix4::<f64>::identity(), Matrix4::<f64>::identity());

@@ -20,7 +20,8 @@
 
 use super::quadrature::gauss_legendre;
 use crate::params::Arm;
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use super::eigen::{self, EigenError};
+use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
 /// One basis shape: a cubic polynomial plus a combination of the sines,
@@ -162,14 +163,20 @@ impl RootBasis {
     }
 
     /// The basis of `arm`'s link 2 with `n` sines, the hub inertia `ih2`
-    /// (kg·m²) on the root slope and the tip inertia on the tip slope.
-    pub fn new(arm: &Arm, n: usize, ih2: f64) -> Self {
+    /// (kg·m²) on the root slope and the tip inertia on the tip slope; an
+    /// error if its modes cannot be computed ([`generalised_modes`]).
+    pub fn new(arm: &Arm, n: usize, ih2: f64) -> Result<Self, EigenError> {
         Self::with_statics(arm, n, ih2, true)
     }
 
     /// As [`RootBasis::new`], with the two static shapes or (`statics`
     /// false, for checks) the sines alone.
-    pub(crate) fn with_statics(arm: &Arm, n: usize, ih2: f64, statics: bool) -> Self {
+    pub(crate) fn with_statics(
+        arm: &Arm,
+        n: usize,
+        ih2: f64,
+        statics: bool,
+    ) -> Result<Self, EigenError> {
         let (len, rho, ei, tip) = (arm.l2, arm.rho2, arm.ei2, arm.tip_inertia);
         let amplitude = (2.0 / (rho * len)).sqrt();
         let q = nodes(len, n);
@@ -260,8 +267,8 @@ impl RootBasis {
         let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&tables[i], &tables[j], 0));
         let mass = gram + &d0 * d0.transpose() * ih2 + &dl * dl.transpose() * tip;
         let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&tables[i], &tables[j], 1));
-        let (omega, modes) = generalised_modes(&mass, &stiffness);
-        RootBasis {
+        let (omega, modes) = generalised_modes(&mass, &stiffness)?;
+        Ok(RootBasis {
             len,
             sines: n,
             mass,
@@ -274,7 +281,7 @@ impl RootBasis {
             slope_tip: dl,
             shapes,
             amplitude,
-        }
+        })
     }
 }
 
@@ -315,29 +322,29 @@ impl super::deflection::Basis for RootBasis {
 
 /// `K v = ω² M v` for symmetric K and symmetric positive-definite M: with
 /// `M = L Lᵀ`, the symmetric `L⁻¹ K L⁻ᵀ = Q Λ Qᵀ`, and `V = L⁻ᵀ Q`
-/// (`VᵀMV = I`, `VᵀKV = Λ`). Frequencies ascending.
+/// (`VᵀMV = I`, `VᵀKV = Λ`). Frequencies ascending. A matrix that is not
+/// finite, an M that is not positive definite or an eigen solver that does
+/// not converge is an error.
 pub(crate) fn generalised_modes(
     m: &DMatrix<f64>,
     k: &DMatrix<f64>,
-) -> (DVector<f64>, DMatrix<f64>) {
+) -> Result<(DVector<f64>, DMatrix<f64>), EigenError> {
     let n = m.nrows();
-    let Some(chol) = m.clone().cholesky() else {
-        return (DVector::zeros(n), DMatrix::identity(n, n));
-    };
-    let l = chol.l();
-    let l_inv = l
-        .clone()
-        .try_inverse()
-        .unwrap_or_else(|| DMatrix::identity(n, n));
+    eigen::finite(m, "beam's mass")?;
+    eigen::finite(k, "beam's stiffness")?;
+    let not_definite = EigenError::NotPositiveDefinite { what: "beam's" };
+    let chol = m.clone().cholesky().ok_or(not_definite.clone())?;
+    // L is lower triangular with a positive diagonal: L⁻¹ exists
+    let l_inv = chol.l().try_inverse().ok_or(not_definite)?;
     let s = &l_inv * k * l_inv.transpose();
     let s = (&s + s.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(s);
+    let eig = eigen::symmetric(s, "beam's modal")?;
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
     let omega = DVector::from_fn(n, |i, _| eig.eigenvalues[order[i]].max(0.0).sqrt());
     let q = DMatrix::from_fn(n, n, |r, c| eig.eigenvectors[(r, order[c])]);
     let v = l_inv.transpose() * q;
-    (omega, v)
+    Ok((omega, v))
 }
 
 #[cfg(test)]
@@ -346,9 +353,25 @@ pub(crate) mod tests {
     use crate::params::Params;
 
     #[test]
+    fn a_mass_matrix_that_is_not_positive_definite_is_an_error() {
+        let k = DMatrix::<f64>::identity(3, 3);
+        let m = DMatrix::from_diagonal(&DVector::from_column_slice(&[1.0, -1.0, 1.0]));
+        assert_eq!(
+            generalised_modes(&m, &k),
+            Err(EigenError::NotPositiveDefinite { what: "beam's" })
+        );
+        let mut m = DMatrix::<f64>::identity(3, 3);
+        m[(0, 0)] = f64::NAN;
+        assert!(matches!(
+            generalised_modes(&m, &k),
+            Err(EigenError::NotFinite { .. })
+        ));
+    }
+
+    #[test]
     fn the_basis_is_rho_orthonormal_and_the_modes_diagonalise_m_and_k() {
         let arm = Params::default().arm;
-        let b = RootBasis::new(&arm, 5, arm.ih2_used());
+        let b = RootBasis::new(&arm, 5, arm.ih2_used()).expect("the basis");
         let (m, k, v) = (&b.mass, &b.stiffness, &b.modes);
         let vmv = v.transpose() * m * v;
         let vkv = v.transpose() * k * v;
@@ -370,7 +393,7 @@ pub(crate) mod tests {
         // without hub and tip inertia the Gram part alone: the identity
         let mut bare = arm.clone();
         bare.tip_inertia = 0.0;
-        let b0 = RootBasis::new(&bare, 5, 0.0);
+        let b0 = RootBasis::new(&bare, 5, 0.0).expect("the basis");
         assert!((&b0.mass - DMatrix::identity(7, 7)).abs().max() < 1e-10);
     }
 
@@ -380,7 +403,7 @@ pub(crate) mod tests {
         // then only add modes above (they resolve higher sines)
         let mut arm = Params::default().arm;
         arm.tip_inertia = 0.0;
-        let b = RootBasis::new(&arm, 4, 0.0);
+        let b = RootBasis::new(&arm, 4, 0.0).expect("the basis");
         for n in 1..=4 {
             let exact = (n as f64 * PI / arm.l2).powi(2) * (arm.ei2 / arm.rho2).sqrt();
             let got = b.omega[n - 1];
@@ -465,7 +488,7 @@ pub(crate) mod tests {
             );
         }
         // the basis with N = 3 sines and the two static shapes: 4 digits
-        let b = RootBasis::new(&arm, 3, ih2);
+        let b = RootBasis::new(&arm, 3, ih2).expect("the basis");
         for (k, want) in exact.iter().enumerate() {
             let got = b.omega[k];
             assert!(
@@ -474,13 +497,13 @@ pub(crate) mod tests {
             );
         }
         // the sines alone converge only like 1/N: well off at N = 3
-        let mut sines_only = RootBasis::new(&arm, 3, ih2);
+        let mut sines_only = RootBasis::new(&arm, 3, ih2).expect("the basis");
         let n = sines_only.sines;
         let (m, k) = (
             sines_only.mass.view((0, 0), (n, n)).into_owned(),
             sines_only.stiffness.view((0, 0), (n, n)).into_owned(),
         );
-        (sines_only.omega, sines_only.modes) = generalised_modes(&m, &k);
+        (sines_only.omega, sines_only.modes) = generalised_modes(&m, &k).expect("the modes");
         assert!(
             sines_only.omega[0] > 1.01 * exact[0],
             "{}",

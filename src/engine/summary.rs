@@ -53,6 +53,9 @@ pub struct Summary {
     /// after the motion, its torques, and when they leave their values at
     /// rest.
     pub exact: Option<ExactWindow>,
+    /// Why the beam's modes could not be computed (then nothing else of
+    /// the run is filled in, and it must be refused).
+    pub modes_failed: Option<super::eigen::EigenError>,
 }
 
 /// What the exact inverse's window came to (docs/model.md §14).

@@ -383,22 +383,36 @@ fn real_range(name: &str, lo: Bound, hi: Bound, unit: &str) -> String {
                 Bound::Open(v) => ("<", v),
                 Bound::None => ("<", f64::INFINITY),
             };
-            format!("{lo_v} {lo_op} {name} {hi_op} {hi_v}{unit}")
+            format!(
+                "{} {lo_op} {name} {hi_op} {}{unit}",
+                limit_text(lo_v),
+                limit_text(hi_v)
+            )
         }
     }
 }
 fn lo_text(b: Bound) -> String {
     match b {
-        Bound::Closed(v) => format!(">= {v}"),
-        Bound::Open(v) => format!("> {v}"),
+        Bound::Closed(v) => format!(">= {}", limit_text(v)),
+        Bound::Open(v) => format!("> {}", limit_text(v)),
         Bound::None => String::new(),
     }
 }
 fn hi_text(b: Bound) -> String {
     match b {
-        Bound::Closed(v) => format!("<= {v}"),
-        Bound::Open(v) => format!("< {v}"),
+        Bound::Closed(v) => format!("<= {}", limit_text(v)),
+        Bound::Open(v) => format!("< {}", limit_text(v)),
         Bound::None => String::new(),
+    }
+}
+
+/// A range's limit as people read it: `0.65`, `100`, `1e-4`, `1e10`.
+fn limit_text(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && !(1e-3..1e5).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -463,11 +477,15 @@ mod tests {
     #[test]
     fn a_step_never_leaves_the_range() {
         let mut p = Params::default();
-        // rho1 > 0 (open): a step below keeps the last value inside
+        // alpha_deg > 0 (open): a step below keeps the last value inside
+        let alpha = super::super::field("surface.alpha_deg").expect("field");
+        p.surface.alpha_deg = alpha.step * 0.48;
+        let (v, cut) = alpha.step_within(&p, -1);
+        assert_eq!((v, cut), (Value::Real(alpha.step * 0.48), true));
+        // rho1 >= 1e-3 (closed): a step below stops at the limit
         let rho1 = super::super::field("arm.rho1").expect("field");
-        p.arm.rho1 = rho1.step * 0.48;
-        let (v, cut) = rho1.step_within(&p, -1);
-        assert_eq!((v, cut), (Value::Real(rho1.step * 0.48), true));
+        p.arm.rho1 = 0.0048;
+        assert_eq!(rho1.step_within(&p, -1), (Value::Real(1e-3), true));
         // gravity >= 0 (closed): a step below stops at 0
         let g = super::super::field("arm.gravity").expect("field");
         p.arm.gravity = g.step / 2.0;

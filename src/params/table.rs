@@ -5,18 +5,67 @@
 use super::field::{word, Bound, Field, Kind, Panel, Unused, Value};
 use super::{GapKind, HubModel, Initial, Inverse, Method, Params, Profile, Words};
 
-const POS: Kind = Kind::Real {
-    lo: Bound::Open(0.0),
-    hi: Bound::None,
-};
-const NONNEG: Kind = Kind::Real {
-    lo: Bound::Closed(0.0),
-    hi: Bound::None,
-};
-const ANY: Kind = Kind::Real {
-    lo: Bound::None,
-    hi: Bound::None,
-};
+/// A real range `lo ..= hi` (both ends allowed).
+const fn within(lo: f64, hi: f64) -> Kind {
+    Kind::Real {
+        lo: Bound::Closed(lo),
+        hi: Bound::Closed(hi),
+    }
+}
+/// As [`within`], or `auto`.
+const fn within_or_auto(lo: f64, hi: f64) -> Kind {
+    Kind::OptionalReal {
+        lo: Bound::Closed(lo),
+        hi: Bound::Closed(hi),
+    }
+}
+
+// The ranges, each with its reason (docs/model.md, "Ranges"). They are what
+// a two-link arm can physically be, and they keep every intermediate of the
+// solve (frequencies, matrices, step maps) well inside f64.
+
+/// A link length, m: a millimetre (a micromanipulator) to 100 m (beyond the
+/// longest space-station arms, 17 m).
+const LENGTH: Kind = within(1e-3, 100.0);
+/// Mass per length, kg/m: a gram per metre (a thin wire) to 10 t/m (a solid
+/// steel section of 1.3 m²).
+const MASS_PER_LENGTH: Kind = within(1e-3, 1e4);
+/// Bending stiffness, N·m²: a 0.1 mm × 10 mm steel strip (2e-4) to a steel
+/// box girder (1e10).
+const BENDING: Kind = within(1e-4, 1e10);
+/// Hub inertia over the beam's: none to a thousand times it (a hub that
+/// heavy no longer turns with the beam).
+const HUB_RATIO: Kind = within(0.0, 1e3);
+/// An explicit hub inertia, kg·m²: up to three times the heaviest link's
+/// own inertia about its joint (10 t/m over 100 m: 3.3e9).
+const HUB_INERTIA: Kind = within_or_auto(0.0, 1e10);
+/// The tip's payload, kg: none to 1000 t (the heaviest a space arm moves is
+/// 116 t).
+const TIP_MASS: Kind = within(0.0, 1e6);
+/// The payload's rotary inertia, kg·m²: 1000 t at 10 m.
+const TIP_INERTIA: Kind = within(0.0, 1e8);
+/// Gravity, m/s²: none (in orbit) to 100, ten g (Jupiter's is 24.8).
+const GRAVITY: Kind = within(0.0, 100.0);
+/// The motion's duration, s: from 10 ms (below, a motion of the arm is an
+/// impact, outside an inverse-dynamics model) to 1000 s.
+const DURATION: Kind = within(0.01, 1000.0);
+/// A start angle, rad: about 160 turns either way; sin and cos lose digits
+/// as the angle grows (1e-13 rad at 1000 rad).
+const ANGLE: Kind = within(-1000.0, 1000.0);
+/// A joint's travel over the motion, rad: 16 turns either way.
+const TRAVEL: Kind = within(-100.0, 100.0);
+/// Where the surface line crosses the x axis, m: within five times the
+/// longest reach (2 × 100 m).
+const POSITION: Kind = within(-1000.0, 1000.0);
+/// Contact stiffness, N/m: 1e-3 (a surface that barely pushes) to 1e10
+/// (steel on steel).
+const CONTACT_STIFFNESS: Kind = within(1e-3, 1e10);
+/// Contact damping, N·s/m: none to 1e9, past the critical damping
+/// `2 sqrt(Ks m)` of the stiffest surface under the heaviest payload (2e8).
+const CONTACT_DAMPING: Kind = within(0.0, 1e9);
+/// A modal damping ratio: none to 100, far past critical (1); beyond, every
+/// mode is quasi-static and the ratio changes nothing.
+const DAMPING_RATIO: Kind = within(0.0, 100.0);
 
 fn real(v: Value) -> f64 {
     match v {
@@ -147,7 +196,7 @@ pub static FIELDS: &[Field] = &[
         "arm.l1",
         "Length l1",
         "m",
-        POS,
+        LENGTH,
         0.01,
         false,
         Link,
@@ -159,7 +208,7 @@ pub static FIELDS: &[Field] = &[
         "arm.l2",
         "Length l2",
         "m",
-        POS,
+        LENGTH,
         0.01,
         false,
         Link,
@@ -171,7 +220,7 @@ pub static FIELDS: &[Field] = &[
         "arm.rho1",
         "Mass/length rho1",
         "kg/m",
-        POS,
+        MASS_PER_LENGTH,
         0.01,
         false,
         Link,
@@ -183,7 +232,7 @@ pub static FIELDS: &[Field] = &[
         "arm.rho2",
         "Mass/length rho2",
         "kg/m",
-        POS,
+        MASS_PER_LENGTH,
         0.01,
         false,
         Link,
@@ -195,7 +244,7 @@ pub static FIELDS: &[Field] = &[
         "arm.ei2",
         "Bending EI2",
         "N·m²",
-        POS,
+        BENDING,
         0.1,
         false,
         Link,
@@ -207,7 +256,7 @@ pub static FIELDS: &[Field] = &[
         "arm.hub_inertia_ratio",
         "Hub/beam inertia",
         "",
-        NONNEG,
+        HUB_RATIO,
         0.5,
         false,
         Link,
@@ -219,10 +268,7 @@ pub static FIELDS: &[Field] = &[
         "arm.ih1",
         "Hub inertia ih1",
         "kg·m²",
-        Kind::OptionalReal {
-            lo: Bound::Closed(0.0),
-            hi: Bound::None
-        },
+        HUB_INERTIA,
         0.005,
         false,
         Link,
@@ -235,10 +281,7 @@ pub static FIELDS: &[Field] = &[
         "arm.ih2",
         "Hub inertia ih2",
         "kg·m²",
-        Kind::OptionalReal {
-            lo: Bound::Closed(0.0),
-            hi: Bound::None
-        },
+        HUB_INERTIA,
         0.005,
         false,
         Link,
@@ -251,7 +294,7 @@ pub static FIELDS: &[Field] = &[
         "arm.tip_mass",
         "Tip mass",
         "kg",
-        NONNEG,
+        TIP_MASS,
         0.01,
         true,
         Link,
@@ -263,7 +306,7 @@ pub static FIELDS: &[Field] = &[
         "arm.tip_inertia",
         "Tip inertia",
         "kg·m²",
-        NONNEG,
+        TIP_INERTIA,
         1.0e-4,
         true,
         Link,
@@ -275,7 +318,7 @@ pub static FIELDS: &[Field] = &[
         "arm.gravity",
         "Gravity g",
         "m/s²",
-        NONNEG,
+        GRAVITY,
         0.1,
         false,
         Link,
@@ -287,7 +330,7 @@ pub static FIELDS: &[Field] = &[
         "trajectory.duration",
         "Duration T",
         "s",
-        POS,
+        DURATION,
         0.1,
         false,
         Trajectory,
@@ -326,7 +369,7 @@ pub static FIELDS: &[Field] = &[
         "trajectory.joint1.start",
         "Joint 1 start",
         "rad",
-        ANY,
+        ANGLE,
         0.05,
         false,
         Trajectory,
@@ -338,7 +381,7 @@ pub static FIELDS: &[Field] = &[
         "trajectory.joint1.travel",
         "Joint 1 travel",
         "rad",
-        ANY,
+        TRAVEL,
         0.05,
         false,
         Trajectory,
@@ -362,7 +405,7 @@ pub static FIELDS: &[Field] = &[
         "trajectory.joint2.start",
         "Joint 2 start",
         "rad",
-        ANY,
+        ANGLE,
         0.05,
         false,
         Trajectory,
@@ -374,7 +417,7 @@ pub static FIELDS: &[Field] = &[
         "trajectory.joint2.travel",
         "Joint 2 travel",
         "rad",
-        ANY,
+        TRAVEL,
         0.05,
         false,
         Trajectory,
@@ -386,7 +429,7 @@ pub static FIELDS: &[Field] = &[
         "surface.rx",
         "Position rx",
         "m",
-        ANY,
+        POSITION,
         0.01,
         false,
         Surface,
@@ -413,7 +456,7 @@ pub static FIELDS: &[Field] = &[
         "surface.stiffness",
         "Stiffness Ks",
         "N/m",
-        POS,
+        CONTACT_STIFFNESS,
         10.0,
         false,
         Surface,
@@ -425,7 +468,7 @@ pub static FIELDS: &[Field] = &[
         "surface.damping",
         "Damping",
         "N·s/m",
-        NONNEG,
+        CONTACT_DAMPING,
         1.0,
         false,
         Surface,
@@ -519,7 +562,7 @@ pub static FIELDS: &[Field] = &[
         "flex.damping_ratio",
         "Damping ratio zeta",
         "",
-        NONNEG,
+        DAMPING_RATIO,
         0.005,
         true,
         Flexible,

@@ -225,6 +225,9 @@ pub enum SimulateError {
     /// The exact torques were asked for where they do not apply.
     #[error("--torques exact needs flex.hub = root and quintic or cycloidal profiles (the exact inverse of docs/model.md §14)")]
     NoExact,
+    /// The beam's modes could not be computed.
+    #[error("the forward model: {0}")]
+    Modes(#[from] crate::engine::eigen::EigenError),
     /// The beam's static problem at the start pose is singular.
     #[error("the beam has no static equilibrium at the start pose")]
     NoEquilibrium,
@@ -429,7 +432,7 @@ pub fn simulate(
             why: "the torques are not finite",
         });
     }
-    let model = ForwardModel::new(p);
+    let model = ForwardModel::new(p)?;
     let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
     let (start, holding) = model.at_rest(t1, t2).ok_or(SimulateError::NoEquilibrium)?;
     let pd = pd_omega.map(|w| Pd::new(p, w));
@@ -611,7 +614,7 @@ mod tests {
             "free-motion",
             &["flex.damping_ratio=0", "surface.rx=-10", "flex.modes=3"],
         );
-        let model = ForwardModel::new(&p);
+        let model = ForwardModel::new(&p).expect("the model");
         let zeros = [0.0; 2];
         let arm = unforced(&p, &model, &zeros);
         let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
@@ -668,7 +671,7 @@ mod tests {
                 "trajectory.joint2.start=0",
             ],
         );
-        let model = ForwardModel::new(&p);
+        let model = ForwardModel::new(&p).expect("the model");
         let zeros = [0.0; 2];
         let arm = unforced(&p, &model, &zeros);
         let n = model.dim();
@@ -739,7 +742,7 @@ mod tests {
         let sim = simulate(&p, &sol, &[TorqueSet::Flexible], None).expect("a run");
         let run = &sim.runs[0];
         assert!(run.halving_change_m <= HALVING_TOLERANCE * run.tip.max);
-        let model = ForwardModel::new(&p);
+        let model = ForwardModel::new(&p).expect("the model");
         let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
         let (start, _) = model.at_rest(t1, t2).expect("an equilibrium");
         let (tau1, tau2) = TorqueSet::Flexible.torques(&sol);
@@ -774,7 +777,7 @@ mod tests {
             "fig4d",
             &["trajectory.joint1.travel=0", "trajectory.joint2.travel=0"],
         );
-        let model = ForwardModel::new(&p);
+        let model = ForwardModel::new(&p).expect("the model");
         let (t1, t2) = (p.trajectory.joint1.start, p.trajectory.joint2.start);
         let (start, hold) = model.at_rest(t1, t2).expect("an equilibrium");
         assert!(

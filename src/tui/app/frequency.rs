@@ -46,9 +46,11 @@ impl ArmFrequency {
                 return *omega;
             }
         }
+        // a panel's label: frequencies that cannot be computed show as
+        // none (the solve of the same parameters says why)
         let omega = frequencies(p, inputs.hub, Configuration::Free, inputs.sines)
-            .first()
-            .copied()
+            .ok()
+            .and_then(|w| w.first().copied())
             .filter(|w| w.is_finite());
         self.last = Some((inputs, omega));
         omega
