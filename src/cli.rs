@@ -410,7 +410,9 @@ fn run(spec: &str, set: &[String], csv: Option<&str>, json: bool) -> Result<(), 
 fn solved(p: &Params, origin: &str) -> Result<engine::Solution, Failure> {
     let sol = engine::solve(p);
     if let Some(e) = &sol.summary.modes_failed {
-        return Err(bad(format!("{origin}: the beam's modes cannot be computed: {e}")));
+        return Err(bad(format!(
+            "{origin}: the beam's modes cannot be computed: {e}"
+        )));
     }
     if let Some(why) = sol.summary.exact.and_then(|w| w.failed) {
         return Err(bad(format!(
@@ -877,7 +879,11 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
     }
     let cells = |hub: HubModel, c: Configuration| {
         let w: Vec<f64> = frequencies(&p, hub, c, n)
-            .map_err(|e| bad(format!("{origin}: the arm's frequencies cannot be computed: {e}")))?
+            .map_err(|e| {
+                bad(format!(
+                    "{origin}: the arm's frequencies cannot be computed: {e}"
+                ))
+            })?
             .into_iter()
             .take(count)
             .collect();
@@ -919,7 +925,11 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
     );
     for hub in &models {
         let s: Vec<String> = zero_dynamics(&p, *hub, n)
-            .map_err(|e| bad(format!("{origin}: the zero dynamics cannot be computed: {e}")))?
+            .map_err(|e| {
+                bad(format!(
+                    "{origin}: the zero dynamics cannot be computed: {e}"
+                ))
+            })?
             .into_iter()
             .take(count)
             .map(|z| {

@@ -186,7 +186,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
         ),
         (
             &["run", "fig4d", "--set", "surface.rx=far"],
-            "--set surface.rx=far: surface.rx = far: expected any finite number m",
+            "--set surface.rx=far: surface.rx = far: expected -1000 <= rx <= 1000 m",
         ),
         (
             &["run", "fig4d", "--set", "surface.alpha_deg=0"],
@@ -215,7 +215,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
             );
         }
     }
-    // in range but beyond f64: refused, naming the extreme value
+    // beyond what a link can be (and f64 carries): refused by its range
     let o = flexarm(
         &[
             "run",
@@ -229,12 +229,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
     );
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("the solution is not finite"),
-        "{}",
-        stderr(&o)
-    );
-    assert!(
-        stderr(&o).contains("extreme values: arm.ei2 = 1e-200"),
+        stderr(&o).contains("arm.ei2 = 1e-200 is out of range: allowed 1e-4 <= ei2 <= 1e10 N·m²"),
         "{}",
         stderr(&o)
     );

@@ -71,15 +71,15 @@ fn errors_name_key_value_and_range() {
         ),
         (
             "[arm]\nl1 = -0.5\n",
-            "arm.l1 = -0.5 is out of range: allowed l1 > 0 m",
+            "arm.l1 = -0.5 is out of range: allowed 0.001 <= l1 <= 100 m",
         ),
         (
             "[arm]\ntip_mass = -1\n",
-            "arm.tip_mass = -1 is out of range: allowed tip_mass >= 0 kg",
+            "arm.tip_mass = -1 is out of range: allowed 0 <= tip_mass <= 1e6 kg",
         ),
         (
             "[arm]\nl1 = nan\n",
-            "arm.l1 = nan is out of range: allowed l1 > 0 m",
+            "arm.l1 = nan is out of range: allowed 0.001 <= l1 <= 100 m",
         ),
         (
             "[flex]\nmethod = \"fem\"\n",
@@ -212,8 +212,16 @@ proptest! {
 fn non_numbers_and_non_finite_text_are_refused() {
     let mut p = Params::default();
     for (key, text, msg) in [
-        ("arm.l1", "abc", "arm.l1 = abc: expected l1 > 0 m"),
-        ("arm.l1", "inf", "arm.l1 = inf: expected l1 > 0 m"),
+        (
+            "arm.l1",
+            "abc",
+            "arm.l1 = abc: expected 0.001 <= l1 <= 100 m",
+        ),
+        (
+            "arm.l1",
+            "inf",
+            "arm.l1 = inf: expected 0.001 <= l1 <= 100 m",
+        ),
         (
             "flex.modes",
             "3.0",

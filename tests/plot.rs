@@ -427,7 +427,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_file() {
         ),
         (
             &["fig4d", "--set", "surface.rx=far"],
-            "--set surface.rx=far: surface.rx = far: expected any finite number m",
+            "--set surface.rx=far: surface.rx = far: expected -1000 <= rx <= 1000 m",
         ),
         (
             &["fig4d", "--set", "surface.alpha_deg=200"],
@@ -471,7 +471,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_file() {
         ),
         (
             &["fig4d", "--set", "arm.ei2=1e-200"],
-            "the solution is not finite",
+            "arm.ei2 = 1e-200 is out of range",
         ),
     ];
     for (args, msg) in cases {

@@ -138,18 +138,18 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     let mut app = App::with_preset("fig4a").unwrap();
     let before = app.params.clone();
     let series = app.solution.series.clone();
-    // Link panel, fifth field: EI2; 1e-200 N·m² is "> 0" but overflows
+    // Link panel, fifth field: EI2; 1e-200 N·m², which overflows the run,
+    // is outside its range and refused as it is typed
     press(&mut app, "jjjj<Enter><C-u>1e-200<Enter>");
-    assert_eq!(app.mode, Mode::Normal);
-    assert_eq!(app.params, before, "the edit is undone");
+    assert_eq!(app.params, before, "the edit is not made");
     assert!(app.history.is_empty(), "and not left in the undo history");
     assert_eq!(app.solution.series, series, "the charts keep the last run");
     let shown = format!("{:?}", app.notice);
-    assert!(
-        shown.contains("not finite") && shown.contains("arm.ei2 = 1e-200"),
-        "{shown}"
-    );
-    // a workbench that would open on such a run refuses to start, saying why
+    assert!(shown.contains("out of range"), "{shown}");
+    press(&mut app, "<Esc>");
+    assert_eq!(app.mode, Mode::Normal);
+    // a workbench that would open on such a run (set past the ranges, as
+    // no file or edit can) refuses to start, saying why
     let mut bad = presets::load_embedded("fig4a").unwrap();
     bad.arm.ei2 = 1e-200;
     let refused = App::new(bad, flexarm::presets::Origin::Embedded("fig4a".into()));

@@ -185,11 +185,7 @@ fn constraint_free(d: &DVector<f64>) -> DMatrix<f64> {
 /// `Im s >= 0`), ascending in |s|. A real
 /// `s` is an unstable pair: the output is non-minimum-phase. An error if
 /// `Mz` is singular or the eigenvalues do not converge.
-pub fn zero_dynamics(
-    p: &Params,
-    hub: HubModel,
-    n: usize,
-) -> Result<Vec<Complex<f64>>, EigenError> {
+pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Result<Vec<Complex<f64>>, EigenError> {
     let arm = &p.arm;
     let root = hub == HubModel::Root;
     let (ih2, tip_j) = if root {
@@ -250,16 +246,14 @@ mod tests {
         // docs/model.md §13: hub free and tip pinned 5.315, 78.983, 205.841;
         // whole arm torque-free 13.87, 85.73, 208.34 rad/s (the root model)
         let p = Params::default();
-        let tip = frequencies(&p, HubModel::Root, Configuration::TipHeld, 3)
-            .expect("converges");
+        let tip = frequencies(&p, HubModel::Root, Configuration::TipHeld, 3).expect("converges");
         for (got, want) in tip.iter().zip([5.315, 78.983, 205.841]) {
             assert!(
                 (got - want).abs() < 1e-3 * want,
                 "tip held: {got} vs {want}"
             );
         }
-        let free = frequencies(&p, HubModel::Root, Configuration::Free, 8)
-            .expect("converges");
+        let free = frequencies(&p, HubModel::Root, Configuration::Free, 8).expect("converges");
         for (got, want) in free.iter().zip([13.87, 85.73, 208.34]) {
             assert!(
                 (got - want).abs() < 1e-3 * want,
@@ -267,8 +261,7 @@ mod tests {
             );
         }
         // the chord model's lowest is near the pinned-pinned ω_1 = 55 rad/s
-        let chord = frequencies(&p, HubModel::Chord, Configuration::Free, 8)
-            .expect("converges");
+        let chord = frequencies(&p, HubModel::Chord, Configuration::Free, 8).expect("converges");
         assert!((40.0..70.0).contains(&chord[0]), "{chord:?}");
     }
 
@@ -281,18 +274,21 @@ mod tests {
         let arm = &p.arm;
         let exact =
             crate::engine::root_model::tests::continuum_roots(arm, 1e9, arm.tip_inertia, 400.0);
-        let got = frequencies(&p, HubModel::Root, Configuration::HubLocked, 8)
-            .expect("converges");
+        let got = frequencies(&p, HubModel::Root, Configuration::HubLocked, 8).expect("converges");
         assert!(exact.len() >= 3, "{exact:?}");
         for (g, w) in got.iter().zip(&exact) {
             assert!((g - w).abs() < 1e-3 * w, "{got:?} vs {exact:?}");
         }
         // the chord model's hub and tip inertia turn with the held chord:
         // every held configuration is the pinned-pinned beam
-        let pinned = frequencies(&p, HubModel::Chord, Configuration::PinnedPinned, 8)
-            .expect("converges");
+        let pinned =
+            frequencies(&p, HubModel::Chord, Configuration::PinnedPinned, 8).expect("converges");
         for c in [Configuration::TipHeld, Configuration::HubLocked] {
-            assert_eq!(frequencies(&p, HubModel::Chord, c, 8), Ok(pinned.clone()), "{c:?}");
+            assert_eq!(
+                frequencies(&p, HubModel::Chord, c, 8),
+                Ok(pinned.clone()),
+                "{c:?}"
+            );
         }
     }
 

@@ -75,7 +75,9 @@ pub enum ExactError {
     /// The fixed point of the bracket did not converge within
     /// its 60 iterations, or came to a coefficient that is not
     /// finite.
-    #[error("the fixed point of the bracket of (14.2) does not converge: the deflection is not small")]
+    #[error(
+        "the fixed point of the bracket of (14.2) does not converge: the deflection is not small"
+    )]
     NoConvergence,
     /// The basis, `Mz` or the eigenvalues of the zero dynamics could not be
     /// computed.

@@ -31,9 +31,9 @@
 //! coupled modes of (13.6), as the inverse does.
 
 use super::contact::{ContactState, SurfaceModel};
+use super::eigen::EigenError;
 use super::kinematics::{dot, tip_from_trig, Tip};
 use super::rigid::RigidModel;
-use super::eigen::EigenError;
 use super::root_model::RootBasis;
 use super::trajectory::JointState;
 use crate::params::Params;

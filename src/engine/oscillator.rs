@@ -119,21 +119,28 @@ impl Oscillator {
         let size = omega * h_s * (1.0 + 2.0 * zeta);
         let halvings = (size / 0.5).log2().ceil().clamp(0.0, MAX_HALVINGS as f64) as i32;
         let x = a * (omega * h_s / 2f64.powi(halvings));
-        // Σ x^k / k! to k = 20: the first left out is below (1/2)^21 / 21!
-        let (mut term, mut exp) = (Matrix4::<f64>::identity(), Matrix4::<f64>::identity());
+        // D = exp(x) − I: Σ x^k / k! for k = 1 to 20 (the first left out is
+        // below (1/2)^21 / 21!), squared back as (I + D)² − I = D (2I + D),
+        // so that a step whose map is near I keeps its small part exact
+        let (mut term, mut d) = (Matrix4::<f64>::identity(), Matrix4::<f64>::zeros());
         for k in 1..=20 {
             term = term * x / k as f64;
-            exp += term;
+            d += term;
         }
+        let two = Matrix4::<f64>::identity() * 2.0;
         for _ in 0..halvings {
-            exp = exp * exp;
+            d = d * (two + d);
         }
+        let exp = Matrix4::<f64>::identity() + d;
         // back to (e, e', F, F'): e'/ω, F/ω², F'/ω³ scale rows and columns
         let scale = [1.0, omega, omega * omega, omega * omega * omega];
         let at = |r: usize, c: usize| exp[(r, c)] * scale[r] / scale[c];
-        // F' = (F1 − F0)/h: F0 enters through column 2 less column 3 / h
+        // F' = (F1 − F0)/h: F0 enters through column 2 less column 3 / h.
+        // Column 2 is −D's column 0 (e = F/ω², e' = 0 is a steady state:
+        // exp (1, 0, 1, 0)ᵀ = (1, 0, 1, 0)ᵀ), taken so that a constant
+        // force is held exactly, as by the closed form
         let (c2, c3) = (
-            Vector2::new(at(0, 2), at(1, 2)),
+            Vector2::new(-d[(0, 0)], -d[(1, 0)] * omega) / (omega * omega),
             Vector2::new(at(0, 3), at(1, 3)) / h_s,
         );
         Oscillator {
@@ -187,6 +194,121 @@ mod tests {
                 free(t) + integral
             })
             .collect()
+    }
+
+    /// The exact step by another route: for a short step the Taylor series
+    /// in time of the solution itself (its derivatives from the equation),
+    /// else the two roots λ of s² + 2ζωs + ω² in complex arithmetic with
+    /// `∫ e^{λ(h−τ)} F(τ) dτ` from φ1 = (eˣ − 1)/x, φ2 = (eˣ − 1 − x)/x².
+    fn reference(omega: f64, zeta: f64, h: f64, x0: f64, v0: f64, f0: f64, f1: f64) -> [f64; 2] {
+        use nalgebra::Complex;
+        if omega * h * (1.0 + 2.0 * zeta) < 0.05 {
+            let mut d = vec![x0, v0];
+            let f = |k: usize| match k {
+                0 => f0,
+                1 => (f1 - f0) / h,
+                _ => 0.0,
+            };
+            for k in 0..40 {
+                d.push(f(k) - 2.0 * zeta * omega * d[k + 1] - omega * omega * d[k]);
+            }
+            let (mut e, mut v, mut pow) = (0.0, 0.0, 1.0);
+            for k in 0..40 {
+                e += d[k] * pow;
+                v += d[k + 1] * pow;
+                pow *= h / (k + 1) as f64;
+            }
+            return [e, v];
+        }
+        let c = |re: f64, im: f64| Complex::new(re, im);
+        let (l1, l2) = if zeta > 1.0 {
+            let l2 = -omega * (zeta + (zeta * zeta - 1.0).sqrt());
+            (c(omega * omega / l2, 0.0), c(l2, 0.0))
+        } else {
+            let b = omega * (1.0 - zeta * zeta).sqrt();
+            (c(-zeta * omega, b), c(-zeta * omega, -b))
+        };
+        let phi = |x: Complex<f64>| -> [Complex<f64>; 2] {
+            if x.norm() < 0.1 {
+                let (mut p1, mut p2, mut t) = (c(0.0, 0.0), c(0.0, 0.0), c(1.0, 0.0));
+                for n in 0..30 {
+                    p1 += t / (1..=n + 1).map(|i| i as f64).product::<f64>();
+                    p2 += t / (1..=n + 2).map(|i| i as f64).product::<f64>();
+                    t *= x;
+                }
+                [p1, p2]
+            } else {
+                let e = x.exp();
+                [(e - 1.0) / x, (e - 1.0 - x) / (x * x)]
+            }
+        };
+        let (e1, e2) = ((l1 * h).exp(), (l2 * h).exp());
+        let dl = l1 - l2;
+        let free_e = ((l1 * e2 - l2 * e1) * x0 + (e1 - e2) * v0) / dl;
+        let free_v = (l1 * l2 * (e2 - e1) * x0 + (l1 * e1 - l2 * e2) * v0) / dl;
+        let forced = |l: Complex<f64>| {
+            let [p1, p2] = phi(l * h);
+            (p1 - p2) * f0 * h + p2 * f1 * h
+        };
+        let (g1, g2) = (forced(l1), forced(l2));
+        let e = free_e + (g1 - g2) / dl;
+        let v = free_v + (l1 * g1 - l2 * g2) / dl;
+        [e.re, v.re]
+    }
+
+    #[test]
+    fn every_step_the_ranges_allow_is_exact_to_rounding() {
+        // ω from 1e-7 to 3e16 rad/s and h from 1e-8 to 250 s (the ranges'
+        // ends), ζ from 0 to 100; each column of the map against the
+        // reference, on the scale of its size (s = min(h, 1/ω))
+        for omega in [1e-7, 1.0, 55.5, 1e4, 3e7, 3e16] {
+            for h in [1e-8, 1e-5, 1e-3, 0.1, 250.0] {
+                for zeta in [0.0, 0.02, 0.5, 0.98, 1.02, 3.0, 10.0, 100.0] {
+                    let o = Oscillator::new(omega, zeta, h);
+                    let st = h.min(1.0 / omega);
+                    let inputs = [
+                        ([1.0, 0.0, 0.0, 0.0], [1.0, omega * omega * st]),
+                        ([0.0, 1.0, 0.0, 0.0], [st, 1.0]),
+                        ([0.0, 0.0, 1.0, 0.0], [st * st, st]),
+                        ([0.0, 0.0, 0.0, 1.0], [st * st, st]),
+                    ];
+                    for ([x0, v0, f0, f1], scale) in inputs {
+                        let got = o.step(Vector2::new(x0, v0), f0, f1);
+                        let want = reference(omega, zeta, h, x0, v0, f0, f1);
+                        for r in 0..2 {
+                            let err = (got[r] - want[r]).abs() / scale[r];
+                            assert!(
+                                err < 1e-8,
+                                "ω {omega:e} h {h:e} ζ {zeta} input {:?} row {r}: {} vs {} ({err:e})",
+                                [x0, v0, f0, f1],
+                                got[r],
+                                want[r]
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_heavily_damped_mode_creeps_to_the_quasi_static_response() {
+        // ζ = 100: under a constant force the response rises monotonically
+        // to F/ω² at the slow rate ω/(2ζ), never past it
+        let (w, zeta, h, f) = (55.5, 100.0, 1e-3, 2.0);
+        let o = Oscillator::new(w, zeta, h);
+        let (mut s, mut last) = (Vector2::new(0.0, 0.0), 0.0);
+        for _ in 0..200_000 {
+            s = o.step(s, f, f);
+            assert!(
+                s[0] >= last && s[0] <= f / (w * w) * (1.0 + 1e-12),
+                "{}",
+                s[0]
+            );
+            last = s[0];
+        }
+        // 200 s is 55 time constants 2ζ/ω = 3.6 s
+        assert!((s[0] - f / (w * w)).abs() < 1e-12 * f / (w * w), "{}", s[0]);
     }
 
     #[test]

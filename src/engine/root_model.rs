@@ -18,9 +18,9 @@
 //! `C(x) = x³/(6 l2) − l2 x/6` (unit tip moment), made ρ-orthonormal to the
 //! sines and to each other, carry them.
 
+use super::eigen::{self, EigenError};
 use super::quadrature::gauss_legendre;
 use crate::params::Arm;
-use super::eigen::{self, EigenError};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 

@@ -641,16 +641,16 @@ mod tests {
     #[test]
     fn stepping_stops_at_a_limit_and_says_so() {
         let mut a = app();
-        // Link panel: l1, l2, rho1 (> 0, step 0.01)
+        // Link panel: l1, l2, rho1 (>= 0.001, step 0.01)
         update(&mut a, Msg::Down);
         update(&mut a, Msg::Down);
         assert_eq!(a.focused_field().key, "arm.rho1");
         a.params.arm.rho1 = 0.0048;
         update(&mut a, Msg::Step(-1));
-        assert_eq!(a.params.arm.rho1, 0.0048, "the old value stays");
+        assert_eq!(a.params.arm.rho1, 0.001, "the step stops at the limit");
         let said = format!("{:?}", a.notice);
         assert!(
-            said.contains("at its limit") && said.contains("rho1 > 0"),
+            said.contains("at its limit") && said.contains("0.001 <= rho1"),
             "{said}"
         );
         assert!(

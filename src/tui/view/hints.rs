@@ -278,7 +278,7 @@ mod tests {
         let mut app = App::with_preset("fig3a").unwrap();
         update(&mut app, Msg::Enter);
         let t = text(&app, 80);
-        assert!(t.contains("arm.l1 · l1 > 0 m"), "{t}");
+        assert!(t.contains("arm.l1 · 0.001 <= l1 <= 100 m"), "{t}");
         assert!(t.contains("Enter accepts · Esc cancels"), "{t}");
         assert!(t.contains("typing replaces it"), "{t}");
         update(&mut app, Msg::InPlace);
