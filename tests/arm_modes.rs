@@ -118,7 +118,7 @@ fn the_whole_arms_frequencies_are_the_continuums() {
         );
     }
     // the mass-matrix model with 8 sines and the two static shapes
-    let model = frequencies(&p, HubModel::Root, Configuration::Free, 8);
+    let model = frequencies(&p, HubModel::Root, Configuration::Free, 8).expect("converges");
     for (got, want) in model.iter().zip(&roots) {
         assert!(
             (got - want).abs() < 2e-4 * want,

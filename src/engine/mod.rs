@@ -786,7 +786,7 @@ mod root_tests {
             let chord = solve(&p);
             p.flex.hub = HubModel::Root;
             let (mut ws, mut root) = (Workspace::default(), Solution::default());
-            solve_inner(&p, &mut ws, &mut root, false);
+            solve_inner(&p, &mut ws, &mut root, false).expect("the sines alone");
             let (c, r) = (&chord.series, &root.series);
             let scale = c.tau1_flex.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(gap(&c.tau1_flex, &r.tau1_flex) <= 1e-10 * scale, "{id} τ1");
