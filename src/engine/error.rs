@@ -1,6 +1,8 @@
 //! Why a solve failed: one enum, whose `Display` is the one line every
 //! command and the workbench show.
 
+use super::eigen::EigenError;
+use super::exact_inverse::ExactError;
 use crate::params::{Params, Value, FIELDS};
 
 /// Why the engine could not compute a run of checked parameters.
@@ -19,20 +21,11 @@ pub enum SolveError {
     },
     /// The exact inverse of docs/model.md §14 could not be computed.
     #[error("the exact inverse (docs/model.md §14) cannot be computed: {0}")]
-    ExactInverse(ExactFailure),
-}
-
-/// Why the exact inverse could not be computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
-pub enum ExactFailure {
-    /// A's eigenvectors (14.3) are not independent, or Mz is singular.
-    #[error("the eigenvectors of its zero dynamics are not independent")]
-    DependentEigenvectors,
-    /// The bracket's fixed point did not settle within its limit.
-    #[error(
-        "the fixed point of the bracket of (14.2) does not converge: the deflection is not small"
-    )]
-    FixedPoint,
+    ExactInverse(ExactError),
+    /// The modes of the beam (or of the hub-on-root basis) could not be
+    /// computed.
+    #[error("the beam's modes cannot be computed: {0}")]
+    Modes(#[from] EigenError),
 }
 
 impl SolveError {

@@ -31,6 +31,7 @@
 //! coupled modes of (13.6), as the inverse does.
 
 use super::contact::{ContactState, SurfaceModel};
+use super::eigen::EigenError;
 use super::kinematics::{dot, tip_from_trig, Tip};
 use super::rigid::RigidModel;
 use super::root_model::RootBasis;
@@ -90,13 +91,14 @@ impl Pose {
 }
 
 impl ForwardModel {
-    /// The model of `p`'s arm and surface with `p.flex.modes` sines.
-    pub(crate) fn new(p: &Params) -> Self {
+    /// The model of `p`'s arm and surface with `p.flex.modes` sines; an
+    /// error if the beam's modes cannot be computed.
+    pub(crate) fn new(p: &Params) -> Result<Self, EigenError> {
         let arm = &p.arm;
-        let basis = RootBasis::new(arm, p.flex.modes, arm.ih2_used());
+        let basis = RootBasis::new(arm, p.flex.modes, arm.ih2_used())?;
         let coupling2 = basis.hub_coupling(arm.ih2_used(), arm.tip_inertia);
         let damping = basis.damping(p.flex.damping_ratio);
-        ForwardModel {
+        Ok(ForwardModel {
             rigid: RigidModel::new(arm),
             surface: SurfaceModel::new(&p.surface),
             l1: arm.l1,
@@ -105,7 +107,7 @@ impl ForwardModel {
             coupling2,
             damping,
             basis,
-        }
+        })
     }
 
     /// Number of coordinates, 2 + N + 2.

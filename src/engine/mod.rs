@@ -11,6 +11,7 @@ pub mod arm_modes;
 pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;
+pub mod eigen;
 pub mod error;
 pub mod exact_inverse;
 pub(crate) mod flexible;
@@ -31,7 +32,7 @@ use crate::params::{Checked, HubModel, Params, Profile};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
-pub use error::{ExactFailure, SolveError};
+pub use error::SolveError;
 use flexible::{ArmSample, FlexTerms, Pass};
 use oscillator::Oscillator;
 pub use outputs::{Output, OUTPUTS};
@@ -315,7 +316,7 @@ fn solve_inner(
     let arm = &p.arm;
     // §14 the exact inverse acts over [−T_pre, T + T_post]: n_pre samples
     // before the motion and as many after it
-    let exact = exact_window(p, h, statics, window_cap);
+    let exact = exact_window(p, h, statics, window_cap)?;
     let n_pre = exact.as_ref().map_or(0, |w| w.n_pre);
     let n = motion + 2 * n_pre;
     let s = &mut sol.series;
@@ -407,7 +408,8 @@ fn solve_inner(
         summary.exact = Some(exact_solve(p, h, &ws.angles, sol, window, at_rest)?);
         summary.passes_run = 1;
     } else if p.flex.enabled && p.flex.hub == HubModel::Root {
-        let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
+        let basis =
+            root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics)?;
         root_solve(p, h, &ws.angles, sol, basis, at_rest);
         summary.passes_run = 1;
     } else if p.flex.enabled {
@@ -486,8 +488,9 @@ fn root_solve(
 /// The exact inverse's basis, zero dynamics and window (docs/model.md §14).
 struct Window {
     basis: root_model::RootBasis,
-    /// None when Mz is singular or A's eigenvectors are not independent.
-    zero: Option<exact_inverse::ZeroDynamics>,
+    /// Why not, when Mz is singular, A's eigenvalues do not converge or its
+    /// eigenvectors are not independent.
+    zero: Result<exact_inverse::ZeroDynamics, exact_inverse::ExactError>,
     /// Samples before the motion (and after it).
     n_pre: usize,
     /// The slowest unstable eigenvalue, 1/s.
@@ -500,15 +503,20 @@ struct Window {
 /// `flex.inverse = "exact"` (with the hub on the root slope): T_pre is
 /// `flex.preactuation_s`, or [`exact_inverse::WINDOW_DECAYS`] over the
 /// slowest unstable eigenvalue, rounded up to whole samples.
-fn exact_window(p: &Params, h: f64, statics: bool, cap: usize) -> Option<Window> {
+fn exact_window(
+    p: &Params,
+    h: f64,
+    statics: bool,
+    cap: usize,
+) -> Result<Option<Window>, eigen::EigenError> {
     let exact = p.flex.enabled
         && p.flex.hub == HubModel::Root
         && p.flex.inverse == crate::params::Inverse::Exact;
     if !exact {
-        return None;
+        return Ok(None);
     }
     let arm = &p.arm;
-    let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
+    let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics)?;
     let zero = exact_inverse::ZeroDynamics::new(
         &basis,
         arm.ih2_used(),
@@ -517,6 +525,7 @@ fn exact_window(p: &Params, h: f64, statics: bool, cap: usize) -> Option<Window>
     );
     let slowest = zero
         .as_ref()
+        .ok()
         .and_then(|z| z.slowest_unstable())
         .unwrap_or(0.0);
     let auto = if slowest > 0.0 {
@@ -535,13 +544,13 @@ fn exact_window(p: &Params, h: f64, statics: bool, cap: usize) -> Option<Window>
         chosen = WindowChoice::Budget;
     }
     let n_pre = (wanted as usize).min(cap);
-    Some(Window {
+    Ok(Some(Window {
         basis,
         zero,
         n_pre,
         slowest,
         chosen,
-    })
+    }))
 }
 
 /// The exact inverse (docs/model.md §14) over the window: the rigid τ2 and
@@ -558,9 +567,10 @@ fn exact_solve(
     // the root model's joint terms (13.7); its oscillators are not used
     let root = root_pass::RootPass::new(p, &window.basis, &[], at_rest);
     let samples: Vec<ArmSample> = arm_samples(&sol.series, angles).collect();
-    let zero = window.zero.as_ref().ok_or(SolveError::ExactInverse(
-        ExactFailure::DependentEigenvectors,
-    ))?;
+    let zero = window
+        .zero
+        .as_ref()
+        .map_err(|e| SolveError::ExactInverse(e.clone()))?;
     let mut done = Ok(0);
     add_flex_terms(&mut sol.series, |s, emit| {
         let pass = exact_inverse::ExactPass {
@@ -570,7 +580,7 @@ fn exact_solve(
         };
         done = pass.run(&samples, &s.tau2_rigid, &mut sol.elastic, &mut *emit);
     });
-    let iterations = done.map_err(|_| SolveError::ExactInverse(ExactFailure::FixedPoint))?;
+    let iterations = done.map_err(SolveError::ExactInverse)?;
     sol.root_moment.clear();
     sol.root_moment.extend_from_slice(&sol.series.tau2_flex);
     let grid = DeflectionGrid::new(&window.basis);
@@ -763,7 +773,7 @@ mod root_tests {
             let chord = solved(&p);
             p.flex.hub = HubModel::Root;
             let (mut ws, mut root) = (Workspace::default(), Solution::default());
-            solve_inner(&p, &mut ws, &mut root, false, 0).unwrap();
+            solve_inner(&p, &mut ws, &mut root, false, 0).expect("the sines alone");
             let (c, r) = (&chord.series, &root.series);
             let scale = c.tau1_flex.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(gap(&c.tau1_flex, &r.tau1_flex) <= 1e-10 * scale, "{id} τ1");
