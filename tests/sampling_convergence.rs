@@ -1,0 +1,90 @@
+//! The flexible torques converge as the sampling is refined (docs/model.md
+//! (7.11)): the peak flexible correction and the peak flexible torques at
+//! 256 001 and 1 000 000 samples are within 0.5 % of their values at
+//! 64 001, for the shifting method, assumed modes and the hub on the root
+//! slope. Before the shifting method's `M_b''` was taken within each run of
+//! one contact state, a stencil straddling a contact transition grew like
+//! 1/h: fig4d's correction went 9.24 → 11.5 → 34.7 N·m.
+
+mod common;
+use common::preset;
+use flexarm::engine::{solve, Summary};
+
+/// The sample counts compared; the first is the reference. 1 000 000 is the
+/// field's largest.
+const SAMPLES: [usize; 3] = [64_001, 256_001, 1_000_000];
+/// The largest relative change allowed from the reference.
+const TOLERANCE: f64 = 5e-3;
+
+/// The three figures compared: the peak flexible correction and the peak
+/// |τ1_flex|, |τ2_flex|, N·m.
+fn figures(s: &Summary) -> [f64; 3] {
+    [
+        s.max_flex_correction,
+        s.peak_tau1_flex.value,
+        s.peak_tau2_flex.value,
+    ]
+}
+
+const NAMES: [&str; 3] = ["max_flex_correction", "peak_tau1_flex", "peak_tau2_flex"];
+
+/// The figures of preset `id` with override `variant` at `samples`.
+fn solve_at(id: &str, variant: &str, samples: usize) -> [f64; 3] {
+    let n = format!("trajectory.samples={samples}");
+    figures(&solve(&preset(id, &[variant, &n])).summary)
+}
+
+#[test]
+fn the_flexible_torques_converge_as_the_sampling_is_refined() {
+    let cases: Vec<(&str, &str, usize)> = ["fig4d", "fig3b", "fig5d", "gentle-contact"]
+        .into_iter()
+        .flat_map(|id| {
+            [
+                "flex.method=shifting",
+                "flex.method=assumed-modes",
+                "flex.hub=root",
+            ]
+            .into_iter()
+            .flat_map(move |v| SAMPLES.map(|n| (id, v, n)))
+        })
+        .collect();
+    // the solves share out over the cores (a 10⁶-sample solve takes seconds
+    // in the debug profile)
+    let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results = std::sync::Mutex::new(vec![[f64::NAN; 3]; cases.len()]);
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&(id, variant, n)) = cases.get(k) else {
+                    break;
+                };
+                let got = solve_at(id, variant, n);
+                results.lock().expect("no solve panics")[k] = got;
+            });
+        }
+    });
+    let results = results.into_inner().expect("no solve panics");
+    let mut failures = Vec::new();
+    for (case, got) in cases
+        .chunks(SAMPLES.len())
+        .zip(results.chunks(SAMPLES.len()))
+    {
+        let (id, variant, _) = case[0];
+        let reference = got[0];
+        for (&(_, _, n), figures) in case.iter().zip(got).skip(1) {
+            for ((name, r), v) in NAMES.iter().zip(reference).zip(figures) {
+                let change = (v - r).abs() / r.abs();
+                if !(change <= TOLERANCE) {
+                    failures.push(format!(
+                        "{id} {variant} {name}: {r} at {} samples, {v} at {n} ({:+.2} %)",
+                        SAMPLES[0],
+                        100.0 * (v - r) / r
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
