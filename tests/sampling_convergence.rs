@@ -2,9 +2,9 @@
 //! (7.11)): the peak flexible correction and the peak flexible torques at
 //! 256 001 and 1 000 000 samples are within 0.5 % of their values at
 //! 64 001, for the shifting method, assumed modes and the hub on the root
-//! slope. Before the shifting method's `M_b''` was taken within each run of
-//! one contact state, a stencil straddling a contact transition grew like
-//! 1/h: fig4d's correction went 9.24 → 11.5 → 34.7 N·m.
+//! slope, and for the shifting method with surface damping. A stencil of
+//! `M_b''` straddling a contact transition would grow like 1/h: fig4d's
+//! correction would go 9.24 → 11.5 → 34.7 N·m.
 
 mod common;
 use common::preset;
@@ -36,7 +36,7 @@ fn solve_at(id: &str, variant: &str, samples: usize) -> [f64; 3] {
 
 #[test]
 fn the_flexible_torques_converge_as_the_sampling_is_refined() {
-    let cases: Vec<(&str, &str, usize)> = ["fig4d", "fig3b", "fig5d", "gentle-contact"]
+    let mut variants: Vec<(&str, &str)> = ["fig4d", "fig3b", "fig5d", "gentle-contact"]
         .into_iter()
         .flat_map(|id| {
             [
@@ -44,9 +44,15 @@ fn the_flexible_torques_converge_as_the_sampling_is_refined() {
                 "flex.method=assumed-modes",
                 "flex.hub=root",
             ]
-            .into_iter()
-            .flat_map(move |v| SAMPLES.map(|n| (id, v, n)))
+            .map(|v| (id, v))
         })
+        .collect();
+    // with surface damping the force also ends where k d + c d' reaches 0,
+    // inside the contact (the runs of (7.11) end there too)
+    variants.push(("fig4d", "surface.damping=5"));
+    let cases: Vec<(&str, &str, usize)> = variants
+        .into_iter()
+        .flat_map(|(id, v)| SAMPLES.map(|n| (id, v, n)))
         .collect();
     // the solves share out over the cores (a 10⁶-sample solve takes seconds
     // in the debug profile)

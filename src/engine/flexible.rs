@@ -102,15 +102,16 @@ pub(crate) struct Pass<'a> {
 
 impl Pass<'_> {
     /// Run the pass over the samples of `arm` with root moment `root_moment`
-    /// (N·m per sample) and the contact flag of each sample `contact` (the
-    /// runs of (7.11)). Writes the elastic coordinates (N per sample, row
+    /// (N·m per sample) and the normal contact force of each sample
+    /// `force_n` (N; its runs with and without force are those of (7.11)).
+    /// Writes the elastic coordinates (N per sample, row
     /// per sample) into `elastic` and hands each sample's flexible terms to
     /// `emit`.
     pub(crate) fn run(
         &self,
         arm: impl Iterator<Item = ArmSample>,
         root_moment: &[f64],
-        contact: &[bool],
+        force_n: &[f64],
         elastic: &mut Vec<f64>,
         mut emit: impl FnMut(usize, FlexTerms),
     ) {
@@ -123,7 +124,7 @@ impl Pass<'_> {
         let mut forcing_before = vec![0.0; n_modes];
         // the shifting method measures θ2 from its start (docs/model.md §7)
         let mut theta2_start = 0.0;
-        let mut runs = ContactRuns::new(contact, root_moment.len());
+        let mut runs = ContactRuns::new(force_n, root_moment.len());
         for (i, sample) in arm.enumerate().take(root_moment.len()) {
             if i == 0 {
                 theta2_start = sample.q2.theta;
@@ -205,12 +206,16 @@ pub(crate) fn flex_terms(l1: f64, gravity: f64, s: &ArmSample, w: &BeamIntegrals
 }
 
 /// The runs of one contact state along the samples (docs/model.md (7.11)):
-/// a run is a maximal stretch of samples with the same contact flag, and the
-/// finite differences of the root moment never reach across two of them.
+/// a run is a maximal stretch of samples on which the contact force acts
+/// (normal force > 0) or does not, and the finite differences of the root
+/// moment never reach across two of them. Without surface damping the
+/// force acts exactly while the tip is in contact (gap > 0); with it the
+/// force also ends, with a kink, where `k d + c d'` reaches 0 before the gap
+/// does, and it starts with a jump.
 pub(crate) struct ContactRuns<'a> {
-    /// The contact flag of each sample (samples past its end count as out
-    /// of contact).
-    flags: &'a [bool],
+    /// The normal contact force of each sample, N (samples past its end
+    /// count as without force).
+    force_n: &'a [f64],
     /// Number of samples.
     len: usize,
     /// The run found last, `start..end`.
@@ -218,17 +223,18 @@ pub(crate) struct ContactRuns<'a> {
 }
 
 impl<'a> ContactRuns<'a> {
-    /// The runs of `len` samples with contact flags `flags`.
-    pub(crate) fn new(flags: &'a [bool], len: usize) -> Self {
+    /// The runs of `len` samples with normal contact force `force_n` (N).
+    pub(crate) fn new(force_n: &'a [f64], len: usize) -> Self {
         ContactRuns {
-            flags,
+            force_n,
             len,
             run: 0..0,
         }
     }
 
+    /// True where the contact force acts.
     fn flag(&self, i: usize) -> bool {
-        self.flags.get(i).copied().unwrap_or(false)
+        self.force_n.get(i).is_some_and(|&f| f > 0.0)
     }
 
     /// The run that holds sample `i` (empty past the last sample). Walking
@@ -302,13 +308,19 @@ mod tests {
     /// The rates of every sample of `m`, piecewise over the runs of `flags`,
     /// as the pass takes them.
     fn piecewise(m: &[f64], flags: &[bool], h: f64) -> Vec<(f64, f64)> {
-        let mut runs = ContactRuns::new(flags, m.len());
+        let force = forces(flags);
+        let mut runs = ContactRuns::new(&force, m.len());
         (0..m.len())
             .map(|i| {
                 let run = runs.run_of(i);
                 rates(&m[run.clone()], i - run.start, h)
             })
             .collect()
+    }
+
+    /// A normal force of 1 N where `flags` is set, else 0.
+    fn forces(flags: &[bool]) -> Vec<f64> {
+        flags.iter().map(|&f| if f { 1.0 } else { 0.0 }).collect()
     }
 
     fn close(a: (f64, f64), b: (f64, f64), what: &str) {
@@ -426,16 +438,21 @@ mod tests {
 
     #[test]
     fn the_runs_are_found_in_any_order() {
-        let flags = [false, false, true, true, true, false];
-        let mut runs = ContactRuns::new(&flags, 6);
+        let force = forces(&[false, false, true, true, true, false]);
+        let mut runs = ContactRuns::new(&force, 6);
         assert_eq!(runs.run_of(3), 2..5);
         assert_eq!(runs.run_of(0), 0..2);
         assert_eq!(runs.run_of(5), 5..6);
         assert_eq!(runs.run_of(4), 2..5);
         assert_eq!(runs.run_of(6), 6..6);
-        // flags shorter than the samples: out of contact beyond them
-        let mut short = ContactRuns::new(&flags[..3], 5);
+        // forces shorter than the samples: none beyond them
+        let mut short = ContactRuns::new(&force[..3], 5);
         assert_eq!(short.run_of(2), 2..3);
         assert_eq!(short.run_of(4), 3..5);
+        // a force that falls to 0 (or below) ends its run
+        let mut clamped = ContactRuns::new(&[2.0, 1.0, 0.0, -0.0, 3.0], 5);
+        assert_eq!(clamped.run_of(0), 0..2);
+        assert_eq!(clamped.run_of(3), 2..4);
+        assert_eq!(clamped.run_of(4), 4..5);
     }
 }

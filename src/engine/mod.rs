@@ -662,7 +662,7 @@ fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
         pass.run(
             arm_samples(s, angles),
             &sol.root_moment,
-            &s.contact,
+            &s.force_n,
             &mut sol.elastic,
             emit,
         )
