@@ -82,7 +82,8 @@ fn the_flexible_torques_converge_as_the_sampling_is_refined() {
         for (&(_, _, n), figures) in case.iter().zip(got).skip(1) {
             for ((name, r), v) in NAMES.iter().zip(reference).zip(figures) {
                 let change = (v - r).abs() / r.abs();
-                if !(change <= TOLERANCE) {
+                // a change that is not finite fails too
+                if change.is_nan() || change > TOLERANCE {
                     failures.push(format!(
                         "{id} {variant} {name}: {r} at {} samples, {v} at {n} ({:+.2} %)",
                         SAMPLES[0],
