@@ -1,6 +1,9 @@
 //! Human and JSON summaries of a run, shared by the CLI and the workbench.
 
-use crate::engine::{Solution, Summary, OUTPUTS, VALIDITY_LIMIT};
+use crate::engine::{
+    summary::convergence_tolerance, FewerModes, ModeCheck, Solution, Summary, Verdict, OUTPUTS,
+    VALIDITY_LIMIT,
+};
 use crate::params::{method_word, Method, Params, Value, FIELDS};
 
 /// Why a run that came out non-finite is refused, naming the extreme values
@@ -28,21 +31,58 @@ pub fn non_finite_message(p: &Params, column: &str, t: f64) -> String {
     format!("the solution is not finite ({column} at t = {when} s): the parameters are beyond what the model can compute; {blame}")
 }
 
-/// The validity verdict in one line, e.g.
-/// `flexible model outside validity: max|W|/l2 = 7.49 (limit 0.05)`.
+/// The validity verdict in one line (docs/model.md §9), e.g.
+/// `flexible model outside validity: max|W|/l2 = 7.49 (limit 0.05)` or
+/// `flexible model not converged in N: correction 8.77 N·m at N = 8, 7.07 at
+/// N = 6 (tolerance 0.877 N·m)`.
 pub fn validity_line(p: &Params, s: &Summary) -> String {
     if !p.flex.enabled {
-        "flexible link off: rigid model only".to_string()
-    } else if s.flex_valid {
-        format!(
+        return "flexible link off: rigid model only".to_string();
+    }
+    match s.verdict {
+        Verdict::RigidOnly | Verdict::Valid => format!(
             "flexible model valid: max|W|/l2 = {:.4} (limit {VALIDITY_LIMIT})",
             s.max_w_over_l2
-        )
-    } else {
-        format!(
+        ),
+        Verdict::OutsideValidity => format!(
             "flexible model outside validity: max|W|/l2 = {} (limit {VALIDITY_LIMIT})",
             sig3(s.max_w_over_l2)
-        )
+        ),
+        Verdict::NotFinite => "flexible model not valid: the correction is not finite".to_string(),
+        Verdict::NotConverged => match &s.mode_check {
+            Some(c) => format!(
+                "flexible model not converged in N: {}",
+                convergence_text(s, c)
+            ),
+            None => "flexible model not converged in N".to_string(),
+        },
+        Verdict::ExceedsRigid => format!(
+            "flexible model not valid: the correction {} N·m exceeds the rigid torque {} N·m it corrects",
+            sig3(s.max_flex_correction),
+            sig3(rigid_peak(s))
+        ),
+    }
+}
+
+/// The largest rigid hub torque of either joint, N·m.
+fn rigid_peak(s: &Summary) -> f64 {
+    s.peak_tau1_rigid.value.max(s.peak_tau2_rigid.value)
+}
+
+/// The convergence figures of (9.2), e.g. `correction 8.77 N·m at N = 8,
+/// 7.07 at N = 6 (tolerance 0.877 N·m)`.
+pub fn convergence_text(s: &Summary, c: &ModeCheck) -> String {
+    let (now, fewer) = (sig3(s.max_flex_correction), sig3(c.correction));
+    let tolerance = sig3(convergence_tolerance(s.max_flex_correction, rigid_peak(s)));
+    match c.kind {
+        FewerModes::Sines => format!(
+            "correction {now} N·m at N = {}, {fewer} at N = {} (tolerance {tolerance} N·m)",
+            c.modes, c.fewer
+        ),
+        FewerModes::Coupled => format!(
+            "correction {now} N·m on {} coupled modes, {fewer} on the lowest {} (tolerance {tolerance} N·m)",
+            c.modes, c.fewer
+        ),
     }
 }
 
@@ -56,7 +96,7 @@ pub fn hub_caveat(p: &Params) -> Option<String> {
     let chord = p.flex.hub == crate::params::HubModel::Chord;
     (p.flex.enabled && chord && ib2 > 0.0 && ih2 >= ib2).then(|| {
         format!(
-            "the elbow hub is {}× the beam's inertia: for so heavy a hub the flexible correction is below the model's own error (docs/model.md §9)",
+            "the elbow hub is {}× the beam's inertia: for so heavy a hub the flexible correction is below the model's own error (docs/model.md §9); set flex.hub = \"root\" to turn the hub with the beam's root slope (§13), whose mid-span deflection is within 2.4 % of a geometrically exact model's, against 27–29 % for this one",
             sig3(ih2 / ib2)
         )
     })
@@ -173,6 +213,11 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
     }
     out.push_str("Flexible link\n");
     out.push_str(&format!("  {}\n", validity_line(p, s)));
+    if let (true, Some(c)) = (p.flex.enabled, &s.mode_check) {
+        if s.verdict != Verdict::NotConverged {
+            out.push_str(&format!("  convergence in N: {}\n", convergence_text(s, c)));
+        }
+    }
     match &s.exact {
         Some(w) => out.push_str(&exact_text(w)),
         None => out.push_str(&format!("  Asada passes: {}\n", passes_text(p, s))),
@@ -253,6 +298,8 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
         "max_w_over_l2": s.max_w_over_l2,
         "max_w_t": s.max_w_t,
         "flex_valid": s.flex_valid,
+        "verdict": s.verdict,
+        "mode_check": s.mode_check,
         "last_iteration_change": s.last_iteration_change(),
         "iteration_changes": s.iteration_changes,
         "passes_diverged": s.passes_diverged,

@@ -3,7 +3,7 @@
 //! basis of [`BeamModel`], and the flexible terms of the joint equations are
 //! read off six integrals of W.
 
-use super::beam::BeamModel;
+use super::beam::{BeamModel, Residual};
 use super::oscillator::Oscillator;
 use super::trajectory::JointState;
 use crate::params::Initial;
@@ -97,20 +97,39 @@ pub(crate) struct Pass<'a> {
     pub l1: f64,
     /// g, m/s².
     pub gravity: f64,
+    /// The same beam with fewer modes, whose correction the pass gathers
+    /// alongside its own (docs/model.md §9, convergence in N); None for no
+    /// such check.
+    pub fewer: Option<Fewer>,
+}
+
+/// The beam truncated to its first `modes` modes: the modal oscillators are
+/// independent of N, so a run with fewer modes has the same e_n for n ≤
+/// `modes`, and only the boundary shapes (orthogonalised to fewer modes)
+/// differ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Fewer {
+    /// How many modes, ≤ N.
+    pub modes: usize,
+    /// The shifting method's boundary shapes on `modes` modes (None for
+    /// assumed modes).
+    pub residual: Option<Residual>,
 }
 
 impl Pass<'_> {
     /// Run the pass over the samples of `arm` with root moment `root_moment`
     /// (N·m per sample). Writes the elastic coordinates (N per sample, row
     /// per sample) into `elastic` and hands each sample's flexible terms to
-    /// `emit`.
+    /// `emit`. Returns, with [`Pass::fewer`], the largest flexible
+    /// correction `max(|e1 + e2|, |e2|)` (N·m) of the beam with fewer modes
+    /// under the same root moment.
     pub(crate) fn run(
         &self,
         arm: impl Iterator<Item = ArmSample>,
         root_moment: &[f64],
         elastic: &mut Vec<f64>,
         mut emit: impl FnMut(usize, FlexTerms),
-    ) {
+    ) -> Option<f64> {
         let modes = &self.beam.modes;
         let n_modes = modes.len();
         elastic.clear();
@@ -120,6 +139,9 @@ impl Pass<'_> {
         let mut forcing_before = vec![0.0; n_modes];
         // the shifting method measures θ2 from its start (docs/model.md §7)
         let mut theta2_start = 0.0;
+        // the modes the companion with fewer modes keeps (none past N)
+        let kept = self.fewer.map_or(usize::MAX, |f| f.modes);
+        let mut fewer_correction = 0.0f64;
         for (i, sample) in arm.enumerate().take(root_moment.len()) {
             if i == 0 {
                 theta2_start = sample.q2.theta;
@@ -130,6 +152,8 @@ impl Pass<'_> {
                 root_moment: root_moment[i],
             };
             let mut integrals = BeamIntegrals::default();
+            // the companion's integrals: those of its first `kept` modes
+            let mut partial = BeamIntegrals::default();
             for (n, mode) in modes.iter().enumerate() {
                 // (7.3) F_n = (f/ρ2) P_n − X_n θ2'' + φ_n'(0) M_b
                 let force =
@@ -153,22 +177,30 @@ impl Pass<'_> {
                 integrals.x_w_tt += mode.x * dde;
                 integrals.w_w += e * e;
                 integrals.w_w_t += e * de;
+                if n + 1 == kept {
+                    partial = integrals;
+                }
             }
             if let Some(r) = &self.beam.residual {
                 // (7.10), (8.6) the boundary shapes ã, b̃ with coefficients θ̃2 and M_b
                 let (mb_t, mb_tt) = rates(root_moment, i, self.h_s);
-                let c = Vector2::new(sample.q2.theta - theta2_start, drive.root_moment);
-                let c_t = Vector2::new(sample.q2.dtheta, mb_t);
-                let c_tt = Vector2::new(sample.q2.ddtheta, mb_tt);
-                integrals.w += r.mass.dot(&c);
-                integrals.w_t += r.mass.dot(&c_t);
-                integrals.w_tt += r.mass.dot(&c_tt);
-                integrals.x_w_tt += r.moment.dot(&c_tt);
-                integrals.w_w += c.dot(&(r.gram * c));
-                integrals.w_w_t += c.dot(&(r.gram * c_t));
+                let c = [
+                    Vector2::new(sample.q2.theta - theta2_start, drive.root_moment),
+                    Vector2::new(sample.q2.dtheta, mb_t),
+                    Vector2::new(sample.q2.ddtheta, mb_tt),
+                ];
+                add_boundary_shapes(&mut integrals, r, &c);
+                if let Some(r) = self.fewer.as_ref().and_then(|f| f.residual.as_ref()) {
+                    add_boundary_shapes(&mut partial, r, &c);
+                }
             }
             emit(i, flex_terms(self.l1, self.gravity, &sample, &integrals));
+            if self.fewer.is_some() {
+                let t = flex_terms(self.l1, self.gravity, &sample, &partial);
+                fewer_correction = fewer_correction.max((t.e1 + t.e2).abs()).max(t.e2.abs());
+            }
         }
+        self.fewer.map(|_| fewer_correction)
     }
 
     /// The state (e_n, e_n') at the first sample, where the modal forcing is
@@ -180,6 +212,19 @@ impl Pass<'_> {
             Initial::Gravity => Vector2::new(at_rest / (omega * omega), 0.0),
         }
     }
+}
+
+/// Add to `w` the shares (8.6) of the boundary shapes `r`, with
+/// coefficients `c = [(θ̃2, M_b), (θ2', M_b'), (θ2'', M_b'')]` (rad, N·m and
+/// their rates).
+fn add_boundary_shapes(w: &mut BeamIntegrals, r: &Residual, c: &[Vector2<f64>; 3]) {
+    let [c, c_t, c_tt] = c;
+    w.w += r.mass.dot(c);
+    w.w_t += r.mass.dot(c_t);
+    w.w_tt += r.mass.dot(c_tt);
+    w.x_w_tt += r.moment.dot(c_tt);
+    w.w_w += c.dot(&(r.gram * c));
+    w.w_w_t += c.dot(&(r.gram * c_t));
 }
 
 /// The flexible terms of E1 and E2 from the beam integrals (docs/model.md

@@ -36,8 +36,8 @@ pub use outputs::{Output, OUTPUTS};
 use rigid::RigidModel;
 use std::f64::consts::TAU;
 pub use summary::{
-    beyond_motion, separations, separations_over, time_span, ExactWindow, Peak, Summary,
-    WindowChoice, VALIDITY_LIMIT,
+    beyond_motion, separations, separations_over, time_span, ExactWindow, FewerModes, ModeCheck,
+    Peak, Summary, Verdict, WindowChoice, CONVERGENCE_FLOOR, CONVERGENCE_SHARE, VALIDITY_LIMIT,
 };
 use trajectory::{JointState, Motion};
 
@@ -385,7 +385,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         summary.passes_run = 1;
     } else if p.flex.enabled && p.flex.hub == HubModel::Root {
         let basis = root_model::RootBasis::with_statics(arm, p.flex.modes, arm.ih2_used(), statics);
-        root_solve(p, h, &ws.angles, sol, basis, at_rest);
+        summary.mode_check = Some(root_solve(p, h, &ws.angles, sol, basis, at_rest));
         summary.passes_run = 1;
     } else if p.flex.enabled {
         sol.root = None;
@@ -395,6 +395,9 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
             .iter()
             .map(|m| Oscillator::new(m.omega, p.flex.damping_ratio, h))
             .collect();
+        // the same beam two modes fewer, for the convergence check (9.2)
+        let fewer_modes = p.flex.modes.saturating_sub(2);
+        let fewer_beam = BeamModel::new(arm, fewer_modes, p.flex.method);
         let pass = Pass {
             beam: &beam,
             oscillators: &oscillators,
@@ -404,8 +407,37 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
             h_s: h,
             l1: arm.l1,
             gravity: arm.gravity,
+            fewer: Some(flexible::Fewer {
+                modes: fewer_modes,
+                residual: fewer_beam.residual,
+            }),
         };
         let passes = asada(&pass, p.flex.iterations, &ws.angles, sol);
+        // a later pass's root moment is the one before's τ2_flex, which
+        // depends on N: the passes are run again on the fewer modes
+        let fewer_correction = match passes.fewer_correction {
+            Some(c) if passes.returned == 1 => c,
+            _ => {
+                let fewer = Pass {
+                    beam: &fewer_beam,
+                    oscillators: &oscillators[..fewer_modes],
+                    fewer: None,
+                    ..pass
+                };
+                let mut other = Solution {
+                    series: sol.series.clone(),
+                    ..Solution::default()
+                };
+                asada(&fewer, p.flex.iterations, &ws.angles, &mut other);
+                max_correction(&other.series)
+            }
+        };
+        summary.mode_check = Some(ModeCheck {
+            kind: FewerModes::Sines,
+            modes: p.flex.modes,
+            fewer: fewer_modes,
+            correction: fewer_correction,
+        });
         summary.iteration_changes = passes.changes;
         summary.passes_diverged = passes.diverged;
         summary.passes_run = passes.run;
@@ -423,6 +455,7 @@ fn solve_inner(p: &Params, ws: &mut Workspace, sol: &mut Solution, statics: bool
         sol.root_moment.clear();
     }
     fill_summary(&mut summary, &sol.series, arm.l2);
+    fill_verdict(&mut summary, p.flex.enabled);
     sol.summary = summary;
 }
 
@@ -435,16 +468,22 @@ fn root_solve(
     sol: &mut Solution,
     basis: root_model::RootBasis,
     at_rest: (f64, f64),
-) {
+) -> ModeCheck {
     let oscillators: Vec<Oscillator> = basis
         .omega
         .iter()
         .map(|&w| Oscillator::new(w, p.flex.damping_ratio, h))
         .collect();
     let pass = root_pass::RootPass::new(p, &basis, &oscillators, at_rest);
+    let mut check = ModeCheck {
+        kind: FewerModes::Coupled,
+        modes: basis.omega.len(),
+        fewer: pass.fewer_modes(),
+        correction: 0.0,
+    };
     // the rigid τ2 drives the hub (docs/model.md §13)
     add_flex_terms(&mut sol.series, |s, emit| {
-        pass.run(
+        check.correction = pass.run(
             arm_samples(s, angles),
             &s.tau2_rigid,
             &mut sol.elastic,
@@ -457,6 +496,7 @@ fn root_solve(
     sol.beam = None;
     sol.root = Some(basis);
     sol.fill_deflections(&grid);
+    check
 }
 
 /// The exact inverse's basis, zero dynamics and window (docs/model.md §14).
@@ -602,6 +642,11 @@ struct Passes {
     changes: Vec<f64>,
     diverged: bool,
     run: usize,
+    /// Which pass is returned: the last one run, or the first.
+    returned: usize,
+    /// The correction with fewer modes (N·m) of the pass returned under
+    /// the same root moment, with [`Pass::fewer`].
+    fewer_correction: Option<f64>,
 }
 
 /// Asada's passes (docs/model.md §8): pass k takes τ2_flex of pass k − 1 as
@@ -613,8 +658,9 @@ fn asada(pass: &Pass, iterations: usize, angles: &[Angles], sol: &mut Solution) 
     let mut changes = Vec::new();
     let mut diverged = false;
     let mut run = 0;
+    let mut fewer_correction = None;
     for k in 1..=iterations.max(1) {
-        flexible_pass(pass, angles, sol);
+        fewer_correction = flexible_pass(pass, angles, sol);
         run = k;
         let s = &sol.series;
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
@@ -644,28 +690,46 @@ fn asada(pass: &Pass, iterations: usize, angles: &[Angles], sol: &mut Solution) 
         }
         sol.root_moment.copy_from_slice(&sol.series.tau2_flex);
     }
+    let mut returned = run;
     if diverged && run > 1 {
         sol.root_moment.copy_from_slice(&sol.series.tau2_rigid);
-        flexible_pass(pass, angles, sol);
+        fewer_correction = flexible_pass(pass, angles, sol);
+        returned = 1;
     }
     Passes {
         changes,
         diverged,
         run,
+        returned,
+        fewer_correction,
     }
 }
 
 /// One pass with `sol.root_moment` as M_b: fills `sol.elastic` and the
-/// flexible torques.
-fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) {
+/// flexible torques. Returns the correction with fewer modes (N·m), with
+/// [`Pass::fewer`].
+fn flexible_pass(pass: &Pass, angles: &[Angles], sol: &mut Solution) -> Option<f64> {
+    let mut fewer = None;
     add_flex_terms(&mut sol.series, |s, emit| {
-        pass.run(
+        fewer = pass.run(
             arm_samples(s, angles),
             &sol.root_moment,
             &mut sol.elastic,
             emit,
         )
     });
+    fewer
+}
+
+/// The largest flexible correction `max|τ_flex − τ_rigid|` of either joint
+/// over the series, N·m.
+fn max_correction(s: &Series) -> f64 {
+    let joint = |flex: &[f64], rigid: &[f64]| {
+        flex.iter()
+            .zip(rigid)
+            .fold(0.0f64, |m, (f, r)| m.max((f - r).abs()))
+    };
+    joint(&s.tau1_flex, &s.tau1_rigid).max(joint(&s.tau2_flex, &s.tau2_rigid))
 }
 
 /// The joint states and angle functions of each sample, for a flexible pass.
@@ -737,7 +801,23 @@ fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
     sm.max_flex_correction = correction;
     sm.max_w_over_l2 = w.value / l2;
     sm.max_w_t = w.t;
-    sm.flex_valid = sm.max_w_over_l2 <= VALIDITY_LIMIT;
+}
+
+/// The verdict of docs/model.md §9 from the summary's figures; with the
+/// flexible link off, the rigid model only.
+fn fill_verdict(sm: &mut Summary, flexible: bool) {
+    let rigid = sm.peak_tau1_rigid.value.max(sm.peak_tau2_rigid.value);
+    sm.verdict = if flexible {
+        Verdict::judge(
+            sm.max_w_over_l2,
+            sm.max_flex_correction,
+            rigid,
+            sm.mode_check.as_ref(),
+        )
+    } else {
+        Verdict::RigidOnly
+    };
+    sm.flex_valid = matches!(sm.verdict, Verdict::Valid | Verdict::RigidOnly);
 }
 
 #[cfg(test)]

@@ -64,14 +64,18 @@ impl<'a> RootPass<'a> {
     /// Run the pass over the samples of `arm` with the motor torque `tau2`
     /// (the rigid τ2, N·m per sample). Writes the basis coefficients c (one
     /// row of N + 2 per sample) into `coefficients` and hands each sample's
-    /// flexible terms to `emit`.
+    /// flexible terms to `emit`. Returns the largest flexible correction
+    /// `max(|e1 + e2|, |e2|)` (N·m) of the same pass on the lowest
+    /// [`RootPass::fewer_modes`] coupled modes alone (docs/model.md §9): the
+    /// coupled modes are independent oscillators, so this is the pass with
+    /// its two highest modes left out.
     pub(crate) fn run(
         &self,
         arm: impl Iterator<Item = ArmSample>,
         tau2: &[f64],
         coefficients: &mut Vec<f64>,
         mut emit: impl FnMut(usize, FlexTerms),
-    ) {
+    ) -> f64 {
         let b = self.basis;
         let k = b.omega.len();
         coefficients.clear();
@@ -84,6 +88,10 @@ impl<'a> RootPass<'a> {
         let (mut eta, mut eta_t, mut eta_tt) =
             (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
         let (mut c, mut c_t, mut c_tt) = (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
+        // the same on the lowest coupled modes alone
+        let kept = self.fewer_modes();
+        let (mut f, mut f_t, mut f_tt) = (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
+        let mut fewer_correction = 0.0f64;
         for (i, s) in arm.enumerate().take(tau2.len()) {
             let load = s.load_over_density(self.l1, self.gravity);
             let dd2 = s.q2.ddtheta;
@@ -123,7 +131,26 @@ impl<'a> RootPass<'a> {
             c_tt.gemv(1.0, &b.modes, &eta_tt, 0.0);
             coefficients.extend(c.iter());
             emit(i, self.terms(&s, &c, &c_t, &c_tt));
+            // c less the highest modes' share, V_m η_m for m ≥ kept
+            f.copy_from(&c);
+            f_t.copy_from(&c_t);
+            f_tt.copy_from(&c_tt);
+            for m in kept..k {
+                let v = b.modes.column(m);
+                f.axpy(-eta[m], &v, 1.0);
+                f_t.axpy(-eta_t[m], &v, 1.0);
+                f_tt.axpy(-eta_tt[m], &v, 1.0);
+            }
+            let t = self.terms(&s, &f, &f_t, &f_tt);
+            fewer_correction = fewer_correction.max((t.e1 + t.e2).abs()).max(t.e2.abs());
         }
+        fewer_correction
+    }
+
+    /// How many of the coupled modes, lowest first, the convergence check
+    /// keeps: all but the two highest.
+    pub(crate) fn fewer_modes(&self) -> usize {
+        self.basis.omega.len().saturating_sub(2)
     }
 
     /// The flexible terms of E1 and E2 at sample `s` of the coefficients

@@ -7,6 +7,98 @@ use serde::Serialize;
 /// validity (small deflections).
 pub const VALIDITY_LIMIT: f64 = 0.05;
 
+/// How much the last two modes may move the flexible correction, as a
+/// fraction of it, for the correction to count as converged in N
+/// (docs/model.md §9, (9.2)).
+pub const CONVERGENCE_SHARE: f64 = 0.1;
+
+/// How much the last two modes may move the flexible correction, as a
+/// fraction of the largest rigid torque, however large a share of the
+/// correction that is: a change this small is lost in the torques
+/// themselves (docs/model.md §9, (9.2)).
+pub const CONVERGENCE_FLOOR: f64 = 0.01;
+
+/// Which beam the convergence check compares with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FewerModes {
+    /// The chord model with `flex.modes` two lower: the same result as a run
+    /// with that setting.
+    #[default]
+    Sines,
+    /// The hub-on-root model's pass on its lowest coupled modes, its two
+    /// highest left out.
+    Coupled,
+}
+
+/// The flexible correction with fewer modes next to the run's own
+/// (docs/model.md §9, (9.2)).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct ModeCheck {
+    /// What the modes counted are.
+    pub kind: FewerModes,
+    /// The run's modes: `flex.modes` (chord model) or coupled modes (root).
+    pub modes: usize,
+    /// The fewer modes compared.
+    pub fewer: usize,
+    /// The largest flexible correction with `fewer` modes, N·m.
+    pub correction: f64,
+}
+
+/// The verdict on the flexible model (docs/model.md §9): the first rule
+/// that the run fails, or valid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// The flexible link is off: the rigid model only.
+    RigidOnly,
+    /// Every rule holds.
+    #[default]
+    Valid,
+    /// The deflection is not small (9.1).
+    OutsideValidity,
+    /// The correction is not finite.
+    NotFinite,
+    /// The correction moves with the number of modes (9.2).
+    NotConverged,
+    /// The correction exceeds the rigid torque it corrects (9.3).
+    ExceedsRigid,
+}
+
+impl Verdict {
+    /// The verdict of a run of the flexible model: `w_over_l2` is max|W|/l2,
+    /// `correction` the largest flexible correction (N·m), `rigid` the
+    /// largest rigid hub torque (N·m), `check` the correction with fewer
+    /// modes, if computed. Rules (9.1)–(9.3), in that order.
+    pub fn judge(w_over_l2: f64, correction: f64, rigid: f64, check: Option<&ModeCheck>) -> Self {
+        if !(w_over_l2 <= VALIDITY_LIMIT) {
+            Verdict::OutsideValidity
+        } else if !correction.is_finite() || check.is_some_and(|c| !c.correction.is_finite()) {
+            Verdict::NotFinite
+        } else if check.is_some_and(|c| !converged(correction, c.correction, rigid)) {
+            Verdict::NotConverged
+        } else if correction > rigid {
+            Verdict::ExceedsRigid
+        } else {
+            Verdict::Valid
+        }
+    }
+}
+
+/// (9.2): the correction `now` (N·m) and the one with fewer modes `fewer`
+/// differ by at most [`CONVERGENCE_SHARE`] of `now`, or by at most
+/// [`CONVERGENCE_FLOOR`] of the largest rigid torque `rigid` (N·m).
+pub fn converged(now: f64, fewer: f64, rigid: f64) -> bool {
+    let change = (now - fewer).abs();
+    change <= convergence_tolerance(now, rigid)
+}
+
+/// The largest change (N·m) of the correction `now` that (9.2) allows, with
+/// `rigid` the largest rigid torque (N·m).
+pub fn convergence_tolerance(now: f64, rigid: f64) -> f64 {
+    (CONVERGENCE_SHARE * now.abs()).max(CONVERGENCE_FLOOR * rigid.abs())
+}
+
 /// A peak of a series: its largest absolute value and when it occurs.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct Peak {
@@ -41,7 +133,12 @@ pub struct Summary {
     pub max_w_over_l2: f64,
     /// Time of that maximum, s.
     pub max_w_t: f64,
-    /// True when `max_w_over_l2 <= VALIDITY_LIMIT`.
+    /// The flexible correction with fewer modes (None with the flexible link
+    /// off, or the exact inverse).
+    pub mode_check: Option<ModeCheck>,
+    /// The verdict on the flexible model (docs/model.md §9).
+    pub verdict: Verdict,
+    /// True when the verdict is [`Verdict::Valid`] or [`Verdict::RigidOnly`].
     pub flex_valid: bool,
     /// c_k = max_t |tau2_flex(pass k) − tau2_flex(pass k−1)|, N·m, k = 2…
     pub iteration_changes: Vec<f64>,
@@ -195,6 +292,33 @@ pub fn beyond_motion(span: [f64; 2], duration: f64) -> Vec<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_verdicts_rules_in_order() {
+        let check = |fewer| ModeCheck {
+            kind: FewerModes::Sines,
+            modes: 8,
+            fewer: 6,
+            correction: fewer,
+        };
+        let judge = |w, c, r, f: Option<f64>| Verdict::judge(w, c, r, f.map(check).as_ref());
+        assert_eq!(judge(0.04, 1.0, 5.0, Some(0.95)), Verdict::Valid);
+        assert_eq!(judge(0.04, 1.0, 5.0, None), Verdict::Valid);
+        assert_eq!(judge(0.06, 1.0, 5.0, Some(0.95)), Verdict::OutsideValidity);
+        assert_eq!(judge(f64::NAN, 1.0, 5.0, None), Verdict::OutsideValidity);
+        assert_eq!(judge(0.04, f64::INFINITY, 5.0, None), Verdict::NotFinite);
+        // 13.4 N·m at N = 8 against 10.9 at N = 6: a fifth of the correction
+        assert_eq!(judge(0.04, 13.4, 5.0, Some(10.9)), Verdict::NotConverged);
+        // a change of 10 % of the correction is allowed, or of 1 % of the
+        // rigid torque however large a share of a small correction
+        assert_eq!(judge(0.04, 1.0, 5.0, Some(0.91)), Verdict::Valid);
+        assert_eq!(judge(0.04, 1.0, 5.0, Some(0.85)), Verdict::NotConverged);
+        assert_eq!(judge(0.04, 0.01, 5.0, Some(0.055)), Verdict::Valid);
+        assert_eq!(judge(0.04, 0.01, 5.0, Some(0.065)), Verdict::NotConverged);
+        // converged, but larger than the rigid torque it corrects
+        assert_eq!(judge(0.04, 6.25, 5.19, Some(6.2)), Verdict::ExceedsRigid);
+        assert_eq!(judge(0.04, 6.25, 5.19, None), Verdict::ExceedsRigid);
+    }
 
     #[test]
     fn intervals_interpolate_crossings() {
