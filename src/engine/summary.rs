@@ -71,7 +71,9 @@ impl Verdict {
     /// largest rigid hub torque (N·m), `check` the correction with fewer
     /// modes, if computed. Rules (9.1)–(9.3), in that order.
     pub fn judge(w_over_l2: f64, correction: f64, rigid: f64, check: Option<&ModeCheck>) -> Self {
-        if !(w_over_l2 <= VALIDITY_LIMIT) {
+        // a deflection that is not a number is not small either
+        let small = w_over_l2 <= VALIDITY_LIMIT;
+        if !small {
             Verdict::OutsideValidity
         } else if !correction.is_finite() || check.is_some_and(|c| !c.correction.is_finite()) {
             Verdict::NotFinite
