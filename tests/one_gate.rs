@@ -99,7 +99,11 @@ fn every_command_and_the_workbench_refuse_a_bad_combination_with_the_same_line()
     let dir = tempfile::tempdir().expect("a temporary directory");
     let d = dir.path();
     let commands: Vec<(&str, Vec<&str>, Option<&str>)> = vec![
-        ("run", vec!["run", "fig4d", "--csv", "out.csv"], Some("out.csv")),
+        (
+            "run",
+            vec!["run", "fig4d", "--csv", "out.csv"],
+            Some("out.csv"),
+        ),
         (
             "plot",
             vec!["plot", "fig4d", "--svg", "out.svg"],
@@ -170,12 +174,7 @@ fn a_sweep_whose_grid_holds_a_refused_case_refuses_before_solving_and_names_it()
     assert!(!dir.path().join("grid.csv").exists());
     // the issue's own: a moving cubic under the exact inverse, from the
     // grid's second value on (a travel of 0 does not move)
-    let mut args = vec![
-        "sweep",
-        "fig3a",
-        "--vary",
-        "trajectory.joint2.travel=0:1:3",
-    ];
+    let mut args = vec!["sweep", "fig3a", "--vary", "trajectory.joint2.travel=0:1:3"];
     args.extend(sets(&[
         "flex.hub=root",
         "trajectory.joint1.profile=quintic",

@@ -7,8 +7,8 @@
 //! correction would go 9.24 → 11.5 → 34.7 N·m.
 
 mod common;
-use common::preset;
-use flexarm::engine::{solve, Summary};
+use common::{preset, solve};
+use flexarm::engine::Summary;
 
 /// The sample counts compared; the first is the reference. 1 000 000 is the
 /// field's largest.
