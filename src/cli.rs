@@ -603,7 +603,10 @@ fn plot(
         compared,
         figure::svg::PLOT_WIDTH as usize,
     );
-    let text = figure::svg::render(&fig).map_err(|message| Failure { code: 1, message })?;
+    let text = figure::svg::render(&fig).map_err(|e| Failure {
+        code: 1,
+        message: e.to_string(),
+    })?;
     match &path {
         None => match std::io::stdout().lock().write_all(text.as_bytes()) {
             Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
@@ -740,7 +743,10 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     let started = std::time::Instant::now();
     let done = study::run(set).map_err(bad)?;
     std::fs::create_dir_all(out).map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
-    let (figures, files) = study::figures(&done).map_err(|message| Failure { code: 1, message })?;
+    let (figures, files) = study::figures(&done).map_err(|e| Failure {
+        code: 1,
+        message: e.to_string(),
+    })?;
     for (name, text) in &files {
         write_file("--out", &out.join(name), |w| w.write_all(text.as_bytes()))?;
     }

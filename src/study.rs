@@ -508,7 +508,9 @@ pub struct Figures {
 /// The report's figures as (file name, SVG text): one per rx with its four
 /// inclinations overlaid (`fig3.svg` …), one per case (`fig3a.svg` …), and
 /// the heat map of peak τ1 over the sweep (`heatmap.svg`).
-pub fn figures(study: &Study) -> Result<(Figures, Vec<(String, String)>), String> {
+pub fn figures(
+    study: &Study,
+) -> Result<(Figures, Vec<(String, String)>), crate::figure::svg::DrawError> {
     use crate::engine::outputs::Plot;
     use crate::figure::{self, heatmap, svg};
     let width = svg::PLOT_WIDTH as usize;

@@ -127,7 +127,7 @@ fn bad_input_is_one_line_with_exit_code_2_and_no_file() {
         ),
         (
             vec!["--torques", "exact"],
-            "--torques exact needs flex.hub = root",
+            "--torques exact: flex.inverse = exact needs flex.enabled = true and flex.hub = root",
         ),
         (
             vec!["--set", "flex.hub=root", "--set", "flex.inverse=exact"],

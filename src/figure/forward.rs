@@ -289,9 +289,9 @@ impl ForwardFigure {
 }
 
 /// The SVG text of `fig`, or why plotters could not draw it.
-pub fn render(fig: &ForwardFigure) -> Result<String, String> {
+pub fn render(fig: &ForwardFigure) -> Result<String, super::svg::DrawError> {
     let mut out = String::new();
-    draw(fig, &mut out).map_err(|e| format!("drawing the forward check: {e}"))?;
+    draw(fig, &mut out).map_err(|e| super::svg::DrawError::of("the forward check", e))?;
     Ok(out)
 }
 

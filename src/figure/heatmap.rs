@@ -160,9 +160,9 @@ fn half_step(values: &[f64]) -> f64 {
 }
 
 /// The map as SVG text.
-pub fn render(map: &HeatMap) -> Result<String, String> {
+pub fn render(map: &HeatMap) -> Result<String, super::svg::DrawError> {
     let mut out = String::new();
-    draw(map, &mut out).map_err(|e| format!("drawing the heat map: {e}"))?;
+    draw(map, &mut out).map_err(|e| super::svg::DrawError::of("the heat map", e))?;
     Ok(out)
 }
 

@@ -286,10 +286,30 @@ impl Ranged for Ticked {
     }
 }
 
+/// Why plotters could not draw a figure, in one line.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("drawing {what}: {why}")]
+pub struct DrawError {
+    /// What was being drawn.
+    pub what: &'static str,
+    /// plotters' own message.
+    pub why: String,
+}
+
+impl DrawError {
+    /// The failure `e` of drawing `what`.
+    pub(crate) fn of(what: &'static str, e: Failed) -> Self {
+        DrawError {
+            what,
+            why: e.to_string(),
+        }
+    }
+}
+
 /// The SVG text of `fig`, or why plotters could not draw it.
-pub fn render(fig: &Figure) -> Result<String, String> {
+pub fn render(fig: &Figure) -> Result<String, DrawError> {
     let mut out = String::new();
-    draw(fig, &mut out).map_err(|e| format!("drawing the figure: {e}"))?;
+    draw(fig, &mut out).map_err(|e| DrawError::of("the figure", e))?;
     Ok(out)
 }
 

@@ -13,6 +13,12 @@ pub struct Objective {
     pub unit: &'static str,
 }
 
+/// An `--objective` that names no summary figure (the text as given,
+/// escaped).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("--objective {0}: not a summary figure; allowed: {choices}", choices = Objective::choices())]
+pub struct UnknownObjective(pub String);
+
 impl Objective {
     /// The short names (`force`, `tau1`, `tau2`) and every numeric summary
     /// column, in words, for help and errors.
@@ -29,7 +35,7 @@ impl Objective {
     }
 
     /// Parse `force`, `tau1`, `tau2` or a summary column's name.
-    pub fn parse(text: &str) -> Result<Objective, String> {
+    pub fn parse(text: &str) -> Result<Objective, UnknownObjective> {
         let name = match text.trim() {
             "force" => "peak_force_n",
             "tau1" => "peak_tau1_flex",
@@ -40,13 +46,7 @@ impl Objective {
             .into_iter()
             .find(|(n, _)| n == name && n != "flex_valid")
             .map(|(column, unit)| Objective { column, unit })
-            .ok_or_else(|| {
-                format!(
-                    "--objective {}: not a summary figure; allowed: {}",
-                    crate::params::shown(text),
-                    Objective::choices()
-                )
-            })
+            .ok_or_else(|| UnknownObjective(crate::params::shown(text)))
     }
 }
 
@@ -174,7 +174,7 @@ mod tests {
     fn objectives_have_short_names_and_refuse_others_in_one_line() {
         assert_eq!(Objective::parse("tau2").unwrap().column, "peak_tau2_flex");
         assert_eq!(Objective::parse("min_gap").unwrap().unit, "m");
-        let e = Objective::parse("speed").unwrap_err();
+        let e = Objective::parse("speed").unwrap_err().to_string();
         assert!(e.starts_with("--objective speed: not a summary figure; allowed: force"));
         assert!(!e.contains('\n'));
         assert!(Objective::parse("flex_valid").is_err());

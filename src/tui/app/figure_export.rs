@@ -68,6 +68,7 @@ impl App {
                     solution: &self.solution,
                 };
                 svg::render(&figure::build(&[c], &Plot::ALL, None, width))
+                    .map_err(|e| e.to_string())
             }
             View::Alphas => {
                 let solved = solved_cases(self)?;
@@ -78,6 +79,7 @@ impl App {
                     alpha,
                     width,
                 ))
+                .map_err(|e| e.to_string())
             }
             View::Grid => {
                 // one pair of panels (force, τ2) per rx, its alphas overlaid
@@ -108,7 +110,7 @@ impl App {
                     first.subtitle = first.subtitle.replace(&rx, "");
                 }
                 first.panels = rows.into_iter().flat_map(|f| f.panels).collect();
-                svg::render(&first)
+                svg::render(&first).map_err(|e| e.to_string())
             }
             View::Loaded => {
                 let solved = solved_cases(self)?;
@@ -132,7 +134,7 @@ impl App {
                     .collect();
                 fig.title = format!("{origin}: edited (first) against loaded");
                 fig.subtitle = format!("edited: {}", what.join(", "));
-                svg::render(&fig)
+                svg::render(&fig).map_err(|e| e.to_string())
             }
             View::HeatMap => {
                 let computed = current(self).ok_or_else(|| {
@@ -147,11 +149,11 @@ impl App {
                     .get(self.views.figure)
                     .map(|(n, _)| n.clone())
                     .unwrap_or_default();
-                let objective = Objective::parse(&name)?;
+                let objective = Objective::parse(&name).map_err(|e| e.to_string())?;
                 let title = format!("{origin}: {name} over rx × alpha");
                 let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
                     .ok_or_else(|| "the heat map needs two axes".to_string())?;
-                heatmap::render(&map)
+                heatmap::render(&map).map_err(|e| e.to_string())
             }
             View::Forward => {
                 let computed = current(self).ok_or_else(|| {
@@ -172,7 +174,7 @@ impl App {
                     sim,
                     self.cursor_t,
                 );
-                forward::render(&fig)
+                forward::render(&fig).map_err(|e| e.to_string())
             }
         }
     }

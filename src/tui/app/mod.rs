@@ -37,6 +37,6 @@ pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLI
 pub use update::update;
 pub use views::{
     cell_index, compare_cases, compute, current, figures, forward_check, forward_sets, map_sweep,
-    previous, solve_cases, wanted, Answer, CaseRun, Computed, ForwardRun, Pending, View, Views,
-    ViewsDone, Work, MAP_ALPHA, MAP_RX, PAPER_ALPHAS, PAPER_RX,
+    previous, solve_cases, wanted, Answer, CaseRun, Computed, ForwardError, ForwardRun, Pending,
+    View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX, PAPER_ALPHAS, PAPER_RX,
 };

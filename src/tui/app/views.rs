@@ -131,7 +131,23 @@ pub fn forward_sets(p: &Params) -> Vec<TorqueSet> {
 /// The forward check of the parameters asked for, or why it could not be
 /// finished (one line: a [`simulate::SimulateError`], or a run that is not
 /// finite).
-pub type ForwardRun = Result<Simulation, String>;
+pub type ForwardRun = Result<Simulation, ForwardError>;
+
+/// Why the forward check of the workbench could not be finished.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ForwardError {
+    /// The parameters' run could not be computed.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    /// The simulation of one torque set could not be finished.
+    #[error("{set} torques: {error}")]
+    Simulate {
+        /// The torque set's word (`rigid`, `flex`, `exact`).
+        set: &'static str,
+        /// Why.
+        error: simulate::SimulateError,
+    },
+}
 
 /// What a [`Work`] came to.
 #[derive(Debug, Clone)]
@@ -315,7 +331,7 @@ pub fn forward_check(
 ) -> Option<ForwardRun> {
     let mut sol = Solution::default();
     if let Err(e) = engine::solve_with(p, ws, &mut sol) {
-        return Some(Err(e.to_string()));
+        return Some(Err(e.into()));
     }
     let mut whole: Option<Simulation> = None;
     for (k, set) in forward_sets(p).iter().enumerate() {
@@ -324,7 +340,12 @@ pub fn forward_check(
                 Some(w) => w.runs.extend(sim.runs),
                 None => whole = Some(sim),
             },
-            Err(e) => return Some(Err(format!("{} torques: {e}", set.word()))),
+            Err(error) => {
+                return Some(Err(ForwardError::Simulate {
+                    set: set.word(),
+                    error,
+                }))
+            }
         }
         if !go_on(k + 1) {
             return None;
