@@ -202,3 +202,20 @@ fn a_preset_file_the_check_refuses_is_refused_with_the_checks_own_line() {
     let out = flexarm(&["run", path.to_str().expect("utf-8")], Path::new("."));
     assert_eq!(refusal(&out, "run heavy.toml"), expected);
 }
+
+#[test]
+fn the_cost_refusal_docs_model_md_shows_is_the_programs() {
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/model.md"))
+        .expect("docs/model.md");
+    let start = doc
+        .find("`the exact inverse would take about")
+        .expect("the example in docs/model.md");
+    let rest = &doc[start + 1..];
+    let shown = &rest[..rest.find('`').expect("its closing quote")];
+    let shown: Vec<&str> = shown.split_whitespace().collect();
+    let mut args = vec!["run", "gentle-contact"];
+    args.extend(sets(&EXACT_OK));
+    args.extend(["--set", "trajectory.samples=1000000"]);
+    let line = refusal(&flexarm(&args, Path::new(".")), "the documented refusal");
+    assert_eq!(line.split_whitespace().collect::<Vec<_>>(), shown);
+}

@@ -126,13 +126,16 @@ impl Cost {
             (true, false) => " or flex.modes",
             _ => "",
         };
+        let passes = match self.passes {
+            1 => "1 pass".to_string(),
+            n => format!("{n} passes"),
+        };
         Err(ParamError::TooCostly(format!(
-            "{what} would take about {:.0} s and {:.0} MB ({} samples{window} × {} basis functions × {} passes), over the budget of {BUDGET_SECONDS:.0} s and {:.0} MB: {remedy}{others}",
+            "{what} would take about {:.0} s and {:.0} MB ({} samples{window} × {} basis functions × {passes}), over the budget of {BUDGET_SECONDS:.0} s and {:.0} MB: {remedy}{others}",
             self.seconds,
             self.bytes / 1e6,
             self.samples,
             self.basis,
-            self.passes,
             BUDGET_BYTES / 1e6,
         )))
     }
