@@ -14,7 +14,7 @@
 //!
 //! The sines alone cannot carry a root or tip moment (`φ_n'' = 0` at both
 //! ends), so their frequencies converge only like 1/N; the two static shapes
-//! (13.5) `B(x) = −l2 x/3 + x²/2 − x³/(6 l2)` (unit root moment) and
+//! (13.3) `B(x) = −l2 x/3 + x²/2 − x³/(6 l2)` (unit root moment) and
 //! `C(x) = x³/(6 l2) − l2 x/6` (unit tip moment), made ρ-orthonormal to the
 //! sines and to each other, carry them.
 
@@ -228,7 +228,7 @@ impl RootBasis {
         };
         let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
         let mut tables: Vec<Vec<[f64; 2]>> = shapes.iter().map(&tabulate).collect();
-        // (13.5) the static shapes B and C, made ρ-orthonormal to the sines
+        // (13.3) the static shapes B and C, made ρ-orthonormal to the sines
         // and to each other (Gram–Schmidt, twice for rounding)
         let with = statics;
         let statics = [
