@@ -1,4 +1,4 @@
-//! The exact discrete map of a damped modal oscillator (docs/model.md (7.5)):
+//! The exact discrete map of a damped modal oscillator (docs/model.md (7.5), (7.5s)):
 //! `e'' + 2ζω e' + ω² e = F(t)` advanced over one step `h` with F linear
 //! between samples, the recursive form of the Duhamel integral (Nigam &
 //! Jennings 1969). Unconditionally stable and exact for the interpolated
@@ -26,7 +26,7 @@ impl Oscillator {
     /// `zeta` (≥ 0) and step `h_s` (s), finite (the parameters' ranges
     /// bound ωh(1 + 2ζ) by about 1e22, docs/model.md "Ranges").
     ///
-    /// The closed form serves a long step of a mode damped at most
+    /// The closed form (7.5) serves a long step of a mode damped at most
     /// critically; the series every other: a short step, where the closed
     /// form cancels, and an overdamped mode, whose hyperbolic terms cancel
     /// in the closed form as ζ grows (to 1/(2ζ²) of their size).
@@ -89,8 +89,9 @@ impl Oscillator {
     /// The map as the exponential of the oscillator with its forcing as two
     /// more states, `z = (e, e'/ω, F/ω², F'/ω³)`, `z' = ω A z` with
     /// `A = [[0, 1, 0, 0], [−1, −2ζ, 1, 0], [0, 0, 0, 1], [0, 0, 0, 0]]`
-    /// (F' constant over the step): exp(ωh A) by its Taylor series after
-    /// halving the step until ωh(1 + 2ζ) ≤ 1/2, then squaring back. Every
+    /// (F' constant over the step; docs/model.md (7.5s)): exp(ωh A) by its
+    /// Taylor series after halving the step until ωh(1 + 2ζ) ≤ 1/2, then
+    /// squaring back. Every
     /// term is computed directly, so nothing cancels for a short step; the
     /// squarings carry the free response and the forcing's columns apart
     /// (the map is block triangular), each to rounding of its own size.
