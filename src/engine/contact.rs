@@ -1,4 +1,4 @@
-//! Gap and force of the compliant surface (docs/model.md §5).
+//! Gap and force of the compliant surface (docs/model.md §5, (5.1)–(5.5)).
 
 use crate::params::{GapKind, Surface};
 
@@ -10,7 +10,7 @@ pub struct SurfaceModel {
     cot: f64,
     /// Factor from horizontal gap to the gap in use (1 or sin alpha).
     gap_scale: f64,
-    /// Unit normal out of the material, (sin alpha, −cos alpha).
+    /// Unit normal out of the material, (sin alpha, −cos alpha) (5.5).
     normal: [f64; 2],
     stiffness: f64,
     damping: f64,
@@ -58,7 +58,10 @@ impl SurfaceModel {
         self.normal
     }
 
-    /// Gap, rate and force for a tip at `p` (m) moving at `v` (m/s).
+    /// Gap, rate and force for a tip at `p` (m) moving at `v` (m/s): the
+    /// horizontal gap `d_h = rx + p_y cot α − p_x` (5.1), or the normal gap
+    /// `d_n = d_h sin α` (5.2), its rate (5.3), the normal force
+    /// `F_n = max(0, k d + c d')` while `d > 0` (5.4) and `F = F_n ν` (5.5).
     pub fn evaluate(&self, p: [f64; 2], v: [f64; 2]) -> ContactState {
         let gap = self.gap_scale * (self.rx + p[1] * self.cot - p[0]);
         let gap_rate = self.gap_scale * (v[1] * self.cot - v[0]);

@@ -1,9 +1,9 @@
-//! Tip kinematics of the virtual-link arm (docs/model.md §4).
+//! Tip kinematics of the virtual-link arm (docs/model.md §4, (4.1)–(4.4)).
 
 use super::trajectory::JointState;
 
-/// The tip's position (m), velocity (m/s), acceleration (m/s²) and the
-/// Jacobian columns `J1 = dp/dθ1`, `J2 = dp/dθ2` (m/rad).
+/// The tip's position (m) (4.1), velocity (m/s) (4.3), acceleration (m/s²)
+/// (4.4) and the Jacobian columns `J1 = dp/dθ1`, `J2 = dp/dθ2` (m/rad) (4.2).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Tip {
     /// Position p, m.
@@ -19,7 +19,9 @@ pub struct Tip {
 }
 
 /// Tip state for link lengths `l1`, `l2` (m), the two absolute joint states
-/// and the sines and cosines of θ1 and θ2.
+/// and the sines and cosines of θ1 and θ2: `p` (4.1), `J1`, `J2` (4.2),
+/// `p' = J1 θ1' + J2 θ2'` (4.3) and
+/// `p'' = J1 θ1'' + J2 θ2'' − l1 e(θ1) θ1'² − l2 e(θ2) θ2'²` (4.4).
 pub fn tip_from_trig(
     l1: f64,
     l2: f64,

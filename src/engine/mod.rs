@@ -378,7 +378,7 @@ fn solve_inner(
         s.force_n[i] = contact.force_n;
         (s.force_x[i], s.force_y[i]) = (contact.force[0], contact.force[1]);
         (s.tau1_rigid[i], s.tau2_rigid[i]) = (tau1, tau2);
-        // §5 the wrist force
+        // §5 the wrist force (5.6)
         s.wrist_x[i] = arm.tip_mass * tip.a[0] - contact.force[0];
         s.wrist_y[i] = arm.tip_mass * (tip.a[1] + arm.gravity) - contact.force[1];
     }

@@ -1,10 +1,12 @@
-//! Rigid-body ("virtually rigid") inverse dynamics (docs/model.md §6).
+//! Rigid-body ("virtually rigid") inverse dynamics (docs/model.md §6,
+//! (6.1)–(6.3)); `tests/rigid_dynamics.rs` checks it by the energy balance
+//! (6.4)–(6.5) at every sample.
 
 use super::kinematics::{dot, Tip};
 use super::trajectory::JointState;
 use crate::params::Arm;
 
-/// The constant inertial and gravity coefficients of the rigid arm.
+/// The constant inertial and gravity coefficients of the rigid arm (6.1), (6.2).
 #[derive(Debug, Clone, Copy)]
 pub struct RigidModel {
     /// `ib1 + ih1 + (m2 + tip_mass) l1²`, kg·m².
@@ -19,7 +21,7 @@ pub struct RigidModel {
     pub g2: f64,
 }
 
-/// Generalized forces `E = M θ̈ + h + G` (N·m) in the absolute angles.
+/// Generalized forces `E = M θ̈ + h + G` (N·m) in the absolute angles (6.2).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Generalized {
     /// Along θ1, N·m.
@@ -43,7 +45,7 @@ impl RigidModel {
         }
     }
 
-    /// `E1, E2` for joint states `q1, q2`; `(sin D, cos D)` with D = θ2 − θ1,
+    /// `E1, E2` (6.2) for joint states `q1, q2`; `(sin D, cos D)` with D = θ2 − θ1,
     /// and `c1 = cos θ1`, `c2 = cos θ2`.
     pub fn generalized(
         &self,
@@ -65,7 +67,8 @@ impl RigidModel {
 }
 
 /// Hub torques `(tau1, tau2)` in N·m from generalized forces and the contact
-/// force `f` (N) on the tip: `tau2 = E2 − J2·F`, `tau1 = E1 + E2 − (J1 + J2)·F`.
+/// force `f` (N) on the tip: `tau2 = E2 − J2·F`, `tau1 = E1 + E2 − (J1 + J2)·F`
+/// (6.3).
 pub fn hub_torques(e: Generalized, tip: &Tip, f: [f64; 2]) -> (f64, f64) {
     let w1 = dot(tip.j1, f);
     let w2 = dot(tip.j2, f);
