@@ -192,7 +192,10 @@ fn every_cited_equation_is_numbered_in_the_model() {
             }
         }
     }
-    assert!(count > 50, "only {count} citations found: the scan is broken");
+    assert!(
+        count > 50,
+        "only {count} citations found: the scan is broken"
+    );
     assert!(
         missing.is_empty(),
         "{} citation(s) not numbered in docs/model.md:\n{}",
@@ -208,10 +211,16 @@ fn the_scan_reads_comments_and_strings_only() {
                let s = \"by (14.2)\"; let c = '\"'; let d = f(1.0);\n\
                /* (8.1) */ fn g<'a>(x: &'a str) {}\n";
     let got: Vec<_> = cited(src).into_iter().collect();
-    let want: Vec<(usize, String)> = [(1, "(7.2)"), (1, "(13.5z)"), (2, "(C.1)"), (3, "(14.2)"), (4, "(8.1)")]
-        .into_iter()
-        .map(|(l, s)| (l, s.to_string()))
-        .collect();
+    let want: Vec<(usize, String)> = [
+        (1, "(7.2)"),
+        (1, "(13.5z)"),
+        (2, "(C.1)"),
+        (3, "(14.2)"),
+        (4, "(8.1)"),
+    ]
+    .into_iter()
+    .map(|(l, s)| (l, s.to_string()))
+    .collect();
     assert_eq!(got, want);
     let doc = "## 5. Contact (5.0)\n    (5.1)  d_h = ...\n    M = (5.9)\nsee (5.7)\n  (5.8) list\n";
     let d = defined(doc);
