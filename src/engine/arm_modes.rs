@@ -21,7 +21,7 @@
 
 use super::eigen::{self, EigenError};
 use super::root_model::{generalised_modes, RootBasis};
-use crate::params::{HubModel, Params};
+use crate::params::{HubModel, Params, MAX_MODES};
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// Which joints are free, and what holds the beam.
@@ -66,9 +66,10 @@ impl Configuration {
 
 /// How many sines [`frequencies`] is given for its first `count`
 /// frequencies to have converged (`flexarm modes`, the workbench's panel):
-/// five more than asked for, and at least the solve's own `modes`, at most 32.
+/// five more than asked for, and at least the solve's own `modes`, at most
+/// [`MAX_MODES`].
 pub fn sines_for(count: usize, modes: usize) -> usize {
-    (count + 5).max(modes).min(32)
+    (count + 5).max(modes).min(MAX_MODES)
 }
 
 /// The lowest flexible frequencies (rad/s, ascending, rigid modes left out)

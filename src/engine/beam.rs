@@ -17,7 +17,7 @@
 //! basis: its mass vector `∫ρβ`, moment vector `∫ρxβ` and Gram matrix
 //! `∫ρββᵀ`, which is the identity on the modes and a 2×2 block on ã, b̃.
 
-use crate::params::{Arm, Method};
+use crate::params::{Arm, Method, MAX_MODES};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 
@@ -80,7 +80,16 @@ pub struct BeamModel {
 
 impl BeamModel {
     /// The beam of link 2 with `modes` modes, expanded by `method`.
+    ///
+    /// # Panics
+    ///
+    /// If `modes` exceeds [`MAX_MODES`] (`flex.modes`' range), for which the
+    /// engine's buffers are sized.
     pub fn new(arm: &Arm, modes: usize, method: Method) -> Self {
+        assert!(
+            modes <= MAX_MODES,
+            "{modes} modes: at most {MAX_MODES} (flex.modes)"
+        );
         let (len, rho, ei) = (arm.l2, arm.rho2, arm.ei2);
         let modes: Vec<Mode> = (1..=modes).map(|n| mode(n, len, rho, ei)).collect();
         let residual = (method == Method::Shifting).then(|| {

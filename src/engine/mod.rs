@@ -28,7 +28,7 @@ pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;
 
-use crate::params::{Checked, HubModel, Params, Profile};
+use crate::params::{Checked, HubModel, Params, Profile, MAX_BASIS};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
@@ -227,9 +227,10 @@ impl Solution {
             (None, Some(b)) => b,
             (None, None) => return 0.0,
         };
-        // at most 32 sines and two further shapes: no allocation
-        let mut c = [0.0; 34];
-        let c = &mut c[..basis.basis_len().min(34)];
+        // at most MAX_MODES sines or modes and two further shapes: no
+        // allocation (a longer basis is refused when it is built)
+        let mut c = [0.0; MAX_BASIS];
+        let c = &mut c[..basis.basis_len()];
         self.coefficients_into(i, c);
         basis.deflection(c, x)[0]
     }

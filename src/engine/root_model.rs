@@ -20,7 +20,7 @@
 
 use super::eigen::{self, EigenError};
 use super::quadrature::gauss_legendre;
-use crate::params::Arm;
+use crate::params::{Arm, MAX_MODES};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -165,6 +165,11 @@ impl RootBasis {
     /// The basis of `arm`'s link 2 with `n` sines, the hub inertia `ih2`
     /// (kg·m²) on the root slope and the tip inertia on the tip slope; an
     /// error if its modes cannot be computed ([`generalised_modes`]).
+    ///
+    /// # Panics
+    ///
+    /// If `n` exceeds [`MAX_MODES`] (`flex.modes`' range), for which the
+    /// engine's buffers are sized.
     pub fn new(arm: &Arm, n: usize, ih2: f64) -> Result<Self, EigenError> {
         Self::with_statics(arm, n, ih2, true)
     }
@@ -177,6 +182,10 @@ impl RootBasis {
         ih2: f64,
         statics: bool,
     ) -> Result<Self, EigenError> {
+        assert!(
+            n <= MAX_MODES,
+            "{n} sines: at most {MAX_MODES} (flex.modes)"
+        );
         let (len, rho, ei, tip) = (arm.l2, arm.rho2, arm.ei2, arm.tip_inertia);
         let amplitude = (2.0 / (rho * len)).sqrt();
         let q = nodes(len, n);
@@ -298,9 +307,10 @@ impl super::deflection::Basis for RootBasis {
     }
     fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
         // W = Σ c_k β_k is itself a cubic plus a sine series: combine the
-        // coefficients, then evaluate once (at most 32 sines: no allocation)
+        // coefficients, then evaluate once (at most MAX_MODES sines, as the
+        // basis was built: no allocation)
         let mut poly = [0.0; 4];
-        let mut sines = [0.0; 32];
+        let mut sines = [0.0; MAX_MODES];
         for (s, ck) in self.shapes.iter().zip(c) {
             for (p, q) in poly.iter_mut().zip(&s.poly) {
                 *p += ck * q;
@@ -309,8 +319,7 @@ impl super::deflection::Basis for RootBasis {
                 *a += ck * b;
             }
         }
-        let n = self.sines.min(32);
-        series(&poly, &sines[..n], x, self.amplitude, self.len)
+        series(&poly, &sines[..self.sines], x, self.amplitude, self.len)
     }
     fn derivative_bounds(&self) -> Vec<[f64; 5]> {
         self.shapes

@@ -497,11 +497,12 @@ mod tests {
         assert_eq!(ih2.step_within(&p, -1), (Value::Auto, true));
         p.arm.ih2 = None;
         assert!(matches!(ih2.step_within(&p, 1), (Value::Real(x), false) if x > 0.0));
-        // modes in 1..=32: clamped
-        p.flex.modes = 31;
+        // modes in 1..=MAX_MODES: clamped
+        let max = super::super::MAX_MODES;
+        p.flex.modes = max - 1;
         let n = super::super::field("flex.modes").expect("field");
-        assert_eq!(n.step_within(&p, 10), (Value::Int(32), true));
-        p.flex.modes = 32;
-        assert_eq!(n.step_within(&p, 1), (Value::Int(32), true));
+        assert_eq!(n.step_within(&p, 10), (Value::Int(max as i64), true));
+        p.flex.modes = max;
+        assert_eq!(n.step_within(&p, 1), (Value::Int(max as i64), true));
     }
 }

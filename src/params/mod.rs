@@ -32,7 +32,7 @@ pub use table::FIELDS;
 pub(crate) use table::SECTIONS;
 pub use types::{
     Arm, Flex, GapKind, HubModel, Initial, Inverse, Joint, Method, Params, Profile, Surface,
-    Trajectory, PAPER_TRAVEL1_RAD,
+    Trajectory, MAX_BASIS, MAX_MODES, PAPER_TRAVEL1_RAD,
 };
 pub use words::Words;
 

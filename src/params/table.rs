@@ -3,7 +3,7 @@
 //! writer and the workbench's panels all work from this table.
 
 use super::field::{word, Bound, Field, Kind, Panel, Unused, Value};
-use super::{GapKind, HubModel, Initial, Inverse, Method, Params, Profile, Words};
+use super::{GapKind, HubModel, Initial, Inverse, Method, Params, Profile, Words, MAX_MODES};
 
 /// A real range `lo ..= hi` (both ends allowed).
 const fn within(lo: f64, hi: f64) -> Kind {
@@ -550,7 +550,10 @@ pub static FIELDS: &[Field] = &[
         "flex.modes",
         "Modes N",
         "",
-        Kind::Int { min: 1, max: 32 },
+        Kind::Int {
+            min: 1,
+            max: MAX_MODES as i64,
+        },
         1.0,
         true,
         Flexible,

@@ -182,6 +182,16 @@ pub struct Params {
     pub flex: Flex,
 }
 
+/// The most beam modes N a run may use (`flex.modes`' range): the engine's
+/// fixed-size buffers are sized from it, and every basis is refused above it
+/// rather than cut short.
+pub const MAX_MODES: usize = 32;
+
+/// The most functions a deflection basis holds: [`MAX_MODES`] sines or modes
+/// plus the two further shapes (the shifting method's `a~`, `b~`, the root
+/// model's static shapes).
+pub const MAX_BASIS: usize = MAX_MODES + 2;
+
 /// The paper's joint-1 travel, 0.32π rad (eq. 18).
 pub const PAPER_TRAVEL1_RAD: f64 = 0.32 * std::f64::consts::PI;
 
