@@ -28,7 +28,7 @@ pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;
 
-use crate::params::{Checked, HubModel, Params, Profile};
+use crate::params::{Checked, HubModel, Params, Profile, MAX_BASIS};
 use beam::BeamModel;
 use contact::SurfaceModel;
 use deflection::DeflectionGrid;
@@ -227,9 +227,10 @@ impl Solution {
             (None, Some(b)) => b,
             (None, None) => return 0.0,
         };
-        // at most 32 sines and two further shapes: no allocation
-        let mut c = [0.0; 34];
-        let c = &mut c[..basis.basis_len().min(34)];
+        // at most MAX_MODES sines or modes and two further shapes: no
+        // allocation (a longer basis is refused when it is built)
+        let mut c = [0.0; MAX_BASIS];
+        let c = &mut c[..basis.basis_len()];
         self.coefficients_into(i, c);
         basis.deflection(c, x)[0]
     }
@@ -378,7 +379,7 @@ fn solve_inner(
         s.force_n[i] = contact.force_n;
         (s.force_x[i], s.force_y[i]) = (contact.force[0], contact.force[1]);
         (s.tau1_rigid[i], s.tau2_rigid[i]) = (tau1, tau2);
-        // §5 the wrist force
+        // §5 the wrist force (5.6)
         s.wrist_x[i] = arm.tip_mass * tip.a[0] - contact.force[0];
         s.wrist_y[i] = arm.tip_mass * (tip.a[1] + arm.gravity) - contact.force[1];
     }
