@@ -220,8 +220,8 @@ fn the_arm_drawing_names_its_parts_without_colour() {
 
 #[test]
 fn a_long_message_is_shown_whole() {
-    // EI2 = 1e-200 N·m² is in range but its run overflows: the refusal
-    // names the extreme value, which the status row alone would cut off
+    // EI2 = 1e-200 N·m² is out of its range: the refusal names the key,
+    // the value and the range, which the status row alone would cut off
     let mut a = app("fig4a");
     for _ in 0..4 {
         update(&mut a, Msg::Down);
@@ -234,7 +234,9 @@ fn a_long_message_is_shown_whole() {
     let t = draw(&mut a, 80, 24);
     let text = format!("{}", t.backend());
     assert!(
-        text.contains("extreme values: arm.ei2 =") && text.contains("1e-200; the edit was undone"),
+        text.contains("✗ arm.ei2 = 1e-200 is out of")
+            && text.contains("range: allowed 1e-4 <= ei2 <=")
+            && text.contains("1e10 N·m²"),
         "{text}"
     );
     snap("long_message_80x24", &mut a, 80, 24);
