@@ -148,17 +148,19 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     assert!(shown.contains("out of range"), "{shown}");
     press(&mut app, "<Esc>");
     assert_eq!(app.mode, Mode::Normal);
-    // a workbench that would open on such a run (set past the ranges, as
-    // no file or edit can) refuses to start, saying why
-    let mut bad = presets::load_embedded("fig4a").unwrap();
-    bad.arm.ei2 = 1e-200;
+    // a workbench that would open on parameters that pass the check but
+    // cannot be computed (the exact inverse of so soft a link) refuses to
+    // start, saying why
+    let mut set = common::EXACT.to_vec();
+    set.push("arm.ei2=0.05");
+    let bad = common::preset("fig4a", &set);
     let refused = App::new(
-        bad.check().expect("in range"),
+        bad.check().expect("passes the check"),
         flexarm::presets::Origin::Embedded("fig4a".into()),
     );
     let why = refused.start_error().expect("refused").to_string();
     assert!(
-        why.contains("not finite") && why.contains("arm.ei2 = 1e-200"),
+        why.contains("the exact inverse") && why.contains("cannot be computed"),
         "{why}"
     );
     assert!(app.start_error().is_none());

@@ -61,11 +61,22 @@ fn free_motion_from_gravity_is_not_valid_and_the_caveat_names_the_root_model() {
 }
 
 #[test]
-fn a_huge_damping_ratio_is_never_called_valid() {
+fn a_huge_damping_ratio_is_refused_before_it_can_be_called_valid() {
+    // ζ = 1e40 once gave τ1 = 3.0e22 N·m called valid; it is no damping
+    // ratio, and the range (0 to 100) refuses it
+    let mut p = flexarm::presets::load_embedded("gentle-contact").expect("preset");
+    let e = p
+        .apply_assignment("flex.damping_ratio=1e40")
+        .expect_err("out of range");
+    assert!(e.to_string().contains("out of range"), "{e}");
+    // at the range's end the correction is small and settled in N
     for n in [16, 32] {
         let modes = format!("flex.modes={n}");
-        let s = run("gentle-contact", &["flex.damping_ratio=1e40", &modes]).summary;
-        assert!(!s.flex_valid, "N = {n}: {:?}", s.verdict);
+        let s = run("gentle-contact", &["flex.damping_ratio=100", &modes]).summary;
+        assert!(
+            s.max_flex_correction < 0.05 * s.peak_tau1_rigid.value,
+            "N = {n}: {s:?}"
+        );
     }
 }
 
