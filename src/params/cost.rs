@@ -1,12 +1,12 @@
 //! What a solve will cost, estimated before any work from the sizes that
-//! set it (docs/model.md, "Cost"): the samples, the flexible basis and the
-//! passes over them. A run whose estimate is above [`BUDGET_SECONDS`] or
-//! [`BUDGET_BYTES`] is refused by the check, in one line that names the
-//! cost and the setting to change.
+//! set it (docs/model.md, "The check", (C.1)): the samples, the flexible
+//! basis and the passes over them. A run whose estimate is above
+//! [`BUDGET_SECONDS`] or [`BUDGET_BYTES`] is refused by the check, in one
+//! line that names the cost and the setting to change.
 //!
-//! The figures per sample are the release build's on one core, measured by
-//! the engine's benchmarks; the engine's own test holds its memory to the
-//! estimate.
+//! The figures per sample are the release build's on one core, measured
+//! with the release binary on the paper's arm (fig4d, gentle-contact) at
+//! 3, 16 and 32 modes.
 
 use super::{HubModel, Inverse, Method, ParamError, Params};
 
