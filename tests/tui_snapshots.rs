@@ -600,3 +600,20 @@ fn main_exact_inverse() {
     assert!(text.contains("t -0.100 s"), "{text}");
     snap("main_exact_free_motion_80x24", &mut a, 80, 24);
 }
+
+#[test]
+fn a_run_not_converged_in_n_is_called_so_on_the_screen() {
+    // gentle-contact started from gravity: the correction moves with N
+    // (docs/model.md (9.2)); the deflection chart and the status bar say
+    // which rule fails, not "outside validity"
+    let mut a = app("gentle-contact");
+    a.modify_params(|p| {
+        p.set_text("flex.initial", "gravity").expect("a word");
+        p.set_text("flex.modes", "8").expect("in range");
+    })
+    .expect("checked");
+    a.solve_now();
+    let text = format!("{}", draw(&mut a, 120, 40).backend());
+    assert!(text.contains("not converged in N"), "{text}");
+    assert!(!text.contains("outside validity"), "{text}");
+}

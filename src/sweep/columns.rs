@@ -19,8 +19,11 @@ pub struct CaseSummary {
     pub min_gap: f64,
     /// max |W| / l2 over the run.
     pub max_w_over_l2: f64,
-    /// The flexible model's validity verdict (`max_w_over_l2` within the limit).
+    /// The flexible model's validity verdict: true when every rule of
+    /// docs/model.md §9 holds.
     pub flex_valid: bool,
+    /// Which rule, if any, the flexible model fails (docs/model.md §9).
+    pub verdict: crate::engine::Verdict,
 }
 
 impl CaseSummary {
@@ -38,6 +41,7 @@ impl CaseSummary {
             min_gap: s.min_gap,
             max_w_over_l2: s.max_w_over_l2,
             flex_valid: s.flex_valid,
+            verdict: s.verdict,
         }
     }
 

@@ -81,8 +81,15 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         theme.title(false),
     )];
     if id == ChartId::Deflection && flex_on && !app.solution.summary.flex_valid {
+        let word = super::verdict_word(app.solution.summary.verdict);
         title_spans.push(Span::styled(
-            if compact { "⚠ " } else { "outside validity " },
+            if compact {
+                "⚠ ".to_string()
+            } else if word == "outside" {
+                "outside validity ".to_string()
+            } else {
+                format!("{word} ")
+            },
             theme.warn(),
         ));
     }

@@ -339,10 +339,7 @@ fn detail(
                 });
             }
             lines.push(Line::styled(
-                row(
-                    "validity",
-                    (if s.flex_valid { "valid" } else { "outside" }).to_string(),
-                ),
+                row("validity", super::verdict_word(s.verdict).to_string()),
                 if s.flex_valid {
                     theme.ok()
                 } else {

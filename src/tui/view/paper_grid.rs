@@ -12,7 +12,7 @@ use super::compare::{computing, shown};
 use super::{fit, scale_value};
 use crate::engine::outputs::{output, Output};
 use crate::engine::summary::{beyond_motion, separations_over, time_span};
-use crate::engine::Solution;
+use crate::engine::{Solution, Verdict};
 use crate::figure::{decimate, y_bounds};
 use crate::sweep::short;
 use crate::tui::app::{Answer, App, Work, PAPER_ALPHAS, PAPER_RX};
@@ -171,6 +171,12 @@ fn verdict(case: &Case<'_>, room: usize, theme: &Theme) -> Span<'static> {
     let (forms, style): (&[&str], Style) = match case.run {
         Some(Ok(_)) if !case.flex => (&[" rigid ", " rig ", "r"], theme.dim()),
         Some(Ok(s)) if s.summary.flex_valid => (&[" valid ", " ✓ ", "✓"], theme.ok()),
+        Some(Ok(s)) if s.summary.verdict == Verdict::NotConverged => {
+            (&[" not converged ", " ⚠ N ", " ⚠ ", "⚠"], theme.warn())
+        }
+        Some(Ok(s)) if s.summary.verdict == Verdict::ExceedsRigid => {
+            (&[" exceeds rigid ", " ⚠ > ", " ⚠ ", "⚠"], theme.warn())
+        }
         Some(Ok(_)) => (&[" outside ", " ⚠ out ", " ⚠ ", "⚠"], theme.warn()),
         _ => (&[" no run ", " ✗ ", "✗"], theme.error()),
     };
