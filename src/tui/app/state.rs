@@ -186,31 +186,6 @@ pub struct App {
     start_failure: Option<SolveError>,
 }
 
-/// The relative cost of solving `p` (samples times the flexible passes'
-/// work), to scale the last solve's time by.
-pub(super) fn solve_cost(p: &Params) -> f64 {
-    let n = p.trajectory.samples as f64;
-    if p.flex.enabled && p.flex.inverse == crate::params::Inverse::Exact {
-        // the exact inverse (docs/model.md §14) runs over its window too,
-        // and costs about 14 one-pass samples per sample (benches/engine.rs)
-        let h = p.trajectory.duration / (n - 1.0).max(1.0);
-        let window = p
-            .flex
-            .preactuation_s
-            .unwrap_or_else(|| crate::engine::exact_inverse::auto_preactuation_s(p));
-        let total = n + 2.0 * (window / h).ceil();
-        EXACT_COST * total * (1.0 + 0.5 * p.flex.modes as f64)
-    } else if p.flex.enabled {
-        n * (1.0 + 0.5 * (p.flex.modes * p.flex.iterations) as f64)
-    } else {
-        n
-    }
-}
-
-/// What a sample of the exact inverse costs against one of the one-pass
-/// solve (measured: 7.4 µs against 0.53 µs, gentle-contact, 3 sines).
-const EXACT_COST: f64 = 14.0;
-
 impl App {
     /// A workbench on `params` loaded from `origin`, solved once.
     pub fn new(params: Checked, origin: Origin) -> App {

@@ -375,10 +375,12 @@ pub fn compute(
 }
 
 impl App {
-    /// How long solving `p` is expected to take, s, from the last solve.
-    pub(super) fn estimate(&self, p: &Params) -> f64 {
-        self.solve_time.as_secs_f64() * super::state::solve_cost(p)
-            / super::state::solve_cost(&self.solved_params).max(1.0)
+    /// How long solving `p` is expected to take, s: the last solve's time
+    /// scaled by the check's cost estimates ([`crate::params::cost`]) of
+    /// the two.
+    pub(super) fn estimate(&self, p: &Checked) -> f64 {
+        self.solve_time.as_secs_f64() * p.cost().seconds
+            / self.solved_params.cost().seconds.max(f64::MIN_POSITIVE)
     }
 
     /// Hold `answer` for `work`, where it belongs.
