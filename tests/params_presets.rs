@@ -172,7 +172,7 @@ proptest! {
         let sol = solve(&p);
         for o in OUTPUTS {
             for i in 0..sol.series.len() {
-                prop_assert!(o.at(&sol, i).is_finite(), "{} at {i}", o.key);
+                prop_assert!(o.at(&sol, i).is_some_and(f64::is_finite), "{} at {i}", o.key);
             }
         }
         let s = &sol.summary;

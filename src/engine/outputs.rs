@@ -103,13 +103,9 @@ pub struct Output {
 }
 
 impl Output {
-    /// The value at sample `i` of `sol` (NaN past the end).
-    pub fn at(&self, sol: &Solution, i: usize) -> f64 {
-        if i < sol.series.len() {
-            (self.read)(&sol.series, i)
-        } else {
-            f64::NAN
-        }
+    /// The value at sample `i` of `sol` (None past the end).
+    pub fn at(&self, sol: &Solution, i: usize) -> Option<f64> {
+        (i < sol.series.len()).then(|| (self.read)(&sol.series, i))
     }
 
     /// The series of a measurement as a slice, one value per sample (empty
@@ -223,14 +219,17 @@ mod tests {
         let s = &sol.series;
         let i = 700;
         assert_eq!(
-            output("tau2_flex").map(|o| o.at(&sol, i)),
+            output("tau2_flex").and_then(|o| o.at(&sol, i)),
             Some(s.tau2_flex[i])
         );
-        assert_eq!(output("tip_y").map(|o| o.at(&sol, i)), Some(s.tip_y[i]));
         assert_eq!(
-            output("contact").map(|o| o.at(&sol, i)),
+            output("tip_y").and_then(|o| o.at(&sol, i)),
+            Some(s.tip_y[i])
+        );
+        assert_eq!(
+            output("contact").and_then(|o| o.at(&sol, i)),
             Some(f64::from(u8::from(s.contact[i])))
         );
-        assert!(output("w_max").is_some_and(|o| o.at(&sol, s.len()).is_nan()));
+        assert!(output("w_max").is_some_and(|o| o.at(&sol, s.len()).is_none()));
     }
 }

@@ -18,7 +18,8 @@ pub fn write(w: &mut dyn Write, sol: &Solution) -> io::Result<()> {
             if k > 0 {
                 line.push(',');
             }
-            let v = o.at(sol, i);
+            // every sample is within the series
+            let v = (o.read)(&sol.series, i);
             if o.flag {
                 line.push(if v > 0.0 { '1' } else { '0' });
             } else {

@@ -121,7 +121,8 @@ fn stretches(line: &[(f64, bool)]) -> Vec<Stretch> {
 /// The region of `sweep`'s grid where `cases` keep contact throughout.
 pub fn feasible_region(sweep: &Sweep, cases: &[Case]) -> Region {
     let keeps = |c: &Case| c.result.as_ref().is_ok_and(|s| s.keeps_contact());
-    let last = |c: &Case| c.values.last().copied().unwrap_or(f64::NAN);
+    // every case has a value per axis (one or two), so a last one
+    let last = |c: &Case| c.values.last().copied().unwrap_or_default();
     match sweep.axes.len() {
         1 => Region {
             rows: vec![(

@@ -359,7 +359,10 @@ pub(crate) fn overlay(
         .iter()
         .map(|c| KeyEntry {
             name: c.name,
-            value: sig3(c.data.get(sample_at(c.t, tc)).copied().unwrap_or(f64::NAN)),
+            value: c
+                .data
+                .get(sample_at(c.t, tc))
+                .map_or_else(|| "–".to_string(), |&v| sig3(v)),
             style: style(c),
             glyph: Some(c.glyph),
         })

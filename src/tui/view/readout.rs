@@ -113,7 +113,7 @@ pub(crate) fn wrap_items(items: &[String], sep: &str, w: usize, max_lines: usize
 
 /// A pair of output series at sample `i`, for an inner width `w`.
 fn pair(app: &App, a: &Output, b: &Output, i: usize, w: usize, key: Style) -> Line<'static> {
-    let value = |o: &Output| sig3(o.at(&app.solution, i));
+    let value = |o: &Output| o.at(&app.solution, i).map_or_else(|| "–".to_string(), sig3);
     // "tip y" after "tip x" reads as "y"
     let first_word = a.label.split(' ').next().unwrap_or("");
     let b_label = b
