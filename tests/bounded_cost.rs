@@ -110,6 +110,31 @@ fn every_reproducer_ends_quickly_with_one_line() {
         vec!["modes", "fig4d", "--set", "arm.ei2=1e300", "--count", "8"],
         with_exact(&["--set", "arm.l2=1e300"]),
         with_exact(&["--set", "trajectory.duration=1e-3"]),
+        // the exact inverse's window at a million samples: refused by the
+        // cost estimate (it took 33 s / 2.6 GB at 3 modes, 81 s / 6 GB at
+        // 16, and died of memory at 32)
+        with_exact(&["--set", "trajectory.samples=1000000"]),
+        with_exact(&[
+            "--set",
+            "trajectory.samples=1000000",
+            "--set",
+            "flex.modes=16",
+        ]),
+        with_exact(&[
+            "--set",
+            "trajectory.samples=1000000",
+            "--set",
+            "flex.modes=32",
+        ]),
+        // the shortest motion the range allows, with the exact inverse
+        with_exact(&[
+            "--set",
+            "trajectory.duration=0.01",
+            "--set",
+            "trajectory.samples=201",
+            "--set",
+            "flex.damping_ratio=0",
+        ]),
         // the ends of the ranges, which run
         vec![
             "modes",
