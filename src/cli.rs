@@ -1,6 +1,7 @@
 //! The command line: `flexarm [tui] [PRESET]`, `run`, `plot`, `check`, `presets`, `keys`.
 //! Every user error is one line on stderr and exit code 2.
 
+use crate::atomic;
 use crate::engine;
 use crate::export;
 use crate::figure;
@@ -464,7 +465,7 @@ fn output_path(option: &str, path: &str) -> Result<PathBuf, Failure> {
     Ok(path)
 }
 
-/// Write the file an option names, atomically ([`export::write_atomic`]).
+/// Write the file an option names, atomically ([`atomic::write_atomic`]).
 /// A signal while the file is written stops the write, whose temporary file
 /// is then removed, instead of killing the process with the temporary file
 /// left behind.
@@ -482,7 +483,7 @@ fn write_file(
             }
         })?;
     }
-    let written = export::write_atomic(path, |w| {
+    let written = atomic::write_atomic(path, |w| {
         fill(&mut Interruptible {
             inner: w,
             signal: &signal,
@@ -646,7 +647,7 @@ fn sweep(
     csv: Option<&str>,
     json: bool,
 ) -> Result<(), Failure> {
-    use crate::sweep::{self, output, Axis, Objective, Sweep};
+    use crate::sweep::{output, Axis, Objective, Sweep};
     if json && csv == Some("-") {
         return Err(bad(
             "--json and --csv - would both write to stdout: give --csv a file name",
@@ -682,8 +683,8 @@ fn sweep(
             format!(
                 "{} {}…{}{} ({} values)",
                 a.key,
-                sweep::short(lo),
-                sweep::short(hi),
+                crate::format::short(lo),
+                crate::format::short(hi),
                 if a.unit.is_empty() {
                     String::new()
                 } else {
@@ -711,7 +712,7 @@ fn sweep(
         output::write_csv(&mut out, &grid, &cases)
     } else {
         if let Some(path) = &csv_path {
-            export::write_atomic(path, |w| output::write_csv(w, &grid, &cases))
+            atomic::write_atomic(path, |w| output::write_csv(w, &grid, &cases))
                 .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
         }
         if json {
@@ -743,7 +744,7 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     let started = std::time::Instant::now();
     let done = study::run(set).map_err(bad)?;
     std::fs::create_dir_all(out).map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
-    let (figures, files) = study::figures(&done).map_err(|e| Failure {
+    let (figures, files) = report::study::figures(&done).map_err(|e| Failure {
         code: 1,
         message: e.to_string(),
     })?;
@@ -751,15 +752,15 @@ fn write_report(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
         write_file("--out", &out.join(name), |w| w.write_all(text.as_bytes()))?;
     }
     let report = out.join("report.md");
-    export::write_atomic(&report, |w| {
-        w.write_all(study::markdown(&done, &figures).as_bytes())
+    atomic::write_atomic(&report, |w| {
+        w.write_all(report::study::markdown(&done, &figures).as_bytes())
     })
     .map_err(|e| bad(format!("{}: {e}", report.display())))?;
     emit(&format!(
         "report written to {} in {:.1} s\n{}\n",
         report.display(),
         started.elapsed().as_secs_f64(),
-        study::answer(&done)
+        report::study::answer(&done)
     ))
 }
 
@@ -880,11 +881,11 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
             .collect();
         let rad: String = w
             .iter()
-            .map(|v| format!("{:>9}", report::sig3(*v)))
+            .map(|v| format!("{:>9}", crate::format::sig3(*v)))
             .collect();
         let hz: String = w
             .iter()
-            .map(|v| format!("{:>9}", report::sig3(v / std::f64::consts::TAU)))
+            .map(|v| format!("{:>9}", crate::format::sig3(v / std::f64::consts::TAU)))
             .collect();
         Ok::<_, Failure>((rad, hz))
     };
@@ -925,11 +926,15 @@ fn modes(spec: &str, set: &[String], count: usize, compare: bool) -> Result<(), 
             .take(count)
             .map(|z| {
                 if z.im == 0.0 {
-                    format!("±{} (real: unstable)", report::sig3(z.re))
+                    format!("±{} (real: unstable)", crate::format::sig3(z.re))
                 } else if z.re == 0.0 {
-                    format!("±{}i", report::sig3(z.im))
+                    format!("±{}i", crate::format::sig3(z.im))
                 } else {
-                    format!("±({} ± {}i)", report::sig3(z.re), report::sig3(z.im))
+                    format!(
+                        "±({} ± {}i)",
+                        crate::format::sig3(z.re),
+                        crate::format::sig3(z.im)
+                    )
                 }
             })
             .collect();

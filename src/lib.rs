@@ -4,10 +4,12 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod atomic;
 pub mod cli;
 pub mod engine;
 pub mod export;
 pub mod figure;
+pub mod format;
 pub mod params;
 pub mod presets;
 pub mod report;

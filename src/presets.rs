@@ -10,6 +10,20 @@ pub use discover::{discover, Entry};
 use crate::params::{ParamError, Params};
 use std::path::{Path, PathBuf};
 
+/// The paper's surface positions, m (docs/model.md §11): the rows of its grid,
+/// its figures 3, 4 and 5.
+pub const PAPER_RX: [f64; 3] = [1.3, 1.4, 1.5];
+
+/// The paper's surface inclinations, deg: the columns of its grid, the
+/// panels a–d of each figure.
+pub const PAPER_ALPHAS: [f64; 4] = [90.0, 100.0, 110.0, 120.0];
+
+/// The embedded preset of the paper case at `rx` (index in [`PAPER_RX`]) and
+/// `alpha` (index in [`PAPER_ALPHAS`]), e.g. `fig4d`.
+pub fn paper_case_id(rx: usize, alpha: usize) -> String {
+    format!("fig{}{}", rx + 3, ['a', 'b', 'c', 'd'][alpha])
+}
+
 /// An embedded preset: its id (what `flexarm run ID` takes) and TOML text.
 #[derive(Debug, Clone, Copy)]
 pub struct Embedded {

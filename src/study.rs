@@ -1,20 +1,16 @@
 //! The paper's study in one step (docs/model.md §11): its twelve cases, its
 //! four conclusions checked against the computed numbers, and its question
 //! (which surface position and inclination perform best) answered by a
-//! sweep over rx × alpha. `flexarm report` writes it out.
+//! sweep over rx × alpha: the analysis only. Its Markdown, figures and answer
+//! in words are on the output floor ([`crate::report::study`]); `flexarm
+//! report` writes them out.
 
 use crate::engine::summary::separations;
 use crate::engine::{self, Solution, SolveError};
+use crate::format::sig3;
 use crate::params::{ParamError, Params};
-use crate::presets;
-use crate::report::sig3;
-use crate::sweep::{self, output, Axis, Best, Case, Objective, Region, Sweep, SweepError};
-use std::fmt::Write as _;
-
-/// The paper's surface positions, m, and inclinations, deg (§11).
-pub const RXS: [f64; 3] = [1.3, 1.4, 1.5];
-/// The paper's inclinations, deg.
-pub const ALPHAS: [f64; 4] = [90.0, 100.0, 110.0, 120.0];
+use crate::presets::{self, paper_case_id, PAPER_ALPHAS, PAPER_RX};
+use crate::sweep::{self, Axis, Best, Case, Objective, Region, Sweep, SweepError};
 
 /// The sweep that answers the paper's question: rx 1.2–1.6 m in 0.01 m
 /// steps, alpha 90–120° in 1° steps.
@@ -88,12 +84,6 @@ pub struct Study {
     pub region: Region,
 }
 
-/// The preset name of the paper case at `rx` (index in [`RXS`]) and `alpha`
-/// (index in [`ALPHAS`]).
-pub fn case_id(rx: usize, alpha: usize) -> String {
-    format!("fig{}{}", rx + 3, ['a', 'b', 'c', 'd'][alpha])
-}
-
 /// Why the study could not be run, in one line.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyError {
@@ -123,9 +113,9 @@ pub enum StudyError {
 /// Every case passes the one check before any is solved.
 pub fn run(set: &[String]) -> Result<Study, StudyError> {
     let mut grid = Vec::new();
-    for (i, &rx) in RXS.iter().enumerate() {
-        for (j, &alpha_deg) in ALPHAS.iter().enumerate() {
-            let id = case_id(i, j);
+    for (i, &rx) in PAPER_RX.iter().enumerate() {
+        for (j, &alpha_deg) in PAPER_ALPHAS.iter().enumerate() {
+            let id = paper_case_id(i, j);
             let mut params = presets::load_embedded(&id)?;
             for a in set {
                 params
@@ -178,7 +168,7 @@ pub fn run(set: &[String]) -> Result<Study, StudyError> {
 }
 
 /// The cases of one rx, in alpha order.
-fn row(cases: &[PaperCase], rx: f64) -> Vec<&PaperCase> {
+pub(crate) fn row(cases: &[PaperCase], rx: f64) -> Vec<&PaperCase> {
     cases.iter().filter(|c| c.rx == rx).collect()
 }
 
@@ -210,7 +200,7 @@ fn contact_story(c: &PaperCase) -> String {
 }
 
 /// Peak |value| of an output series of a case.
-fn peak(c: &PaperCase, key: &str) -> f64 {
+pub(crate) fn peak(c: &PaperCase, key: &str) -> f64 {
     engine::OUTPUTS
         .iter()
         .find(|o| o.key == key)
@@ -290,7 +280,7 @@ fn conclusions(cases: &[PaperCase]) -> Vec<Conclusion> {
     let four = {
         let mut lines = Vec::new();
         let mut all = true;
-        for rx in RXS {
+        for rx in PAPER_RX {
             let r = row(cases, rx);
             for (key, label, unit) in [
                 ("force_n", "F_n", "N"),
@@ -321,233 +311,4 @@ fn conclusions(cases: &[PaperCase]) -> Vec<Conclusion> {
         }
     };
     vec![one, two, three, four]
-}
-
-/// The study as Markdown: the cases, the conclusions, the sweep's answer.
-/// `figures` names the figure files written beside it (per rx, per case,
-/// the heat map) to link them; empty for none.
-pub fn markdown(study: &Study, figures: &Figures) -> String {
-    let mut md = String::new();
-    let _ = writeln!(md, "# The paper's study, recomputed by flexarm\n");
-    let _ = writeln!(
-        md,
-        "Twelve cases: the surface at rx = 1.3, 1.4, 1.5 m and inclined at alpha = 90, 100, \
-         110, 120° (the paper's figures 3–5), every other parameter as in the presets \
-         (docs/model.md §2, §11). Peaks are of the magnitude over the motion. The flexible \
-         model is valid where max|W|/l2 is within {} (docs/model.md §9).\n",
-        engine::VALIDITY_LIMIT
-    );
-    if let Some(params) = study.cases.first().map(|c| &c.params) {
-        let _ = writeln!(
-            md,
-            "Flexible model: {} modes, {} method, EI = {} N·m², tip mass {} kg.\n",
-            params.flex.modes,
-            crate::params::Words::word(params.flex.method),
-            params.arm.ei2,
-            params.arm.tip_mass
-        );
-    }
-    let _ = writeln!(md, "## The twelve cases\n");
-    let _ = writeln!(
-        md,
-        "| case | rx (m) | alpha (°) | F_n(0) (N) | contact (s) | peak F_n (N) | peak τ1 rigid / flex (N·m) | peak τ2 rigid / flex (N·m) | max\\|W\\|/l2 | flexible model |"
-    );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
-    for c in &study.cases {
-        let s = &c.solution.summary;
-        let contact = if s.contact_intervals.is_empty() {
-            "never".to_string()
-        } else {
-            crate::report::intervals_text(s).replace(" s", "")
-        };
-        let _ = writeln!(
-            md,
-            "| {} | {} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} |",
-            c.id,
-            c.rx,
-            c.alpha_deg,
-            sig3(c.initial_force_n()),
-            contact,
-            sig3(peak(c, "force_n")),
-            sig3(peak(c, "tau1_rigid")),
-            sig3(peak(c, "tau1_flex")),
-            sig3(peak(c, "tau2_rigid")),
-            sig3(peak(c, "tau2_flex")),
-            sig3(s.max_w_over_l2),
-            if s.flex_valid {
-                "valid"
-            } else {
-                "outside validity"
-            }
-        );
-    }
-    if !figures.per_rx.is_empty() {
-        let _ = writeln!(md);
-        for (rx, file) in RXS.iter().zip(&figures.per_rx) {
-            let _ = writeln!(md, "![rx = {rx} m: the four inclinations]({file})\n");
-        }
-    }
-    let _ = writeln!(md, "\n## The paper's four conclusions\n");
-    for (i, c) in study.conclusions.iter().enumerate() {
-        let _ = writeln!(
-            md,
-            "{}. **{}** — {}.\n   Numbers: {}.\n",
-            i + 1,
-            if c.holds { "Holds" } else { "Does not hold" },
-            c.claim,
-            c.evidence
-        );
-    }
-    let _ = writeln!(
-        md,
-        "## Which surface position and inclination perform best\n"
-    );
-    let n = study.swept.len();
-    let (rx_axis, alpha_axis) = (&study.sweep.axes[0], &study.sweep.axes[1]);
-    let _ = writeln!(
-        md,
-        "A sweep of {n} cases over rx {}–{} m × alpha {}–{}° (steps of 0.01 m and 1°), with \
-         the parameters of the twelve cases. \"Keeps contact\" means the tip never leaves the \
-         surface during the motion.\n",
-        rx_axis.values[0],
-        rx_axis.values[rx_axis.values.len() - 1],
-        alpha_axis.values[0],
-        alpha_axis.values[alpha_axis.values.len() - 1]
-    );
-    let _ = writeln!(md, "| objective (lowest peak) | best case | value |");
-    let _ = writeln!(md, "|---|---|---|");
-    for (o, b) in &study.best {
-        match b {
-            Some(b) => {
-                let v = &study.swept[b.index].values;
-                let _ = writeln!(
-                    md,
-                    "| {} | rx = {} m, alpha = {}° | {} {} |",
-                    o.column,
-                    sweep::short(v[0]),
-                    sweep::short(v[1]),
-                    sig3(b.value),
-                    o.unit
-                );
-            }
-            None => {
-                let _ = writeln!(md, "| {} | none keeps contact | |", o.column);
-            }
-        }
-    }
-    let kept = study
-        .swept
-        .iter()
-        .filter(|c| c.result.as_ref().is_ok_and(|s| s.keeps_contact()))
-        .count();
-    let _ = writeln!(
-        md,
-        "\n{kept} of the {n} cases keep contact throughout. The feasible region (the \
-         inclinations that keep contact at each position):\n"
-    );
-    let _ = writeln!(md, "```");
-    let region_text = output::conclusion(&study.sweep, &study.swept, &study.best[0].0);
-    for line in region_text.lines().filter(|l| l.starts_with("  ")) {
-        let _ = writeln!(md, "{}", line.trim_start());
-    }
-    let _ = writeln!(md, "```\n");
-    let _ = writeln!(md, "{}\n", answer(study));
-    if let Some(file) = &figures.heat_map {
-        let _ = writeln!(md, "![peak τ1 over rx × alpha]({file})\n");
-    }
-    if !figures.per_case.is_empty() {
-        let links: Vec<String> = study
-            .cases
-            .iter()
-            .zip(&figures.per_case)
-            .map(|(c, f)| format!("[{}]({f})", c.id))
-            .collect();
-        let _ = writeln!(md, "Figures of each case: {}.", links.join(", "));
-    }
-    md
-}
-
-/// The answer to the paper's question in two sentences.
-pub fn answer(study: &Study) -> String {
-    let tau1 = study.best.first().and_then(|(_, b)| b.as_ref());
-    let edge = study
-        .region
-        .rows
-        .iter()
-        .find(|(_, s)| !s.is_empty())
-        .and_then(|(at, _)| *at);
-    match (tau1, edge) {
-        (Some(b), Some(rx_min)) => {
-            let v = &study.swept[b.index].values;
-            format!(
-                "Contact is kept throughout only from rx = {} m on, and at each rx only up to an \
-                 inclination that grows with rx (the region above). The lowest peak τ1 that \
-                 keeps contact is at rx = {} m, alpha = {}°: at the edge of the region, where the \
-                 tip all but leaves the surface during the motion, so a design should keep a \
-                 margin below that inclination.",
-                sweep::short(rx_min),
-                sweep::short(v[0]),
-                sweep::short(v[1])
-            )
-        }
-        _ => "No case of the sweep keeps contact throughout.".to_string(),
-    }
-}
-
-/// The figure files written beside the report (relative names), to link.
-#[derive(Debug, Clone, Default)]
-pub struct Figures {
-    /// One per rx: `fig3.svg`, `fig4.svg`, `fig5.svg`.
-    pub per_rx: Vec<String>,
-    /// One per case: `fig3a.svg` …
-    pub per_case: Vec<String>,
-    /// The heat map of peak τ1 over the sweep.
-    pub heat_map: Option<String>,
-}
-
-/// The report's figures as (file name, SVG text): one per rx with its four
-/// inclinations overlaid (`fig3.svg` …), one per case (`fig3a.svg` …), and
-/// the heat map of peak τ1 over the sweep (`heatmap.svg`).
-pub fn figures(
-    study: &Study,
-) -> Result<(Figures, Vec<(String, String)>), crate::figure::svg::DrawError> {
-    use crate::engine::outputs::Plot;
-    use crate::figure::{self, heatmap, svg};
-    let width = svg::PLOT_WIDTH as usize;
-    fn case(c: &PaperCase) -> figure::Case<'_> {
-        figure::Case {
-            origin: &c.id,
-            params: &c.params,
-            solution: &c.solution,
-        }
-    }
-    let mut files = Vec::new();
-    let mut names = Figures::default();
-    let alpha = crate::params::field("surface.alpha_deg");
-    for (i, &rx) in RXS.iter().enumerate() {
-        let cases: Vec<figure::Case> = row(&study.cases, rx).into_iter().map(case).collect();
-        let mut fig = figure::build(&cases, &Plot::ALL, alpha, width);
-        fig.title = format!(
-            "Fig. {}: the surface at rx = {rx} m, inclined at alpha = 90, 100, 110, 120°",
-            i + 3
-        );
-        let name = format!("fig{}.svg", i + 3);
-        files.push((name.clone(), svg::render(&fig)?));
-        names.per_rx.push(name);
-    }
-    for c in &study.cases {
-        let fig = figure::build(&[case(c)], &Plot::ALL, None, width);
-        let name = format!("{}.svg", c.id);
-        files.push((name.clone(), svg::render(&fig)?));
-        names.per_case.push(name);
-    }
-    if let Some((objective, _)) = study.best.first() {
-        let title = "Which surface performs best: peak τ1 over rx × alpha";
-        if let Some(map) = heatmap::HeatMap::of(&study.sweep, &study.swept, objective, title) {
-            let name = "heatmap.svg".to_string();
-            files.push((name.clone(), heatmap::render(&map)?));
-            names.heat_map = Some(name);
-        }
-    }
-    Ok((names, files))
 }

@@ -11,8 +11,8 @@
 use super::svg::{draw_mesh, font, marker, plot_on, Failed, MUTED, PLOT_WIDTH, TEXT, WIDTH};
 use super::{decimate, y_bounds, Axis, Rgb, Style, COMPARE_STYLES};
 use crate::engine::{time_span, Solution};
+use crate::format::sig3;
 use crate::params::Params;
-use crate::report::sig3;
 use crate::simulate::{Simulation, TorqueSet};
 use plotters::coord::Shift;
 use plotters::prelude::*;

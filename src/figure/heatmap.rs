@@ -4,9 +4,10 @@
 //! best case (lowest among those that keep contact) ringed.
 
 use super::svg::{font, GRID, MUTED, TEXT};
+use crate::format::short;
+use crate::format::sig3;
 use crate::params;
-use crate::report::sig3;
-use crate::sweep::{best_case, short, Case, Objective, Sweep};
+use crate::sweep::{best_case, Case, Objective, Sweep};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 

@@ -67,7 +67,7 @@ impl Params {
         if self.surface.damping > 0.0 {
             return Err(ParamError::Combination(format!(
                 "flex.inverse = exact refuses surface.damping = {}: the damper makes the contact force jump where the tip meets the surface, which needs an impulsive torque whose sampled peak grows without bound with the samples; use surface.damping = 0 or flex.inverse = one-pass",
-                crate::params::fmt_real(self.surface.damping)
+                crate::format::real(self.surface.damping)
             )));
         }
         Ok(())

@@ -3,6 +3,7 @@
 //! and steps a value.
 
 use super::{ParamError, Params};
+use crate::format::real as fmt_real;
 use std::fmt;
 
 /// One end of a real range.
@@ -136,13 +137,6 @@ impl fmt::Debug for Field {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("Field").field("key", &self.key).finish()
     }
-}
-
-/// A real number in its shortest exact decimal form (round-trips through f64).
-/// `{:?}` prints the shortest text that reads back to the same f64 ("0.65",
-/// "1.0", "1e-5"): valid TOML floats, readable by people.
-pub(crate) fn fmt_real(x: f64) -> String {
-    format!("{x:?}")
 }
 
 fn bound_ok(x: f64, lo: Bound, hi: Bound) -> bool {

@@ -25,7 +25,6 @@ mod words;
 
 pub use checked::Checked;
 pub use error::{shown, ParamError};
-pub(crate) use field::fmt_real;
 pub use field::{Bound, Field, Kind, Panel, Unused, Value};
 pub use lookup::{field, lookup};
 pub use table::FIELDS;

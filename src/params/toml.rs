@@ -5,7 +5,8 @@
 
 use super::field::as_given;
 use super::lookup::suggestion;
-use super::{field, fmt_real, lookup, Field, Kind, ParamError, Params, Value, FIELDS, SECTIONS};
+use super::{field, lookup, Field, Kind, ParamError, Params, Value, FIELDS, SECTIONS};
+use crate::format::real as fmt_real;
 
 impl Params {
     /// Parse a preset: missing keys take the defaults, unknown keys and values

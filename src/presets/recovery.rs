@@ -2,7 +2,7 @@
 //! interrupted (SIGTERM, SIGHUP, SIGINT: a dropped connection), in the user's
 //! state directory, to be offered on the next start.
 
-use crate::export::write_atomic;
+use crate::atomic::write_atomic;
 use crate::params::Params;
 use std::io;
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! A forward check's results as text, JSON and CSV.
 
 use super::{ErrorFigures, Simulation};
-use crate::report::sig3;
+use crate::format::sig3;
 use std::fmt::Write as _;
 use std::io::{self, Write};
 

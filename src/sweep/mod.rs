@@ -10,6 +10,7 @@ pub use choose::{best_case, feasible_region, Best, Objective, Region, Stretch, U
 pub use columns::{column_names, CaseSummary};
 
 use crate::engine::{self, Solution, SolveError, Workspace};
+use crate::format::short;
 use crate::params::{self, Checked, Kind, ParamError, Params, Value};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -195,12 +196,6 @@ impl Axis {
 /// the decimals a user typed, not as 1.2100000000000002.
 pub(crate) fn round12(x: f64) -> f64 {
     format!("{x:.11e}").parse().unwrap_or(x)
-}
-
-/// A grid value for people: six significant digits at most (1.48667, 90).
-pub fn short(x: f64) -> String {
-    let v: f64 = format!("{x:.5e}").parse().unwrap_or(x);
-    format!("{v}")
 }
 
 /// A grid of cases: a base case and one or two axes (the first varies

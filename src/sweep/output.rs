@@ -3,8 +3,8 @@
 
 use super::choose::{best_case, feasible_region, Objective, Stretch};
 use super::columns::column_names;
-use super::{short, Axis, Case, Sweep};
-use crate::report::sig3;
+use super::{Axis, Case, Sweep};
+use crate::format::{short, sig3};
 use std::fmt::Write as _;
 use std::io::{self, Write};
 

@@ -3,6 +3,7 @@
 //! CSV file), each answered by a message that is applied in turn.
 
 use super::app::{self, App, Content, Effect, Msg, PresetRead, WriteError, WriteFile, Written};
+use crate::atomic;
 use crate::export;
 use crate::presets;
 use std::collections::VecDeque;
@@ -55,10 +56,10 @@ fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
     match &request.content {
         Content::Preset(params) => {
             let text = params.to_toml_string();
-            export::write_atomic(path, |w| w.write_all(text.as_bytes()))
+            atomic::write_atomic(path, |w| w.write_all(text.as_bytes()))
         }
-        Content::Csv => export::write_atomic(path, |w| export::csv::write(w, &app.solution)),
-        Content::Svg(text) => export::write_atomic(path, |w| w.write_all(text.as_bytes())),
+        Content::Csv => atomic::write_atomic(path, |w| export::csv::write(w, &app.solution)),
+        Content::Svg(text) => atomic::write_atomic(path, |w| w.write_all(text.as_bytes())),
     }
     .map_err(|e| WriteError::Failed(format!("{}: cannot write: {e}", path.display())))
 }

@@ -38,5 +38,5 @@ pub use update::update;
 pub use views::{
     cell_index, compare_cases, compute, current, figures, forward_check, forward_sets, map_sweep,
     previous, solve_cases, wanted, Answer, CaseRun, Computed, ForwardError, ForwardRun, Pending,
-    View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX, PAPER_ALPHAS, PAPER_RX,
+    View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX,
 };

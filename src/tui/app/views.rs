@@ -17,21 +17,10 @@
 use super::{App, Msg, INLINE_BUDGET};
 use crate::engine::{self, Solution, SolveError, Workspace};
 use crate::params::{Checked, ParamError, Params, Value};
+use crate::presets::{PAPER_ALPHAS, PAPER_RX};
 use crate::simulate::{self, Simulation, TorqueSet};
 use crate::sweep::{self, Axis, Case, Sweep};
 use crate::tui::view::heatmap;
-
-/// The paper's positions of the surface, m (the rows of its grid).
-pub const PAPER_RX: [f64; 3] = [1.3, 1.4, 1.5];
-
-/// The paper's inclinations of the surface, deg (the columns of its grid),
-/// with their names in a chart's key.
-pub const PAPER_ALPHAS: [(f64, &str); 4] = [
-    (90.0, "90°"),
-    (100.0, "100°"),
-    (110.0, "110°"),
-    (120.0, "120°"),
-];
 
 /// The heat map's range of rx, m: START:STOP of a sweep axis.
 pub const MAP_RX: (f64, f64) = (1.2, 1.6);
@@ -236,11 +225,11 @@ pub fn compare_cases(app: &App, view: View) -> Vec<Checked> {
     match view {
         View::Alphas => PAPER_ALPHAS
             .iter()
-            .filter_map(|(a, _)| at(p, p.surface.rx, *a).ok())
+            .filter_map(|a| at(p, p.surface.rx, *a).ok())
             .collect(),
         View::Grid => PAPER_RX
             .iter()
-            .flat_map(|rx| PAPER_ALPHAS.iter().map(move |(a, _)| (*rx, *a)))
+            .flat_map(|rx| PAPER_ALPHAS.iter().map(move |a| (*rx, *a)))
             .filter_map(|(rx, a)| at(p, rx, a).ok())
             .collect(),
         View::Loaded => vec![p.clone(), app.baseline.clone()],
@@ -518,14 +507,14 @@ fn load_cell(app: &mut App, sweep: &Sweep, r: usize, c: usize) {
             app.info(if same {
                 format!(
                     "rx = {} m, alpha = {} deg is the case loaded already",
-                    sweep::short(rx),
-                    sweep::short(alpha)
+                    crate::format::short(rx),
+                    crate::format::short(alpha)
                 )
             } else {
                 format!(
                     "loaded the cell rx = {} m, alpha = {} deg (u undoes)",
-                    sweep::short(rx),
-                    sweep::short(alpha)
+                    crate::format::short(rx),
+                    crate::format::short(alpha)
                 )
             });
         }

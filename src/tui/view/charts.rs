@@ -17,7 +17,7 @@ use super::chart_key::{self, KeyEntry};
 use super::layout::{plot_area, Y_LABEL_WIDTH};
 use crate::engine::{separations_over, Series};
 use crate::figure::{decimate, y_bounds};
-use crate::report::sig3;
+use crate::format::sig3;
 use crate::tui::app::{App, ChartId};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;

@@ -15,8 +15,9 @@ use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
 use crate::engine::{beyond_motion, time_span};
 use crate::figure::{decimate, y_bounds};
-use crate::report::sig3;
-use crate::tui::app::{current, previous, Answer, App, Computed, View, Work, PAPER_ALPHAS};
+use crate::format::sig3;
+use crate::presets::PAPER_ALPHAS;
+use crate::tui::app::{current, previous, Answer, App, Computed, View, Work};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -61,13 +62,19 @@ pub(crate) struct Curve<'a> {
     pub motion_s: f64,
 }
 
+/// The paper's inclinations as a chart's key names them (`90°` …), made once.
+fn alpha_names() -> &'static [String] {
+    static NAMES: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    NAMES.get_or_init(|| PAPER_ALPHAS.iter().map(|a| format!("{a}°")).collect())
+}
+
 /// Draw the compare view of `app` (the alphas, or edited against loaded)
 /// in `rect`.
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let w = usize::from(rect.width);
     let names: Vec<&'static str> = match app.views.view {
         View::Loaded => vec!["edited", "loaded"],
-        _ => PAPER_ALPHAS.iter().map(|(_, n)| *n).collect(),
+        _ => alpha_names().iter().map(String::as_str).collect(),
     };
     let (held, note) = shown(app, w);
     let runs = held.and_then(|h| match &h.answer {
@@ -81,7 +88,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let mut header: Vec<String> = match app.views.view {
         View::Loaded => changes(app, w),
         _ => {
-            let rx = crate::sweep::short(app.params.surface.rx);
+            let rx = crate::format::short(app.params.surface.rx);
             let forms = [
                 format!(" The paper's figure at rx = {rx} m: alpha = 90°, 100°, 110°, 120°; the rest as edited"),
                 format!(" rx = {rx} m, alpha = 90°, 100°, 110°, 120°; every other parameter as edited"),

@@ -18,7 +18,7 @@ use super::compare::{overlay, Curve, GLYPHS};
 use super::fit;
 use super::schematic::{self, TipPath, TipPaths};
 use crate::figure::svg::wrap;
-use crate::report::sig3;
+use crate::format::sig3;
 use crate::simulate::{Run, Simulation, TorqueSet};
 use crate::tui::app::{current, Answer, App, ForwardRun};
 use crate::tui::theme::Theme;

@@ -19,7 +19,8 @@ pub mod status;
 
 use super::app::{App, Confirm, Mode, View};
 use super::theme::Theme;
-use crate::params::{fmt_real, Value};
+use crate::format::real as fmt_real;
+use crate::params::Value;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Rect};
 use ratatui::text::Line;
@@ -215,7 +216,7 @@ pub fn compact_real(x: f64) -> String {
 /// A value on a scale or in a range, to three significant digits without
 /// trailing zeros (`0`, `180`, `-92.2`, `0.05`).
 pub fn scale_value(x: f64) -> String {
-    let s = crate::report::sig3(x);
+    let s = crate::format::sig3(x);
     if s.contains('.') && !s.contains('e') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {

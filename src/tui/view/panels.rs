@@ -7,8 +7,8 @@
 
 use super::layout::{footer_rows, scroll_offset, PanelArea};
 use super::{fit, show_value};
+use crate::format::sig3;
 use crate::params::{Field, Panel};
-use crate::report::sig3;
 use crate::tui::app::{panel_fields, panel_title, App, Mode, PANELS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;

@@ -14,8 +14,9 @@ use crate::engine::outputs::{output, Output};
 use crate::engine::summary::{beyond_motion, separations_over, time_span};
 use crate::engine::Solution;
 use crate::figure::{decimate, y_bounds};
-use crate::sweep::short;
-use crate::tui::app::{Answer, App, Work, PAPER_ALPHAS, PAPER_RX};
+use crate::format::short;
+use crate::presets::{PAPER_ALPHAS, PAPER_RX};
+use crate::tui::app::{Answer, App, Work};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -120,11 +121,11 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         theme.dim(),
     )
     .render(Rect::new(rect.x, top - 1, LABEL_W, 1), buf);
-    for (c, (_, name)) in PAPER_ALPHAS.iter().enumerate() {
+    for (c, alpha) in PAPER_ALPHAS.iter().enumerate() {
         let label = if c == 0 {
-            format!("alpha {name}")
+            format!("alpha {alpha}°")
         } else {
-            name.to_string()
+            format!("{alpha}°")
         };
         Line::styled(label, theme.title(false))
             .centered()

@@ -12,7 +12,7 @@
 
 use super::fit;
 use crate::engine::outputs::{output, Output};
-use crate::report::sig3;
+use crate::format::sig3;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;

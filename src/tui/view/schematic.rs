@@ -8,7 +8,7 @@
 //! in its colour with its glyph along it, keyed in the bottom border.
 
 use crate::engine::contact::SurfaceModel;
-use crate::report::sig3;
+use crate::format::sig3;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;

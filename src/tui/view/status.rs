@@ -4,8 +4,8 @@
 //! error or message, or the hint row ([`super::hints`]).
 
 use super::fit;
+use crate::format::short;
 use crate::report::validity_line;
-use crate::sweep::short;
 use crate::tui::app::{App, Mode, Notice, View};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
@@ -82,7 +82,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let window: Vec<String>;
     let suffixes: &[&str] = if let Some(t_pre) = exact {
         // which torques are drawn: the exact inverse's, from before t = 0
-        let t = crate::report::sig3(t_pre);
+        let t = crate::format::sig3(t_pre);
         window = vec![
             format!(" · exact-inverse torques from -{t} s (§14)"),
             format!(" · exact torques from -{t} s"),

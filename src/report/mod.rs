@@ -1,9 +1,13 @@
-//! Human and JSON summaries of a run, shared by the CLI and the workbench.
+//! Human and JSON summaries of a run, shared by the CLI and the workbench,
+//! and the paper's study written out ([`study`]).
+
+pub mod study;
 
 use crate::engine::{
     summary::convergence_tolerance, FewerModes, ModeCheck, Solution, Summary, Verdict, OUTPUTS,
     VALIDITY_LIMIT,
 };
+use crate::format::sig3;
 use crate::params::{method_word, Method, Params};
 
 /// The validity verdict in one line (docs/model.md §9), e.g.
@@ -75,24 +79,6 @@ pub fn hub_caveat(p: &Params) -> Option<String> {
             sig3(ih2 / ib2)
         )
     })
-}
-
-/// A number to three significant digits, without exponent for everyday sizes.
-pub fn sig3(x: f64) -> String {
-    // -0.0 (e.g. a force component times cos 90°) reads as 0
-    let x = if x == 0.0 { 0.0 } else { x };
-    let a = x.abs();
-    if a != 0.0 && !(1e-3..1e6).contains(&a) {
-        format!("{x:.2e}")
-    } else if a >= 100.0 {
-        format!("{x:.0}")
-    } else if a >= 10.0 {
-        format!("{x:.1}")
-    } else if a >= 1.0 {
-        format!("{x:.2}")
-    } else {
-        format!("{x:.3}")
-    }
 }
 
 /// Contact intervals as text, e.g. `0.0000–0.5569 s, 1.5238–2.0000 s`.
@@ -304,8 +290,6 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
 
 #[cfg(test)]
 mod tests {
-    use super::sig3;
-
     #[test]
     fn heavy_damping_with_shifting_is_flagged() {
         let mut p = crate::params::Params::default();
@@ -314,15 +298,5 @@ mod tests {
         assert!(super::caution(&p).is_some_and(|c| c.contains("assumed-modes")));
         p.flex.method = crate::params::Method::AssumedModes;
         assert!(super::caution(&p).is_none());
-    }
-
-    #[test]
-    fn three_significant_digits() {
-        assert_eq!(sig3(-0.0), "0.000");
-        assert_eq!(sig3(7.4861), "7.49");
-        assert_eq!(sig3(600.52), "601");
-        assert_eq!(sig3(0.0362), "0.036");
-        assert_eq!(sig3(2.5e-5), "2.50e-5");
-        assert_eq!(sig3(-12.34), "-12.3");
     }
 }
