@@ -288,6 +288,19 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
     out
 }
 
+/// The verdict of docs/model.md §9 in a word or two, for a cell, a row or a title.
+pub fn verdict_word(v: crate::engine::Verdict) -> &'static str {
+    use crate::engine::Verdict;
+    match v {
+        Verdict::RigidOnly => "rigid only",
+        Verdict::Valid => "valid",
+        Verdict::OutsideValidity => "outside",
+        Verdict::NotFinite => "not finite",
+        Verdict::NotConverged => "not converged in N",
+        Verdict::ExceedsRigid => "exceeds rigid",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

@@ -60,10 +60,9 @@ pub fn markdown(study: &Study, figures: &Figures) -> String {
             sig3(peak(c, "tau2_rigid")),
             sig3(peak(c, "tau2_flex")),
             sig3(s.max_w_over_l2),
-            if s.flex_valid {
-                "valid"
-            } else {
-                "outside validity"
+            match s.verdict {
+                crate::engine::Verdict::OutsideValidity => "outside validity",
+                v => super::verdict_word(v),
             }
         );
     }

@@ -81,7 +81,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         theme.title(false),
     )];
     if id == ChartId::Deflection && flex_on && !app.solution.summary.flex_valid {
-        let word = super::verdict_word(app.solution.summary.verdict);
+        let word = crate::report::verdict_word(app.solution.summary.verdict);
         title_spans.push(Span::styled(
             if compact {
                 "⚠ ".to_string()

@@ -340,7 +340,10 @@ fn detail(
                 });
             }
             lines.push(Line::styled(
-                row("validity", super::verdict_word(s.verdict).to_string()),
+                row(
+                    "validity",
+                    crate::report::verdict_word(s.verdict).to_string(),
+                ),
                 if s.flex_valid {
                     theme.ok()
                 } else {

@@ -237,19 +237,6 @@ pub fn fit(s: &str, w: usize) -> String {
     }
 }
 
-/// The verdict of docs/model.md §9 in a word or two, for a cell's detail.
-pub(crate) fn verdict_word(v: crate::engine::Verdict) -> &'static str {
-    use crate::engine::Verdict;
-    match v {
-        Verdict::RigidOnly => "rigid only",
-        Verdict::Valid => "valid",
-        Verdict::OutsideValidity => "outside",
-        Verdict::NotFinite => "not finite",
-        Verdict::NotConverged => "not converged in N",
-        Verdict::ExceedsRigid => "exceeds rigid",
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
