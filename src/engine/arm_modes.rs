@@ -20,7 +20,7 @@
 //! the end slopes and adds the two static shapes (`RootBasis`).
 
 use super::eigen::{self, EigenError};
-use super::root_model::{generalised_modes, RootBasis};
+use super::root_model::{generalised_modes, zero_dynamics_mass, RootBasis};
 use crate::params::{HubModel, Params, MAX_MODES};
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -197,8 +197,8 @@ pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Result<Vec<Complex<
     let basis = RootBasis::new(arm, n, ih2)?;
     let k = if root { n + 2 } else { n };
     let part = |v: &DVector<f64>| v.rows(0, k).into_owned();
-    let (d0, dl) = (part(&basis.slope_root), part(&basis.slope_tip));
-    let m2c = part(&basis.moment_vector) + &d0 * ih2 + &dl * tip_j;
+    let d0 = part(&basis.slope_root);
+    let m2c = part(&basis.hub_coupling(ih2, tip_j));
     let mcc = if root {
         basis.mass.clone()
     } else {
@@ -206,7 +206,7 @@ pub fn zero_dynamics(p: &Params, hub: HubModel, n: usize) -> Result<Vec<Complex<
         DMatrix::identity(n, n)
     };
     let kcc = basis.stiffness.view((0, 0), (k, k)).into_owned();
-    let mz = mcc - &d0 * m2c.transpose();
+    let mz = zero_dynamics_mass(&mcc, &d0, &m2c);
     // s² are the eigenvalues of −Mz⁻¹ K
     eigen::finite(&mz, "zero dynamics' mass")?;
     let a = mz.lu().solve(&kcc).ok_or(EigenError::Singular {

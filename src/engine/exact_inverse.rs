@@ -26,7 +26,7 @@
 
 use super::eigen::{self, EigenError};
 use super::flexible::{ArmSample, FlexTerms};
-use super::root_model::RootBasis;
+use super::root_model::{zero_dynamics_mass, RootBasis};
 use super::root_pass::RootPass;
 use crate::params::{HubModel, Params};
 use nalgebra::{Complex, DMatrix, DVector};
@@ -104,7 +104,7 @@ impl ZeroDynamics {
     ) -> Result<Self, ExactError> {
         let k = basis.omega.len();
         let m2c = basis.hub_coupling(ih2, tip_inertia);
-        let mz = &basis.mass - &basis.slope_root * m2c.transpose();
+        let mz = zero_dynamics_mass(&basis.mass, &basis.slope_root, &m2c);
         eigen::finite(&mz, "zero dynamics' mass")?;
         let mz_inv = mz.try_inverse().ok_or(EigenError::Singular {
             what: "zero dynamics' mass",

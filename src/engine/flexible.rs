@@ -164,9 +164,10 @@ impl Pass<'_> {
                 let force =
                     drive.load * mode.p - mode.x * drive.ddtheta2 + mode.dphi0 * drive.root_moment;
                 state[n] = if i == 0 {
-                    let (load, moment) = self.at_rest;
-                    let at_rest = load * mode.p + mode.dphi0 * moment;
-                    self.initial_state(mode.omega, force, at_rest)
+                    initial_state(self.initial, mode.omega, force, || {
+                        let (load, moment) = self.at_rest;
+                        load * mode.p + mode.dphi0 * moment
+                    })
                 } else {
                     self.oscillators[n].step(state[n], forcing_before[n], force)
                 };
@@ -210,15 +211,24 @@ impl Pass<'_> {
         }
         self.fewer.map(|_| fewer_correction)
     }
+}
 
-    /// The state (e_n, e_n') at the first sample, where the modal forcing is
-    /// `force` (docs/model.md (7.6)): static equilibrium or rest.
-    fn initial_state(&self, omega: f64, force: f64, at_rest: f64) -> Vector2<f64> {
-        match self.initial {
-            Initial::Static => Vector2::new(force / (omega * omega), 0.0),
-            Initial::Rest => Vector2::zeros(),
-            Initial::Gravity => Vector2::new(at_rest / (omega * omega), 0.0),
-        }
+/// The state `(e, e')` (coordinate and its rate per second) at the first
+/// sample of one mode of angular frequency `omega` (rad/s) whose modal
+/// forcing there is `force` (docs/model.md (7.6)), for either pass:
+/// `Initial::Static` the static equilibrium `force/ω²`, `Initial::Rest`
+/// zero, `Initial::Gravity` the equilibrium `at_rest()/ω²` under the
+/// forcing with the joints at rest in the start pose (evaluated only then).
+pub(crate) fn initial_state(
+    initial: Initial,
+    omega: f64,
+    force: f64,
+    at_rest: impl FnOnce() -> f64,
+) -> Vector2<f64> {
+    match initial {
+        Initial::Static => Vector2::new(force / (omega * omega), 0.0),
+        Initial::Rest => Vector2::zeros(),
+        Initial::Gravity => Vector2::new(at_rest() / (omega * omega), 0.0),
     }
 }
 

@@ -152,7 +152,22 @@ impl RootBasis {
     pub(crate) fn hub_coupling(&self, ih2: f64, tip_inertia: f64) -> DVector<f64> {
         &self.moment_vector + &self.slope_root * ih2 + &self.slope_tip * tip_inertia
     }
+}
 
+/// The mass matrix of the zero dynamics, `Mz = Mcc − β'(0) M2cᵀ` (14.2)
+/// (kg per unit coefficient): what is left of the beam's mass `mcc` once
+/// joint 2's motor holds the chord, with `slope_root` the root slopes
+/// `β'(0)` (1/m) and `m2c` the coupling [`RootBasis::hub_coupling`], all on
+/// the same shapes.
+pub(crate) fn zero_dynamics_mass(
+    mcc: &DMatrix<f64>,
+    slope_root: &DVector<f64>,
+    m2c: &DVector<f64>,
+) -> DMatrix<f64> {
+    mcc - slope_root * m2c.transpose()
+}
+
+impl RootBasis {
     /// The damping matrix `C = M V diag(2 ζ ω_k) Vᵀ M` that puts the modal
     /// damping ratio `zeta` on each coupled mode (`VᵀCV = diag(2ζω)` where
     /// `VᵀMV = I`).

@@ -8,7 +8,7 @@
 //! E2_flex(root) = E2_flex(8.2) + ih2 W_xtt(0) + tip_inertia W_xtt(l2)
 //! ```
 
-use super::flexible::{flex_terms, ArmSample, BeamIntegrals, FlexTerms};
+use super::flexible::{flex_terms, initial_state, ArmSample, BeamIntegrals, FlexTerms};
 use super::oscillator::Oscillator;
 use super::root_model::RootBasis;
 use crate::params::Initial;
@@ -105,17 +105,12 @@ impl<'a> RootPass<'a> {
             for m in 0..k {
                 let omega = b.omega[m];
                 state[m] = if i == 0 {
-                    match self.initial {
-                        Initial::Static => Vector2::new(forcing[m] / (omega * omega), 0.0),
-                        Initial::Rest => Vector2::zeros(),
-                        Initial::Gravity => {
-                            // Q with the joints at rest: the load and τ2 alone
-                            let (load, torque) = self.at_rest;
-                            let q_rest = &b.mass_vector * load + &b.slope_root * torque;
-                            let f: f64 = b.modes.column(m).dot(&q_rest);
-                            Vector2::new(f / (omega * omega), 0.0)
-                        }
-                    }
+                    initial_state(self.initial, omega, forcing[m], || {
+                        // Q with the joints at rest: the load and τ2 alone
+                        let (load, torque) = self.at_rest;
+                        let q_rest = &b.mass_vector * load + &b.slope_root * torque;
+                        b.modes.column(m).dot(&q_rest)
+                    })
                 } else {
                     self.oscillators[m].step(state[m], forcing_before[m], forcing[m])
                 };
