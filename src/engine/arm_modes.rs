@@ -14,12 +14,16 @@
 //! Mcc = ∫ρ2 β βᵀ + ih2 β'(0)β'(0)ᵀ + tip_inertia β'(l2)β'(l2)ᵀ   (root; chord: ∫ρ2 β βᵀ)
 //! ```
 //!
-//! and the only stiffness is the beam's, `Kcc = ∫ei2 β'' β''ᵀ`. The chord
+//! (the mass matrix of (13.8) with the beam straight, written once in
+//! [`arm_mass_matrix`]) and the only stiffness is the beam's,
+//! `Kcc = ∫ei2 β'' β''ᵀ`. The chord
 //! model (the paper's) turns the hub and the tip inertia with the chord and
 //! expands W in the pinned–pinned sines alone; the root model puts them on
 //! the end slopes and adds the two static shapes (`RootBasis`).
 
 use super::eigen::{self, EigenError};
+use super::forward::{arm_mass_matrix, MassParts, ELASTIC};
+use super::rigid::RigidModel;
 use super::root_model::{generalised_modes, zero_dynamics_mass, RootBasis};
 use crate::params::{HubModel, Params, MAX_MODES};
 use nalgebra::{Complex, DMatrix, DVector};
@@ -97,7 +101,7 @@ pub fn frequencies(
     };
     let beam = |v: &DVector<f64>| v.rows(0, k).into_owned();
     let (mass_v, moment_v) = (beam(&basis.mass_vector), beam(&basis.moment_vector));
-    let (d0, dl) = (beam(&basis.slope_root), beam(&basis.slope_tip));
+    let d0 = beam(&basis.slope_root);
     if config == Configuration::PinnedPinned {
         let (omega, _) = generalised_modes(
             &DMatrix::identity(n, n),
@@ -105,32 +109,27 @@ pub fn frequencies(
         )?;
         return Ok(omega.iter().copied().collect());
     }
-    let (l1, l2, rho2, tip_m) = (arm.l1, arm.l2, arm.rho2, arm.tip_mass);
-    let cos_d = (p.trajectory.joint2.start - p.trajectory.joint1.start).cos();
-    let size = 2 + k;
-    let mut m = DMatrix::zeros(size, size);
-    let mut kk = DMatrix::zeros(size, size);
-    m[(0, 0)] = arm.ib1() + arm.ih1_used() + (rho2 * l2 + tip_m) * l1 * l1;
-    m[(0, 1)] = l1 * cos_d * (rho2 * l2 * l2 / 2.0 + tip_m * l2);
-    m[(1, 1)] = rho2 * l2.powi(3) / 3.0 + tip_m * l2 * l2 + ih2 + tip_j;
+    let angles = (p.trajectory.joint2.start - p.trajectory.joint1.start).sin_cos();
+    let size = ELASTIC + k;
     let m2c = if root {
-        &moment_v + &d0 * ih2 + &dl * tip_j
+        basis.hub_coupling(ih2, tip_j)
     } else {
-        moment_v.clone()
+        moment_v
     };
-    for i in 0..k {
-        m[(0, 2 + i)] = l1 * cos_d * mass_v[i];
-        m[(1, 2 + i)] = m2c[i];
-        for j in 0..k {
-            m[(2 + i, 2 + j)] = mcc[(i, j)];
-            kk[(2 + i, 2 + j)] = kcc[(i, j)];
-        }
-    }
-    for i in 0..size {
-        for j in 0..i {
-            m[(i, j)] = m[(j, i)];
-        }
-    }
+    // (13.5): the mass matrix of (13.8) with the beam straight
+    let rigid = RigidModel::new(arm);
+    let parts = MassParts {
+        rigid: &rigid,
+        l1: arm.l1,
+        mass_vector: mass_v.as_view(),
+        coupling2: m2c.as_view(),
+        mcc: mcc.as_view(),
+    };
+    let mut m = DMatrix::zeros(size, size);
+    let straight = DVector::zeros(k);
+    arm_mass_matrix(&parts, angles, straight.as_view(), &mut m);
+    let mut kk = DMatrix::zeros(size, size);
+    kk.view_mut((ELASTIC, ELASTIC), (k, k)).copy_from(&kcc);
     // the coordinates kept: the held ones dropped, a locked hub imposed
     // as W_x(0) = 0 on the coefficients
     let keep: Vec<usize> = match config {

@@ -37,7 +37,57 @@ use super::rigid::RigidModel;
 use super::root_model::RootBasis;
 use super::trajectory::JointState;
 use crate::params::Params;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DMatrixView, DVector, DVectorView};
+
+/// The index of θ1 (rad) in the coordinates `q = (θ1, θ2, c)`, and of its
+/// row and column in `M` and `f` (13.8).
+pub(crate) const THETA1: usize = 0;
+/// The index of θ2 (rad), the chord's angle, in `q`.
+pub(crate) const THETA2: usize = 1;
+/// The index of the first basis coefficient c (m per unit shape) in `q`:
+/// the beam's coefficients are `q[ELASTIC..]`.
+pub(crate) const ELASTIC: usize = 2;
+
+/// The forward model's generalised coordinates `q = (θ1, θ2, c)` (rad, rad,
+/// basis coefficients), or their rates or accelerations, read by name.
+pub(crate) trait Coordinates {
+    /// The view of the basis coefficients.
+    type Elastic<'a>
+    where
+        Self: 'a;
+    /// θ1, joint 1's angle (rad, or its rate).
+    fn theta1(&self) -> f64;
+    /// θ2, the chord's angle (rad, or its rate).
+    fn theta2(&self) -> f64;
+    /// c, the beam's basis coefficients (or their rates).
+    fn elastic(&self) -> Self::Elastic<'_>;
+}
+
+impl Coordinates for DVector<f64> {
+    type Elastic<'a> = DVectorView<'a, f64>;
+    fn theta1(&self) -> f64 {
+        self[THETA1]
+    }
+    fn theta2(&self) -> f64 {
+        self[THETA2]
+    }
+    fn elastic(&self) -> DVectorView<'_, f64> {
+        self.rows(ELASTIC, self.len() - ELASTIC)
+    }
+}
+
+impl Coordinates for [f64] {
+    type Elastic<'a> = &'a [f64];
+    fn theta1(&self) -> f64 {
+        self[THETA1]
+    }
+    fn theta2(&self) -> f64 {
+        self[THETA2]
+    }
+    fn elastic(&self) -> &[f64] {
+        &self[ELASTIC..]
+    }
+}
 
 /// The arm of `p` with both joints free, on the basis of §13.
 #[derive(Debug, Clone)]
@@ -76,9 +126,9 @@ struct Pose {
 
 impl Pose {
     fn of(q: &DVector<f64>) -> Self {
-        let (sin1, cos1) = q[0].sin_cos();
-        let (sin2, cos2) = q[1].sin_cos();
-        let (sin_d, cos_d) = (q[1] - q[0]).sin_cos();
+        let (sin1, cos1) = q.theta1().sin_cos();
+        let (sin2, cos2) = q.theta2().sin_cos();
+        let (sin_d, cos_d) = (q.theta2() - q.theta1()).sin_cos();
         Pose {
             sin1,
             cos1,
@@ -86,6 +136,57 @@ impl Pose {
             cos2,
             sin_d,
             cos_d,
+        }
+    }
+}
+
+/// What the arm's mass matrix (13.8) is made of besides the pose: the
+/// rigid coefficients and the beam's vectors and matrix on its `k` shapes.
+pub(crate) struct MassParts<'a> {
+    /// `J1t`, `J2t` and `hc` of (6.1), kg·m².
+    pub rigid: &'a RigidModel,
+    /// Link 1's length, m.
+    pub l1: f64,
+    /// `m = ∫ρ2 β`, kg per unit coefficient.
+    pub mass_vector: DVectorView<'a, f64>,
+    /// `M2c`, kg·m per unit coefficient: `mx + ih2 β'(0) + tip_inertia
+    /// β'(l2)` ([`RootBasis::hub_coupling`]) with the hub on the root slope,
+    /// `mx` alone with it on the chord.
+    pub coupling2: DVectorView<'a, f64>,
+    /// `Mcc` (13.4), kg per unit coefficient squared.
+    pub mcc: DMatrixView<'a, f64>,
+}
+
+/// The arm's mass matrix `M(q)` of (13.8) into `m` (`(2 + k)²`, every entry
+/// written), in the coordinates `(θ1, θ2, c)`, for `(sin D, cos D)` of
+/// `D = θ2 − θ1` and the basis coefficients `c`; at `c = 0` it is the
+/// linearised matrix of (13.5):
+///
+/// ```text
+/// M11 = J1t     M12 = hc cos D − l1 sin D (m·c)     M1c = l1 cos D m
+/// M22 = J2t + c·c     M2c     Mcc
+/// ```
+pub(crate) fn arm_mass_matrix(
+    parts: &MassParts,
+    (sin_d, cos_d): (f64, f64),
+    c: DVectorView<f64>,
+    m: &mut DMatrix<f64>,
+) {
+    let k = c.len();
+    let (rg, l1, mass) = (parts.rigid, parts.l1, &parts.mass_vector);
+    m[(THETA1, THETA1)] = rg.j1t;
+    m[(THETA1, THETA2)] = rg.hc * cos_d - l1 * sin_d * mass.dot(&c);
+    m[(THETA2, THETA2)] = rg.j2t + c.dot(&c);
+    for i in 0..k {
+        m[(THETA1, ELASTIC + i)] = l1 * cos_d * mass[i];
+        m[(THETA2, ELASTIC + i)] = parts.coupling2[i];
+        for j in 0..k {
+            m[(ELASTIC + i, ELASTIC + j)] = parts.mcc[(i, j)];
+        }
+    }
+    for i in 0..ELASTIC + k {
+        for j in 0..i {
+            m[(i, j)] = m[(j, i)];
         }
     }
 }
@@ -112,7 +213,7 @@ impl ForwardModel {
 
     /// Number of coordinates, 2 + N + 2.
     pub(crate) fn dim(&self) -> usize {
-        2 + self.basis.omega.len()
+        ELASTIC + self.basis.omega.len()
     }
 
     /// The tip (from the chord: W(l2) = 0) of coordinates `q` and velocities `v`.
@@ -122,16 +223,16 @@ impl ForwardModel {
     }
 
     fn tip_of(&self, pose: &Pose, q: &DVector<f64>, v: &DVector<f64>) -> Tip {
-        let joint = |i: usize| JointState {
-            theta: q[i],
-            dtheta: v[i],
+        let joint = |theta: f64, dtheta: f64| JointState {
+            theta,
+            dtheta,
             ddtheta: 0.0,
         };
         tip_from_trig(
             self.l1,
             self.l2,
-            &joint(0),
-            &joint(1),
+            &joint(q.theta1(), v.theta1()),
+            &joint(q.theta2(), v.theta2()),
             (pose.sin1, pose.cos1),
             (pose.sin2, pose.cos2),
         )
@@ -146,32 +247,24 @@ impl ForwardModel {
     /// The hub's angle relative to link 1, `θ2 + W_x(0) − θ1` (rad), and its
     /// rate: what joint 2's motor turns.
     pub(crate) fn hub_angle(&self, q: &DVector<f64>, v: &DVector<f64>) -> (f64, f64) {
-        let k = self.basis.omega.len();
-        let slope = |x: &DVector<f64>| self.basis.slope_root.dot(&x.rows(2, k));
-        (q[1] + slope(q) - q[0], v[1] + slope(v) - v[0])
+        let slope = |x: &DVector<f64>| self.basis.slope_root.dot(&x.elastic());
+        (
+            q.theta2() + slope(q) - q.theta1(),
+            v.theta2() + slope(v) - v.theta1(),
+        )
     }
 
     /// `M(q)` of (13.8) into `m`.
     pub(crate) fn mass_matrix(&self, q: &DVector<f64>, m: &mut DMatrix<f64>) {
-        let k = self.basis.omega.len();
         let pose = Pose::of(q);
-        let c = q.rows(2, k);
-        let (rg, l1, mass) = (&self.rigid, self.l1, &self.basis.mass_vector);
-        m[(0, 0)] = rg.j1t;
-        m[(0, 1)] = rg.hc * pose.cos_d - l1 * pose.sin_d * mass.dot(&c);
-        m[(1, 1)] = rg.j2t + c.dot(&c);
-        for i in 0..k {
-            m[(0, 2 + i)] = l1 * pose.cos_d * mass[i];
-            m[(1, 2 + i)] = self.coupling2[i];
-            for j in 0..k {
-                m[(2 + i, 2 + j)] = self.basis.mass[(i, j)];
-            }
-        }
-        for i in 0..2 + k {
-            for j in 0..i {
-                m[(i, j)] = m[(j, i)];
-            }
-        }
+        let parts = MassParts {
+            rigid: &self.rigid,
+            l1: self.l1,
+            mass_vector: self.basis.mass_vector.as_view(),
+            coupling2: self.coupling2.as_view(),
+            mcc: self.basis.mass.as_view(),
+        };
+        arm_mass_matrix(&parts, (pose.sin_d, pose.cos_d), q.elastic(), m);
     }
 
     /// `f(q, v, τ)` of (13.9) into `f`: the generalised forces of the motors,
@@ -185,17 +278,18 @@ impl ForwardModel {
     ) {
         let k = self.basis.omega.len();
         let pose = Pose::of(q);
-        let (c, c_t) = (q.rows(2, k), v.rows(2, k));
-        let (w1, w2) = (v[0], v[1]);
+        let (c, c_t) = (q.elastic(), v.elastic());
+        let (w1, w2) = (v.theta1(), v.theta2());
         let (rg, l1, g) = (&self.rigid, self.l1, self.gravity);
         let b = &self.basis;
         let tip = self.tip_of(&pose, q, v);
         let force = self.surface.evaluate(tip.p, tip.v).force;
         let (m_c, m_ct, c_ct) = (b.mass_vector.dot(&c), b.mass_vector.dot(&c_t), c.dot(&c_t));
         let Torques { tau1, tau2 } = torques;
-        f[0] = tau1 - tau2 + dot(tip.j1, force) + rg.hc * pose.sin_d * w2 * w2 - rg.g1 * pose.cos1
+        f[THETA1] = tau1 - tau2 + dot(tip.j1, force) + rg.hc * pose.sin_d * w2 * w2
+            - rg.g1 * pose.cos1
             + l1 * (w2 * w2 * pose.cos_d * m_c + 2.0 * w2 * pose.sin_d * m_ct);
-        f[1] = tau2 + dot(tip.j2, force)
+        f[THETA2] = tau2 + dot(tip.j2, force)
             - rg.hc * pose.sin_d * w1 * w1
             - rg.g2 * pose.cos2
             - 2.0 * w2 * c_ct
@@ -203,7 +297,7 @@ impl ForwardModel {
             + g * pose.sin2 * m_c;
         // the beam: its load per unit ρ2, and W θ2'² per unit ρ2
         let load = -(g * pose.cos2 + l1 * w1 * w1 * pose.sin_d);
-        let mut beam = f.rows_mut(2, k);
+        let mut beam = f.rows_mut(ELASTIC, k);
         beam.copy_from(&(&b.slope_root * tau2 + &b.mass_vector * load + c * (w2 * w2)));
         beam -= &b.stiffness * c;
         beam -= &self.damping * c_t;
@@ -214,17 +308,17 @@ impl ForwardModel {
     /// `gamma_h` and `beta_h2`.
     pub(crate) fn add_beam_jacobian(&self, gamma_h: f64, beta_h2: f64, s: &mut DMatrix<f64>) {
         let k = self.basis.omega.len();
-        let mut block = s.view_mut((2, 2), (k, k));
+        let mut block = s.view_mut((ELASTIC, ELASTIC), (k, k));
         block += &self.damping * gamma_h + &self.basis.stiffness * beta_h2;
     }
 
     /// The direction of τ2 in the coordinates: `(−1, 1, β'(0))`.
     pub(crate) fn tau2_direction(&self) -> DVector<f64> {
         let k = self.basis.omega.len();
-        let mut d = DVector::zeros(2 + k);
-        d[0] = -1.0;
-        d[1] = 1.0;
-        d.rows_mut(2, k).copy_from(&self.basis.slope_root);
+        let mut d = DVector::zeros(ELASTIC + k);
+        d[THETA1] = -1.0;
+        d[THETA2] = 1.0;
+        d.rows_mut(ELASTIC, k).copy_from(&self.basis.slope_root);
         d
     }
 
@@ -241,9 +335,9 @@ impl ForwardModel {
     /// `None` if the beam's matrix is singular.
     pub(crate) fn at_rest(&self, theta1: f64, theta2: f64) -> Option<(DVector<f64>, Torques)> {
         let k = self.basis.omega.len();
-        let mut q = DVector::zeros(2 + k);
-        (q[0], q[1]) = (theta1, theta2);
-        let still = DVector::zeros(2 + k);
+        let mut q = DVector::zeros(ELASTIC + k);
+        (q[THETA1], q[THETA2]) = (theta1, theta2);
+        let still = DVector::zeros(ELASTIC + k);
         let pose = Pose::of(&q);
         let tip = self.tip_of(&pose, &q, &still);
         let force = self.surface.evaluate(tip.p, tip.v).force;
@@ -254,7 +348,7 @@ impl ForwardModel {
         let c = a.lu().solve(&rhs)?;
         let tau2 = hold2 - g * pose.sin2 * b.mass_vector.dot(&c);
         let tau1 = tau2 + rg.g1 * pose.cos1 - dot(tip.j1, force);
-        q.rows_mut(2, k).copy_from(&c);
+        q.rows_mut(ELASTIC, k).copy_from(&c);
         Some((q, Torques { tau1, tau2 }))
     }
 }

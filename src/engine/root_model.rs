@@ -61,6 +61,16 @@ pub struct RootBasis {
     amplitude: f64,
 }
 
+/// A shape at one quadrature node: what the inner products of (13.3)–(13.4)
+/// need of it.
+#[derive(Debug, Clone, Copy)]
+struct NodeValue {
+    /// β at the node, per unit coefficient.
+    value: f64,
+    /// β'' at the node, 1/m² per unit coefficient.
+    d2: f64,
+}
+
 impl Shape {
     /// `[β, β', β'', β⁽³⁾, β⁽⁴⁾]` at `x` for sines of wave numbers
     /// `k_n = nπ/L` and amplitude `a`.
@@ -215,43 +225,49 @@ impl RootBasis {
         // every shape is tabulated once at the quadrature nodes: its value
         // and second derivative there (the sines' from one table of sin, so
         // that no trigonometry is repeated per inner product)
-        let sine_table: Vec<Vec<[f64; 2]>> = (0..n)
+        let sine_table: Vec<Vec<NodeValue>> = (0..n)
             .map(|i| {
                 let kw = (i + 1) as f64 * PI / len;
                 q.iter()
                     .map(|&(x, _)| {
                         let s = amplitude * (kw * x).sin();
-                        [s, -kw * kw * s]
+                        NodeValue {
+                            value: s,
+                            d2: -kw * kw * s,
+                        }
                     })
                     .collect()
             })
             .collect();
-        let tabulate = |sh: &Shape| -> Vec<[f64; 2]> {
+        let tabulate = |sh: &Shape| -> Vec<NodeValue> {
             q.iter()
                 .enumerate()
                 .map(|(j, &(x, _))| {
                     let p = &sh.poly;
-                    let mut v = [
-                        p[0] + x * (p[1] + x * (p[2] + x * p[3])),
-                        2.0 * p[2] + 6.0 * x * p[3],
-                    ];
+                    let mut v = NodeValue {
+                        value: p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+                        d2: 2.0 * p[2] + 6.0 * x * p[3],
+                    };
                     for (c, table) in sh.sines.iter().zip(&sine_table) {
-                        v[0] += c * table[j][0];
-                        v[1] += c * table[j][1];
+                        v.value += c * table[j].value;
+                        v.d2 += c * table[j].d2;
                     }
                     v
                 })
                 .collect()
         };
-        // ∫ a b dx (order 0) or ∫ a'' b'' dx (order 1) from two tables
-        let inner = |a: &[[f64; 2]], b: &[[f64; 2]], order: usize| -> f64 {
+        // ∫ a b dx (`NodeValue::value`) or ∫ a'' b'' dx (`NodeValue::d2`)
+        // from two tables
+        let inner = |a: &[NodeValue], b: &[NodeValue], part: fn(&NodeValue) -> f64| -> f64 {
             q.iter()
                 .zip(a.iter().zip(b))
-                .map(|(&(_, w), (u, v))| w * u[order] * v[order])
+                .map(|(&(_, w), (u, v))| w * part(u) * part(v))
                 .sum()
         };
+        let value: fn(&NodeValue) -> f64 = |v| v.value;
+        let d2: fn(&NodeValue) -> f64 = |v| v.d2;
         let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
-        let mut tables: Vec<Vec<[f64; 2]>> = shapes.iter().map(&tabulate).collect();
+        let mut tables: Vec<Vec<NodeValue>> = shapes.iter().map(&tabulate).collect();
         // (13.3) the static shapes B and C, made ρ-orthonormal to the sines
         // and to each other (Gram–Schmidt, twice for rounding)
         let with = statics;
@@ -266,12 +282,12 @@ impl RootBasis {
             };
             for _ in 0..2 {
                 for (b, tb) in shapes.iter().zip(&tables) {
-                    let f = rho * inner(&tabulate(&s), tb, 0);
+                    let f = rho * inner(&tabulate(&s), tb, value);
                     s = s.minus(f, b);
                 }
             }
             let ts = tabulate(&s);
-            let norm = (rho * inner(&ts, &ts, 0)).sqrt();
+            let norm = (rho * inner(&ts, &ts, value)).sqrt();
             let s = s.scaled(1.0 / norm);
             tables.push(tabulate(&s));
             shapes.push(s);
@@ -283,14 +299,14 @@ impl RootBasis {
             DVector::from_fn(k, |i, _| {
                 q.iter()
                     .zip(&tables[i])
-                    .map(|(&(x, w), v)| w * rho * x.powi(power) * v[0])
+                    .map(|(&(x, w), v)| w * rho * x.powi(power) * v.value)
                     .sum::<f64>()
             })
         };
         let (mass_vector, moment_vector) = (moment(0), moment(1));
-        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&tables[i], &tables[j], 0));
+        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&tables[i], &tables[j], value));
         let mass = gram + &d0 * d0.transpose() * ih2 + &dl * dl.transpose() * tip;
-        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&tables[i], &tables[j], 1));
+        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&tables[i], &tables[j], d2));
         let (omega, modes) = generalised_modes(&mass, &stiffness)?;
         Ok(RootBasis {
             len,

@@ -14,7 +14,7 @@
 
 pub mod output;
 
-use crate::engine::forward::{ForwardModel, Torques};
+use crate::engine::forward::{Coordinates, ForwardModel, Torques};
 use crate::engine::generalised_alpha::{GeneralisedAlpha, SecondOrder, StepError};
 use crate::engine::{self, trajectory, Solution, SolveError};
 use crate::params::{Checked, Inverse, Joint, ParamError, Params};
@@ -279,7 +279,7 @@ impl DrivenArm<'_> {
         if let Some(pd) = self.pd {
             let r1 = trajectory::evaluate(self.joints.0, self.duration_s, t);
             let r2 = trajectory::evaluate(self.joints.1, self.duration_s, t);
-            tau.tau1 += pd.kp[0] * (r1.theta - q[0]) + pd.kd[0] * (r1.dtheta - v[0]);
+            tau.tau1 += pd.kp[0] * (r1.theta - q.theta1()) + pd.kd[0] * (r1.dtheta - v.theta1());
             let (hub, hub_rate) = self.model.hub_angle(q, v);
             tau.tau2 += pd.kp[1] * (r2.theta - r1.theta + self.hub_offset - hub)
                 + pd.kd[1] * (r2.dtheta - r1.dtheta - hub_rate);
@@ -393,8 +393,8 @@ fn integrate(
         let tip = arm.model.tip(&state.q, &state.v);
         path.tip_x.push(tip.p[0]);
         path.tip_y.push(tip.p[1]);
-        path.theta1.push(state.q[0]);
-        path.theta2.push(state.q[1]);
+        path.theta1.push(state.q.theta1());
+        path.theta2.push(state.q.theta2());
         path.force_n
             .push(arm.model.contact(&state.q, &state.v).force_n);
     }
@@ -579,11 +579,11 @@ mod tests {
     ) -> f64 {
         let a = &p.arm;
         let (g, l1, l2) = (a.gravity, a.l1, a.l2);
-        let (c, c_t) = (&q[2..], &v[2..]);
+        let (c, c_t) = (q.elastic(), v.elastic());
         let e = |t: f64| [t.cos(), t.sin()];
         let n = |t: f64| [-t.sin(), t.cos()];
-        let (e1, n1, e2, n2) = (e(q[0]), n(q[0]), e(q[1]), n(q[1]));
-        let (w1, w2) = (v[0], v[1]);
+        let (e1, n1, e2, n2) = (e(q.theta1()), n(q.theta1()), e(q.theta2()), n(q.theta2()));
+        let (w1, w2) = (v.theta1(), v.theta2());
         // link 1, a rigid rod turning about the base, and its hub
         let ib1 = a.rho1 * l1.powi(3) / 3.0;
         let mut kinetic = 0.5 * (ib1 + a.ih1_used()) * w1 * w1;
@@ -692,7 +692,7 @@ mod tests {
         let mut theta2 = Vec::with_capacity(steps);
         for _ in 0..steps {
             method.step(&arm, &mut s, h).expect("a step");
-            theta2.push(s.q[1]);
+            theta2.push(s.q.theta2());
         }
         let mean = theta2.iter().sum::<f64>() / steps as f64;
         // |Σ w(t) (θ2 − mean) e^{−iωt}| with a Hann window
