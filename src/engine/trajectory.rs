@@ -55,54 +55,62 @@ impl Motion {
             return evaluate(&joint, self.duration_s, t_s);
         }
         let s = (t_s / self.duration_s).min(1.0);
-        let (shape, d1, d2) = match self.profile {
-            Profile::Cycloidal => cycloid_from(s, cycloid_sin_cos),
-            Profile::Cubic => cubic(s),
-            Profile::Quintic => quintic(s),
-        };
+        let shape = profile_shape(self.profile, s, || cycloid_sin_cos);
         JointState {
-            theta: self.start + self.travel * shape,
-            dtheta: self.rate * d1,
-            ddtheta: self.rate2 * d2,
+            theta: self.start + self.travel * shape.value,
+            dtheta: self.rate * shape.d1,
+            ddtheta: self.rate2 * shape.d2,
         }
     }
 }
 
-/// The cycloid s − sin(2πs)/2π and its derivatives.
-fn cycloid(s: f64) -> (f64, f64, f64) {
-    cycloid_from(s, (TAU * s).sin_cos())
+/// A normalised profile at `s = t/T` and its first two derivatives in s
+/// (dimensionless): the angle is `start + travel · value`, its rate
+/// `travel/T · d1`, its acceleration `travel/T² · d2`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ProfileShape {
+    /// The profile, 0 at s = 0 and 1 at s = 1.
+    value: f64,
+    /// Its first derivative in s.
+    d1: f64,
+    /// Its second derivative in s.
+    d2: f64,
 }
 
-/// [`cycloid`] given `(sin 2πs, cos 2πs)`.
+/// The normalised profile of docs/model.md §3 (its table) at `s` in [0, 1],
+/// the one place the profiles are written; `cycloid_sin_cos()` gives
+/// `(sin 2πs, cos 2πs)` and is called for the cycloid alone.
 #[inline(always)]
-fn cycloid_from(s: f64, (sn, cs): (f64, f64)) -> (f64, f64, f64) {
-    (s - sn / TAU, 1.0 - cs, TAU * sn)
-}
-
-/// The cubic 3s² − 2s³ and its derivatives.
-#[inline(always)]
-fn cubic(s: f64) -> (f64, f64, f64) {
-    (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s), 6.0 - 12.0 * s)
-}
-
-/// The quintic 10s³ − 15s⁴ + 6s⁵ and its derivatives.
-#[inline(always)]
-fn quintic(s: f64) -> (f64, f64, f64) {
-    let s2 = s * s;
-    (
-        s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
-        30.0 * s2 * (1.0 - 2.0 * s + s2),
-        s * (60.0 - 180.0 * s + 120.0 * s2),
-    )
-}
-
-/// The normalised profile and its first two derivatives at `s` in [0, 1].
-#[inline]
-fn shape(profile: Profile, s: f64) -> (f64, f64, f64) {
+fn profile_shape(
+    profile: Profile,
+    s: f64,
+    cycloid_sin_cos: impl FnOnce() -> (f64, f64),
+) -> ProfileShape {
     match profile {
-        Profile::Cycloidal => cycloid(s),
-        Profile::Cubic => cubic(s),
-        Profile::Quintic => quintic(s),
+        // cycloidal: s − sin(2πs)/2π
+        Profile::Cycloidal => {
+            let (sn, cs) = cycloid_sin_cos();
+            ProfileShape {
+                value: s - sn / TAU,
+                d1: 1.0 - cs,
+                d2: TAU * sn,
+            }
+        }
+        // cubic: 3s² − 2s³
+        Profile::Cubic => ProfileShape {
+            value: s * s * (3.0 - 2.0 * s),
+            d1: 6.0 * s * (1.0 - s),
+            d2: 6.0 - 12.0 * s,
+        },
+        // quintic: 10s³ − 15s⁴ + 6s⁵
+        Profile::Quintic => {
+            let s2 = s * s;
+            ProfileShape {
+                value: s2 * s * (10.0 - 15.0 * s + 6.0 * s2),
+                d1: 30.0 * s2 * (1.0 - 2.0 * s + s2),
+                d2: s * (60.0 - 180.0 * s + 120.0 * s2),
+            }
+        }
     }
 }
 
@@ -124,11 +132,11 @@ pub fn evaluate(joint: &Joint, duration_s: f64, t_s: f64) -> JointState {
             ddtheta: 0.0,
         };
     }
-    let (shape, d1, d2) = shape(joint.profile, s);
+    let shape = profile_shape(joint.profile, s, || (TAU * s).sin_cos());
     JointState {
-        theta: joint.start + a * shape,
-        dtheta: a * d1 / duration_s,
-        ddtheta: a * d2 / (duration_s * duration_s),
+        theta: joint.start + a * shape.value,
+        dtheta: a * shape.d1 / duration_s,
+        ddtheta: a * shape.d2 / (duration_s * duration_s),
     }
 }
 
