@@ -17,6 +17,7 @@
 //! basis: its mass vector `∫ρβ`, moment vector `∫ρxβ` and Gram matrix
 //! `∫ρββᵀ`, which is the identity on the modes and a 2×2 block on ã, b̃.
 
+use super::deflection::Derivatives;
 use crate::params::{Arm, Method, MAX_MODES};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
@@ -128,40 +129,40 @@ impl BeamModel {
 
     /// The boundary shape `a(x) = L A(x) − x` (m per rad) and its first four
     /// x-derivatives (docs/model.md (7.8)).
-    pub fn shape_a(&self, x: f64) -> [f64; 5] {
+    pub(crate) fn shape_a(&self, x: f64) -> Derivatives {
         let (l, il) = (self.len, self.inv_len);
         let u = x * il;
         let (u2, u3) = (u * u, u * u * u);
-        [
-            l * (u - 2.0 * u3 + u3 * u),
-            1.0 - 6.0 * u2 + 4.0 * u3,
-            (-12.0 * u + 12.0 * u2) * il,
-            (-12.0 + 24.0 * u) * il * il,
-            24.0 * il * il * il,
-        ]
+        Derivatives {
+            w: l * (u - 2.0 * u3 + u3 * u),
+            w_x: 1.0 - 6.0 * u2 + 4.0 * u3,
+            w_xx: (-12.0 * u + 12.0 * u2) * il,
+            w_xxx: (-12.0 + 24.0 * u) * il * il,
+            w_xxxx: 24.0 * il * il * il,
+        }
     }
 
     /// The boundary shape `b(x) = −B(x)/ei2` (m per N·m of root moment) and
     /// its first four x-derivatives, `B = −Lx/3 + x²/2 − x³/(6L)` (7.8).
-    pub fn shape_b(&self, x: f64) -> [f64; 5] {
+    pub(crate) fn shape_b(&self, x: f64) -> Derivatives {
         let (l, il) = (self.len, self.inv_len);
         let e = -self.inv_ei;
         let u = x * il;
         // B = L²(−u/3 + u²/2 − u³/6)
-        [
-            e * l * l * (-u / 3.0 + u * u / 2.0 - u * u * u / 6.0),
-            e * l * (-1.0 / 3.0 + u - u * u / 2.0),
-            e * (1.0 - u),
-            -e * il,
-            0.0,
-        ]
+        Derivatives {
+            w: e * l * l * (-u / 3.0 + u * u / 2.0 - u * u * u / 6.0),
+            w_x: e * l * (-1.0 / 3.0 + u - u * u / 2.0),
+            w_xx: e * (1.0 - u),
+            w_xxx: -e * il,
+            w_xxxx: 0.0,
+        }
     }
 
-    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x` (m from the elbow) for basis
+    /// W, W_x, W_xx, W_xxx, W_xxxx at `x` (m from the elbow) for basis
     /// coefficients `c` (docs/model.md (7.9), (7.10)).
-    pub fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+    pub(crate) fn deflection(&self, c: &[f64], x: f64) -> Derivatives {
         let (s1, c1) = (PI * x * self.inv_len).sin_cos();
-        let mut d = [0.0; 5];
+        let mut d = Derivatives::default();
         let nm = self.modes.len();
         // the modes' shares of the boundary shapes come off the mode
         // coefficients: Σ φ_n (e_n − a_n θ̃2 − b_n M_b) + a θ̃2 + b M_b
@@ -176,19 +177,19 @@ impl BeamModel {
             let q = e - m.a_n * ta - m.b_n * mb;
             let (k, k2) = (m.k, m.k * m.k);
             let a = self.amplitude * q;
-            d[0] += a * s;
-            d[1] += a * k * co;
-            d[2] -= a * k2 * s;
-            d[3] -= a * k2 * k * co;
-            d[4] += a * k2 * k2 * s;
+            d.w += a * s;
+            d.w_x += a * k * co;
+            d.w_xx -= a * k2 * s;
+            d.w_xxx -= a * k2 * k * co;
+            d.w_xxxx += a * k2 * k2 * s;
             (s_before, s) = (s, 2.0 * c1 * s - s_before);
             (c_before, co) = (co, 2.0 * c1 * co - c_before);
         }
         if self.residual.is_some() {
-            let (a, b) = (self.shape_a(x), self.shape_b(x));
-            for j in 0..5 {
-                d[j] += a[j] * ta + b[j] * mb;
-            }
+            let shapes = self
+                .shape_a(x)
+                .zip_with(&self.shape_b(x), |a, b| a * ta + b * mb);
+            d = d.zip_with(&shapes, |d, s| d + s);
         }
         d
     }
@@ -202,43 +203,60 @@ impl BeamModel {
     ///   pinned conditions (a = a'' = 0 at both ends), so `ã = Σ_(n>N) a_n φ_n`
     ///   with `a_n = 0` for even n and `|a_n| φ_n amplitude = 96 L/(nπ)⁵` for
     ///   odd n (7.4), and `|ã^(j)| <= Σ_(odd n>N) 96 L^(1−j) (nπ)^(j−5)`.
-    pub fn derivative_bounds(&self) -> Vec<[f64; 5]> {
+    pub(crate) fn derivative_bounds(&self) -> Vec<Derivatives> {
         let amp = self.mode_amplitude();
+        // amp k^j, as (((amp k) k) k) k
         let mode_bound = |m: &Mode| {
-            let mut b = [amp; 5];
-            for j in 1..5 {
-                b[j] = b[j - 1] * m.k;
-            }
-            b
+            let mut b = amp;
+            Derivatives::by_order(|j| {
+                if j > 0 {
+                    b *= m.k;
+                }
+                b
+            })
         };
-        let mut out: Vec<[f64; 5]> = self.modes.iter().map(mode_bound).collect();
+        let mut out: Vec<Derivatives> = self.modes.iter().map(mode_bound).collect();
         if self.residual.is_some() {
             let l = self.len;
             // |a^(j)| and |b^(j)| on [0, L], bounded by their maxima or the sums of the
             // |coefficients| of their polynomials in u = x/L (shape_a, shape_b)
-            let a = [l * 4.0, 11.0, 24.0 / l, 36.0 / (l * l), 24.0 / l.powi(3)];
+            let a = Derivatives {
+                w: l * 4.0,
+                w_x: 11.0,
+                w_xx: 24.0 / l,
+                w_xxx: 36.0 / (l * l),
+                w_xxxx: 24.0 / l.powi(3),
+            };
             let e = 1.0 / self.ei;
-            let b = [e * l * l, e * l * 2.0, e, e / l, 0.0];
+            let b = Derivatives {
+                w: e * l * l,
+                w_x: e * l * 2.0,
+                w_xx: e,
+                w_xxx: e / l,
+                w_xxxx: 0.0,
+            };
             for (shape, share) in [
                 (a, self.modes.iter().map(|m| m.a_n).collect::<Vec<_>>()),
                 (b, self.modes.iter().map(|m| m.b_n).collect::<Vec<_>>()),
             ] {
                 let mut bound = shape;
                 for (m, s) in self.modes.iter().zip(share) {
-                    let mb = mode_bound(m);
-                    for j in 0..5 {
-                        bound[j] += s.abs() * mb[j];
-                    }
+                    bound = bound.zip_with(&mode_bound(m), |b, mb| b + s.abs() * mb);
                 }
                 out.push(bound);
             }
             let n = self.modes.len();
             if let Some(a_tilde) = out.get_mut(n) {
-                for (j, bound) in a_tilde.iter_mut().enumerate().take(4) {
+                let before = *a_tilde;
+                *a_tilde = Derivatives::by_order(|j| {
+                    let bound = before.order(j);
+                    if j >= 4 {
+                        return bound;
+                    }
                     let p = 5 - j as i32;
                     let tail = 96.0 * l.powi(1 - j as i32) * PI.powi(-p) * odd_tail(n, p);
-                    *bound = bound.min(tail);
-                }
+                    bound.min(tail)
+                });
             }
         }
         out
@@ -343,7 +361,7 @@ mod tests {
             let q = |f: &dyn Fn(f64) -> f64| integrate(60, 0.0, l, f);
             // ã and b̃ evaluated from their definitions, not from `deflection`
             let tilde = |x: f64, which: usize| {
-                let (a, bb) = (b.shape_a(x)[0], b.shape_b(x)[0]);
+                let (a, bb) = (b.shape_a(x).w, b.shape_b(x).w);
                 let mut v = if which == 0 { a } else { bb };
                 for m in &b.modes {
                     let share = if which == 0 { m.a_n } else { m.b_n };
@@ -392,14 +410,22 @@ mod tests {
                     b.deflection(&c, x + h),
                 );
                 for j in 0..4 {
-                    let fd = (hi[j] - lo[j]) / (2.0 * h);
+                    let fd = (hi.order(j) - lo.order(j)) / (2.0 * h);
+                    let next = mid.order(j + 1);
                     let tol =
-                        1e-5 * (mid[j + 1].abs() + bounds.iter().map(|b| b[j + 1]).sum::<f64>());
-                    assert!((fd - mid[j + 1]).abs() < tol, "{method:?} order {j} at {x}");
+                        1e-5 * (next.abs() + bounds.iter().map(|b| b.order(j + 1)).sum::<f64>());
+                    assert!((fd - next).abs() < tol, "{method:?} order {j} at {x}");
                 }
                 for j in 0..5 {
-                    let bound: f64 = bounds.iter().zip(&c).map(|(b, c)| b[j] * c.abs()).sum();
-                    assert!(mid[j].abs() <= bound * (1.0 + 1e-12), "bound of order {j}");
+                    let bound: f64 = bounds
+                        .iter()
+                        .zip(&c)
+                        .map(|(b, c)| b.order(j) * c.abs())
+                        .sum();
+                    assert!(
+                        mid.order(j).abs() <= bound * (1.0 + 1e-12),
+                        "bound of order {j}"
+                    );
                 }
             }
         }
@@ -416,9 +442,14 @@ mod tests {
             let mut unit = vec![0.0; b.basis_len()];
             unit[n] = 1.0;
             let bound = b.derivative_bounds()[n];
-            for (j, &bound) in bound.iter().enumerate().take(4) {
+            for j in 0..4 {
+                let bound = bound.order(j);
                 let sampled = (0..=4000)
-                    .map(|i| b.deflection(&unit, b.len * i as f64 / 4000.0)[j].abs())
+                    .map(|i| {
+                        b.deflection(&unit, b.len * i as f64 / 4000.0)
+                            .order(j)
+                            .abs()
+                    })
                     .fold(0.0, f64::max);
                 assert!(sampled <= bound * (1.0 + 1e-9), "N={n} order {j}");
                 assert!(
@@ -434,11 +465,11 @@ mod tests {
         let b = BeamModel::new(&Params::default().arm, 3, Method::Shifting);
         let (a0, al) = (b.shape_a(0.0), b.shape_a(b.len));
         // a = L A − x: a(0) = a(L) = 0, a''(0) = a''(L) = 0
-        assert!(a0[0].abs() < 1e-15 && al[0].abs() < 1e-15);
-        assert!(a0[2].abs() < 1e-15 && al[2].abs() < 1e-12);
+        assert!(a0.w.abs() < 1e-15 && al.w.abs() < 1e-15);
+        assert!(a0.w_xx.abs() < 1e-15 && al.w_xx.abs() < 1e-12);
         let (b0, bl) = (b.shape_b(0.0), b.shape_b(b.len));
         // b = −B/ei2: b(0) = b(L) = 0, ei2 b''(0) = −1, b''(L) = 0
-        assert!(b0[0].abs() < 1e-15 && bl[0].abs() < 1e-15);
-        assert!((b.ei * b0[2] + 1.0).abs() < 1e-12 && bl[2].abs() < 1e-12);
+        assert!(b0.w.abs() < 1e-15 && bl.w.abs() < 1e-15);
+        assert!((b.ei * b0.w_xx + 1.0).abs() < 1e-12 && bl.w_xx.abs() < 1e-12);
     }
 }

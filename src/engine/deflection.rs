@@ -70,6 +70,61 @@ pub(crate) fn grid_points(beam: &impl Basis) -> usize {
     (4 * beam.waves() + 1).max(9)
 }
 
+/// A deflection and its first four x-derivatives at one point (docs/model.md
+/// (7.9)), or upper bounds of their magnitudes over the beam (10.4).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Derivatives {
+    /// W, m (per unit coefficient for a shape).
+    pub w: f64,
+    /// W_x, rad.
+    pub w_x: f64,
+    /// W_xx, 1/m.
+    pub w_xx: f64,
+    /// W_xxx, 1/m².
+    pub w_xxx: f64,
+    /// W_xxxx, 1/m³.
+    pub w_xxxx: f64,
+}
+
+impl Derivatives {
+    /// The derivatives of orders j = 0..=4 from `order(j)`: for the formulas
+    /// whose terms depend on the order itself (the bounds of (10.4)).
+    pub(crate) fn by_order(mut order: impl FnMut(usize) -> f64) -> Self {
+        Derivatives {
+            w: order(0),
+            w_x: order(1),
+            w_xx: order(2),
+            w_xxx: order(3),
+            w_xxxx: order(4),
+        }
+    }
+
+    /// The derivative of order `j` (0 for W, up to 4 for W_xxxx), for the
+    /// same formulas; NaN past the fourth, which is not held.
+    pub(crate) fn order(&self, j: usize) -> f64 {
+        debug_assert!(j <= 4, "derivative of order {j}: only 0..=4 are held");
+        match j {
+            0 => self.w,
+            1 => self.w_x,
+            2 => self.w_xx,
+            3 => self.w_xxx,
+            4 => self.w_xxxx,
+            _ => f64::NAN,
+        }
+    }
+
+    /// Each derivative combined with `other`'s of the same order by `f`.
+    pub(crate) fn zip_with(&self, other: &Derivatives, f: impl Fn(f64, f64) -> f64) -> Self {
+        Derivatives {
+            w: f(self.w, other.w),
+            w_x: f(self.w_x, other.w_x),
+            w_xx: f(self.w_xx, other.w_xx),
+            w_xxx: f(self.w_xxx, other.w_xxx),
+            w_xxxx: f(self.w_xxxx, other.w_xxxx),
+        }
+    }
+}
+
 /// A basis of shapes β_k that W is expanded on, `W = Σ β_k c_k`: the chord
 /// model's ([`BeamModel`], docs/model.md (7.10)) or the hub-on-root one
 /// (docs/model.md (13.3)).
@@ -80,10 +135,10 @@ pub(crate) trait Basis {
     fn basis_len(&self) -> usize;
     /// The half-waves of the shortest wave W can hold (10.3).
     fn waves(&self) -> usize;
-    /// `[W, W_x, W_xx, W_xxx, W_xxxx]` at `x` (m) for coefficients `c`.
-    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5];
+    /// W and its x-derivatives at `x` (m) for coefficients `c`.
+    fn deflection(&self, c: &[f64], x: f64) -> Derivatives;
     /// For each shape an upper bound of `max |β_k^(j)|` over the beam, j = 0..=4.
-    fn derivative_bounds(&self) -> Vec<[f64; 5]>;
+    fn derivative_bounds(&self) -> Vec<Derivatives>;
 }
 
 impl Basis for BeamModel {
@@ -98,10 +153,10 @@ impl Basis for BeamModel {
         // the first modes above N
         self.modes.len() + if self.residual.is_some() { 2 } else { 0 }
     }
-    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+    fn deflection(&self, c: &[f64], x: f64) -> Derivatives {
         BeamModel::deflection(self, c, x)
     }
-    fn derivative_bounds(&self) -> Vec<[f64; 5]> {
+    fn derivative_bounds(&self) -> Vec<Derivatives> {
         BeamModel::derivative_bounds(self)
     }
 }
@@ -120,11 +175,11 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
         let bounds = beam.derivative_bounds();
         DeflectionGrid {
             beam: beam.clone(),
-            basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j])[0]),
-            basis_x: DMatrix::from_fn(k, g, |c, j| at(c, x[j])[1]),
-            mid: DVector::from_fn(k, |c, _| at(c, beam.length() / 2.0)[0]),
-            bound2: bounds.iter().map(|b| b[2]).collect(),
-            bound4: bounds.iter().map(|b| b[4]).collect(),
+            basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j]).w),
+            basis_x: DMatrix::from_fn(k, g, |c, j| at(c, x[j]).w_x),
+            mid: DVector::from_fn(k, |c, _| at(c, beam.length() / 2.0).w),
+            bound2: bounds.iter().map(|b| b.w_xx).collect(),
+            bound4: bounds.iter().map(|b| b.w_xxxx).collect(),
             x,
             step,
         }
@@ -238,7 +293,7 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
         let middle = 1.5 * secant - 0.25 * (a + b);
         if (a >= 0.0 && b >= 0.0 && middle < 0.0) || (a <= 0.0 && b <= 0.0 && middle > 0.0) {
             let x = 0.5 * (lo.x + hi.x);
-            let [w, w_x, ..] = self.beam.deflection(s.c, x);
+            let Derivatives { w, w_x, .. } = self.beam.deflection(s.c, x);
             let mid = End { x, w, w_x };
             if a > 0.0 && sign * w_x < 0.0 {
                 return Some(self.refine(s, lo, mid, sign));
@@ -261,7 +316,13 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
         let (mut lo, mut hi) = (lo.x, hi.x);
         let mut best = 0.0;
         for _ in 0..MAX_STEPS {
-            let [w, w_x, w_xx, w_xxx, _] = self.beam.deflection(c, x);
+            let Derivatives {
+                w,
+                w_x,
+                w_xx,
+                w_xxx,
+                ..
+            } = self.beam.deflection(c, x);
             if sign * w > sign * best {
                 best = w;
             }
@@ -344,7 +405,7 @@ mod tests {
 
     /// The largest |W| on a dense grid refined by golden-section search.
     fn dense(beam: &BeamModel, c: &[f64]) -> f64 {
-        let w = |x: f64| beam.deflection(c, x)[0];
+        let w = |x: f64| beam.deflection(c, x).w;
         let n = 20_000;
         let h = beam.len / n as f64;
         let j = (0..=n)
@@ -410,7 +471,7 @@ mod tests {
         let beam = BeamModel::new(&arm, 3, Method::AssumedModes);
         let grid = DeflectionGrid::new(&beam);
         let c = vec![1.0, 1e-4, 1.0 / 9.0 + 0.006];
-        let slope = |u: f64| beam.deflection(&c, u * beam.len)[1];
+        let slope = |u: f64| beam.deflection(&c, u * beam.len).w_x;
         let turns: Vec<f64> = (1..1000)
             .map(|i| i as f64 / 1000.0)
             .filter(|&u| slope(u - 0.001).signum() != slope(u).signum())

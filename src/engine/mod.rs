@@ -232,7 +232,7 @@ impl Solution {
         let mut c = [0.0; MAX_BASIS];
         let c = &mut c[..basis.basis_len()];
         self.coefficients_into(i, c);
-        basis.deflection(c, x)[0]
+        basis.deflection(c, x).w
     }
 
     /// §10 w_mid and w_max of every sample from its basis coefficients, on

@@ -18,6 +18,7 @@
 //! `C(x) = x³/(6 l2) − l2 x/6` (unit tip moment), made ρ-orthonormal to the
 //! sines and to each other, carry them.
 
+use super::deflection::Derivatives;
 use super::eigen::{self, EigenError};
 use super::quadrature::gauss_legendre;
 use crate::params::{Arm, MAX_MODES};
@@ -72,29 +73,29 @@ struct NodeValue {
 }
 
 impl Shape {
-    /// `[β, β', β'', β⁽³⁾, β⁽⁴⁾]` at `x` for sines of wave numbers
+    /// β, β', β'', β⁽³⁾, β⁽⁴⁾ at `x` for sines of wave numbers
     /// `k_n = nπ/L` and amplitude `a`.
-    fn eval(&self, x: f64, a: f64, len: f64) -> [f64; 5] {
+    fn eval(&self, x: f64, a: f64, len: f64) -> Derivatives {
         series(&self.poly, &self.sines, x, a, len)
     }
 
     /// Upper bounds of `max |β⁽ʲ⁾|` over [0, len], j = 0..=4: the
     /// polynomial's from its coefficients, the sines' exactly (the triangle
     /// inequality between the parts).
-    fn bounds(&self, a: f64, len: f64) -> [f64; 5] {
-        let mut b = [0.0; 5];
-        for (j, bj) in b.iter_mut().enumerate() {
+    fn bounds(&self, a: f64, len: f64) -> Derivatives {
+        Derivatives::by_order(|j| {
+            let mut bj = 0.0;
             // |d^j x^i| <= i!/(i−j)! len^(i−j) on [0, len]
             for (i, p) in self.poly.iter().enumerate().skip(j) {
                 let falling: f64 = ((i - j + 1)..=i).map(|f| f as f64).product();
-                *bj += p.abs() * falling * len.powi((i - j) as i32);
+                bj += p.abs() * falling * len.powi((i - j) as i32);
             }
             for (n, c) in self.sines.iter().enumerate() {
                 let k = (n + 1) as f64 * PI / len;
-                *bj += c.abs() * a * k.powi(j as i32);
+                bj += c.abs() * a * k.powi(j as i32);
             }
-        }
-        b
+            bj
+        })
     }
 
     /// `self − f · other`.
@@ -118,17 +119,17 @@ impl Shape {
     }
 }
 
-/// `[w, w', w'', w⁽³⁾, w⁽⁴⁾]` at `x` of the cubic `poly` plus the sine series
-/// `Σ sines_n a sin(nπx/len)`.
-fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> [f64; 5] {
+/// w, w', w'', w⁽³⁾, w⁽⁴⁾ at `x` of the cubic `poly` (coefficients of
+/// x⁰..x³) plus the sine series `Σ sines_n a sin(nπx/len)`.
+fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> Derivatives {
     let p = poly;
-    let mut d = [
-        p[0] + x * (p[1] + x * (p[2] + x * p[3])),
-        p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
-        2.0 * p[2] + 6.0 * x * p[3],
-        6.0 * p[3],
-        0.0,
-    ];
+    let mut d = Derivatives {
+        w: p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+        w_x: p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
+        w_xx: 2.0 * p[2] + 6.0 * x * p[3],
+        w_xxx: 6.0 * p[3],
+        w_xxxx: 0.0,
+    };
     for (i, c) in sines.iter().enumerate() {
         if *c == 0.0 {
             continue;
@@ -136,11 +137,11 @@ fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> [f64; 5] 
         let k = (i + 1) as f64 * PI / len;
         let (s, co) = (k * x).sin_cos();
         let (ak, k2) = (c * a, k * k);
-        d[0] += ak * s;
-        d[1] += ak * k * co;
-        d[2] -= ak * k2 * s;
-        d[3] -= ak * k2 * k * co;
-        d[4] += ak * k2 * k2 * s;
+        d.w += ak * s;
+        d.w_x += ak * k * co;
+        d.w_xx -= ak * k2 * s;
+        d.w_xxx -= ak * k2 * k * co;
+        d.w_xxxx += ak * k2 * k2 * s;
     }
     d
 }
@@ -293,7 +294,7 @@ impl RootBasis {
             shapes.push(s);
         }
         let k = shapes.len();
-        let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len)[1]);
+        let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len).w_x);
         let (d0, dl) = (slope(0.0), slope(len));
         let moment = |power: i32| {
             DVector::from_fn(k, |i, _| {
@@ -336,7 +337,7 @@ impl super::deflection::Basis for RootBasis {
         // the static shapes' remainders wiggle like the first sines above N
         self.shapes.len()
     }
-    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+    fn deflection(&self, c: &[f64], x: f64) -> Derivatives {
         // W = Σ c_k β_k is itself a cubic plus a sine series: combine the
         // coefficients, then evaluate once (at most MAX_MODES sines, as the
         // basis was built: no allocation)
@@ -352,7 +353,7 @@ impl super::deflection::Basis for RootBasis {
         }
         series(&poly, &sines[..self.sines], x, self.amplitude, self.len)
     }
-    fn derivative_bounds(&self) -> Vec<[f64; 5]> {
+    fn derivative_bounds(&self) -> Vec<Derivatives> {
         self.shapes
             .iter()
             .map(|s| s.bounds(self.amplitude, self.len))

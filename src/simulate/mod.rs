@@ -540,7 +540,7 @@ fn converged_run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::deflection::Basis;
+    use crate::engine::deflection::{Basis, Derivatives};
     use crate::engine::quadrature::gauss_legendre;
     use std::f64::consts::PI;
 
@@ -593,8 +593,8 @@ mod tests {
             .flat_map(|k| gauss_legendre(12, k as f64 * l2 / 4.0, (k + 1) as f64 * l2 / 4.0))
             .collect();
         for (x, wq) in nodes {
-            let [w, _, w_xx, ..] = basis.deflection(c, x);
-            let w_t = basis.deflection(c_t, x)[0];
+            let Derivatives { w, w_xx, .. } = basis.deflection(c, x);
+            let w_t = basis.deflection(c_t, x).w;
             let r_y = l1 * e1[1] + x * e2[1] + w * n2[1];
             let r_t: Vec<f64> = (0..2)
                 .map(|i| l1 * w1 * n1[i] + (x * w2 + w_t) * n2[i] - w * w2 * e2[i])
@@ -603,7 +603,7 @@ mod tests {
             potential += wq * (a.rho2 * g * r_y + 0.5 * a.ei2 * w_xx * w_xx);
         }
         // the hub on the root slope, the tip body on the tip (W(l2) = 0)
-        let slope_t = |x: f64| basis.deflection(c_t, x)[1];
+        let slope_t = |x: f64| basis.deflection(c_t, x).w_x;
         kinetic += 0.5 * a.ih2_used() * (w2 + slope_t(0.0)).powi(2);
         let p_t: Vec<f64> = (0..2).map(|i| l1 * w1 * n1[i] + l2 * w2 * n2[i]).collect();
         kinetic += 0.5 * a.tip_mass * (p_t[0] * p_t[0] + p_t[1] * p_t[1]);
