@@ -327,7 +327,8 @@ impl ExactPass<'_> {
         let b = r.basis;
         let (d1, dd1, d2, dd2) = (s.q1.dtheta, s.q1.ddtheta, s.q2.dtheta, s.q2.ddtheta);
         let load = s.load_over_density(r.l1, r.gravity);
-        let kappa = r.l1 * (d1 * d1 * s.cos_d - dd1 * s.sin_d) - r.gravity * s.sin2;
+        let t = &s.trig;
+        let kappa = r.l1 * (d1 * d1 * t.cos_d - dd1 * t.sin_d) - r.gravity * t.sin2;
         let bracket = kappa * b.mass_vector.dot(c) + dd2 * c.dot(c) + 2.0 * d2 * c.dot(c_t);
         // Q0 (13.6) with τ2_rigid, the bracket through the hub, and W θ2'²
         &b.mass_vector * load - &b.moment_vector * dd2

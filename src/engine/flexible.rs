@@ -6,6 +6,7 @@
 use super::beam::{BeamModel, Residual};
 use super::oscillator::Oscillator;
 use super::trajectory::JointState;
+use super::trig::ArmTrig;
 use crate::params::Initial;
 use nalgebra::Vector2;
 use std::ops::Range;
@@ -18,14 +19,8 @@ pub(crate) struct ArmSample {
     pub q1: JointState,
     /// Joint 2 (the chord): θ2, θ2', θ2''.
     pub q2: JointState,
-    /// sin D and cos D, D = θ2 − θ1.
-    pub sin_d: f64,
-    /// See `sin_d`.
-    pub cos_d: f64,
-    /// sin θ2 and cos θ2.
-    pub sin2: f64,
-    /// See `sin2`.
-    pub cos2: f64,
+    /// The sines and cosines of θ1, θ2 and D = θ2 − θ1.
+    pub trig: ArmTrig,
 }
 
 impl ArmSample {
@@ -33,8 +28,8 @@ impl ArmSample {
     /// `f/ρ2 = −[g cos θ2 + l1 (θ1'' cos D + θ1'² sin D)]`, for link 1 of
     /// length `l1` (m) under gravity `gravity` (m/s²).
     pub(crate) fn load_over_density(&self, l1: f64, gravity: f64) -> f64 {
-        let q1 = &self.q1;
-        -(gravity * self.cos2 + l1 * (q1.ddtheta * self.cos_d + q1.dtheta * q1.dtheta * self.sin_d))
+        let (q1, t) = (&self.q1, &self.trig);
+        -(gravity * t.cos2 + l1 * (q1.ddtheta * t.cos_d + q1.dtheta * q1.dtheta * t.sin_d))
     }
 }
 
@@ -251,12 +246,12 @@ fn add_boundary_shapes(w: &mut BeamIntegrals, r: &Residual, c: &[Vector2<f64>; 3
 pub(crate) fn flex_terms(l1: f64, gravity: f64, s: &ArmSample, w: &BeamIntegrals) -> FlexTerms {
     let (d1, dd1) = (s.q1.dtheta, s.q1.ddtheta);
     let (d2, dd2) = (s.q2.dtheta, s.q2.ddtheta);
-    let (sd, cd) = (s.sin_d, s.cos_d);
+    let (sd, cd) = (s.trig.sin_d, s.trig.cos_d);
     // (8.1) l1 ∫ρ2 [(W_tt − W θ2'²) cos D − (W θ2'' + 2 W_t θ2') sin D]
     let e1 = l1 * ((w.w_tt - w.w * d2 * d2) * cd - (w.w * dd2 + 2.0 * w.w_t * d2) * sd);
     // (8.2) ∫ρ2 [W² θ2'' + 2 W W_t θ2' + x W_tt + l1 W (θ1'² cos D − θ1'' sin D) − g W sin θ2]
     let e2 = w.w_w * dd2 + 2.0 * w.w_w_t * d2 + w.x_w_tt + l1 * w.w * (d1 * d1 * cd - dd1 * sd)
-        - gravity * w.w * s.sin2;
+        - gravity * w.w * s.trig.sin2;
     FlexTerms { e1, e2 }
 }
 

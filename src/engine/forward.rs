@@ -36,6 +36,7 @@ use super::kinematics::{dot, tip_from_trig, Tip};
 use super::rigid::RigidModel;
 use super::root_model::RootBasis;
 use super::trajectory::JointState;
+use super::trig::ArmTrig;
 use crate::params::Params;
 use nalgebra::{DMatrix, DMatrixView, DVector, DVectorView};
 
@@ -114,30 +115,9 @@ pub(crate) struct Torques {
     pub tau2: f64,
 }
 
-/// The angles of the state, with the sines and cosines they need.
-struct Pose {
-    sin1: f64,
-    cos1: f64,
-    sin2: f64,
-    cos2: f64,
-    sin_d: f64,
-    cos_d: f64,
-}
-
-impl Pose {
-    fn of(q: &DVector<f64>) -> Self {
-        let (sin1, cos1) = q.theta1().sin_cos();
-        let (sin2, cos2) = q.theta2().sin_cos();
-        let (sin_d, cos_d) = (q.theta2() - q.theta1()).sin_cos();
-        Pose {
-            sin1,
-            cos1,
-            sin2,
-            cos2,
-            sin_d,
-            cos_d,
-        }
-    }
+/// The sines and cosines of the angles of coordinates `q`.
+fn pose_of(q: &DVector<f64>) -> ArmTrig {
+    ArmTrig::of(q.theta1(), q.theta2())
 }
 
 /// What the arm's mass matrix (13.8) is made of besides the pose: the
@@ -218,11 +198,11 @@ impl ForwardModel {
 
     /// The tip (from the chord: W(l2) = 0) of coordinates `q` and velocities `v`.
     pub(crate) fn tip(&self, q: &DVector<f64>, v: &DVector<f64>) -> Tip {
-        let pose = Pose::of(q);
+        let pose = pose_of(q);
         self.tip_of(&pose, q, v)
     }
 
-    fn tip_of(&self, pose: &Pose, q: &DVector<f64>, v: &DVector<f64>) -> Tip {
+    fn tip_of(&self, pose: &ArmTrig, q: &DVector<f64>, v: &DVector<f64>) -> Tip {
         let joint = |theta: f64, dtheta: f64| JointState {
             theta,
             dtheta,
@@ -256,7 +236,7 @@ impl ForwardModel {
 
     /// `M(q)` of (13.8) into `m`.
     pub(crate) fn mass_matrix(&self, q: &DVector<f64>, m: &mut DMatrix<f64>) {
-        let pose = Pose::of(q);
+        let pose = pose_of(q);
         let parts = MassParts {
             rigid: &self.rigid,
             l1: self.l1,
@@ -277,7 +257,7 @@ impl ForwardModel {
         f: &mut DVector<f64>,
     ) {
         let k = self.basis.omega.len();
-        let pose = Pose::of(q);
+        let pose = pose_of(q);
         let (c, c_t) = (q.elastic(), v.elastic());
         let (w1, w2) = (v.theta1(), v.theta2());
         let (rg, l1, g) = (&self.rigid, self.l1, self.gravity);
@@ -338,7 +318,7 @@ impl ForwardModel {
         let mut q = DVector::zeros(ELASTIC + k);
         (q[THETA1], q[THETA2]) = (theta1, theta2);
         let still = DVector::zeros(ELASTIC + k);
-        let pose = Pose::of(&q);
+        let pose = pose_of(&q);
         let tip = self.tip_of(&pose, &q, &still);
         let force = self.surface.evaluate(tip.p, tip.v).force;
         let (b, g, rg) = (&self.basis, self.gravity, &self.rigid);

@@ -753,10 +753,14 @@ fn arm_samples<'a>(s: &'a Series, angles: &'a [Angles]) -> impl Iterator<Item = 
         ArmSample {
             q1: s.joint1(i),
             q2: s.joint2(i),
-            sin_d,
-            cos_d,
-            sin2: a.sin2,
-            cos2: a.cos2,
+            trig: trig::ArmTrig {
+                sin1: a.sin1,
+                cos1: a.cos1,
+                sin2: a.sin2,
+                cos2: a.cos2,
+                sin_d,
+                cos_d,
+            },
         }
     })
 }

@@ -1,6 +1,42 @@
 //! Sines and cosines along a smooth motion, cheaper than a library call per
 //! sample (a speed device: see the README's speed table).
 
+/// The sines and cosines of the arm's angles at one instant: of θ1, of θ2
+/// (the chord) and of `D = θ2 − θ1` (docs/model.md §4, §6), as the rigid
+/// and flexible terms and the forward model use them.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct ArmTrig {
+    /// sin θ1.
+    pub sin1: f64,
+    /// cos θ1.
+    pub cos1: f64,
+    /// sin θ2.
+    pub sin2: f64,
+    /// cos θ2.
+    pub cos2: f64,
+    /// sin D.
+    pub sin_d: f64,
+    /// cos D.
+    pub cos_d: f64,
+}
+
+impl ArmTrig {
+    /// By the library, for the angles `theta1`, `theta2` (rad).
+    pub(crate) fn of(theta1: f64, theta2: f64) -> Self {
+        let (sin1, cos1) = theta1.sin_cos();
+        let (sin2, cos2) = theta2.sin_cos();
+        let (sin_d, cos_d) = (theta2 - theta1).sin_cos();
+        ArmTrig {
+            sin1,
+            cos1,
+            sin2,
+            cos2,
+            sin_d,
+            cos_d,
+        }
+    }
+}
+
 /// Samples between library evaluations in [`sin_cos_along`].
 const RESYNC: usize = 32;
 
