@@ -232,7 +232,7 @@ impl Solution {
         let mut c = [0.0; MAX_BASIS];
         let c = &mut c[..basis.basis_len()];
         self.coefficients_into(i, c);
-        basis.deflection(c, x)[0]
+        basis.deflection(c, x).w
     }
 
     /// §10 w_mid and w_max of every sample from its basis coefficients, on
@@ -753,10 +753,14 @@ fn arm_samples<'a>(s: &'a Series, angles: &'a [Angles]) -> impl Iterator<Item = 
         ArmSample {
             q1: s.joint1(i),
             q2: s.joint2(i),
-            sin_d,
-            cos_d,
-            sin2: a.sin2,
-            cos2: a.cos2,
+            trig: trig::ArmTrig {
+                sin1: a.sin1,
+                cos1: a.cos1,
+                sin2: a.sin2,
+                cos2: a.cos2,
+                sin_d,
+                cos_d,
+            },
         }
     })
 }

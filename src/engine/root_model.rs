@@ -18,6 +18,7 @@
 //! `C(x) = x³/(6 l2) − l2 x/6` (unit tip moment), made ρ-orthonormal to the
 //! sines and to each other, carry them.
 
+use super::deflection::Derivatives;
 use super::eigen::{self, EigenError};
 use super::quadrature::gauss_legendre;
 use crate::params::{Arm, MAX_MODES};
@@ -61,30 +62,40 @@ pub struct RootBasis {
     amplitude: f64,
 }
 
+/// A shape at one quadrature node: what the inner products of (13.3)–(13.4)
+/// need of it.
+#[derive(Debug, Clone, Copy)]
+struct NodeValue {
+    /// β at the node, per unit coefficient.
+    value: f64,
+    /// β'' at the node, 1/m² per unit coefficient.
+    d2: f64,
+}
+
 impl Shape {
-    /// `[β, β', β'', β⁽³⁾, β⁽⁴⁾]` at `x` for sines of wave numbers
+    /// β, β', β'', β⁽³⁾, β⁽⁴⁾ at `x` for sines of wave numbers
     /// `k_n = nπ/L` and amplitude `a`.
-    fn eval(&self, x: f64, a: f64, len: f64) -> [f64; 5] {
+    fn eval(&self, x: f64, a: f64, len: f64) -> Derivatives {
         series(&self.poly, &self.sines, x, a, len)
     }
 
     /// Upper bounds of `max |β⁽ʲ⁾|` over [0, len], j = 0..=4: the
     /// polynomial's from its coefficients, the sines' exactly (the triangle
     /// inequality between the parts).
-    fn bounds(&self, a: f64, len: f64) -> [f64; 5] {
-        let mut b = [0.0; 5];
-        for (j, bj) in b.iter_mut().enumerate() {
+    fn bounds(&self, a: f64, len: f64) -> Derivatives {
+        Derivatives::by_order(|j| {
+            let mut bj = 0.0;
             // |d^j x^i| <= i!/(i−j)! len^(i−j) on [0, len]
             for (i, p) in self.poly.iter().enumerate().skip(j) {
                 let falling: f64 = ((i - j + 1)..=i).map(|f| f as f64).product();
-                *bj += p.abs() * falling * len.powi((i - j) as i32);
+                bj += p.abs() * falling * len.powi((i - j) as i32);
             }
             for (n, c) in self.sines.iter().enumerate() {
                 let k = (n + 1) as f64 * PI / len;
-                *bj += c.abs() * a * k.powi(j as i32);
+                bj += c.abs() * a * k.powi(j as i32);
             }
-        }
-        b
+            bj
+        })
     }
 
     /// `self − f · other`.
@@ -108,17 +119,17 @@ impl Shape {
     }
 }
 
-/// `[w, w', w'', w⁽³⁾, w⁽⁴⁾]` at `x` of the cubic `poly` plus the sine series
-/// `Σ sines_n a sin(nπx/len)`.
-fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> [f64; 5] {
+/// w, w', w'', w⁽³⁾, w⁽⁴⁾ at `x` of the cubic `poly` (coefficients of
+/// x⁰..x³) plus the sine series `Σ sines_n a sin(nπx/len)`.
+fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> Derivatives {
     let p = poly;
-    let mut d = [
-        p[0] + x * (p[1] + x * (p[2] + x * p[3])),
-        p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
-        2.0 * p[2] + 6.0 * x * p[3],
-        6.0 * p[3],
-        0.0,
-    ];
+    let mut d = Derivatives {
+        w: p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+        w_x: p[1] + x * (2.0 * p[2] + 3.0 * x * p[3]),
+        w_xx: 2.0 * p[2] + 6.0 * x * p[3],
+        w_xxx: 6.0 * p[3],
+        w_xxxx: 0.0,
+    };
     for (i, c) in sines.iter().enumerate() {
         if *c == 0.0 {
             continue;
@@ -126,11 +137,11 @@ fn series(poly: &[f64; 4], sines: &[f64], x: f64, a: f64, len: f64) -> [f64; 5] 
         let k = (i + 1) as f64 * PI / len;
         let (s, co) = (k * x).sin_cos();
         let (ak, k2) = (c * a, k * k);
-        d[0] += ak * s;
-        d[1] += ak * k * co;
-        d[2] -= ak * k2 * s;
-        d[3] -= ak * k2 * k * co;
-        d[4] += ak * k2 * k2 * s;
+        d.w += ak * s;
+        d.w_x += ak * k * co;
+        d.w_xx -= ak * k2 * s;
+        d.w_xxx -= ak * k2 * k * co;
+        d.w_xxxx += ak * k2 * k2 * s;
     }
     d
 }
@@ -152,7 +163,22 @@ impl RootBasis {
     pub(crate) fn hub_coupling(&self, ih2: f64, tip_inertia: f64) -> DVector<f64> {
         &self.moment_vector + &self.slope_root * ih2 + &self.slope_tip * tip_inertia
     }
+}
 
+/// The mass matrix of the zero dynamics, `Mz = Mcc − β'(0) M2cᵀ` (14.2)
+/// (kg per unit coefficient): what is left of the beam's mass `mcc` once
+/// joint 2's motor holds the chord, with `slope_root` the root slopes
+/// `β'(0)` (1/m) and `m2c` the coupling [`RootBasis::hub_coupling`], all on
+/// the same shapes.
+pub(crate) fn zero_dynamics_mass(
+    mcc: &DMatrix<f64>,
+    slope_root: &DVector<f64>,
+    m2c: &DVector<f64>,
+) -> DMatrix<f64> {
+    mcc - slope_root * m2c.transpose()
+}
+
+impl RootBasis {
     /// The damping matrix `C = M V diag(2 ζ ω_k) Vᵀ M` that puts the modal
     /// damping ratio `zeta` on each coupled mode (`VᵀCV = diag(2ζω)` where
     /// `VᵀMV = I`).
@@ -200,43 +226,49 @@ impl RootBasis {
         // every shape is tabulated once at the quadrature nodes: its value
         // and second derivative there (the sines' from one table of sin, so
         // that no trigonometry is repeated per inner product)
-        let sine_table: Vec<Vec<[f64; 2]>> = (0..n)
+        let sine_table: Vec<Vec<NodeValue>> = (0..n)
             .map(|i| {
                 let kw = (i + 1) as f64 * PI / len;
                 q.iter()
                     .map(|&(x, _)| {
                         let s = amplitude * (kw * x).sin();
-                        [s, -kw * kw * s]
+                        NodeValue {
+                            value: s,
+                            d2: -kw * kw * s,
+                        }
                     })
                     .collect()
             })
             .collect();
-        let tabulate = |sh: &Shape| -> Vec<[f64; 2]> {
+        let tabulate = |sh: &Shape| -> Vec<NodeValue> {
             q.iter()
                 .enumerate()
                 .map(|(j, &(x, _))| {
                     let p = &sh.poly;
-                    let mut v = [
-                        p[0] + x * (p[1] + x * (p[2] + x * p[3])),
-                        2.0 * p[2] + 6.0 * x * p[3],
-                    ];
+                    let mut v = NodeValue {
+                        value: p[0] + x * (p[1] + x * (p[2] + x * p[3])),
+                        d2: 2.0 * p[2] + 6.0 * x * p[3],
+                    };
                     for (c, table) in sh.sines.iter().zip(&sine_table) {
-                        v[0] += c * table[j][0];
-                        v[1] += c * table[j][1];
+                        v.value += c * table[j].value;
+                        v.d2 += c * table[j].d2;
                     }
                     v
                 })
                 .collect()
         };
-        // ∫ a b dx (order 0) or ∫ a'' b'' dx (order 1) from two tables
-        let inner = |a: &[[f64; 2]], b: &[[f64; 2]], order: usize| -> f64 {
+        // ∫ a b dx (`NodeValue::value`) or ∫ a'' b'' dx (`NodeValue::d2`)
+        // from two tables
+        let inner = |a: &[NodeValue], b: &[NodeValue], part: fn(&NodeValue) -> f64| -> f64 {
             q.iter()
                 .zip(a.iter().zip(b))
-                .map(|(&(_, w), (u, v))| w * u[order] * v[order])
+                .map(|(&(_, w), (u, v))| w * part(u) * part(v))
                 .sum()
         };
+        let value: fn(&NodeValue) -> f64 = |v| v.value;
+        let d2: fn(&NodeValue) -> f64 = |v| v.d2;
         let mut shapes: Vec<Shape> = (0..n).map(sine).collect();
-        let mut tables: Vec<Vec<[f64; 2]>> = shapes.iter().map(&tabulate).collect();
+        let mut tables: Vec<Vec<NodeValue>> = shapes.iter().map(&tabulate).collect();
         // (13.3) the static shapes B and C, made ρ-orthonormal to the sines
         // and to each other (Gram–Schmidt, twice for rounding)
         let with = statics;
@@ -251,31 +283,31 @@ impl RootBasis {
             };
             for _ in 0..2 {
                 for (b, tb) in shapes.iter().zip(&tables) {
-                    let f = rho * inner(&tabulate(&s), tb, 0);
+                    let f = rho * inner(&tabulate(&s), tb, value);
                     s = s.minus(f, b);
                 }
             }
             let ts = tabulate(&s);
-            let norm = (rho * inner(&ts, &ts, 0)).sqrt();
+            let norm = (rho * inner(&ts, &ts, value)).sqrt();
             let s = s.scaled(1.0 / norm);
             tables.push(tabulate(&s));
             shapes.push(s);
         }
         let k = shapes.len();
-        let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len)[1]);
+        let slope = |x: f64| DVector::from_fn(k, |i, _| shapes[i].eval(x, amplitude, len).w_x);
         let (d0, dl) = (slope(0.0), slope(len));
         let moment = |power: i32| {
             DVector::from_fn(k, |i, _| {
                 q.iter()
                     .zip(&tables[i])
-                    .map(|(&(x, w), v)| w * rho * x.powi(power) * v[0])
+                    .map(|(&(x, w), v)| w * rho * x.powi(power) * v.value)
                     .sum::<f64>()
             })
         };
         let (mass_vector, moment_vector) = (moment(0), moment(1));
-        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&tables[i], &tables[j], 0));
+        let gram = DMatrix::from_fn(k, k, |i, j| rho * inner(&tables[i], &tables[j], value));
         let mass = gram + &d0 * d0.transpose() * ih2 + &dl * dl.transpose() * tip;
-        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&tables[i], &tables[j], 1));
+        let stiffness = DMatrix::from_fn(k, k, |i, j| ei * inner(&tables[i], &tables[j], d2));
         let (omega, modes) = generalised_modes(&mass, &stiffness)?;
         Ok(RootBasis {
             len,
@@ -305,7 +337,7 @@ impl super::deflection::Basis for RootBasis {
         // the static shapes' remainders wiggle like the first sines above N
         self.shapes.len()
     }
-    fn deflection(&self, c: &[f64], x: f64) -> [f64; 5] {
+    fn deflection(&self, c: &[f64], x: f64) -> Derivatives {
         // W = Σ c_k β_k is itself a cubic plus a sine series: combine the
         // coefficients, then evaluate once (at most MAX_MODES sines, as the
         // basis was built: no allocation)
@@ -321,7 +353,7 @@ impl super::deflection::Basis for RootBasis {
         }
         series(&poly, &sines[..self.sines], x, self.amplitude, self.len)
     }
-    fn derivative_bounds(&self) -> Vec<[f64; 5]> {
+    fn derivative_bounds(&self) -> Vec<Derivatives> {
         self.shapes
             .iter()
             .map(|s| s.bounds(self.amplitude, self.len))
