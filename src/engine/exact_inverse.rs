@@ -28,7 +28,6 @@ use super::eigen::{self, EigenError};
 use super::flexible::{ArmSample, FlexTerms};
 use super::root_model::RootBasis;
 use super::root_pass::RootPass;
-use crate::params::{HubModel, Params};
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// The window is chosen so that the slowest unstable mode decays by
@@ -277,30 +276,6 @@ impl ModeStep {
         ];
         self.weights.iter().zip(a).map(|(w, a)| w * a).sum()
     }
-}
-
-/// The window `T_pre = T_post` (s) for `p`: `flex.preactuation_s`, or
-/// [`WINDOW_DECAYS`] over the slowest unstable eigenvalue of its zero
-/// dynamics; 0 when the exact inverse does not apply, or (shown as the auto
-/// value only: a run reports why) when its zero dynamics cannot be computed.
-pub fn auto_preactuation_s(p: &Params) -> f64 {
-    if p.flex.hub != HubModel::Root || !p.flex.enabled {
-        return 0.0;
-    }
-    let arm = &p.arm;
-    RootBasis::new(arm, p.flex.modes, arm.ih2_used())
-        .map_err(ExactError::from)
-        .and_then(|basis| {
-            ZeroDynamics::new(
-                &basis,
-                arm.ih2_used(),
-                arm.tip_inertia,
-                p.flex.damping_ratio,
-            )
-        })
-        .ok()
-        .and_then(|z| z.slowest_unstable())
-        .map_or(0.0, |l| WINDOW_DECAYS / l)
 }
 
 /// The exact inverse over the samples of a window.

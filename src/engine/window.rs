@@ -126,3 +126,41 @@ pub fn exact_window(p: &Checked) -> Option<Window> {
         .flatten()
         .map(|plan| plan.window)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rule_caps_the_automatic_window_at_ten_seconds_and_at_the_budget() {
+        // 20/λ = 20 s is cut to 10 s; 20/λ = 0.5 s is kept, in whole samples
+        let capped = Window::choose(None, 1.0, 0.01, usize::MAX);
+        assert_eq!((capped.n_pre, capped.chosen), (1000, WindowChoice::Capped));
+        let auto = Window::choose(None, 40.0, 0.01, usize::MAX);
+        assert_eq!((auto.n_pre, auto.chosen), (50, WindowChoice::Auto));
+        // a given window too, is cut to what the budget leaves
+        let budget = Window::choose(Some(2.0), 40.0, 0.01, 30);
+        assert_eq!((budget.n_pre, budget.chosen), (30, WindowChoice::Budget));
+        assert!((budget.preactuation_s - 0.3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_window_shown_for_auto_is_the_one_the_run_uses() {
+        let mut p = crate::presets::load_embedded("quintic-profile").unwrap();
+        p.flex.hub = HubModel::Root;
+        p.flex.inverse = Inverse::Exact;
+        let checked = p.check().unwrap();
+        let shown = exact_window(&checked).unwrap();
+        let run = super::super::solve(&checked)
+            .unwrap()
+            .summary
+            .exact
+            .unwrap();
+        assert_eq!(shown.preactuation_s, run.preactuation_s);
+        assert_eq!(shown.slowest_unstable, run.slowest_unstable);
+        assert_eq!(shown.chosen, run.chosen);
+        // not asked for: none
+        p.flex.inverse = Inverse::OnePass;
+        assert_eq!(exact_window(&p.check().unwrap()), None);
+    }
+}

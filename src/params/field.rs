@@ -298,6 +298,15 @@ impl Field {
     /// last value inside; a step below an optional field's lower limit goes
     /// back to `auto`. The flag is true when the range cut the step short.
     pub fn step_within(&self, p: &Params, steps: i32) -> (Value, bool) {
+        self.step_within_auto(p, steps, None)
+    }
+
+    /// As [`Field::step_within`], a step from `auto` starting at `auto`
+    /// when given (in the field's unit) in place of the field's own rule:
+    /// for the value `auto` stands for where only the engine computes it
+    /// (`flex.preactuation_s`: the workbench asks the engine, which params
+    /// does not call). Without either, a step from `auto` starts at 0.
+    pub fn step_within_auto(&self, p: &Params, steps: i32, auto: Option<f64>) -> (Value, bool) {
         let current = self.get(p);
         let real = |lo: Bound, hi: Bound, x: f64, to: f64, optional: bool| -> (Value, bool) {
             if bound_ok(to, lo, hi) {
@@ -322,7 +331,7 @@ impl Field {
                 real(lo, hi, x, round_sig(x + f64::from(steps) * self.step), true)
             }
             (Kind::OptionalReal { lo, hi }, Value::Auto) => {
-                let base = self.auto.map_or(0.0, |f| f(p));
+                let base = auto.or_else(|| self.auto.map(|f| f(p))).unwrap_or(0.0);
                 let to = round_sig(base + f64::from(steps) * self.step);
                 match real(lo, hi, base, to, false) {
                     (Value::Real(v), cut) if v != base || !cut => (Value::Real(v), cut),

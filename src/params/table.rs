@@ -608,10 +608,9 @@ pub static FIELDS: &[Field] = &[
         0.01,
         false,
         Meta,
-        "exact inverse: how long the torques act before and after the motion; auto = 20/λ, λ the slowest unstable eigenvalue of the zero dynamics",
+        "exact inverse: how long the torques act before and after the motion; auto = 20/λ, λ the slowest unstable eigenvalue of the zero dynamics, at most 10 s and what the cost budget leaves",
         |p| opt(p.flex.preactuation_s),
-        |p, v| p.flex.preactuation_s = opt_real(v),
-        auto = |p| crate::engine::exact_inverse::auto_preactuation_s(p)
+        |p, v| p.flex.preactuation_s = opt_real(v)
     ),
 ];
 

@@ -45,7 +45,7 @@ impl App {
     pub(super) fn step(&mut self, steps: i32) {
         let f = self.focused_field();
         let before = f.get(&self.params);
-        let (v, cut) = f.step_within(&self.params, steps);
+        let (v, cut) = f.step_within_auto(&self.params, steps, engine_auto(f, &self.params));
         if v == before {
             if cut {
                 self.info(format!(
@@ -106,5 +106,45 @@ impl App {
         } else {
             self.quit = true;
         }
+    }
+}
+
+/// The value `auto` stands for where only the engine computes it (the
+/// field table's rule is in words): for `flex.preactuation_s` the exact
+/// inverse's window as a run of `p` chooses it ([`crate::engine::window`]),
+/// 0 s where the exact inverse is not in use. None for the other fields,
+/// and for a value that is not `auto`.
+fn engine_auto(f: &Field, p: &Checked) -> Option<f64> {
+    let auto = f.key == "flex.preactuation_s" && f.get(p) == crate::params::Value::Auto;
+    auto.then(|| crate::engine::exact_window(p).map_or(0.0, |w| w.preactuation_s))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::engine_auto;
+    use crate::params::{field, HubModel, Inverse, Value};
+
+    #[test]
+    fn a_step_from_auto_pre_actuation_starts_at_the_window_the_run_uses() {
+        let mut p = crate::presets::load_embedded("quintic-profile").unwrap();
+        p.flex.hub = HubModel::Root;
+        p.flex.inverse = Inverse::Exact;
+        let checked = p.check().unwrap();
+        let f = field("flex.preactuation_s").unwrap();
+        let window = crate::engine::solve(&checked)
+            .unwrap()
+            .summary
+            .exact
+            .unwrap();
+        let auto = engine_auto(f, &checked);
+        assert_eq!(auto, Some(window.preactuation_s));
+        let (v, cut) = f.step_within_auto(&checked, 1, auto);
+        let to = window.preactuation_s + f.step;
+        assert!(
+            matches!(v, Value::Real(x) if (x - to).abs() < 1e-9) && !cut,
+            "{v:?} {cut}"
+        );
+        // another field, or a value given, asks the engine nothing
+        assert_eq!(engine_auto(field("flex.modes").unwrap(), &checked), None);
     }
 }

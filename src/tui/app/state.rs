@@ -193,12 +193,14 @@ pub(super) fn solve_cost(p: &Params) -> f64 {
     if p.flex.enabled && p.flex.inverse == crate::params::Inverse::Exact {
         // the exact inverse (docs/model.md §14) runs over its window too,
         // and costs about 14 one-pass samples per sample (benches/engine.rs)
-        let h = p.trajectory.duration / (n - 1.0).max(1.0);
+        // its samples either side as the run chooses them (none where the
+        // parameters are refused: such a run is not solved)
         let window = p
-            .flex
-            .preactuation_s
-            .unwrap_or_else(|| crate::engine::exact_inverse::auto_preactuation_s(p));
-        let total = n + 2.0 * (window / h).ceil();
+            .check()
+            .ok()
+            .and_then(|c| crate::engine::exact_window(&c))
+            .map_or(0, |w| w.n_pre);
+        let total = n + 2.0 * window as f64;
         EXACT_COST * total * (1.0 + 0.5 * p.flex.modes as f64)
     } else if p.flex.enabled {
         n * (1.0 + 0.5 * (p.flex.modes * p.flex.iterations) as f64)
