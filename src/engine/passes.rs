@@ -36,9 +36,13 @@ pub(crate) struct FlexReport {
 /// the angle functions of each sample, and the loads at rest.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Drive<'a> {
+    /// The parameters.
     pub p: &'a Params,
+    /// The sample step, s.
     pub h: f64,
+    /// Sines and cosines of the joint angles, one per sample.
     pub angles: &'a [Angles],
+    /// The loads with the joints held at rest in the start pose.
     pub at_rest: AtRest,
 }
 

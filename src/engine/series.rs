@@ -91,6 +91,7 @@ impl Series {
         }
     }
 
+    /// Make every column `n` samples long (the solve overwrites them all).
     pub(crate) fn resize(&mut self, n: usize) {
         for v in [
             &mut self.t,

@@ -29,9 +29,13 @@ pub struct Workspace {
 /// Sines and cosines of the joint angles at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct Angles {
+    /// sin θ1.
     pub sin1: f64,
+    /// cos θ1.
     pub cos1: f64,
+    /// sin θ2.
     pub sin2: f64,
+    /// cos θ2.
     pub cos2: f64,
 }
 
