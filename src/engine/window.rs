@@ -163,4 +163,17 @@ mod tests {
         p.flex.inverse = Inverse::OnePass;
         assert_eq!(exact_window(&p.check().unwrap()), None);
     }
+
+    #[test]
+    fn the_field_table_states_the_same_cap() {
+        // params does not call the engine: its range and its words must
+        // agree with MAX_WINDOW_S
+        let f = crate::params::field("flex.preactuation_s").unwrap();
+        let hi = match f.kind {
+            crate::params::Kind::OptionalReal { hi, .. } => hi,
+            _ => panic!("{:?}", f.kind),
+        };
+        assert_eq!(hi, crate::params::Bound::Closed(MAX_WINDOW_S));
+        assert!(f.help.contains("at most 10 s"), "{}", f.help);
+    }
 }
