@@ -93,7 +93,10 @@ fn files_of(m: &str) -> Vec<PathBuf> {
             let p = e.expect("dir entry").path();
             if p.is_dir() {
                 dirs.push(p);
-            } else if p.extension().is_some_and(|x| x == "rs") {
+            } else if p.extension().is_some_and(|x| x == "rs")
+                && !p.to_string_lossy().ends_with("_tests.rs")
+            {
+                // a `*_tests.rs` file is a `#[cfg(test)]` module as a whole
                 out.push(p);
             }
         }
@@ -195,9 +198,8 @@ fn every_top_module_of_src_has_a_floor() {
 
 /// Known crossings, each (file under src/, module it names): left for their
 /// own change, listed so that no other one comes in and so that this list is
-/// emptied when one is gone. `params/table.rs` computes the field
-/// `flex.preactuation_s`'s auto value with `engine::exact_inverse`.
-const KNOWN: &[(&str, &str)] = &[("params/table.rs", "engine")];
+/// emptied when one is gone. None today.
+const KNOWN: &[(&str, &str)] = &[];
 
 #[test]
 fn each_module_names_only_the_floors_below_it() {
