@@ -11,8 +11,9 @@ use super::oscillator::Oscillator;
 use super::root_model::RootBasis;
 use super::root_pass::RootPass;
 use super::series::{Coefficients, Series};
-use super::solve::{Angles, AtRest};
+use super::solve::AtRest;
 use super::summary::{self, ExactWindow, FewerModes, ModeCheck};
+use super::trig::ArmTrig;
 use super::window::Window;
 use super::SolveError;
 use crate::params::Params;
@@ -41,7 +42,7 @@ pub(crate) struct Drive<'a> {
     /// The sample step, s.
     pub h: f64,
     /// Sines and cosines of the joint angles, one per sample.
-    pub angles: &'a [Angles],
+    pub angles: &'a [ArmTrig],
     /// The loads with the joints held at rest in the start pose.
     pub at_rest: AtRest,
 }
@@ -233,7 +234,7 @@ struct Passes {
 fn asada(
     pass: &Pass,
     iterations: usize,
-    angles: &[Angles],
+    angles: &[ArmTrig],
     s: &mut Series,
     co: &mut Coefficients,
 ) -> Passes {
@@ -294,7 +295,7 @@ fn asada(
 /// with fewer modes (N·m), with [`Pass::fewer`].
 fn chord_pass(
     pass: &Pass,
-    angles: &[Angles],
+    angles: &[ArmTrig],
     s: &mut Series,
     co: &mut Coefficients,
 ) -> Option<f64> {
@@ -324,21 +325,11 @@ fn max_correction(s: &Series) -> f64 {
 }
 
 /// The joint states and angle functions of each sample, for a flexible pass.
-fn arm_samples<'a>(s: &'a Series, angles: &'a [Angles]) -> impl Iterator<Item = ArmSample> + 'a {
-    angles.iter().enumerate().map(|(i, a)| {
-        let (sin_d, cos_d) = a.d();
-        ArmSample {
-            q1: s.joint1(i),
-            q2: s.joint2(i),
-            trig: super::trig::ArmTrig {
-                sin1: a.sin1,
-                cos1: a.cos1,
-                sin2: a.sin2,
-                cos2: a.cos2,
-                sin_d,
-                cos_d,
-            },
-        }
+fn arm_samples<'a>(s: &'a Series, angles: &'a [ArmTrig]) -> impl Iterator<Item = ArmSample> + 'a {
+    angles.iter().enumerate().map(|(i, a)| ArmSample {
+        q1: s.joint1(i),
+        q2: s.joint2(i),
+        trig: *a,
     })
 }
 

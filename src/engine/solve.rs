@@ -13,8 +13,9 @@ use super::root_model::RootBasis;
 use super::series::{FlexModel, Series, Solution};
 use super::summary::{self, Peak, Summary, Verdict};
 use super::trajectory::{JointState, Motion};
+use super::trig::{self, ArmTrig};
 use super::window;
-use super::{kinematics, trig, SolveError};
+use super::{kinematics, SolveError};
 use crate::params::{Checked, HubModel, Params, Profile};
 use std::f64::consts::TAU;
 
@@ -23,30 +24,7 @@ use std::f64::consts::TAU;
 #[derive(Debug, Default, Clone)]
 pub struct Workspace {
     /// The angle functions of each sample, for the flexible pass.
-    angles: Vec<Angles>,
-}
-
-/// Sines and cosines of the joint angles at one sample.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(crate) struct Angles {
-    /// sin θ1.
-    pub sin1: f64,
-    /// cos θ1.
-    pub cos1: f64,
-    /// sin θ2.
-    pub sin2: f64,
-    /// cos θ2.
-    pub cos2: f64,
-}
-
-impl Angles {
-    /// sin D and cos D of D = θ2 − θ1.
-    pub(crate) fn d(&self) -> (f64, f64) {
-        (
-            self.sin2 * self.cos1 - self.cos2 * self.sin1,
-            self.cos2 * self.cos1 + self.sin2 * self.sin1,
-        )
-    }
+    angles: Vec<ArmTrig>,
 }
 
 /// Solve the inverse dynamics of checked parameters ([`Params::check`]).
@@ -132,7 +110,7 @@ fn choose_model(
 /// (T exactly at its sample; `n_pre` samples of rest before the motion and
 /// as many after it) into `s`, resized to them, and the sines and cosines of
 /// the joint angles of each sample into `angles`.
-fn motion(p: &Params, n_pre: usize, s: &mut Series, angles: &mut Vec<Angles>) {
+fn motion(p: &Params, n_pre: usize, s: &mut Series, angles: &mut Vec<ArmTrig>) {
     let motion = p.trajectory.samples.max(2);
     let duration = p.trajectory.duration;
     let h = window::sample_step(p);
@@ -164,12 +142,7 @@ fn motion(p: &Params, n_pre: usize, s: &mut Series, angles: &mut Vec<Angles>) {
     angles.extend(
         trig::sin_cos_along(s.theta1.iter().copied())
             .zip(trig::sin_cos_along(s.theta2.iter().copied()))
-            .map(|((sin1, cos1), (sin2, cos2))| Angles {
-                sin1,
-                cos1,
-                sin2,
-                cos2,
-            }),
+            .map(|(joint1, joint2)| ArmTrig::from_sin_cos(joint1, joint2)),
     );
 }
 
@@ -194,16 +167,16 @@ impl AtRest {
 /// `s`, the tip (§4), its contact (§5), the rigid hub torques (§6) and the
 /// wrist force (5.6), into `s`. Returns the loads with the joints held at
 /// rest in the start pose.
-fn rigid_pass(p: &Params, s: &mut Series, angles: &[Angles]) -> AtRest {
+fn rigid_pass(p: &Params, s: &mut Series, angles: &[ArmTrig]) -> AtRest {
     let arm = &p.arm;
     let surface = SurfaceModel::new(&p.surface);
     let rigid = RigidModel::new(arm);
     // the tip, its contact and the rigid hub torques (τ1, τ2) of a state
-    let rigid_state = |q1: &JointState, q2: &JointState, a: &Angles| {
+    let rigid_state = |q1: &JointState, q2: &JointState, a: &ArmTrig| {
         let tip =
             kinematics::tip_from_trig(arm.l1, arm.l2, q1, q2, (a.sin1, a.cos1), (a.sin2, a.cos2));
         let contact = surface.evaluate(tip.p, tip.v);
-        let e = rigid.generalized(q1, q2, a.d(), a.cos1, a.cos2);
+        let e = rigid.generalized(q1, q2, (a.sin_d, a.cos_d), a.cos1, a.cos2);
         let torques = rigid::hub_torques(e, &tip, contact.force);
         (tip, contact, torques)
     };
@@ -247,7 +220,7 @@ fn flexible_pass(
     p: &Params,
     h: f64,
     model: FlexModel,
-    angles: &[Angles],
+    angles: &[ArmTrig],
     at_rest: AtRest,
     sol: &mut Solution,
 ) -> Result<FlexReport, SolveError> {

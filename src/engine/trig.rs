@@ -21,6 +21,20 @@ pub(crate) struct ArmTrig {
 }
 
 impl ArmTrig {
+    /// From the sines and cosines of θ1 and θ2, with those of D = θ2 − θ1
+    /// by the angle-difference formulas (as the solve turns them along the
+    /// motion, [`sin_cos_along`]).
+    pub(crate) fn from_sin_cos((sin1, cos1): (f64, f64), (sin2, cos2): (f64, f64)) -> Self {
+        ArmTrig {
+            sin1,
+            cos1,
+            sin2,
+            cos2,
+            sin_d: sin2 * cos1 - cos2 * sin1,
+            cos_d: cos2 * cos1 + sin2 * sin1,
+        }
+    }
+
     /// By the library, for the angles `theta1`, `theta2` (rad).
     pub(crate) fn of(theta1: f64, theta2: f64) -> Self {
         let (sin1, cos1) = theta1.sin_cos();
