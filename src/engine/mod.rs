@@ -22,6 +22,7 @@ pub(crate) mod flexible;
 pub(crate) mod forward;
 pub(crate) mod generalised_alpha;
 pub(crate) mod kinematics;
+pub(crate) mod moment_rates;
 pub(crate) mod oscillator;
 pub mod outputs;
 pub(crate) mod passes;
