@@ -17,7 +17,7 @@
 //! basis: its mass vector `∫ρβ`, moment vector `∫ρxβ` and Gram matrix
 //! `∫ρββᵀ`, which is the identity on the modes and a 2×2 block on ã, b̃.
 
-use super::deflection::Derivatives;
+use super::basis::Derivatives;
 use crate::params::{Arm, Method, MAX_MODES};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;

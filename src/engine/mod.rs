@@ -12,6 +12,7 @@
 //! [`Params`]: crate::params::Params
 
 pub mod arm_modes;
+pub(crate) mod basis;
 pub(crate) mod beam;
 pub(crate) mod contact;
 pub(crate) mod deflection;

@@ -147,7 +147,7 @@ pub(crate) fn root(
         fewer: pass.fewer_modes(),
         correction: 0.0,
     };
-    co.elastic.width = super::deflection::Basis::basis_len(basis);
+    co.elastic.width = super::basis::Basis::basis_len(basis);
     // the rigid τ2 drives the hub (docs/model.md §13)
     let elastic = &mut co.elastic.values;
     add_flex_terms(s, |s, emit| {
@@ -176,7 +176,7 @@ pub(crate) fn exact(
     // the root model's joint terms (13.7); its oscillators are not used
     let root = RootPass::new(d.p, basis, &[], d.at_rest.pair());
     let samples: Vec<ArmSample> = arm_samples(s, d.angles).collect();
-    co.elastic.width = super::deflection::Basis::basis_len(basis);
+    co.elastic.width = super::basis::Basis::basis_len(basis);
     let elastic = &mut co.elastic.values;
     let mut done = Ok(0);
     add_flex_terms(s, |s, emit| {

@@ -18,7 +18,7 @@
 //! `C(x) = x³/(6 l2) − l2 x/6` (unit tip moment), made ρ-orthonormal to the
 //! sines and to each other, carry them.
 
-use super::deflection::Derivatives;
+use super::basis::Derivatives;
 use super::eigen::{self, EigenError};
 use super::quadrature::gauss_legendre;
 use crate::params::{Arm, MAX_MODES};
@@ -326,7 +326,7 @@ impl RootBasis {
     }
 }
 
-impl super::deflection::Basis for RootBasis {
+impl super::basis::Basis for RootBasis {
     fn length(&self) -> f64 {
         self.len
     }

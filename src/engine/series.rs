@@ -3,8 +3,9 @@
 //! coefficients per sample ([`FlexModel`], [`Coefficients`]), from which the
 //! deflected beam is drawn at any sample.
 
+use super::basis::Basis;
 use super::beam::BeamModel;
-use super::deflection::{Basis, DeflectionGrid};
+use super::deflection::DeflectionGrid;
 use super::root_model::RootBasis;
 use super::summary::Summary;
 use super::trajectory::JointState;

@@ -540,7 +540,7 @@ fn converged_run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::deflection::{Basis, Derivatives};
+    use crate::engine::basis::{Basis, Derivatives};
     use crate::engine::quadrature::gauss_legendre;
     use std::f64::consts::PI;
 
