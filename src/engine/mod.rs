@@ -31,6 +31,7 @@ pub(crate) mod quadrature;
 pub(crate) mod rigid;
 pub(crate) mod root_model;
 pub(crate) mod root_pass;
+pub(crate) mod root_shapes;
 pub mod series;
 pub mod solve;
 #[cfg(test)]
