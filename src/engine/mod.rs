@@ -14,6 +14,7 @@
 pub mod arm_modes;
 pub(crate) mod basis;
 pub(crate) mod beam;
+mod beam_bounds;
 pub(crate) mod contact;
 pub(crate) mod deflection;
 pub mod eigen;
