@@ -246,8 +246,10 @@ impl Solution {
     pub(crate) fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         let s = &self.series;
         OUTPUTS.iter().find_map(|o| {
-            let i = (0..s.len()).find(|&i| !(o.read)(s, i).is_finite())?;
-            Some((o.key, s.t.get(i).copied().unwrap_or(f64::NAN)))
+            // a measurement's whole column at once (a flag is always finite)
+            let column = (o.values?)(s);
+            let i = column.iter().position(|v| !v.is_finite())?;
+            Some((o.key, s.t.get(i).copied().unwrap_or_default()))
         })
     }
 
