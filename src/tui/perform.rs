@@ -48,7 +48,7 @@ fn perform(app: &App, effect: Effect) -> Msg {
 fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
     let path = &request.path;
     if !request.overwrite {
-        check_target(path).map_err(WriteError::BadTarget)?;
+        check_target(path)?;
         if path.exists() {
             return Err(WriteError::Exists);
         }
@@ -66,17 +66,18 @@ fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
 
 /// Why a save or export target cannot be written, checked before asking to
 /// overwrite.
-fn check_target(path: &Path) -> Result<(), String> {
+fn check_target(path: &Path) -> Result<(), WriteError> {
     let shown = path.display();
+    let bad = |why: String| Err(WriteError::BadTarget(why));
     if path.is_dir() {
-        return Err(format!("{shown} is a directory: type a file name"));
+        return bad(format!("{shown} is a directory: type a file name"));
     }
     if path.file_name().is_none() {
-        return Err(format!("{shown}: not a file name"));
+        return bad(format!("{shown}: not a file name"));
     }
     match path.parent() {
         Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
-            Err(format!("{shown}: directory {} does not exist", d.display()))
+            bad(format!("{shown}: directory {} does not exist", d.display()))
         }
         _ => Ok(()),
     }

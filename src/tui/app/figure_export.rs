@@ -22,19 +22,49 @@ pub(super) fn file_suffix(view: View) -> &'static str {
     }
 }
 
+/// Why the view on screen cannot be written as a figure (yet), in one line.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FigureExportError {
+    /// The view's results are still being computed.
+    #[error("the {0} is still being computed: press x again when it is drawn")]
+    Computing(&'static str),
+    /// The forward check is still being simulated.
+    #[error("the forward check is still being simulated: press x again when it is drawn")]
+    Simulating,
+    /// The view holds no cases (or no simulation).
+    #[error("the {0} has no cases to draw")]
+    NoCases(&'static str),
+    /// The forward check holds no simulation.
+    #[error("the forward check has no simulation to draw")]
+    NoSimulation,
+    /// Edited against loaded, with nothing edited.
+    #[error("nothing is edited: the edited case is the loaded one")]
+    NothingEdited,
+    /// The heat map's sweep has fewer than two axes.
+    #[error("the heat map needs two axes")]
+    NotTwoAxes,
+    /// The heat map's figure names no summary column.
+    #[error(transparent)]
+    Objective(#[from] crate::sweep::UnknownObjective),
+    /// The forward check failed.
+    #[error("nothing to draw: the forward check failed: {0}")]
+    ForwardFailed(super::ForwardError),
+    /// plotters could not draw it.
+    #[error(transparent)]
+    Draw(#[from] crate::figure::svg::DrawError),
+}
+
 /// The compare view's solved cases with their parameters, or why there are
 /// none yet.
-fn solved_cases(app: &App) -> Result<Vec<(&Params, &Solution)>, String> {
-    let computed = current(app).ok_or_else(|| {
-        "the view is still being computed: press x again when it is drawn".to_string()
-    })?;
+fn solved_cases(app: &App) -> Result<Vec<(&Params, &Solution)>, FigureExportError> {
+    let computed = current(app).ok_or(FigureExportError::Computing("view"))?;
     match (&computed.work, &computed.answer) {
         (Work::Cases(params), Answer::Cases(runs)) => Ok(params
             .iter()
             .zip(runs)
             .filter_map(|(p, r)| r.as_ref().ok().map(|s| (p.params(), s)))
             .collect()),
-        _ => Err("the view has no cases to draw".to_string()),
+        _ => Err(FigureExportError::NoCases("view")),
     }
 }
 
@@ -56,7 +86,7 @@ fn as_cases<'a>(
 impl App {
     /// The view on screen as SVG text, or why it cannot be drawn yet (one
     /// line).
-    pub(super) fn view_svg(&self) -> Result<String, String> {
+    pub(super) fn view_svg(&self) -> Result<String, FigureExportError> {
         let width = svg::PLOT_WIDTH as usize;
         let origin = self.preset_label();
         let alpha = params::field("surface.alpha_deg");
@@ -68,7 +98,7 @@ impl App {
                     solution: &self.solution,
                 };
                 svg::render(&figure::build(&[c], &Plot::ALL, None, width))
-                    .map_err(|e| e.to_string())
+                    .map_err(FigureExportError::from)
             }
             View::Alphas => {
                 let solved = solved_cases(self)?;
@@ -79,7 +109,7 @@ impl App {
                     alpha,
                     width,
                 ))
-                .map_err(|e| e.to_string())
+                .map_err(FigureExportError::from)
             }
             View::Grid => {
                 // one pair of panels (force, τ2) per rx, its alphas overlaid
@@ -101,7 +131,7 @@ impl App {
                 let mut first = rows
                     .first()
                     .cloned()
-                    .ok_or_else(|| "the grid has no cases to draw".to_string())?;
+                    .ok_or(FigureExportError::NoCases("grid"))?;
                 first.title =
                     format!("{origin}: the paper's grid, rx = 1.3, 1.4, 1.5 m × alpha = 90–120°");
                 // the parameters shared by every row (rx is each legend's)
@@ -110,7 +140,7 @@ impl App {
                     first.subtitle = first.subtitle.replace(&rx, "");
                 }
                 first.panels = rows.into_iter().flat_map(|f| f.panels).collect();
-                svg::render(&first).map_err(|e| e.to_string())
+                svg::render(&first).map_err(FigureExportError::from)
             }
             View::Loaded => {
                 let solved = solved_cases(self)?;
@@ -118,7 +148,7 @@ impl App {
                 // the first field edited names the two curves; the subtitle
                 // lists every edit
                 let Some(&(first_edit, _)) = changed.first() else {
-                    return Err("nothing is edited: the edited case is the loaded one".to_string());
+                    return Err(FigureExportError::NothingEdited);
                 };
                 let cases = as_cases(&solved, &origin);
                 let mut fig = figure::build(&cases, &Plot::ALL, Some(first_edit), width);
@@ -134,39 +164,33 @@ impl App {
                     .collect();
                 fig.title = format!("{origin}: edited (first) against loaded");
                 fig.subtitle = format!("edited: {}", what.join(", "));
-                svg::render(&fig).map_err(|e| e.to_string())
+                svg::render(&fig).map_err(FigureExportError::from)
             }
             View::HeatMap => {
-                let computed = current(self).ok_or_else(|| {
-                    "the heat map is still being computed: press x again when it is drawn"
-                        .to_string()
-                })?;
+                let computed = current(self).ok_or(FigureExportError::Computing("heat map"))?;
                 let (Work::Map(sweep), Answer::Map(cases)) = (&computed.work, &computed.answer)
                 else {
-                    return Err("the heat map has no cases to draw".to_string());
+                    return Err(FigureExportError::NoCases("heat map"));
                 };
                 let name = figures()
                     .get(self.views.figure)
                     .map(|(n, _)| n.clone())
                     .unwrap_or_default();
-                let objective = Objective::parse(&name).map_err(|e| e.to_string())?;
+                let objective = Objective::parse(&name).map_err(FigureExportError::from)?;
                 let title = format!("{origin}: {name} over rx × alpha");
                 let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
-                    .ok_or_else(|| "the heat map needs two axes".to_string())?;
-                heatmap::render(&map).map_err(|e| e.to_string())
+                    .ok_or(FigureExportError::NotTwoAxes)?;
+                heatmap::render(&map).map_err(FigureExportError::from)
             }
             View::Forward => {
-                let computed = current(self).ok_or_else(|| {
-                    "the forward check is still being simulated: press x again when it is drawn"
-                        .to_string()
-                })?;
+                let computed = current(self).ok_or(FigureExportError::Simulating)?;
                 let Answer::Forward(run) = &computed.answer else {
-                    return Err("the forward check has no simulation to draw".to_string());
+                    return Err(FigureExportError::NoSimulation);
                 };
                 let sim = run
                     .as_ref()
                     .as_ref()
-                    .map_err(|e| format!("nothing to draw: the forward check failed: {e}"))?;
+                    .map_err(|e| FigureExportError::ForwardFailed(e.clone()))?;
                 let fig = forward::ForwardFigure::of(
                     &origin,
                     &self.params,
@@ -174,7 +198,7 @@ impl App {
                     sim,
                     self.cursor_t,
                 );
-                forward::render(&fig).map_err(|e| e.to_string())
+                forward::render(&fig).map_err(FigureExportError::from)
             }
         }
     }

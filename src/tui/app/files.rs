@@ -10,6 +10,17 @@ use crate::params::{Checked, ParamError, Params};
 use crate::presets::{Entry, Origin};
 use std::path::{Path, PathBuf};
 
+/// Why a save, an export or a figure cannot be asked for, in one line.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum WriteRequestError {
+    /// The parameters to save did not pass the check.
+    #[error(transparent)]
+    Save(#[from] ParamError),
+    /// The view cannot be drawn (yet).
+    #[error(transparent)]
+    Figure(#[from] super::figure_export::FigureExportError),
+}
+
 impl App {
     /// Load parameters read from a picker entry: refused, with the reason,
     /// when the check refuses them or their run cannot be computed.
@@ -40,11 +51,9 @@ impl App {
         kind: PromptKind,
         path: PathBuf,
         overwrite: bool,
-    ) -> Result<Effect, String> {
+    ) -> Result<Effect, WriteRequestError> {
         let content = match kind {
-            PromptKind::Save => {
-                Content::Preset(Box::new(self.to_save(&path).map_err(|e| e.to_string())?))
-            }
+            PromptKind::Save => Content::Preset(Box::new(self.to_save(&path)?)),
             PromptKind::Export => {
                 self.settle();
                 Content::Csv

@@ -385,7 +385,7 @@ fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) ->
             // asks before replacing a file
             match app.write_request(pr.kind, path, false) {
                 Ok(effect) => effects.push(effect),
-                Err(e) => pr.error = Some(e),
+                Err(e) => pr.error = Some(e.to_string()),
             }
             Mode::Prompt(pr)
         }
@@ -407,7 +407,7 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
                     effects.push(effect);
                     None
                 }
-                Err(e) => Some(e),
+                Err(e) => Some(e.to_string()),
             };
             Mode::Prompt(Prompt { kind, text, error })
         }
