@@ -39,6 +39,7 @@ impl<'a> ContactRuns<'a> {
 
     /// The run that holds sample `i` (empty past the last sample). Walking
     /// the samples in order, each run is found once.
+    #[inline]
     pub(crate) fn run_of(&mut self, i: usize) -> Range<usize> {
         if i >= self.len {
             return i..i;
@@ -72,6 +73,7 @@ impl<'a> ContactRuns<'a> {
 /// 2 samples:       M' = (M[1] − M[0]) / h, M'' = 0
 /// 1 sample:        M' = M'' = 0
 /// ```
+#[inline]
 pub(crate) fn rates(m: &[f64], i: usize, h: f64) -> (f64, f64) {
     let n = m.len();
     if i >= n || n < 2 {

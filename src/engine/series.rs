@@ -246,8 +246,13 @@ impl Solution {
     pub(crate) fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         let s = &self.series;
         OUTPUTS.iter().find_map(|o| {
-            // a measurement's whole column at once (a flag is always finite)
+            // a measurement's whole column at once (a flag is always finite):
+            // v·0 is 0 for a finite v and NaN otherwise, so the sum is
+            // finite exactly when the column is, and it vectorises
             let column = (o.values?)(s);
+            if column.iter().fold(0.0, |sum, &v| sum + v * 0.0) == 0.0 {
+                return None;
+            }
             let i = column.iter().position(|v| !v.is_finite())?;
             Some((o.key, s.t.get(i).copied().unwrap_or_default()))
         })
