@@ -338,3 +338,28 @@ impl Solution {
         grid.fill(|i, c| self.coefficients_into(i, c), w_mid, w_max);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Solution;
+
+    #[test]
+    fn the_first_sample_that_is_not_finite_is_named_by_column_and_time() {
+        let mut sol = super::super::solve::solved(&crate::params::Params::default());
+        assert_eq!(sol.first_non_finite(), None);
+        let (i, t) = (700, sol.series.t[700]);
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut s: Solution = sol.clone();
+            s.series.tau1_flex[i] = bad;
+            assert_eq!(s.first_non_finite(), Some(("tau1_flex", t)), "{bad}");
+        }
+        // the first column of the output table that holds one wins
+        sol.series.w_max[3] = f64::NAN;
+        sol.series.tip_x[900] = f64::INFINITY;
+        assert_eq!(
+            sol.first_non_finite().map(|(k, _)| k),
+            Some("tip_x"),
+            "tip_x comes before w_max in the table"
+        );
+    }
+}
