@@ -14,8 +14,9 @@ pub struct JointState {
     pub ddtheta: f64,
 }
 
-/// A joint's motion prepared for evaluation at many times: what
-/// [`evaluate`] computes, with the divisions by the duration done once.
+/// A joint's motion prepared for evaluation at many times, the divisions by
+/// the duration done once: the one evaluator of the profiles ([`evaluate`]
+/// is [`Motion::at`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Motion {
     profile: Profile,
@@ -41,18 +42,13 @@ impl Motion {
         }
     }
 
-    /// The state at `t_s`, as [`evaluate`] gives it (to rounding), given
+    /// The state at `t_s`, given
     /// `(sin 2πs, cos 2πs)` of `s = t_s/T` (the cycloid's, computed once for
     /// both joints; unused by the other profiles).
     #[inline]
     pub fn at_phase(&self, t_s: f64, cycloid_sin_cos: (f64, f64)) -> JointState {
         if !(0.0..=self.duration_s).contains(&t_s) || self.travel == 0.0 {
-            let joint = Joint {
-                profile: self.profile,
-                start: self.start,
-                travel: self.travel,
-            };
-            return evaluate(&joint, self.duration_s, t_s);
+            return self.at_rest(t_s);
         }
         let s = (t_s / self.duration_s).min(1.0);
         let shape = profile_shape(self.profile, s, || cycloid_sin_cos);
@@ -60,6 +56,29 @@ impl Motion {
             theta: self.start + self.travel * shape.value,
             dtheta: self.rate * shape.d1,
             ddtheta: self.rate2 * shape.d2,
+        }
+    }
+}
+
+impl Motion {
+    /// The state at `t_s`, the cycloid's phase computed here.
+    pub fn at(&self, t_s: f64) -> JointState {
+        let s = (t_s / self.duration_s).clamp(0.0, 1.0);
+        self.at_phase(t_s, (TAU * s).sin_cos())
+    }
+
+    /// At rest at the end point of `t_s`: the start before the motion (and
+    /// throughout a motion of no travel), the end after it.
+    fn at_rest(&self, t_s: f64) -> JointState {
+        let end = if t_s > self.duration_s {
+            self.travel
+        } else {
+            0.0
+        };
+        JointState {
+            theta: self.start + end,
+            dtheta: 0.0,
+            ddtheta: 0.0,
         }
     }
 }
@@ -117,27 +136,7 @@ fn profile_shape(
 /// The joint's state at time `t_s` of a motion lasting `duration_s`.
 /// Outside `[0, duration]` the joint rests at its end points.
 pub fn evaluate(joint: &Joint, duration_s: f64, t_s: f64) -> JointState {
-    let s = (t_s / duration_s).clamp(0.0, 1.0);
-    // at rest before the start and after the end
-    let a = if (0.0..=duration_s).contains(&t_s) {
-        joint.travel
-    } else {
-        0.0
-    };
-    if a == 0.0 {
-        let end = if t_s > duration_s { joint.travel } else { 0.0 };
-        return JointState {
-            theta: joint.start + end,
-            dtheta: 0.0,
-            ddtheta: 0.0,
-        };
-    }
-    let shape = profile_shape(joint.profile, s, || (TAU * s).sin_cos());
-    JointState {
-        theta: joint.start + a * shape.value,
-        dtheta: a * shape.d1 / duration_s,
-        ddtheta: a * shape.d2 / (duration_s * duration_s),
-    }
+    Motion::new(joint, duration_s).at(t_s)
 }
 
 #[cfg(test)]
