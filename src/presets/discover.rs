@@ -27,8 +27,10 @@ pub struct Entry {
 
 impl Entry {
     /// An entry for a preset text, or for why there is none.
-    fn new(label: String, origin: Origin, text: Result<&str, String>) -> Entry {
-        let parsed = text.and_then(|t| Params::from_toml_str(t).map_err(|e| e.to_string()));
+    fn new(label: String, origin: Origin, text: Result<&str, &Unreadable>) -> Entry {
+        let parsed = text
+            .map_err(|e| e.to_string())
+            .and_then(|t| Params::from_toml_str(t).map_err(|e| e.to_string()));
         let (name, description, problem) = match parsed {
             Ok(p) => (p.name, p.description, None),
             Err(problem) => (String::new(), String::new(), Some(problem)),
@@ -70,7 +72,7 @@ pub fn discover(dir: &Path) -> Vec<Entry> {
                     continue;
                 }
             }
-            let text = text.as_deref().map_err(Clone::clone);
+            let text = text.as_deref();
             out.push(Entry::new(label, Origin::File(path), text));
         }
     }
@@ -95,14 +97,23 @@ fn toml_files(dir: &Path) -> Vec<PathBuf> {
 
 /// The text of a preset file, or why it cannot be read (a dangling link
 /// fails here, on its metadata).
-fn read_preset(path: &Path) -> Result<String, String> {
+fn read_preset(path: &Path) -> Result<String, Unreadable> {
     match std::fs::metadata(path) {
-        Ok(m) if m.len() > PRESET_FILE_LIMIT_BYTES => {
-            Err(format!("too large ({} bytes) for a preset", m.len()))
-        }
-        Ok(_) => std::fs::read_to_string(path).map_err(|e| format!("cannot read: {e}")),
-        Err(e) => Err(format!("cannot read: {e}")),
+        Ok(m) if m.len() > PRESET_FILE_LIMIT_BYTES => Err(Unreadable::TooLarge(m.len())),
+        Ok(_) => std::fs::read_to_string(path).map_err(Unreadable::Io),
+        Err(e) => Err(Unreadable::Io(e)),
     }
+}
+
+/// Why a preset file's text could not be had.
+#[derive(Debug, thiserror::Error)]
+enum Unreadable {
+    /// Larger than a preset can be, bytes.
+    #[error("too large ({0} bytes) for a preset")]
+    TooLarge(u64),
+    /// The OS refused it.
+    #[error("cannot read: {0}")]
+    Io(std::io::Error),
 }
 
 #[cfg(test)]

@@ -24,11 +24,11 @@ fn perform(app: &App, effect: Effect) -> Msg {
     match effect {
         Effect::FindPresets(dir) => Msg::PresetsFound(presets::discover(&dir)),
         Effect::ReadPreset(entry) => {
-            let result = presets::load_origin(&entry.origin).map_err(|e| e.to_string());
+            let result = presets::load_origin(&entry.origin).map_err(std::sync::Arc::new);
             Msg::PresetRead(Box::new(PresetRead { entry, result }))
         }
         Effect::TakeRecovered(entry) => {
-            let result = presets::load_origin(&entry.origin).map_err(|e| e.to_string());
+            let result = presets::load_origin(&entry.origin).map_err(std::sync::Arc::new);
             if let (Ok(_), presets::Origin::File(path)) = (&result, &entry.origin) {
                 // offered once: a failure to rename only means it is offered again
                 let _ = presets::recovery::mark_loaded(path);

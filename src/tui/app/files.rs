@@ -21,13 +21,44 @@ pub enum WriteRequestError {
     Figure(#[from] super::figure_export::FigureExportError),
 }
 
+/// Why a picker entry was not loaded, in one line.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum LoadError {
+    /// The preset could not be read or parsed.
+    #[error(transparent)]
+    Read(std::sync::Arc<crate::presets::PresetError>),
+    /// The check refused it.
+    #[error("{label}: {error}")]
+    Refused {
+        /// The entry's label.
+        label: String,
+        /// The check's line.
+        error: ParamError,
+    },
+    /// Its run cannot be computed.
+    #[error("{label}: {error}")]
+    Unsolvable {
+        /// The entry's label.
+        label: String,
+        /// Why.
+        error: crate::engine::SolveError,
+    },
+}
+
 impl App {
     /// Load parameters read from a picker entry: refused, with the reason,
     /// when the check refuses them or their run cannot be computed.
-    fn load(&mut self, p: Params, entry: &Entry) -> Result<(), String> {
-        let p = p.check().map_err(|e| format!("{}: {e}", entry.label))?;
+    fn load(&mut self, p: Params, entry: &Entry) -> Result<(), LoadError> {
+        let label = || entry.label.clone();
+        let p = p.check().map_err(|error| LoadError::Refused {
+            label: label(),
+            error,
+        })?;
         self.trial_solve(&p)
-            .map_err(|e| format!("{}: {e}", entry.label))?;
+            .map_err(|error| LoadError::Unsolvable {
+                label: label(),
+                error,
+            })?;
         // loading is a step `u` takes back, to the preset and edits before
         let before = Undo {
             params: std::mem::replace(&mut self.params, p.clone()),
@@ -187,7 +218,10 @@ pub(super) fn presets_found(app: &mut App, entries: Vec<Entry>) {
 /// when it is still open).
 pub(super) fn preset_read(app: &mut App, read: PresetRead) {
     let PresetRead { entry, result } = read;
-    match result.and_then(|p| app.load(p, &entry)) {
+    match result
+        .map_err(LoadError::Read)
+        .and_then(|p| app.load(p, &entry))
+    {
         Ok(()) => {
             if matches!(app.mode, Mode::Picker(_)) {
                 app.mode = Mode::Normal;
@@ -195,7 +229,7 @@ pub(super) fn preset_read(app: &mut App, read: PresetRead) {
         }
         // said once: in the picker where it is open, else on the status line
         Err(e) => match &mut app.mode {
-            Mode::Picker(pk) => pk.error = Some(e),
+            Mode::Picker(pk) => pk.error = Some(e.to_string()),
             _ => app.error(&e),
         },
     }

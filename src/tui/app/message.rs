@@ -152,8 +152,9 @@ pub struct Solved {
 pub struct PresetRead {
     /// The entry that was read.
     pub entry: Entry,
-    /// Its parameters, or why they could not be read.
-    pub result: Result<Params, String>,
+    /// Its parameters, or why they could not be read (shared: the error
+    /// holds an OS error, which cannot be copied).
+    pub result: Result<Params, std::sync::Arc<crate::presets::PresetError>>,
 }
 
 /// A file written, or not: the answer to [`Effect::WriteFile`](super::Effect::WriteFile).
