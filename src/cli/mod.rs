@@ -1,0 +1,132 @@
+//! The command line: `flexarm [tui] [PRESET]`, `run`, `plot`, `check`, `presets`, `keys`.
+//! Every user error is one line on stderr and exit code 2.
+
+mod args;
+mod files;
+mod lists;
+mod modes;
+mod plot;
+mod report;
+mod run;
+mod sweep;
+mod workbench;
+
+pub use args::{Cli, Command};
+
+use crate::params::{self, Checked};
+use crate::presets::{self, Origin};
+
+/// Exit code for bad input (files, TOML, keys, values, arguments).
+pub const EXIT_BAD_INPUT: i32 = 2;
+
+/// A failure the user can fix (exit 2) or an internal one (exit 1).
+#[derive(Debug)]
+pub struct Failure {
+    /// Process exit code.
+    pub code: i32,
+    /// One-line message.
+    pub message: String,
+}
+
+fn bad(message: impl std::fmt::Display) -> Failure {
+    Failure {
+        code: EXIT_BAD_INPUT,
+        message: message.to_string(),
+    }
+}
+
+/// Load a preset, apply `--set` overrides in order, and pass the result
+/// through the one check ([`Params::check`]), whose refusal is the same
+/// line from every command.
+pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Checked, Origin), Failure> {
+    let (mut p, origin) = presets::load(spec).map_err(bad)?;
+    for a in set {
+        p.apply_assignment(a)
+            .map_err(|e| bad(format!("--set {}: {e}", params::shown(a))))?;
+    }
+    let checked = p.check().map_err(bad)?;
+    Ok((checked, origin))
+}
+
+/// Run a parsed command line. `Ok(())` is exit 0.
+pub fn dispatch(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        None => workbench::open(
+            cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &cli.set,
+            cli.theme.as_deref(),
+        ),
+        Some(Command::Tui { preset, set, theme }) => workbench::open(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &set,
+            theme.as_deref(),
+        ),
+        Some(Command::Run {
+            preset,
+            set,
+            csv,
+            json,
+        }) => run::run(&preset, &set, csv.as_deref(), json),
+        Some(Command::Sweep {
+            preset,
+            vary,
+            set,
+            objective,
+            csv,
+            json,
+        }) => sweep::sweep(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &vary,
+            &set,
+            &objective,
+            csv.as_deref(),
+            json,
+        ),
+        Some(Command::Report { out, set }) => report::write(&out, &set),
+        Some(Command::Plot {
+            preset,
+            set,
+            svg,
+            series,
+            compare,
+        }) => plot::plot(&preset, &set, svg.as_deref(), &series, compare.as_deref()),
+        Some(Command::Modes {
+            preset,
+            set,
+            count,
+            compare,
+        }) => modes::modes(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &set,
+            count,
+            compare,
+        ),
+        Some(Command::Simulate {
+            preset,
+            set,
+            torques,
+            pd,
+            csv,
+            json,
+        }) => run::simulate(
+            preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+            &set,
+            &torques,
+            pd.as_deref(),
+            csv.as_deref(),
+            json,
+        ),
+        Some(Command::Check { preset, set }) => {
+            let (p, origin) = load_with_overrides(&preset, &set)?;
+            let title = match (p.name.is_empty(), p.description.is_empty()) {
+                (true, true) => String::new(),
+                (false, true) => format!(" ({})", p.name),
+                (true, false) => format!(" ({})", p.description),
+                (false, false) => format!(" ({}: {})", p.name, p.description),
+            };
+            files::emit(&format!("{origin}: ok{title}\n"))
+        }
+        Some(Command::Presets) => lists::presets(),
+        Some(Command::Keys) => lists::keys(),
+    }
+}
