@@ -1,6 +1,6 @@
 //! `flexarm presets` and `flexarm keys`: what there is to choose from.
 
-use super::files::emit;
+use super::stdout::emit;
 use super::Failure;
 use crate::params::{self, Params};
 use crate::presets;

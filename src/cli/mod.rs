@@ -8,6 +8,7 @@ mod modes;
 mod plot;
 mod report;
 mod run;
+mod stdout;
 mod sweep;
 mod workbench;
 
@@ -124,7 +125,7 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
                 (true, false) => format!(" ({})", p.description),
                 (false, false) => format!(" ({}: {})", p.name, p.description),
             };
-            files::emit(&format!("{origin}: ok{title}\n"))
+            stdout::emit(&format!("{origin}: ok{title}\n"))
         }
         Some(Command::Presets) => lists::presets(),
         Some(Command::Keys) => lists::keys(),

@@ -1,6 +1,6 @@
 //! `flexarm modes`: the arm's natural frequencies and zero dynamics.
 
-use super::files::emit;
+use super::stdout::emit;
 use super::{bad, load_with_overrides, Failure};
 
 /// `flexarm modes`: see [`super::Command::Modes`].

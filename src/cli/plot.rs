@@ -1,6 +1,7 @@
 //! `flexarm plot`: one case or a comparison drawn as an SVG figure.
 
-use super::files::{emit, output_path, write_file};
+use super::files::{output_path, write_file};
+use super::stdout::emit;
 use super::{bad, load_with_overrides, Failure};
 use crate::engine;
 use crate::figure;

@@ -1,6 +1,7 @@
 //! `flexarm report`: the paper's study written as a directory.
 
-use super::files::{emit, write_file};
+use super::files::write_file;
+use super::stdout::emit;
 use super::{bad, Failure};
 use crate::atomic;
 use crate::report;
