@@ -234,12 +234,12 @@ fn bad_input_exits_2_with_one_clear_line_and_no_output_file() {
         stderr(&o)
     );
     assert!(!d.join("new.csv").exists());
-    // a special file is never replaced by the CSV
+    // a link is never written through, nor replaced by the CSV
     std::fs::create_dir(d.join("adir")).unwrap();
     std::os::unix::fs::symlink(d.join("keep.csv"), d.join("link.csv")).unwrap();
     let o = flexarm(&["run", "fig4d", "--csv", "link.csv"], d);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("is a symbolic link"), "{}", stderr(&o));
     assert!(std::fs::symlink_metadata(d.join("link.csv"))
         .unwrap()
         .file_type()

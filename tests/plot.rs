@@ -505,7 +505,7 @@ fn bad_input_exits_2_with_one_clear_line_and_no_file() {
     let o = flexarm(&["plot", "fig4d", "--svg", "no/such/dir/out.svg"], d);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("--svg no/such/dir/out.svg: no/such/dir does not exist"),
+        stderr(&o).contains("--svg no/such/dir/out.svg: directory no/such/dir does not exist"),
         "{}",
         stderr(&o)
     );
@@ -517,11 +517,11 @@ fn bad_input_exits_2_with_one_clear_line_and_no_file() {
         "{}",
         stderr(&o)
     );
-    // a special file is never replaced
+    // a link is never written through, nor replaced
     std::os::unix::fs::symlink(d.join("keep.svg"), d.join("link.svg")).unwrap();
     let o = flexarm(&["plot", "fig4d", "--svg", "link.svg"], d);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("is a symbolic link"), "{}", stderr(&o));
     assert_eq!(
         std::fs::read_to_string(d.join("keep.svg")).unwrap(),
         "precious\n"

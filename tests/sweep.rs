@@ -280,7 +280,7 @@ fn bad_sweeps_are_one_line_and_exit_2_with_no_file() {
                 "--csv",
                 "missing/out.csv",
             ],
-            "--csv missing/out.csv: missing does not exist",
+            "--csv missing/out.csv: directory missing does not exist",
         ),
     ];
     for (args, needle) in cases {

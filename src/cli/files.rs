@@ -1,100 +1,82 @@
-//! The files and streams the commands write: targets checked before the
-//! work, atomic writes scoped against signals, stdout.
+//! The files the commands write: each target checked before the work, then
+//! written atomically ([`atomic`]) within a signal scope, and the outcome
+//! said as it is: written, or not written and the old file kept.
 
 use super::{bad, Failure};
-use crate::atomic;
-use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+use crate::atomic::{self, Scope, WriteError};
+use crate::presets::Origin;
 use std::io::Write;
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Arc;
+use std::path::{Path, PathBuf};
 
-/// The path an option (`--csv`, `--svg`) names, checked before any work:
-/// not a directory, in a directory that exists.
-pub(super) fn output_path(option: &str, path: &str) -> Result<PathBuf, Failure> {
+/// The path an option (`--csv`, `--svg`) names, checked before any work
+/// ([`atomic::check_file`]: no link, directory or device; a writable
+/// directory), and not the input preset file.
+pub(super) fn output_path(option: &str, path: &str, input: &Origin) -> Result<PathBuf, Failure> {
     let path = PathBuf::from(path);
-    if path.is_dir() {
-        return Err(bad(format!("{option} {}: is a directory", path.display())));
-    }
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        if !dir.is_dir() {
-            let what = if dir.exists() {
-                "is not a directory"
-            } else {
-                "does not exist"
-            };
-            return Err(bad(format!(
-                "{option} {}: {} {what}",
-                path.display(),
-                dir.display()
-            )));
-        }
+    let refused = |e: atomic::TargetError| bad(format!("{option} {}: {e}", path.display()));
+    atomic::check_file(&path).map_err(refused)?;
+    if let Origin::File(input) = input {
+        atomic::check_not_input(&path, input).map_err(refused)?;
     }
     Ok(path)
 }
 
-/// Write the file an option names, atomically ([`atomic::write_atomic`]).
-/// A signal while the file is written stops the write, whose temporary file
-/// is then removed, instead of killing the process with the temporary file
-/// left behind.
-pub(super) fn write_file(
-    option: &str,
-    path: &std::path::Path,
-    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
-) -> Result<(), Failure> {
-    let signal = Arc::new(AtomicUsize::new(0));
-    for s in [SIGTERM, SIGHUP, SIGINT] {
-        signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize).map_err(|e| {
-            Failure {
-                code: 1,
-                message: format!("{option} {}: {e}", path.display()),
-            }
-        })?;
-    }
-    let written = atomic::write_atomic(path, |w| {
-        fill(&mut Interruptible {
-            inner: w,
-            signal: &signal,
-        })
-    });
-    let s = signal.load(Ordering::Relaxed);
-    if s != 0 {
-        return Err(Failure {
-            code: 128 + s as i32,
-            message: format!(
-                "{option} {}: interrupted by a signal; nothing written",
-                path.display()
-            ),
-        });
-    }
-    written.map_err(|e| bad(format!("{option} {}: {e}", path.display())))
-}
-
-/// The file `--csv` names (None for none or `-`), checked before any work
-/// as [`output_path`] does.
-pub(super) fn csv_file(csv: Option<&str>) -> Result<Option<PathBuf>, Failure> {
+/// The file `--csv` names (None for none or `-`), checked as
+/// [`output_path`] does.
+pub(super) fn csv_file(csv: Option<&str>, input: &Origin) -> Result<Option<PathBuf>, Failure> {
     match csv {
         Some("-") | None => Ok(None),
-        Some(path) => output_path("--csv", path).map(Some),
+        Some(path) => output_path("--csv", path, input).map(Some),
     }
 }
 
-/// A writer that fails once a signal has been noted in `signal`.
-struct Interruptible<'a> {
-    inner: &'a mut dyn Write,
-    signal: &'a AtomicUsize,
+/// A signal scope for the write `what` names.
+pub(super) fn scope(what: &str) -> Result<Scope, Failure> {
+    Scope::start().map_err(|e| Failure {
+        code: 1,
+        message: format!("{what}: {e}"),
+    })
 }
 
-impl Write for Interruptible<'_> {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        if self.signal.load(Ordering::Relaxed) != 0 {
-            // not ErrorKind::Interrupted: write_all would retry that
-            return Err(std::io::Error::other("interrupted by a signal"));
-        }
-        self.inner.write(buf)
-    }
+/// Write the file an option names, atomically, within a signal scope: a
+/// terminating signal stops the write, whose temporary file is removed,
+/// and the old file is kept.
+pub(super) fn write_file(
+    option: &str,
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), Failure> {
+    let shown = format!("{option} {}", path.display());
+    let scope = scope(&shown)?;
+    let written = atomic::write_atomic_in(path, Some(&scope), fill);
+    finish(&shown, written, scope.end())
+}
 
-    fn flush(&mut self) -> std::io::Result<()> {
-        self.inner.flush()
+/// The outcome of a write as the user reads it: `written`, and `late`, a
+/// signal caught after the file (or set) took the old one's place. Exit
+/// 128 + the signal's number after a signal, 2 for a target that cannot be
+/// written, 1 for a failure of the write itself.
+pub(super) fn finish(
+    shown: &str,
+    written: Result<(), WriteError>,
+    late: Option<i32>,
+) -> Result<(), Failure> {
+    match (written, late) {
+        (Err(e), _) => Err(Failure {
+            code: match &e {
+                WriteError::Interrupted { signal, .. } => 128 + signal,
+                WriteError::Target(_) | WriteError::Foreign(_) => super::EXIT_BAD_INPUT,
+                WriteError::Io(_) => 1,
+            },
+            message: format!("{shown}: {e}"),
+        }),
+        (Ok(()), Some(signal)) => Err(Failure {
+            code: 128 + signal,
+            message: format!(
+                "{shown}: written, then interrupted by {}",
+                atomic::signal_name(signal)
+            ),
+        }),
+        (Ok(()), None) => Ok(()),
     }
 }

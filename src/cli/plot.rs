@@ -70,13 +70,13 @@ pub(super) fn plot(
     let svg = svg.ok_or_else(|| {
         bad("--svg FILE is required: the file to write the figure to, or - for stdout")
     })?;
-    let path = match svg {
-        "-" => None,
-        path => Some(output_path("--svg", path)?),
-    };
     let plots = figure::parse_series(series)
         .map_err(|e| bad(format!("--series {}: {e}", params::shown(series))))?;
     let (p, origin) = load_with_overrides(spec, set)?;
+    let path = match svg {
+        "-" => None,
+        path => Some(output_path("--svg", path, &origin)?),
+    };
     let (compared, cases) = match compare {
         None => (None, vec![p]),
         Some(c) => {

@@ -1,40 +1,42 @@
 //! `flexarm report`: the paper's study written as a directory.
 
-use super::files::write_file;
+use super::files::{finish, scope};
 use super::stdout::emit;
 use super::{bad, Failure};
 use crate::atomic;
-use crate::report;
+use crate::report::{self, study::REPORT_FILE};
 
-/// `flexarm report`: see [`super::Command::Report`].
+/// `flexarm report`: see [`super::Command::Report`]. The directory is
+/// checked before the study is run, and written as a whole
+/// ([`atomic::write_set`]): afterwards it holds the new report alone, or,
+/// after any failure, the old one as it was.
 pub(super) fn write(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     use crate::study;
-    if out.exists() && !out.is_dir() {
-        return Err(bad(format!(
-            "--out {}: exists and is not a directory",
-            out.display()
-        )));
-    }
-    // the study first: a bad --set leaves no directory behind
+    let shown = format!("--out {}", out.display());
+    atomic::check_set(out, &report::study::is_member)
+        .map_err(|e| bad(format!("{shown}: {e}")))?;
     let started = std::time::Instant::now();
     let done = study::run(set).map_err(bad)?;
-    std::fs::create_dir_all(out).map_err(|e| bad(format!("--out {}: {e}", out.display())))?;
-    let (figures, files) = report::study::figures(&done).map_err(|e| Failure {
+    let (figures, mut files) = report::study::figures(&done).map_err(|e| Failure {
         code: 1,
         message: e.to_string(),
     })?;
-    for (name, text) in &files {
-        write_file("--out", &out.join(name), |w| w.write_all(text.as_bytes()))?;
-    }
-    let report = out.join("report.md");
-    atomic::write_atomic(&report, |w| {
-        w.write_all(report::study::markdown(&done, &figures).as_bytes())
-    })
-    .map_err(|e| bad(format!("{}: {e}", report.display())))?;
+    files.push((
+        REPORT_FILE.to_string(),
+        report::study::markdown(&done, &figures),
+    ));
+    let files: Vec<(&str, &[u8])> = files
+        .iter()
+        .map(|(name, text)| (name.as_str(), text.as_bytes()))
+        .collect();
+    let scope = scope(&shown)?;
+    let written = atomic::write_set(out, &files, &report::study::is_member, Some(&scope));
+    finish(&shown, written, scope.end())?;
     emit(&format!(
-        "report written to {} in {:.1} s\n{}\n",
-        report.display(),
+        "report written to {} in {:.1} s ({} files)\n{}\n",
+        out.join(REPORT_FILE).display(),
         started.elapsed().as_secs_f64(),
+        files.len(),
         report::study::answer(&done)
     ))
 }

@@ -19,8 +19,8 @@ pub(super) fn run(
             "--json and --csv - would both write to stdout: give --csv a file name",
         ));
     }
-    let csv_path = csv_file(csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
+    let csv_path = csv_file(csv, &origin)?;
     let sol = solved(&p)?;
     let summary = || {
         if json {
@@ -119,8 +119,8 @@ pub(super) fn simulate(
             "--json and --csv - would both write to stdout: give --csv a file name",
         ));
     }
-    let csv_path = csv_file(csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
+    let csv_path = csv_file(csv, &origin)?;
     // `both`: the exact torques too wherever they apply
     let sets: Vec<TorqueSet> = if torques == "both" && !sim::exact_applies(&p) {
         sets.into_iter()

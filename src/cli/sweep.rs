@@ -1,8 +1,7 @@
 //! `flexarm sweep`: a grid of cases on every core.
 
-use super::files::csv_file;
+use super::files::{csv_file, write_file};
 use super::{bad, load_with_overrides, Failure};
-use crate::atomic;
 use std::io::Write;
 use std::sync::atomic::Ordering;
 
@@ -26,9 +25,9 @@ pub(super) fn sweep(
             "a sweep needs --vary KEY=START:STOP:COUNT (once or twice), e.g. --vary surface.rx=1.2:1.6:41",
         ));
     }
-    let csv_path = csv_file(csv)?;
     let objective = Objective::parse(objective).map_err(bad)?;
     let (p, origin) = load_with_overrides(spec, set)?;
+    let csv_path = csv_file(csv, &origin)?;
     let axes = vary
         .iter()
         .map(|v| Axis::parse(v))
@@ -80,8 +79,7 @@ pub(super) fn sweep(
         output::write_csv(&mut out, &grid, &cases)
     } else {
         if let Some(path) = &csv_path {
-            atomic::write_atomic(path, |w| output::write_csv(w, &grid, &cases))
-                .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
+            write_file("--csv", path, |w| output::write_csv(w, &grid, &cases))?;
         }
         if json {
             writeln!(out, "{}", output::json(&grid, &cases, &objective))

@@ -2,7 +2,7 @@
 //! interrupted (SIGTERM, SIGHUP, SIGINT: a dropped connection), in the user's
 //! state directory, to be offered on the next start.
 
-use crate::atomic::write_atomic;
+use crate::atomic::{write_atomic, WriteError};
 use crate::params::Params;
 use std::io;
 use std::path::{Path, PathBuf};
@@ -23,7 +23,7 @@ pub fn state_dir() -> Option<PathBuf> {
 
 /// Write `params` (the edits of the preset shown as `label`) as a recovery
 /// preset in `dir`, named after the preset and the time, and return its path.
-pub fn save(dir: &Path, params: &Params, label: &str) -> io::Result<PathBuf> {
+pub fn save(dir: &Path, params: &Params, label: &str) -> Result<PathBuf, WriteError> {
     std::fs::create_dir_all(dir)?;
     let secs = SystemTime::now()
         .duration_since(UNIX_EPOCH)

@@ -236,3 +236,17 @@ pub fn figures(
     }
     Ok((names, files))
 }
+
+/// The report's Markdown file, beside its figures.
+pub const REPORT_FILE: &str = "report.md";
+
+/// Whether `name` is one of the files a report directory holds:
+/// [`REPORT_FILE`] and the figures [`figures`] names. Anything else in the
+/// directory is someone else's, which a new report must not replace.
+pub fn is_member(name: &str) -> bool {
+    use crate::presets::{paper_case_id, PAPER_ALPHAS};
+    let per_rx = (0..PAPER_RX.len()).any(|i| name == format!("fig{}.svg", i + 3));
+    let per_case = (0..PAPER_RX.len())
+        .any(|i| (0..PAPER_ALPHAS.len()).any(|j| name == format!("{}.svg", paper_case_id(i, j))));
+    name == REPORT_FILE || name == "heatmap.svg" || per_rx || per_case
+}

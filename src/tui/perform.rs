@@ -64,21 +64,15 @@ fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
     .map_err(|e| WriteError::Failed(format!("{}: cannot write: {e}", path.display())))
 }
 
-/// Why a save or export target cannot be written, checked before asking to
-/// overwrite.
+/// Why a save or export target cannot be written ([`atomic::check_file`]),
+/// checked before asking to overwrite.
 fn check_target(path: &Path) -> Result<(), WriteError> {
-    let shown = path.display();
-    let bad = |why: String| Err(WriteError::BadTarget(why));
-    if path.is_dir() {
-        return bad(format!("{shown} is a directory: type a file name"));
-    }
-    if path.file_name().is_none() {
-        return bad(format!("{shown}: not a file name"));
-    }
-    match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
-            bad(format!("{shown}: directory {} does not exist", d.display()))
-        }
-        _ => Ok(()),
-    }
+    atomic::check_file(path).map_err(|e| {
+        WriteError::BadTarget(match e {
+            atomic::TargetError::Directory => {
+                format!("{} is a directory: type a file name", path.display())
+            }
+            e => format!("{}: {e}", path.display()),
+        })
+    })
 }

@@ -1,0 +1,141 @@
+//! What may be written: a target checked before any work, and again at the
+//! write itself.
+
+use std::io;
+use std::os::unix::fs::{FileTypeExt, MetadataExt};
+use std::path::{Path, PathBuf};
+
+/// Why a path cannot take a new file (or a report's directory).
+#[derive(Debug, thiserror::Error)]
+pub enum TargetError {
+    /// The path names no file (`/`, `..`, empty).
+    #[error("not a file name")]
+    NotAName,
+    /// The path is a symbolic link. Links are never written through: in a
+    /// shared directory a planted link would redirect the write.
+    #[error("is a symbolic link (to {}); flexarm does not write through links: give the file's own path", .0.display())]
+    Link(PathBuf),
+    /// The path is a directory where a file is wanted.
+    #[error("is a directory")]
+    Directory,
+    /// The path is a file where a directory is wanted.
+    #[error("exists and is not a directory")]
+    NotADirectory,
+    /// The path exists and is not a regular file (a device, pipe, socket).
+    #[error("is a {0}, not a regular file")]
+    Special(&'static str),
+    /// The file exists and may not be written (no write permission).
+    #[error("is read-only")]
+    ReadOnly,
+    /// The directory the file would go into does not exist.
+    #[error("directory {} does not exist", .0.display())]
+    NoDirectory(PathBuf),
+    /// The parent is not a directory.
+    #[error("{} is not a directory", .0.display())]
+    ParentNotADirectory(PathBuf),
+    /// The directory does not let this user create files.
+    #[error("directory {} is not writable", .0.display())]
+    DirectoryNotWritable(PathBuf),
+    /// The output is the input file (the same file, perhaps through a link).
+    #[error("is the input {}; choose another file", .0.display())]
+    IsTheInput(PathBuf),
+    /// The path could not be examined.
+    #[error("{0}")]
+    Io(#[from] io::Error),
+}
+
+/// The directory a file at `path` goes into (`.` for a bare name).
+pub(crate) fn directory_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// Check that `path` can take a new regular file: it is absent or a
+/// writable regular file (never a link), in a writable directory.
+pub fn check_file(path: &Path) -> Result<(), TargetError> {
+    if path.file_name().is_none() {
+        return Err(TargetError::NotAName);
+    }
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => {
+            return Err(TargetError::Link(std::fs::read_link(path)?))
+        }
+        Ok(m) if m.is_dir() => return Err(TargetError::Directory),
+        Ok(m) if !m.is_file() => return Err(TargetError::Special(kind(&m))),
+        Ok(_) if !may(path, rustix::fs::Access::WRITE_OK) => return Err(TargetError::ReadOnly),
+        Ok(_) => {}
+        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+        Err(e) => return Err(e.into()),
+    }
+    check_directory_writable(directory_of(path))
+}
+
+/// Check that `path` can take a directory of files: absent or a directory
+/// (never a link), in a writable directory.
+pub fn check_directory(path: &Path) -> Result<(), TargetError> {
+    if path.file_name().is_none() {
+        return Err(TargetError::NotAName);
+    }
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => {
+            return Err(TargetError::Link(std::fs::read_link(path)?))
+        }
+        Ok(m) if !m.is_dir() => return Err(TargetError::NotADirectory),
+        Ok(_) if !may(path, rustix::fs::Access::WRITE_OK | rustix::fs::Access::EXEC_OK) => {
+            return Err(TargetError::DirectoryNotWritable(path.to_path_buf()))
+        }
+        Ok(_) => {}
+        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+        Err(e) => return Err(e.into()),
+    }
+    check_directory_writable(directory_of(path))
+}
+
+/// Refuse an output `path` that is the `input` file (the same inode, also
+/// through links or a second name).
+pub fn check_not_input(path: &Path, input: &Path) -> Result<(), TargetError> {
+    match (std::fs::metadata(path), std::fs::metadata(input)) {
+        (Ok(a), Ok(b)) if a.dev() == b.dev() && a.ino() == b.ino() => {
+            Err(TargetError::IsTheInput(input.to_path_buf()))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn check_directory_writable(dir: &Path) -> Result<(), TargetError> {
+    match std::fs::metadata(dir) {
+        Ok(m) if !m.is_dir() => Err(TargetError::ParentNotADirectory(dir.to_path_buf())),
+        Ok(_) if !may(dir, rustix::fs::Access::WRITE_OK | rustix::fs::Access::EXEC_OK) => {
+            Err(TargetError::DirectoryNotWritable(dir.to_path_buf()))
+        }
+        Ok(_) => Ok(()),
+        Err(e) if e.kind() == io::ErrorKind::NotFound => {
+            Err(TargetError::NoDirectory(dir.to_path_buf()))
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// Whether this user may access `path` as `how` (by the real ids, as
+/// access(2) answers; a read-only file system answers no to writing).
+fn may(path: &Path, how: rustix::fs::Access) -> bool {
+    rustix::fs::access(path, how).is_ok()
+}
+
+/// What a file that is not a regular one is, in words.
+fn kind(m: &std::fs::Metadata) -> &'static str {
+    let t = m.file_type();
+    if t.is_char_device() {
+        "character device"
+    } else if t.is_block_device() {
+        "block device"
+    } else if t.is_fifo() {
+        "named pipe"
+    } else if t.is_socket() {
+        "socket"
+    } else {
+        "special file"
+    }
+}
