@@ -42,6 +42,18 @@ pub fn write_set(
     is_member: &dyn Fn(&str) -> bool,
     scope: Option<&Scope>,
 ) -> Result<(), WriteError> {
+    write_set_with(dir, files, is_member, scope, &write_new)
+}
+
+/// [`write_set`] with the writer of one file given (a test injects
+/// failures through it).
+fn write_set_with(
+    dir: &Path,
+    files: &[(&str, &[u8])],
+    is_member: &dyn Fn(&str) -> bool,
+    scope: Option<&Scope>,
+    write_one: &dyn Fn(&Path, Option<&Scope>, &[u8]) -> io::Result<()>,
+) -> Result<(), WriteError> {
     check_set(dir, is_member)?;
     if let Some((name, _)) = files.iter().find(|(n, _)| !is_member(n)) {
         return Err(WriteError::Foreign((*name).to_string()));
@@ -67,7 +79,7 @@ pub fn write_set(
         })
     };
     for (name, bytes) in files {
-        let filled = write_new(&staging.path().join(name), scope, bytes);
+        let filled = write_one(&staging.path().join(name), scope, bytes);
         if let Some(e) = interrupted() {
             return Err(e);
         }
@@ -139,4 +151,88 @@ fn exchange(
     }
     // the old set where the caller removes it
     std::fs::rename(&aside, staged)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn member(name: &str) -> bool {
+        name.ends_with(".txt")
+    }
+
+    fn listing(dir: &Path) -> Vec<(String, String)> {
+        let mut out: Vec<(String, String)> = std::fs::read_dir(dir)
+            .expect("list")
+            .map(|e| {
+                let e = e.expect("entry");
+                let text = std::fs::read_to_string(e.path()).unwrap_or_default();
+                (e.file_name().to_string_lossy().into_owned(), text)
+            })
+            .collect();
+        out.sort();
+        out
+    }
+
+    #[test]
+    fn a_failure_at_any_file_leaves_the_old_set_and_nothing_beside_it() {
+        let root = tempfile::tempdir().expect("dir");
+        let dir = root.path().join("rep");
+        let old: Vec<(&str, &[u8])> = vec![("a.txt", b"old a"), ("b.txt", b"old b")];
+        write_set(&dir, &old, &member, None).expect("old set");
+        let before = listing(&dir);
+        let new: Vec<(&str, &[u8])> = vec![
+            ("a.txt", b"new a"),
+            ("b.txt", b"new b"),
+            ("c.txt", b"new c"),
+        ];
+        for k in 0..new.len() {
+            let count = std::cell::Cell::new(0);
+            let failing = |path: &Path, scope: Option<&Scope>, bytes: &[u8]| {
+                count.set(count.get() + 1);
+                if count.get() > k {
+                    Err(io::Error::from_raw_os_error(28)) // ENOSPC
+                } else {
+                    write_new(path, scope, bytes)
+                }
+            };
+            let e = write_set_with(&dir, &new, &member, None, &failing).expect_err("fails");
+            assert!(e.to_string().contains("No space left"), "{e}");
+            assert_eq!(listing(&dir), before, "failure at file {k}");
+            let beside: Vec<_> = std::fs::read_dir(root.path()).expect("list").collect();
+            assert_eq!(beside.len(), 1, "only rep/ beside: {beside:?}");
+        }
+        // a new directory that fails is not left behind, even empty
+        let fresh = root.path().join("fresh");
+        let none = |_: &Path, _: Option<&Scope>, _: &[u8]| Err(io::Error::from_raw_os_error(28));
+        assert!(write_set_with(&fresh, &new, &member, None, &none).is_err());
+        assert!(!fresh.exists());
+        // and the whole new set replaces the old one
+        write_set(&dir, &new, &member, None).expect("new set");
+        assert_eq!(
+            listing(&dir),
+            [
+                ("a.txt".to_string(), "new a".to_string()),
+                ("b.txt".to_string(), "new b".to_string()),
+                ("c.txt".to_string(), "new c".to_string()),
+            ]
+        );
+        let beside: Vec<_> = std::fs::read_dir(root.path()).expect("list").collect();
+        assert_eq!(beside.len(), 1, "rep/ alone: {beside:?}");
+    }
+
+    #[test]
+    fn a_directory_holding_other_files_is_refused_untouched() {
+        let root = tempfile::tempdir().expect("dir");
+        let dir = root.path().join("rep");
+        std::fs::create_dir(&dir).expect("dir");
+        std::fs::write(dir.join("notes.md"), "mine").expect("write");
+        let new: Vec<(&str, &[u8])> = vec![("a.txt", b"new a")];
+        let e = write_set(&dir, &new, &member, None).expect_err("refused");
+        assert_eq!(
+            e.to_string(),
+            "holds notes.md, which is not a file of this set: give a new or empty directory"
+        );
+        assert_eq!(listing(&dir), [("notes.md".to_string(), "mine".to_string())]);
+    }
 }
