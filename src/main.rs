@@ -3,9 +3,30 @@
 use clap::Parser;
 use std::io::Write;
 
+/// Whether stdout is closed (`flexarm run fig4d >&-`), looked at before
+/// Rust's runtime starts: that opens /dev/null on a closed stdout, so that
+/// every write would then succeed with nothing written.
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".init_array"]
+static LOOK_AT_STDOUT: extern "C" fn() = look_at_stdout;
+
+#[cfg(target_os = "linux")]
+extern "C" fn look_at_stdout() {
+    if rustix::io::fcntl_getfd(std::io::stdout()).is_err() {
+        flexarm::cli::closed_at_start();
+    }
+}
+
 fn main() {
-    let cli = flexarm::cli::Cli::parse();
-    if let Err(f) = flexarm::cli::dispatch(cli) {
+    let args: Vec<String> = std::env::args_os()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    let done = match flexarm::cli::Cli::try_parse() {
+        Ok(cli) => flexarm::cli::dispatch(cli),
+        Err(e) => flexarm::cli::usage::refused(&e, &args),
+    };
+    if let Err(f) = done {
         // one line, whatever the message holds
         let line: String = f
             .message

@@ -148,8 +148,13 @@ rows go to stdout and the best case and feasible region to stderr.")]
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
         /// How many frequencies of each configuration (1 to 8).
-        #[arg(long, default_value_t = 3, value_name = "N")]
-        count: usize,
+        #[arg(
+            long,
+            default_value = "3",
+            value_name = "N",
+            allow_hyphen_values = true
+        )]
+        count: String,
         /// Print the chord and root models side by side (else the model in
         /// use, flex.hub).
         #[arg(long)]
@@ -180,7 +185,7 @@ error is the simulated chord angle theta2 less the commanded one.")]
         torques: String,
         /// Add a joint-level PD of natural frequency OMEGA rad/s (critically
         /// damped) to the torques (else open loop).
-        #[arg(long, value_name = "OMEGA")]
+        #[arg(long, value_name = "OMEGA", allow_hyphen_values = true)]
         pd: Option<String>,
         /// Write the simulated series as CSV to FILE, or to stdout with `-`.
         #[arg(long, value_name = "FILE|-")]

@@ -1,5 +1,6 @@
 //! The command line: `flexarm [tui] [PRESET]`, `run`, `plot`, `check`, `presets`, `keys`.
-//! Every user error is one line on stderr and exit code 2.
+//! Every user error is one line on stderr and exit code 2 (clap's own too,
+//! [`usage`]); a failed write to stdout is one line and exit code 1.
 
 mod args;
 mod files;
@@ -10,9 +11,11 @@ mod report;
 mod run;
 mod stdout;
 mod sweep;
+pub mod usage;
 mod workbench;
 
 pub use args::{Cli, Command};
+pub use stdout::closed_at_start;
 
 use crate::params::{self, Checked};
 use crate::presets::{self, Origin};
@@ -51,6 +54,10 @@ pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Checked, Origi
 
 /// Run a parsed command line. `Ok(())` is exit 0.
 pub fn dispatch(cli: Cli) -> Result<(), Failure> {
+    // the commands that print: nowhere to print is refused before any work
+    if !matches!(cli.command, None | Some(Command::Tui { .. })) {
+        stdout::open()?;
+    }
     match cli.command {
         None => workbench::open(
             cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
@@ -99,7 +106,7 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         }) => modes::modes(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
             &set,
-            count,
+            &count,
             compare,
         ),
         Some(Command::Simulate {

@@ -4,19 +4,18 @@ use super::stdout::emit;
 use super::{bad, load_with_overrides, Failure};
 
 /// `flexarm modes`: see [`super::Command::Modes`].
-pub(super) fn modes(
-    spec: &str,
-    set: &[String],
-    count: usize,
-    compare: bool,
-) -> Result<(), Failure> {
+pub(super) fn modes(spec: &str, set: &[String], count: &str, compare: bool) -> Result<(), Failure> {
     use crate::engine::arm_modes::{frequencies, sines_for, zero_dynamics, Configuration};
     use crate::params::{HubModel, Words};
-    if !(1..=8).contains(&count) {
-        return Err(bad(format!(
-            "--count {count}: allowed a whole number from 1 to 8"
-        )));
-    }
+    let count = match count.trim().parse::<usize>() {
+        Ok(n) if (1..=8).contains(&n) => n,
+        _ => {
+            return Err(bad(format!(
+                "--count {}: allowed a whole number from 1 to 8",
+                crate::params::shown(count)
+            )))
+        }
+    };
     let (p, origin) = load_with_overrides(spec, set)?;
     let n = sines_for(count, p.flex.modes);
     let models: Vec<HubModel> = if compare {

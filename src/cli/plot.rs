@@ -1,12 +1,11 @@
 //! `flexarm plot`: one case or a comparison drawn as an SVG figure.
 
 use super::files::{output_path, write_file};
-use super::stdout::emit;
+use super::stdout::{emit, write_with};
 use super::{bad, load_with_overrides, Failure};
 use crate::engine;
 use crate::figure;
 use crate::params::{self, Checked, Params};
-use std::io::Write;
 
 /// The cases of `--compare KEY=V1,V2,...`: `base` with KEY set to each value
 /// in turn, and KEY's field.
@@ -115,13 +114,7 @@ pub(super) fn plot(
         message: e.to_string(),
     })?;
     match &path {
-        None => match std::io::stdout().lock().write_all(text.as_bytes()) {
-            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
-                code: 1,
-                message: format!("writing output: {e}"),
-            }),
-            _ => Ok(()),
-        },
+        None => write_with(|w| w.write_all(text.as_bytes())),
         Some(path) => {
             write_file("--svg", path, |w| w.write_all(text.as_bytes()))?;
             let (w, h) = figure::svg::size(&fig);

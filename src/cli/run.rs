@@ -1,6 +1,7 @@
 //! `flexarm run` and `flexarm simulate`: one case solved, its summary and series.
 
 use super::files::{csv_file, write_file};
+use super::stdout::write_with;
 use super::{bad, load_with_overrides, Failure};
 use crate::engine;
 use crate::export;
@@ -48,30 +49,21 @@ fn solved(p: &Checked) -> Result<engine::Solution, Failure> {
 
 /// What `run` and `simulate` print: with `--csv -` the CSV alone on
 /// stdout; else the CSV into its file (if any), then the `summary` (text or
-/// JSON). A closed stdout (a pipe into `head`) is not an error.
+/// JSON). A closed pipe (`| head`) is not an error; any other failed write
+/// to stdout is ([`write_with`]).
 fn print_results(
     csv: Option<&str>,
     csv_path: Option<&std::path::Path>,
     write_csv: impl Fn(&mut dyn Write) -> std::io::Result<()>,
     summary: impl FnOnce() -> String,
 ) -> Result<(), Failure> {
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
-    let io_fail = |e: std::io::Error| Failure {
-        code: 1,
-        message: format!("writing output: {e}"),
-    };
-    let printed = if csv == Some("-") {
-        write_csv(&mut out)
+    if csv == Some("-") {
+        write_with(|w| write_csv(w))
     } else {
         if let Some(path) = csv_path {
             write_file("--csv", path, |w| write_csv(w))?;
         }
-        out.write_all(summary().as_bytes())
-    };
-    match printed {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
-        _ => Ok(()),
+        write_with(|w| w.write_all(summary().as_bytes()))
     }
 }
 

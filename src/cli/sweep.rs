@@ -1,6 +1,7 @@
 //! `flexarm sweep`: a grid of cases on every core.
 
 use super::files::csv_file;
+use super::stdout::write_with;
 use super::{bad, load_with_overrides, Failure};
 use crate::atomic;
 use std::io::Write;
@@ -69,33 +70,27 @@ pub(super) fn sweep(
         rayon::current_num_threads()
     );
     let conclusion = output::conclusion(&grid, &cases, &objective);
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
-    let io_fail = |e: std::io::Error| Failure {
-        code: 1,
-        message: format!("writing output: {e}"),
-    };
-    let written = if csv == Some("-") {
+    if csv == Some("-") {
+        // the rows first: the title and conclusion only once they are out
+        write_with(|w| output::write_csv(w, &grid, &cases))?;
         let _ = write!(std::io::stderr(), "{title}{conclusion}");
-        output::write_csv(&mut out, &grid, &cases)
+        Ok(())
     } else {
         if let Some(path) = &csv_path {
             atomic::write_atomic(path, |w| output::write_csv(w, &grid, &cases))
                 .map_err(|e| bad(format!("--csv {}: {e}", path.display())))?;
         }
-        if json {
-            writeln!(out, "{}", output::json(&grid, &cases, &objective))
-        } else {
-            let rows = match &csv_path {
-                Some(path) => format!("CSV written to {}\n", path.display()),
-                None => output::table(&grid, &cases),
-            };
-            write!(out, "{title}{rows}{conclusion}")
-        }
-    };
-    match written {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_fail(e)),
-        _ => Ok(()),
+        write_with(|out| {
+            if json {
+                writeln!(out, "{}", output::json(&grid, &cases, &objective))
+            } else {
+                let rows = match &csv_path {
+                    Some(path) => format!("CSV written to {}\n", path.display()),
+                    None => output::table(&grid, &cases),
+                };
+                write!(out, "{title}{rows}{conclusion}")
+            }
+        })
     }
 }
 

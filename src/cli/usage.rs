@@ -1,0 +1,187 @@
+//! What clap refuses, as one line in flexarm's form (the option, the value,
+//! then what is allowed), and its help and version printed to stdout.
+
+use super::stdout::emit;
+use super::{Cli, Failure, EXIT_BAD_INPUT};
+use crate::params::shown;
+use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::CommandFactory;
+
+/// What a command line that clap did not turn into a [`Cli`] comes to:
+/// `Ok(())` (exit 0) once the help or version asked for is printed to
+/// stdout, else the failure: a usage error in one line (exit 2), or a
+/// failed write of the help (exit 1). `args` is the command line, the
+/// program's name first.
+pub fn refused(err: &clap::Error, args: &[String]) -> Result<(), Failure> {
+    match err.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            use std::io::IsTerminal;
+            let styled = std::io::stdout().is_terminal()
+                && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                && std::env::var_os("TERM").is_none_or(|t| t != "dumb");
+            let text = if styled {
+                err.render().ansi().to_string()
+            } else {
+                err.render().to_string()
+            };
+            emit(&text)
+        }
+        _ => Err(Failure {
+            code: EXIT_BAD_INPUT,
+            message: format!("{}; {}", message(err), see_help(args)),
+        }),
+    }
+}
+
+/// The refusal itself, without the pointer to `--help`.
+fn message(err: &clap::Error) -> String {
+    let text = |kind| match err.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        Some(ContextValue::Strings(v)) if !v.is_empty() => Some(v.join(", ")),
+        _ => None,
+    };
+    let list = |kind| match err.get(kind) {
+        Some(ContextValue::Strings(v)) => v.clone(),
+        Some(ContextValue::String(s)) => vec![s.clone()],
+        _ => Vec::new(),
+    };
+    // clap names an option with its value's name: `--set <KEY=VALUE>`
+    let option = text(ContextKind::InvalidArg).map(|a| {
+        let name = a.split_whitespace().next().unwrap_or_default().to_string();
+        let value = a
+            .split_whitespace()
+            .nth(1)
+            .map(|v| v.trim_matches(['<', '>']));
+        (name, value.map(str::to_string))
+    });
+    let suggestion = [
+        ContextKind::SuggestedArg,
+        ContextKind::SuggestedSubcommand,
+        ContextKind::SuggestedValue,
+    ]
+    .into_iter()
+    .find_map(text)
+    .map(|s| format!(", did you mean `{}`?", shown(&s)))
+    .unwrap_or_default();
+    let value = text(ContextKind::InvalidValue);
+    match (err.kind(), option, value) {
+        (ErrorKind::UnknownArgument, Some((arg, _)), _) => {
+            let what = if arg.starts_with('-') {
+                "unknown option"
+            } else {
+                "unexpected argument"
+            };
+            format!("{}: {what}{suggestion}", shown(&arg))
+        }
+        (ErrorKind::InvalidSubcommand, _, _) => {
+            let name = text(ContextKind::InvalidSubcommand).unwrap_or_default();
+            format!("{}: no such command{suggestion}", shown(&name))
+        }
+        (ErrorKind::InvalidValue, Some((arg, placeholder)), Some(value)) => {
+            let allowed = list(ContextKind::ValidValue);
+            let allowed = match allowed.split_last() {
+                Some((last, [])) => format!("allowed {last}"),
+                Some((last, rest)) => format!("allowed {} or {last}", rest.join(", ")),
+                None => format!("expected {}", placeholder.unwrap_or_default()),
+            };
+            if value.is_empty() {
+                format!("{arg}: no value given, {allowed}")
+            } else {
+                format!("{arg} {}: {allowed}{suggestion}", shown(&value))
+            }
+        }
+        (ErrorKind::ValueValidation, Some((arg, _)), Some(value)) => {
+            let why = std::error::Error::source(err)
+                .map(|e| e.to_string())
+                .unwrap_or_else(|| "not allowed".to_string());
+            format!("{arg} {}: {why}", shown(&value))
+        }
+        (ErrorKind::TooManyValues, Some((arg, _)), Some(value)) => {
+            format!("{arg} {}: {arg} takes no value", shown(&value))
+        }
+        (ErrorKind::MissingRequiredArgument, _, _) => {
+            let missing: Vec<String> = list(ContextKind::InvalidArg)
+                .iter()
+                .map(|a| a.replace(['<', '>'], ""))
+                .collect();
+            let preset = if missing.iter().any(|m| m == "PRESET") {
+                " (a preset file or embedded name, see `flexarm presets`)"
+            } else {
+                ""
+            };
+            format!("missing {}{preset}", missing.join(" and "))
+        }
+        (ErrorKind::ArgumentConflict, option, _) => {
+            let prior: Vec<String> = list(ContextKind::PriorArg)
+                .iter()
+                .map(|a| name(a))
+                .collect();
+            let prior = prior.join(" and ");
+            match (option, text(ContextKind::InvalidSubcommand)) {
+                (Some((arg, _)), _) if !prior.is_empty() => {
+                    format!("{arg} cannot be used with {prior}")
+                }
+                // `flexarm fig4d run`: the workbench's preset, then a command
+                (None, Some(word)) if Cli::command().find_subcommand(&word).is_some() => {
+                    format!(
+                        "{word}: a command comes first, before any option or preset (here after {prior})"
+                    )
+                }
+                (None, Some(word)) => {
+                    format!("{}: unexpected argument after {prior}", shown(&word))
+                }
+                _ => first_line(err),
+            }
+        }
+        _ => first_line(err),
+    }
+}
+
+/// An argument as clap names it (`--set <KEY=VALUE>`, `[PRESET]`), as the
+/// user writes it: `--set`, `PRESET`.
+fn name(arg: &str) -> String {
+    let first = arg.split_whitespace().next().unwrap_or_default();
+    first.trim_matches(['<', '>', '[', ']']).to_string()
+}
+
+/// Clap's own message: the first line of its rendering, without `error: `.
+fn first_line(err: &clap::Error) -> String {
+    let rendered = err.render().to_string();
+    let line = rendered.lines().next().unwrap_or_default();
+    line.strip_prefix("error: ").unwrap_or(line).to_string()
+}
+
+/// Where to read more: the help of the subcommand the command line names
+/// (the first word that is not an option or an option's value).
+fn see_help(args: &[String]) -> String {
+    let cli = Cli::command();
+    // the options before a subcommand that take a value
+    let valued: Vec<String> = cli
+        .get_arguments()
+        .filter(|a| a.get_action().takes_values())
+        .filter_map(|a| a.get_long().map(|l| format!("--{l}")))
+        .collect();
+    let mut words = args.iter().skip(1);
+    let mut sub = None;
+    while let Some(w) = words.next() {
+        if w == "--" {
+            break;
+        }
+        if valued.contains(w) {
+            words.next();
+            continue;
+        }
+        if w.starts_with('-') {
+            continue;
+        }
+        sub = cli
+            .find_subcommand(w)
+            .map(|s| s.get_name().to_string())
+            .filter(|s| s != "help");
+        break;
+    }
+    match sub {
+        Some(s) => format!("see `flexarm {s} --help`"),
+        None => "see `flexarm --help`".to_string(),
+    }
+}
