@@ -73,6 +73,14 @@ fn usage_errors_are_one_line_naming_the_option_and_value() {
             "--json yes: --json takes no value; see `flexarm run --help`",
         ),
         (
+            &["--set", "arm.l1=1", "run", "fig4d"],
+            "run: a command comes first, before any option or preset; see `flexarm run --help`",
+        ),
+        (
+            &["--theme", "dark", "modes"],
+            "modes: a command comes first, before any option or preset; see `flexarm modes --help`",
+        ),
+        (
             &["fig4d", "run"],
             "run: a command comes first, before any option or preset (here after PRESET); see `flexarm --help`",
         ),
@@ -114,6 +122,7 @@ fn every_bad_command_line_is_one_line_and_exit_2() {
         &["--set", "a=1", "run", "fig4d"],
         &["fig4d", "--set", "a=1", "modes"],
         &["nosuchpreset"],
+        &["--theme", "dark", "keys", "--all"],
         &["help", "runn"],
         &["help", "run", "x"],
         &["tui", "fig4d", "extra"],

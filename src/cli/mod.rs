@@ -59,11 +59,16 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         stdout::open()?;
     }
     match cli.command {
-        None => workbench::open(
-            cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
-            &cli.set,
-            cli.theme.as_deref(),
-        ),
+        None => {
+            if let Some(p) = &cli.preset {
+                usage::misplaced_command(p)?;
+            }
+            workbench::open(
+                cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
+                &cli.set,
+                cli.theme.as_deref(),
+            )
+        }
         Some(Command::Tui { preset, set, theme }) => workbench::open(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
             &set,

@@ -28,13 +28,36 @@ pub fn refused(err: &clap::Error, args: &[String]) -> Result<(), Failure> {
         }
         _ => Err(Failure {
             code: EXIT_BAD_INPUT,
-            message: format!("{}; {}", message(err), see_help(args)),
+            message: {
+                let command = command(args);
+                let help = match &command {
+                    Some(c) => format!("see `flexarm {c} --help`"),
+                    None => "see `flexarm --help`".to_string(),
+                };
+                format!("{}; {help}", message(err, command.as_deref()))
+            },
         }),
     }
 }
 
-/// The refusal itself, without the pointer to `--help`.
-fn message(err: &clap::Error) -> String {
+/// Why a command after an option is refused.
+const FIRST: &str = "a command comes first, before any option or preset";
+
+/// `flexarm --theme dark modes`: clap takes the command for the workbench's
+/// preset; refused as a misplaced command unless a file has its name.
+pub(super) fn misplaced_command(preset: &str) -> Result<(), Failure> {
+    match Cli::command().find_subcommand(preset) {
+        Some(c) if !std::path::Path::new(preset).exists() => Err(Failure {
+            code: EXIT_BAD_INPUT,
+            message: format!("{preset}: {FIRST}; see `flexarm {} --help`", c.get_name()),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// The refusal itself, without the pointer to `--help`; `command` is the
+/// subcommand the command line names.
+fn message(err: &clap::Error, command: Option<&str>) -> String {
     let text = |kind| match err.get(kind) {
         Some(ContextValue::String(s)) => Some(s.clone()),
         Some(ContextValue::Strings(v)) if !v.is_empty() => Some(v.join(", ")),
@@ -117,15 +140,18 @@ fn message(err: &clap::Error) -> String {
                 .map(|a| name(a))
                 .collect();
             let prior = prior.join(" and ");
+            let first = FIRST;
             match (option, text(ContextKind::InvalidSubcommand)) {
                 (Some((arg, _)), _) if !prior.is_empty() => {
                     format!("{arg} cannot be used with {prior}")
                 }
                 // `flexarm fig4d run`: the workbench's preset, then a command
                 (None, Some(word)) if Cli::command().find_subcommand(&word).is_some() => {
-                    format!(
-                        "{word}: a command comes first, before any option or preset (here after {prior})"
-                    )
+                    format!("{word}: {first} (here after {prior})")
+                }
+                // `flexarm --set k=v run fig4d`: the command taken for a preset
+                (None, Some(_)) if command.is_some() => {
+                    format!("{}: {first}", command.unwrap_or_default())
                 }
                 (None, Some(word)) => {
                     format!("{}: unexpected argument after {prior}", shown(&word))
@@ -151,9 +177,9 @@ fn first_line(err: &clap::Error) -> String {
     line.strip_prefix("error: ").unwrap_or(line).to_string()
 }
 
-/// Where to read more: the help of the subcommand the command line names
-/// (the first word that is not an option or an option's value).
-fn see_help(args: &[String]) -> String {
+/// The subcommand the command line names: its first word that is not an
+/// option or an option's value, if that is a subcommand.
+fn command(args: &[String]) -> Option<String> {
     let cli = Cli::command();
     // the options before a subcommand that take a value
     let valued: Vec<String> = cli
@@ -162,10 +188,9 @@ fn see_help(args: &[String]) -> String {
         .filter_map(|a| a.get_long().map(|l| format!("--{l}")))
         .collect();
     let mut words = args.iter().skip(1);
-    let mut sub = None;
     while let Some(w) = words.next() {
         if w == "--" {
-            break;
+            return None;
         }
         if valued.contains(w) {
             words.next();
@@ -174,14 +199,10 @@ fn see_help(args: &[String]) -> String {
         if w.starts_with('-') {
             continue;
         }
-        sub = cli
+        return cli
             .find_subcommand(w)
             .map(|s| s.get_name().to_string())
             .filter(|s| s != "help");
-        break;
     }
-    match sub {
-        Some(s) => format!("see `flexarm {s} --help`"),
-        None => "see `flexarm --help`".to_string(),
-    }
+    None
 }
