@@ -4,8 +4,14 @@ use clap::Parser;
 use std::io::Write;
 
 fn main() {
-    let cli = flexarm::cli::Cli::parse();
-    if let Err(f) = flexarm::cli::dispatch(cli) {
+    let args: Vec<String> = std::env::args_os()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    let done = match flexarm::cli::Cli::try_parse() {
+        Ok(cli) => flexarm::cli::dispatch(cli),
+        Err(e) => flexarm::cli::usage::refused(&e, &args),
+    };
+    if let Err(f) = done {
         // one line, whatever the message holds
         let line: String = f
             .message

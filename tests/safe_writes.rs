@@ -39,11 +39,11 @@ fn kill(pid: u32, signal: i32) {
 fn wait_for_temporary(dir: &Path, limit: Duration) -> Option<PathBuf> {
     let started = Instant::now();
     while started.elapsed() < limit {
-        if let Some(e) = std::fs::read_dir(dir).ok()?.flatten().find(|e| {
-            e.file_name()
-                .to_string_lossy()
-                .starts_with(".flexarm-tmp-")
-        }) {
+        if let Some(e) = std::fs::read_dir(dir)
+            .ok()?
+            .flatten()
+            .find(|e| e.file_name().to_string_lossy().starts_with(".flexarm-tmp-"))
+        {
             return Some(e.path());
         }
         std::thread::sleep(Duration::from_micros(200));
@@ -95,8 +95,22 @@ fn links_planted_at_every_old_temporary_name_are_never_followed() {
     for args in [
         &["run", "fig4d", "--csv", "final.csv"][..],
         &["plot", "fig4d", "--svg", "final.svg"],
-        &["sweep", "fig4d", "--vary", "surface.rx=1.3:1.4:2", "--csv", "final.csv"],
-        &["simulate", "fig4d", "--torques", "rigid", "--csv", "final.csv"],
+        &[
+            "sweep",
+            "fig4d",
+            "--vary",
+            "surface.rx=1.3:1.4:2",
+            "--csv",
+            "final.csv",
+        ],
+        &[
+            "simulate",
+            "fig4d",
+            "--torques",
+            "rigid",
+            "--csv",
+            "final.csv",
+        ],
         &["report", "--out", "rep"],
     ] {
         let started = Instant::now();
@@ -105,8 +119,14 @@ fn links_planted_at_every_old_temporary_name_are_never_followed() {
         let err = stderr(&o);
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(err.contains("is a symbolic link (to "), "{args:?}: {err}");
-        assert!(err.contains("does not write through links"), "{args:?}: {err}");
-        assert!(started.elapsed() < Duration::from_secs(2), "{args:?}: refused before the work");
+        assert!(
+            err.contains("does not write through links"),
+            "{args:?}: {err}"
+        );
+        assert!(
+            started.elapsed() < Duration::from_secs(2),
+            "{args:?}: refused before the work"
+        );
     }
     assert_eq!(
         std::fs::read_to_string(d.join("victim.txt")).unwrap(),
@@ -163,7 +183,11 @@ fn a_signal_at_any_moment_of_a_write_is_told_as_it_is() {
     ];
     // how long an uninterrupted run takes
     let started = Instant::now();
-    let o = Command::new(BIN).args(&args).current_dir(d).output().unwrap();
+    let o = Command::new(BIN)
+        .args(&args)
+        .current_dir(d)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     let whole = started.elapsed();
     let (mut kept, mut written, mut before) = (0, 0, 0);
@@ -201,7 +225,9 @@ fn a_signal_at_any_moment_of_a_write_is_told_as_it_is() {
         assert_eq!(err.lines().count().min(1), err.lines().count(), "{err}");
         assert_eq!(names(d), ["out.csv"], "try {i}: no litter");
     }
-    eprintln!("{TRIES} tries: {kept} kept the old file, {written} wrote it, {before} ended by default");
+    eprintln!(
+        "{TRIES} tries: {kept} kept the old file, {written} wrote it, {before} ended by default"
+    );
     assert!(kept > 0, "some signals came during the write");
 }
 
@@ -209,10 +235,22 @@ fn a_signal_at_any_moment_of_a_write_is_told_as_it_is() {
 fn every_terminating_signal_during_a_write_keeps_the_old_file_and_no_litter() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    for (signal, name) in [(3, "SIGQUIT"), (10, "SIGUSR1"), (14, "SIGALRM"), (1, "SIGHUP")] {
+    for (signal, name) in [
+        (3, "SIGQUIT"),
+        (10, "SIGUSR1"),
+        (14, "SIGALRM"),
+        (1, "SIGHUP"),
+    ] {
         std::fs::write(d.join("out.csv"), "old\n").unwrap();
         let child = Command::new(BIN)
-            .args(["run", "fig4d", "--set", "trajectory.samples=200000", "--csv", "out.csv"])
+            .args([
+                "run",
+                "fig4d",
+                "--set",
+                "trajectory.samples=200000",
+                "--csv",
+                "out.csv",
+            ])
             .current_dir(d)
             .stdout(Stdio::null())
             .stderr(Stdio::piped())
@@ -238,7 +276,14 @@ fn what_sigkill_leaves_is_recognised_and_removed_by_the_next_write() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     let mut child = Command::new(BIN)
-        .args(["run", "fig4d", "--set", "trajectory.samples=200000", "--csv", "out.csv"])
+        .args([
+            "run",
+            "fig4d",
+            "--set",
+            "trajectory.samples=200000",
+            "--csv",
+            "out.csv",
+        ])
         .current_dir(d)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
@@ -254,7 +299,10 @@ fn what_sigkill_leaves_is_recognised_and_removed_by_the_next_write() {
     );
     assert!(tmp.exists(), "SIGKILL cannot be handled: the file stays");
     // one of a live process (this test's) is not touched
-    let live = d.join(format!(".flexarm-tmp-{}-abcdefghij-out.csv", std::process::id()));
+    let live = d.join(format!(
+        ".flexarm-tmp-{}-abcdefghij-out.csv",
+        std::process::id()
+    ));
     std::fs::write(&live, "busy").unwrap();
     let o = flexarm(&["run", "fig4d", "--csv", "other.csv"], d);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -283,8 +331,22 @@ fn an_output_that_is_the_input_is_refused() {
         &["run", "my.toml", "--csv", "hard.toml"],
         &["run", "./my.toml", "--csv", "my.toml"],
         &["plot", "my.toml", "--svg", "my.toml"],
-        &["sweep", "my.toml", "--vary", "surface.rx=1.3:1.4:2", "--csv", "my.toml"],
-        &["simulate", "my.toml", "--torques", "rigid", "--csv", "my.toml"],
+        &[
+            "sweep",
+            "my.toml",
+            "--vary",
+            "surface.rx=1.3:1.4:2",
+            "--csv",
+            "my.toml",
+        ],
+        &[
+            "simulate",
+            "my.toml",
+            "--torques",
+            "rigid",
+            "--csv",
+            "my.toml",
+        ],
     ] {
         let o = flexarm(args, d);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
@@ -293,7 +355,10 @@ fn an_output_that_is_the_input_is_refused() {
         assert!(err.contains(": is the input "), "{args:?}: {err}");
         assert!(err.contains("choose another file"), "{args:?}: {err}");
     }
-    assert_eq!(std::fs::read_to_string(d.join("my.toml")).unwrap(), original);
+    assert_eq!(
+        std::fs::read_to_string(d.join("my.toml")).unwrap(),
+        original
+    );
 }
 
 #[test]
@@ -316,10 +381,19 @@ fn targets_are_checked_before_the_work() {
     std::fs::create_dir(d.join("adir")).unwrap();
     std::fs::write(d.join("afile"), "").unwrap();
     for (csv, why) in [
-        ("/dev/full", "--csv /dev/full: is a character device, not a regular file"),
+        (
+            "/dev/full",
+            "--csv /dev/full: is a character device, not a regular file",
+        ),
         ("adir", "--csv adir: is a directory"),
-        ("missing/out.csv", "--csv missing/out.csv: directory missing does not exist"),
-        ("afile/out.csv", "--csv afile/out.csv: afile is not a directory"),
+        (
+            "missing/out.csv",
+            "--csv missing/out.csv: directory missing does not exist",
+        ),
+        (
+            "afile/out.csv",
+            "--csv afile/out.csv: afile is not a directory",
+        ),
     ] {
         let args = sweep(csv);
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -327,7 +401,10 @@ fn targets_are_checked_before_the_work() {
         let o = flexarm(&args, d);
         assert_eq!(o.status.code(), Some(2), "{csv}");
         assert_eq!(stderr(&o).trim_end(), format!("flexarm: error: {why}"));
-        assert!(started.elapsed() < Duration::from_secs(2), "{csv}: before the work");
+        assert!(
+            started.elapsed() < Duration::from_secs(2),
+            "{csv}: before the work"
+        );
         assert!(o.stdout.is_empty());
     }
     // a read-only file system (a user and mount namespace where the
@@ -389,7 +466,10 @@ fn a_report_is_all_old_or_all_new() {
     if err.contains("the old one is kept, unchanged") {
         assert_eq!(now, old);
     } else {
-        assert!(err.contains("written, then interrupted by SIGTERM"), "{err}");
+        assert!(
+            err.contains("written, then interrupted by SIGTERM"),
+            "{err}"
+        );
         assert_eq!(now.len(), 17);
         assert_ne!(now, old);
     }
@@ -405,7 +485,10 @@ fn a_report_is_all_old_or_all_new() {
         "flexarm: error: --out rep: holds notes.md, which is not a file of this set: give a new or empty directory"
     );
     assert!(started.elapsed() < Duration::from_secs(1));
-    assert_eq!(std::fs::read_to_string(d.join("rep/notes.md")).unwrap(), "mine");
+    assert_eq!(
+        std::fs::read_to_string(d.join("rep/notes.md")).unwrap(),
+        "mine"
+    );
 }
 
 /// ENOSPC part way through a report, on a small file system of its own.
@@ -435,7 +518,10 @@ fn a_full_disk_leaves_the_old_report_as_it_was() {
     let read = |n: &str| std::fs::read_to_string(d.join(n)).unwrap();
     let err = read("err");
     assert_eq!(err.lines().count(), 2, "{err}");
-    assert!(err.starts_with("flexarm: error: --out m/rep: No space left on device"), "{err}");
+    assert!(
+        err.starts_with("flexarm: error: --out m/rep: No space left on device"),
+        "{err}"
+    );
     assert!(err.ends_with("exit 1\n"), "{err}");
     assert_eq!(read("before").lines().count(), 17);
     assert_eq!(read("before"), read("after"), "the old report, as it was");
@@ -462,7 +548,11 @@ fn signals_act_as_by_default_outside_a_write() {
         std::process::exit(0);
     }
     let o = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "signals_act_as_by_default_outside_a_write", "--nocapture"])
+        .args([
+            "--exact",
+            "signals_act_as_by_default_outside_a_write",
+            "--nocapture",
+        ])
         .env("FLEXARM_SCOPE_CHILD", "1")
         .output()
         .unwrap();

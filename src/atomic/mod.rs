@@ -100,10 +100,12 @@ pub fn write_atomic_in(
         .permissions(std::fs::Permissions::from_mode(0o666))
         .tempfile_in(dir)?;
     let interrupted = |scope: Option<&Scope>| {
-        scope.and_then(Scope::caught).map(|signal| WriteError::Interrupted {
-            signal,
-            existed: old.is_some(),
-        })
+        scope
+            .and_then(Scope::caught)
+            .map(|signal| WriteError::Interrupted {
+                signal,
+                existed: old.is_some(),
+            })
     };
     let filled = fill_file(tmp.as_file_mut(), scope, fill);
     if let Some(e) = interrupted(scope) {

@@ -73,10 +73,12 @@ fn write_set_with(
         )
         .tempdir_in(parent)?;
     let interrupted = || {
-        scope.and_then(Scope::caught).map(|signal| WriteError::Interrupted {
-            signal,
-            existed: old.is_some(),
-        })
+        scope
+            .and_then(Scope::caught)
+            .map(|signal| WriteError::Interrupted {
+                signal,
+                existed: old.is_some(),
+            })
     };
     for (name, bytes) in files {
         let filled = write_one(&staging.path().join(name), scope, bytes);
@@ -233,6 +235,9 @@ mod tests {
             e.to_string(),
             "holds notes.md, which is not a file of this set: give a new or empty directory"
         );
-        assert_eq!(listing(&dir), [("notes.md".to_string(), "mine".to_string())]);
+        assert_eq!(
+            listing(&dir),
+            [("notes.md".to_string(), "mine".to_string())]
+        );
     }
 }

@@ -18,7 +18,8 @@ pub const TERMINATING: [i32; 11] = [
 
 /// A signal's name ("SIGTERM").
 pub fn name(signal: i32) -> String {
-    signal_hook::low_level::signal_name(signal).map_or_else(|| format!("signal {signal}"), str::to_string)
+    signal_hook::low_level::signal_name(signal)
+        .map_or_else(|| format!("signal {signal}"), str::to_string)
 }
 
 /// The handlers, installed once for the process: while `outside` holds,

@@ -83,7 +83,12 @@ pub fn check_directory(path: &Path) -> Result<(), TargetError> {
             return Err(TargetError::Link(std::fs::read_link(path)?))
         }
         Ok(m) if !m.is_dir() => return Err(TargetError::NotADirectory),
-        Ok(_) if !may(path, rustix::fs::Access::WRITE_OK | rustix::fs::Access::EXEC_OK) => {
+        Ok(_)
+            if !may(
+                path,
+                rustix::fs::Access::WRITE_OK | rustix::fs::Access::EXEC_OK,
+            ) =>
+        {
             return Err(TargetError::DirectoryNotWritable(path.to_path_buf()))
         }
         Ok(_) => {}
@@ -107,7 +112,12 @@ pub fn check_not_input(path: &Path, input: &Path) -> Result<(), TargetError> {
 fn check_directory_writable(dir: &Path) -> Result<(), TargetError> {
     match std::fs::metadata(dir) {
         Ok(m) if !m.is_dir() => Err(TargetError::ParentNotADirectory(dir.to_path_buf())),
-        Ok(_) if !may(dir, rustix::fs::Access::WRITE_OK | rustix::fs::Access::EXEC_OK) => {
+        Ok(_)
+            if !may(
+                dir,
+                rustix::fs::Access::WRITE_OK | rustix::fs::Access::EXEC_OK,
+            ) =>
+        {
             Err(TargetError::DirectoryNotWritable(dir.to_path_buf()))
         }
         Ok(_) => Ok(()),

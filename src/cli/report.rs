@@ -13,8 +13,7 @@ use crate::report::{self, study::REPORT_FILE};
 pub(super) fn write(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     use crate::study;
     let shown = format!("--out {}", out.display());
-    atomic::check_set(out, &report::study::is_member)
-        .map_err(|e| bad(format!("{shown}: {e}")))?;
+    atomic::check_set(out, &report::study::is_member).map_err(|e| bad(format!("{shown}: {e}")))?;
     let started = std::time::Instant::now();
     let done = study::run(set).map_err(bad)?;
     let (figures, mut files) = report::study::figures(&done).map_err(|e| Failure {

@@ -1,15 +1,60 @@
-//! What the commands print on stdout.
+//! What the commands print on stdout: written whole and flushed, a failed
+//! write an error (exit 1), a closed pipe (`| head`) the quiet end.
 
 use super::Failure;
 use std::io::Write;
 
-/// Print to stdout; a closed pipe (`| head`) is not an error.
-pub(super) fn emit(text: &str) -> Result<(), Failure> {
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
+/// Whether stdout is closed (`>&-`). Rust's runtime opens /dev/null,
+/// read-write, in place of a descriptor closed at the start, which then
+/// takes every write: that is what is looked for. A shell's `> /dev/null`
+/// opens it write-only, and is a stdout like any other (so only the rare
+/// `1<>/dev/null` is taken for closed).
+fn closed() -> bool {
+    use rustix::fs::{fcntl_getfl, fstat, stat, FileType, OFlags};
+    let out = std::io::stdout();
+    let Ok(now) = fstat(&out) else {
+        return true;
+    };
+    let null = stat("/dev/null").map(|n| n.st_rdev);
+    let read_write = fcntl_getfl(&out).is_ok_and(|f| f & OFlags::RWMODE == OFlags::RDWR);
+    FileType::from_raw_mode(now.st_mode) == FileType::CharacterDevice
+        && null == Ok(now.st_rdev)
+        && read_write
+}
+
+/// Refuse to start work whose output has nowhere to go.
+pub(super) fn open() -> Result<(), Failure> {
+    if closed() {
+        return Err(closed_failure());
+    }
+    Ok(())
+}
+
+fn closed_failure() -> Failure {
+    Failure {
+        code: 1,
+        message: "writing to stdout: stdout is closed".to_string(),
+    }
+}
+
+/// Write to stdout with `fill`, then flush. A closed pipe (`| head`) ends
+/// the writing quietly; any other failure is one line, exit 1.
+pub(super) fn write_with(
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), Failure> {
+    open()?;
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    match fill(&mut out).and_then(|()| out.flush()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
             code: 1,
-            message: format!("writing output: {e}"),
+            message: format!("writing to stdout: {e}"),
         }),
         _ => Ok(()),
     }
+}
+
+/// Print `text` to stdout, as [`write_with`].
+pub(super) fn emit(text: &str) -> Result<(), Failure> {
+    write_with(|w| w.write_all(text.as_bytes()))
 }
