@@ -45,6 +45,9 @@ pub fn write_set(
     write_set_with(dir, files, is_member, scope, &write_new)
 }
 
+/// How one file of a set is written: its path, the scope, its bytes.
+type WriteOne = dyn Fn(&Path, Option<&Scope>, &[u8]) -> io::Result<()>;
+
 /// [`write_set`] with the writer of one file given (a test injects
 /// failures through it).
 fn write_set_with(
@@ -52,7 +55,7 @@ fn write_set_with(
     files: &[(&str, &[u8])],
     is_member: &dyn Fn(&str) -> bool,
     scope: Option<&Scope>,
-    write_one: &dyn Fn(&Path, Option<&Scope>, &[u8]) -> io::Result<()>,
+    write_one: &WriteOne,
 ) -> Result<(), WriteError> {
     check_set(dir, is_member)?;
     if let Some((name, _)) = files.iter().find(|(n, _)| !is_member(n)) {
