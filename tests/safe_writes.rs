@@ -247,7 +247,7 @@ fn every_terminating_signal_during_a_write_keeps_the_old_file_and_no_litter() {
                 "run",
                 "fig4d",
                 "--set",
-                "trajectory.samples=200000",
+                "trajectory.samples=100000",
                 "--csv",
                 "out.csv",
             ])
@@ -428,6 +428,10 @@ fn targets_are_checked_before_the_work() {
     }
 }
 
+/// A report of few samples: the same files as any other, in a fraction of
+/// the time.
+const FEW: &str = "trajectory.samples=101";
+
 /// The report's files and their contents.
 fn report_files(dir: &Path) -> Vec<(String, Vec<u8>)> {
     let mut v: Vec<(String, Vec<u8>)> = names(dir)
@@ -445,13 +449,25 @@ fn report_files(dir: &Path) -> Vec<(String, Vec<u8>)> {
 fn a_report_is_all_old_or_all_new() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let o = flexarm(&["report", "--out", "rep", "--set", "arm.tip_mass=0.2"], d);
+    // few samples: the same files, quickly
+    let o = flexarm(
+        &[
+            "report",
+            "--out",
+            "rep",
+            "--set",
+            "arm.tip_mass=0.2",
+            "--set",
+            FEW,
+        ],
+        d,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let old = report_files(&d.join("rep"));
     assert_eq!(old.len(), 17, "{:?}", names(&d.join("rep")));
     // SIGTERM while the new set is written: the old set, whole
     let child = Command::new(BIN)
-        .args(["report", "--out", "rep"])
+        .args(["report", "--out", "rep", "--set", FEW])
         .current_dir(d)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
@@ -496,17 +512,19 @@ fn a_report_is_all_old_or_all_new() {
 fn a_full_disk_leaves_the_old_report_as_it_was() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    // the old report (2.1 MB) fits in 3 MB; the new one beside it does not
+    // the old report (0.9 MB at 101 samples) fits in 1.4 MB; the new one
+    // beside it does not
     let script = r#"
-        mkdir -p m && mount -t tmpfs -o size=3m tmpfs m || exit 99
-        "$0" report --out m/rep --set arm.tip_mass=0.2 > /dev/null || exit 98
+        mkdir -p m && mount -t tmpfs -o size=1400k tmpfs m || exit 99
+        "$0" report --out m/rep --set arm.tip_mass=0.2 --set "$1" > /dev/null || exit 98
         cd m && sha256sum rep/* > ../before && cd ..
-        "$0" report --out m/rep > /dev/null 2> err; echo "exit $?" >> err
+        "$0" report --out m/rep --set "$1" > /dev/null 2> err; echo "exit $?" >> err
         cd m && sha256sum rep/* > ../after && ls -a > ../listing
     "#;
     let o = Command::new("unshare")
         .args(["-rm", "sh", "-c", script])
         .arg(BIN)
+        .arg(FEW)
         .current_dir(d)
         .output()
         .unwrap();

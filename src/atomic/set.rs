@@ -46,7 +46,7 @@ pub fn write_set(
 }
 
 /// How one file of a set is written: its path, the scope, its bytes.
-type WriteOne = dyn Fn(&Path, Option<&Scope>, &[u8]) -> io::Result<()>;
+type WriteOne<'a> = dyn Fn(&Path, Option<&Scope>, &[u8]) -> io::Result<()> + 'a;
 
 /// [`write_set`] with the writer of one file given (a test injects
 /// failures through it).
@@ -55,7 +55,7 @@ fn write_set_with(
     files: &[(&str, &[u8])],
     is_member: &dyn Fn(&str) -> bool,
     scope: Option<&Scope>,
-    write_one: &WriteOne,
+    write_one: &WriteOne<'_>,
 ) -> Result<(), WriteError> {
     check_set(dir, is_member)?;
     if let Some((name, _)) = files.iter().find(|(n, _)| !is_member(n)) {

@@ -66,7 +66,8 @@ pub fn check_file(path: &Path) -> Result<(), TargetError> {
         Ok(m) if !m.is_file() => return Err(TargetError::Special(kind(&m))),
         Ok(_) if !may(path, rustix::fs::Access::WRITE_OK) => return Err(TargetError::ReadOnly),
         Ok(_) => {}
-        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+        // the directory's own faults are named below
+        Err(e) if absent(&e) => {}
         Err(e) => return Err(e.into()),
     }
     check_directory_writable(directory_of(path))
@@ -92,7 +93,8 @@ pub fn check_directory(path: &Path) -> Result<(), TargetError> {
             return Err(TargetError::DirectoryNotWritable(path.to_path_buf()))
         }
         Ok(_) => {}
-        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+        // the directory's own faults are named below
+        Err(e) if absent(&e) => {}
         Err(e) => return Err(e.into()),
     }
     check_directory_writable(directory_of(path))
@@ -126,6 +128,13 @@ fn check_directory_writable(dir: &Path) -> Result<(), TargetError> {
         }
         Err(e) => Err(e.into()),
     }
+}
+
+/// Whether `e` says a path is not there: no such entry, or a part of the
+/// path that is not a directory.
+fn absent(e: &io::Error) -> bool {
+    e.kind() == io::ErrorKind::NotFound
+        || e.raw_os_error() == Some(rustix::io::Errno::NOTDIR.raw_os_error())
 }
 
 /// Whether this user may access `path` as `how` (by the real ids, as
