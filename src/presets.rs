@@ -67,6 +67,14 @@ pub enum PresetError {
     /// Neither a readable file nor an embedded name.
     #[error("no preset named `{0}` and no such file (embedded presets: {list})", list = names().join(", "))]
     NotFound(String),
+    /// A symbolic link that leads to no file: a loop, or a missing target.
+    #[error("{}: {problem}", path.display())]
+    Link {
+        /// The link.
+        path: PathBuf,
+        /// Where it fails.
+        problem: LinkProblem,
+    },
     /// The file exists but cannot be read.
     #[error("{path}: cannot read: {source}")]
     Io {
@@ -83,6 +91,54 @@ pub enum PresetError {
         /// What is wrong.
         source: ParamError,
     },
+}
+
+/// Why a symbolic link leads to no file.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum LinkProblem {
+    /// The links lead back to themselves (the OS's ELOOP).
+    #[error("a symbolic link loop (too many levels of links)")]
+    Loop,
+    /// The last link names a file that does not exist.
+    #[error("a symbolic link to a missing file ({})", crate::params::shown(&.0.display().to_string()))]
+    Dangling(PathBuf),
+}
+
+/// The most links [`link_problem`] follows before it calls the chain a loop
+/// (Linux's own limit is 40).
+const MAX_LINKS: usize = 64;
+
+/// Why `path`, a symbolic link, leads to no file, if it is one that does not:
+/// a loop, or a link to a missing file. `None` for anything else (a file, a
+/// link to a file, a missing path, a directory that cannot be read).
+pub fn link_problem(path: &Path) -> Option<LinkProblem> {
+    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    if !is_link || std::fs::metadata(path).is_ok() {
+        return None;
+    }
+    let mut at = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        match std::fs::read_link(&at) {
+            Ok(target) => {
+                at = match at.parent() {
+                    Some(dir) if target.is_relative() => dir.join(&target),
+                    _ => target,
+                };
+            }
+            // `at` is no link: the chain ends at it
+            Err(_) => {
+                return match std::fs::symlink_metadata(&at) {
+                    Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                        Some(LinkProblem::Dangling(at))
+                    }
+                    // ends at a file the OS still cannot reach through the
+                    // links (e.g. a linked directory in a loop)
+                    _ => Some(LinkProblem::Loop),
+                };
+            }
+        }
+    }
+    Some(LinkProblem::Loop)
 }
 
 /// Where a loaded preset came from.
@@ -124,9 +180,15 @@ pub fn load_embedded(id: &str) -> Result<Params, PresetError> {
 
 /// Load a preset file.
 pub fn load_file(path: &Path) -> Result<Params, PresetError> {
-    let text = std::fs::read_to_string(path).map_err(|source| PresetError::Io {
-        path: path.to_path_buf(),
-        source,
+    let text = std::fs::read_to_string(path).map_err(|source| match link_problem(path) {
+        Some(problem) => PresetError::Link {
+            path: path.to_path_buf(),
+            problem,
+        },
+        None => PresetError::Io {
+            path: path.to_path_buf(),
+            source,
+        },
     })?;
     Params::from_toml_str(&text).map_err(|source| PresetError::Invalid {
         origin: path.display().to_string(),
@@ -148,6 +210,12 @@ pub fn load(spec: &str) -> Result<(Params, Origin), PresetError> {
     let path = Path::new(spec);
     if path.is_file() {
         return Ok((load_file(path)?, Origin::File(path.to_path_buf())));
+    }
+    if let Some(problem) = link_problem(path) {
+        return Err(PresetError::Link {
+            path: path.to_path_buf(),
+            problem,
+        });
     }
     let looks_like_path = spec.contains('/') || spec.contains('\\') || spec.ends_with(".toml");
     if !looks_like_path {

@@ -101,7 +101,10 @@ fn read_preset(path: &Path) -> Result<String, Unreadable> {
     match std::fs::metadata(path) {
         Ok(m) if m.len() > PRESET_FILE_LIMIT_BYTES => Err(Unreadable::TooLarge(m.len())),
         Ok(_) => std::fs::read_to_string(path).map_err(Unreadable::Io),
-        Err(e) => Err(Unreadable::Io(e)),
+        Err(e) => Err(match super::link_problem(path) {
+            Some(problem) => Unreadable::Link(problem),
+            None => Unreadable::Io(e),
+        }),
     }
 }
 
@@ -111,6 +114,9 @@ enum Unreadable {
     /// Larger than a preset can be, bytes.
     #[error("too large ({0} bytes) for a preset")]
     TooLarge(u64),
+    /// A symbolic link that leads to no file.
+    #[error("{0}")]
+    Link(super::LinkProblem),
     /// The OS refused it.
     #[error("cannot read: {0}")]
     Io(std::io::Error),
@@ -127,6 +133,35 @@ mod tests {
         let found = discover(&dir);
         assert_eq!(found.len(), EMBEDDED.len());
         assert!(found.iter().all(|e| e.problem.is_none()));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// A link loop and a dangling link are listed with what they are, not
+    /// as "no such file".
+    #[cfg(unix)]
+    #[test]
+    fn broken_links_say_what_they_are() {
+        let dir = std::env::temp_dir().join(format!("flexarm-links-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::os::unix::fs::symlink("loop.toml", dir.join("loop.toml")).unwrap();
+        std::os::unix::fs::symlink("gone.toml", dir.join("dangling.toml")).unwrap();
+        let found = discover(&dir);
+        let problem = |label: &str| {
+            found
+                .iter()
+                .find(|e| e.label == label)
+                .and_then(|e| e.problem.clone())
+                .unwrap_or_default()
+        };
+        assert_eq!(
+            problem("loop.toml"),
+            "a symbolic link loop (too many levels of links)"
+        );
+        assert!(
+            problem("dangling.toml").starts_with("a symbolic link to a missing file ("),
+            "{}",
+            problem("dangling.toml")
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
