@@ -25,11 +25,17 @@ impl Params {
 
     /// The preset TOML of these parameters: every key, grouped by table, with
     /// the assumed values marked. `from_toml_str` reads it back exactly.
+    /// Reals are written in their shortest exact form ([`fmt_real`]); the
+    /// comments of the assumed values start in one column, at least one space
+    /// after the longest `key = value` they follow (column 29 for the usual
+    /// values).
     pub fn to_toml_string(&self) -> String {
-        let mut out = String::new();
+        // (text, comment): a comment follows the text, aligned
+        let mut lines: Vec<(String, Option<String>)> = Vec::new();
         for section in SECTIONS {
             if !section.is_empty() {
-                out.push_str(&format!("\n[{section}]\n"));
+                lines.push((String::new(), None));
+                lines.push((format!("[{section}]"), None));
             }
             for f in FIELDS {
                 let (sec, name) = match f.key.rsplit_once('.') {
@@ -42,7 +48,7 @@ impl Params {
                 let value = f.get(self);
                 let rendered = match &value {
                     Value::Auto => {
-                        out.push_str(&format!("# {name} = auto: {}\n", f.help));
+                        lines.push((format!("# {name} = auto: {}", f.help), None));
                         continue;
                     }
                     Value::Real(x) => fmt_real(*x),
@@ -51,9 +57,20 @@ impl Params {
                     Value::Text(s) => ::toml::Value::String(s.clone()).to_string(),
                 };
                 let line = format!("{name} = {rendered}");
-                if f.assumed {
-                    out.push_str(&format!("{line:<28}# assumed: {}\n", f.help));
-                } else {
+                let comment = f.assumed.then(|| format!("# assumed: {}", f.help));
+                lines.push((line, comment));
+            }
+        }
+        let column = lines
+            .iter()
+            .filter(|(_, c)| c.is_some())
+            .map(|(l, _)| l.chars().count() + 1)
+            .fold(COMMENT_COLUMN, usize::max);
+        let mut out = String::new();
+        for (line, comment) in lines {
+            match comment {
+                Some(c) => out.push_str(&format!("{line:<column$}{c}\n")),
+                None => {
                     out.push_str(&line);
                     out.push('\n');
                 }
@@ -62,6 +79,10 @@ impl Params {
         out
     }
 }
+
+/// The column (0-based) where the comments of a written preset start, unless
+/// a longer line pushes them further.
+const COMMENT_COLUMN: usize = 28;
 
 fn apply_table(p: &mut Params, prefix: &str, table: &::toml::Table) -> Result<(), ParamError> {
     for (k, v) in table {
@@ -194,5 +215,45 @@ mod tests {
     fn integers_must_be_integers() {
         let e = Params::from_toml_str("[flex]\nmodes = 3.0\n").unwrap_err();
         assert!(e.to_string().contains("TOML integer"), "{e}");
+    }
+
+    /// Values of 17 digits (0.1 + 0.2), tiny and huge ones are written in
+    /// their shortest exact form and read back equal; every comment after a
+    /// value keeps whitespace before its `#`, and the comments line up.
+    #[test]
+    fn long_values_keep_their_comments_apart() {
+        let mut p = Params::default();
+        p.arm.tip_mass = 0.1 + 0.2;
+        p.arm.tip_inertia = 1.0 / 3.0 * 1e-3;
+        p.flex.damping_ratio = 2.0f64.sqrt() / 7.0;
+        p.surface.damping = 1e-300;
+        p.surface.stiffness = 1e10 / 3.0;
+        p.arm.ih1 = Some(1.0 / 7.0);
+        p.check().unwrap();
+        let text = p.to_toml_string();
+        assert!(text.contains("tip_mass = 0.30000000000000004 "), "{text}");
+        assert!(text.contains("damping = 1e-300\n"), "{text}");
+        let back = Params::from_toml_str(&text).unwrap();
+        assert_eq!(p, back, "{text}");
+        let mut columns = Vec::new();
+        for line in text.lines().filter(|l| !l.trim_start().starts_with('#')) {
+            if let Some(at) = line.find('#') {
+                let before = &line[..at];
+                assert!(before.ends_with(char::is_whitespace), "{line:?}");
+                columns.push(before.chars().count());
+            }
+        }
+        assert!(columns.len() >= 3, "{text}");
+        assert!(columns.windows(2).all(|w| w[0] == w[1]), "{text}");
+    }
+
+    /// The usual values keep the comment column 28.
+    #[test]
+    fn default_comments_at_column_28() {
+        let text = Params::default().to_toml_string();
+        assert!(
+            text.contains("\ntip_mass = 0.1              # assumed: "),
+            "{text}"
+        );
     }
 }
