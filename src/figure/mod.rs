@@ -222,9 +222,25 @@ impl Axis {
         }
     }
 
-    /// The label of a tick at `v`: fixed decimals, a true minus sign.
+    /// The label of a tick at `v`: fixed decimals, a true minus sign; on an
+    /// axis of numbers the crate's rule writes in scientific notation
+    /// ([`crate::format::is_plain`]: its largest value or its step), every
+    /// tick in scientific notation to six significant digits (`2.5e-20`).
     pub fn label(&self, v: f64) -> String {
-        let text = format!("{:.*}", self.decimals, v);
+        let step = self.ticks.windows(2).map(|w| (w[1] - w[0]).abs()).next();
+        let big = self.range[0].abs().max(self.range[1].abs());
+        let plain = crate::format::is_plain(big) && step.is_none_or(crate::format::is_plain);
+        let text = if plain {
+            format!("{:.*}", self.decimals, v)
+        } else {
+            // every tick of the axis in the same notation: 0, 1e-4, 2e-4
+            let r: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+            if r == 0.0 {
+                "0".to_string()
+            } else {
+                format!("{r:e}")
+            }
+        };
         match text.strip_prefix('-') {
             Some(rest) if rest.chars().any(|c| c.is_ascii_digit() && c != '0') => {
                 format!("\u{2212}{rest}")
@@ -320,7 +336,7 @@ pub struct Figure {
 /// real (`90`, `1.831`), else as the field table writes it.
 pub fn value_text(v: &Value) -> String {
     match v {
-        Value::Real(x) => format!("{x}"),
+        Value::Real(x) => crate::format::shortest(*x),
         other => other.to_string(),
     }
 }

@@ -411,12 +411,7 @@ fn hi_text(b: Bound) -> String {
 
 /// A range's limit as people read it: `0.65`, `100`, `1e-4`, `1e10`.
 fn limit_text(v: f64) -> String {
-    let a = v.abs();
-    if a != 0.0 && !(1e-3..1e5).contains(&a) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
+    crate::format::shortest(v)
 }
 
 fn parse_real(s: &str) -> Option<f64> {

@@ -148,7 +148,12 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 impl Field {
     /// Convert a TOML value into a value of this field, range-checked.
     fn value_from_toml(&self, t: &::toml::Value) -> Result<Value, ParamError> {
-        let shown = t.to_string();
+        // a float as the crate writes it (TOML's own text of 1e300 has 301
+        // digits); nan and inf as TOML writes them
+        let shown = match t {
+            ::toml::Value::Float(x) if x.is_finite() => fmt_real(*x),
+            other => other.to_string(),
+        };
         let wrong = |expected: String| ParamError::WrongType {
             key: self.key.to_string(),
             value: shown.clone(),
@@ -167,7 +172,7 @@ impl Field {
                 return Err(wrong(format!(
                     "a TOML integer ({}), e.g. {} not {}",
                     self.allowed(),
-                    x.round(),
+                    crate::format::shortest(x.round()),
                     fmt_real(*x)
                 )))
             }

@@ -7,7 +7,7 @@ use crate::engine::{
     summary::convergence_tolerance, FewerModes, ModeCheck, Solution, Summary, Verdict, OUTPUTS,
     VALIDITY_LIMIT,
 };
-use crate::format::sig3;
+use crate::format::{fixed, shortest, sig3};
 use crate::params::{method_word, Method, Params};
 
 /// The validity verdict in one line (docs/model.md §9), e.g.
@@ -130,35 +130,39 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
     let flex = if p.flex.enabled && p.flex.hub == crate::params::HubModel::Root {
         format!(
             "hub on the root slope (docs/model.md §13), {} sines + 2 static shapes, zeta {}",
-            p.flex.modes, p.flex.damping_ratio
+            p.flex.modes,
+            shortest(p.flex.damping_ratio)
         )
     } else if p.flex.enabled {
         format!(
             "{}, {} modes, zeta {}",
             method_word(p.flex.method),
             p.flex.modes,
-            p.flex.damping_ratio
+            shortest(p.flex.damping_ratio)
         )
     } else {
         "off".to_string()
     };
     let peak = |name: &str, pk: &crate::engine::Peak, unit: &str| {
         format!(
-            "  {name:<16}{:>10.3} {unit:<4} at {:.4} s\n",
-            pk.value, pk.t
+            "  {name:<16}{:>10} {unit:<4} at {:.4} s\n",
+            fixed(pk.value, 3),
+            pk.t
         )
     };
     let mut out = String::new();
     out.push_str(&format!("{} ({origin}): {}\n", p.name, p.description));
     out.push_str(&format!(
         "{} samples over {} s; flexible link: {flex}\n\n",
-        p.trajectory.samples, p.trajectory.duration
+        p.trajectory.samples,
+        shortest(p.trajectory.duration)
     ));
     out.push_str("Contact\n");
     out.push_str(&format!("  intervals       {}\n", intervals_text(s)));
     out.push_str(&format!(
-        "  minimum gap     {:>10.4} m    at {:.4} s\n",
-        s.min_gap, s.min_gap_t
+        "  minimum gap     {:>10} m    at {:.4} s\n",
+        fixed(s.min_gap, 4),
+        s.min_gap_t
     ));
     out.push_str(&peak("peak force", &s.peak_force, "N"));
     out.push_str("Hub torques (peak |value|)\n");
@@ -246,7 +250,7 @@ pub fn caution(p: &Params) -> Option<String> {
     (p.flex.enabled && shifting && p.flex.damping_ratio > 3.0).then(|| {
         format!(
             "zeta = {} is above 3: the shifting method follows the modes above N only quasi-statically, which loses accuracy with damping this heavy (at N = 3 the two methods differ by up to half the correction); compare flex.method=assumed-modes",
-            p.flex.damping_ratio
+            shortest(p.flex.damping_ratio)
         )
     })
 }

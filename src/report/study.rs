@@ -3,7 +3,7 @@
 //! paper's question in words. `flexarm report` writes them.
 
 use crate::engine;
-use crate::format::{short, sig3};
+use crate::format::{short, shortest, sig3};
 use crate::presets::PAPER_RX;
 use crate::study::{peak, row, PaperCase, Study};
 use crate::sweep::output;
@@ -29,8 +29,8 @@ pub fn markdown(study: &Study, figures: &Figures) -> String {
             "Flexible model: {} modes, {} method, EI = {} N·m², tip mass {} kg.\n",
             params.flex.modes,
             crate::params::Words::word(params.flex.method),
-            params.arm.ei2,
-            params.arm.tip_mass
+            shortest(params.arm.ei2),
+            shortest(params.arm.tip_mass)
         );
     }
     let _ = writeln!(md, "## The twelve cases\n");

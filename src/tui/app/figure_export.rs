@@ -124,7 +124,8 @@ impl App {
                     // which row of the grid: at the head of each legend
                     for panel in &mut fig.panels {
                         let note = panel.series_note.take().unwrap_or_default();
-                        panel.series_note = Some(format!("rx = {rx} m · {note}"));
+                        panel.series_note =
+                            Some(format!("rx = {} m · {note}", crate::format::shortest(rx)));
                     }
                     rows.push(fig);
                 }

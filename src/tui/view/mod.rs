@@ -191,16 +191,22 @@ pub fn show_value(v: &Value) -> String {
     }
 }
 
-/// A real number in at most about eight characters.
+/// A real number in at most about eight characters: [`crate::format::real`]
+/// when it is that short, else six significant digits (three below 1e-3),
+/// plain or scientific by the crate's one rule ([`crate::format::is_plain`]).
 pub fn compact_real(x: f64) -> String {
     let exact = fmt_real(x);
     if exact.len() <= 8 {
         return exact;
     }
     let a = x.abs();
-    if (1e-3..1e6).contains(&a) {
+    if crate::format::is_plain(x) {
         let int_digits = (a.log10().floor() as i32 + 1).max(1);
-        let decimals = (6 - int_digits).max(0) as usize;
+        let decimals = if a < 1e-3 {
+            6
+        } else {
+            (6 - int_digits).max(0) as usize
+        };
         let s = format!("{x:.decimals$}");
         let s = if s.contains('.') {
             s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -247,7 +253,11 @@ mod tests {
         assert_eq!(compact_real(0.65), "0.65");
         assert_eq!(compact_real(5.0e-4), "0.0005");
         assert_eq!(compact_real(1000.0), "1000.0");
-        assert_eq!(compact_real(0.00012345678), "1.235e-4");
+        assert_eq!(compact_real(0.00012345678), "0.000123");
+        assert_eq!(compact_real(0.000012345678), "1.235e-5");
+        assert_eq!(compact_real(12345678.9), "1.235e7");
+        assert_eq!(compact_real(1e300), "1e300");
+        assert_eq!(compact_real(1e-300), "1e-300");
     }
 
     #[test]
