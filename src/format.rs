@@ -43,7 +43,8 @@ pub fn sig3(x: f64) -> String {
     // -0.0 (e.g. a force component times cos 90°) reads as 0
     let x = if x == 0.0 { 0.0 } else { x };
     let a = x.abs();
-    if !is_plain(x) {
+    // 999999.6 rounds to 1000000: scientific, as 1e6 is
+    if !is_plain(x) || x.round().abs() >= PLAIN_MAX {
         format!("{x:.2e}")
     } else if a >= 100.0 {
         format!("{x:.0}")
@@ -116,6 +117,7 @@ mod tests {
         assert_eq!(sig3(-1e-300), "-1.00e-300");
         assert_eq!(sig3(1e6), "1.00e6");
         assert_eq!(sig3(999_999.0), "999999");
+        assert_eq!(sig3(999_999.6), "1.00e6");
     }
 
     #[test]
