@@ -34,19 +34,19 @@ fn usage_errors_are_one_line_naming_the_option_and_value() {
     let cases: &[(&[&str], &str)] = &[
         (
             &["run"],
-            "missing PRESET (a preset file or embedded name, see `flexarm presets`); see `flexarm run --help`",
+            "missing PRESET (a preset file or embedded name, see `flexarm presets`) (see `flexarm run --help`)",
         ),
         (
             &["run", "fig4d", "--jsn"],
-            "--jsn: unknown option, did you mean `--json`?; see `flexarm run --help`",
+            "--jsn: unknown option, did you mean `--json`? (see `flexarm run --help`)",
         ),
         (
             &["run", "fig4d", "--set"],
-            "--set: no value given, expected KEY=VALUE; see `flexarm run --help`",
+            "--set: no value given, expected KEY=VALUE (see `flexarm run --help`)",
         ),
         (
             &["report"],
-            "missing --out DIR; see `flexarm report --help`",
+            "missing --out DIR (see `flexarm report --help`)",
         ),
         (
             &["modes", "--count", "3.0"],
@@ -62,27 +62,27 @@ fn usage_errors_are_one_line_naming_the_option_and_value() {
         ),
         (
             &["--theme", "purple"],
-            "--theme purple: allowed dark or light; see `flexarm --help`",
+            "--theme purple: allowed dark or light (see `flexarm --help`)",
         ),
         (
             &["tui", "--theme", "drak"],
-            "--theme drak: allowed dark or light, did you mean `dark`?; see `flexarm tui --help`",
+            "--theme drak: allowed dark or light, did you mean `dark`? (see `flexarm tui --help`)",
         ),
         (
             &["run", "fig4d", "--json=yes"],
-            "--json yes: --json takes no value; see `flexarm run --help`",
+            "--json yes: --json takes no value (see `flexarm run --help`)",
         ),
         (
             &["--set", "arm.l1=1", "run", "fig4d"],
-            "run: a command comes first, before any option or preset; see `flexarm run --help`",
+            "run: a command comes first, before any option or preset (see `flexarm run --help`)",
         ),
         (
             &["--theme", "dark", "modes"],
-            "modes: a command comes first, before any option or preset; see `flexarm modes --help`",
+            "modes: a command comes first, before any option or preset (see `flexarm modes --help`)",
         ),
         (
             &["fig4d", "run"],
-            "run: a command comes first, before any option or preset (here after PRESET); see `flexarm --help`",
+            "run: a command comes first, before any option or preset (here after PRESET) (see `flexarm --help`)",
         ),
     ];
     for (args, line) in cases {

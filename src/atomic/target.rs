@@ -37,7 +37,7 @@ pub enum TargetError {
     #[error("directory {} is not writable", .0.display())]
     DirectoryNotWritable(PathBuf),
     /// The output is the input file (the same file, perhaps through a link).
-    #[error("is the input {}; choose another file", .0.display())]
+    #[error("is the input preset {}; choose another file", .0.display())]
     IsTheInput(PathBuf),
     /// The path could not be examined.
     #[error("{0}")]

@@ -34,7 +34,7 @@ pub fn refused(err: &clap::Error, args: &[String]) -> Result<(), Failure> {
                     Some(c) => format!("see `flexarm {c} --help`"),
                     None => "see `flexarm --help`".to_string(),
                 };
-                format!("{}; {help}", message(err, command.as_deref()))
+                format!("{} ({help})", message(err, command.as_deref()))
             },
         }),
     }
@@ -49,7 +49,7 @@ pub(super) fn misplaced_command(preset: &str) -> Result<(), Failure> {
     match Cli::command().find_subcommand(preset) {
         Some(c) if !std::path::Path::new(preset).exists() => Err(Failure {
             code: EXIT_BAD_INPUT,
-            message: format!("{preset}: {FIRST}; see `flexarm {} --help`", c.get_name()),
+            message: format!("{preset}: {FIRST} (see `flexarm {} --help`)", c.get_name()),
         }),
         _ => Ok(()),
     }
