@@ -1,6 +1,6 @@
 //! The command line's grammar: the options and subcommands clap parses.
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
 /// flexarm: what it takes to drive a two-link arm with a flexible second link
@@ -36,13 +36,12 @@ pub struct Cli {
     pub command: Option<Command>,
     /// Preset file or embedded name to open in the workbench (default: fig3a).
     pub preset: Option<String>,
-    /// Override a parameter before opening the workbench (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Colours for a dark or a light terminal background (default: dark, or
-    /// light where COLORFGBG says so; NO_COLOR turns colours off).
-    #[arg(long, value_parser = ["dark", "light"])]
-    pub theme: Option<String>,
+    /// The parameters overridden (`--set`).
+    #[command(flatten)]
+    pub set: Overrides,
+    /// The colours (`--theme`).
+    #[command(flatten)]
+    pub theme: Theme,
 }
 
 /// The subcommands.
@@ -52,21 +51,20 @@ pub enum Command {
     Tui {
         /// Preset file or embedded name to open (default: fig3a).
         preset: Option<String>,
-        /// Override a parameter before opening, e.g. --set surface.alpha_deg=100 (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
-        /// Colours for a dark or a light terminal background (default: dark,
-        /// or light where COLORFGBG says so; NO_COLOR turns colours off).
-        #[arg(long, value_parser = ["dark", "light"])]
-        theme: Option<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
+        /// The colours (`--theme`).
+        #[command(flatten)]
+        theme: Theme,
     },
     /// Solve a preset headless and print its summary, JSON or CSV.
     Run {
         /// Preset file path or embedded preset name.
         preset: String,
-        /// Override a parameter, e.g. --set surface.alpha_deg=100 (repeatable; see `flexarm keys`).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
         /// Write the time series (docs/model.md §10 columns) as CSV to FILE, or to stdout with `-`.
         #[arg(long, value_name = "FILE|-")]
         csv: Option<String>,
@@ -91,9 +89,9 @@ rows go to stdout and the best case and feasible region to stderr.")]
         /// (once or twice; any numeric key of `flexarm keys`).
         #[arg(long = "vary", value_name = "KEY=START:STOP:COUNT")]
         vary: Vec<String>,
-        /// Override a parameter of every case (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
         /// What the best case minimises: force, tau1, tau2 (peak |F_n|,
         /// |τ1_flex|, |τ2_flex|) or any summary column.
         #[arg(long, default_value = "tau1", value_name = "NAME")]
@@ -112,9 +110,9 @@ rows go to stdout and the best case and feasible region to stderr.")]
         /// The directory to write into (created if missing).
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
-        /// Override a parameter of every case (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
     },
     /// Solve a preset (or several that differ in one parameter) and draw an
     /// SVG figure: one panel per series, on a shared time axis, with the
@@ -122,9 +120,9 @@ rows go to stdout and the best case and feasible region to stderr.")]
     Plot {
         /// Preset file path or embedded preset name.
         preset: String,
-        /// Override a parameter, e.g. --set surface.alpha_deg=100 (repeatable; see `flexarm keys`).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
         /// Write the SVG to FILE, or to stdout with `-` (required).
         #[arg(long, value_name = "FILE|-")]
         svg: Option<String>,
@@ -144,9 +142,9 @@ rows go to stdout and the best case and feasible region to stderr.")]
     Modes {
         /// Preset file path or embedded preset name (default: fig3a).
         preset: Option<String>,
-        /// Override a parameter (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
         /// How many frequencies of each configuration (1 to 8).
         #[arg(
             long,
@@ -174,9 +172,9 @@ error is the simulated chord angle theta2 less the commanded one.")]
     Simulate {
         /// Preset file path or embedded preset name (default: fig3a).
         preset: Option<String>,
-        /// Override a parameter (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
         /// Which torques drive the arm: rigid, flex (Asada's one-pass
         /// flexible torques of the hub model in use), exact (the exact
         /// inverse, docs/model.md §14: flex.hub = root, quintic or cycloidal
@@ -198,13 +196,31 @@ error is the simulated chord angle theta2 less the commanded one.")]
     Check {
         /// Preset file path or embedded preset name.
         preset: String,
-        /// Override a parameter (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
+        /// The parameters overridden (`--set`).
+        #[command(flatten)]
+        set: Overrides,
     },
     /// List the embedded presets with their descriptions.
     Presets,
     /// List every parameter key with its unit, range and default, then the
     /// output series with their units.
     Keys,
+}
+
+/// `--set KEY=VALUE`, which every command that solves a case takes.
+#[derive(Debug, Args)]
+pub struct Overrides {
+    /// Override a parameter, e.g. --set surface.alpha_deg=100 (repeatable,
+    /// applied in order; `flexarm keys` lists every key).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// `--theme`, which the workbench takes.
+#[derive(Debug, Args)]
+pub struct Theme {
+    /// Colours for a dark or a light terminal background (default: dark, or
+    /// light where COLORFGBG says so; NO_COLOR turns colours off).
+    #[arg(long, value_parser = ["dark", "light"])]
+    pub theme: Option<String>,
 }

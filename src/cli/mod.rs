@@ -14,7 +14,7 @@ mod sweep;
 pub mod usage;
 mod workbench;
 
-pub use args::{Cli, Command};
+pub use args::{Cli, Command, Overrides, Theme};
 
 use crate::params::{self, Checked};
 use crate::presets::{self, Origin};
@@ -64,21 +64,21 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             }
             workbench::open(
                 cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
-                &cli.set,
-                cli.theme.as_deref(),
+                &cli.set.set,
+                cli.theme.theme.as_deref(),
             )
         }
         Some(Command::Tui { preset, set, theme }) => workbench::open(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
-            &set,
-            theme.as_deref(),
+            &set.set,
+            theme.theme.as_deref(),
         ),
         Some(Command::Run {
             preset,
             set,
             csv,
             json,
-        }) => run::run(&preset, &set, csv.as_deref(), json),
+        }) => run::run(&preset, &set.set, csv.as_deref(), json),
         Some(Command::Sweep {
             preset,
             vary,
@@ -89,19 +89,25 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         }) => sweep::sweep(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
             &vary,
-            &set,
+            &set.set,
             &objective,
             csv.as_deref(),
             json,
         ),
-        Some(Command::Report { out, set }) => report::write(&out, &set),
+        Some(Command::Report { out, set }) => report::write(&out, &set.set),
         Some(Command::Plot {
             preset,
             set,
             svg,
             series,
             compare,
-        }) => plot::plot(&preset, &set, svg.as_deref(), &series, compare.as_deref()),
+        }) => plot::plot(
+            &preset,
+            &set.set,
+            svg.as_deref(),
+            &series,
+            compare.as_deref(),
+        ),
         Some(Command::Modes {
             preset,
             set,
@@ -109,7 +115,7 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             compare,
         }) => modes::modes(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
-            &set,
+            &set.set,
             &count,
             compare,
         ),
@@ -122,14 +128,14 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             json,
         }) => run::simulate(
             preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),
-            &set,
+            &set.set,
             &torques,
             pd.as_deref(),
             csv.as_deref(),
             json,
         ),
         Some(Command::Check { preset, set }) => {
-            let (p, origin) = load_with_overrides(&preset, &set)?;
+            let (p, origin) = load_with_overrides(&preset, &set.set)?;
             let title = match (p.name.is_empty(), p.description.is_empty()) {
                 (true, true) => String::new(),
                 (false, true) => format!(" ({})", p.name),
