@@ -2,17 +2,7 @@
 //! gives one clear line, exit code 2 and no output file.
 
 mod common;
-use common::flexarm;
-
-use std::process::Output;
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
+use common::{flexarm, stderr, stdout};
 
 #[test]
 fn run_prints_a_readable_summary() {

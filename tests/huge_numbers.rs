@@ -4,7 +4,7 @@
 //! preset that is a symbolic link loop says so.
 
 mod common;
-use common::flexarm;
+use common::{flexarm, stderr, stdout};
 
 use std::path::Path;
 use std::process::Output;
@@ -34,14 +34,6 @@ fn check(args: &[&str], dir: &Path) -> Output {
     assert_no_long_runs(&what, &String::from_utf8_lossy(&o.stdout));
     assert_no_long_runs(&what, &String::from_utf8_lossy(&o.stderr));
     o
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 /// Every key whose range starts at 0 (or reaches across it) at 1e-300.

@@ -3,16 +3,12 @@
 //! and a failed write to stdout (exit 1); a closed pipe ends quietly.
 
 mod common;
-use common::flexarm;
+use common::{flexarm, stderr};
 
 use std::io::BufRead;
 use std::process::{Command, Output, Stdio};
 
 const BIN: &str = env!("CARGO_BIN_EXE_flexarm");
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// The one line on stderr of a refused command line, checked: exit
 /// `code`, nothing on stdout.

@@ -4,27 +4,12 @@
 //! exit 2 and no file, not even a temporary one.
 
 mod common;
-use common::flexarm;
+use common::{flexarm, names, stderr};
 
 use flexarm::figure::{
     self, BAND_COLOUR, BEYOND_MOTION, COMPARE_STYLES, SEPARATED, SINGLE_STYLES, WINDOW_COLOUR,
 };
 use std::path::Path;
-use std::process::Output;
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// The names in `dir`, sorted.
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .expect("list")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
 
 /// What the tests read from a figure's SVG.
 struct Svg {

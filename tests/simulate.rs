@@ -1,15 +1,7 @@
 //! `flexarm simulate`: the forward check from the command line (issue 10).
 
 mod common;
-use common::flexarm;
-
-fn stdout(o: &std::process::Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &std::process::Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{flexarm, stderr, stdout};
 
 #[test]
 fn both_torque_sets_are_reported_with_their_tracking_errors() {

@@ -21,6 +21,16 @@ pub(super) fn output_path(option: &str, path: &str, input: &Origin) -> Result<Pa
     Ok(path)
 }
 
+/// Refuse `--json` with `--csv -`: both would write to stdout.
+pub(super) fn one_stdout(json: bool, csv: Option<&str>) -> Result<(), Failure> {
+    if json && csv == Some("-") {
+        return Err(bad(
+            "--json and --csv - would both write to stdout: give --csv a file name",
+        ));
+    }
+    Ok(())
+}
+
 /// The file `--csv` names (None for none or `-`), checked as
 /// [`output_path`] does.
 pub(super) fn csv_file(csv: Option<&str>, input: &Origin) -> Result<Option<PathBuf>, Failure> {

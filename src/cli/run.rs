@@ -1,6 +1,6 @@
 //! `flexarm run` and `flexarm simulate`: one case solved, its summary and series.
 
-use super::files::{csv_file, write_file};
+use super::files::{csv_file, one_stdout, write_file};
 use super::stdout::write_with;
 use super::{bad, load_with_overrides, Failure};
 use crate::engine;
@@ -15,11 +15,7 @@ pub(super) fn run(
     csv: Option<&str>,
     json: bool,
 ) -> Result<(), Failure> {
-    if json && csv == Some("-") {
-        return Err(bad(
-            "--json and --csv - would both write to stdout: give --csv a file name",
-        ));
-    }
+    one_stdout(json, csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
     let csv_path = csv_file(csv, &origin)?;
     let sol = solved(&p)?;
@@ -106,11 +102,7 @@ pub(super) fn simulate(
             }
         }
     };
-    if json && csv == Some("-") {
-        return Err(bad(
-            "--json and --csv - would both write to stdout: give --csv a file name",
-        ));
-    }
+    one_stdout(json, csv)?;
     let (p, origin) = load_with_overrides(spec, set)?;
     let csv_path = csv_file(csv, &origin)?;
     // `both`: the exact torques too wherever they apply

@@ -1,6 +1,6 @@
 //! `flexarm sweep`: a grid of cases on every core.
 
-use super::files::{csv_file, write_file};
+use super::files::{csv_file, one_stdout, write_file};
 use super::stdout::write_with;
 use super::{bad, load_with_overrides, Failure};
 use std::io::Write;
@@ -16,11 +16,7 @@ pub(super) fn sweep(
     json: bool,
 ) -> Result<(), Failure> {
     use crate::sweep::{output, Axis, Objective, Sweep};
-    if json && csv == Some("-") {
-        return Err(bad(
-            "--json and --csv - would both write to stdout: give --csv a file name",
-        ));
-    }
+    one_stdout(json, csv)?;
     if vary.is_empty() {
         return Err(bad(
             "a sweep needs --vary KEY=START:STOP:COUNT (once or twice), e.g. --vary surface.rx=1.2:1.6:41",

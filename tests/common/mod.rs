@@ -15,6 +15,26 @@ pub fn flexarm(args: &[&str], dir: &Path) -> Output {
         .expect("the binary runs")
 }
 
+/// What a run printed on stderr, as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// What a run printed on stdout, as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The names in `dir`, sorted.
+pub fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .expect("list")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
 /// An embedded preset with `key=value` overrides applied.
 pub fn preset(id: &str, overrides: &[&str]) -> Params {
     let mut p = presets::load_embedded(id).expect("embedded preset loads");
