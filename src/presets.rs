@@ -3,9 +3,11 @@
 //! directory ([`discover()`]).
 
 mod discover;
+mod read;
 pub mod recovery;
 
 pub use discover::{discover, Entry};
+pub use read::{read_text, ReadProblem};
 
 use crate::params::{ParamError, Params};
 use std::path::{Path, PathBuf};
@@ -75,13 +77,13 @@ pub enum PresetError {
         /// Where it fails.
         problem: LinkProblem,
     },
-    /// The file exists but cannot be read.
-    #[error("{path}: cannot read: {source}")]
-    Io {
+    /// The file exists but cannot be read ([`read_text`]).
+    #[error("{}: {problem}", path.display())]
+    Unreadable {
         /// The file.
         path: PathBuf,
-        /// The OS error.
-        source: std::io::Error,
+        /// Why.
+        problem: ReadProblem,
     },
     /// The TOML is malformed or a value is refused.
     #[error("{origin}: {source}")]
@@ -180,14 +182,14 @@ pub fn load_embedded(id: &str) -> Result<Params, PresetError> {
 
 /// Load a preset file.
 pub fn load_file(path: &Path) -> Result<Params, PresetError> {
-    let text = std::fs::read_to_string(path).map_err(|source| match link_problem(path) {
-        Some(problem) => PresetError::Link {
+    let text = read_text(path).map_err(|problem| match problem {
+        ReadProblem::Link(problem) => PresetError::Link {
             path: path.to_path_buf(),
             problem,
         },
-        None => PresetError::Io {
+        problem => PresetError::Unreadable {
             path: path.to_path_buf(),
-            source,
+            problem,
         },
     })?;
     Params::from_toml_str(&text).map_err(|source| PresetError::Invalid {
@@ -224,10 +226,8 @@ pub fn load(spec: &str) -> Result<(Params, Origin), PresetError> {
         }
     }
     if looks_like_path && path.exists() {
-        return Err(PresetError::Io {
-            path: path.to_path_buf(),
-            source: std::io::Error::other("not a regular file"),
-        });
+        // a directory, a named pipe, a device: said what it is, unread
+        return load_file(path).map(|p| (p, Origin::File(path.to_path_buf())));
     }
     Err(PresetError::NotFound(spec.to_string()))
 }

@@ -1,14 +1,12 @@
 //! Finding presets to offer: the embedded ones, then the `*.toml` files of a
 //! directory and of its `presets/` subdirectory, each with its name and
-//! description, or the reason it cannot be loaded (too large, unreadable, a
-//! dangling link, invalid TOML).
+//! description, or the reason it cannot be loaded (not a regular file, too
+//! large, unreadable, a dangling link, invalid TOML): nothing blocks the
+//! listing ([`super::read_text`]).
 
 use super::{Origin, EMBEDDED};
 use crate::params::Params;
 use std::path::{Path, PathBuf};
-
-/// Preset files larger than this (bytes) are listed as too large, not read.
-const PRESET_FILE_LIMIT_BYTES: u64 = 1 << 20;
 
 /// One preset found by [`discover`].
 #[derive(Debug, Clone, PartialEq)]
@@ -27,7 +25,7 @@ pub struct Entry {
 
 impl Entry {
     /// An entry for a preset text, or for why there is none.
-    fn new(label: String, origin: Origin, text: Result<&str, &Unreadable>) -> Entry {
+    fn new(label: String, origin: Origin, text: Result<&str, &super::ReadProblem>) -> Entry {
         let parsed = text
             .map_err(|e| e.to_string())
             .and_then(|t| Params::from_toml_str(t).map_err(|e| e.to_string()));
@@ -66,7 +64,7 @@ pub fn discover(dir: &Path) -> Vec<Entry> {
                 .unwrap_or(&path)
                 .display()
                 .to_string();
-            let text = read_preset(&path);
+            let text = super::read_text(&path);
             if let Ok(t) = &text {
                 if EMBEDDED.iter().any(|e| e.toml == t) {
                     continue;
@@ -93,33 +91,6 @@ fn toml_files(dir: &Path) -> Vec<PathBuf> {
         .collect();
     files.sort();
     files
-}
-
-/// The text of a preset file, or why it cannot be read (a dangling link
-/// fails here, on its metadata).
-fn read_preset(path: &Path) -> Result<String, Unreadable> {
-    match std::fs::metadata(path) {
-        Ok(m) if m.len() > PRESET_FILE_LIMIT_BYTES => Err(Unreadable::TooLarge(m.len())),
-        Ok(_) => std::fs::read_to_string(path).map_err(Unreadable::Io),
-        Err(e) => Err(match super::link_problem(path) {
-            Some(problem) => Unreadable::Link(problem),
-            None => Unreadable::Io(e),
-        }),
-    }
-}
-
-/// Why a preset file's text could not be had.
-#[derive(Debug, thiserror::Error)]
-enum Unreadable {
-    /// Larger than a preset can be, bytes.
-    #[error("too large ({0} bytes) for a preset")]
-    TooLarge(u64),
-    /// A symbolic link that leads to no file.
-    #[error("{0}")]
-    Link(super::LinkProblem),
-    /// The OS refused it.
-    #[error("cannot read: {0}")]
-    Io(std::io::Error),
 }
 
 #[cfg(test)]

@@ -48,7 +48,8 @@ pub fn save(dir: &Path, params: &Params, label: &str) -> Result<PathBuf, WriteEr
     Ok(path)
 }
 
-/// The newest recovery preset in `dir` not yet loaded, if any.
+/// The newest recovery preset in `dir` not yet loaded, if any: a regular
+/// file (anything else of the name is passed over).
 pub fn latest(dir: &Path) -> Option<PathBuf> {
     let mut found: Vec<(SystemTime, PathBuf)> = std::fs::read_dir(dir)
         .ok()?
@@ -59,7 +60,12 @@ pub fn latest(dir: &Path) -> Option<PathBuf> {
                 .and_then(|n| n.to_str())
                 .is_some_and(|n| n.starts_with("recovered-") && n.ends_with(".toml"))
         })
-        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+        // regular files only (never a link, a pipe or a device)
+        .filter_map(|p| {
+            let m = std::fs::symlink_metadata(&p).ok()?;
+            m.is_file().then_some(())?;
+            Some((m.modified().ok()?, p))
+        })
         .collect();
     found.sort();
     found.pop().map(|(_, p)| p)
