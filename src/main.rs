@@ -28,6 +28,12 @@ fn main() {
         // a terminal that has gone away takes no message: that must not
         // turn the exit into a panic
         let _ = writeln!(std::io::stderr(), "flexarm: error: {line}");
+        // ended by a signal: end by it, as the shell expects (a loop stops
+        // on Ctrl-C), which the status 128 + its number stands for
+        let signal = f.code - 128;
+        if flexarm::atomic::TERMINATING.contains(&signal) {
+            let _ = signal_hook::low_level::emulate_default_handler(signal);
+        }
         std::process::exit(f.code);
     }
 }

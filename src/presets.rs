@@ -115,8 +115,15 @@ const MAX_LINKS: usize = 64;
 /// link to a file, a missing path, a directory that cannot be read).
 pub fn link_problem(path: &Path) -> Option<LinkProblem> {
     let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
-    if !is_link || std::fs::metadata(path).is_ok() {
+    if !is_link {
         return None;
+    }
+    match std::fs::metadata(path) {
+        Ok(_) => return None,
+        Err(e) if e.raw_os_error() == Some(rustix::io::Errno::LOOP.raw_os_error()) => {
+            return Some(LinkProblem::Loop)
+        }
+        Err(_) => {}
     }
     let mut at = path.to_path_buf();
     for _ in 0..MAX_LINKS {
@@ -127,15 +134,15 @@ pub fn link_problem(path: &Path) -> Option<LinkProblem> {
                     _ => target,
                 };
             }
-            // `at` is no link: the chain ends at it
+            // `at` is no link: the chain ends at it; a missing file there is
+            // a dangling link, any other failure (a part that is not a
+            // directory, no permission) the OS's own to name
             Err(_) => {
                 return match std::fs::symlink_metadata(&at) {
                     Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                         Some(LinkProblem::Dangling(at))
                     }
-                    // ends at a file the OS still cannot reach through the
-                    // links (e.g. a linked directory in a loop)
-                    _ => Some(LinkProblem::Loop),
+                    _ => None,
                 };
             }
         }

@@ -237,7 +237,7 @@ fn stdout_full(args: &[&str]) -> Output {
 #[test]
 fn a_failed_write_to_stdout_is_one_line_and_exit_1() {
     const FULL: &str = "flexarm: error: writing to stdout: No space left on device (os error 28)";
-    const CLOSED: &str = "flexarm: error: writing to stdout: stdout is closed";
+    const CLOSED: &str = "flexarm: error: writing to stdout: stdout is closed (or is /dev/null opened read-write, which is how a closed one looks)";
     for (args, line) in [
         (&["--help"][..], FULL),
         (&["--version"], FULL),

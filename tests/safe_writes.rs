@@ -4,7 +4,7 @@
 //! report directory is all old or all new.
 
 mod common;
-use common::{flexarm, names, stderr};
+use common::{ended_by, flexarm, names, stderr};
 
 use std::os::unix::fs::PermissionsExt;
 use std::path::{Path, PathBuf};
@@ -194,7 +194,7 @@ fn a_signal_at_any_moment_of_a_write_is_told_as_it_is() {
         let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
         use std::os::unix::process::ExitStatusExt;
         if err.contains("the old one is kept, unchanged") {
-            assert_eq!(o.status.code(), Some(143), "{err}");
+            assert!(ended_by(&o.status, 15), "{:?} {err}", o.status);
             assert_eq!(text, "old\n", "try {i}: {err}");
             kept += 1;
         } else if err.contains("written, then interrupted by SIGTERM") || o.status.success() {
@@ -247,7 +247,7 @@ fn every_terminating_signal_during_a_write_keeps_the_old_file_and_no_litter() {
         kill(child.id(), signal);
         let o = child.wait_with_output().unwrap();
         let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(128 + signal), "{name}: {err}");
+        assert!(ended_by(&o.status, signal), "{name}: {:?} {err}", o.status);
         assert_eq!(
             err.trim_end(),
             format!("flexarm: error: --csv out.csv: interrupted by {name}; the old one is kept, unchanged")
@@ -284,12 +284,23 @@ fn what_sigkill_leaves_is_recognised_and_removed_by_the_next_write() {
         "{left}"
     );
     assert!(tmp.exists(), "SIGKILL cannot be handled: the file stays");
-    // one of a live process (this test's) is not touched
-    let live = d.join(format!(
-        ".flexarm-tmp-{}-abcdefghij-out.csv",
-        std::process::id()
-    ));
+    // found a little later (a temporary less than a second old may be one
+    // whose writer has not locked it yet)
+    let age = |p: &Path| {
+        std::fs::File::options()
+            .write(true)
+            .open(p)
+            .and_then(|f| f.set_modified(std::time::SystemTime::now() - Duration::from_secs(60)))
+            .unwrap();
+    };
+    age(&tmp);
+    // one whose writer still holds it (this test, standing for a live
+    // process, in this PID namespace or any other) is not touched
+    let live = d.join(".flexarm-tmp-1-abcdefghij-out.csv");
     std::fs::write(&live, "busy").unwrap();
+    age(&live);
+    let lock = std::fs::File::open(&live).unwrap();
+    rustix::fs::flock(&lock, rustix::fs::FlockOperation::LockExclusive).unwrap();
     let o = flexarm(&["run", "fig4d", "--csv", "other.csv"], d);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(!tmp.exists(), "the stale file is removed by the next write");
@@ -463,7 +474,7 @@ fn a_report_is_all_old_or_all_new() {
     kill(child.id(), 15);
     let o = child.wait_with_output().unwrap();
     let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(143), "{err}");
+    assert!(ended_by(&o.status, 15), "{:?} {err}", o.status);
     let now = report_files(&d.join("rep"));
     if err.contains("the old one is kept, unchanged") {
         assert_eq!(now, old);
@@ -562,4 +573,191 @@ fn signals_act_as_by_default_outside_a_write() {
         .unwrap();
     use std::os::unix::process::ExitStatusExt;
     assert_eq!(o.status.signal(), Some(15), "{}", stderr(&o));
+}
+
+#[test]
+fn a_private_file_stays_private_while_it_is_rewritten() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("secret.csv"), "secret\n").unwrap();
+    std::fs::set_permissions(d.join("secret.csv"), std::fs::Permissions::from_mode(0o600)).unwrap();
+    let child = Command::new(BIN)
+        .args(["run", "fig4d", "--set", "trajectory.samples=100000"])
+        .args(["--csv", "secret.csv"])
+        .current_dir(d)
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let tmp = wait_for_temporary(d, Duration::from_secs(20)).expect("the write started");
+    // the temporary is the old file's mode from the start: no other user
+    // can open it while the content goes in
+    let mode = std::fs::metadata(&tmp).unwrap().permissions().mode() & 0o777;
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success());
+    assert_eq!(mode, 0o600);
+}
+
+#[test]
+fn a_signal_the_caller_ignores_stays_ignored() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let child = Command::new("sh")
+        .arg("-c")
+        .arg("trap '' HUP; exec \"$0\" run fig4d --set trajectory.samples=100000 --csv out.csv")
+        .arg(BIN)
+        .current_dir(d)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    wait_for_temporary(d, Duration::from_secs(20)).expect("the write started");
+    kill(child.id(), 1);
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{:?} {}", o.status, stderr(&o));
+    let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
+    assert!(whole_csv(&text, 100000));
+}
+
+#[test]
+fn paths_that_end_in_no_name_are_refused_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("afile"), "").unwrap();
+    std::fs::create_dir(d.join("real")).unwrap();
+    std::os::unix::fs::symlink(d.join("real"), d.join("lnk")).unwrap();
+    for (args, why) in [
+        (
+            &["run", "fig4d", "--csv", "new.csv/"][..],
+            "--csv new.csv/: does not end in a name",
+        ),
+        (
+            &["run", "fig4d", "--csv", "afile/."],
+            "--csv afile/.: does not end in a name",
+        ),
+        (
+            &["run", "fig4d", "--csv", "."],
+            "--csv .: does not end in a name",
+        ),
+        (
+            &["plot", "fig4d", "--svg", "/"],
+            "--svg /: does not end in a name",
+        ),
+        (
+            &["report", "--out", "real/."],
+            "--out real/.: does not end in a name",
+        ),
+        (
+            &["report", "--out", ".."],
+            "--out ..: does not end in a name",
+        ),
+        (
+            &["report", "--out", "lnk/"],
+            "--out lnk: is a symbolic link",
+        ),
+    ] {
+        let started = Instant::now();
+        let o = flexarm(args, d);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert_eq!(stderr(&o).lines().count(), 1, "{args:?}");
+        assert!(stderr(&o).contains(why), "{args:?}: {}", stderr(&o));
+        assert!(started.elapsed() < Duration::from_secs(1), "{args:?}");
+    }
+    assert_eq!(names(&d.join("real")).len(), 0);
+    // a directory written with a trailing slash is the directory
+    let o = flexarm(&["report", "--out", "rep/", "--set", FEW], d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(names(&d.join("rep")).len(), 17);
+    // and the directories above a report are made
+    let o = flexarm(&["report", "--out", "new/sub/rep", "--set", FEW], d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(names(&d.join("new/sub/rep")).len(), 17);
+}
+
+#[test]
+fn a_stdout_on_dev_null_read_write_does_not_stop_a_file_being_written() {
+    // Python's subprocess.DEVNULL and daemon(3) give /dev/null read-write,
+    // as Rust's runtime gives a closed stdout
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let null = || {
+        std::fs::File::options()
+            .read(true)
+            .write(true)
+            .open("/dev/null")
+            .unwrap()
+    };
+    for args in [
+        &["run", "fig4d", "--csv", "out.csv"][..],
+        &["plot", "fig4d", "--svg", "out.svg"],
+        &["report", "--out", "rep", "--set", FEW],
+    ] {
+        let o = Command::new(BIN)
+            .args(args)
+            .current_dir(d)
+            .stdout(null())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    }
+    assert_eq!(names(d), ["out.csv", "out.svg", "rep"]);
+}
+
+#[test]
+fn two_reports_at_once_into_a_new_directory_both_end_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let start = || {
+        Command::new(BIN)
+            .args(["report", "--out", "rep", "--set", FEW])
+            .current_dir(d)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    for _ in 0..3 {
+        let _ = std::fs::remove_dir_all(d.join("rep"));
+        let (a, b) = (start(), start());
+        for o in [a.wait_with_output().unwrap(), b.wait_with_output().unwrap()] {
+            assert!(o.status.success(), "{}", stderr(&o));
+        }
+        assert_eq!(names(&d.join("rep")).len(), 17);
+        assert_eq!(names(d), ["rep"], "nothing beside it");
+    }
+}
+
+#[test]
+fn a_report_keeps_its_directory_s_mode_and_group_and_its_files_modes() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let o = flexarm(&["report", "--out", "rep", "--set", FEW], d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rep = d.join("rep");
+    std::fs::set_permissions(&rep, std::fs::Permissions::from_mode(0o2770)).unwrap();
+    std::fs::set_permissions(rep.join("fig3.svg"), std::fs::Permissions::from_mode(0o600)).unwrap();
+    use std::os::unix::fs::MetadataExt;
+    let fig4 = std::fs::metadata(rep.join("fig4.svg")).unwrap().mode() & 0o777;
+    // a group of its own, where this user may give one (root may)
+    let group = rustix::fs::chown(&rep, None, Some(rustix::process::Gid::from_raw(65534))).is_ok();
+    let o = flexarm(
+        &[
+            "report",
+            "--out",
+            "rep",
+            "--set",
+            "arm.tip_mass=0.2",
+            "--set",
+            FEW,
+        ],
+        d,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m = std::fs::metadata(&rep).unwrap();
+    assert_eq!(m.mode() & 0o7777, 0o2770);
+    if group {
+        assert_eq!(m.gid(), 65534);
+    }
+    let mode = |n: &str| std::fs::metadata(rep.join(n)).unwrap().mode() & 0o777;
+    assert_eq!(mode("fig3.svg"), 0o600);
+    assert_eq!(mode("fig4.svg"), fig4);
 }

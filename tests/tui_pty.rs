@@ -5,6 +5,7 @@
 
 #![cfg(unix)]
 
+mod common;
 use expectrl::process::unix::WaitStatus;
 use expectrl::session::OsSession as Session;
 use expectrl::Expect;
@@ -386,8 +387,10 @@ fn a_signal_restores_the_terminal_and_keeps_the_edits_for_the_next_start() {
         t.wait_for("fig4a*");
         kill(&t, signal);
         let status = t.finish();
+        // ended by the signal itself (the shell shows 128 + its number),
+        // after the terminal was restored and the edits kept
         assert!(
-            matches!(status, WaitStatus::Exited(_, c) if c == code),
+            matches!(status, WaitStatus::Signaled(_, s, _) if s as i32 + 128 == code),
             "SIG{signal}: exit status {status:?}"
         );
         let enter = find(&t.raw, ENTER_ALT).expect("entered the alternate screen");
@@ -556,7 +559,8 @@ fn a_terminal_that_goes_away_without_a_signal_ends_the_workbench() {
         }
         std::thread::sleep(Duration::from_millis(50));
     };
-    assert_eq!(status.code(), Some(129), "{status:?}");
+    // ended by the hang-up itself, after keeping the edits
+    assert!(common::ended_by(&status, 1), "{status:?}");
     let kept: Vec<_> = std::fs::read_dir(state.join("flexarm"))
         .expect("the state directory")
         .filter_map(Result::ok)

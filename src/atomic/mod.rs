@@ -27,10 +27,10 @@ mod target;
 
 pub use set::{check_set, write_set};
 pub use signals::{name as signal_name, Scope, TERMINATING};
-pub use target::{check_directory, check_file, check_not_input, TargetError};
+pub use target::{check_directory, check_file, check_not_input, directory_path, TargetError};
 
 use std::io::{self, Write};
-use std::os::unix::fs::PermissionsExt;
+use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::Path;
 
 /// Why a write did not happen (or did not finish).
@@ -48,10 +48,16 @@ pub enum WriteError {
         /// Whether there was an old file (or set), which is kept.
         existed: bool,
     },
-    /// The directory holds a file that is not one of the set's (the user's
-    /// own, perhaps); nothing was written.
-    #[error("holds {0}, which is not a file of this set: give a new or empty directory")]
-    Foreign(String),
+    /// The directory holds something that is not one of the set's files
+    /// (the user's own, perhaps), which replacing the set would lose;
+    /// nothing was written.
+    #[error("holds {name}, {what}: give a new or empty directory")]
+    Foreign {
+        /// Its name.
+        name: String,
+        /// What it is: "which is not a file of this set", "a symbolic link".
+        what: &'static str,
+    },
     /// Writing failed (no space, an I/O error); nothing was replaced.
     #[error("{0}")]
     Io(#[from] io::Error),
@@ -86,19 +92,29 @@ pub fn write_atomic_in(
     scope: Option<&Scope>,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> Result<(), WriteError> {
-    check_file(path)?;
-    let old = std::fs::metadata(path).ok().map(|m| m.permissions());
+    let old = target::examine_file(path)?;
     let dir = target::directory_of(path);
     stale::remove_stale(dir);
     let name = path.file_name().ok_or(TargetError::NotAName)?;
-    let (prefix, suffix) = stale::affixes(&name.to_string_lossy());
+    let (prefix, suffix) = stale::affixes(&name.to_string_lossy(), "tmp");
     let mut tmp = tempfile::Builder::new()
         .prefix(&prefix)
         .suffix(&suffix)
         .rand_bytes(stale::RANDOM)
-        // a new file gets what the umask allows; an old one's are kept below
-        .permissions(std::fs::Permissions::from_mode(0o666))
+        // a new file gets what the umask allows; an old one's are kept
+        .permissions(std::fs::Permissions::from_mode(
+            old.as_ref().map_or(0o666, |m| m.mode() & 0o7777),
+        ))
         .tempfile_in(dir)?;
+    // held while it is written: not stale to another writer's cleaning
+    let _held = stale::hold(tmp.path())?;
+    if let Some(m) = &old {
+        // before any of the content: exactly the old file's mode, owner
+        // and group (as far as this user may give them)
+        keep_owner(tmp.as_file(), m);
+        tmp.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(m.mode() & 0o7777))?;
+    }
     let interrupted = |scope: Option<&Scope>| {
         scope
             .and_then(Scope::caught)
@@ -112,9 +128,6 @@ pub fn write_atomic_in(
         return Err(e);
     }
     filled?;
-    if let Some(perms) = &old {
-        tmp.as_file().set_permissions(perms.clone())?;
-    }
     tmp.as_file().sync_all()?;
     if let Some(e) = interrupted(scope) {
         return Err(e);
@@ -122,6 +135,17 @@ pub fn write_atomic_in(
     tmp.persist(path).map_err(|e| e.error)?;
     sync_directory(dir);
     Ok(())
+}
+
+/// Give `file` the owner (when this user may: root) and group of `old`,
+/// which it replaces; what cannot be given stays this user's.
+fn keep_owner(file: &std::fs::File, old: &std::fs::Metadata) {
+    use std::os::unix::fs::MetadataExt;
+    let me = rustix::process::geteuid();
+    let uid = (me.is_root() && old.uid() != me.as_raw())
+        .then(|| rustix::process::Uid::from_raw(old.uid()));
+    let gid = Some(rustix::process::Gid::from_raw(old.gid()));
+    let _ = rustix::fs::fchown(file, uid, gid);
 }
 
 /// Fill `file` through a buffer; stop at the first write after a signal.

@@ -42,7 +42,10 @@ fn handlers() -> Result<&'static Handlers, std::io::Error> {
                 outside: Arc::new(AtomicBool::new(true)),
                 held: Mutex::new(()),
             };
-            for s in TERMINATING {
+            let ignored = inherited_ignored();
+            // a signal the process was started with ignored (`nohup`, a
+            // background job's SIGINT) stays ignored, in a write too
+            for s in TERMINATING.into_iter().filter(|s| !ignored.contains(s)) {
                 // the default action first: outside a write nothing is noted
                 signal_hook::flag::register_conditional_default(s, Arc::clone(&h.outside))
                     .and_then(|_| {
@@ -54,6 +57,20 @@ fn handlers() -> Result<&'static Handlers, std::io::Error> {
         })
         .as_ref()
         .map_err(|e| std::io::Error::other(e.clone()))
+}
+
+/// The signals this process was started with ignored: the `SigIgn` mask
+/// of /proc/self/status (none where it cannot be read).
+fn inherited_ignored() -> Vec<i32> {
+    let mask = std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("SigIgn:"))
+                .and_then(|v| u64::from_str_radix(v.trim(), 16).ok())
+        })
+        .unwrap_or(0);
+    (1..64).filter(|s| mask & (1 << (s - 1)) != 0).collect()
 }
 
 /// The span of one write: terminating signals are noted, not acted on,

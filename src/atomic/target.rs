@@ -1,15 +1,17 @@
 //! What may be written: a target checked before any work, and again at the
 //! write itself.
 
+use std::fs::Metadata;
 use std::io;
+use std::os::unix::ffi::OsStrExt;
 use std::os::unix::fs::{FileTypeExt, MetadataExt};
 use std::path::{Path, PathBuf};
 
 /// Why a path cannot take a new file (or a report's directory).
 #[derive(Debug, thiserror::Error)]
 pub enum TargetError {
-    /// The path names no file (`/`, `..`, empty).
-    #[error("not a file name")]
+    /// The path does not end in a name (it ends in `/`, `.` or `..`).
+    #[error("does not end in a name (/, . and .. are not names)")]
     NotAName,
     /// The path is a symbolic link. Links are never written through: in a
     /// shared directory a planted link would redirect the write.
@@ -27,6 +29,10 @@ pub enum TargetError {
     /// The file exists and may not be written (no write permission).
     #[error("is read-only")]
     ReadOnly,
+    /// Another user's file in a sticky directory (such as /tmp), where
+    /// only its owner may replace it.
+    #[error("is another user's file in a sticky directory (such as /tmp), where only its owner may replace it")]
+    NotYours,
     /// The directory the file would go into does not exist.
     #[error("directory {} does not exist", .0.display())]
     NoDirectory(PathBuf),
@@ -55,31 +61,59 @@ pub(crate) fn directory_of(path: &Path) -> &Path {
 /// Check that `path` can take a new regular file: it is absent or a
 /// writable regular file (never a link), in a writable directory.
 pub fn check_file(path: &Path) -> Result<(), TargetError> {
-    if path.file_name().is_none() {
+    examine_file(path).map(|_| ())
+}
+
+/// [`check_file`], and what the new file replaces: the regular file there
+/// (its own metadata, never a link's target), if any.
+pub(crate) fn examine_file(path: &Path) -> Result<Option<Metadata>, TargetError> {
+    if !ends_in_a_name(path) {
         return Err(TargetError::NotAName);
     }
-    match std::fs::symlink_metadata(path) {
+    let found = match std::fs::symlink_metadata(path) {
         Ok(m) if m.file_type().is_symlink() => {
             return Err(TargetError::Link(std::fs::read_link(path)?))
         }
         Ok(m) if m.is_dir() => return Err(TargetError::Directory),
         Ok(m) if !m.is_file() => return Err(TargetError::Special(kind(&m))),
         Ok(_) if !may(path, rustix::fs::Access::WRITE_OK) => return Err(TargetError::ReadOnly),
-        Ok(_) => {}
+        Ok(m) => Some(m),
         // the directory's own faults are named below
-        Err(e) if absent(&e) => {}
+        Err(e) if absent(&e) => None,
         Err(e) => return Err(e.into()),
+    };
+    let dir = directory_of(path);
+    check_directory_writable(dir)?;
+    if let Some(m) = &found {
+        check_replaceable(dir, m)?;
     }
-    check_directory_writable(directory_of(path))
+    Ok(found)
+}
+
+/// `path` as a directory's name: without the trailing slashes a directory
+/// is often written with (`rep/` is `rep`; `/` stays `/`).
+pub fn directory_path(path: &Path) -> PathBuf {
+    let bytes = path.as_os_str().as_bytes();
+    let end = bytes
+        .iter()
+        .rposition(|b| *b != b'/')
+        .map_or(bytes.len().min(1), |i| i + 1);
+    PathBuf::from(std::ffi::OsStr::from_bytes(&bytes[..end]))
 }
 
 /// Check that `path` can take a directory of files: absent or a directory
-/// (never a link), in a writable directory.
+/// (never a link), in a writable directory; the directory it goes in may
+/// be missing, to be made, if the nearest one that exists is writable.
 pub fn check_directory(path: &Path) -> Result<(), TargetError> {
-    if path.file_name().is_none() {
+    examine_directory(path).map(|_| ())
+}
+
+/// [`check_directory`], and the directory there (its own metadata), if any.
+pub(crate) fn examine_directory(path: &Path) -> Result<Option<Metadata>, TargetError> {
+    if !ends_in_a_name(path) {
         return Err(TargetError::NotAName);
     }
-    match std::fs::symlink_metadata(path) {
+    let found = match std::fs::symlink_metadata(path) {
         Ok(m) if m.file_type().is_symlink() => {
             return Err(TargetError::Link(std::fs::read_link(path)?))
         }
@@ -92,12 +126,46 @@ pub fn check_directory(path: &Path) -> Result<(), TargetError> {
         {
             return Err(TargetError::DirectoryNotWritable(path.to_path_buf()))
         }
-        Ok(_) => {}
-        // the directory's own faults are named below
-        Err(e) if absent(&e) => {}
+        Ok(m) => Some(m),
+        Err(e) if absent(&e) => None,
         Err(e) => return Err(e.into()),
+    };
+    // the nearest directory that exists: where the missing ones are made
+    let mut dir = directory_of(path);
+    while !dir.exists() {
+        match dir.parent() {
+            Some(up) if !up.as_os_str().is_empty() => dir = up,
+            _ => {
+                dir = Path::new(".");
+                break;
+            }
+        }
     }
-    check_directory_writable(directory_of(path))
+    check_directory_writable(dir)?;
+    if let Some(m) = &found {
+        check_replaceable(directory_of(path), m)?;
+    }
+    Ok(found)
+}
+
+/// Whether `path` ends in a name: not in `/`, `.` or `..` (which name a
+/// directory by where it is, not a file or directory of its own).
+fn ends_in_a_name(path: &Path) -> bool {
+    let bytes = path.as_os_str().as_bytes();
+    let last = bytes.rsplit(|b| *b == b'/').next().unwrap_or_default();
+    !last.is_empty() && last != b"." && last != b".."
+}
+
+/// Refuse to replace `found` in `dir` where the directory is sticky (as
+/// /tmp is) and neither the file nor the directory is this user's: the
+/// rename would be refused after the work.
+fn check_replaceable(dir: &Path, found: &Metadata) -> Result<(), TargetError> {
+    let me = rustix::process::geteuid().as_raw();
+    let sticky = std::fs::metadata(dir).is_ok_and(|d| d.mode() & 0o1000 != 0 && d.uid() != me);
+    if sticky && me != 0 && found.uid() != me {
+        return Err(TargetError::NotYours);
+    }
+    Ok(())
 }
 
 /// Refuse an output `path` that is the `input` file (the same inode, also

@@ -75,7 +75,7 @@ pub(super) fn finish(
         (Err(e), _) => Err(Failure {
             code: match &e {
                 WriteError::Interrupted { signal, .. } => 128 + signal,
-                WriteError::Target(_) | WriteError::Foreign(_) => super::EXIT_BAD_INPUT,
+                WriteError::Target(_) | WriteError::Foreign { .. } => super::EXIT_BAD_INPUT,
                 WriteError::Io(_) => 1,
             },
             message: format!("{shown}: {e}"),

@@ -53,8 +53,18 @@ pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Checked, Origi
 
 /// Run a parsed command line. `Ok(())` is exit 0.
 pub fn dispatch(cli: Cli) -> Result<(), Failure> {
-    // the commands that print: nowhere to print is refused before any work
-    if !matches!(cli.command, None | Some(Command::Tui { .. })) {
+    // the commands whose product is printed: nowhere to print it is
+    // refused before any work (those that write a file print only a note)
+    let to_file = |out: &Option<String>| out.as_deref().is_some_and(|o| o != "-");
+    let prints = match &cli.command {
+        None | Some(Command::Tui { .. }) | Some(Command::Report { .. }) => false,
+        Some(Command::Run { csv, .. })
+        | Some(Command::Sweep { csv, .. })
+        | Some(Command::Simulate { csv, .. }) => !to_file(csv),
+        Some(Command::Plot { svg, .. }) => !to_file(svg),
+        _ => true,
+    };
+    if prints {
         stdout::open()?;
     }
     match cli.command {

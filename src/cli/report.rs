@@ -12,6 +12,7 @@ use crate::report::{self, study::REPORT_FILE};
 /// after any failure, the old one as it was.
 pub(super) fn write(out: &std::path::Path, set: &[String]) -> Result<(), Failure> {
     use crate::study;
+    let out = &atomic::directory_path(out);
     let shown = format!("--out {}", out.display());
     atomic::check_set(out, &report::study::is_member).map_err(|e| bad(format!("{shown}: {e}")))?;
     let started = std::time::Instant::now();
@@ -30,9 +31,18 @@ pub(super) fn write(out: &std::path::Path, set: &[String]) -> Result<(), Failure
         .collect();
     let scope = scope(&shown)?;
     let written = atomic::write_set(out, &files, &report::study::is_member, Some(&scope));
-    finish(&shown, written, scope.end())?;
+    let late = scope.end();
+    let kept = written.as_ref().ok().cloned().flatten();
+    finish(&shown, written.map(|_| ()), late)?;
+    let kept = kept.map_or(String::new(), |k| {
+        format!(
+            "files added to {} while the report was written are kept, with the old report, in {}\n",
+            out.display(),
+            k.display()
+        )
+    });
     emit(&format!(
-        "report written to {} in {:.1} s ({} files)\n{}\n",
+        "report written to {} in {:.1} s ({} files)\n{kept}{}\n",
         out.join(REPORT_FILE).display(),
         started.elapsed().as_secs_f64(),
         files.len(),

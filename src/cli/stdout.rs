@@ -7,8 +7,10 @@ use std::io::Write;
 /// Whether stdout is closed (`>&-`). Rust's runtime opens /dev/null,
 /// read-write, in place of a descriptor closed at the start, which then
 /// takes every write: that is what is looked for. A shell's `> /dev/null`
-/// opens it write-only, and is a stdout like any other (so only the rare
-/// `1<>/dev/null` is taken for closed).
+/// opens it write-only, and is a stdout like any other. A caller that
+/// gives /dev/null read-write (Python's `subprocess.DEVNULL`, `daemon(3)`)
+/// looks the same: so only a command whose product is printed asks
+/// ([`open`]); one that writes a file prints its note wherever stdout is.
 fn closed() -> bool {
     use rustix::fs::{fcntl_getfl, fstat, stat, FileType, OFlags};
     let out = std::io::stdout();
@@ -22,7 +24,7 @@ fn closed() -> bool {
         && read_write
 }
 
-/// Refuse to start work whose output has nowhere to go.
+/// Refuse to start work whose product is printed and has nowhere to go.
 pub(super) fn open() -> Result<(), Failure> {
     if closed() {
         return Err(closed_failure());
@@ -33,7 +35,7 @@ pub(super) fn open() -> Result<(), Failure> {
 fn closed_failure() -> Failure {
     Failure {
         code: 1,
-        message: "writing to stdout: stdout is closed".to_string(),
+        message: "writing to stdout: stdout is closed (or is /dev/null opened read-write, which is how a closed one looks)".to_string(),
     }
 }
 
@@ -42,7 +44,6 @@ fn closed_failure() -> Failure {
 pub(super) fn write_with(
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), Failure> {
-    open()?;
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     match fill(&mut out).and_then(|()| out.flush()) {

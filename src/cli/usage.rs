@@ -1,7 +1,7 @@
 //! What clap refuses, as one line in flexarm's form (the option, the value,
 //! then what is allowed), and its help and version printed to stdout.
 
-use super::stdout::emit;
+use super::stdout::{emit, open};
 use super::{Cli, Failure, EXIT_BAD_INPUT};
 use crate::params::shown;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
@@ -24,6 +24,7 @@ pub fn refused(err: &clap::Error, args: &[String]) -> Result<(), Failure> {
             } else {
                 err.render().to_string()
             };
+            open()?;
             emit(&text)
         }
         _ => Err(Failure {
@@ -142,6 +143,10 @@ fn message(err: &clap::Error, command: Option<&str>) -> String {
             let prior = prior.join(" and ");
             let first = FIRST;
             match (option, text(ContextKind::InvalidSubcommand)) {
+                // clap's "cannot be used multiple times"
+                (Some((arg, _)), _) if prior == name(&arg) => {
+                    format!("{arg} is given more than once: give it once")
+                }
                 (Some((arg, _)), _) if !prior.is_empty() => {
                     format!("{arg} cannot be used with {prior}")
                 }

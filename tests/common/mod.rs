@@ -15,6 +15,13 @@ pub fn flexarm(args: &[&str], dir: &Path) -> Output {
         .expect("the binary runs")
 }
 
+/// Whether the process was ended by `signal` (as flexarm ends after it
+/// has said what a signal interrupted: by the signal itself).
+pub fn ended_by(status: &std::process::ExitStatus, signal: i32) -> bool {
+    use std::os::unix::process::ExitStatusExt;
+    status.signal() == Some(signal)
+}
+
 /// What a run printed on stderr, as text.
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
