@@ -231,3 +231,43 @@ pub fn load(spec: &str) -> Result<(Params, Origin), PresetError> {
     }
     Err(PresetError::NotFound(spec.to_string()))
 }
+
+/// A case as a command solves it: the preset it was loaded from (`base`),
+/// the parameters after the `--set`s (`checked`), and where the preset came
+/// from. It is *edited* when the two differ (docs/model.md names the
+/// convention, [`crate::params::case_name`]).
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// The preset as loaded, before any `--set`.
+    pub base: Params,
+    /// The parameters solved, through the one check.
+    pub checked: crate::params::Checked,
+    /// Where the preset came from.
+    pub origin: Origin,
+}
+
+impl Case {
+    /// The fields where the case differs from its preset, in table order.
+    pub fn differences(&self) -> Vec<crate::params::Difference> {
+        self.checked.differences(&self.base)
+    }
+
+    /// True when the case differs from its preset.
+    pub fn is_edited(&self) -> bool {
+        !self.differences().is_empty()
+    }
+
+    /// The origin, with `*` when edited: `fig4d`, `fig4d*`.
+    pub fn label(&self) -> String {
+        crate::params::case_label(&self.origin.to_string(), self.is_edited())
+    }
+
+    /// The name with the origin: `Fig. 4d (fig4d)`, `Fig. 4d, edited (fig4d*)`.
+    pub fn name(&self) -> String {
+        crate::params::case_name(
+            &self.checked.name,
+            &self.origin.to_string(),
+            self.is_edited(),
+        )
+    }
+}

@@ -17,7 +17,7 @@ mod workbench;
 pub use args::{Cli, Command, Overrides, Theme};
 
 use crate::params::{self, Checked};
-use crate::presets::{self, Origin};
+use crate::presets::{self, Case, Origin};
 
 /// Exit code for bad input (files, TOML, keys, values, arguments).
 pub const EXIT_BAD_INPUT: i32 = 2;
@@ -42,13 +42,25 @@ fn bad(message: impl std::fmt::Display) -> Failure {
 /// through the one check ([`Params::check`]), whose refusal is the same
 /// line from every command.
 pub fn load_with_overrides(spec: &str, set: &[String]) -> Result<(Checked, Origin), Failure> {
-    let (mut p, origin) = presets::load(spec).map_err(bad)?;
+    load_case(spec, set).map(|c| (c.checked, c.origin))
+}
+
+/// [`load_with_overrides`], keeping the preset as loaded beside the
+/// parameters solved, so that an edited case is named as edited
+/// ([`Case::name`], [`Case::differences`]).
+pub fn load_case(spec: &str, set: &[String]) -> Result<Case, Failure> {
+    let (base, origin) = presets::load(spec).map_err(bad)?;
+    let mut p = base.clone();
     for a in set {
         p.apply_assignment(a)
             .map_err(|e| bad(format!("--set {}: {e}", params::shown(a))))?;
     }
     let checked = p.check().map_err(bad)?;
-    Ok((checked, origin))
+    Ok(Case {
+        base,
+        checked,
+        origin,
+    })
 }
 
 /// Run a parsed command line. `Ok(())` is exit 0.
@@ -135,14 +147,22 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
             json,
         ),
         Some(Command::Check { preset, set }) => {
-            let (p, origin) = load_with_overrides(&preset, &set.set)?;
-            let title = match (p.name.is_empty(), p.description.is_empty()) {
-                (true, true) => String::new(),
-                (false, true) => format!(" ({})", p.name),
-                (true, false) => format!(" ({})", p.description),
-                (false, false) => format!(" ({}: {})", p.name, p.description),
+            let case = load_case(&preset, &set.set)?;
+            let (p, edits) = (&case.checked, case.differences());
+            let name = params::edited_name(&p.name, !edits.is_empty());
+            // an edited case: its edits in place of the preset's description
+            let description = if edits.is_empty() {
+                p.description.clone()
+            } else {
+                params::differences_text(&edits)
             };
-            stdout::emit(&format!("{origin}: ok{title}\n"))
+            let title = match (name.is_empty(), description.is_empty()) {
+                (true, true) => String::new(),
+                (false, true) => format!(" ({name})"),
+                (true, false) => format!(" ({description})"),
+                (false, false) => format!(" ({name}: {description})"),
+            };
+            stdout::emit(&format!("{}: ok{title}\n", case.label()))
         }
         Some(Command::Presets) => lists::presets(),
         Some(Command::Keys) => lists::keys(),

@@ -1,7 +1,7 @@
 //! `flexarm modes`: the arm's natural frequencies and zero dynamics.
 
 use super::stdout::emit;
-use super::{bad, load_with_overrides, Failure};
+use super::{bad, load_case, Failure};
 
 /// `flexarm modes`: see [`super::Command::Modes`].
 pub(super) fn modes(spec: &str, set: &[String], count: &str, compare: bool) -> Result<(), Failure> {
@@ -16,7 +16,10 @@ pub(super) fn modes(spec: &str, set: &[String], count: &str, compare: bool) -> R
             )))
         }
     };
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    // the case: its origin, or `fig4d* (edited: …)`
+    let origin = crate::params::case_with_edits(&case.origin.to_string(), &case.differences());
+    let p = case.checked;
     let n = sines_for(count, p.flex.modes);
     let models: Vec<HubModel> = if compare {
         vec![HubModel::Chord, HubModel::Root]

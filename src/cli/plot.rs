@@ -2,7 +2,7 @@
 
 use super::files::{output_path, write_file};
 use super::stdout::{emit, write_with};
-use super::{bad, load_with_overrides, Failure};
+use super::{bad, load_case, Failure};
 use crate::engine;
 use crate::figure;
 use crate::params::{self, Checked, Params};
@@ -71,7 +71,9 @@ pub(super) fn plot(
     })?;
     let plots = figure::parse_series(series)
         .map_err(|e| bad(format!("--series {}: {e}", params::shown(series))))?;
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    let edits = case.differences();
+    let (p, origin) = (case.checked, case.origin);
     let path = match svg {
         "-" => None,
         path => Some(output_path("--svg", path, &origin)?),
@@ -103,11 +105,12 @@ pub(super) fn plot(
             solution,
         })
         .collect();
-    let fig = figure::build(
+    let fig = figure::build_edited(
         &figure_cases,
         &plots,
         compared,
         figure::svg::PLOT_WIDTH as usize,
+        &edits,
     );
     let text = figure::svg::render(&fig).map_err(|e| Failure {
         code: 1,

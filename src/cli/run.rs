@@ -2,7 +2,7 @@
 
 use super::files::{csv_file, one_stdout, write_file};
 use super::stdout::write_with;
-use super::{bad, load_with_overrides, Failure};
+use super::{bad, load_case, Failure};
 use crate::engine;
 use crate::export;
 use crate::params::{self, Checked};
@@ -16,18 +16,23 @@ pub(super) fn run(
     json: bool,
 ) -> Result<(), Failure> {
     one_stdout(json, csv)?;
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    let edits = case.differences();
+    let (p, origin) = (case.checked, case.origin);
     let csv_path = csv_file(csv, &origin)?;
     let sol = solved(&p)?;
     let summary = || {
         if json {
-            format!("{}\n", report::json(&p, &sol))
+            format!("{}\n", report::json(&p, &edits, &sol))
         } else {
             let note = csv_path
                 .as_ref()
                 .map(|path| format!("\nCSV written to {}\n", path.display()))
                 .unwrap_or_default();
-            format!("{}{note}", report::text(&p, &origin.to_string(), &sol))
+            format!(
+                "{}{note}",
+                report::text(&p, &origin.to_string(), &edits, &sol)
+            )
         }
     };
     print_results(
@@ -103,7 +108,9 @@ pub(super) fn simulate(
         }
     };
     one_stdout(json, csv)?;
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    let edits = case.differences();
+    let (p, origin) = (case.checked, case.origin);
     let csv_path = csv_file(csv, &origin)?;
     // `both`: the exact torques too wherever they apply
     let sets: Vec<TorqueSet> = if torques == "both" && !sim::exact_applies(&p) {
@@ -118,13 +125,16 @@ pub(super) fn simulate(
     let origin = origin.to_string();
     let summary = || {
         if json {
-            format!("{}\n", sim::output::json(&origin, &done))
+            format!("{}\n", sim::output::json(&origin, &edits, &done))
         } else {
             let note = csv_path
                 .as_ref()
                 .map(|path| format!("CSV written to {}\n", path.display()))
                 .unwrap_or_default();
-            format!("{}{note}", sim::output::text(&origin, &done))
+            format!(
+                "{}{note}",
+                sim::output::text(&sim::output::case_text(&origin, &edits), &done)
+            )
         }
     };
     print_results(

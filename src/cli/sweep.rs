@@ -2,7 +2,7 @@
 
 use super::files::{csv_file, one_stdout, write_file};
 use super::stdout::write_with;
-use super::{bad, load_with_overrides, Failure};
+use super::{bad, load_case, Failure};
 use std::io::Write;
 use std::sync::atomic::Ordering;
 
@@ -23,7 +23,10 @@ pub(super) fn sweep(
         ));
     }
     let objective = Objective::parse(objective).map_err(bad)?;
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    // the case swept: its origin, or `fig4d* (edited: …)`
+    let swept = crate::params::case_with_edits(&case.origin.to_string(), &case.differences());
+    let (p, origin) = (case.checked, case.origin);
     let csv_path = csv_file(csv, &origin)?;
     let axes = vary
         .iter()
@@ -59,7 +62,7 @@ pub(super) fn sweep(
         })
         .collect();
     let title = format!(
-        "sweep of {origin}: {}: {} cases in {elapsed:.2} s on {} threads\n",
+        "sweep of {swept}: {}: {} cases in {elapsed:.2} s on {} threads\n",
         axes.join(" × "),
         cases.len(),
         rayon::current_num_threads()

@@ -326,6 +326,10 @@ pub struct Figure {
     pub title: String,
     /// Second title line: the key parameters with their units.
     pub subtitle: String,
+    /// For an edited case, every value that differs from its preset,
+    /// `edited: surface.alpha_deg = 100 deg, …`, drawn under the subtitle
+    /// over as many lines as it needs; empty for a preset as it is.
+    pub edits: String,
     /// The shared time axis, s.
     pub time: Axis,
     /// The panels, top to bottom.
@@ -335,10 +339,7 @@ pub struct Figure {
 /// A parameter's value as a figure shows it: shortest decimal text of a
 /// real (`90`, `1.831`), else as the field table writes it.
 pub fn value_text(v: &Value) -> String {
-    match v {
-        Value::Real(x) => crate::format::shortest(*x),
-        other => other.to_string(),
-    }
+    params::value_text(v)
 }
 
 /// `short = value unit` of field `f` in `p`, e.g. `alpha_deg = 120 deg`.
@@ -572,9 +573,51 @@ pub fn build(
     Figure {
         title,
         subtitle,
+        edits: String::new(),
         time: Axis::new(span, 8),
         panels,
     }
+}
+
+/// [`build`] for a case edited from its preset: `edits` are the fields
+/// where it differs ([`Params::differences`] of the case before any
+/// `compared` value). The title names it as edited (`Fig. 4d, edited
+/// (fig4d*)`, without the preset's description, which describes the preset)
+/// and [`Figure::edits`] lists every difference but the compared field's.
+/// With no edits left this is [`build`].
+pub fn build_edited(
+    cases: &[Case<'_>],
+    plots: &[Plot],
+    compared: Option<&'static Field>,
+    buckets: usize,
+    edits: &[params::Difference],
+) -> Figure {
+    let mut fig = build(cases, plots, compared, buckets);
+    let edits: Vec<params::Difference> = edits
+        .iter()
+        .filter(|d| compared.is_none_or(|c| c.key != d.key))
+        .cloned()
+        .collect();
+    if let (Some(first), false) = (cases.first(), edits.is_empty()) {
+        let name = params::case_name(&first.params.name, first.origin, true);
+        fig.title = match compared {
+            None => name,
+            Some(f) => format!("{name}: {}", compared_text(cases, f)),
+        };
+        fig.edits = format!("edited: {}", params::differences_text(&edits));
+    }
+    fig
+}
+
+/// `key = v1, v2, … unit` of the compared field over `cases`.
+fn compared_text(cases: &[Case<'_>], f: &Field) -> String {
+    let values: Vec<String> = cases.iter().map(|c| value_text(&f.get(c.params))).collect();
+    let unit = if f.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", f.unit)
+    };
+    format!("{} = {}{unit}", f.key, values.join(", "))
 }
 
 fn titles(cases: &[Case<'_>], compared: Option<&Field>) -> (String, String) {
@@ -589,15 +632,7 @@ fn titles(cases: &[Case<'_>], compared: Option<&Field>) -> (String, String) {
     let title = match compared {
         None if p.description.is_empty() => name,
         None => format!("{name}: {}", p.description),
-        Some(f) => {
-            let values: Vec<String> = cases.iter().map(|c| value_text(&f.get(c.params))).collect();
-            let unit = if f.unit.is_empty() {
-                String::new()
-            } else {
-                format!(" {}", f.unit)
-            };
-            format!("{name}: {} = {}{unit}", f.key, values.join(", "))
-        }
+        Some(f) => format!("{name}: {}", compared_text(cases, f)),
     };
     let mut parts: Vec<String> = TITLE_KEYS
         .iter()

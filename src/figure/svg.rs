@@ -226,12 +226,12 @@ fn page_lines(text: &str, px: f64) -> Vec<String> {
     lines
 }
 
-/// The title's lines and the parameters' lines.
+/// The title's lines and the parameters' lines: the subtitle's, then
+/// every line of the edits (never cut: each edit is named).
 fn title_block(fig: &Figure) -> (Vec<String>, Vec<String>) {
-    (
-        page_lines(&fig.title, TITLE_PX),
-        page_lines(&fig.subtitle, SUBTITLE_PX),
-    )
+    let mut sub = page_lines(&fig.subtitle, SUBTITLE_PX);
+    sub.extend(wrap(&fig.edits, fits(WIDTH - 32, SUBTITLE_PX)));
+    (page_lines(&fig.title, TITLE_PX), sub)
 }
 
 /// Height of the title block, px.

@@ -9,11 +9,13 @@
 //! One job a file: `types` (`Params` and its tables, the enums, defaults,
 //! derived values), `words` (the words the enums are written as), `field`
 //! and `table` (one field, and [`FIELDS`]), `lookup` and `edit` (finding a
-//! field by key, changing `Params`), `toml` (reading and writing presets),
+//! field by key, changing `Params`), `differences` (where a case differs
+//! from its preset, and what an edited case is called), `toml` (reading and writing presets),
 //! `error` (why a value or a text was refused).
 
 mod checked;
 pub mod cost;
+mod differences;
 mod edit;
 mod error;
 mod field;
@@ -24,6 +26,10 @@ mod types;
 mod words;
 
 pub use checked::Checked;
+pub use differences::{
+    case_label, case_name, case_with_edits, differences_json, differences_text, edited_name,
+    edited_stem, value_json, value_text, Difference,
+};
 pub use error::{shown, ParamError};
 pub use field::{Bound, Field, Kind, Panel, Unused, Value};
 pub use lookup::{field, lookup};

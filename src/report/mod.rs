@@ -8,7 +8,7 @@ use crate::engine::{
     VALIDITY_LIMIT,
 };
 use crate::format::{fixed, shortest, sig3};
-use crate::params::{method_word, Method, Params};
+use crate::params::{method_word, Difference, Method, Params};
 
 /// The validity verdict in one line (docs/model.md §9), e.g.
 /// `flexible model outside validity: max|W|/l2 = 7.49 (limit 0.05)` or
@@ -124,8 +124,30 @@ pub fn passes_text(p: &Params, s: &Summary) -> String {
     }
 }
 
-/// The readable summary `flexarm run` prints.
-pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
+/// The first line of the summary: `Fig. 4d (fig4d): Paper case: …` for a
+/// preset as it is; for a case edited from it (`edits`, from
+/// [`Params::differences`]) `Fig. 4d, edited (fig4d*): surface.alpha_deg =
+/// 100 deg`, then the preset's own line under it (`  preset fig4d: Paper
+/// case: …`), so the preset's description never passes for the case.
+pub fn heading(p: &Params, origin: &str, edits: &[Difference]) -> String {
+    if edits.is_empty() {
+        return format!("{} ({origin}): {}\n", p.name, p.description);
+    }
+    let mut out = format!(
+        "{}: {}\n",
+        crate::params::case_name(&p.name, origin, true),
+        crate::params::differences_text(edits)
+    );
+    if !p.description.is_empty() {
+        out.push_str(&format!("  preset {origin}: {}\n", p.description));
+    }
+    out
+}
+
+/// The readable summary `flexarm run` prints; `edits` are the fields where
+/// the case differs from its preset ([`Params::differences`], empty for the
+/// preset as it is).
+pub fn text(p: &Params, origin: &str, edits: &[Difference], sol: &Solution) -> String {
     let s = &sol.summary;
     let flex = if p.flex.enabled && p.flex.hub == crate::params::HubModel::Root {
         format!(
@@ -151,7 +173,7 @@ pub fn text(p: &Params, origin: &str, sol: &Solution) -> String {
         )
     };
     let mut out = String::new();
-    out.push_str(&format!("{} ({origin}): {}\n", p.name, p.description));
+    out.push_str(&heading(p, origin, edits));
     out.push_str(&format!(
         "{} samples over {} s; flexible link: {flex}\n\n",
         p.trajectory.samples,
@@ -255,11 +277,14 @@ pub fn caution(p: &Params) -> Option<String> {
     })
 }
 
-/// The summary as one JSON object (keys as documented in the README).
-pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
+/// The summary as one JSON object (keys as documented in the README); for
+/// a case edited from its preset (`edits` not empty) `name` is the edited
+/// name (`Fig. 4d, edited`) and `edited` the object `{key: value}` of every
+/// difference.
+pub fn json(p: &Params, edits: &[Difference], sol: &Solution) -> serde_json::Value {
     let s = &sol.summary;
     let mut out = serde_json::json!({
-        "name": p.name,
+        "name": crate::params::edited_name(&p.name, !edits.is_empty()),
         "hub": crate::params::Words::word(p.flex.hub),
         "contact_intervals": s.contact_intervals.iter().map(|(a, b)| [*a, *b]).collect::<Vec<_>>(),
         "min_gap": s.min_gap,
@@ -281,6 +306,9 @@ pub fn json(p: &Params, sol: &Solution) -> serde_json::Value {
             "iterations": w.iterations,
         })),
     });
+    if let (false, Some(map)) = (edits.is_empty(), out.as_object_mut()) {
+        map.insert("edited".to_string(), crate::params::differences_json(edits));
+    }
     // peak_<key> and peak_<key>_t of every output series with a peak
     for o in OUTPUTS {
         if let (Some(peak), Some(map)) = (o.peak, out.as_object_mut()) {

@@ -17,8 +17,24 @@ fn length(x: f64) -> String {
     }
 }
 
-/// The summary in words and an aligned table.
-pub fn text(origin: &str, sim: &Simulation) -> String {
+/// The case as the forward check names it: its origin (`fig4d`), or for a
+/// case edited from its preset `fig4d*, edited: surface.alpha_deg = 100 deg`
+/// (every difference, [`crate::params::Params::differences`]).
+pub fn case_text(origin: &str, edits: &[crate::params::Difference]) -> String {
+    if edits.is_empty() {
+        origin.to_string()
+    } else {
+        format!(
+            "{}, edited: {}",
+            crate::params::case_label(origin, true),
+            crate::params::differences_text(edits)
+        )
+    }
+}
+
+/// The summary in words and an aligned table; `case` is [`case_text`].
+pub fn text(case: &str, sim: &Simulation) -> String {
+    let origin = case;
     let mut out = String::new();
     let drive = match sim.pd {
         Some(pd) => format!(
@@ -95,8 +111,15 @@ fn figures_json(f: &ErrorFigures) -> serde_json::Value {
 }
 
 /// One JSON object: the model, the start, and per torque set the tip error
-/// (m) and the chord-angle error (rad) figures.
-pub fn json(origin: &str, sim: &Simulation) -> serde_json::Value {
+/// (m) and the chord-angle error (rad) figures. `case` is the origin, with
+/// `*` when edited, and `edits` the differences from the preset, as the
+/// object `edited` when there are any.
+pub fn json(
+    case: &str,
+    edits: &[crate::params::Difference],
+    sim: &Simulation,
+) -> serde_json::Value {
+    let origin = crate::params::case_label(case, !edits.is_empty());
     let runs: Vec<serde_json::Value> = sim
         .runs
         .iter()
@@ -113,14 +136,18 @@ pub fn json(origin: &str, sim: &Simulation) -> serde_json::Value {
             })
         })
         .collect();
-    serde_json::json!({
+    let mut out = serde_json::json!({
         "case": origin,
         "forward_model": FORWARD_MODEL,
         "sines": sim.sines,
         "pd_omega": sim.pd.map(|p| p.omega),
         "holding_torques_nm": [sim.holding.0, sim.holding.1],
         "runs": runs,
-    })
+    });
+    if let (false, Some(map)) = (edits.is_empty(), out.as_object_mut()) {
+        map.insert("edited".to_string(), crate::params::differences_json(edits));
+    }
+    out
 }
 
 /// The series at the samples: the commanded tip, then per torque set the
