@@ -65,7 +65,7 @@ pub const DEFAULT_PRESET: &str = "fig3a";
 #[derive(Debug, thiserror::Error)]
 pub enum PresetError {
     /// Neither a readable file nor an embedded name.
-    #[error("no preset named `{0}` and no such file (embedded presets: {list})", list = names().join(", "))]
+    #[error("no preset named `{0}` and no such file{hint} (embedded presets: {list})", hint = preset_hint(.0), list = names().join(", "))]
     NotFound(String),
     /// A symbolic link that leads to no file: a loop, or a missing target.
     #[error("{}: {problem}", path.display())]
@@ -157,6 +157,21 @@ impl std::fmt::Display for Origin {
             Origin::File(p) => write!(f, "{}", p.display()),
         }
     }
+}
+
+/// ", did you mean `fig4d`?" naming the embedded preset closest to `spec`
+/// (`Fig4d`, `fig4`, `fig4dd`), or empty when none is close.
+fn preset_hint(spec: &str) -> String {
+    closest_preset(spec)
+        .map(|id| format!(", did you mean `{id}`?"))
+        .unwrap_or_default()
+}
+
+/// The embedded preset a mistyped name most likely meant
+/// ([`crate::params::closest`]: case aside, one edit, two for a long name).
+pub fn closest_preset(spec: &str) -> Option<&'static str> {
+    let max = if spec.chars().count() > 6 { 2 } else { 1 };
+    crate::params::closest(spec, names(), max)
 }
 
 /// The ids of the embedded presets.

@@ -106,6 +106,83 @@ fn hostile_text_is_escaped_and_cut() {
     );
 }
 
+/// A near miss of a command or of an embedded preset's name is one line
+/// with what it most likely meant; a word near neither has no suggestion.
+#[test]
+fn near_misses_of_commands_and_presets_say_what_they_meant() {
+    let dir = tempfile::tempdir().unwrap();
+    let list = "(embedded presets: fig3a, fig3b, fig3c, fig3d, fig4a, fig4b, fig4c, fig4d, fig5a, fig5b, fig5c, fig5d, free-motion, gentle-contact, quintic-profile)";
+    let cases: &[(&[&str], String)] = &[
+        (
+            &["rnu", "fig4d"],
+            "rnu: no such command or preset, did you mean `run`? (see `flexarm --help`)".into(),
+        ),
+        (
+            &["--theme", "dark", "runn", "fig4d", "--json"],
+            "runn: no such command or preset, did you mean `run`? (see `flexarm --help`)".into(),
+        ),
+        (
+            &["key"],
+            "key: no such command or preset, did you mean `keys`? (see `flexarm --help`)".into(),
+        ),
+        (
+            &["preset"],
+            "preset: no such command or preset, did you mean `presets`? (see `flexarm --help`)"
+                .into(),
+        ),
+        (
+            &["simulat"],
+            "simulat: no such command or preset, did you mean `simulate`? (see `flexarm --help`)"
+                .into(),
+        ),
+        (
+            &["Fig4d"],
+            format!("no preset named `Fig4d` and no such file, did you mean `fig4d`? {list}"),
+        ),
+        (
+            &["run", "Fig4d"],
+            format!("no preset named `Fig4d` and no such file, did you mean `fig4d`? {list}"),
+        ),
+        (
+            &["plot", "fig4dd", "--svg", "-"],
+            format!("no preset named `fig4dd` and no such file, did you mean `fig4d`? {list}"),
+        ),
+        (
+            &["run", "gentle-contcat"],
+            format!(
+                "no preset named `gentle-contcat` and no such file, did you mean `gentle-contact`? {list}"
+            ),
+        ),
+        // near nothing: no suggestion
+        (
+            &["abc"],
+            format!("no preset named `abc` and no such file {list}"),
+        ),
+        // an explicit `tui`: the word is a preset, not a command
+        (
+            &["tui", "key"],
+            format!("no preset named `key` and no such file {list}"),
+        ),
+        (
+            &["fig4a", "fig4b"],
+            "fig4b: unexpected argument after PRESET (see `flexarm --help`)".into(),
+        ),
+    ];
+    for (args, want) in cases {
+        let o = flexarm(args, dir.path());
+        let line = one_line(&o, 2, &format!("{args:?}"));
+        assert_eq!(line, format!("flexarm: error: {want}"), "{args:?}");
+    }
+    // a file of the command's near-miss name is the workbench's preset
+    std::fs::write(dir.path().join("key"), "not = [toml").unwrap();
+    let o = flexarm(&["key"], dir.path());
+    let line = one_line(&o, 2, "a file named key");
+    assert!(
+        line.starts_with("flexarm: error: key: TOML syntax error"),
+        "{line}"
+    );
+}
+
 /// Bad command lines across every subcommand: one line, exit 2.
 #[test]
 fn every_bad_command_line_is_one_line_and_exit_2() {

@@ -73,6 +73,7 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         None => {
             if let Some(p) = &cli.preset {
                 usage::misplaced_command(p)?;
+                usage::mistyped_preset(p)?;
             }
             workbench::open(
                 cli.preset.as_deref().unwrap_or(presets::DEFAULT_PRESET),

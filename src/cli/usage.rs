@@ -1,5 +1,6 @@
 //! What clap refuses, as one line in flexarm's form (the option, the value,
-//! then what is allowed), and its help and version printed to stdout.
+//! then what is allowed; a mistyped command with the one it most likely
+//! meant), and its help and version printed to stdout.
 
 use super::stdout::emit;
 use super::{Cli, Failure, EXIT_BAD_INPUT};
@@ -34,7 +35,10 @@ pub fn refused(err: &clap::Error, args: &[String]) -> Result<(), Failure> {
                     Some(c) => format!("see `flexarm {c} --help`"),
                     None => "see `flexarm --help`".to_string(),
                 };
-                format!("{} ({help})", message(err, command.as_deref()))
+                format!(
+                    "{} ({help})",
+                    message(err, command.as_deref(), first_word(args))
+                )
             },
         }),
     }
@@ -57,7 +61,8 @@ pub(super) fn misplaced_command(preset: &str) -> Result<(), Failure> {
 
 /// The refusal itself, without the pointer to `--help`; `command` is the
 /// subcommand the command line names.
-fn message(err: &clap::Error, command: Option<&str>) -> String {
+fn message(err: &clap::Error, command: Option<&str>, first: Option<&str>) -> String {
+    let mistyped_first = first.and_then(|f| mistyped_command(f).map(|c| mistyped(f, &c)));
     let text = |kind| match err.get(kind) {
         Some(ContextValue::String(s)) => Some(s.clone()),
         Some(ContextValue::Strings(v)) if !v.is_empty() => Some(v.join(", ")),
@@ -153,9 +158,11 @@ fn message(err: &clap::Error, command: Option<&str>) -> String {
                 (None, Some(_)) if command.is_some() => {
                     format!("{}: {first}", command.unwrap_or_default())
                 }
-                (None, Some(word)) => {
-                    format!("{}: unexpected argument after {prior}", shown(&word))
-                }
+                // `flexarm rnu fig4d`: a mistyped command taken for a preset
+                (None, Some(word)) => match mistyped_first {
+                    Some(line) if command.is_none() => line,
+                    _ => format!("{}: unexpected argument after {prior}", shown(&word)),
+                },
                 _ => first_line(err),
             }
         }
@@ -180,6 +187,17 @@ fn first_line(err: &clap::Error) -> String {
 /// The subcommand the command line names: its first word that is not an
 /// option or an option's value, if that is a subcommand.
 fn command(args: &[String]) -> Option<String> {
+    first_word(args).and_then(|w| {
+        Cli::command()
+            .find_subcommand(w)
+            .map(|s| s.get_name().to_string())
+            .filter(|s| s != "help")
+    })
+}
+
+/// The first word of the command line that is not an option or an
+/// option's value: the command, or the workbench's preset.
+fn first_word(args: &[String]) -> Option<&str> {
     let cli = Cli::command();
     // the options before a subcommand that take a value
     let valued: Vec<String> = cli
@@ -199,10 +217,51 @@ fn command(args: &[String]) -> Option<String> {
         if w.starts_with('-') {
             continue;
         }
-        return cli
-            .find_subcommand(w)
-            .map(|s| s.get_name().to_string())
-            .filter(|s| s != "help");
+        return Some(w);
     }
     None
+}
+
+/// The command a word that is neither a command, a file nor an embedded
+/// preset most likely meant (`rnu`, `key`, `preset`), through the one
+/// suggestion helper ([`crate::params::closest`]); none when an embedded
+/// preset is as likely (`Fig4d`), whose refusal suggests that.
+fn mistyped_command(word: &str) -> Option<String> {
+    let cli = Cli::command();
+    if cli.find_subcommand(word).is_some()
+        || std::path::Path::new(word).exists()
+        || crate::presets::embedded(word).is_some()
+        || crate::presets::closest_preset(word).is_some()
+    {
+        return None;
+    }
+    let names: Vec<&str> = cli
+        .get_subcommands()
+        .map(|c| c.get_name())
+        .filter(|n| *n != "help")
+        .collect();
+    let max = if word.chars().count() > 6 { 2 } else { 1 };
+    crate::params::closest(word, names, max).map(str::to_string)
+}
+
+/// The refusal of `word` as a mistyped command: `key: no such command or
+/// preset, did you mean `keys`?`.
+fn mistyped(word: &str, command: &str) -> String {
+    format!(
+        "{}: no such command or preset, did you mean `{command}`?",
+        shown(word)
+    )
+}
+
+/// `flexarm key`: the workbench's preset is a near miss of a command, and
+/// no file or embedded preset; refused with the command it most likely
+/// meant.
+pub(super) fn mistyped_preset(preset: &str) -> Result<(), Failure> {
+    match mistyped_command(preset) {
+        Some(c) => Err(Failure {
+            code: EXIT_BAD_INPUT,
+            message: format!("{} (see `flexarm --help`)", mistyped(preset, &c)),
+        }),
+        None => Ok(()),
+    }
 }

@@ -32,7 +32,7 @@ pub use differences::{
 };
 pub use error::{shown, ParamError};
 pub use field::{Bound, Field, Kind, Panel, Unused, Value};
-pub use lookup::{field, lookup};
+pub use lookup::{closest, field, lookup};
 pub use table::FIELDS;
 pub(crate) use table::SECTIONS;
 pub use types::{
