@@ -27,6 +27,9 @@ pub struct PaperCase {
     pub alpha_deg: f64,
     /// Its parameters (the preset with the user's overrides).
     pub params: Params,
+    /// Where the overrides make it differ from its preset (empty for the
+    /// paper's case as it is).
+    pub edits: Vec<crate::params::Difference>,
     /// Its solution.
     pub solution: Solution,
 }
@@ -116,7 +119,8 @@ pub fn run(set: &[String]) -> Result<Study, StudyError> {
     for (i, &rx) in PAPER_RX.iter().enumerate() {
         for (j, &alpha_deg) in PAPER_ALPHAS.iter().enumerate() {
             let id = paper_case_id(i, j);
-            let mut params = presets::load_embedded(&id)?;
+            let base = presets::load_embedded(&id)?;
+            let mut params = base.clone();
             for a in set {
                 params
                     .apply_assignment(a)
@@ -126,17 +130,19 @@ pub fn run(set: &[String]) -> Result<Study, StudyError> {
                     })?;
             }
             let checked = params.check().map_err(StudyError::Refused)?;
-            grid.push((id, rx, alpha_deg, checked));
+            let edits = checked.differences(&base);
+            grid.push((id, rx, alpha_deg, checked, edits));
         }
     }
     let mut cases = Vec::new();
-    for (id, rx, alpha_deg, checked) in grid {
+    for (id, rx, alpha_deg, checked, edits) in grid {
         let solution = engine::solve(&checked)?;
         cases.push(PaperCase {
             id,
             rx,
             alpha_deg,
             params: checked.into_params(),
+            edits,
             solution,
         });
     }

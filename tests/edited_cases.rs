@@ -205,3 +205,45 @@ fn the_sweep_check_and_modes_name_an_edited_case() {
         "{out}"
     );
 }
+
+#[test]
+fn the_report_of_edited_cases_says_so_and_marks_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = flexarm(
+        &[
+            "report",
+            "--out",
+            "r",
+            "--set",
+            "trajectory.samples=51",
+            "--set",
+            "surface.alpha_deg=100",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(dir.path().join("r/report.md")).unwrap();
+    assert!(
+        md.contains("Every case has trajectory.samples = 51, surface.alpha_deg = 100 deg;"),
+        "{md}"
+    );
+    // fig4b's inclination is 100° already: edited by the samples alone
+    assert!(md.contains("| fig4d* | 1.4 | 100 |"), "{md}");
+    assert!(md.contains("| fig4b* | 1.4 | 100 |"), "{md}");
+    let svg = std::fs::read_to_string(dir.path().join("r/fig4d.svg")).unwrap();
+    let lines = svg_lines(&svg);
+    assert_eq!(lines[0], "Fig. 4d, edited (fig4d*)");
+    assert!(
+        lines
+            .iter()
+            .any(|l| l == "edited: trajectory.samples = 51, surface.alpha_deg = 100 deg"),
+        "{lines:?}"
+    );
+    let svg = std::fs::read_to_string(dir.path().join("r/fig4b.svg")).unwrap();
+    assert!(
+        svg_lines(&svg)
+            .iter()
+            .any(|l| l == "edited: trajectory.samples = 51"),
+        "fig4b"
+    );
+}

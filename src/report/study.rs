@@ -23,6 +23,15 @@ pub fn markdown(study: &Study, figures: &Figures) -> String {
          model is valid where max|W|/l2 is within {} (docs/model.md §9).\n",
         engine::VALIDITY_LIMIT
     );
+    let edits = edits_of(&study.cases);
+    if !edits.is_empty() {
+        let _ = writeln!(
+            md,
+            "**Edited** (`--set`): these are not the paper's cases as they are. Every case has \
+             {edits}; a case that differs from its preset by it is marked `*` (`fig4d*`), and \
+             its figure lists how.\n"
+        );
+    }
     if let Some(params) = study.cases.first().map(|c| &c.params) {
         let _ = writeln!(
             md,
@@ -49,9 +58,10 @@ pub fn markdown(study: &Study, figures: &Figures) -> String {
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} |",
-            c.id,
-            c.rx,
-            c.alpha_deg,
+            crate::params::case_label(&c.id, !c.edits.is_empty()),
+            // as solved: a `--set` may have moved the surface
+            shortest(c.params.surface.rx),
+            shortest(c.params.surface.alpha_deg),
             sig3(c.initial_force_n()),
             contact,
             sig3(peak(c, "force_n")),
@@ -179,6 +189,24 @@ pub fn answer(study: &Study) -> String {
     }
 }
 
+/// Every value the overrides set in any of `cases`, once each, in the field
+/// table's order: `arm.ei2 = 100 N·m², surface.alpha_deg = 100 deg`; empty
+/// when every case is its preset.
+fn edits_of<'a>(cases: impl IntoIterator<Item = &'a PaperCase>) -> String {
+    let mut all: Vec<&crate::params::Difference> = Vec::new();
+    for d in cases.into_iter().flat_map(|c| &c.edits) {
+        if !all.iter().any(|e| e.key == d.key && e.value == d.value) {
+            all.push(d);
+        }
+    }
+    let order = |key: &str| crate::params::FIELDS.iter().position(|f| f.key == key);
+    all.sort_by_key(|d| order(d.key));
+    all.iter()
+        .map(|d| d.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The figure files written beside the report (relative names), to link.
 #[derive(Debug, Clone, Default)]
 pub struct Figures {
@@ -216,12 +244,16 @@ pub fn figures(
             "Fig. {}: the surface at rx = {rx} m, inclined at alpha = 90, 100, 110, 120°",
             i + 3
         );
+        let edits = edits_of(row(&study.cases, rx));
+        if !edits.is_empty() {
+            fig.edits = format!("edited: {edits}");
+        }
         let name = format!("fig{}.svg", i + 3);
         files.push((name.clone(), svg::render(&fig)?));
         names.per_rx.push(name);
     }
     for c in &study.cases {
-        let fig = figure::build(&[case(c)], &Plot::ALL, None, width);
+        let fig = figure::build_edited(&[case(c)], &Plot::ALL, None, width, &c.edits);
         let name = format!("{}.svg", c.id);
         files.push((name.clone(), svg::render(&fig)?));
         names.per_case.push(name);
