@@ -191,6 +191,18 @@ fn the_sweep_check_and_modes_name_an_edited_case() {
     );
     let out = ok(&["sweep", "fig4d", "--vary", "surface.rx=1.3:1.4:2"]);
     assert!(out.starts_with("sweep of fig4d: "), "{out}");
+    let out = ok(&with_edit(&[
+        "sweep",
+        "fig4d",
+        "--vary",
+        "surface.rx=1.3:1.4:2",
+        "--json",
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["edited"], serde_json::json!({"surface.alpha_deg": 100.0}));
+    let out = ok(&["sweep", "fig4d", "--vary", "surface.rx=1.3:1.4:2", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v.get("edited").is_none(), "{v}");
     assert_eq!(
         ok(&with_edit(&["check", "fig4d"])),
         "fig4d*: ok (Fig. 4d, edited: surface.alpha_deg = 100 deg)\n"

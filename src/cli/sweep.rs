@@ -25,7 +25,8 @@ pub(super) fn sweep(
     let objective = Objective::parse(objective).map_err(bad)?;
     let case = load_case(spec, set)?;
     // the case swept: its origin, or `fig4d* (edited: …)`
-    let swept = crate::params::case_with_edits(&case.origin.to_string(), &case.differences());
+    let edits = case.differences();
+    let swept = crate::params::case_with_edits(&case.origin.to_string(), &edits);
     let (p, origin) = (case.checked, case.origin);
     let csv_path = csv_file(csv, &origin)?;
     let axes = vary
@@ -79,7 +80,15 @@ pub(super) fn sweep(
         }
         write_with(|out| {
             if json {
-                writeln!(out, "{}", output::json(&grid, &cases, &objective))
+                let mut v = output::json(&grid, &cases, &objective);
+                // the differences from the preset that every case shares
+                if let (false, Some(map)) = (edits.is_empty(), v.as_object_mut()) {
+                    map.insert(
+                        "edited".to_string(),
+                        crate::params::differences_json(&edits),
+                    );
+                }
+                writeln!(out, "{v}")
             } else {
                 let rows = match &csv_path {
                     Some(path) => format!("CSV written to {}\n", path.display()),
