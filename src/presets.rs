@@ -67,7 +67,7 @@ pub const DEFAULT_PRESET: &str = "fig3a";
 #[derive(Debug, thiserror::Error)]
 pub enum PresetError {
     /// Neither a readable file nor an embedded name.
-    #[error("no preset named `{0}` and no such file (embedded presets: {list})", list = names().join(", "))]
+    #[error("no preset named `{0}` and no such file{hint} (embedded presets: {list})", hint = preset_hint(.0), list = names().join(", "))]
     NotFound(String),
     /// A symbolic link that leads to no file: a loop, or a missing target.
     #[error("{}: {problem}", path.display())]
@@ -168,6 +168,21 @@ impl std::fmt::Display for Origin {
     }
 }
 
+/// ", did you mean `fig4d`?" naming the embedded preset closest to `spec`
+/// (`Fig4d`, `fig4`, `fig4dd`), or empty when none is close.
+fn preset_hint(spec: &str) -> String {
+    closest_preset(spec)
+        .map(|id| format!(", did you mean `{id}`?"))
+        .unwrap_or_default()
+}
+
+/// The embedded preset a mistyped name most likely meant
+/// ([`crate::params::closest`]: case aside, one edit, two for a long name).
+pub fn closest_preset(spec: &str) -> Option<&'static str> {
+    let max = if spec.chars().count() > 6 { 2 } else { 1 };
+    crate::params::closest(spec, names(), max)
+}
+
 /// The ids of the embedded presets.
 pub fn names() -> Vec<&'static str> {
     EMBEDDED.iter().map(|e| e.id).collect()
@@ -237,4 +252,44 @@ pub fn load(spec: &str) -> Result<(Params, Origin), PresetError> {
         return load_file(path).map(|p| (p, Origin::File(path.to_path_buf())));
     }
     Err(PresetError::NotFound(spec.to_string()))
+}
+
+/// A case as a command solves it: the preset it was loaded from (`base`),
+/// the parameters after the `--set`s (`checked`), and where the preset came
+/// from. It is *edited* when the two differ (docs/model.md names the
+/// convention, [`crate::params::case_name`]).
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// The preset as loaded, before any `--set`.
+    pub base: Params,
+    /// The parameters solved, through the one check.
+    pub checked: crate::params::Checked,
+    /// Where the preset came from.
+    pub origin: Origin,
+}
+
+impl Case {
+    /// The fields where the case differs from its preset, in table order.
+    pub fn differences(&self) -> Vec<crate::params::Difference> {
+        self.checked.differences(&self.base)
+    }
+
+    /// True when the case differs from its preset.
+    pub fn is_edited(&self) -> bool {
+        !self.differences().is_empty()
+    }
+
+    /// The origin, with `*` when edited: `fig4d`, `fig4d*`.
+    pub fn label(&self) -> String {
+        crate::params::case_label(&self.origin.to_string(), self.is_edited())
+    }
+
+    /// The name with the origin: `Fig. 4d (fig4d)`, `Fig. 4d, edited (fig4d*)`.
+    pub fn name(&self) -> String {
+        crate::params::case_name(
+            &self.checked.name,
+            &self.origin.to_string(),
+            self.is_edited(),
+        )
+    }
 }

@@ -2,7 +2,7 @@
 
 use super::files::{csv_file, one_stdout, write_file};
 use super::stdout::write_with;
-use super::{bad, load_with_overrides, Failure};
+use super::{bad, load_case, Failure};
 use std::io::Write;
 use std::sync::atomic::Ordering;
 
@@ -23,7 +23,11 @@ pub(super) fn sweep(
         ));
     }
     let objective = Objective::parse(objective).map_err(bad)?;
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    // the case swept: its origin, or `fig4d* (edited: …)`
+    let edits = case.differences();
+    let swept = crate::params::case_with_edits(&case.origin.to_string(), &edits);
+    let (p, origin) = (case.checked, case.origin);
     let csv_path = csv_file(csv, &origin)?;
     let axes = vary
         .iter()
@@ -59,7 +63,7 @@ pub(super) fn sweep(
         })
         .collect();
     let title = format!(
-        "sweep of {origin}: {}: {} cases in {elapsed:.2} s on {} threads\n",
+        "sweep of {swept}: {}: {} cases in {elapsed:.2} s on {} threads\n",
         axes.join(" × "),
         cases.len(),
         rayon::current_num_threads()
@@ -76,7 +80,15 @@ pub(super) fn sweep(
         }
         write_with(|out| {
             if json {
-                writeln!(out, "{}", output::json(&grid, &cases, &objective))
+                let mut v = output::json(&grid, &cases, &objective);
+                // the differences from the preset that every case shares
+                if let (false, Some(map)) = (edits.is_empty(), v.as_object_mut()) {
+                    map.insert(
+                        "edited".to_string(),
+                        crate::params::differences_json(&edits),
+                    );
+                }
+                writeln!(out, "{v}")
             } else {
                 let rows = match &csv_path {
                     Some(path) => format!("CSV written to {}\n", path.display()),
