@@ -382,7 +382,10 @@ mod tests {
         std::fs::write(old.join("notes.md"), "mine").expect("write");
         let kept = dispose(&old, &member, root.path(), "rep").expect("kept");
         assert!(kept.to_string_lossy().contains(".flexarm-old-"));
-        assert_eq!(std::fs::read_to_string(kept.join("notes.md")).expect("read"), "mine");
+        assert_eq!(
+            std::fs::read_to_string(kept.join("notes.md")).expect("read"),
+            "mine"
+        );
     }
 
     #[test]
