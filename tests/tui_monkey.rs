@@ -164,11 +164,12 @@ fn drive(seed: u64, events: usize) {
             Event::Key(ev) => {
                 let m = keys::to_msg(&ev, app.input_mode());
                 // no Ctrl combination acts as its letter: only Ctrl-C,
-                // Ctrl-L and (in an entry) Ctrl-U do anything
+                // Ctrl-L, Ctrl-Z (suspend, the event loop's) and (in an
+                // entry) Ctrl-U do anything
                 if let (true, KeyCode::Char(c)) =
                     (ev.modifiers.contains(KeyModifiers::CONTROL), ev.code)
                 {
-                    if !"cClLuU".contains(c) {
+                    if !"cClLuUzZ".contains(c) {
                         assert!(m.is_none(), "seed {seed}, event {n}: Ctrl-{c} gave {m:?}");
                     }
                 }

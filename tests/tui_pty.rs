@@ -255,8 +255,8 @@ fn ctrl_keys_do_not_act_as_their_letters_and_ctrl_l_redraws() {
     t.wait_for("Initial state");
     t.send("l");
     t.wait_for("fig3a*");
-    // Ctrl-R (reset), Ctrl-Q (quit), Ctrl-Z (zoom), Ctrl-P (picker): nothing
-    t.send("\x12\x11\x1a\x10");
+    // Ctrl-R (reset), Ctrl-Q (quit), Ctrl-P (picker): nothing
+    t.send("\x12\x11\x10");
     std::thread::sleep(Duration::from_millis(300));
     t.pump();
     let text = t.text();
@@ -570,4 +570,133 @@ fn a_terminal_that_goes_away_without_a_signal_ends_the_workbench() {
     let preset = std::fs::read_to_string(&kept[0]).expect("readable");
     assert!(preset.contains("alpha_deg = 100.0"), "{preset}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The state letter of process `pid` in /proc (R, S, T for stopped…).
+fn process_state(pid: &str) -> Option<char> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // after the command's name, which is in parentheses
+    stat.rsplit(')').next()?.trim().chars().next()
+}
+
+#[test]
+fn ctrl_z_and_sigtstp_suspend_with_the_terminal_restored_and_sigcont_redraws() {
+    let dir = temp_dir("suspend");
+    let mut t = Term::spawn(&dir, "tui fig3a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("Initial state");
+    let pid = t.session.get_process().pid().to_string();
+    for how in ["Ctrl-Z", "SIGTSTP"] {
+        let before = t.raw.len();
+        if how == "Ctrl-Z" {
+            t.send("\x1a");
+        } else {
+            kill(&t, "TSTP");
+        }
+        let start = Instant::now();
+        while process_state(&pid) != Some('T') {
+            assert!(
+                start.elapsed() < Duration::from_secs(10),
+                "{how}: not stopped"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        t.pump();
+        let left = find(&t.raw[before..], LEAVE_ALT).expect("left the alternate screen");
+        assert!(
+            find(&t.raw[before..], b"\x1b[?1000l").is_some(),
+            "{how}: mouse capture off"
+        );
+        assert!(!t.screen.screen().alternate_screen(), "{how}");
+        // fg
+        kill(&t, "CONT");
+        let start = Instant::now();
+        while find(&t.raw[before + left..], ENTER_ALT).is_none() {
+            assert!(start.elapsed() < Duration::from_secs(10), "{how}: not back");
+            t.pump();
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        t.wait_for("Link properties");
+        // raw again: a key is taken at once, not at the end of a line
+        t.send("?");
+        t.wait_for("Keys (? or Esc closes)");
+        t.send("\x1b");
+    }
+    t.send("q");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(!t.screen.screen().alternate_screen());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_named_pipe_in_the_picker_or_the_state_directory_never_blocks() {
+    let dir = temp_dir("fifo");
+    let fifo = |path: &std::path::Path| {
+        rustix::fs::mknodat(
+            rustix::fs::CWD,
+            path,
+            rustix::fs::FileType::Fifo,
+            rustix::fs::Mode::from_raw_mode(0o644),
+            0,
+        )
+        .expect("mkfifo");
+    };
+    fifo(&dir.join("x.toml"));
+    let state = dir.join("state").join("flexarm");
+    std::fs::create_dir_all(&state).expect("state dir");
+    fifo(&state.join("recovered-fig3a-20261225-0100.toml"));
+    let mut t = Term::spawn(&dir, "tui fig3a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("Initial state");
+    assert!(
+        !t.text().contains("R loads"),
+        "a pipe is no recovery preset"
+    );
+    t.send("p");
+    t.wait_for("is a named pipe, not a regular file");
+    t.send("\x1b");
+    let start = Instant::now();
+    t.send("q");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(start.elapsed() < Duration::from_secs(1));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn q_and_sigterm_are_answered_at_once_while_a_job_runs() {
+    for ending in ["q", "TERM"] {
+        let dir = temp_dir(&format!("busy-{ending}"));
+        let mut t = Term::spawn(&dir, "tui fig4a", &[]);
+        t.wait_for("Link properties");
+        t.wait_for("Inclination alpha");
+        // an edit, then the heat map: 21 × 16 cases for the view worker
+        t.send("l");
+        t.wait_for("fig4a*");
+        t.send("g");
+        let start = Instant::now();
+        if ending == "q" {
+            t.send("q");
+            t.wait_for("unsaved edits");
+            t.send("y");
+        } else {
+            kill(&t, "TERM");
+        }
+        let status = t.finish();
+        let took = start.elapsed();
+        assert!(took < Duration::from_secs(1), "{ending}: {took:?}");
+        match ending {
+            "q" => assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}"),
+            _ => {
+                assert!(matches!(status, WaitStatus::Signaled(..)), "{status:?}");
+                let kept = std::fs::read_dir(dir.join("state").join("flexarm"))
+                    .expect("the edits kept")
+                    .count();
+                assert_eq!(kept, 1);
+            }
+        }
+        assert!(!t.screen.screen().alternate_screen());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -42,10 +42,9 @@ fn handlers() -> Result<&'static Handlers, std::io::Error> {
                 outside: Arc::new(AtomicBool::new(true)),
                 held: Mutex::new(()),
             };
-            let ignored = inherited_ignored();
-            // a signal the process was started with ignored (`nohup`, a
-            // background job's SIGINT) stays ignored, in a write too
-            for s in TERMINATING.into_iter().filter(|s| !ignored.contains(s)) {
+            // a signal the process was started with ignored stays ignored,
+            // in a write too
+            for s in to_handle() {
                 // the default action first: outside a write nothing is noted
                 signal_hook::flag::register_conditional_default(s, Arc::clone(&h.outside))
                     .and_then(|_| {
@@ -57,6 +56,17 @@ fn handlers() -> Result<&'static Handlers, std::io::Error> {
         })
         .as_ref()
         .map_err(|e| std::io::Error::other(e.clone()))
+}
+
+/// The [`TERMINATING`] signals to handle: those the process was not started
+/// with ignored (`nohup`'s SIGHUP, a background job's SIGINT), which stay
+/// ignored.
+pub fn to_handle() -> Vec<i32> {
+    let ignored = inherited_ignored();
+    TERMINATING
+        .into_iter()
+        .filter(|s| !ignored.contains(s))
+        .collect()
 }
 
 /// The signals this process was started with ignored: the `SigIgn` mask

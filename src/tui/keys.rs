@@ -115,6 +115,10 @@ pub const HELP: &[KeyHelp] = &[
         action: "redraw the whole screen",
     },
     KeyHelp {
+        keys: "Ctrl-Z",
+        action: "suspend to the shell (fg comes back)",
+    },
+    KeyHelp {
         keys: "q  or  Ctrl-C",
         action: "quit (asks first if there are unsaved edits)",
     },
@@ -132,6 +136,9 @@ pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
     }
     if ctrl && matches!(key.code, KeyCode::Char('l') | KeyCode::Char('L')) {
         return Some(Msg::Redraw);
+    }
+    if ctrl && matches!(key.code, KeyCode::Char('z') | KeyCode::Char('Z')) {
+        return Some(Msg::Suspend);
     }
     // no other Ctrl combination does what its plain key does (Ctrl-U in an
     // entry clears it)
@@ -263,8 +270,13 @@ mod tests {
             let l = press(KeyCode::Char('l'), KeyModifiers::CONTROL);
             assert!(matches!(to_msg(&l, mode), Some(Msg::Redraw)), "{mode:?}");
         }
-        // in the main screen: Ctrl-R, -P, -Q, -Z, -H, -U, -S, -E do nothing
-        for c in "rpqzhuseymnj?".chars() {
+        // Ctrl-Z suspends everywhere
+        for mode in modes {
+            let z = press(KeyCode::Char('z'), KeyModifiers::CONTROL);
+            assert!(matches!(to_msg(&z, mode), Some(Msg::Suspend)), "{mode:?}");
+        }
+        // in the main screen: Ctrl-R, -P, -Q, -H, -U, -S, -E do nothing
+        for c in "rpqhuseymnj?".chars() {
             let k = press(KeyCode::Char(c), KeyModifiers::CONTROL);
             for mode in [InputMode::Normal, InputMode::Confirm, InputMode::List] {
                 assert!(to_msg(&k, mode).is_none(), "Ctrl-{c} in {mode:?}");

@@ -3,12 +3,15 @@
 //!
 //! State and its changes live in [`app`] (no terminal or file I/O), drawing
 //! in [`view`] (a pure function of the state), the key mapping in [`keys`].
-//! This file is the thin loop around them: wait for an event (with a timeout,
-//! so that playback animates), turn it into a [`app::Msg`], [`dispatch`] it
-//! ([`app::update`], then the file I/O it asks for, answered by messages),
-//! draw. A solve that would take longer than a frame goes to a worker
-//! thread, so input is never blocked; so do the compare views' cases when
-//! they would, and the heat map's sweep always ([`view_worker`]).
+//! This file is the thin loop around them: wait for a key, a signal or a
+//! worker's answer (with a timeout, so that playback animates), turn it into
+//! a [`app::Msg`], [`dispatch`] it ([`app::update`], then the file I/O it
+//! asks for, answered by messages), draw. Every solve goes to the solver
+//! thread, and every compare view, heat map and forward check to the view
+//! worker ([`view_worker`]): nothing is computed on the thread that reads
+//! keys and signals, so `q`, Ctrl-C and every signal are answered at once
+//! whatever runs. Ctrl-Z and SIGTSTP suspend with the terminal restored;
+//! SIGCONT sets it up again.
 //!
 //! Terminal events are read on a thread of their own. crossterm's reader
 //! spins without returning once the terminal is gone (crossterm issue #793:
@@ -52,13 +55,17 @@ const FRAME: Duration = Duration::from_millis(33);
 /// Poll timeout while idle.
 const IDLE: Duration = Duration::from_millis(250);
 
-/// The signals that end the workbench as a dropped connection or a `kill`
-/// would, with the terminal restored and unsaved edits kept.
-const SIGNALS: [(i32, &str); 3] = [
-    (signal_hook::consts::SIGTERM, "SIGTERM"),
-    (signal_hook::consts::SIGHUP, "SIGHUP"),
-    (signal_hook::consts::SIGINT, "SIGINT"),
-];
+/// What wakes the event loop: it waits on one channel for all of them, so
+/// that a key, a signal or a finished job is answered at once.
+enum Wake {
+    /// A terminal event, or the error that ends them.
+    Input(io::Result<Event>),
+    /// A signal: a terminating one (noted in the loop's flag too), SIGTSTP
+    /// or SIGCONT.
+    Signal(i32),
+    /// A worker has answered.
+    Answer,
+}
 
 /// The workbench was ended by a signal.
 #[derive(Debug)]
@@ -73,11 +80,11 @@ pub struct Interrupted {
 
 impl std::fmt::Display for Interrupted {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let name = SIGNALS
-            .iter()
-            .find(|(s, _)| *s == self.signal)
-            .map_or("a signal", |(_, n)| n);
-        write!(f, "interrupted by {name}")?;
+        write!(
+            f,
+            "interrupted by {}",
+            crate::atomic::signal_name(self.signal)
+        )?;
         match (&self.recovered, &self.error) {
             (Some(p), _) => write!(
                 f,
@@ -100,10 +107,15 @@ pub fn run(mut app: App) -> anyhow::Result<()> {
     if let Ok(cwd) = std::env::current_dir() {
         app.cwd = cwd;
     }
-    // a signal is noted here and acted on by the event loop, which then
-    // returns through the same restore as a quit
+    // a terminating signal is noted here and acted on by the event loop,
+    // which then returns through the same restore as a quit, the edits
+    // kept; a second one while the first waits to be acted on ends the
+    // program at once, as by default (a stuck loop never makes it deaf)
     let signal = Arc::new(AtomicUsize::new(0));
-    for (s, _) in SIGNALS {
+    let armed = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    for s in crate::atomic::signals_to_handle() {
+        signal_hook::flag::register_conditional_default(s, Arc::clone(&armed))?;
+        signal_hook::flag::register(s, Arc::clone(&armed))?;
         signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize)?;
     }
     install_panic_hook();
@@ -185,23 +197,31 @@ struct Job {
     params: Checked,
 }
 
-/// A thread that solves the jobs it is sent, reusing its buffers.
-fn spawn_solver() -> io::Result<Worker<Job, app::Solved>> {
+/// A thread that solves the jobs it is sent, reusing its buffers, and
+/// wakes the loop through `wake` with each answer.
+fn spawn_solver(wake: mpsc::Sender<Wake>) -> io::Result<Worker<Job, app::Solved>> {
     let mut ws = Workspace::default();
     let mut frequency = app::ArmFrequency::default();
-    Worker::spawn("solver", move |job: Job| {
-        let start = Instant::now();
-        let mut solution = Solution::default();
-        let solution = engine::solve_with(&job.params, &mut ws, &mut solution).map(|()| solution);
-        let arm_omega1 = frequency.of(&job.params);
-        Some(app::Solved {
-            generation: job.generation,
-            params: job.params,
-            solution,
-            arm_omega1,
-            elapsed: start.elapsed(),
-        })
-    })
+    Worker::spawn(
+        "solver",
+        move |job: Job| {
+            let start = Instant::now();
+            let mut solution = Solution::default();
+            let solution =
+                engine::solve_with(&job.params, &mut ws, &mut solution).map(|()| solution);
+            let arm_omega1 = frequency.of(&job.params);
+            Some(app::Solved {
+                generation: job.generation,
+                params: job.params,
+                solution,
+                arm_omega1,
+                elapsed: start.elapsed(),
+            })
+        },
+        move || {
+            let _ = wake.send(Wake::Answer);
+        },
+    )
 }
 
 fn event_loop(
@@ -209,9 +229,16 @@ fn event_loop(
     app: &mut App,
     signal: &AtomicUsize,
 ) -> anyhow::Result<()> {
-    let solver = spawn_solver()?;
-    let views = view_worker::ViewWorker::spawn()?;
-    let input = spawn_input()?;
+    let (wake, woken) = mpsc::channel();
+    let solver = spawn_solver(wake.clone())?;
+    let views = {
+        let wake = wake.clone();
+        view_worker::ViewWorker::spawn(move || {
+            let _ = wake.send(Wake::Answer);
+        })?
+    };
+    spawn_signals(wake.clone())?;
+    spawn_input(wake)?;
     let mut in_flight: Option<u64> = None;
     // the view request sent to the view worker, and its progress shown
     let mut views_sent: Option<(u64, usize)> = None;
@@ -257,21 +284,36 @@ fn event_loop(
             }
         }
         views_sent = send_views(app, &views, views_sent);
-        let timeout = if app.playing || in_flight.is_some() || views_sent.is_some() {
+        // answers and signals wake the loop themselves; the frame period
+        // while playing, or while a view job's progress is shown
+        let timeout = if app.playing || views_sent.is_some() {
             FRAME
         } else {
             IDLE
         };
-        let mut next = match input.recv_timeout(timeout) {
-            Ok(event) => Some(event),
+        let mut next = match woken.recv_timeout(timeout) {
+            Ok(wake) => Some(wake),
             Err(mpsc::RecvTimeoutError::Timeout) => None,
             Err(mpsc::RecvTimeoutError::Disconnected) => {
                 anyhow::bail!("the terminal's input ended")
             }
         };
         // take what is queued before drawing again
-        while let Some(event) = next.take() {
-            match to_msg(event?, app) {
+        while let Some(wake) = next.take() {
+            let msg = match wake {
+                Wake::Input(event) => to_msg(event?, app),
+                Wake::Signal(s) if s == signal_hook::consts::SIGTSTP => Some(Msg::Suspend),
+                Wake::Signal(s) if s == signal_hook::consts::SIGCONT => {
+                    // continued after a stop this loop did not make (SIGSTOP
+                    // from outside): the shell has had the terminal
+                    resume(terminal, app)?;
+                    None
+                }
+                // terminating: noted in `signal`, acted on at the loop's top
+                Wake::Signal(_) => break,
+                Wake::Answer => None,
+            };
+            match msg {
                 // Ctrl-L: clear, and repaint every cell on the next draw
                 // (resize does that without asking the terminal for its
                 // cursor, an answer a slow link may not give in time)
@@ -279,11 +321,12 @@ fn event_loop(
                     let size = terminal.size()?;
                     terminal.resize(ratatui::layout::Rect::new(0, 0, size.width, size.height))?;
                 }
+                Some(Msg::Suspend) => suspend(terminal, app)?,
                 Some(msg) => dispatch(app, msg),
                 None => {}
             }
             if !app.quit {
-                next = input.try_recv().ok();
+                next = woken.try_recv().ok();
             }
         }
         let (solved, gone) = solver.answers();
@@ -360,18 +403,62 @@ fn views_lost(app: &mut App) {
 
 /// Read the terminal's events on a thread of their own, and hand each on,
 /// or the error that ends them (see the module's notes).
-fn spawn_input() -> io::Result<mpsc::Receiver<io::Result<Event>>> {
-    let (events, input) = mpsc::channel();
+fn spawn_input(wake: mpsc::Sender<Wake>) -> io::Result<()> {
     std::thread::Builder::new()
         .name("input".to_string())
         .spawn(move || loop {
             let event = event::read();
             let failed = event.is_err();
-            if events.send(event).is_err() || failed {
+            if wake.send(Wake::Input(event)).is_err() || failed {
                 break;
             }
         })?;
-    Ok(input)
+    Ok(())
+}
+
+/// Hand on every signal the workbench handles, on a thread of its own: the
+/// terminating ones (which the loop's flag notes too), SIGTSTP (suspend,
+/// with the terminal restored, instead of stopping with it raw) and
+/// SIGCONT (continued: the terminal set up again).
+fn spawn_signals(wake: mpsc::Sender<Wake>) -> io::Result<()> {
+    use signal_hook::consts::{SIGCONT, SIGTSTP};
+    let mut handled = crate::atomic::signals_to_handle();
+    handled.extend([SIGTSTP, SIGCONT]);
+    let mut signals = signal_hook::iterator::Signals::new(handled)?;
+    std::thread::Builder::new()
+        .name("signals".to_string())
+        .spawn(move || {
+            for s in signals.forever() {
+                if wake.send(Wake::Signal(s)).is_err() {
+                    break;
+                }
+            }
+        })?;
+    Ok(())
+}
+
+/// Suspend to the shell, as Ctrl-Z does in a shell's own programs: the
+/// terminal restored, the process stopped; on `fg`, set up and drawn again.
+fn suspend(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
+    restore();
+    // what SIGTSTP would do by default (SIGSTOP cannot be caught)
+    let _ = signal_hook::low_level::raise(signal_hook::consts::SIGSTOP);
+    resume(terminal, app)
+}
+
+/// Set the terminal up again after the shell had it: raw mode, the
+/// alternate screen, the mouse as the state wants it, every cell redrawn.
+fn resume(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
+    enable_raw_mode()?;
+    execute!(io::stdout(), EnterAlternateScreen)?;
+    if app.mouse_capture {
+        execute!(io::stdout(), EnableMouseCapture)?;
+    }
+    // as Ctrl-L: every cell repainted, without asking the terminal where
+    // its cursor is (Terminal::clear does, and the input thread would take
+    // the answer)
+    let size = terminal.size()?;
+    terminal.resize(ratatui::layout::Rect::new(0, 0, size.width, size.height))
 }
 
 /// True once the terminal has hung up: its input reports a hang-up or an

@@ -27,24 +27,28 @@ pub(crate) struct ViewWorker {
 }
 
 impl ViewWorker {
-    /// Start the thread.
-    pub(crate) fn spawn() -> io::Result<ViewWorker> {
+    /// Start the thread; `notify` is called after each answer.
+    pub(crate) fn spawn(notify: impl Fn() + Send + 'static) -> io::Result<ViewWorker> {
         let newest = Arc::new(AtomicU64::new(0));
         let progress = Arc::new(Mutex::new((0, 0)));
         let (want, shared) = (Arc::clone(&newest), Arc::clone(&progress));
         let mut ws = Workspace::default();
-        let worker = Worker::spawn("views", move |job: Job| {
-            let id = job.id;
-            let go_on = |n: usize| {
-                *shared.lock().unwrap_or_else(PoisonError::into_inner) = (id, n);
-                want.load(Ordering::Relaxed) == id
-            };
-            if !go_on(0) {
-                return None;
-            }
-            let answer = app::compute(&job.work, &mut ws, &go_on)?;
-            Some(app::ViewsDone { id, answer })
-        })?;
+        let worker = Worker::spawn(
+            "views",
+            move |job: Job| {
+                let id = job.id;
+                let go_on = |n: usize| {
+                    *shared.lock().unwrap_or_else(PoisonError::into_inner) = (id, n);
+                    want.load(Ordering::Relaxed) == id
+                };
+                if !go_on(0) {
+                    return None;
+                }
+                let answer = app::compute(&job.work, &mut ws, &go_on)?;
+                Some(app::ViewsDone { id, answer })
+            },
+            notify,
+        )?;
         Ok(ViewWorker {
             worker,
             newest,
@@ -85,7 +89,7 @@ mod tests {
 
     #[test]
     fn a_newer_forward_check_replaces_the_one_asked_before_and_is_answered() {
-        let worker = ViewWorker::spawn().expect("thread");
+        let worker = ViewWorker::spawn(|| {}).expect("thread");
         let p = crate::presets::load_embedded("gentle-contact").expect("preset");
         let mut q = p.clone();
         q.surface.rx = 1.35;

@@ -13,10 +13,12 @@ pub(crate) struct Worker<J, A> {
 
 impl<J: Send + 'static, A: Send + 'static> Worker<J, A> {
     /// Start thread `name`, which answers each job it takes with `work`
-    /// (None: no answer).
+    /// (None: no answer), and calls `notify` after each answer (to wake the
+    /// event loop).
     pub(crate) fn spawn(
         name: &str,
         mut work: impl FnMut(J) -> Option<A> + Send + 'static,
+        notify: impl Fn() + Send + 'static,
     ) -> io::Result<Self> {
         let (jobs, job_rx) = mpsc::channel::<J>();
         let (done_tx, answers) = mpsc::channel();
@@ -32,6 +34,7 @@ impl<J: Send + 'static, A: Send + 'static> Worker<J, A> {
                         if done_tx.send(answer).is_err() {
                             break;
                         }
+                        notify();
                     }
                 }
             })?;

@@ -35,30 +35,17 @@ pub enum LoadError {
         /// The check's line.
         error: ParamError,
     },
-    /// Its run cannot be computed.
-    #[error("{label}: {error}")]
-    Unsolvable {
-        /// The entry's label.
-        label: String,
-        /// Why.
-        error: crate::engine::SolveError,
-    },
 }
 
 impl App {
     /// Load parameters read from a picker entry: refused, with the reason,
-    /// when the check refuses them or their run cannot be computed.
+    /// when the check refuses them; solved as any edit is, and unloaded
+    /// again if their run cannot be computed ([`App::refuse`]).
     fn load(&mut self, p: Params, entry: &Entry) -> Result<(), LoadError> {
-        let label = || entry.label.clone();
         let p = p.check().map_err(|error| LoadError::Refused {
-            label: label(),
+            label: entry.label.clone(),
             error,
         })?;
-        self.trial_solve(&p)
-            .map_err(|error| LoadError::Unsolvable {
-                label: label(),
-                error,
-            })?;
         // loading is a step `u` takes back, to the preset and edits before
         let before = Undo {
             params: std::mem::replace(&mut self.params, p.clone()),
@@ -74,15 +61,20 @@ impl App {
         Ok(())
     }
 
-    /// The effect that writes `path` for a save, an export or a figure (a
-    /// pending solve is done first, so that an export has the current run),
-    /// or why the figure cannot be drawn yet.
+    /// The effect that writes `path` for a save, an export or a figure, or
+    /// why the figure cannot be drawn yet. An export or figure of a run
+    /// still being computed waits for it (None: queued, asked again when
+    /// the run is in), so that it has the current run.
     pub(super) fn write_request(
         &mut self,
         kind: PromptKind,
         path: PathBuf,
         overwrite: bool,
-    ) -> Result<Effect, WriteRequestError> {
+    ) -> Result<Option<Effect>, WriteRequestError> {
+        if kind != PromptKind::Save && self.pending && self.background {
+            self.queued_write = Some((kind, path, overwrite));
+            return Ok(None);
+        }
         let content = match kind {
             PromptKind::Save => Content::Preset(Box::new(self.to_save(&path)?)),
             PromptKind::Export => {
@@ -94,11 +86,11 @@ impl App {
                 Content::Svg(self.view_svg()?)
             }
         };
-        Ok(Effect::WriteFile(WriteFile {
+        Ok(Some(Effect::WriteFile(WriteFile {
             path,
             content,
             overwrite,
-        }))
+        })))
     }
 
     /// The path a save or export prompt starts with: the preset file loaded

@@ -24,6 +24,9 @@ pub enum Msg {
     /// Ctrl-L: draw the whole screen again (the event loop does it; the
     /// state does not change).
     Redraw,
+    /// Ctrl-Z: suspend to the shell with the terminal restored, as a
+    /// SIGTSTP does (the event loop does it; the state does not change).
+    Suspend,
     /// `?`: open or close the help overlay.
     Help,
     /// Esc: cancel the entry, dialog or overlay; clear the last error.

@@ -33,7 +33,7 @@ pub use frequency::ArmFrequency;
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};
-pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT, INLINE_BUDGET};
+pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT};
 pub use update::update;
 pub use views::{
     cell_index, compare_cases, compute, current, figures, forward_check, forward_sets, map_sweep,

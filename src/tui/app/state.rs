@@ -10,11 +10,6 @@ use crate::presets::{self, Origin};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-/// A solve expected to take less than this is done inline, inside
-/// [`super::update()`]; a longer one is left to the event loop's worker so
-/// that input is never blocked.
-pub const INLINE_BUDGET: Duration = Duration::from_millis(8);
-
 /// How many edits [`Msg::Undo`](super::Msg::Undo) can take back.
 pub const HISTORY_LIMIT: usize = 500;
 
@@ -166,9 +161,13 @@ pub struct App {
     /// A recovery preset (unsaved edits kept when an earlier session was
     /// interrupted) that `R` loads.
     pub recovered: Option<PathBuf>,
-    /// When false, every solve is done inline (tests); when true, a solve
-    /// expected to exceed [`INLINE_BUDGET`] is left pending for a worker.
+    /// When false, every solve is done inline (tests); when true, every
+    /// solve and view is left pending for the event loop's workers: nothing
+    /// is computed on the thread that reads keys and signals.
     pub background: bool,
+    /// An export or figure asked for while the current run was still being
+    /// computed: written once it is (kind, path, overwrite).
+    pub(super) queued_write: Option<(super::PromptKind, PathBuf, bool)>,
     /// The inline solver's buffers (the single case's and the compare
     /// views' solves).
     pub(super) workspace: Workspace,
@@ -215,6 +214,7 @@ impl App {
             quit: false,
             recovered: None,
             background: false,
+            queued_write: None,
             workspace: Workspace::default(),
             arm_frequency: ArmFrequency::default(),
             views: Views::default(),
@@ -360,16 +360,27 @@ impl App {
     }
 
     /// Back to the last parameters that could be computed, with the reason
-    /// on the status line.
+    /// on the status line: an edit is undone, a preset loaded is unloaded
+    /// (its origin and baseline as before too).
     pub(super) fn refuse(&mut self, e: &SolveError) {
+        let mut what = "the edit was undone".to_string();
         if self.history.last().map(|u| &u.params) == Some(&self.solved_params) {
-            self.history.pop();
+            if let Some(Undo {
+                before_load: Some(before),
+                ..
+            }) = self.history.pop()
+            {
+                what = format!("{} was not loaded", self.preset_label());
+                (self.origin, self.baseline) = *before;
+            }
         }
         self.params = self.solved_params.clone();
         self.generation += 1;
         self.solved_generation = self.generation;
         self.pending = false;
-        self.error(format!("{e}; the edit was undone"));
+        // an export waiting for this run has none to write
+        self.queued_write = None;
+        self.error(format!("{e}; {what}"));
     }
 
     /// If a solve is pending, do it now (tests, exports).
@@ -379,24 +390,16 @@ impl App {
         }
     }
 
-    /// Count a parameter change and solve it: inline when that is quick
-    /// enough (or [`App::background`] is off), else left pending for the
-    /// event loop's worker.
+    /// Count a parameter change and solve it: left pending for the event
+    /// loop's worker, or inline where there is none ([`App::background`]
+    /// off: tests).
     pub(super) fn request_solve(&mut self) {
         self.generation += 1;
-        let estimate = self.estimate(&self.params);
-        if !self.background || estimate < INLINE_BUDGET.as_secs_f64() {
-            self.solve_now();
-        } else {
+        if self.background {
             self.pending = true;
+        } else {
+            self.solve_now();
         }
-    }
-
-    /// Solve `p` into the spare buffer, leaving the shown run alone: why it
-    /// cannot be computed, if so. A preset that cannot be computed is not
-    /// loaded at all.
-    pub(super) fn trial_solve(&mut self, p: &Checked) -> Result<(), SolveError> {
-        engine::solve_with(p, &mut self.workspace, &mut self.spare)
     }
 
     /// Change the parameters in place by `change`, through the one check

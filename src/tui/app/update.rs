@@ -21,7 +21,7 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
     match msg {
         Msg::Tick(dt) => tick(app, dt),
         Msg::Resize(w, h) => app.size = (w, h),
-        Msg::Solved(s) => solved(app, *s),
+        Msg::Solved(s) => solved(app, *s, &mut effects),
         Msg::Mouse(m) => mouse(app, m),
         Msg::PresetsFound(entries) => presets_found(app, entries),
         Msg::PresetRead(read) => preset_read(app, *read),
@@ -103,7 +103,10 @@ fn tick(app: &mut App, dt: Duration) {
     }
 }
 
-fn solved(app: &mut App, s: Solved) {
+/// What the prompt says while its export waits for the run.
+const WAITING: &str = "the run is being computed: it is written as soon as it is in";
+
+fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
     if s.generation < app.solved_generation {
         return;
     }
@@ -123,12 +126,26 @@ fn solved(app: &mut App, s: Solved) {
     app.solve_time = s.elapsed;
     app.solved_generation = s.generation;
     app.pending = s.generation != app.generation;
+    // an export that waited for this run
+    if !app.pending {
+        if let Some((kind, path, overwrite)) = app.queued_write.take() {
+            match app.write_request(kind, path, overwrite) {
+                Ok(Some(effect)) => effects.push(effect),
+                Ok(None) => {}
+                Err(e) => {
+                    if let Mode::Prompt(pr) = &mut app.mode {
+                        pr.error = Some(e.to_string());
+                    }
+                }
+            }
+        }
+    }
 }
 
 fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     // a message answers the action before this key: the key's own action
     // says what it did, if anything (a redraw is no action)
-    if !matches!(msg, Msg::Redraw) {
+    if !matches!(msg, Msg::Redraw | Msg::Suspend) {
         app.notice = None;
     }
     // the heat map takes the arrows, Tab and Enter for its cells
@@ -384,7 +401,8 @@ fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) ->
             // the answer, Msg::Written, closes the prompt, shows why not, or
             // asks before replacing a file
             match app.write_request(pr.kind, path, false) {
-                Ok(effect) => effects.push(effect),
+                Ok(Some(effect)) => effects.push(effect),
+                Ok(None) => pr.error = Some(WAITING.to_string()),
                 Err(e) => pr.error = Some(e.to_string()),
             }
             Mode::Prompt(pr)
@@ -403,10 +421,11 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
             let text = path.display().to_string();
             // back in the prompt until the answer, Msg::Written
             let error = match app.write_request(kind, path, true) {
-                Ok(effect) => {
+                Ok(Some(effect)) => {
                     effects.push(effect);
                     None
                 }
+                Ok(None) => Some(WAITING.to_string()),
                 Err(e) => Some(e.to_string()),
             };
             Mode::Prompt(Prompt { kind, text, error })
@@ -511,6 +530,84 @@ mod tests {
 
     fn app() -> App {
         App::with_preset("fig3a").unwrap()
+    }
+
+    /// The worker's answer for the current parameters of `a`.
+    fn worker_solves(a: &App) -> Msg {
+        let solution = crate::engine::solve(&a.params);
+        Msg::Solved(Box::new(Solved {
+            generation: a.generation,
+            params: a.params.clone(),
+            solution,
+            arm_omega1: None,
+            elapsed: Duration::from_millis(1),
+        }))
+    }
+
+    #[test]
+    fn with_a_worker_nothing_is_solved_in_update_and_an_export_waits_for_the_run() {
+        let mut a = app();
+        a.background = true;
+        let before = a.solution.series.tau1_flex.clone();
+        update(&mut a, Msg::Step(1));
+        assert!(a.pending, "left to the worker, however quick");
+        assert_eq!(a.solution.series.tau1_flex, before);
+        update(&mut a, Msg::Export);
+        let asked = update(&mut a, Msg::Enter);
+        assert!(asked.is_empty(), "not written before the run is in");
+        let Mode::Prompt(pr) = &a.mode else {
+            panic!("the prompt stays open")
+        };
+        assert_eq!(pr.error.as_deref(), Some(WAITING));
+        let answer = worker_solves(&a);
+        let answered = update(&mut a, answer);
+        assert!(!a.pending);
+        assert!(
+            matches!(answered.as_slice(), [Effect::WriteFile(w)] if w.content == super::super::Content::Csv),
+            "{answered:?}"
+        );
+    }
+
+    #[test]
+    fn a_loaded_preset_whose_run_cannot_be_computed_is_unloaded() {
+        let mut a = app();
+        a.background = true;
+        let (origin, baseline) = (a.origin.clone(), a.baseline.clone());
+        let mut p = a.params.params().clone();
+        p.arm.ei2 = 0.05;
+        p.flex.hub = crate::params::HubModel::Root;
+        p.flex.inverse = crate::params::Inverse::Exact;
+        p.trajectory.joint1.profile = crate::params::Profile::Quintic;
+        p.trajectory.joint2.profile = crate::params::Profile::Quintic;
+        let entry = Entry {
+            label: "soft.toml".to_string(),
+            name: String::new(),
+            description: String::new(),
+            origin: Origin::File("soft.toml".into()),
+            problem: None,
+        };
+        assert!(p.check().is_ok(), "the check takes it");
+        update(
+            &mut a,
+            Msg::PresetRead(Box::new(super::super::PresetRead {
+                entry,
+                result: Ok(p),
+            })),
+        );
+        assert_eq!(a.preset_label(), "soft.toml");
+        assert!(a.pending);
+        let answer = worker_solves(&a);
+        let Msg::Solved(s) = &answer else {
+            unreachable!()
+        };
+        assert!(s.solution.is_err(), "the exact inverse of so soft a link");
+        update(&mut a, answer);
+        assert_eq!((a.origin.clone(), a.baseline.clone()), (origin, baseline));
+        assert!(
+            matches!(&a.notice, Some(Notice::Error(e)) if e.ends_with("soft.toml was not loaded")),
+            "{:?}",
+            a.notice
+        );
     }
 
     #[test]

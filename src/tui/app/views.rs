@@ -6,15 +6,15 @@
 //!
 //! What a view shows is computed from the current parameters: the cases it
 //! needs ([`Work`]) are worked out after every message ([`sync`]) and
-//! compared with what is held. Cases that are quick enough are solved
-//! inline, as a single edit is ([`super::INLINE_BUDGET`]); anything longer,
-//! and the heat map and the forward simulation always, is left pending for
-//! the event loop's view worker, which answers with
-//! [`Msg::ViewsDone`](super::Msg::ViewsDone).
+//! compared with what is held. What is missing is left pending for the
+//! event loop's view worker, which answers with
+//! [`Msg::ViewsDone`](super::Msg::ViewsDone) (nothing is computed on the
+//! thread that reads keys; without a worker, in tests, it is computed at
+//! once).
 //! A newer request replaces the pending one (its id changes), so an answer
 //! for parameters that are no longer current is dropped, never shown.
 
-use super::{App, Msg, INLINE_BUDGET};
+use super::{App, Msg};
 use crate::engine::{self, Solution, SolveError, Workspace};
 use crate::params::{Checked, ParamError, Params, Value};
 use crate::presets::{PAPER_ALPHAS, PAPER_RX};
@@ -364,14 +364,6 @@ pub fn compute(
 }
 
 impl App {
-    /// How long solving `p` is expected to take, s: the last solve's time
-    /// scaled by the check's cost estimates ([`crate::params::cost`]) of
-    /// the two.
-    pub(super) fn estimate(&self, p: &Checked) -> f64 {
-        self.solve_time.as_secs_f64() * p.cost().seconds
-            / self.solved_params.cost().seconds.max(f64::MIN_POSITIVE)
-    }
-
     /// Hold `answer` for `work`, where it belongs.
     fn hold(&mut self, work: Work, answer: Answer) {
         let slot = match answer {
@@ -384,9 +376,9 @@ impl App {
 }
 
 /// Bring the views up to date after a message: what the view shown needs is
-/// held, being computed, solved now (quick compare cases, or anything when
-/// [`App::background`] is off) or asked of the view worker; a request for
-/// older parameters is dropped.
+/// held, being computed, asked of the view worker, or (when
+/// [`App::background`] is off: tests) computed now; a request for older
+/// parameters is dropped.
 pub(super) fn sync(app: &mut App) {
     let Some(want) = wanted(app) else {
         app.views.pending = None;
@@ -399,16 +391,9 @@ pub(super) fn sync(app: &mut App) {
     if app.views.pending.as_ref().is_some_and(|p| p.work == want) && app.background {
         return;
     }
-    let inline = !app.background
-        || match &want {
-            Work::Cases(cases) => {
-                cases.iter().map(|p| app.estimate(p)).sum::<f64>() < INLINE_BUDGET.as_secs_f64()
-            }
-            // a simulation takes tens of milliseconds even in a release
-            // build: never on the input path
-            Work::Map(_) | Work::Forward(_) => false,
-        };
-    if inline {
+    // nothing is computed on the thread that reads keys and signals,
+    // however quick it looks: inline only where there is no worker (tests)
+    if !app.background {
         app.views.pending = None;
         if let Some(answer) = compute(&want, &mut app.workspace, &|_| true) {
             app.hold(want, answer);
@@ -614,14 +599,13 @@ mod tests {
     }
 
     #[test]
-    fn quick_cases_are_solved_inline_and_slow_ones_left_to_the_worker() {
+    fn every_view_is_left_to_the_worker_however_quick() {
         let mut a = app();
         a.background = true;
-        a.solve_time = Duration::from_micros(300);
+        a.solve_time = Duration::from_micros(1);
         update(&mut a, Msg::Compare);
-        assert!(current(&a).is_some() && a.views.pending.is_none());
-        // twelve cases of 1 ms each are more than a frame's budget
-        a.solve_time = Duration::from_millis(1);
+        assert!(current(&a).is_none());
+        assert_eq!(a.views.pending.as_ref().map(|p| p.work.len()), Some(4));
         update(&mut a, Msg::Compare);
         assert!(current(&a).is_none());
         assert_eq!(a.views.pending.as_ref().map(|p| p.work.len()), Some(12));
@@ -677,12 +661,13 @@ mod tests {
     }
 
     #[test]
-    fn a_slow_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
+    fn a_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
         let mut a = app();
         a.background = true;
-        a.solve_time = Duration::from_micros(300);
         update(&mut a, Msg::Compare);
         update(&mut a, Msg::Compare);
+        let done = answer(&a);
+        update(&mut a, Msg::ViewsDone(Box::new(done)));
         assert!(current(&a).is_some());
         // an edit whose twelve cases are too slow to solve inline: ten
         // times the samples
