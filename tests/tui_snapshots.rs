@@ -617,3 +617,98 @@ fn a_run_not_converged_in_n_is_called_so_on_the_screen() {
     assert!(text.contains("not converged in N"), "{text}");
     assert!(!text.contains("outside validity"), "{text}");
 }
+
+/// fig4d with `set` (`key=value`) applied, solved.
+fn fig4d_with(set: &[&str]) -> App {
+    let p = common::preset("fig4d", set);
+    let p = p.check().expect("valid parameters");
+    let mut a = App::new(p, flexarm::presets::Origin::Embedded("fig4d".into()));
+    a.solve_time = Duration::from_micros(420);
+    a
+}
+
+/// A short motion: the time labels have the digits the span needs (0,
+/// 0.005, 0.01 s; never `0  0  0 s`), where they fit whole.
+#[test]
+fn short_duration_time_labels() {
+    for (d, mid) in [("0.01", "0.005"), ("0.05", "0.025")] {
+        let mut a = fig4d_with(&[&format!("trajectory.duration={d}")]);
+        let text = format!("{}", draw(&mut a, 120, 40).backend());
+        assert!(text.contains(&format!("{d} s")), "{text}");
+        assert!(text.contains(mid), "{mid}: {text}");
+        assert!(!text.contains("0.03 "), "{text}");
+    }
+    let mut a = fig4d_with(&["trajectory.duration=0.05"]);
+    snap("short_duration_fig4d_120x40", &mut a, 120, 40);
+    snap("short_duration_fig4d_80x24", &mut a, 80, 24);
+}
+
+/// Huge torques (hubs of 1e10 kg·m², a motion of 0.01 s): the value
+/// labels are whole (`5.69e29`, `-4.66e29`), the charts make room for them.
+#[test]
+fn huge_values_on_the_value_axis() {
+    let mut a = fig4d_with(&["arm.ih1=1e10", "arm.ih2=1e10", "trajectory.duration=0.01"]);
+    for (w, h) in [(120, 40), (80, 24)] {
+        let text = format!("{}", draw(&mut a, w, h).backend());
+        for l in ["5.69e29│", "-4.66e29│"] {
+            assert!(text.contains(l), "{w}x{h} {l}: {text}");
+        }
+    }
+    snap("huge_values_fig4d_80x24", &mut a, 80, 24);
+}
+
+/// Without colours the arm drawing's names sit beside their parts and the
+/// tip's path is a trail of dots, apart from the surface's hatching.
+#[test]
+fn arm_drawing_without_colour() {
+    let mut a = app("fig4d");
+    a.color = ColorMode::None;
+    a.cursor_t = 1.0;
+    let text = format!("{}", draw(&mut a, 120, 40).backend());
+    assert!(text.contains('·'), "{text}");
+    snap("arm_no_color_fig4d_120x40", &mut a, 120, 40);
+    for _ in 0..5 {
+        update(&mut a, Msg::Zoom);
+    }
+    snap("arm_no_color_zoom_fig4d_80x24", &mut a, 80, 24);
+}
+
+/// No text, border or mark in palette colour 8 (dark grey: the background
+/// on Solarized dark, faint when projected) on either theme, on every
+/// screen.
+#[test]
+fn no_colour_8_on_any_screen_in_either_theme() {
+    let mut screens: Vec<App> = vec![app("fig4d"), app("gentle-contact"), exact_free_motion()];
+    for presses in 1..=3 {
+        screens.push(compare_view("fig4d", presses, 1.0));
+    }
+    let mut map = app("fig4d");
+    update(&mut map, Msg::HeatMap);
+    screens.push(map);
+    screens.push(forward_view("gentle-contact", 1.0));
+    let mut help = app("fig3a");
+    update(&mut help, Msg::Help);
+    screens.push(help);
+    let mut quit = app("fig3a");
+    update(&mut quit, Msg::Step(1));
+    update(&mut quit, Msg::Quit);
+    screens.push(quit);
+    for a in &mut screens {
+        for mode in [ColorMode::Ansi16, ColorMode::Light] {
+            a.color = mode;
+            for (w, h) in [(120, 40), (80, 24)] {
+                let t = draw(a, w, h);
+                for cell in t.backend().buffer().content() {
+                    for c in [cell.fg, cell.bg] {
+                        assert!(
+                            !matches!(c, Color::DarkGray | Color::Indexed(8)),
+                            "{mode:?} {w}x{h} {:?}: {c:?} at {:?}",
+                            a.views.view,
+                            cell.symbol()
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -2,6 +2,11 @@
 //! SSH session), or no colour at all when `NO_COLOR` is set, in which case
 //! emphasis is carried by modifiers (bold, reversed, underlined) and the
 //! chart series are told apart by their markers.
+//!
+//! No text is drawn in palette colour 8 (`DarkGray`, "bright black"): it is
+//! the background itself on Solarized dark and faint on a projector. The
+//! secondary text (units, hints, borders) is colour 7 (`Gray`) on a dark
+//! background and the terminal's own foreground on a light one.
 
 use super::app::ColorMode;
 use ratatui::style::{Color, Modifier, Style};
@@ -20,6 +25,25 @@ impl Theme {
         Theme {
             color: mode != ColorMode::None,
             light: mode == ColorMode::Light,
+        }
+    }
+
+    /// The theme of the other background (dark ↔ light), what a key that
+    /// switches the theme at run time shows; without colours, itself
+    /// (`NO_COLOR` is not overridden by a key).
+    pub fn other(&self) -> Theme {
+        Theme {
+            color: self.color,
+            light: self.color && !self.light,
+        }
+    }
+
+    /// The colour mode this theme is of (`Theme::new(t.mode()) == t`).
+    pub fn mode(&self) -> ColorMode {
+        match (self.color, self.light) {
+            (false, _) => ColorMode::None,
+            (true, false) => ColorMode::Ansi16,
+            (true, true) => ColorMode::Light,
         }
     }
 
@@ -64,13 +88,28 @@ impl Theme {
         Style::new()
     }
 
-    /// Secondary text (units, hints).
+    /// Secondary text (units, hints, unfocused borders): grey (colour 7)
+    /// on a dark background, the terminal's own foreground on a light one
+    /// (grey washes out on white); never colour 8, which vanishes on
+    /// Solarized dark and when projected.
     pub fn dim(&self) -> Style {
-        if self.color {
-            Style::new().fg(Color::DarkGray)
+        if self.color && !self.light {
+            Style::new().fg(Color::Gray)
         } else {
             Style::new()
         }
+    }
+
+    /// The colour of [`Theme::dim`] for canvas shapes (the arm dimmed
+    /// under the forward check's paths).
+    pub fn dim_color(&self) -> Color {
+        self.dim().fg.unwrap_or(Color::Reset)
+    }
+
+    /// The colour of the tip's path in the arm drawing: green, apart from
+    /// the links, the tip, the surface and the force.
+    pub fn path_color(&self) -> Color {
+        self.color(Color::Green)
     }
 
     /// A panel's border: bright when focused.
@@ -168,9 +207,10 @@ impl Theme {
         self.fg(self.pick(Color::LightGreen, Color::Green))
     }
 
-    /// w_mid.
+    /// w_mid (light cyan on a dark background: light blue, colour 12, is
+    /// faint on black).
     pub fn w_mid(&self) -> Style {
-        self.fg(self.pick(Color::LightBlue, Color::Blue))
+        self.fg(self.pick(Color::LightCyan, Color::Blue))
     }
 
     /// The style of output series `key` in a chart.
@@ -204,7 +244,7 @@ impl Theme {
 
     /// The separation band on the time axis.
     pub fn band(&self) -> Style {
-        self.fg(self.pick(Color::Magenta, Color::DarkGray))
+        self.fg(self.pick(Color::Magenta, Color::Black))
     }
 
     /// The stretches before and after the motion on the time axis (the
@@ -218,5 +258,74 @@ impl Theme {
     pub fn cursor(&self) -> Style {
         // the terminal's own foreground: visible on any background
         self.text()
+    }
+}
+
+/// The colour mode a key that switches the theme at run time goes to from
+/// `mode`: dark ↔ light; no colours stays so (`NO_COLOR`).
+pub fn toggled(mode: ColorMode) -> ColorMode {
+    Theme::new(mode).other().mode()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every style the theme hands out, for a text-colour check.
+    fn all_styles(t: &Theme) -> Vec<Style> {
+        let mut v = vec![
+            t.text(),
+            t.dim(),
+            t.border(true),
+            t.border(false),
+            t.title(true),
+            t.title(false),
+            t.selected(true),
+            t.selected(false),
+            t.assumed(),
+            t.input(),
+            t.error(),
+            t.warn(),
+            t.ok(),
+            t.info(),
+            t.key(),
+            t.band(),
+            t.beyond_motion(),
+            t.cursor(),
+            Style::new().fg(t.dim_color()),
+            Style::new().fg(t.path_color()),
+        ];
+        for k in ["force_n", "tau1_rigid", "tau1_flex", "w_max", "w_mid", "x"] {
+            v.push(t.series(k));
+        }
+        v.push(t.exact());
+        v.extend((0..4).map(|k| t.case(k)));
+        v
+    }
+
+    #[test]
+    fn no_style_uses_colour_8_on_either_theme() {
+        for mode in [ColorMode::Ansi16, ColorMode::Light, ColorMode::None] {
+            let t = Theme::new(mode);
+            for s in all_styles(&t) {
+                for c in [s.fg, s.bg].into_iter().flatten() {
+                    assert!(
+                        !matches!(c, Color::DarkGray | Color::Indexed(8)),
+                        "{mode:?}: {s:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn other_switches_dark_and_light_and_keeps_no_colour() {
+        assert_eq!(toggled(ColorMode::Ansi16), ColorMode::Light);
+        assert_eq!(toggled(ColorMode::Light), ColorMode::Ansi16);
+        assert_eq!(toggled(ColorMode::None), ColorMode::None);
+        for mode in [ColorMode::Ansi16, ColorMode::Light, ColorMode::None] {
+            assert_eq!(Theme::new(mode).mode(), mode);
+            assert_eq!(Theme::new(mode).other().other(), Theme::new(mode));
+        }
     }
 }

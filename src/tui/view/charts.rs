@@ -14,10 +14,10 @@
 //! start, at 0 where the motion starts, and at its end.
 
 use super::chart_key::{self, KeyEntry};
-use super::layout::{plot_area, Y_LABEL_WIDTH};
+use super::layout::{plot_area_with, Y_LABEL_WIDTH};
 use crate::engine::{separations_over, Series};
 use crate::figure::{decimate, y_bounds};
-use crate::format::sig3;
+use crate::format::{is_plain, sig3};
 use crate::tui::app::{App, ChartId};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
@@ -58,11 +58,6 @@ fn curves<'a>(
         })
         .collect();
     (id.title(), id.unit(), curves)
-}
-
-fn time_label(x: f64) -> String {
-    let s = format!("{x:.2}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// Draw chart `id` in `rect`.
@@ -113,11 +108,11 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
             .render(rect, buf);
         return;
     }
-    let plot = plot_area(rect);
-    let buckets = (plot.width as usize * 2).max(2);
     let span = app.time_span();
     let [t0, t1] = span;
     let bounds = y_bounds(curves.iter().map(|c| c.data), id == ChartId::Force);
+    let plot = plot_for(rect, bounds);
+    let buckets = (plot.width as usize * 2).max(2);
     let i = app.cursor_index();
     let tc = s.t.get(i).copied().unwrap_or(0.0);
 
@@ -203,12 +198,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
                 .style(key_style(c, theme)),
         );
     }
-    let chart = Chart::new(datasets)
-        .block(block)
-        .x_axis(time_axis(span, theme))
-        .y_axis(value_axis(bounds, theme))
-        .legend_position(None);
-    chart.render(rect, buf);
+    draw_chart(buf, rect, block, datasets, span, bounds, theme);
     // the separation intervals again on the time axis itself, where no curve
     // can cover them (in the force chart the zero force lies on the band),
     // and the stretches before and after the motion
@@ -217,33 +207,193 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         mark_separations(buf, plot.x, axis_y, plot.width, &gaps, span, theme);
         mark_beyond_motion(buf, plot.x, axis_y, plot.width, &beyond, span, theme);
     }
-    if axis_y + 1 < rect.bottom() {
-        label_zero(buf, plot, axis_y + 1, span, theme);
+}
+
+/// Labels of an axis at `values` (ascending): each as [`sig3`] writes it
+/// where that keeps them apart and each within 1 % of the axis' span of
+/// its value; else all with the fewest common decimals (of the number, or of
+/// the mantissa where one is written in scientific notation) that do. A
+/// label is never cut: the chart makes room for the longest.
+pub(crate) fn axis_labels(values: &[f64]) -> Vec<String> {
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let tol = 0.01 * (hi - lo);
+    let good = |ls: &[String]| {
+        ls.windows(2).all(|w| w[0] != w[1])
+            && ls
+                .iter()
+                .zip(values)
+                .all(|(l, v)| l.parse::<f64>().is_ok_and(|x| (x - v).abs() <= tol))
+    };
+    let first: Vec<String> = values.iter().map(|v| sig3(*v)).collect();
+    if !(tol > 0.0 && tol.is_finite()) || good(&first) {
+        return first;
+    }
+    let sci = values.iter().any(|v| !is_plain(*v));
+    for d in 0..=15usize {
+        let ls: Vec<String> = values
+            .iter()
+            .map(|&v| {
+                let t = if v == 0.0 {
+                    "0".to_string()
+                } else if sci {
+                    format!("{v:.d$e}")
+                } else {
+                    format!("{v:.d$}")
+                };
+                // -0.00 reads as 0.00
+                match t.strip_prefix('-') {
+                    Some(rest) if rest.parse::<f64>() == Ok(0.0) => rest.to_string(),
+                    _ => t,
+                }
+            })
+            .collect();
+        if good(&ls) {
+            return ls;
+        }
+    }
+    values.iter().map(|v| crate::format::shortest(*v)).collect()
+}
+
+/// Labels of a time axis at `times` (s, ascending): [`axis_labels`]
+/// without the trailing zeros of a plain decimal (`0`, `1`, `2`; `0`,
+/// `0.0015`, `0.003`).
+pub(crate) fn time_labels(times: &[f64]) -> Vec<String> {
+    axis_labels(times)
+        .into_iter()
+        .map(|l| {
+            if l.contains('.') && !l.contains('e') {
+                l.trim_end_matches('0').trim_end_matches('.').to_string()
+            } else {
+                l
+            }
+        })
+        .collect()
+}
+
+/// The times a time axis over `span` (s) is labelled at: its start, the
+/// middle and its end; or, for a span from before 0 (the exact inverse's),
+/// its start, 0 and its end.
+pub(crate) fn time_ticks(span: [f64; 2]) -> [f64; 3] {
+    let [t0, t1] = span;
+    if t0 < 0.0 && t1 > 0.0 {
+        [t0, 0.0, t1]
+    } else {
+        [t0, 0.5 * (t0 + t1), t1]
     }
 }
 
-/// The time axis of a chart over `span` (s), the unit on the last label (an
-/// axis title would be drawn inside the plot, over the data; the value unit
-/// is in the chart's title). A span from 0 has three labels: 0, the middle
-/// and the end. A span from before 0 (the exact inverse's) has its start
-/// and end: ratatui spaces labels evenly, so the 0 inside it is written at
-/// its own column by [`label_zero`].
-pub(crate) fn time_axis(span: [f64; 2], theme: &Theme) -> Axis<'static> {
-    let [t0, t1] = span;
-    let end = Line::from(format!("{} s", time_label(t1)));
-    let labels = if t0 < 0.0 && t1 > 0.0 {
-        vec![Line::from(sig3(t0)), end]
-    } else {
-        vec![
-            Line::from(time_label(t0)),
-            Line::from(time_label(0.5 * (t0 + t1))),
-            end,
-        ]
-    };
-    Axis::default()
-        .bounds(span)
-        .labels(labels)
-        .style(theme.dim())
+/// The value axis' labels over `bounds`: the bottom, the middle, the top.
+pub(crate) fn value_labels(bounds: [f64; 2]) -> Vec<String> {
+    axis_labels(&[bounds[0], 0.5 * (bounds[0] + bounds[1]), bounds[1]])
+}
+
+/// The columns left of a chart's y axis, for `labels` in a chart `rect`:
+/// [`Y_LABEL_WIDTH`] (a third of the inside where narrower), more where a
+/// label is longer, up to half the inside.
+pub(crate) fn label_width(labels: &[String], rect: Rect) -> u16 {
+    let inner_w = rect.width.saturating_sub(2);
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u16;
+    longest.max(Y_LABEL_WIDTH.min(inner_w / 3)).min(inner_w / 2)
+}
+
+/// The plot area of a chart in `rect` whose value axis spans `bounds`.
+pub(crate) fn plot_for(rect: Rect, bounds: [f64; 2]) -> Rect {
+    plot_area_with(rect, label_width(&value_labels(bounds), rect))
+}
+
+/// The plot area of chart `id` of `app` drawn in `rect` (for a click).
+pub fn plot_of(app: &App, id: ChartId, rect: Rect) -> Rect {
+    let theme = Theme::new(app.color);
+    let (_, _, curves) = curves(id, &app.solution.series, &theme);
+    let bounds = y_bounds(curves.iter().map(|c| c.data), id == ChartId::Force);
+    plot_for(rect, bounds)
+}
+
+/// Draw a chart in `rect`: `block`, the axes over `span` (s) × `bounds`
+/// with their labels (drawn here, whole: ratatui's Chart places three
+/// labels at most, and cuts a long one), and `datasets`. Returns the plot.
+///
+/// The time labels: the first ends under the axes' corner, the last (with
+/// the unit) ends at the plot's right edge, the middle one (or 0 on an
+/// exact inverse's span) is centred on its own column where it leaves a
+/// cell free either side. The value labels: bottom, middle, top, right
+/// aligned left of the axis.
+pub(crate) fn draw_chart(
+    buf: &mut Buffer,
+    rect: Rect,
+    block: Block<'_>,
+    datasets: Vec<Dataset<'_>>,
+    span: [f64; 2],
+    bounds: [f64; 2],
+    theme: &Theme,
+) -> Rect {
+    let inner = block.inner(rect);
+    block.render(rect, buf);
+    let ylabels = value_labels(bounds);
+    let lw = label_width(&ylabels, rect);
+    let plot = plot_area_with(rect, lw);
+    if inner.width < 3 || inner.height < 3 || plot.width == 0 || plot.height == 0 {
+        return plot;
+    }
+    let axis_x = plot.x - 1;
+    let blank = || vec![Line::from(""), Line::from("")];
+    Chart::new(datasets)
+        .x_axis(
+            Axis::default()
+                .bounds(span)
+                .labels(blank())
+                .style(theme.dim()),
+        )
+        .y_axis(
+            Axis::default()
+                .bounds(bounds)
+                .labels(blank())
+                .style(theme.dim()),
+        )
+        .legend_position(None)
+        .render(
+            Rect::new(axis_x, inner.y, inner.right() - axis_x, inner.height),
+            buf,
+        );
+    // the value labels, bottom to top, as ratatui spaces them
+    let h = plot.height;
+    let mut rows_used = Vec::new();
+    for (k, l) in ylabels.iter().enumerate() {
+        let dy = k as u16 * (h - 1) / 2;
+        let row = plot.bottom() - 1 - dy;
+        let w = l.chars().count() as u16;
+        if w > lw || rows_used.contains(&row) {
+            continue;
+        }
+        rows_used.push(row);
+        buf.set_string(axis_x - w, row, l, theme.dim());
+    }
+    // the time labels
+    let y = plot.bottom() + 1;
+    if y < inner.bottom() {
+        let ticks = time_ticks(span);
+        let mut texts = time_labels(&ticks);
+        texts[2].push_str(" s");
+        let width = |t: &str| t.chars().count() as u16;
+        let (w0, w2) = (width(&texts[0]), width(&texts[2]));
+        let x0 = plot.x.saturating_sub(w0).max(inner.x);
+        let end0 = x0 + w0; // one past the first label
+        let x2 = plot.right().saturating_sub(w2).max(inner.x);
+        if x2 > end0 {
+            buf.set_string(x0, y, &texts[0], theme.dim());
+        }
+        if x2 + w2 <= inner.right() {
+            buf.set_string(x2, y, &texts[2], theme.dim());
+        }
+        let w1 = width(&texts[1]);
+        let col = plot.x + time_column(ticks[1], span, plot.width);
+        let x1 = col.saturating_sub(w1 / 2);
+        if x1 > end0 && x1 + w1 < x2 {
+            buf.set_string(x1, y, &texts[1], theme.dim());
+        }
+    }
+    plot
 }
 
 /// The column, from a plot's left, `width` cells wide over `span` (s), that
@@ -252,37 +402,6 @@ pub(crate) fn time_column(t: f64, span: [f64; 2], width: u16) -> u16 {
     let [t0, t1] = span;
     let frac = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
     ((frac * f64::from(2 * width.max(1) - 1)) as u16 / 2).min(width.saturating_sub(1))
-}
-
-/// Write `0` on row `y` (the time labels' row) under the column of t = 0 of
-/// `plot`, when the `span` (s) starts before 0 and the cells there and either
-/// side are free (not under the first or last label).
-pub(crate) fn label_zero(buf: &mut Buffer, plot: Rect, y: u16, span: [f64; 2], theme: &Theme) {
-    if !(span[0] < 0.0 && span[1] > 0.0) || plot.width < 3 {
-        return;
-    }
-    let x = plot.x + time_column(0.0, span, plot.width);
-    let free = |x: u16| buf.cell((x, y)).is_some_and(|c| c.symbol() == " ");
-    if x > plot.x && free(x - 1) && free(x) && free(x + 1) {
-        if let Some(cell) = buf.cell_mut((x, y)) {
-            cell.set_symbol("0").set_style(theme.dim());
-        }
-    }
-}
-
-/// The value axis over `bounds`: three labels padded to [`Y_LABEL_WIDTH`],
-/// so that the plot's place is known ([`plot_area`]).
-pub(crate) fn value_axis(bounds: [f64; 2], theme: &Theme) -> Axis<'static> {
-    let w = Y_LABEL_WIDTH as usize;
-    let mid = 0.5 * (bounds[0] + bounds[1]);
-    let labels: Vec<Line> = [bounds[0], mid, bounds[1]]
-        .iter()
-        .map(|v| Line::from(format!("{:>w$}", sig3(*v))))
-        .collect();
-    Axis::default()
-        .bounds(bounds)
-        .labels(labels)
-        .style(theme.dim())
 }
 
 /// Mark the separation intervals `gaps` (s, of a run over `span`, s) on the
@@ -426,7 +545,7 @@ mod tests {
                             let rect = Rect::new(0, 0, w, h);
                             let mut buf = Buffer::empty(rect);
                             render(&app, id, rect, &theme, &mut buf);
-                            let plot = plot_area(rect);
+                            let plot = plot_of(&app, id, rect);
                             let at = format!("{preset} (exact {exact}) {id:?} {w}x{h} at {frac}");
                             // nothing but plotted marks inside the plot
                             for y in plot.top()..plot.bottom() {
@@ -486,7 +605,7 @@ mod tests {
                 let rect = Rect::new(0, 0, w, h);
                 let mut buf = Buffer::empty(rect);
                 render(app, id, rect, &theme, &mut buf);
-                let plot = plot_area(rect);
+                let plot = plot_of(app, id, rect);
                 let s = &app.solution.series;
                 let (_, _, cs) = curves(id, s, &theme);
                 let bounds = y_bounds(cs.iter().map(|c| c.data), id == ChartId::Force);
@@ -520,7 +639,7 @@ mod tests {
         let rect = Rect::new(0, 0, 40, 13);
         let mut buf = Buffer::empty(rect);
         render(&app, ChartId::Tau1, rect, &theme, &mut buf);
-        let plot = plot_area(rect);
+        let plot = plot_of(&app, ChartId::Tau1, rect);
         let row = |y: u16| -> String {
             (rect.left()..rect.right())
                 .map(|x| buf[(x, y)].symbol().to_string())
@@ -529,11 +648,9 @@ mod tests {
         let axis = plot.bottom();
         // the labels: the span's start, 0 at its own column, the end
         let labels = row(axis + 1);
-        assert!(labels.contains(&sig3(t0)), "{labels}");
-        assert!(
-            labels.contains(&format!("{} s", time_label(t1))),
-            "{labels}"
-        );
+        let texts = time_labels(&time_ticks([t0, t1]));
+        assert!(labels.contains(&texts[0]), "{labels}");
+        assert!(labels.contains(&format!("{} s", texts[2])), "{labels}");
         let zero = plot.x + time_column(0.0, [t0, t1], plot.width);
         assert_eq!(buf[(zero, axis + 1)].symbol(), "0", "{labels}");
         // the axis: ┄ exactly where the column's middle time is before 0
@@ -552,6 +669,70 @@ mod tests {
         render(&one, ChartId::Tau1, rect, &theme, &mut buf);
         let all: String = buf.content().iter().map(|c| c.symbol()).collect();
         assert!(!all.contains(BEYOND_GLYPH), "{all}");
+    }
+
+    #[test]
+    fn short_durations_get_distinct_time_labels_in_place() {
+        // 0.003 s: three distinct labels, none rounded to 0
+        assert_eq!(
+            time_labels(&time_ticks([0.0, 0.003])),
+            ["0", "0.0015", "0.003"]
+        );
+        // 0.05 s: the middle label is 0.025, not 0.03
+        assert_eq!(
+            time_labels(&time_ticks([0.0, 0.05])),
+            ["0", "0.025", "0.05"]
+        );
+        assert_eq!(time_labels(&time_ticks([0.0, 2.0])), ["0", "1", "2"]);
+        assert_eq!(
+            time_labels(&time_ticks([0.0, 1000.0])),
+            ["0", "500", "1000"]
+        );
+        for t in [0.0011, 0.003, 0.01, 0.05, 0.37, 7.0, 123.4] {
+            let l = time_labels(&time_ticks([0.0, t]));
+            assert!(l[0] != l[1] && l[1] != l[2], "{t}: {l:?}");
+            for (text, v) in l.iter().zip(time_ticks([0.0, t])) {
+                let x: f64 = text.parse().unwrap();
+                assert!((x - v).abs() <= 0.01 * t, "{t}: {text} for {v}");
+            }
+        }
+    }
+
+    #[test]
+    fn value_labels_are_never_cut() {
+        // a chart of 24 columns at 80x24: the longest label has its room
+        let labels = value_labels([-2.92e10, 1.5e9]);
+        assert_eq!(labels[0], "-2.92e10");
+        let rect = Rect::new(0, 0, 24, 11);
+        let w = label_width(&labels, rect);
+        assert!(w >= 8, "{w}");
+        let mut buf = Buffer::empty(rect);
+        let theme = Theme::new(crate::tui::app::ColorMode::Ansi16);
+        let block = Block::default().borders(Borders::ALL);
+        draw_chart(
+            &mut buf,
+            rect,
+            block,
+            Vec::new(),
+            [0.0, 2.0],
+            [-2.92e10, 1.5e9],
+            &theme,
+        );
+        let all: String = (0..rect.height)
+            .map(|y| {
+                (0..rect.width)
+                    .map(|x| buf[(x, y)].symbol())
+                    .collect::<String>()
+                    + "\n"
+            })
+            .collect();
+        for l in &labels {
+            assert!(all.contains(l.as_str()), "{l}:\n{all}");
+        }
+        // close values get the digits that tell them apart
+        let l = value_labels([100.0, 100.4]);
+        assert!(l[0] != l[1] && l[1] != l[2], "{l:?}");
+        assert_eq!(value_labels([0.0, 106.0]), ["0.000", "53.0", "106"]);
     }
 
     #[test]

@@ -9,8 +9,7 @@
 //! the chart's border rows ([`super::chart_key`]), never over the data.
 
 use super::chart_key::{self, KeyEntry, Placed};
-use super::charts::{curve_style, label_zero, mark_beyond_motion, time_axis, value_axis};
-use super::layout::plot_area;
+use super::charts::{curve_style, draw_chart, mark_beyond_motion, plot_for};
 use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
 use crate::engine::{beyond_motion, time_span};
@@ -24,7 +23,7 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Chart, Dataset, GraphType, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Borders, Dataset, GraphType, Paragraph, Widget, Wrap};
 
 /// The markers drawn on the overlaid curves, in case order.
 pub(crate) const GLYPHS: [&str; 4] = ["•", "o", "+", "x"];
@@ -349,7 +348,6 @@ pub(crate) fn overlay(
         Paragraph::new("no data").block(block).render(rect, buf);
         return;
     }
-    let plot = plot_area(rect);
     let span = shared_span(curves);
     let [t0, t1] = span;
     // each curve's stretches before and after its motion (with the exact
@@ -360,6 +358,7 @@ pub(crate) fn overlay(
         .flatten()
         .collect();
     let bounds = y_bounds(curves.iter().map(|c| c.data), from_zero);
+    let plot = plot_for(rect, bounds);
     let tc = app.cursor_t.clamp(t0, t1);
     let style = |c: &Curve<'_>| curve_style(c.style, theme);
     let mut entries: Vec<KeyEntry> = curves
@@ -408,18 +407,10 @@ pub(crate) fn overlay(
                 .style(style(c)),
         );
     }
-    Chart::new(datasets)
-        .block(block)
-        .x_axis(time_axis(span, theme))
-        .y_axis(value_axis(bounds, theme))
-        .legend_position(None)
-        .render(rect, buf);
+    draw_chart(buf, rect, block, datasets, span, bounds, theme);
     let axis_y = plot.y + plot.height;
     if axis_y < rect.bottom() {
         mark_beyond_motion(buf, plot.x, axis_y, plot.width, &beyond, span, theme);
-    }
-    if axis_y + 1 < rect.bottom() {
-        label_zero(buf, plot, axis_y + 1, span, theme);
     }
     // each curve's marker on it, every few columns, the curves' columns
     // staggered so that no marker hides another

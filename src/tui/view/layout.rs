@@ -298,15 +298,22 @@ pub fn scroll_offset(selected: usize, len: usize, visible: usize) -> usize {
 }
 
 /// The plot area of a chart drawn in `rect` (inside its border, right of the
-/// y labels and axis, above the x labels and axis).
+/// y labels and axis, above the x labels and axis) whose value labels fit
+/// in [`Y_LABEL_WIDTH`] (the labels of a chart's data:
+/// [`super::charts::plot_of`]).
 pub fn plot_area(rect: Rect) -> Rect {
+    plot_area_with(rect, Y_LABEL_WIDTH.min(rect.width.saturating_sub(2) / 3))
+}
+
+/// The plot area of a chart drawn in `rect` with `lab` columns of value
+/// labels left of its y axis.
+pub fn plot_area_with(rect: Rect, lab: u16) -> Rect {
     let inner = Rect::new(
         rect.x.saturating_add(1),
         rect.y.saturating_add(1),
         rect.width.saturating_sub(2),
         rect.height.saturating_sub(2),
     );
-    let lab = Y_LABEL_WIDTH.min(inner.width / 3);
     let x = inner.x + lab + 1;
     Rect::new(
         x,
@@ -363,9 +370,9 @@ pub fn hit(screen: &Screen, app: &App, col: u16, row: u16) -> Hit {
             field,
         };
     }
-    for (_, r) in &screen.charts {
+    for (id, r) in &screen.charts {
         if inside(*r, col, row) {
-            let plot = plot_area(*r);
+            let plot = super::charts::plot_of(app, *id, *r);
             if plot.width == 0 {
                 return Hit::Nothing;
             }

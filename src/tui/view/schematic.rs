@@ -112,16 +112,55 @@ impl Cells {
             )
         })
     }
+}
 
-    /// A point that the canvas prints in cell `(col, row)`.
-    fn at(&self, col: u16, row: u16) -> (f64, f64) {
-        let steps = |n: u16| f64::from(n.saturating_sub(1).max(1));
-        let fx = ((f64::from(col) + 0.25) / steps(self.width)).min(1.0);
-        let fy = ((f64::from(row) + 0.25) / steps(self.height)).min(1.0);
-        (
-            self.x[0] + fx * (self.x[1] - self.x[0]),
-            self.y[1] - fy * (self.y[1] - self.y[0]),
-        )
+/// The surface line and the hatching on its compliant side.
+struct Surface {
+    rx: f64,
+    reach: f64,
+    /// The unit vector along the line.
+    u: (f64, f64),
+    /// The normal.
+    nu: [f64; 2],
+    span: f64,
+    /// x0, x1, y0, y1 of the drawing, m.
+    bounds: [f64; 4],
+    colour: Color,
+}
+
+impl Surface {
+    fn paint(&self, ctx: &mut ratatui::widgets::canvas::Context<'_>) {
+        let Surface {
+            rx,
+            reach,
+            u: (ux, uy),
+            nu,
+            span,
+            bounds: [x0, x1, y0, y1],
+            colour,
+        } = *self;
+        ctx.draw(&Line::new(
+            rx - reach * ux,
+            -reach * uy,
+            rx + reach * ux,
+            reach * uy,
+            colour,
+        ));
+        let hatch = span * 0.06;
+        let n_hatch = 40;
+        for k in -n_hatch..=n_hatch {
+            let d = f64::from(k) * span / 12.0;
+            let (px, py) = (rx + d * ux, d * uy);
+            if px < x0 || px > x1 || py < y0 || py > y1 {
+                continue;
+            }
+            // into the material, slanted along the line
+            let (qx, qy) = (
+                px - hatch * nu[0] - hatch * 0.6 * ux,
+                py - hatch * nu[1] - hatch * 0.6 * uy,
+            );
+            ctx.draw(&Line::new(px, py, qx, qy, colour));
+        }
     }
 }
 
@@ -270,11 +309,11 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
     // path is in the terminal's own foreground (visible on a dark or a light
     // background); the simulated paths take the colours
     let (c_path, c_link1, c_link2, c_tip) = if paths.is_some() {
-        let dim = theme.color(Color::DarkGray);
+        let dim = theme.dim_color();
         (Color::Reset, dim, dim, dim)
     } else {
         (
-            theme.color(Color::DarkGray),
+            theme.path_color(),
             Color::Reset,
             theme.shade(Color::Cyan, Color::Blue),
             theme.shade(Color::Yellow, Color::Magenta),
@@ -374,33 +413,36 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
             Style::new().fg(c_path),
         ));
     }
-    // the state word sits in the top-left corner
-    let mut taken = vec![(0u16, 0u16, 10u16)];
-    let labels: Vec<(f64, f64, String, Style)> = wanted
-        .into_iter()
-        .filter_map(|(text, at, style)| {
-            let (col, row) = cells.of(at)?;
-            let len = text.chars().count() as u16;
-            let places = [
-                (col + 2, row),
-                (col + 2, row.saturating_sub(1)),
-                (col.saturating_sub(len + 1), row),
-                (col + 2, row + 1),
-                (col.saturating_sub(len + 1), row + 1),
-            ];
-            let (c, r) = places.into_iter().find(|&(c, r)| {
-                c + len <= cells.width
-                    && r + 1 < cells.height
-                    && taken
-                        .iter()
-                        .all(|&(tr, tc0, tc1)| tr != r || c > tc1 || c + len < tc0)
-            })?;
-            taken.push((r, c, c + len));
-            let (x, y) = cells.at(c, r);
-            Some((x, y, text, style))
-        })
-        .collect();
-
+    // without colours the tip's path is a trail of dots (`·`) in the
+    // free cells under the drawing, apart from the surface's hatching
+    let dotted = !theme.has_color() && !forward;
+    let dots: Vec<(u16, u16)> = if dotted {
+        path.iter().filter_map(|&p| cells.of(p)).collect()
+    } else {
+        Vec::new()
+    };
+    let surface = Surface {
+        rx,
+        reach,
+        u: (ux, uy),
+        nu,
+        span,
+        bounds: [x0, x1, y0, y1],
+        colour: c_surface,
+    };
+    // the surface alone, to tell its cells from the arm's (the dotted path
+    // goes over the hatching, under the arm)
+    let surface_only = dotted.then(|| {
+        let mut scratch = Buffer::empty(rect);
+        Canvas::default()
+            .block(Block::default().borders(Borders::ALL))
+            .marker(Marker::Braille)
+            .x_bounds([x0, x1])
+            .y_bounds([y0, y1])
+            .paint(|ctx| surface.paint(ctx))
+            .render(rect, &mut scratch);
+        scratch
+    });
     let canvas = Canvas::default()
         .block(block)
         .marker(Marker::Braille)
@@ -409,35 +451,14 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
         .paint(move |ctx| {
             // the tip's path faintly under the arm; the forward check's
             // paths over it (below)
-            if !forward {
+            if !forward && !dotted {
                 for w in path.windows(2) {
                     ctx.draw(&Line::new(w[0].0, w[0].1, w[1].0, w[1].1, c_path));
                 }
                 ctx.layer();
             }
             // the surface line and its compliant side (towards the base)
-            ctx.draw(&Line::new(
-                rx - reach * ux,
-                -reach * uy,
-                rx + reach * ux,
-                reach * uy,
-                c_surface,
-            ));
-            let hatch = span * 0.06;
-            let n_hatch = 40;
-            for k in -n_hatch..=n_hatch {
-                let d = f64::from(k) * span / 12.0;
-                let (px, py) = (rx + d * ux, d * uy);
-                if px < x0 || px > x1 || py < y0 || py > y1 {
-                    continue;
-                }
-                // into the material, slanted along the line
-                let (qx, qy) = (
-                    px - hatch * nu[0] - hatch * 0.6 * ux,
-                    py - hatch * nu[1] - hatch * 0.6 * uy,
-                );
-                ctx.draw(&Line::new(px, py, qx, qy, c_surface));
-            }
+            surface.paint(ctx);
             ctx.layer();
             // base
             let b = span * 0.05;
@@ -480,9 +501,6 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
                     ctx.print(*x, *y, TextLine::styled(*glyph, *style));
                 }
             }
-            for (x, y, text, style) in &labels {
-                ctx.print(*x, *y, TextLine::styled(text.clone(), *style));
-            }
             let label = if in_contact {
                 "contact"
             } else if touching {
@@ -504,6 +522,74 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
             );
         });
     canvas.render(rect, buf);
+    for (c, r) in dots {
+        let at = (inner.x + c, inner.y + r);
+        let hatching = surface_only
+            .as_ref()
+            .and_then(|b| b.cell(at))
+            .map(|c| c.symbol().to_string());
+        if let Some(cell) = buf.cell_mut(at) {
+            if cell.symbol() == " " || hatching.as_deref() == Some(cell.symbol()) {
+                cell.set_symbol("·");
+            }
+        }
+    }
+    // the names, each beside what it names: in free cells (a free cell
+    // either side) near its point, never over a line, or left out
+    let state_len = 10;
+    for (text, at, style) in wanted {
+        let Some((col, row)) = cells.of(at) else {
+            continue;
+        };
+        let len = text.chars().count() as u16;
+        if let Some((c, r)) = free_place(buf, inner, (col, row), len, state_len) {
+            buf.set_string(inner.x + c, inner.y + r, &text, style);
+        }
+    }
+}
+
+/// A place for a label `len` cells long near cell `(col, row)` of `inner`
+/// (right of it, left of it, a row or two above or below), where the label
+/// and a cell either side of it are blank and the label is not on the
+/// point itself; the first `corner` cells of the top row are the state
+/// word's.
+fn free_place(
+    buf: &Buffer,
+    inner: Rect,
+    (col, row): (u16, u16),
+    len: u16,
+    corner: u16,
+) -> Option<(u16, u16)> {
+    let blank = |c: i32, r: i32| -> bool {
+        if c < 0 || c >= i32::from(inner.width) {
+            // the border: as good as blank for the margin
+            return true;
+        }
+        if r == 0 && c < i32::from(corner) {
+            return false;
+        }
+        buf.cell((inner.x + c as u16, inner.y + r as u16))
+            .is_some_and(|cell| cell.symbol() == " ")
+    };
+    let (col, row) = (i32::from(col), i32::from(row));
+    let len_i = i32::from(len);
+    let mut places = Vec::new();
+    for dr in [0, -1, 1, -2, 2] {
+        for k in 0..4 {
+            places.push((col + 2 + k, row + dr));
+            places.push((col - len_i - 1 - k, row + dr));
+        }
+    }
+    places.into_iter().find_map(|(c, r)| {
+        let fits = c >= 0
+            && c + len_i <= i32::from(inner.width)
+            && r >= 0
+            && r < i32::from(inner.height)
+            && !(r == row && c <= col && col < c + len_i)
+            && (c - 1..=c + len_i).all(|x| (x >= c && x < c + len_i) || blank(x, r))
+            && (c..c + len_i).all(|x| blank(x, r));
+        fits.then_some((c as u16, r as u16))
+    })
 }
 
 #[cfg(test)]
