@@ -712,3 +712,39 @@ fn no_colour_8_on_any_screen_in_either_theme() {
         }
     }
 }
+
+/// At 80×24 a panel's value is whole (`one-pass (chord)`), and a label
+/// that has no room is its last words (`alpha`), never cut; so is the
+/// readout's `never in contact`, and the peaks say which torques they are.
+#[test]
+fn nothing_is_cut_at_80x24() {
+    let mut a = app("fig4d");
+    // the Flexible panel, on its Inverse field
+    for _ in 0..3 {
+        update(&mut a, Msg::NextPanel);
+    }
+    let text = format!("{}", draw(&mut a, 80, 24).backend());
+    assert!(
+        text.contains("Inverse one-pass (chord)") || text.contains("one-pass (chord)┃"),
+        "{text}"
+    );
+    assert!(!text.contains("(chor…"), "{text}");
+    snap("flexible_panel_fig4d_80x24", &mut a, 80, 24);
+    // typing alpha: the label shortens to its symbol
+    let mut a = app("fig4d");
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::NextPanel);
+    update(&mut a, Msg::Down);
+    update(&mut a, Msg::Enter);
+    let text = format!("{}", draw(&mut a, 80, 24).backend());
+    assert!(!text.contains("alp…"), "{text}");
+    assert!(text.contains("alpha"), "{text}");
+    // never in contact, and flex peaks
+    let mut a = exact_free_motion();
+    let text = format!("{}", draw(&mut a, 80, 24).backend());
+    assert!(
+        text.contains("never in contact") && !text.contains("conta…"),
+        "{text}"
+    );
+    assert!(text.contains("flex τ1"), "{text}");
+}

@@ -45,6 +45,26 @@ pub struct HeatMap {
     pub best_text: String,
 }
 
+/// A summary figure (a sweep's objective column) as people name it:
+/// `peak F_n`, `peak τ1 (flex)`, `min gap`, …; the key itself where it has
+/// no name.
+pub fn figure_name(column: &str) -> String {
+    if let Some(o) = column
+        .strip_prefix("peak_")
+        .and_then(crate::engine::outputs::output)
+    {
+        return format!("peak {}", o.label);
+    }
+    match column {
+        "first_separation_t" => "first separation",
+        "separated_time" => "time separated",
+        "min_gap" => "min gap",
+        "max_w_over_l2" => "max|W|/l2",
+        other => other,
+    }
+    .to_string()
+}
+
 /// An axis label from a sweep key: the field's label and unit.
 fn axis_label(key: &str, unit: &str) -> String {
     let name = params::field(key).map_or(key, |f| f.label);
@@ -79,7 +99,7 @@ impl HeatMap {
             y_label: axis_label(y.key, y.unit),
             xs: x.values.clone(),
             ys: y.values.clone(),
-            quantity: format!("{} [{}]", objective.column, objective.unit),
+            quantity: format!("{} [{}]", figure_name(&objective.column), objective.unit),
             best_text: match best_case(cases, objective) {
                 Some(b) => {
                     let at: Vec<String> = [x, y]

@@ -9,10 +9,10 @@
 //! the chart's border rows ([`super::chart_key`]), never over the data.
 
 use super::chart_key::{self, KeyEntry, Placed};
-use super::charts::{curve_style, draw_chart, mark_beyond_motion, plot_for};
+use super::charts::{curve_style, draw_chart, mark_beyond_motion, mark_separations, plot_for};
 use super::{fit, show_value};
 use crate::engine::outputs::{output, Plot};
-use crate::engine::{beyond_motion, time_span};
+use crate::engine::{beyond_motion, separations_over, time_span};
 use crate::figure::{decimate, y_bounds};
 use crate::format::sig3;
 use crate::presets::PAPER_ALPHAS;
@@ -59,7 +59,14 @@ pub(crate) struct Curve<'a> {
     /// The duration T of its motion, s: its samples before 0 and after T
     /// are the exact inverse's pre-actuation and settling.
     pub motion_s: f64,
+    /// Its run's contact intervals, s, where its separations are marked on
+    /// the time axis (none for the forward check's tip errors).
+    pub contact: Option<&'a [(f64, f64)]>,
 }
+
+/// The key of the separations on a compare chart's time axis (those of any
+/// case drawn), long to short.
+const SEPARATED_KEYS: [&str; 3] = ["a case separated", "separated", "sep."];
 
 /// The paper's inclinations as a chart's key names them (`90°` …), made once.
 fn alpha_names() -> &'static [String] {
@@ -68,8 +75,10 @@ fn alpha_names() -> &'static [String] {
 }
 
 /// Draw the compare view of `app` (the alphas, or edited against loaded)
-/// in `rect`.
-pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+/// in `rect` (beside the panels) and, if given, `below` (the full width
+/// under them): the header and the first charts in `rect`, the others
+/// side by side in `below`.
+pub fn render(app: &App, rect: Rect, below: Option<Rect>, theme: &Theme, buf: &mut Buffer) {
     let w = usize::from(rect.width);
     let names: Vec<&'static str> = match app.views.view {
         View::Loaded => vec!["edited", "loaded"],
@@ -127,7 +136,17 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         View::Loaded => &LOADED_CHARTS,
         _ => &ALPHA_CHARTS,
     };
-    let rects = chart_rects(body, charts.len());
+    let rects = match below {
+        Some(b) => {
+            // the alphas: one chart beside the panels, two under them;
+            // edited against loaded: two and two
+            let up = if charts.len() == 4 { 2 } else { 1 };
+            let mut rs = side_by_side(body, up);
+            rs.extend(side_by_side(b, charts.len() - up));
+            rs
+        }
+        None => chart_rects(body, charts.len()),
+    };
     for ((plot, key), r) in charts.iter().zip(rects) {
         let Some(o) = output(key) else { continue };
         let curves: Vec<Curve> = runs
@@ -148,6 +167,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                     t: &sol.series.t,
                     data: o.slice(&sol.series),
                     motion_s,
+                    contact: Some(&sol.summary.contact_intervals),
                 })
             })
             .collect();
@@ -171,6 +191,18 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             buf,
         );
     }
+}
+
+/// `n` charts side by side in `r`.
+fn side_by_side(r: Rect, n: usize) -> Vec<Rect> {
+    let n16 = n.max(1) as u16;
+    let w = r.width / n16;
+    (0..n16)
+        .map(|k| {
+            let rw = if k + 1 == n16 { r.width - w * k } else { w };
+            Rect::new(r.x + w * k, r.y, rw, r.height)
+        })
+        .collect()
 }
 
 /// Where the charts go: three stacked (the alphas, whose keys need the
@@ -373,10 +405,24 @@ pub(crate) fn overlay(
             glyph: Some(c.glyph),
         })
         .collect();
-    let marks: Vec<chart_key::Mark> = (!beyond.is_empty())
-        .then(|| chart_key::Mark::beyond_motion(theme))
-        .into_iter()
+    // the separations of every case drawn (where its tip is off the
+    // surface), a heavy `━` on the time axis as in the single case's charts
+    let gaps: Vec<(f64, f64)> = curves
+        .iter()
+        .filter_map(|c| Some(separations_over(c.contact?, time_span(c.t)?)))
+        .flatten()
         .collect();
+    let mut marks: Vec<chart_key::Mark> = Vec::new();
+    if !gaps.is_empty() {
+        marks.push(chart_key::Mark {
+            glyph: "━",
+            words: &SEPARATED_KEYS,
+            ..chart_key::Mark::separated(theme)
+        });
+    }
+    if !beyond.is_empty() {
+        marks.push(chart_key::Mark::beyond_motion(theme));
+    }
     let placed = place_every(&mut entries, &marks, rect.width, title_w);
     if let Some(l) = placed.bottom_right {
         block = block.title_bottom(l.right_aligned());
@@ -410,6 +456,7 @@ pub(crate) fn overlay(
     draw_chart(buf, rect, block, datasets, span, bounds, theme);
     let axis_y = plot.y + plot.height;
     if axis_y < rect.bottom() {
+        mark_separations(buf, plot.x, axis_y, plot.width, &gaps, span, theme);
         mark_beyond_motion(buf, plot.x, axis_y, plot.width, &beyond, span, theme);
     }
     // each curve's marker on it, every few columns, the curves' columns

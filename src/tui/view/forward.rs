@@ -252,6 +252,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                         data,
                         // the check held is of the current parameters
                         motion_s: app.params.trajectory.duration,
+                        contact: None,
                     }
                 })
                 .collect();

@@ -13,7 +13,6 @@
 use super::layout::{MIN_HEIGHT, MIN_WIDTH, STATUS_HEIGHT};
 use super::readout::wrap_items;
 use super::{compare::computing, fit, scale_value};
-use crate::engine::outputs::output;
 use crate::format::short;
 use crate::format::sig3;
 use crate::sweep::{best_case, Best, Case, Objective};
@@ -100,17 +99,7 @@ pub fn grid_size(w: u16, h: u16) -> Option<(usize, usize)> {
 
 /// A summary figure as the heat map names it: `peak F_n`, `min gap`, ….
 pub fn figure_label(name: &str) -> String {
-    if let Some(o) = name.strip_prefix("peak_").and_then(output) {
-        return format!("peak {}", o.label);
-    }
-    match name {
-        "first_separation_t" => "first separation",
-        "separated_time" => "time separated",
-        "min_gap" => "min gap",
-        "max_w_over_l2" => "max|W|/l2",
-        other => other,
-    }
-    .to_string()
+    crate::figure::heatmap::figure_name(name)
 }
 
 /// `label [unit]`, without a unit of 1.

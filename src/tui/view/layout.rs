@@ -18,6 +18,9 @@ pub const Y_LABEL_WIDTH: u16 = 6;
 pub const STATUS_HEIGHT: u16 = 2;
 /// Fewest rows the schematic is drawn in.
 const SCHEMATIC_MIN_HEIGHT: u16 = 6;
+/// Rows the schematic under the panels is given where the readout can
+/// fold to leave them.
+const SCHEMATIC_WANT: u16 = 10;
 
 /// One panel's place.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,9 +66,20 @@ pub struct Screen {
     /// heat map (the whole screen above the status bar), in place of the
     /// charts, the arm and the readout.
     pub view: Option<Rect>,
+    /// The full-width room under the panels that a compare view (the four
+    /// alphas, edited against loaded) also takes where the panels are
+    /// folded (below 120×40): its charts go on beside the panels and on
+    /// under them.
+    pub view_below: Option<Rect>,
     /// The status bar.
     pub status: Rect,
 }
+
+/// Most rows the panels take beside a compare view that also goes under
+/// them (the focused panel scrolls).
+const PANELS_OVER_VIEW: u16 = 12;
+/// Fewest rows under the panels worth a compare view's charts.
+const VIEW_BELOW_MIN: u16 = 8;
 
 /// Lay out a screen of `area` for `app`.
 pub fn screen(area: Rect, app: &App) -> Screen {
@@ -98,12 +112,35 @@ pub fn screen(area: Rect, app: &App) -> Screen {
             }
         }
         v if v.beside_panels() => {
+            let (panels, spare) = panel_areas(left, app, 0);
+            // where the panels are folded, a compare view's charts also
+            // take the full width under them, the panels at most
+            // PANELS_OVER_VIEW rows high (a stable place as the focus moves)
+            let folded = panels.iter().any(|p| p.collapsed);
+            if matches!(v, View::Alphas | View::Loaded)
+                && folded
+                && main_h >= PANELS_OVER_VIEW + VIEW_BELOW_MIN
+            {
+                let reserve = main_h - PANELS_OVER_VIEW;
+                let (panels, _) = panel_areas(left, app, reserve);
+                let top = PANELS_OVER_VIEW;
+                if panels.iter().all(|p| p.rect.bottom() <= area.y + top) {
+                    return Screen {
+                        panels,
+                        view: Some(Rect::new(right.x, right.y, right.width, top)),
+                        view_below: Some(Rect::new(area.x, area.y + top, area.width, main_h - top)),
+                        status,
+                        ..Screen::default()
+                    };
+                }
+            }
+            let _ = spare;
             return Screen {
-                panels: panel_areas(left, app, 0).0,
+                panels,
                 view: Some(right),
                 status,
                 ..Screen::default()
-            }
+            };
         }
         _ => {}
     }
@@ -195,9 +232,21 @@ pub fn screen(area: Rect, app: &App) -> Screen {
         let mut rest = Some(r);
         if readout.is_none() && r.height >= readout::MIN_HEIGHT {
             let full = readout::full_height(app, r.width);
-            if schematic.is_none() && r.height >= full + SCHEMATIC_MIN_HEIGHT {
-                readout = Some(Rect::new(r.x, r.y, r.width, full));
-                rest = Some(Rect::new(r.x, r.y + full, r.width, r.height - full));
+            // the arm wants SCHEMATIC_WANT rows: the readout folds its
+            // least parts to leave them, where it keeps its own least
+            let fold_to = r.height.saturating_sub(SCHEMATIC_WANT);
+            let h = if r.height >= full + SCHEMATIC_WANT {
+                Some(full)
+            } else if fold_to >= readout::MIN_HEIGHT + 2 {
+                Some(fold_to)
+            } else if r.height >= full + SCHEMATIC_MIN_HEIGHT {
+                Some(full)
+            } else {
+                None
+            };
+            if let (true, Some(h)) = (schematic.is_none(), h) {
+                readout = Some(Rect::new(r.x, r.y, r.width, h));
+                rest = Some(Rect::new(r.x, r.y + h, r.width, r.height - h));
             } else {
                 readout = Some(r);
                 rest = None;
@@ -214,6 +263,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
         schematic,
         readout,
         view: None,
+        view_below: None,
         status,
     }
 }

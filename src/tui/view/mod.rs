@@ -64,7 +64,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         match app.views.view {
             View::HeatMap => heatmap::render(app, r, &theme, buf),
             View::Grid => paper_grid::render(app, r, &theme, buf),
-            View::Alphas | View::Loaded => compare::render(app, r, &theme, buf),
+            View::Alphas | View::Loaded => compare::render(app, r, screen.view_below, &theme, buf),
             View::Forward => forward::render(app, r, &theme, buf),
             View::Single => {}
         }

@@ -153,7 +153,10 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                     let tail = if unit_w > 0 { unit_w + 1 } else { 0 };
                     format!("{raw:>value_w$}{}", " ".repeat(tail))
                 } else if f.unit.is_empty() {
-                    let vw = (value_w + 1 + unit_w).max(len.min(w / 2));
+                    // the value whole where the label's last word leaves
+                    // it room
+                    let least = last_words(f.label, 1).chars().count() + 1 + mark_len(f);
+                    let vw = (value_w + 1 + unit_w).max(len.min(w.saturating_sub(least)));
                     format!("{:>vw$}", fit(raw, vw))
                 } else {
                     format!(
@@ -166,7 +169,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         };
         let mark = if f.assumed { " *" } else { "" };
         let room = w.saturating_sub(right.chars().count() + 1 + mark.len());
-        let label = fit(f.label, room);
+        let label = fit_label(f.label, room);
         let pad = " ".repeat(room.saturating_sub(label.chars().count()) + 1);
         let label_style = if unused {
             theme.dim()
@@ -220,6 +223,36 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
             }
         }
     }
+}
+
+/// The room the assumed mark takes after a label.
+fn mark_len(f: &Field) -> usize {
+    if f.assumed {
+        2
+    } else {
+        0
+    }
+}
+
+/// The last `n` words of `label`.
+fn last_words(label: &str, n: usize) -> String {
+    let words: Vec<&str> = label.split(' ').collect();
+    words[words.len().saturating_sub(n)..].join(" ")
+}
+
+/// A field's label in `room` columns: whole where it fits, else its last
+/// words (`Inclination alpha` → `alpha`: the symbol, named in the help
+/// and by the key on the status row), cut only where one word is too long.
+fn fit_label(label: &str, room: usize) -> String {
+    if label.chars().count() <= room {
+        return label.to_string();
+    }
+    let n = label.split(' ').count();
+    (1..n)
+        .rev()
+        .map(|k| last_words(label, k))
+        .find(|l| l.chars().count() <= room)
+        .unwrap_or_else(|| fit(label, room))
 }
 
 /// A field's value as a panel shows it: what is used instead where another

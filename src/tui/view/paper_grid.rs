@@ -93,7 +93,15 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     if beyond {
         items.push(format!("{BEYOND_GLYPH} before/after the motion"));
     }
-    items.push("═ the edited case".to_string());
+    // the double border's key where a cell has it
+    let edited_is_a_cell = params.iter().any(|p| {
+        p.surface.rx == app.params.surface.rx && p.surface.alpha_deg == app.params.surface.alpha_deg
+    });
+    items.push(if edited_is_a_cell {
+        "═ the edited case".to_string()
+    } else {
+        "the edited rx, alpha is none of the twelve".to_string()
+    });
     let mut key = super::readout::wrap_items(&items, " · ", w.saturating_sub(1), KEY_ROWS);
     let computing = note.is_some();
     key.splice(0..0, note);

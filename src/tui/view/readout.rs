@@ -169,10 +169,16 @@ fn pair(app: &App, a: &Output, b: &Output, i: usize, w: usize, key: Style) -> Li
 
 /// The contact intervals as items (`0.0000–0.5569 s,`), the first with
 /// `contact:` before it, each but the last with its comma.
-fn contact_items(app: &App) -> Vec<String> {
+fn contact_items(app: &App, w: usize) -> Vec<String> {
     let intervals = &app.solution.summary.contact_intervals;
     if intervals.is_empty() {
-        return vec!["contact: none (never in contact)".to_string()];
+        let long = "contact: none (never in contact)";
+        let short = if long.chars().count() <= w {
+            long
+        } else {
+            "never in contact"
+        };
+        return vec![short.to_string()];
     }
     intervals
         .iter()
@@ -189,17 +195,25 @@ fn contact_items(app: &App) -> Vec<String> {
         .collect()
 }
 
-/// The peaks as items that are not broken apart.
-fn peak_items(app: &App) -> Vec<String> {
+/// The peaks as items that are not broken apart (the torques, flexible or
+/// rigid, in two where one line of `w` columns cannot hold them).
+fn peak_items(app: &App, w: usize) -> Vec<String> {
     let sm = &app.solution.summary;
-    vec![
-        format!("peak F {} N", sig3(sm.peak_force.value)),
-        format!(
-            "τ1 {} τ2 {} N·m",
-            sig3(sm.peak_tau1_flex.value),
-            sig3(sm.peak_tau2_flex.value)
-        ),
-    ]
+    // the flexible torques where the flexible model is on, else the rigid
+    let (which, t1, t2) = if app.solved_params.flex.enabled {
+        ("flex", &sm.peak_tau1_flex, &sm.peak_tau2_flex)
+    } else {
+        ("rigid", &sm.peak_tau1_rigid, &sm.peak_tau2_rigid)
+    };
+    let mut items = vec![format!("peak F {} N", sig3(sm.peak_force.value))];
+    let torques = format!("{which} τ1 {} τ2 {} N·m", sig3(t1.value), sig3(t2.value));
+    if torques.chars().count() + 2 <= w {
+        items.push(torques);
+    } else {
+        items.push(format!("{which} τ1 {}", sig3(t1.value)));
+        items.push(format!("τ2 {} N·m", sig3(t2.value)));
+    }
+    items
 }
 
 /// Every part of the readout at inner width `w`, in drawing order, with
@@ -220,11 +234,11 @@ fn parts(app: &App, w: usize, contact_lines: usize, theme: &Theme) -> Vec<Part> 
     let styled = |v: Vec<String>| v.into_iter().map(|l| Line::styled(l, key)).collect();
     out.push(Part {
         rank: CONTACT_RANK,
-        lines: styled(wrap_items(&contact_items(app), " ", w, contact_lines)),
+        lines: styled(wrap_items(&contact_items(app, w), " ", w, contact_lines)),
     });
     out.push(Part {
         rank: PEAK_RANK,
-        lines: styled(wrap_items(&peak_items(app), " ", w, usize::MAX)),
+        lines: styled(wrap_items(&peak_items(app, w), " ", w, usize::MAX)),
     });
     out
 }
@@ -356,12 +370,13 @@ mod tests {
         let a = app("fig4d", 1.0);
         let theme = Theme::new(a.color);
         let l = text(&lines(&a, 34, 20, &theme));
-        assert_eq!(l.len(), 7 + 2 + 1, "{l:#?}");
+        assert_eq!(l.len(), 7 + 2 + 2, "{l:#?}");
         assert_eq!(l[0], "θ1      0.503 rad θ2     0.500 rad");
         assert_eq!(l[7], "contact: 0.0000–0.5569 s,");
         assert_eq!(l[8], "  1.5238–2.0000 s");
-        assert_eq!(l[9], "peak F 100.0 N τ1 60.3 τ2 30.6 N·m");
-        assert_eq!(full_height(&a, 36), 12);
+        assert_eq!(l[9], "peak F 100.0 N");
+        assert_eq!(l[10], "  flex τ1 60.3 τ2 30.6 N·m");
+        assert_eq!(full_height(&a, 36), 13);
     }
 
     #[test]
@@ -376,7 +391,7 @@ mod tests {
                 "gap     0.000 m F_n    0.000 N",
                 "contact: 0.8218–2.0000 s",
                 "peak F 4.07 N",
-                "  τ1 5.31 τ2 2.07 N·m",
+                "  flex τ1 5.31 τ2 2.07 N·m",
             ]
         );
         // one row more: the joint angles come back, in their place

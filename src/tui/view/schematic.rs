@@ -367,8 +367,8 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
         width: inner.width,
         height: inner.height,
     };
-    let wide = inner.width >= 36;
-    let name = |long: &'static str, short: &'static str| if wide { long } else { short };
+    // each name long where it has room, else short
+    let name = |long: &'static str, short: &'static str| format!("{long}\t{short}");
     let surface_point = (1..8)
         .map(|k| {
             let d = (y1 - y0) * (0.5 - 0.12 * f64::from(k));
@@ -541,9 +541,12 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
         let Some((col, row)) = cells.of(at) else {
             continue;
         };
-        let len = text.chars().count() as u16;
-        if let Some((c, r)) = free_place(buf, inner, (col, row), len, state_len) {
-            buf.set_string(inner.x + c, inner.y + r, &text, style);
+        for form in text.split('\t') {
+            let len = form.chars().count() as u16;
+            if let Some((c, r)) = free_place(buf, inner, (col, row), len, state_len) {
+                buf.set_string(inner.x + c, inner.y + r, form, style);
+                break;
+            }
         }
     }
 }
