@@ -748,3 +748,24 @@ fn nothing_is_cut_at_80x24() {
     );
     assert!(text.contains("flex τ1"), "{text}");
 }
+
+/// A vt100 (or no TERM): the screen in ASCII and without colour, as
+/// `flexarm::tui::theme::Capabilities::from_env` decides for it.
+#[test]
+fn vt100_draws_ascii_without_colour() {
+    use flexarm::tui::theme::Capabilities;
+    let caps = Capabilities::from_env(|k| (k == "TERM").then(|| "vt100".to_string()));
+    assert_eq!((caps.unicode, caps.colors), (false, 0));
+    let mut a = app("fig4d");
+    a.cursor_t = 1.0;
+    update(&mut a, Msg::Resize(80, 24));
+    let mut t = Terminal::new(TestBackend::new(80, 24)).expect("test terminal");
+    t.draw(|f| flexarm::tui::view::render_for(&a, f.area(), f.buffer_mut(), caps))
+        .expect("draw");
+    for cell in t.backend().buffer().content() {
+        assert!(cell.symbol().is_ascii(), "{:?}", cell.symbol());
+        assert_eq!(cell.fg, Color::Reset);
+        assert_eq!(cell.bg, Color::Reset);
+    }
+    insta::assert_snapshot!("vt100_fig4d_80x24", t.backend());
+}

@@ -267,6 +267,118 @@ pub fn toggled(mode: ColorMode) -> ColorMode {
     Theme::new(mode).other().mode()
 }
 
+/// What the terminal can show, chosen from `TERM` and the locale
+/// (`LC_ALL`, `LC_CTYPE`, `LANG`): UTF-8 (Braille, box drawing, `•`, `τ`)
+/// or ASCII only, and how many colours (0, 8 or 16). The screen is drawn
+/// for a full terminal, then brought down to these by
+/// [`crate::tui::view::downgrade`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Capabilities {
+    /// UTF-8 text: Braille plots, box-drawing borders, Greek letters.
+    pub unicode: bool,
+    /// Colours the terminal shows: 0 (none), 8 or 16.
+    pub colors: u8,
+}
+
+impl Default for Capabilities {
+    fn default() -> Self {
+        Capabilities::FULL
+    }
+}
+
+/// The capabilities [`Capabilities::install`] set for this process
+/// (unicode bit 8, colours in the low bits; 0: not set, FULL).
+static INSTALLED: std::sync::atomic::AtomicU16 = std::sync::atomic::AtomicU16::new(0);
+
+impl Capabilities {
+    /// A UTF-8 terminal with the 16 ANSI colours (xterm, tmux, most
+    /// terminal emulators): what the screens are drawn for.
+    pub const FULL: Capabilities = Capabilities {
+        unicode: true,
+        colors: 16,
+    };
+
+    /// The capabilities told by the environment, `var` reading a variable
+    /// (`|k| std::env::var(k).ok()`): no `TERM`, or `dumb`, or a DEC
+    /// terminal (`vt100`, `vt102`, `vt220`): ASCII and no colour; `linux`
+    /// (the console: no Braille glyphs), ASCII and 8 colours; else UTF-8 where
+    /// the locale says UTF-8, and 16 colours (8 for a `TERM` that is none of
+    /// the usual emulators).
+    pub fn from_env(var: impl Fn(&str) -> Option<String>) -> Capabilities {
+        let term = var("TERM").unwrap_or_default().to_ascii_lowercase();
+        let locale = ["LC_ALL", "LC_CTYPE", "LANG"]
+            .iter()
+            .filter_map(|k| var(k).filter(|v| !v.is_empty()))
+            .next()
+            .unwrap_or_default()
+            .to_ascii_lowercase();
+        let utf8 = locale.contains("utf-8") || locale.contains("utf8");
+        let bare = term.is_empty()
+            || term == "dumb"
+            || ["vt100", "vt102", "vt220", "vt52"].contains(&term.as_str());
+        if bare {
+            return Capabilities {
+                unicode: false,
+                colors: 0,
+            };
+        }
+        if term == "linux" {
+            return Capabilities {
+                unicode: false,
+                colors: 8,
+            };
+        }
+        let known = [
+            "xterm",
+            "screen",
+            "tmux",
+            "rxvt",
+            "alacritty",
+            "kitty",
+            "foot",
+            "wezterm",
+            "konsole",
+            "gnome",
+            "vte",
+            "st",
+            "putty",
+            "iterm",
+            "contour",
+        ]
+        .iter()
+        .any(|k| term.starts_with(k))
+            || var("COLORTERM").is_some_and(|v| !v.is_empty());
+        Capabilities {
+            unicode: utf8,
+            colors: if known { 16 } else { 8 },
+        }
+    }
+
+    /// Set these as the process's capabilities: every later draw of the
+    /// screen ([`crate::tui::view::render`]) is brought down to them.
+    pub fn install(self) {
+        let bits = 0x100 * u16::from(self.unicode) + u16::from(self.colors) + 0x1000;
+        INSTALLED.store(bits, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// The capabilities installed, [`Capabilities::FULL`] where none were.
+    pub fn current() -> Capabilities {
+        let bits = INSTALLED.load(std::sync::atomic::Ordering::Relaxed);
+        if bits == 0 {
+            return Capabilities::FULL;
+        }
+        Capabilities {
+            unicode: bits & 0x100 != 0,
+            colors: (bits & 0xff) as u8,
+        }
+    }
+
+    /// True when the screens are drawn as they are, unchanged.
+    pub fn is_full(&self) -> bool {
+        self.unicode && self.colors >= 16
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -316,6 +428,37 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn capabilities_from_term_and_locale() {
+        let env = |term: Option<&'static str>, lang: Option<&'static str>| {
+            move |k: &str| match k {
+                "TERM" => term.map(str::to_string),
+                "LANG" => lang.map(str::to_string),
+                _ => None,
+            }
+        };
+        let utf8 = Some("en_US.UTF-8");
+        assert_eq!(
+            Capabilities::from_env(env(Some("xterm-256color"), utf8)),
+            Capabilities::FULL
+        );
+        assert_eq!(
+            Capabilities::from_env(env(Some("tmux-256color"), utf8)),
+            Capabilities::FULL
+        );
+        let bare = Capabilities {
+            unicode: false,
+            colors: 0,
+        };
+        assert_eq!(Capabilities::from_env(env(Some("vt100"), utf8)), bare);
+        assert_eq!(Capabilities::from_env(env(None, utf8)), bare);
+        assert_eq!(Capabilities::from_env(env(Some("dumb"), None)), bare);
+        let xterm_c = Capabilities::from_env(env(Some("xterm"), Some("C")));
+        assert_eq!((xterm_c.unicode, xterm_c.colors), (false, 16));
+        assert_eq!(Capabilities::from_env(env(Some("linux"), utf8)).colors, 8);
+        assert_eq!(Capabilities::current(), Capabilities::FULL);
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub mod schematic;
 pub mod status;
 
 use super::app::{App, Confirm, Mode, View};
-use super::theme::Theme;
+use super::theme::{Capabilities, Theme};
 use crate::format::real as fmt_real;
 use crate::params::Value;
 use ratatui::buffer::Buffer;
@@ -32,8 +32,106 @@ impl Widget for &App {
     }
 }
 
-/// Draw the whole screen of `app` into `buf`.
+/// Draw the whole screen of `app` into `buf`, for the terminal's
+/// capabilities as installed ([`Capabilities::install`]).
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+    render_for(app, area, buf, Capabilities::current());
+}
+
+/// Draw the whole screen of `app` into `buf` for a terminal of `caps`: as
+/// for a full one, then brought down to what it shows ([`downgrade`]).
+pub fn render_for(app: &App, area: Rect, buf: &mut Buffer, caps: Capabilities) {
+    draw(app, area, buf);
+    if !caps.is_full() {
+        downgrade(buf, area, caps);
+    }
+}
+
+/// Bring the cells of `area` down to `caps`: without UTF-8 every symbol
+/// to ASCII (Braille dots to `.`, `:`, `*`; box drawing to `-`, `=`, `|`,
+/// `+`; the band `▄` to `_`; `•` to `*`; Greek letters to Latin ones), with
+/// 8 colours the bright ones to their base, with none no colour.
+pub fn downgrade(buf: &mut Buffer, area: Rect, caps: Capabilities) {
+    use ratatui::style::Color;
+    let area = area.intersection(buf.area);
+    for y in area.top()..area.bottom() {
+        for x in area.left()..area.right() {
+            let cell = &mut buf[(x, y)];
+            if !caps.unicode && !cell.symbol().is_ascii() {
+                let c = cell.symbol().chars().next().unwrap_or(' ');
+                cell.set_char(ascii_of(c));
+            }
+            let down = |c: Color| match (caps.colors, c) {
+                (0, _) => Color::Reset,
+                (16.., c) => c,
+                (_, Color::LightRed) => Color::Red,
+                (_, Color::LightGreen) => Color::Green,
+                (_, Color::LightYellow) => Color::Yellow,
+                (_, Color::LightBlue) => Color::Blue,
+                (_, Color::LightMagenta) => Color::Magenta,
+                (_, Color::LightCyan) => Color::Cyan,
+                (_, Color::White) => Color::Gray,
+                (_, Color::DarkGray) => Color::Reset,
+                (_, c) => c,
+            };
+            cell.fg = down(cell.fg);
+            cell.bg = down(cell.bg);
+        }
+    }
+}
+
+/// An ASCII stand-in for `c`.
+fn ascii_of(c: char) -> char {
+    match c {
+        '\u{2800}' => ' ',
+        '\u{2801}'..='\u{28FF}' => match (c as u32 - 0x2800).count_ones() {
+            1 | 2 => '.',
+            3 | 4 => ':',
+            _ => '*',
+        },
+        '─' | '┄' | '┈' | '╌' | '╴' | '╶' => '-',
+        '━' | '═' | '┅' | '╍' => '=',
+        '│' | '┃' | '║' | '┆' | '┇' | '╎' | '▏' => '|',
+        '\u{2500}'..='\u{257F}' => '+',
+        '▄' | '▁' | '▂' | '▃' => '_',
+        '▀' | '▔' => '"',
+        '█' | '▓' => '#',
+        '▒' => ':',
+        '░' => '.',
+        '•' | '●' => '*',
+        '·' => '.',
+        '…' => '~',
+        '×' => 'x',
+        '→' | '▸' | '▶' | '›' => '>',
+        '←' | '◂' | '‹' => '<',
+        '↑' => '^',
+        '↓' => 'v',
+        '⚠' => '!',
+        '✗' => 'X',
+        '✓' => 'v',
+        '⏸' => '=',
+        '–' | '—' | '−' => '-',
+        '°' => 'o',
+        '²' => '2',
+        '³' => '3',
+        '≤' => '<',
+        '≥' => '>',
+        '≈' => '~',
+        '±' => '+',
+        'τ' => 't',
+        'θ' => 'q',
+        'ω' => 'w',
+        'α' => 'a',
+        'ζ' => 'z',
+        'ρ' => 'r',
+        'µ' | 'μ' => 'u',
+        '§' => 'S',
+        _ => '?',
+    }
+}
+
+/// Draw the whole screen of `app` into `buf`, for a full terminal.
+fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let theme = Theme::new(app.color);
     let screen = layout::screen(area, app);
     if screen.too_small {
