@@ -99,6 +99,10 @@ pub const HELP: &[KeyHelp] = &[
         action: "mouse capture on / off (off: select text)",
     },
     KeyHelp {
+        keys: "t",
+        action: "dark / light theme (for the screen or projector)",
+    },
+    KeyHelp {
         keys: "Esc",
         action: "cancel; clear message; back: single case, all charts",
     },
@@ -218,6 +222,7 @@ fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
         KeyCode::Char('R') => Msg::LoadRecovered,
         KeyCode::Char('u') => Msg::Undo,
         KeyCode::Char('m') => Msg::ToggleMouse,
+        KeyCode::Char('t') => Msg::ToggleTheme,
         KeyCode::Char('z') => Msg::Zoom,
         KeyCode::Char('c') => Msg::Compare,
         KeyCode::Char('g') => Msg::HeatMap,

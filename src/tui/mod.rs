@@ -104,6 +104,12 @@ impl std::error::Error for Interrupted {}
 /// [`Interrupted`] when a signal ends it.
 pub fn run(mut app: App) -> anyhow::Result<()> {
     app.background = true;
+    // what this terminal can show: the screens are brought down to it
+    let caps = theme::Capabilities::from_env(|k| std::env::var(k).ok());
+    caps.install();
+    if caps.colors == 0 {
+        app.color = app::ColorMode::None;
+    }
     if let Ok(cwd) = std::env::current_dir() {
         app.cwd = cwd;
     }

@@ -301,8 +301,8 @@ impl Capabilities {
     /// The capabilities told by the environment, `var` reading a variable
     /// (`|k| std::env::var(k).ok()`): no `TERM`, or `dumb`, or a DEC
     /// terminal (`vt100`, `vt102`, `vt220`): ASCII and no colour; `linux`
-    /// (the console: no Braille glyphs), ASCII and 8 colours; else UTF-8 where
-    /// the locale says UTF-8, and 16 colours (8 for a `TERM` that is none of
+    /// (the console: no Braille glyphs), ASCII and 8 colours; else UTF-8
+    /// unless a locale is set that is not UTF-8, and 16 colours (8 for a `TERM` that is none of
     /// the usual emulators).
     pub fn from_env(var: impl Fn(&str) -> Option<String>) -> Capabilities {
         let term = var("TERM").unwrap_or_default().to_ascii_lowercase();
@@ -312,7 +312,9 @@ impl Capabilities {
             .next()
             .unwrap_or_default()
             .to_ascii_lowercase();
-        let utf8 = locale.contains("utf-8") || locale.contains("utf8");
+        // no locale at all (a bare container, an SSH session that sends
+        // none) says nothing of the terminal: UTF-8, as nearly all are
+        let utf8 = locale.is_empty() || locale.contains("utf-8") || locale.contains("utf8");
         let bare = term.is_empty()
             || term == "dumb"
             || ["vt100", "vt102", "vt220", "vt52"].contains(&term.as_str());

@@ -178,7 +178,7 @@ impl App {
                     .map(|(n, _)| n.clone())
                     .unwrap_or_default();
                 let objective = Objective::parse(&name).map_err(FigureExportError::from)?;
-                let title = format!("{origin}: {name} over rx × alpha");
+                let title = format!("{origin}: {} over rx × alpha", heatmap::figure_name(&name));
                 let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
                     .ok_or(FigureExportError::NotTwoAxes)?;
                 heatmap::render(&map).map_err(FigureExportError::from)

@@ -72,6 +72,8 @@ pub enum Msg {
     Undo,
     /// `m`: toggle mouse capture (off lets the terminal select text).
     ToggleMouse,
+    /// `t`: switch between the dark and the light theme.
+    ToggleTheme,
     /// `z`: cycle the enlarged chart.
     Zoom,
     /// `c`: the next compare view (single → the alphas of this rx → the

@@ -291,6 +291,17 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
                 "mouse off: the terminal selects text (m: on)"
             });
         }
+        Msg::ToggleTheme => {
+            let before = app.color;
+            app.color = crate::tui::theme::toggled(app.color);
+            app.info(match app.color {
+                _ if app.color == before => {
+                    "no colours (NO_COLOR or this terminal): nothing to switch"
+                }
+                super::ColorMode::Light => "light theme (t: dark)",
+                _ => "dark theme (t: light)",
+            });
+        }
         Msg::Zoom => app.zoom = app.zoom.next(),
         _ => {}
     }
@@ -608,6 +619,20 @@ mod tests {
             "{:?}",
             a.notice
         );
+    }
+
+    #[test]
+    fn t_switches_the_theme_and_no_colour_stays_so() {
+        let mut a = app();
+        a.color = super::super::ColorMode::Ansi16;
+        update(&mut a, Msg::ToggleTheme);
+        assert_eq!(a.color, super::super::ColorMode::Light);
+        update(&mut a, Msg::ToggleTheme);
+        assert_eq!(a.color, super::super::ColorMode::Ansi16);
+        a.color = super::super::ColorMode::None;
+        update(&mut a, Msg::ToggleTheme);
+        assert_eq!(a.color, super::super::ColorMode::None);
+        assert!(matches!(&a.notice, Some(Notice::Info(m)) if m.contains("nothing to switch")));
     }
 
     #[test]
