@@ -28,7 +28,7 @@ flexarm plot fig4d --compare surface.alpha_deg=90,100,110,120 --svg alpha.svg\n 
 flexarm keys                             every parameter key, unit and range\n\n\
 Workbench keys: ? help · q quit · Tab panel · j/k field · h/l step (H/L ten) · Enter type a value · \
 u undo · r reset · [ ] time cursor · Space play · z zoom · p presets · s save · e export CSV · x SVG figure · \
-v forward check · Ctrl-L redraw"
+v forward check · t theme · Ctrl-L redraw · Ctrl-Z suspend"
 )]
 pub struct Cli {
     /// What to do (default: open the workbench).
