@@ -374,7 +374,14 @@ fn kill(t: &Term, signal: &str) {
 
 #[test]
 fn a_signal_restores_the_terminal_and_keeps_the_edits_for_the_next_start() {
-    for (signal, code) in [("TERM", 143), ("HUP", 129), ("INT", 130)] {
+    for (signal, code) in [
+        ("TERM", 143),
+        ("HUP", 129),
+        ("INT", 130),
+        ("QUIT", 131),
+        ("USR1", 138),
+        ("ALRM", 142),
+    ] {
         let dir = temp_dir(&format!("signal-{signal}"));
         let state = dir.join("state");
         let env = [("XDG_STATE_HOME", state.to_str().expect("utf-8 path"))];
@@ -699,4 +706,32 @@ fn q_and_sigterm_are_answered_at_once_while_a_job_runs() {
         assert!(!t.screen.screen().alternate_screen());
         let _ = std::fs::remove_dir_all(&dir);
     }
+}
+
+#[test]
+fn an_idle_workbench_sends_nothing() {
+    let dir = temp_dir("idle");
+    let mut t = Term::spawn(&dir, "tui fig3a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("Initial state");
+    // let the first frames settle
+    std::thread::sleep(Duration::from_millis(500));
+    t.pump();
+    let before = t.raw.len();
+    std::thread::sleep(Duration::from_millis(1500));
+    t.pump();
+    assert_eq!(
+        t.raw.len(),
+        before,
+        "sent while idle: {:?}",
+        String::from_utf8_lossy(&t.raw[before..])
+    );
+    // a key is still answered at once
+    t.send("?");
+    t.wait_for("Keys (? or Esc closes)");
+    t.send("\x1b");
+    t.send("q");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

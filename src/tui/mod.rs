@@ -249,6 +249,8 @@ fn event_loop(
     // the view request sent to the view worker, and its progress shown
     let mut views_sent: Option<(u64, usize)> = None;
     let mut mouse_on = true;
+    // the frame on the screen (None: to be drawn whole)
+    let mut shown: Option<ratatui::buffer::Buffer> = None;
     let size = terminal.size()?;
     dispatch(app, Msg::Resize(size.width, size.height));
     let mut last = Instant::now();
@@ -261,7 +263,16 @@ fn event_loop(
             }
             mouse_on = app.mouse_capture;
         }
-        terminal.draw(|f| f.render_widget(&*app, f.area()))?;
+        // drawn only when the frame differs from the one shown: an idle
+        // workbench sends nothing (over SSH, not a packet)
+        let size = terminal.size()?;
+        let area = ratatui::layout::Rect::new(0, 0, size.width, size.height);
+        let mut frame = ratatui::buffer::Buffer::empty(area);
+        ratatui::widgets::Widget::render(&*app, area, &mut frame);
+        if shown.as_ref() != Some(&frame) {
+            terminal.draw(|f| f.render_widget(&*app, f.area()))?;
+            shown = Some(frame);
+        }
         // test builds only: lets the pty test check that a panic restores
         // the terminal
         #[cfg(debug_assertions)]
@@ -313,6 +324,7 @@ fn event_loop(
                     // continued after a stop this loop did not make (SIGSTOP
                     // from outside): the shell has had the terminal
                     resume(terminal, app)?;
+                    shown = None;
                     None
                 }
                 // terminating: noted in `signal`, acted on at the loop's top
@@ -326,8 +338,12 @@ fn event_loop(
                 Some(Msg::Redraw) => {
                     let size = terminal.size()?;
                     terminal.resize(ratatui::layout::Rect::new(0, 0, size.width, size.height))?;
+                    shown = None;
                 }
-                Some(Msg::Suspend) => suspend(terminal, app)?,
+                Some(Msg::Suspend) => {
+                    suspend(terminal, app)?;
+                    shown = None;
+                }
                 Some(msg) => dispatch(app, msg),
                 None => {}
             }
