@@ -99,8 +99,25 @@ pub fn real(x: f64) -> String {
     s
 }
 
+/// A value in a data file (CSV): the shortest text that reads back to the
+/// same f64 (`0.65`, `1.0`, `1e-300`), with -0.0 written as 0.0 (a force
+/// component times cos 90° is -0.0, which no reader wants to see).
+pub fn datum(x: f64) -> String {
+    let x = if x == 0.0 { 0.0 } else { x };
+    format!("{x:?}")
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_datum_round_trips_and_has_no_negative_zero() {
+        assert_eq!(super::datum(-0.0), "0.0");
+        assert_eq!(super::datum(0.65), "0.65");
+        assert_eq!(super::datum(-1e-300), "-1e-300");
+        let x = 0.1 + 0.2;
+        assert_eq!(super::datum(x).parse::<f64>().ok(), Some(x));
+    }
+
     use super::*;
     use proptest::prelude::*;
 

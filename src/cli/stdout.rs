@@ -44,14 +44,23 @@ fn closed_failure() -> Failure {
 pub(super) fn write_with(
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), Failure> {
+    write_whole(fill).map(|_| ())
+}
+
+/// [`write_with`], saying whether everything went out (false: the pipe
+/// was closed on the way, as `| head` closes it).
+pub(super) fn write_whole(
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<bool, Failure> {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     match fill(&mut out).and_then(|()| out.flush()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
+        Ok(()) => Ok(true),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(false),
+        Err(e) => Err(Failure {
             code: 1,
             message: format!("writing to stdout: {e}"),
         }),
-        _ => Ok(()),
     }
 }
 

@@ -1,7 +1,7 @@
 //! `flexarm sweep`: a grid of cases on every core.
 
 use super::files::{csv_file, one_stdout, write_file};
-use super::stdout::write_with;
+use super::stdout::{write_whole, write_with};
 use super::{bad, load_case, Failure};
 use std::io::Write;
 use std::sync::atomic::Ordering;
@@ -70,9 +70,11 @@ pub(super) fn sweep(
     );
     let conclusion = output::conclusion(&grid, &cases, &objective);
     if csv == Some("-") {
-        // the rows first: the title and conclusion only once they are out
-        write_with(|w| output::write_csv(w, &grid, &cases))?;
-        let _ = write!(std::io::stderr(), "{title}{conclusion}");
+        // the rows first: the title and conclusion only once they are all
+        // out (not after a reader that has stopped reading, as `| head`)
+        if write_whole(|w| output::write_csv(w, &grid, &cases))? {
+            let _ = write!(std::io::stderr(), "{title}{conclusion}");
+        }
         Ok(())
     } else {
         if let Some(path) = &csv_path {

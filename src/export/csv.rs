@@ -3,7 +3,6 @@
 //! shortest text that reads back exactly), the contact flag as 1 or 0.
 
 use crate::engine::{outputs, Solution};
-use std::fmt::Write as _;
 use std::io::{self, Write};
 
 /// Write the header and one row per sample.
@@ -23,7 +22,7 @@ pub fn write(w: &mut dyn Write, sol: &Solution) -> io::Result<()> {
             if o.flag {
                 line.push(if v > 0.0 { '1' } else { '0' });
             } else {
-                let _ = write!(line, "{v:?}");
+                line.push_str(&crate::format::datum(v));
             }
         }
         line.push('\n');

@@ -182,7 +182,7 @@ pub fn write_csv(w: &mut dyn Write, sim: &Simulation) -> io::Result<()> {
                 r.theta2_error[i],
                 r.force_n[i],
             ] {
-                let _ = write!(line, ",{v:?}");
+                let _ = write!(line, ",{}", crate::format::datum(v));
             }
         }
         line.push('\n');

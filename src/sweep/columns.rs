@@ -37,7 +37,8 @@ impl CaseSummary {
                 .filter_map(|o| o.peak.map(|peak| peak(s).value))
                 .collect(),
             first_separation_t: off.first().map(|&(start, _)| start),
-            separated_time: off.iter().map(|(a, b)| b - a).sum(),
+            // from 0.0, not the -0.0 an empty f64 sum gives
+            separated_time: off.iter().fold(0.0, |sum, (a, b)| sum + (b - a)),
             min_gap: s.min_gap,
             max_w_over_l2: s.max_w_over_l2,
             flex_valid: s.flex_valid,

@@ -32,14 +32,14 @@ pub fn write_csv(w: &mut dyn Write, sweep: &Sweep, cases: &[Case]) -> io::Result
     for case in cases {
         line.clear();
         for v in &case.values {
-            let _ = write!(line, "{v:?},");
+            let _ = write!(line, "{},", crate::format::datum(*v));
         }
         let names = column_names();
         for ((name, _), v) in names.iter().zip(figures(case)) {
             match v {
                 Some(v) if name == "flex_valid" => line.push(if v > 0.0 { '1' } else { '0' }),
                 Some(v) => {
-                    let _ = write!(line, "{v:?}");
+                    line.push_str(&crate::format::datum(v));
                 }
                 None => {}
             }
