@@ -270,7 +270,14 @@ fn event_loop(
         let mut frame = ratatui::buffer::Buffer::empty(area);
         ratatui::widgets::Widget::render(&*app, area, &mut frame);
         if shown.as_ref() != Some(&frame) {
-            terminal.draw(|f| f.render_widget(&*app, f.area()))?;
+            terminal.draw(|f| {
+                // the frame just drawn, unless the terminal was resized since
+                if f.area() == area {
+                    f.buffer_mut().clone_from(&frame);
+                } else {
+                    f.render_widget(&*app, f.area());
+                }
+            })?;
             shown = Some(frame);
         }
         // test builds only: lets the pty test check that a panic restores
