@@ -422,7 +422,13 @@ fn a_signal_restores_the_terminal_and_keeps_the_edits_for_the_next_start() {
         t.wait_for("Inclination alpha");
         t.send("R");
         t.wait_for("100.0 deg");
+        // back on top of fig4a, not named after the recovery file
+        t.wait_for("fig4a*");
+        assert!(!t.text().contains("recovered-"), "{}", t.text());
+        // the edits are fig4a's: q asks before they are lost
         t.send("q");
+        t.wait_for("Quit?");
+        t.send("y");
         let status = t.finish();
         assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
         // offered once

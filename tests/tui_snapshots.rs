@@ -769,3 +769,19 @@ fn vt100_draws_ascii_without_colour() {
     }
     insta::assert_snapshot!("vt100_fig4d_80x24", t.backend());
 }
+
+/// A long preset file name at 80 columns (a kept-edits file as `R` loaded
+/// it before it was put back on its preset): the name is cut with …, and
+/// the solve time and the time cursor keep their places.
+#[test]
+fn long_preset_name_80x24() {
+    let p = flexarm::presets::load_embedded("fig4a").unwrap();
+    let origin = flexarm::presets::Origin::File(
+        "/home/me/.local/state/flexarm/recovered-fig4a-edited_toml-1797762120.toml".into(),
+    );
+    let mut a = App::new(p.check().unwrap(), origin);
+    a.modify_params(|p| p.surface.alpha_deg = 100.0).unwrap();
+    a.solve_now();
+    a.cursor_t = 1.0;
+    snap("long_preset_name_80x24", &mut a, 80, 24);
+}

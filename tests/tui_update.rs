@@ -344,7 +344,7 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     assert!(!app.modified(), "saved: no unsaved edits");
     let back = Params::from_toml_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     // marked as edited and described by its change, not passed off as fig4a
-    assert_eq!(back.name, "Fig. 4a (edited)");
+    assert_eq!(back.name, "Fig. 4a, edited");
     assert_eq!(
         back.description,
         "Paper case: rx = 1.4 m, alpha = 90 deg; edited: surface.alpha_deg = 110.0"
@@ -444,7 +444,7 @@ fn saving_keeps_the_users_own_text_and_a_failed_save_changes_nothing() {
     press(&mut app, "<Enter>");
     let copy =
         Params::from_toml_str(&std::fs::read_to_string(dir.join("copy.toml")).unwrap()).unwrap();
-    assert_eq!(copy.name, "My experiment (edited)");
+    assert_eq!(copy.name, "My experiment, edited");
     assert!(
         copy.description
             .starts_with("stiff wall, hand-tuned; edited: arm.l1 = 0.67"),
@@ -643,17 +643,13 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
         let found: usize = labels.iter().map(|l| text.matches(l).count()).sum();
         assert_eq!(found, panels, "{name}: panels");
     }
-    // edited against loaded: nothing edited yet is said in the prompt
+    // edited against loaded: nothing edited yet is said at once, on the
+    // status line, with no prompt opened
     press(&mut app, "c");
-    press(&mut app, "x<Enter>");
-    match &app.mode {
-        Mode::Prompt(p) => {
-            let e = p.error.as_deref().unwrap_or("");
-            assert!(e.contains("nothing is edited"), "{e}");
-        }
-        other => panic!("{other:?}"),
-    }
-    press(&mut app, "<Esc>");
+    press(&mut app, "x");
+    assert_eq!(app.mode, Mode::Normal);
+    let notice = format!("{:?}", app.notice);
+    assert!(notice.contains("nothing is edited"), "{notice}");
     // the heat map, once computed: its cells and the best case
     press(&mut app, "<Esc>g");
     app.settle();

@@ -1,10 +1,11 @@
 //! `flexarm [tui] [PRESET]`: open the workbench.
 
-use super::{bad, load_with_overrides, Failure};
+use super::{bad, load_case, Failure};
 use std::io::Write;
 
 pub(super) fn open(spec: &str, set: &[String], theme: Option<&str>) -> Result<(), Failure> {
-    let (p, origin) = load_with_overrides(spec, set)?;
+    let case = load_case(spec, set)?;
+    let p = &case.checked;
     use std::io::IsTerminal;
     if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
         return Err(bad(
@@ -24,19 +25,15 @@ pub(super) fn open(spec: &str, set: &[String], theme: Option<&str>) -> Result<()
             "flexarm: computing the first run ({samples} samples, {modes} mode passes)…"
         );
     }
-    let mut app = crate::tui::app::App::new(p, origin);
+    // `--set` values are edits of the preset: `*`, `r` and `s` count them
+    let mut app = crate::tui::app::App::from_case(case);
     if let Some(message) = app.start_error() {
         return Err(bad(message));
     }
     app.color = crate::tui::app::ColorMode::choose(theme);
     // edits kept when an earlier session was interrupted: offer them
-    let dir = crate::presets::recovery::state_dir();
-    if let Some(path) = dir.as_deref().and_then(crate::presets::recovery::latest) {
-        app.notice = Some(crate::tui::app::Notice::Info(format!(
-            "unsaved edits were kept when flexarm was interrupted: R loads {}",
-            path.display()
-        )));
-        app.recovered = Some(path);
+    if let Some(dir) = crate::presets::recovery::state_dir() {
+        app.offer_kept_edits(&dir);
     }
     crate::tui::run(app).map_err(|e| match e.downcast_ref::<crate::tui::Interrupted>() {
         // the shell's convention: 128 + the signal's number

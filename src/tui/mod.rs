@@ -156,12 +156,10 @@ fn keep_edits(app: &App, signal: i32) -> Interrupted {
     };
     if app.modified() {
         match crate::presets::recovery::state_dir() {
-            Some(dir) => {
-                match crate::presets::recovery::save(&dir, &app.params, &app.preset_label()) {
-                    Ok(path) => out.recovered = Some(path),
-                    Err(e) => out.error = Some(format!("{}: {e}", dir.display())),
-                }
-            }
+            Some(dir) => match crate::presets::recovery::save(&dir, &app.params, &app.origin) {
+                Ok(path) => out.recovered = Some(path),
+                Err(e) => out.error = Some(format!("{}: {e}", dir.display())),
+            },
             None => out.error = Some("neither XDG_STATE_HOME nor HOME is set".to_string()),
         }
     }

@@ -89,6 +89,10 @@ impl App {
     pub(super) fn view_svg(&self) -> Result<String, FigureExportError> {
         let width = svg::PLOT_WIDTH as usize;
         let origin = self.preset_label();
+        // every value that differs from the preset: an edited case is named
+        // as edited (`Fig. 4d, edited (fig4d*)`) with each of them listed
+        let edits = self.edits();
+        let label = self.edited_label();
         let alpha = params::field("surface.alpha_deg");
         match self.views.view {
             View::Single => {
@@ -97,17 +101,18 @@ impl App {
                     params: &self.params,
                     solution: &self.solution,
                 };
-                svg::render(&figure::build(&[c], &Plot::ALL, None, width))
+                svg::render(&figure::build_edited(&[c], &Plot::ALL, None, width, &edits))
                     .map_err(FigureExportError::from)
             }
             View::Alphas => {
                 let solved = solved_cases(self)?;
                 let cases = as_cases(&solved, &origin);
-                svg::render(&figure::build(
+                svg::render(&figure::build_edited(
                     &cases,
                     &[Plot::Force, Plot::Tau1, Plot::Tau2],
                     alpha,
                     width,
+                    &edits,
                 ))
                 .map_err(FigureExportError::from)
             }
@@ -120,7 +125,19 @@ impl App {
                 for rx in rxs {
                     let row = solved.iter().filter(|(p, _)| p.surface.rx == rx);
                     let cases = as_cases(row, &origin);
-                    let mut fig = figure::build(&cases, &[Plot::Force, Plot::Tau2], alpha, width);
+                    // rx is each row's: not an edit of the grid
+                    let row_edits: Vec<params::Difference> = edits
+                        .iter()
+                        .filter(|d| d.key != "surface.rx")
+                        .cloned()
+                        .collect();
+                    let mut fig = figure::build_edited(
+                        &cases,
+                        &[Plot::Force, Plot::Tau2],
+                        alpha,
+                        width,
+                        &row_edits,
+                    );
                     // which row of the grid: at the head of each legend
                     for panel in &mut fig.panels {
                         let note = panel.series_note.take().unwrap_or_default();
@@ -133,8 +150,13 @@ impl App {
                     .first()
                     .cloned()
                     .ok_or(FigureExportError::NoCases("grid"))?;
-                first.title =
-                    format!("{origin}: the paper's grid, rx = 1.3, 1.4, 1.5 m × alpha = 90–120°");
+                let grid_edited = edits
+                    .iter()
+                    .any(|d| d.key != "surface.rx" && d.key != "surface.alpha_deg");
+                let grid_label = params::case_label(&origin, grid_edited);
+                first.title = format!(
+                    "{grid_label}: the paper's grid, rx = 1.3, 1.4, 1.5 m × alpha = 90–120°"
+                );
                 // the parameters shared by every row (rx is each legend's)
                 if let (Some(f), Some((p, _))) = (params::field("surface.rx"), solved.first()) {
                     let rx = format!("{}, ", figure::field_text(f, p));
@@ -163,7 +185,7 @@ impl App {
                             .to_string()
                     })
                     .collect();
-                fig.title = format!("{origin}: edited (first) against loaded");
+                fig.title = format!("{label}: edited (first) against loaded");
                 fig.subtitle = format!("edited: {}", what.join(", "));
                 svg::render(&fig).map_err(FigureExportError::from)
             }
@@ -178,7 +200,20 @@ impl App {
                     .map(|(n, _)| n.clone())
                     .unwrap_or_default();
                 let objective = Objective::parse(&name).map_err(FigureExportError::from)?;
-                let title = format!("{origin}: {} over rx × alpha", heatmap::figure_name(&name));
+                // rx and alpha are the map's axes: not edits of it
+                let map_edits: Vec<&params::Difference> = edits
+                    .iter()
+                    .filter(|d| d.key != "surface.rx" && d.key != "surface.alpha_deg")
+                    .collect();
+                let map_label = params::case_label(&origin, !map_edits.is_empty());
+                let mut title = format!(
+                    "{map_label}: {} over rx × alpha",
+                    heatmap::figure_name(&name)
+                );
+                if !map_edits.is_empty() {
+                    let list: Vec<String> = map_edits.iter().map(|d| d.to_string()).collect();
+                    title.push_str(&format!(" (edited: {})", list.join(", ")));
+                }
                 let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
                     .ok_or(FigureExportError::NotTwoAxes)?;
                 heatmap::render(&map).map_err(FigureExportError::from)
@@ -193,7 +228,7 @@ impl App {
                     .as_ref()
                     .map_err(|e| FigureExportError::ForwardFailed(e.clone()))?;
                 let fig = forward::ForwardFigure::of(
-                    &origin,
+                    &label,
                     &self.params,
                     &self.solution,
                     sim,

@@ -93,39 +93,157 @@ impl App {
         })))
     }
 
-    /// The path a save or export prompt starts with: the preset file loaded
-    /// (a CSV beside it), or a name after the embedded preset.
+    /// A workbench on a case as the command line gives it: the preset with
+    /// its `--set` values ([`crate::presets::Case`]), solved once. The
+    /// `--set` values are edits of the preset: the case shows `*`, `r`
+    /// returns to the preset as loaded and `s` saves the case as edited (a
+    /// preset whose own values the check refuses is taken as set).
+    pub fn from_case(case: crate::presets::Case) -> App {
+        let mut app = App::new(case.checked, case.origin);
+        if let Ok(base) = case.base.check() {
+            app.baseline = base;
+        }
+        app
+    }
+
+    /// The case's mark on the status bar and in figures: the preset's name
+    /// with `*` when edited (`fig4d*`, [`crate::params::case_label`]).
+    pub fn edited_label(&self) -> String {
+        crate::params::case_label(&self.preset_label(), self.modified())
+    }
+
+    /// Every value that differs from the preset loaded (or last saved), in
+    /// the field table's order.
+    pub fn edits(&self) -> Vec<crate::params::Difference> {
+        self.params.differences(&self.baseline)
+    }
+
+    /// The embedded preset the loaded file is a shipped copy of, if it is
+    /// one: a file in a `presets/` directory named after an embedded preset
+    /// and holding just what it holds (the repository's own presets). No
+    /// file is read: the preset as loaded is compared.
+    pub fn shipped(&self) -> Option<String> {
+        let Origin::File(p) = &self.origin else {
+            return None;
+        };
+        let dir = p.parent()?.file_name()?;
+        let stem = p.file_stem()?.to_str()?;
+        if dir != "presets" {
+            return None;
+        }
+        let embedded = crate::presets::load_embedded(stem).ok()?;
+        (&embedded == self.baseline.params()).then(|| stem.to_string())
+    }
+
+    /// The path a save or export prompt starts with. A save: the preset
+    /// file loaded (asked before it is overwritten), or `ID-edited.toml`
+    /// for an embedded preset and a shipped one (never proposed). An export
+    /// or a figure: beside the file loaded (in the current directory for an
+    /// embedded or shipped preset), named after the preset, `-edited` when
+    /// the case is (`fig4d-edited.csv`, `fig4d-edited-alphas.svg`).
     pub(super) fn default_path(&self, kind: PromptKind) -> String {
-        let stem = match &self.origin {
-            Origin::Embedded(id) => id.clone(),
-            Origin::File(p) => p
+        let shipped = self.shipped();
+        let file = match (&self.origin, &shipped) {
+            (Origin::File(p), None) => Some(p),
+            _ => None,
+        };
+        let stem = match (&self.origin, shipped) {
+            (_, Some(id)) => id,
+            (Origin::Embedded(id), None) => id.clone(),
+            (Origin::File(p), None) => p
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "flexarm".to_string()),
         };
-        match (kind, &self.origin) {
-            (PromptKind::Save, Origin::File(p)) => p.display().to_string(),
-            (PromptKind::Save, Origin::Embedded(_)) => format!("{stem}-edited.toml"),
-            // beside the preset file it came from
-            (PromptKind::Export, Origin::File(p)) => p.with_extension("csv").display().to_string(),
-            (PromptKind::Export, Origin::Embedded(_)) => format!("{stem}.csv"),
-            // where the CSV goes, named after the view
-            (PromptKind::Figure, origin) => {
-                let name = format!(
+        let edited = self.modified();
+        let beside = |name: String| match file {
+            Some(p) => p.with_file_name(name).display().to_string(),
+            None => name,
+        };
+        use crate::params::edited_stem;
+        match kind {
+            PromptKind::Save => match file {
+                Some(p) => p.display().to_string(),
+                None => format!("{}.toml", edited_stem(&stem, true)),
+            },
+            PromptKind::Export => beside(format!("{}.csv", edited_stem(&stem, edited))),
+            PromptKind::Figure => {
+                let view = self.views.view;
+                // "edited vs loaded" says it already
+                let stem = match view {
+                    super::View::Loaded => stem,
+                    _ => edited_stem(&stem, edited),
+                };
+                beside(format!(
                     "{stem}{}.svg",
-                    super::figure_export::file_suffix(self.views.view)
-                );
-                match origin {
-                    Origin::File(p) => p.with_file_name(name).display().to_string(),
-                    Origin::Embedded(_) => name,
-                }
+                    super::figure_export::file_suffix(view)
+                ))
             }
         }
     }
 
-    /// The path typed in a prompt, taken relative to [`App::cwd`].
+    /// Open the path prompt of `kind` (`s`, `e`, `x`) with its default path,
+    /// or say at once why there is nothing to write: a figure of edited
+    /// against loaded with nothing edited.
+    pub(super) fn open_prompt(&mut self, kind: PromptKind) {
+        if kind == PromptKind::Figure
+            && self.views.view == super::View::Loaded
+            && self.edits().is_empty()
+        {
+            self.error(format!(
+                "no figure: {}",
+                super::figure_export::FigureExportError::NothingEdited
+            ));
+            return;
+        }
+        self.mode = Mode::Prompt(super::Prompt {
+            kind,
+            text: self.default_path(kind),
+            error: None,
+        });
+    }
+
+    /// The file a prompt's text names ([`App::resolve`]), with the
+    /// extension of its kind added when it has none (`.toml`, `.csv`,
+    /// `.svg`), or why it cannot be one (one line).
+    pub(super) fn prompt_path(&self, kind: PromptKind, text: &str) -> Result<PathBuf, String> {
+        if text.trim().is_empty() {
+            return Err("type a file name".to_string());
+        }
+        let mut path = self.resolve(text);
+        let wanted = match kind {
+            PromptKind::Save => "toml",
+            PromptKind::Export => "csv",
+            PromptKind::Figure => "svg",
+        };
+        match path.extension().and_then(|e| e.to_str()) {
+            None | Some("") => {
+                path.set_extension(wanted);
+            }
+            // the picker lists *.toml files: a preset is saved as one
+            Some(other) if kind == PromptKind::Save && other != "toml" => {
+                return Err(format!(
+                    "a preset file ends in .toml (the picker lists only *.toml), not .{}",
+                    crate::params::shown(other)
+                ));
+            }
+            Some(_) => {}
+        }
+        Ok(path)
+    }
+
+    /// The path typed in a prompt: a leading `~/` is the home directory
+    /// (`$HOME`), anything else relative is taken from [`App::cwd`].
     pub(super) fn resolve(&self, text: &str) -> PathBuf {
-        let p = Path::new(text.trim());
+        let text = text.trim();
+        let home = std::env::var_os("HOME").filter(|h| !h.is_empty());
+        if let (Some(rest), Some(home)) = (text.strip_prefix("~/"), &home) {
+            return PathBuf::from(home).join(rest);
+        }
+        if let (true, Some(home)) = (text == "~", &home) {
+            return PathBuf::from(home);
+        }
+        let p = Path::new(text);
         if p.is_absolute() {
             p.to_path_buf()
         } else {
@@ -133,10 +251,83 @@ impl App {
         }
     }
 
+    /// Offer the newest edits kept in `dir` when an earlier session was
+    /// interrupted (`R` loads them), with the preset they were made to read now,
+    /// so that `R` puts them back on top of it; the message says how many wait.
+    /// Reads files: for setting the workbench up, as `flexarm tui` does.
+    pub fn offer_kept_edits(&mut self, dir: &Path) {
+        use crate::presets::recovery;
+        let Some(path) = recovery::latest(dir) else {
+            return;
+        };
+        let origin = recovery::read_origin(&path);
+        let of = match &origin {
+            Some(o) => recovery::origin_label(o),
+            None => path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+        };
+        let when = std::fs::metadata(&path)
+            .and_then(|m| m.modified())
+            .map(|t| format!(" at {} UTC", recovery::stamp(t)))
+            .unwrap_or_default();
+        let n = recovery::waiting(dir);
+        let others = match n {
+            0 | 1 => String::new(),
+            n => format!(" ({n} kept in {}; R loads the newest)", dir.display()),
+        };
+        self.notice = Some(super::Notice::Info(format!(
+            "unsaved edits of {of} were kept when flexarm was interrupted{when}: R loads them{others}"
+        )));
+        self.recovered_from = origin.and_then(|origin| {
+            let preset = crate::presets::load_origin(&origin).ok()?.check().ok()?;
+            Some(RecoveredFrom {
+                path: path.clone(),
+                origin,
+                preset,
+            })
+        });
+        self.recovered = Some(path);
+    }
+
+    /// Put the edits of a recovery preset back on top of the preset they
+    /// were made to: `s` and `r` then refer to it, not to the recovery
+    /// file, and `u` goes back to what was loaded before.
+    fn load_recovered(&mut self, p: Params, from: RecoveredFrom) -> Result<(), LoadError> {
+        let label = crate::presets::recovery::origin_label(&from.origin);
+        let mut p = p;
+        // the recovery file's own name and description are no edit
+        p.name = from.preset.name.clone();
+        p.description = from.preset.description.clone();
+        let p = p.check().map_err(|error| LoadError::Refused {
+            label: label.clone(),
+            error,
+        })?;
+        let before = Undo {
+            params: std::mem::replace(&mut self.params, p),
+            before_load: Some(Box::new((
+                std::mem::replace(&mut self.origin, from.origin),
+                std::mem::replace(&mut self.baseline, from.preset),
+            ))),
+        };
+        self.remember(before);
+        self.request_solve();
+        self.cursor_t = self.cursor_t.clamp(0.0, self.params.trajectory.duration);
+        let edits = crate::params::differences_text(&self.edits());
+        self.info(if edits.is_empty() {
+            format!("the kept edits of {label} are its own values: nothing edited")
+        } else {
+            format!("kept edits of {label} loaded: {edits} (r resets, s saves)")
+        });
+        Ok(())
+    }
+
     /// The parameters as they are written to `path`. An edited case saved
     /// under a new name (from an embedded preset, or to another file) must
     /// not pass for the case it came from ("alpha = 90 deg" when alpha is now
-    /// 102): its name gets "(edited)" and its description lists the changes.
+    /// 102): its name gets ", edited" (`Fig. 4a, edited`, as the CLI names an
+    /// edited case) and its description lists the changes.
     /// Saving back to the file it came from keeps the user's name and
     /// description as they are.
     fn to_save(&self, path: &Path) -> Result<Checked, ParamError> {
@@ -146,7 +337,9 @@ impl App {
         if changes.is_empty() {
             return out.check();
         }
-        const EDITED: &str = " (edited)";
+        // an older save's mark, then the CLI's (`Fig. 4d, edited`)
+        const OLD_EDITED: &str = " (edited)";
+        const EDITED: &str = ", edited";
         const LIST: &str = "; edited: ";
         // the keys an earlier save listed, then the ones changed since
         let (base, listed) = match out.description.find(LIST) {
@@ -166,8 +359,11 @@ impl App {
             // a case of its own, saved again: nothing to list
             return out.check();
         }
+        if let Some(name) = out.name.strip_suffix(OLD_EDITED) {
+            out.name = name.to_string();
+        }
         if !out.name.ends_with(EDITED) {
-            out.name.push_str(EDITED);
+            out.name = crate::params::edited_name(&out.name, true);
         }
         let mut keys: Vec<&str> = listed
             .iter()
@@ -195,6 +391,18 @@ impl App {
     }
 }
 
+/// A recovery preset and the preset its edits were made to (read when the
+/// workbench starts, [`crate::presets::recovery`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecoveredFrom {
+    /// The recovery preset.
+    pub path: PathBuf,
+    /// Where the edited preset came from.
+    pub origin: Origin,
+    /// That preset as it reads now.
+    pub preset: Checked,
+}
+
 /// The picker's list has been found: show it, the loaded preset selected.
 pub(super) fn presets_found(app: &mut App, entries: Vec<Entry>) {
     if let Mode::Picker(pk) = &mut app.mode {
@@ -210,10 +418,14 @@ pub(super) fn presets_found(app: &mut App, entries: Vec<Entry>) {
 /// when it is still open).
 pub(super) fn preset_read(app: &mut App, read: PresetRead) {
     let PresetRead { entry, result } = read;
-    match result
-        .map_err(LoadError::Read)
-        .and_then(|p| app.load(p, &entry))
-    {
+    // a recovery preset whose preset was read at start: back on top of it
+    let from = app
+        .recovered_from
+        .take_if(|r| Origin::File(r.path.clone()) == entry.origin);
+    match result.map_err(LoadError::Read).and_then(|p| match from {
+        Some(from) => app.load_recovered(p, from),
+        None => app.load(p, &entry),
+    }) {
         Ok(()) => {
             if matches!(app.mode, Mode::Picker(_)) {
                 app.mode = Mode::Normal;
@@ -271,5 +483,237 @@ pub(super) fn written(app: &mut App, written: Written) {
             Mode::Prompt(pr) => pr.error = Some(e),
             _ => app.error(&e),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{update, Msg, View};
+    use super::*;
+    use crate::presets::recovery;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("flexarm-files-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    /// fig4d with alpha 100 deg and l2 0.7 m (an edit the key parameters
+    /// of a title do not show).
+    fn fig4d_edited() -> App {
+        let mut a = App::with_preset("fig4d").unwrap();
+        a.modify_params(|p| {
+            p.surface.alpha_deg = 100.0;
+            p.arm.l2 = 0.7;
+        })
+        .unwrap();
+        a.solve_now();
+        a
+    }
+
+    fn prompt_text(a: &App) -> String {
+        match &a.mode {
+            Mode::Prompt(p) => p.text.clone(),
+            m => panic!("a prompt expected, not {m:?}"),
+        }
+    }
+
+    #[test]
+    fn an_edited_case_is_exported_and_drawn_as_edited_with_every_edit() {
+        let mut a = fig4d_edited();
+        assert_eq!(a.edited_label(), "fig4d*");
+        update(&mut a, Msg::Export);
+        assert_eq!(prompt_text(&a), "fig4d-edited.csv");
+        update(&mut a, Msg::Cancel);
+        update(&mut a, Msg::Figure);
+        assert_eq!(prompt_text(&a), "fig4d-edited.svg");
+        update(&mut a, Msg::Cancel);
+        let svg = a.view_svg().unwrap();
+        assert!(svg.contains("Fig. 4d, edited (fig4d*)"), "the title");
+        assert!(
+            svg.contains("edited: arm.l2 = 0.7 m, surface.alpha_deg = 100 deg"),
+            "every edit listed"
+        );
+        assert!(!svg.contains("Fig. 4d (fig4d)"), "never the preset's title");
+        // the alphas: alpha is the compared field, l2 is still an edit
+        a.views.view = View::Alphas;
+        super::super::views::sync(&mut a);
+        update(&mut a, Msg::Figure);
+        assert_eq!(prompt_text(&a), "fig4d-edited-alphas.svg");
+        update(&mut a, Msg::Cancel);
+        let svg = a.view_svg().unwrap();
+        assert!(svg.contains("edited: arm.l2 = 0.7 m"), "{}", &svg[..2000]);
+        // as it is, the preset keeps its name
+        let plain = App::with_preset("fig4d").unwrap();
+        assert_eq!(plain.default_path(PromptKind::Export), "fig4d.csv");
+        let svg = plain.view_svg().unwrap();
+        assert!(svg.contains("Fig. 4d (fig4d): Paper case") && !svg.contains("edited"));
+    }
+
+    #[test]
+    fn set_at_start_is_an_edit_of_the_preset() {
+        let base = crate::presets::load_embedded("quintic-profile").unwrap();
+        let mut p = base.clone();
+        p.set_text("flex.hub", "root").unwrap();
+        let case = crate::presets::Case {
+            base,
+            checked: p.check().unwrap(),
+            origin: Origin::Embedded("quintic-profile".into()),
+        };
+        let mut a = App::from_case(case);
+        assert!(a.modified(), "shown with *");
+        assert_eq!(a.edited_label(), "quintic-profile*");
+        let saved = a.to_save(&a.cwd.join("x.toml")).unwrap();
+        assert!(saved.name.ends_with(", edited"), "{}", saved.name);
+        assert!(
+            saved.description.contains("flex.hub = root"),
+            "{}",
+            saved.description
+        );
+        update(&mut a, Msg::Reset);
+        assert!(!a.modified(), "r returns to the preset as loaded");
+        assert_eq!(a.params.flex.hub, crate::params::HubModel::Chord);
+    }
+
+    #[test]
+    fn kept_edits_come_back_on_top_of_their_preset() {
+        let dir = scratch("kept");
+        let state = dir.join("state");
+        // a preset file of the user's, edited, then interrupted
+        let file = dir.join("fig4a-edited.toml");
+        let mut own = crate::presets::load_embedded("fig4a").unwrap();
+        own.name = "Mine".into();
+        std::fs::write(&file, own.to_toml_string()).unwrap();
+        let mut a = App::new(own.check().unwrap(), Origin::File(file.clone()));
+        a.modify_params(|p| p.surface.alpha_deg = 101.0).unwrap();
+        let kept = recovery::save(&state, &a.params, &a.origin).unwrap();
+        let name = kept.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(name.starts_with("recovered-fig4a-edited-2"), "{name}");
+        // the next start offers them, saying how many wait
+        let mut b = App::with_preset("fig3a").unwrap();
+        b.cwd = dir.clone();
+        b.offer_kept_edits(&state);
+        let said = format!("{:?}", b.notice);
+        assert!(
+            said.contains("unsaved edits of fig4a-edited.toml"),
+            "{said}"
+        );
+        assert!(said.contains("R loads them"), "{said}");
+        crate::tui::dispatch(&mut b, Msg::LoadRecovered);
+        assert_eq!(b.origin, Origin::File(file.clone()), "the original file");
+        assert_eq!(b.edited_label(), "fig4a-edited.toml*");
+        assert_eq!(b.params.name, "Mine", "its name, not the recovery file's");
+        assert_eq!(b.params.surface.alpha_deg, 101.0);
+        assert_eq!(b.default_path(PromptKind::Save), file.display().to_string());
+        assert!(recovery::latest(&state).is_none(), "offered once");
+        // interrupted again: named after the original, one kept
+        let again = recovery::save(&state, &b.params, &b.origin).unwrap();
+        let name = again.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(name.starts_with("recovered-fig4a-edited-2"), "{name}");
+        assert_eq!(std::fs::read_dir(&state).unwrap().count(), 1);
+        // r goes back to the file as it reads
+        update(&mut b, Msg::Reset);
+        assert!(!b.modified());
+        assert_eq!(b.params.surface.alpha_deg, 90.0);
+        // u goes back to what was loaded before
+        update(&mut b, Msg::Undo);
+        update(&mut b, Msg::Undo);
+        assert_eq!(b.preset_label(), "fig3a");
+        // an embedded preset's kept edits too
+        let mut c = App::with_preset("fig4d").unwrap();
+        c.offer_kept_edits(&state);
+        crate::tui::dispatch(&mut c, Msg::LoadRecovered);
+        assert_eq!(c.origin, Origin::File(file));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_shipped_preset_is_never_proposed_and_any_other_file_is_asked_for() {
+        let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/fig4d.toml");
+        let p = crate::presets::load_file(&shipped).unwrap();
+        let mut a = App::new(p.check().unwrap(), Origin::File(shipped.clone()));
+        assert_eq!(a.shipped().as_deref(), Some("fig4d"));
+        a.modify_params(|p| p.surface.alpha_deg = 100.0).unwrap();
+        assert_eq!(a.default_path(PromptKind::Save), "fig4d-edited.toml");
+        assert_eq!(a.default_path(PromptKind::Export), "fig4d-edited.csv");
+        // a file of the user's: proposed, and asked for by name
+        let dir = scratch("ask");
+        let mine = dir.join("mine.toml");
+        std::fs::write(&mine, p.to_toml_string()).unwrap();
+        let mut b = App::new(p.check().unwrap(), Origin::File(mine.clone()));
+        assert_eq!(b.shipped(), None);
+        b.modify_params(|p| p.surface.alpha_deg = 100.0).unwrap();
+        crate::tui::dispatch(&mut b, Msg::Save);
+        assert_eq!(prompt_text(&b), mine.display().to_string());
+        crate::tui::dispatch(&mut b, Msg::Enter);
+        assert_eq!(
+            b.mode,
+            Mode::Confirm(Confirm::Overwrite {
+                kind: PromptKind::Save,
+                path: mine.clone()
+            })
+        );
+        let read = crate::presets::load_file(&mine).unwrap();
+        assert_eq!(
+            read.surface.alpha_deg, 120.0,
+            "not written before the answer"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn prompts_expand_the_home_directory_and_add_the_extension() {
+        let mut a = App::with_preset("fig4d").unwrap();
+        a.cwd = PathBuf::from("/somewhere");
+        if let Some(home) = std::env::var_os("HOME").filter(|h| !h.is_empty()) {
+            assert_eq!(
+                a.prompt_path(PromptKind::Export, "~/x.csv").unwrap(),
+                PathBuf::from(home).join("x.csv")
+            );
+        }
+        for (kind, file) in [
+            (PromptKind::Export, "out.csv"),
+            (PromptKind::Figure, "out.svg"),
+            (PromptKind::Save, "out.toml"),
+        ] {
+            assert_eq!(
+                a.prompt_path(kind, "out").unwrap(),
+                PathBuf::from("/somewhere").join(file)
+            );
+        }
+        // a name with its own extension keeps it
+        assert_eq!(
+            a.prompt_path(PromptKind::Export, "run.txt").unwrap(),
+            PathBuf::from("/somewhere/run.txt")
+        );
+        assert!(a.prompt_path(PromptKind::Save, "a.json").is_err());
+        assert!(a.prompt_path(PromptKind::Save, "  ").is_err());
+    }
+
+    #[test]
+    fn x_in_edited_vs_loaded_with_nothing_edited_refuses_at_once() {
+        let mut a = App::with_preset("fig4d").unwrap();
+        a.views.view = View::Loaded;
+        update(&mut a, Msg::Figure);
+        assert_eq!(a.mode, Mode::Normal, "no prompt");
+        assert!(
+            matches!(&a.notice, Some(super::super::Notice::Error(e)) if e.contains("nothing is edited")),
+            "{:?}",
+            a.notice
+        );
+    }
+
+    #[test]
+    fn the_prompt_names_the_directory_relative_paths_are_taken_from() {
+        let mut a = App::with_preset("fig4d").unwrap();
+        a.cwd = PathBuf::from("/srv/runs");
+        update(&mut a, Msg::Resize(120, 40));
+        update(&mut a, Msg::Export);
+        let area = ratatui::layout::Rect::new(0, 0, 120, 40);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        ratatui::widgets::Widget::render(&a, area, &mut buf);
+        let text: String = buf.content().iter().map(|c| c.symbol()).collect();
+        assert!(text.contains("/srv/runs"), "the directory is named");
     }
 }

@@ -29,6 +29,7 @@ mod update;
 mod views;
 
 pub use effect::{Content, Effect, WriteError, WriteFile};
+pub use files::RecoveredFrom;
 pub use frequency::ArmFrequency;
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};

@@ -161,6 +161,9 @@ pub struct App {
     /// A recovery preset (unsaved edits kept when an earlier session was
     /// interrupted) that `R` loads.
     pub recovered: Option<PathBuf>,
+    /// The preset the edits of [`App::recovered`] were made to, read at
+    /// start: `R` puts them back on top of it ([`super::RecoveredFrom`]).
+    pub recovered_from: Option<super::RecoveredFrom>,
     /// When false, every solve is done inline (tests); when true, every
     /// solve and view is left pending for the event loop's workers: nothing
     /// is computed on the thread that reads keys and signals.
@@ -213,6 +216,7 @@ impl App {
             cwd: PathBuf::from("."),
             quit: false,
             recovered: None,
+            recovered_from: None,
             background: false,
             queued_write: None,
             workspace: Workspace::default(),

@@ -218,8 +218,16 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         }
         Msg::LoadRecovered => match app.recovered.take() {
             Some(path) => {
+                // named after the preset its edits were made to, if known
+                let label = match &app.recovered_from {
+                    Some(r) if r.path == path => format!(
+                        "the kept edits of {}",
+                        crate::presets::recovery::origin_label(&r.origin)
+                    ),
+                    _ => path.display().to_string(),
+                };
                 let entry = Entry {
-                    label: path.display().to_string(),
+                    label,
                     name: String::new(),
                     description: String::new(),
                     origin: Origin::File(path),
@@ -250,11 +258,7 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
                 Msg::Export => PromptKind::Export,
                 _ => PromptKind::Figure,
             };
-            app.mode = Mode::Prompt(Prompt {
-                kind,
-                text: app.default_path(kind),
-                error: None,
-            });
+            app.open_prompt(kind);
         }
         Msg::Reset => {
             if app.modified() {
@@ -388,27 +392,13 @@ fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) ->
     match msg {
         Msg::Cancel => Mode::Normal,
         Msg::Enter => {
-            if pr.text.trim().is_empty() {
-                pr.error = Some("type a file name".to_string());
-                return Mode::Prompt(pr);
-            }
-            let mut path = app.resolve(&pr.text);
-            if pr.kind == PromptKind::Save {
-                // the picker lists *.toml files: a preset is saved as one
-                match path.extension().and_then(|e| e.to_str()) {
-                    None => {
-                        path.set_extension("toml");
-                    }
-                    Some("toml") => {}
-                    Some(other) => {
-                        pr.error = Some(format!(
-                            "a preset file ends in .toml (the picker lists only *.toml), not .{}",
-                            crate::params::shown(other)
-                        ));
-                        return Mode::Prompt(pr);
-                    }
+            let path = match app.prompt_path(pr.kind, &pr.text) {
+                Ok(path) => path,
+                Err(e) => {
+                    pr.error = Some(e);
+                    return Mode::Prompt(pr);
                 }
-            }
+            };
             // the answer, Msg::Written, closes the prompt, shows why not, or
             // asks before replacing a file
             match app.write_request(pr.kind, path, false) {
@@ -451,7 +441,14 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
             Mode::Normal
         }
         (Msg::Yes, Confirm::Discard(entry)) => {
-            effects.push(Effect::ReadPreset(entry));
+            // kept edits are marked loaded as `R` without edits marks them
+            let kept = matches!(&app.recovered_from,
+                Some(r) if Origin::File(r.path.clone()) == entry.origin);
+            effects.push(if kept {
+                Effect::TakeRecovered(entry)
+            } else {
+                Effect::ReadPreset(entry)
+            });
             Mode::Normal
         }
         (Msg::No | Msg::Cancel, _) => Mode::Normal,

@@ -174,7 +174,7 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     match &app.mode {
         Mode::Help(scroll) => help::render(*scroll, area, &theme, buf),
         Mode::Picker(p) => picker::render(p, area, &theme, buf),
-        Mode::Prompt(p) => prompt::render_prompt(p, area, &theme, buf),
+        Mode::Prompt(p) => prompt::render_prompt(p, &app.cwd, area, &theme, buf),
         Mode::Confirm(c) => prompt::render_confirm(app, c, area, &theme, buf),
         Mode::Normal | Mode::Editing(_) => {}
     }

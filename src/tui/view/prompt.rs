@@ -8,6 +8,17 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
+use std::path::Path;
+
+/// `dir` as it is shown: under the home directory as `~/…`.
+fn home_short(dir: &Path) -> String {
+    let home = std::env::var_os("HOME").filter(|h| !h.is_empty());
+    match home.as_deref().and_then(|h| dir.strip_prefix(h).ok()) {
+        Some(rest) if rest.as_os_str().is_empty() => "~".to_string(),
+        Some(rest) => format!("~/{}", rest.display()),
+        None => dir.display().to_string(),
+    }
+}
 
 fn dialog(title: String, lines: Vec<Line<'_>>, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let w = area.width.saturating_sub(10).clamp(40, 76);
@@ -24,7 +35,7 @@ fn dialog(title: String, lines: Vec<Line<'_>>, area: Rect, theme: &Theme, buf: &
 }
 
 /// Draw a path prompt.
-pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
+pub fn render_prompt(p: &Prompt, cwd: &Path, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let (title, what) = match p.kind {
         PromptKind::Save => (
             " Save preset ",
@@ -55,10 +66,16 @@ pub fn render_prompt(p: &Prompt, area: Rect, theme: &Theme, buf: &mut Buffer) {
             lines.push(Line::styled(l, theme.error()));
         }
     }
-    for l in wrap(
-        "Enter writes · Esc cancels · Ctrl-U clears; a relative path is taken from the directory flexarm was started in",
-        inner_w,
-    ) {
+    let ext = match p.kind {
+        PromptKind::Save => ".toml",
+        PromptKind::Figure => ".svg",
+        PromptKind::Export => ".csv",
+    };
+    let help = format!(
+        "Enter writes · Esc cancels · Ctrl-U clears; a relative path is taken from {} (where flexarm was started), ~/ is your home; {ext} is added to a name without one",
+        home_short(cwd)
+    );
+    for l in wrap(&help, inner_w) {
         lines.push(Line::styled(l, theme.dim()));
     }
     dialog(title.to_string(), lines, area, theme, buf);
@@ -77,7 +94,14 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
         ),
         Confirm::Overwrite { path, .. } => (
             " Overwrite? ",
-            format!("{} exists. Overwrite it?", path.display()),
+            if Some(path) == app_origin_file(app) {
+                format!(
+                    "{} exists: it is the preset loaded. Overwrite it with the values edited?",
+                    path.display()
+                )
+            } else {
+                format!("{} exists. Overwrite it?", path.display())
+            },
         ),
         Confirm::Discard(e) => (
             " Load preset? ",
@@ -109,4 +133,12 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
     }
     lines.push(Line::from(keys));
     dialog(fit(title, inner_w), lines, area, theme, buf);
+}
+
+/// The file the preset loaded came from, if it came from one.
+fn app_origin_file(app: &App) -> Option<&std::path::PathBuf> {
+    match &app.origin {
+        crate::presets::Origin::File(p) => Some(p),
+        crate::presets::Origin::Embedded(_) => None,
+    }
 }

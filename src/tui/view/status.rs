@@ -27,6 +27,14 @@ pub fn solve_time_text(d: Duration) -> String {
     }
 }
 
+/// The fewest characters a long preset name is cut to (with …) to make
+/// room for the rest of the status bar.
+const LABEL_MIN: usize = 20;
+
+/// The fewest characters it is cut to when the bar is still too long: then
+/// the verdict's end gives way, never the time cursor.
+const LABEL_FLOOR: usize = 10;
+
 /// The name of the view shown, long and short, unless it is the single
 /// case.
 fn view_names(app: &App) -> Option<[String; 2]> {
@@ -75,7 +83,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             .copied()
             .unwrap_or(0.0)
     );
-    let label = app.preset_label();
+    let mut label = app.preset_label();
     let name = &app.params.name;
     // the caveat after the verdict, shorter where the bar is narrow
     let exact = app.solution.summary.exact.map(|w| w.preactuation_s);
@@ -103,6 +111,24 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     } else {
         &[""]
     };
+    // a long preset name (a file's) is cut, with …, before anything else
+    // gives way: down to LABEL_MIN characters (a shorter one is never cut)
+    let mouse_w = if app.mouse_capture { 0 } else { 12 };
+    let solve_w = match &view_names {
+        Some([long, _]) => long.chars().count(),
+        None => solve.chars().count(),
+    };
+    // the bar's other parts and separators (11: the spaces, `*`, `⚠` and
+    // the three │ between them)
+    let others = 11
+        + solve_w
+        + t.chars().count()
+        + verdict.chars().count()
+        + suffixes[0].chars().count()
+        + mouse_w;
+    if label.chars().count() + others > w {
+        label = fit(&label, w.saturating_sub(others).max(LABEL_MIN));
+    }
     // a view other than the single case is named in place of the solve
     // time (the longer name where it fits)
     let mut solve = solve;
@@ -136,6 +162,23 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         }
     }
     verdict.push_str(suffix);
+    // the time cursor always shows: what is still too long is the verdict's
+    // end, cut with …
+    // (the preset name first, down to LABEL_FLOOR)
+    let total = fixed + verdict.chars().count() + mouse_w;
+    if total > w {
+        let mut excess = total - w;
+        let l = label.chars().count();
+        let give = excess.min(l.saturating_sub(LABEL_FLOOR));
+        if give > 0 {
+            label = fit(&label, l - give);
+            excess -= give;
+        }
+        if excess > 0 {
+            let keep = verdict.chars().count().saturating_sub(excess).max(1);
+            verdict = fit(&verdict, keep);
+        }
+    }
     let show_name = fixed + verdict.chars().count() + name.chars().count() + 3 <= w;
     let mut spans = vec![Span::styled(format!(" {label}"), theme.title(true))];
     spans.push(if app.modified() {
