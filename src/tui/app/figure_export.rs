@@ -83,6 +83,27 @@ fn as_cases<'a>(
         .collect()
 }
 
+/// The most edits a one-line title lists (the rest are counted).
+const TITLE_EDITS: usize = 3;
+
+/// ` (edited: arm.l2 = 0.7 m, … and 2 more)` for a figure whose title is
+/// its only line, or nothing without edits.
+fn edits_note(edits: &[&params::Difference]) -> String {
+    if edits.is_empty() {
+        return String::new();
+    }
+    let shown: Vec<String> = edits
+        .iter()
+        .take(TITLE_EDITS)
+        .map(|d| d.to_string())
+        .collect();
+    let more = match edits.len() {
+        n if n > TITLE_EDITS => format!(" and {} more", n - TITLE_EDITS),
+        _ => String::new(),
+    };
+    format!(" (edited: {}{more})", shown.join(", "))
+}
+
 impl App {
     /// The view on screen as SVG text, or why it cannot be drawn yet (one
     /// line).
@@ -210,10 +231,7 @@ impl App {
                     "{map_label}: {} over rx × alpha",
                     heatmap::figure_name(&name)
                 );
-                if !map_edits.is_empty() {
-                    let list: Vec<String> = map_edits.iter().map(|d| d.to_string()).collect();
-                    title.push_str(&format!(" (edited: {})", list.join(", ")));
-                }
+                title.push_str(&edits_note(&map_edits));
                 let map = heatmap::HeatMap::of(sweep, cases, &objective, &title)
                     .ok_or(FigureExportError::NotTwoAxes)?;
                 heatmap::render(&map).map_err(FigureExportError::from)
@@ -227,13 +245,13 @@ impl App {
                     .as_ref()
                     .as_ref()
                     .map_err(|e| FigureExportError::ForwardFailed(e.clone()))?;
-                let fig = forward::ForwardFigure::of(
-                    &label,
-                    &self.params,
-                    &self.solution,
-                    sim,
-                    self.cursor_t,
-                );
+                // named as an edited case is: `Fig. 4d, edited (fig4d*)`
+                let mut named = self.params.params().clone();
+                named.name = params::edited_name(&named.name, !edits.is_empty());
+                let mut fig =
+                    forward::ForwardFigure::of(&label, &named, &self.solution, sim, self.cursor_t);
+                let all: Vec<&params::Difference> = edits.iter().collect();
+                fig.title.push_str(&edits_note(&all));
                 forward::render(&fig).map_err(FigureExportError::from)
             }
         }

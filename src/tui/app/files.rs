@@ -143,8 +143,12 @@ impl App {
     /// the case is (`fig4d-edited.csv`, `fig4d-edited-alphas.svg`).
     pub(super) fn default_path(&self, kind: PromptKind) -> String {
         let shipped = self.shipped();
+        // a kept-edits file loaded as it is (its preset unknown or gone)
+        // lives in the state directory: nothing is proposed there either
+        let kept = matches!(&self.origin, Origin::File(p)
+            if p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with("recovered-")));
         let file = match (&self.origin, &shipped) {
-            (Origin::File(p), None) => Some(p),
+            (Origin::File(p), None) if !kept => Some(p),
             _ => None,
         };
         let stem = match (&self.origin, shipped) {
@@ -153,6 +157,7 @@ impl App {
             (Origin::File(p), None) => p
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
+                .map(|s| s.trim_start_matches("recovered-").to_string())
                 .unwrap_or_else(|| "flexarm".to_string()),
         };
         let edited = self.modified();
@@ -275,7 +280,7 @@ impl App {
         let n = recovery::waiting(dir);
         let others = match n {
             0 | 1 => String::new(),
-            n => format!(" ({n} kept in {}; R loads the newest)", dir.display()),
+            n => format!(" (the newest of {n} kept in {})", dir.display()),
         };
         self.notice = Some(super::Notice::Info(format!(
             "unsaved edits of {of} were kept when flexarm was interrupted{when}: R loads them{others}"
@@ -544,6 +549,14 @@ mod tests {
         update(&mut a, Msg::Cancel);
         let svg = a.view_svg().unwrap();
         assert!(svg.contains("edited: arm.l2 = 0.7 m"), "{}", &svg[..2000]);
+        // the heat map: rx and alpha are its axes, l2 is an edit
+        a.views.view = View::HeatMap;
+        super::super::views::sync(&mut a);
+        a.settle();
+        super::super::views::sync(&mut a);
+        let svg = a.view_svg().unwrap();
+        assert!(svg.contains("fig4d*: "), "named as edited");
+        assert!(svg.contains("(edited: arm.l2 = 0.7 m)"), "its edit listed");
         // as it is, the preset keeps its name
         let plain = App::with_preset("fig4d").unwrap();
         assert_eq!(plain.default_path(PromptKind::Export), "fig4d.csv");
@@ -625,6 +638,13 @@ mod tests {
         c.offer_kept_edits(&state);
         crate::tui::dispatch(&mut c, Msg::LoadRecovered);
         assert_eq!(c.origin, Origin::File(file));
+        // two presets' edits waiting: the message says so
+        recovery::save(&state, &c.params, &Origin::Embedded("fig3b".into())).unwrap();
+        recovery::save(&state, &c.params, &Origin::Embedded("fig5a".into())).unwrap();
+        let mut d = App::with_preset("fig4d").unwrap();
+        d.offer_kept_edits(&state);
+        let said = format!("{:?}", d.notice);
+        assert!(said.contains("(the newest of 2 kept in "), "{said}");
         let _ = std::fs::remove_dir_all(&dir);
     }
 
@@ -660,6 +680,22 @@ mod tests {
             "not written before the answer"
         );
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_kept_edits_file_loaded_as_it_is_proposes_nothing_in_the_state_directory() {
+        let p = crate::presets::load_embedded("fig4a").unwrap();
+        let kept = PathBuf::from("/state/flexarm/recovered-fig4a-20261225-0130.toml");
+        let mut a = App::new(p.check().unwrap(), Origin::File(kept));
+        a.modify_params(|p| p.surface.alpha_deg = 100.0).unwrap();
+        assert_eq!(
+            a.default_path(PromptKind::Save),
+            "fig4a-20261225-0130-edited.toml"
+        );
+        assert_eq!(
+            a.default_path(PromptKind::Export),
+            "fig4a-20261225-0130-edited.csv"
+        );
     }
 
     #[test]
