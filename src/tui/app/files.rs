@@ -279,7 +279,7 @@ impl App {
             .unwrap_or_default();
         let n = recovery::waiting(dir);
         let others = match n {
-            0 | 1 => String::new(),
+            0 | 1 => format!(" (kept in {})", dir.display()),
             n => format!(" (the newest of {n} kept in {})", dir.display()),
         };
         self.notice = Some(super::Notice::Info(format!(
