@@ -1,13 +1,12 @@
 //! The `flexarm` binary: parse the command line and dispatch.
 
-use clap::Parser;
 use std::io::Write;
 
 fn main() {
     let args: Vec<String> = std::env::args_os()
         .map(|a| a.to_string_lossy().into_owned())
         .collect();
-    let done = match flexarm::cli::Cli::try_parse() {
+    let done = match flexarm::cli::Cli::try_parse_with_keys() {
         Ok(cli) => flexarm::cli::dispatch(cli),
         Err(e) => flexarm::cli::usage::refused(&e, &args),
     };

@@ -164,12 +164,14 @@ fn drive(seed: u64, events: usize) {
             Event::Key(ev) => {
                 let m = keys::to_msg(&ev, app.input_mode());
                 // no Ctrl combination acts as its letter: only Ctrl-C,
-                // Ctrl-L, Ctrl-Z (suspend, the event loop's) and (in an
-                // entry) Ctrl-U do anything
+                // Ctrl-L, Ctrl-Z (suspend, the event loop's), (in an
+                // entry) Ctrl-U and (in the main screen) Ctrl-R, redo, do
+                // anything
                 if let (true, KeyCode::Char(c)) =
                     (ev.modifiers.contains(KeyModifiers::CONTROL), ev.code)
                 {
-                    if !"cClLuUzZ".contains(c) {
+                    let redo = "rR".contains(c) && matches!(m, Some(Msg::Redo));
+                    if !"cClLuUzZ".contains(c) && !redo {
                         assert!(m.is_none(), "seed {seed}, event {n}: Ctrl-{c} gave {m:?}");
                     }
                 }

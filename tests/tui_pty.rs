@@ -158,7 +158,7 @@ fn keys_edit_save_and_quit_leave_the_terminal_clean() {
     t.wait_for("fig4a*");
     // help overlay and back
     t.send("?");
-    t.wait_for("Keys (? or Esc closes)");
+    t.wait_for("Keys (Esc, ? or q closes)");
     t.send("\x1b");
     // play a little, pause
     t.send(" ");
@@ -220,7 +220,7 @@ fn the_heat_map_is_computed_in_the_background_and_enter_loads_a_cell() {
     t.wait_for("1.38 m");
     // u takes it back; nothing is edited, so q quits at once
     t.send("u");
-    t.wait_for("undone (0 more)");
+    t.wait_for("undone: surface.rx");
     t.send("q");
     let status = t.finish();
     assert!(
@@ -240,7 +240,7 @@ fn quitting_with_unsaved_edits_asks_first() {
     t.wait_for("fig3a*");
     t.send("q");
     t.wait_for("unsaved edits");
-    t.send("y");
+    t.send("d");
     let status = t.finish();
     assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
     assert!(!t.screen.screen().alternate_screen());
@@ -278,13 +278,18 @@ fn ctrl_keys_do_not_act_as_their_letters_and_ctrl_l_redraws() {
         String::from_utf8_lossy(&t.raw[before..(before + 200).min(t.raw.len())])
     );
     t.wait_for("Initial state");
-    // Ctrl-C asks; the dialog says that a second Ctrl-C quits, and it does
+    // Ctrl-C asks; the dialog says that a second Ctrl-C quits with the
+    // edits kept, as an interrupt from outside keeps them, and it does
     t.send("\x03");
-    t.wait_for("Ctrl-C quit without saving");
+    t.wait_for("Ctrl-C quit, the edits kept");
     t.send("\x03");
     let status = t.finish();
-    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(matches!(status, WaitStatus::Signaled(..)), "{status:?}");
     assert!(!t.screen.screen().alternate_screen());
+    let kept = std::fs::read_dir(dir.join("state").join("flexarm"))
+        .expect("the edits kept")
+        .count();
+    assert_eq!(kept, 1);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -304,8 +309,8 @@ fn a_dialog_open_when_the_terminal_shrinks_says_it_is_waiting() {
         NonZeroU16::new(70).expect("cols"),
     );
     t.wait_for("A question is waiting");
-    t.wait_for("y quits");
-    t.send("y");
+    t.wait_for("discards");
+    t.send("d");
     let status = t.finish();
     assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
     let _ = std::fs::remove_dir_all(&dir);
@@ -323,7 +328,7 @@ fn a_typed_value_replaces_the_old_one() {
     assert!(!t.text().contains("2.03"), "{}", t.text());
     t.send("q");
     t.wait_for("unsaved edits");
-    t.send("y");
+    t.send("d");
     let status = t.finish();
     assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
     let _ = std::fs::remove_dir_all(&dir);
@@ -619,7 +624,7 @@ fn ctrl_z_and_sigtstp_suspend_with_the_terminal_restored_and_sigcont_redraws() {
         t.wait_for("Link properties");
         // raw again: a key is taken at once, not at the end of a line
         t.send("?");
-        t.wait_for("Keys (? or Esc closes)");
+        t.wait_for("Keys (Esc, ? or q closes)");
         t.send("\x1b");
     }
     t.send("q");
@@ -679,7 +684,7 @@ fn q_and_sigterm_are_answered_at_once_while_a_job_runs() {
         if ending == "q" {
             t.send("q");
             t.wait_for("unsaved edits");
-            t.send("y");
+            t.send("d");
         } else {
             kill(&t, "TERM");
         }

@@ -142,6 +142,38 @@ fn quit_dialog_80x24() {
 }
 
 #[test]
+fn quit_dialog_120x40() {
+    let mut a = app("fig3a");
+    update(&mut a, Msg::Step(1));
+    update(&mut a, Msg::Quit);
+    snap("quit_dialog_120x40", &mut a, 120, 40);
+}
+
+/// `u` says what it undid, and `U` is offered in the hint row.
+#[test]
+fn undo_says_what() {
+    for (w, h) in [(120, 40), (80, 24)] {
+        let mut a = app("fig3a");
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Undo);
+        snap(&format!("undo_says_what_{w}x{h}"), &mut a, w, h);
+    }
+}
+
+/// A value typed on a choice-less field keeps its unit beside it, and
+/// text that is not a number is said to be so.
+#[test]
+fn not_a_number_80x24() {
+    let mut a = app("fig3a");
+    update(&mut a, Msg::Enter);
+    for c in "0,8".chars() {
+        update(&mut a, Msg::Input(c));
+    }
+    update(&mut a, Msg::Enter);
+    snap("not_a_number_80x24", &mut a, 80, 24);
+}
+
+#[test]
 fn save_prompt_with_an_error_80x24() {
     use flexarm::tui::app::{Effect, WriteError, Written};
     let mut a = app("fig3a");

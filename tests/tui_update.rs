@@ -178,7 +178,7 @@ fn an_invalid_typed_value_leaves_params_unchanged() {
     match &app.mode {
         Mode::Editing(ed) => {
             let e = ed.error.as_deref().unwrap();
-            assert!(e.contains("surface.alpha_deg = abc"), "{e}");
+            assert!(e.contains("surface.alpha_deg: abc is not a number"), "{e}");
         }
         other => panic!("still editing expected, got {other:?}"),
     }

@@ -25,10 +25,7 @@ flexarm run fig4d --csv - | head         CSV to stdout\n  \
 flexarm plot fig4d --svg fig4d.svg       SVG figure: force, torques, deflection\n  \
 flexarm plot fig5d --series force,w --svg -   chosen panels, SVG to stdout\n  \
 flexarm plot fig4d --compare surface.alpha_deg=90,100,110,120 --svg alpha.svg\n  \
-flexarm keys                             every parameter key, unit and range\n\n\
-Workbench keys: ? help · q quit · Tab panel · j/k field · h/l step (H/L ten) · Enter type a value · \
-u undo · r reset · [ ] time cursor · Space play · z zoom · p presets · s save · e export CSV · x SVG figure · \
-v forward check · t theme · Ctrl-L redraw · Ctrl-Z suspend"
+flexarm keys                             every parameter key, unit and range"
 )]
 pub struct Cli {
     /// What to do (default: open the workbench).
@@ -42,6 +39,28 @@ pub struct Cli {
     /// The colours (`--theme`).
     #[command(flatten)]
     pub theme: Theme,
+}
+
+impl Cli {
+    /// The command line's grammar, its help ending with the workbench's
+    /// keys as the key table has them ([`crate::tui::keys::help_text`]):
+    /// the same list as the help overlay's, made at run time.
+    pub fn command_with_keys() -> clap::Command {
+        let cmd = <Cli as clap::CommandFactory>::command();
+        let examples = cmd
+            .get_after_help()
+            .map(|h| h.to_string())
+            .unwrap_or_default();
+        cmd.after_help(format!("{examples}\n\n{}", crate::tui::keys::help_text()))
+    }
+
+    /// Parse the command line as [`clap::Parser::try_parse`] does, with the
+    /// help of [`Cli::command_with_keys`].
+    pub fn try_parse_with_keys() -> Result<Cli, clap::Error> {
+        let mut cmd = Self::command_with_keys();
+        let matches = cmd.try_get_matches_from_mut(std::env::args_os())?;
+        <Cli as clap::FromArgMatches>::from_arg_matches(&matches).map_err(|e| e.format(&mut cmd))
+    }
 }
 
 /// The subcommands.

@@ -4,129 +4,370 @@
 //! The same key means different things in different modes (`q` quits in the
 //! main screen and is a letter in a file name), so the mapping takes the
 //! [`InputMode`].
+//!
+//! The main screen's keys are one table, [`KEYS`]: each row has the keys
+//! it binds and the message each sends, the text of the help overlay and
+//! of `--help` ([`help_text`]), and the short labels the hint row offers
+//! where they apply ([`Hint`]). The key handling of the main screen, the
+//! help overlay, the hint row and `--help` are all made from it.
 
 use super::app::{InputMode, Msg};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
-/// One line of the help overlay: the keys and what they do.
-pub struct KeyHelp {
-    /// The keys, as shown.
+/// Where the hint row offers a key (the key itself acts in the whole main
+/// screen, as its bindings say).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum When {
+    /// The single case, the compare views and the forward check, on any
+    /// field.
+    Fields,
+    /// As [`When::Fields`], on a field that takes a number (typed).
+    Number,
+    /// As [`When::Fields`], on a choice (or on / off) field.
+    Choice,
+    /// The single case only.
+    Single,
+    /// A compare view.
+    Compare,
+    /// The forward check.
+    Forward,
+    /// The heat map.
+    HeatMap,
+    /// Everywhere in the main screen.
+    Always,
+    /// Edits kept from an interrupted session wait to be loaded.
+    Recovered,
+    /// There is something to redo.
+    Redo,
+}
+
+/// What the hint row shows for a key where it applies: the key as shown,
+/// a word or two, and its priority (0 is kept first where room is short).
+#[derive(Debug, Clone, Copy)]
+pub struct Hint {
+    /// Where.
+    pub when: When,
+    /// The key, as the row shows it.
+    pub key: &'static str,
+    /// What it does there, in a word or two.
+    pub label: &'static str,
+    /// 0 is the most needed.
+    pub priority: u8,
+}
+
+/// A key press and the message it sends in the main screen.
+#[derive(Debug, Clone)]
+pub struct Bind {
+    /// The key.
+    pub code: KeyCode,
+    /// Control or Shift, as it must be held (Shift is not looked at for a
+    /// letter, whose case says it, nor for Shift-Tab).
+    pub mods: KeyModifiers,
+    /// What it sends.
+    pub msg: Msg,
+}
+
+/// One row of the key table.
+#[derive(Debug, Clone)]
+pub struct KeyDef {
+    /// The keys, as the help overlay and `--help` show them.
     pub keys: &'static str,
-    /// What they do.
-    pub action: &'static str,
+    /// What they do (help overlay, `--help`).
+    pub help: &'static str,
+    /// The presses and their messages.
+    pub binds: &'static [Bind],
+    /// The hint row's labels, by where they apply.
+    pub hints: &'static [Hint],
+}
+
+const NONE: KeyModifiers = KeyModifiers::NONE;
+const SHIFT: KeyModifiers = KeyModifiers::SHIFT;
+const CTRL: KeyModifiers = KeyModifiers::CONTROL;
+
+const fn b(code: KeyCode, msg: Msg) -> Bind {
+    Bind {
+        code,
+        mods: NONE,
+        msg,
+    }
+}
+
+const fn c(ch: char, msg: Msg) -> Bind {
+    b(KeyCode::Char(ch), msg)
+}
+
+const fn ctrl(ch: char, msg: Msg) -> Bind {
+    Bind {
+        code: KeyCode::Char(ch),
+        mods: CTRL,
+        msg,
+    }
+}
+
+const fn shift(code: KeyCode, msg: Msg) -> Bind {
+    Bind {
+        code,
+        mods: SHIFT,
+        msg,
+    }
+}
+
+const fn h(when: When, key: &'static str, label: &'static str, priority: u8) -> Hint {
+    Hint {
+        when,
+        key,
+        label,
+        priority,
+    }
 }
 
 /// Every key of the main screen, in the order the help overlay lists them.
-pub const HELP: &[KeyHelp] = &[
-    KeyHelp {
+pub const KEYS: &[KeyDef] = &[
+    KeyDef {
         keys: "Tab / Shift-Tab",
-        action: "next / previous panel (or click a panel)",
+        help: "next / previous panel (or click a panel)",
+        binds: &[
+            b(KeyCode::Tab, Msg::NextPanel),
+            b(KeyCode::BackTab, Msg::PrevPanel),
+        ],
+        hints: &[
+            h(When::Fields, "Tab", "panel", 6),
+            h(When::HeatMap, "Tab", "figure", 5),
+        ],
     },
-    KeyHelp {
+    KeyDef {
         keys: "↑ ↓  or  k j",
-        action: "previous / next field",
+        help: "previous / next field",
+        binds: &[
+            b(KeyCode::Up, Msg::Up),
+            c('k', Msg::Up),
+            b(KeyCode::Down, Msg::Down),
+            c('j', Msg::Down),
+        ],
+        hints: &[
+            h(When::Fields, "j/k", "field", 7),
+            h(When::HeatMap, "hjkl", "move", 2),
+        ],
     },
-    KeyHelp {
+    KeyDef {
         keys: "← →  or  h l",
-        action: "change the value by one step; cycle a choice",
+        help: "one step; a choice: the next one the check takes",
+        binds: &[
+            b(KeyCode::Left, Msg::Step(-1)),
+            c('h', Msg::Step(-1)),
+            b(KeyCode::Right, Msg::Step(1)),
+            c('l', Msg::Step(1)),
+        ],
+        hints: &[
+            h(When::Number, "h/l", "step", 2),
+            h(When::Choice, "h/l", "choose", 2),
+        ],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Shift-← →  or  H L",
-        action: "ten steps",
+        help: "ten steps",
+        binds: &[
+            shift(KeyCode::Left, Msg::Step(-10)),
+            c('H', Msg::Step(-10)),
+            shift(KeyCode::Right, Msg::Step(10)),
+            c('L', Msg::Step(10)),
+        ],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Enter",
-        action: "type an exact value (Enter accepts, Esc cancels)",
+        help: "type an exact value (Enter accepts, Esc cancels)",
+        binds: &[b(KeyCode::Enter, Msg::Enter)],
+        hints: &[
+            h(When::Number, "Enter", "type", 3),
+            h(When::HeatMap, "Enter", "load cell", 3),
+        ],
     },
-    KeyHelp {
+    KeyDef {
         keys: "u",
-        action: "undo the last edit (repeatable)",
+        help: "undo the last edit or load, saying what (repeatable)",
+        binds: &[c('u', Msg::Undo)],
+        hints: &[
+            h(When::Fields, "u", "undo", 4),
+            h(When::HeatMap, "u", "undo", 7),
+        ],
     },
-    KeyHelp {
+    KeyDef {
+        keys: "U  or  Ctrl-R",
+        help: "redo what u undid (a new edit ends the redo)",
+        binds: &[c('U', Msg::Redo), ctrl('r', Msg::Redo)],
+        hints: &[h(When::Redo, "U", "redo", 8)],
+    },
+    KeyDef {
         keys: "r",
-        action: "reset to the loaded preset",
+        help: "reset to the loaded preset (u undoes)",
+        binds: &[c('r', Msg::Reset)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "[ ]",
-        action: "time cursor back / forward 1 % (or click a chart)",
+        help: "time cursor back / forward 1 % (or click a chart)",
+        binds: &[c('[', Msg::Cursor(-1)), c(']', Msg::Cursor(1))],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "{ }",
-        action: "time cursor back / forward 10 %",
+        help: "time cursor back / forward 10 %",
+        binds: &[c('{', Msg::Cursor(-10)), c('}', Msg::Cursor(10))],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Home / End",
-        action: "time cursor to start / end",
+        help: "time cursor to start / end",
+        binds: &[
+            b(KeyCode::Home, Msg::CursorStart),
+            b(KeyCode::End, Msg::CursorEnd),
+        ],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Space",
-        action: "play / pause the motion in real time",
+        help: "play / pause the motion in real time",
+        binds: &[c(' ', Msg::TogglePlay)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "z",
-        action: "enlarge one chart / the schematic (cycles)",
+        help: "enlarge one chart / the schematic (cycles)",
+        binds: &[c('z', Msg::Zoom)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "c",
-        action: "compare views: 4 alphas → paper grid → vs loaded",
+        help: "compare views: 4 alphas → paper grid → vs loaded",
+        binds: &[c('c', Msg::Compare)],
+        hints: &[
+            h(When::Single, "c", "compare", 11),
+            h(When::Compare, "c", "view", 2),
+            h(When::HeatMap, "c", "compare", 6),
+        ],
     },
-    KeyHelp {
+    KeyDef {
         keys: "g",
-        action: "heat map over rx × alpha (g again or Esc: back)",
+        help: "heat map over rx × alpha (g again or Esc: back)",
+        binds: &[c('g', Msg::HeatMap)],
+        hints: &[
+            h(When::Single, "g", "heat map", 12),
+            h(When::HeatMap, "g/Esc", "back", 4),
+        ],
     },
-    KeyHelp {
+    KeyDef {
         keys: "v",
-        action: "forward check: torques fed to the arm (v or Esc: back)",
+        help: "forward check: torques fed to the arm (v or Esc: back)",
+        binds: &[c('v', Msg::Forward)],
+        hints: &[h(When::Forward, "v/Esc", "back", 2)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "p",
-        action: "preset picker: embedded and *.toml files",
+        help: "preset picker: embedded and *.toml files",
+        binds: &[c('p', Msg::OpenPicker)],
+        hints: &[h(When::Fields, "p", "presets", 9)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "s",
-        action: "save the parameters as a preset TOML",
+        help: "save the parameters as a preset TOML",
+        binds: &[c('s', Msg::Save)],
+        hints: &[h(When::Fields, "s", "save", 10)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "e",
-        action: "export the run as CSV (docs/model.md §10)",
+        help: "export the run as CSV (docs/model.md §10)",
+        binds: &[c('e', Msg::Export)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "x",
-        action: "write the view on screen as an SVG figure",
+        help: "write the view on screen as an SVG figure",
+        binds: &[c('x', Msg::Figure)],
+        hints: &[h(When::Forward, "x", "SVG", 3)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "m",
-        action: "mouse capture on / off (off: select text)",
+        help: "mouse capture on / off (off: select text)",
+        binds: &[c('m', Msg::ToggleMouse)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "t",
-        action: "dark / light theme (for the screen or projector)",
+        help: "dark / light theme (for the screen or projector)",
+        binds: &[c('t', Msg::ToggleTheme)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Esc",
-        action: "cancel; clear message; back: single case, all charts",
+        help: "clear the message; back: single case, all charts",
+        binds: &[b(KeyCode::Esc, Msg::Cancel)],
+        hints: &[h(When::Compare, "Esc", "back", 3)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "?",
-        action: "this help",
+        help: "this help (Esc, ? or q closes it; j k scroll)",
+        binds: &[c('?', Msg::Help)],
+        hints: &[h(When::Always, "?", "help", 0)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "R",
-        action: "load the edits kept when flexarm was interrupted",
+        help: "load the edits kept when flexarm was interrupted",
+        binds: &[c('R', Msg::LoadRecovered)],
+        hints: &[h(When::Recovered, "R", "load kept edits", 1)],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Ctrl-L",
-        action: "redraw the whole screen",
+        help: "redraw the whole screen",
+        binds: &[ctrl('l', Msg::Redraw)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "Ctrl-Z",
-        action: "suspend to the shell (fg comes back)",
+        help: "suspend to the shell (fg comes back)",
+        binds: &[ctrl('z', Msg::Suspend)],
+        hints: &[],
     },
-    KeyHelp {
+    KeyDef {
         keys: "q  or  Ctrl-C",
-        action: "quit (asks first if there are unsaved edits)",
+        help: "quit; with unsaved edits it asks: save, discard or stay",
+        binds: &[c('q', Msg::Quit), ctrl('c', Msg::Quit)],
+        hints: &[h(When::Always, "q", "quit", 1)],
     },
 ];
+
+/// The table's rows as `--help` lists them, after "Workbench keys:".
+pub fn help_text() -> String {
+    let mut out = String::from("Workbench keys (? in the workbench lists them too):\n");
+    for k in KEYS {
+        out.push_str(&format!("  {:<20} {}\n", k.keys, k.help));
+    }
+    out.pop();
+    out
+}
+
+/// Whether `bind` is the press `key` (`ctrl`, `shift` held or not).
+fn is(bind: &Bind, key: &KeyEvent) -> bool {
+    let ctrl = key.modifiers.contains(CTRL);
+    let shift = key.modifiers.contains(SHIFT);
+    let code = match key.code {
+        // Ctrl with a letter: either case
+        KeyCode::Char(ch) if ctrl => KeyCode::Char(ch.to_ascii_lowercase()),
+        other => other,
+    };
+    code == bind.code
+        && ctrl == bind.mods.contains(CTRL)
+        && (matches!(code, KeyCode::Char(_) | KeyCode::BackTab)
+            || shift == bind.mods.contains(SHIFT))
+}
+
+/// The main screen's message for `key`, from [`KEYS`].
+fn normal(key: &KeyEvent) -> Option<Msg> {
+    KEYS.iter()
+        .flat_map(|k| k.binds)
+        .find(|bind| is(bind, key))
+        .map(|bind| bind.msg.clone())
+}
 
 /// The message a key press sends in `mode`, if any.
 pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
@@ -134,7 +375,6 @@ pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
         return None;
     }
     let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
-    let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     if ctrl && matches!(key.code, KeyCode::Char('c') | KeyCode::Char('C')) {
         return Some(Msg::Quit);
     }
@@ -145,8 +385,8 @@ pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
         return Some(Msg::Suspend);
     }
     // no other Ctrl combination does what its plain key does (Ctrl-U in an
-    // entry clears it)
-    if ctrl && mode != InputMode::Text {
+    // entry clears it; the main screen's table has Ctrl-R)
+    if ctrl && !matches!(mode, InputMode::Text | InputMode::Normal) {
         return None;
     }
     match mode {
@@ -154,6 +394,9 @@ pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
         InputMode::Confirm => match key.code {
             KeyCode::Char('y') | KeyCode::Char('Y') => Some(Msg::Yes),
             KeyCode::Char('n') | KeyCode::Char('N') => Some(Msg::No),
+            // the quit question's answers (other questions take neither)
+            KeyCode::Char('s') | KeyCode::Char('S') => Some(Msg::Save),
+            KeyCode::Char('d') | KeyCode::Char('D') => Some(Msg::Discard),
             KeyCode::Esc => Some(Msg::Cancel),
             _ => None,
         },
@@ -168,14 +411,19 @@ pub fn to_msg(key: &KeyEvent, mode: InputMode) -> Option<Msg> {
             KeyCode::Esc | KeyCode::Char('q') | KeyCode::Char('p') => Some(Msg::Cancel),
             _ => None,
         },
+        // as the help says: Esc, ? or q closes it (Enter too), the rest
+        // scrolls or does nothing
         InputMode::Help => match key.code {
             KeyCode::Up | KeyCode::Char('k') => Some(Msg::Up),
             KeyCode::Down | KeyCode::Char('j') => Some(Msg::Down),
             KeyCode::PageUp => Some(Msg::PageUp),
-            KeyCode::PageDown => Some(Msg::PageDown),
-            _ => Some(Msg::Cancel),
+            KeyCode::PageDown | KeyCode::Char(' ') => Some(Msg::PageDown),
+            KeyCode::Esc | KeyCode::Enter | KeyCode::Char('?') | KeyCode::Char('q') => {
+                Some(Msg::Cancel)
+            }
+            _ => None,
         },
-        InputMode::Normal => normal(key, shift),
+        InputMode::Normal => normal(key),
     }
 }
 
@@ -192,43 +440,104 @@ fn text(key: &KeyEvent, ctrl: bool) -> Option<Msg> {
     }
 }
 
-fn normal(key: &KeyEvent, shift: bool) -> Option<Msg> {
-    let steps = if shift { 10 } else { 1 };
-    Some(match key.code {
-        KeyCode::Char('q') => Msg::Quit,
-        KeyCode::Char('?') => Msg::Help,
-        KeyCode::Esc => Msg::Cancel,
-        KeyCode::Tab => Msg::NextPanel,
-        KeyCode::BackTab => Msg::PrevPanel,
-        KeyCode::Up | KeyCode::Char('k') => Msg::Up,
-        KeyCode::Down | KeyCode::Char('j') => Msg::Down,
-        KeyCode::Left | KeyCode::Char('h') => Msg::Step(-steps),
-        KeyCode::Right | KeyCode::Char('l') => Msg::Step(steps),
-        KeyCode::Char('H') => Msg::Step(-10),
-        KeyCode::Char('L') => Msg::Step(10),
-        KeyCode::Enter => Msg::Enter,
-        KeyCode::Char('[') => Msg::Cursor(-1),
-        KeyCode::Char(']') => Msg::Cursor(1),
-        KeyCode::Char('{') => Msg::Cursor(-10),
-        KeyCode::Char('}') => Msg::Cursor(10),
-        KeyCode::Home => Msg::CursorStart,
-        KeyCode::End => Msg::CursorEnd,
-        KeyCode::Char(' ') => Msg::TogglePlay,
-        KeyCode::Char('p') => Msg::OpenPicker,
-        KeyCode::Char('s') => Msg::Save,
-        KeyCode::Char('e') => Msg::Export,
-        KeyCode::Char('x') => Msg::Figure,
-        KeyCode::Char('r') => Msg::Reset,
-        KeyCode::Char('R') => Msg::LoadRecovered,
-        KeyCode::Char('u') => Msg::Undo,
-        KeyCode::Char('m') => Msg::ToggleMouse,
-        KeyCode::Char('t') => Msg::ToggleTheme,
-        KeyCode::Char('z') => Msg::Zoom,
-        KeyCode::Char('c') => Msg::Compare,
-        KeyCode::Char('g') => Msg::HeatMap,
-        KeyCode::Char('v') => Msg::Forward,
+/// Esc pressed just before an arrow, Home, End, PgUp, PgDn or Shift-Tab,
+/// as a laggy link delivers it (`ESC ESC [ B` in one read), put right.
+///
+/// crossterm reads `ESC ESC` as one Esc and the rest of the second
+/// sequence as the characters it is made of: Esc, `[`, `B` (`O` in place
+/// of `[` in the terminal's application mode; digits, `;` and `~` for
+/// PgUp, Home as `1~`, a modifier as `1;2B`). In `events`, the key presses
+/// that came in one batch, such an Esc followed by the characters of a
+/// whole sequence becomes Esc and the key the sequence stands for;
+/// anything else is passed on unchanged (a `[` typed alone, or a sequence
+/// cut short, stays as it came).
+pub fn repair_escapes(events: &[KeyEvent]) -> Vec<KeyEvent> {
+    let mut out = Vec::with_capacity(events.len());
+    let mut i = 0;
+    while i < events.len() {
+        let e = events[i];
+        out.push(e);
+        i += 1;
+        if e.code == KeyCode::Esc && e.modifiers.is_empty() && e.kind == KeyEventKind::Press {
+            if let Some((key, used)) = sequence(&events[i..]) {
+                out.push(key);
+                i += used;
+            }
+        }
+    }
+    out
+}
+
+/// The key the characters at the start of `rest` stand for, after an Esc
+/// (`[B`, `OB`, `5~`, `1;5C`, ...), and how many events they take.
+fn sequence(rest: &[KeyEvent]) -> Option<(KeyEvent, usize)> {
+    let chars: Vec<char> = rest
+        .iter()
+        .take(8)
+        .map_while(|e| match (e.code, e.kind) {
+            (KeyCode::Char(ch), KeyEventKind::Press)
+                if !e
+                    .modifiers
+                    .intersects(KeyModifiers::CONTROL | KeyModifiers::ALT) =>
+            {
+                Some(ch)
+            }
+            _ => None,
+        })
+        .collect();
+    let (&intro, body) = chars.split_first()?;
+    if intro != '[' && intro != 'O' {
+        return None;
+    }
+    // the parameters (digits and `;`) up to the final character
+    let end = body
+        .iter()
+        .position(|c| !(c.is_ascii_digit() || *c == ';'))?;
+    let params: String = body[..end].iter().collect();
+    let last = body[end];
+    if intro == 'O' && !params.is_empty() {
+        return None;
+    }
+    let mut fields = params.split(';');
+    let first = fields.next().filter(|s| !s.is_empty());
+    let modifier: u8 = match fields.next() {
+        Some(m) => m.parse().ok()?,
+        None => 1,
+    };
+    if fields.next().is_some() {
+        return None;
+    }
+    let code = match (last, first) {
+        ('A', None | Some("1")) => KeyCode::Up,
+        ('B', None | Some("1")) => KeyCode::Down,
+        ('C', None | Some("1")) => KeyCode::Right,
+        ('D', None | Some("1")) => KeyCode::Left,
+        ('H', None | Some("1")) => KeyCode::Home,
+        ('F', None | Some("1")) => KeyCode::End,
+        ('Z', None) if intro == '[' => KeyCode::BackTab,
+        ('~', Some(n)) if intro == '[' => match n {
+            "1" | "7" => KeyCode::Home,
+            "4" | "8" => KeyCode::End,
+            "5" => KeyCode::PageUp,
+            "6" => KeyCode::PageDown,
+            "2" => KeyCode::Insert,
+            "3" => KeyCode::Delete,
+            _ => return None,
+        },
         _ => return None,
-    })
+    };
+    let bits = modifier.checked_sub(1)?;
+    let mut mods = KeyModifiers::NONE;
+    if bits & 1 != 0 || code == KeyCode::BackTab {
+        mods |= KeyModifiers::SHIFT;
+    }
+    if bits & 2 != 0 {
+        mods |= KeyModifiers::ALT;
+    }
+    if bits & 4 != 0 {
+        mods |= KeyModifiers::CONTROL;
+    }
+    Some((KeyEvent::new(code, mods), 2 + end))
 }
 
 #[cfg(test)]
@@ -256,6 +565,15 @@ mod tests {
     fn shift_arrows_take_ten_steps_and_q_is_a_letter_in_text() {
         let k = press(KeyCode::Right, KeyModifiers::SHIFT);
         assert!(matches!(to_msg(&k, InputMode::Normal), Some(Msg::Step(10))));
+        let k = press(KeyCode::Right, KeyModifiers::NONE);
+        assert!(matches!(to_msg(&k, InputMode::Normal), Some(Msg::Step(1))));
+        let k = press(KeyCode::Char('L'), KeyModifiers::SHIFT);
+        assert!(matches!(to_msg(&k, InputMode::Normal), Some(Msg::Step(10))));
+        let k = press(KeyCode::BackTab, KeyModifiers::SHIFT);
+        assert!(matches!(
+            to_msg(&k, InputMode::Normal),
+            Some(Msg::PrevPanel)
+        ));
         let q = press(KeyCode::Char('q'), KeyModifiers::NONE);
         assert!(matches!(to_msg(&q, InputMode::Text), Some(Msg::Input('q'))));
         let c = press(KeyCode::Char('c'), KeyModifiers::CONTROL);
@@ -280,17 +598,147 @@ mod tests {
             let z = press(KeyCode::Char('z'), KeyModifiers::CONTROL);
             assert!(matches!(to_msg(&z, mode), Some(Msg::Suspend)), "{mode:?}");
         }
-        // in the main screen: Ctrl-R, -P, -Q, -H, -U, -S, -E do nothing
-        for c in "rpqhuseymnj?".chars() {
+        // in the main screen: Ctrl-P, -Q, -H, -U, -S, -E ... do nothing
+        for c in "pqhuseymnj?dg".chars() {
             let k = press(KeyCode::Char(c), KeyModifiers::CONTROL);
             for mode in [InputMode::Normal, InputMode::Confirm, InputMode::List] {
                 assert!(to_msg(&k, mode).is_none(), "Ctrl-{c} in {mode:?}");
             }
         }
+        // Ctrl-R redoes in the main screen only
+        let r = press(KeyCode::Char('r'), KeyModifiers::CONTROL);
+        assert!(matches!(to_msg(&r, InputMode::Normal), Some(Msg::Redo)));
+        assert!(to_msg(&r, InputMode::Confirm).is_none());
         // in an entry Ctrl-U clears and other Ctrl letters type nothing
         let u = press(KeyCode::Char('u'), KeyModifiers::CONTROL);
         assert!(matches!(to_msg(&u, InputMode::Text), Some(Msg::ClearInput)));
         let a = press(KeyCode::Char('a'), KeyModifiers::CONTROL);
         assert!(to_msg(&a, InputMode::Text).is_none());
+    }
+
+    #[test]
+    fn the_table_binds_each_press_once() {
+        let binds: Vec<&Bind> = KEYS.iter().flat_map(|k| k.binds).collect();
+        for (n, a) in binds.iter().enumerate() {
+            for b in &binds[n + 1..] {
+                assert!(
+                    !(a.code == b.code && a.mods == b.mods),
+                    "{:?} {:?} bound twice",
+                    a.code,
+                    a.mods
+                );
+            }
+            // each binding sends its own message
+            let key = press(a.code, a.mods);
+            let sent = to_msg(&key, InputMode::Normal);
+            assert_eq!(format!("{sent:?}"), format!("{:?}", Some(&a.msg)));
+        }
+        // every row is in --help
+        let text = help_text();
+        for k in KEYS {
+            assert!(text.contains(k.keys) && text.contains(k.help), "{}", k.keys);
+        }
+    }
+
+    #[test]
+    fn the_help_overlay_closes_on_what_it_says_and_scrolls_on_the_rest() {
+        let close = [
+            KeyCode::Esc,
+            KeyCode::Char('?'),
+            KeyCode::Char('q'),
+            KeyCode::Enter,
+        ];
+        for code in close {
+            let k = press(code, KeyModifiers::NONE);
+            assert!(matches!(to_msg(&k, InputMode::Help), Some(Msg::Cancel)));
+        }
+        for (code, want) in [
+            (KeyCode::Char('j'), "Down"),
+            (KeyCode::Down, "Down"),
+            (KeyCode::Char('k'), "Up"),
+            (KeyCode::PageDown, "PageDown"),
+            (KeyCode::PageUp, "PageUp"),
+        ] {
+            let k = press(code, KeyModifiers::NONE);
+            assert_eq!(format!("{:?}", to_msg(&k, InputMode::Help).unwrap()), want);
+        }
+        let x = press(KeyCode::Char('x'), KeyModifiers::NONE);
+        assert!(to_msg(&x, InputMode::Help).is_none());
+    }
+
+    fn ch(c: char) -> KeyEvent {
+        let m = if c.is_ascii_uppercase() {
+            KeyModifiers::SHIFT
+        } else {
+            KeyModifiers::NONE
+        };
+        press(KeyCode::Char(c), m)
+    }
+
+    fn esc_then(s: &str) -> Vec<KeyEvent> {
+        let mut v = vec![press(KeyCode::Esc, KeyModifiers::NONE)];
+        v.extend(s.chars().map(ch));
+        v
+    }
+
+    fn codes(v: &[KeyEvent]) -> Vec<(KeyCode, KeyModifiers)> {
+        v.iter().map(|e| (e.code, e.modifiers)).collect()
+    }
+
+    #[test]
+    fn esc_and_an_arrow_in_one_read_are_esc_and_the_arrow() {
+        let esc = (KeyCode::Esc, KeyModifiers::NONE);
+        let none = KeyModifiers::NONE;
+        for (seq, code, mods) in [
+            ("[A", KeyCode::Up, none),
+            ("[B", KeyCode::Down, none),
+            ("[C", KeyCode::Right, none),
+            ("[D", KeyCode::Left, none),
+            ("[H", KeyCode::Home, none),
+            ("[F", KeyCode::End, none),
+            ("OB", KeyCode::Down, none),
+            ("OH", KeyCode::Home, none),
+            ("[1~", KeyCode::Home, none),
+            ("[4~", KeyCode::End, none),
+            ("[5~", KeyCode::PageUp, none),
+            ("[6~", KeyCode::PageDown, none),
+            ("[Z", KeyCode::BackTab, KeyModifiers::SHIFT),
+            ("[1;2C", KeyCode::Right, KeyModifiers::SHIFT),
+            ("[1;5D", KeyCode::Left, KeyModifiers::CONTROL),
+        ] {
+            let got = repair_escapes(&esc_then(seq));
+            assert_eq!(codes(&got), [esc, (code, mods)], "{seq}");
+        }
+        // what follows is kept
+        let mut v = esc_then("[Bq");
+        v.push(press(KeyCode::Esc, KeyModifiers::NONE));
+        let got = codes(&repair_escapes(&v));
+        assert_eq!(
+            got,
+            [esc, (KeyCode::Down, none), (KeyCode::Char('q'), none), esc]
+        );
+        // the repaired Down is what the main screen takes as Down
+        let got = repair_escapes(&esc_then("[B"));
+        assert!(matches!(
+            to_msg(&got[1], InputMode::Normal),
+            Some(Msg::Down)
+        ));
+    }
+
+    #[test]
+    fn anything_else_after_esc_is_left_as_it_came() {
+        for seq in [
+            "[", "[x", "[1", "[9~", "O", "Ox", "[1;2;3A", "ab", "", "[1;A",
+        ] {
+            let v = esc_then(seq);
+            assert_eq!(codes(&repair_escapes(&v)), codes(&v), "{seq:?}");
+        }
+        // a [ without an Esc before it is the cursor key
+        let v: Vec<KeyEvent> = "[B".chars().map(ch).collect();
+        assert_eq!(codes(&repair_escapes(&v)), codes(&v));
+        // an Alt-Esc (Esc with a modifier) is not the start of one
+        let mut v = esc_then("[B");
+        v[0].modifiers = KeyModifiers::ALT;
+        assert_eq!(codes(&repair_escapes(&v)), codes(&v));
     }
 }

@@ -269,7 +269,11 @@ fn event_loop(
             panic!("FLEXARM_TEST_PANIC is set: testing the panic hook");
         }
         if app.quit {
-            return Ok(());
+            // Ctrl-C in the quit question: the edits kept, as a SIGINT keeps them
+            return match app.keep_edits {
+                true => Err(keep_edits(app, signal_hook::consts::SIGINT).into()),
+                false => Ok(()),
+            };
         }
         let s = signal.load(Ordering::Relaxed);
         if s != 0 {

@@ -3,11 +3,17 @@
 //! show a notice, ask to quit.
 
 use super::{panel_len, App, Confirm, Mode, Notice, Undo, HISTORY_LIMIT, PANELS};
-use crate::params::{Checked, Field};
+use crate::params::{Checked, Field, Kind, Value, FIELDS};
 
 impl App {
-    /// Keep `undo` for `u`, dropping the oldest beyond [`HISTORY_LIMIT`].
+    /// Keep `undo` for `u`, dropping the oldest beyond [`HISTORY_LIMIT`]; a
+    /// new edit or load ends what could be redone.
     pub(super) fn remember(&mut self, undo: Undo) {
+        self.redo.clear();
+        self.keep_for_undo(undo);
+    }
+
+    fn keep_for_undo(&mut self, undo: Undo) {
         self.history.push(undo);
         if self.history.len() > HISTORY_LIMIT {
             self.history.remove(0);
@@ -56,7 +62,21 @@ impl App {
             }
             return;
         }
-        match self.edited(f, v.clone()) {
+        let is_choice = matches!(f.kind, Kind::Choice(_) | Kind::Bool);
+        let first = self.edited(f, v.clone());
+        if is_choice && first.is_err() {
+            if let Some((v, p, skipped)) = self.next_allowed(f, steps) {
+                let e = first.err().map(|e| e.to_string()).unwrap_or_default();
+                self.accept(p);
+                self.info(format!(
+                    "{} = {v} ({} skipped: {e})",
+                    f.key,
+                    skipped.join(", ")
+                ));
+                return;
+            }
+        }
+        match first {
             Ok(p) => {
                 self.accept(p);
                 if cut {
@@ -71,6 +91,102 @@ impl App {
             }
             Err(e) => self.error(e),
         }
+    }
+
+    /// A choice `steps` away refused by the check: the next one in that
+    /// direction that the check takes, its parameters and the choices
+    /// skipped (None when only the current one is taken).
+    fn next_allowed(&self, f: &Field, steps: i32) -> Option<(Value, Checked, Vec<String>)> {
+        let n = match f.kind {
+            Kind::Choice(options) => options.len() as i32,
+            _ => 2,
+        };
+        let before = f.get(&self.params);
+        let dir = steps.signum();
+        let mut skipped = Vec::new();
+        for k in 0..n {
+            let (v, _) = f.step_within(&self.params, steps + dir * k);
+            if v == before {
+                return None;
+            }
+            match self.edited(f, v.clone()) {
+                Ok(p) => return Some((v, p, skipped)),
+                Err(_) => skipped.push(v.to_string()),
+            }
+        }
+        None
+    }
+
+    /// `u`: back to the state before the last edit or load, saying what
+    /// changed (the field, old → new; for a load, which preset); `U` can
+    /// take it forward again.
+    pub(super) fn undo(&mut self) {
+        let Some(u) = self.history.pop() else {
+            self.info(if self.redo.is_empty() {
+                "nothing to undo"
+            } else {
+                "nothing more to undo (U redoes)"
+            });
+            return;
+        };
+        let loaded = self.preset_label();
+        let (inverse, changes) = self.go_to(u);
+        let what = if inverse.before_load.is_some() {
+            format!(
+                "undone: the load of {loaded}, back to {}",
+                self.preset_label()
+            )
+        } else {
+            format!("undone: {changes}")
+        };
+        self.redo.push(inverse);
+        let more = match self.history.len() {
+            0 => "nothing more to undo".to_string(),
+            n => format!("{n} more to undo"),
+        };
+        self.info(format!("{what} ({more}; U redoes)"));
+    }
+
+    /// `U` / Ctrl-R: what the last `u` undid, done again.
+    pub(super) fn redo(&mut self) {
+        let Some(r) = self.redo.pop() else {
+            self.info("nothing to redo");
+            return;
+        };
+        let (inverse, changes) = self.go_to(r);
+        let what = if inverse.before_load.is_some() {
+            format!("redone: loaded {} again", self.preset_label())
+        } else {
+            format!("redone: {changes}")
+        };
+        self.keep_for_undo(inverse);
+        let more = match self.redo.len() {
+            0 => String::new(),
+            n => format!(" ({n} more to redo)"),
+        };
+        self.info(format!("{what}{more}"));
+    }
+
+    /// Go to the state `to` keeps, recomputed; the step back and the fields
+    /// changed, in words.
+    fn go_to(&mut self, to: Undo) -> (Undo, String) {
+        let changes = changes(&self.params, &to.params);
+        let before_load = to.before_load.map(|b| {
+            let (origin, baseline) = *b;
+            Box::new((
+                std::mem::replace(&mut self.origin, origin),
+                std::mem::replace(&mut self.baseline, baseline),
+            ))
+        });
+        let inverse = Undo {
+            params: std::mem::replace(&mut self.params, to.params),
+            before_load,
+        };
+        if matches!(self.notice, Some(Notice::Error(_))) {
+            self.notice = None;
+        }
+        self.request_solve();
+        (inverse, changes)
     }
 
     /// After an edit of `f`: if another setting makes it unused, say that
@@ -99,13 +215,36 @@ impl App {
         self.cursor_t = (self.cursor_t + f64::from(hundredths) * t / 100.0).clamp(t0, t1);
     }
 
-    /// Quit, or ask first when there are unsaved edits.
+    /// Quit, or ask first when there are unsaved edits (an entry or a
+    /// prompt open is kept for the question's Esc, its text with it).
     pub(super) fn quit_requested(&mut self) {
+        let open = std::mem::replace(&mut self.mode, Mode::Normal);
+        self.notice = None;
         if self.modified() {
+            if matches!(open, Mode::Editing(_) | Mode::Prompt(_)) {
+                self.before_quit = Some(Box::new(open));
+            }
             self.mode = Mode::Confirm(Confirm::Quit);
         } else {
             self.quit = true;
         }
+    }
+}
+
+/// The fields that differ from `from` to `to`, in words: `key old → new`,
+/// two at most and how many more.
+fn changes(from: &Checked, to: &Checked) -> String {
+    let all: Vec<String> = FIELDS
+        .iter()
+        .filter_map(|f| {
+            let (a, b) = (f.get(from), f.get(to));
+            (a != b).then(|| format!("{} {a} → {b}", f.key))
+        })
+        .collect();
+    match all.len() {
+        0 => "no field changed".to_string(),
+        1 | 2 => all.join(", "),
+        n => format!("{}, {} and {} more fields", all[0], all[1], n - 2),
     }
 }
 

@@ -14,7 +14,8 @@ use std::time::Duration;
 /// finished background solves and the answers to [`Effect`](super::Effect)s.
 #[derive(Debug, Clone)]
 pub enum Msg {
-    /// `q` / Ctrl-C: quit (asks first if there are unsaved edits).
+    /// `q` / Ctrl-C: quit (asks first if there are unsaved edits; Ctrl-C
+    /// in that question quits with the edits kept, as a signal does).
     Quit,
     /// An arrow key, Home or End in an entry: keep the current value and
     /// edit it in place (the next key no longer replaces it).
@@ -60,7 +61,8 @@ pub enum Msg {
     TogglePlay,
     /// `p`: open the preset picker.
     OpenPicker,
-    /// `s`: save the parameters as a preset TOML.
+    /// `s`: save the parameters as a preset TOML (in the quit question:
+    /// save, then quit).
     Save,
     /// `e`: export the run as CSV.
     Export,
@@ -70,6 +72,10 @@ pub enum Msg {
     Reset,
     /// `u`: undo the last edit.
     Undo,
+    /// `U` / Ctrl-R: redo what `u` undid.
+    Redo,
+    /// `d` in the quit question: quit, the edits discarded.
+    Discard,
     /// `m`: toggle mouse capture (off lets the terminal select text).
     ToggleMouse,
     /// `t`: switch between the dark and the light theme.

@@ -115,6 +115,18 @@ pub struct App {
     pub origin: Origin,
     /// The state before each accepted edit or loaded preset, newest last.
     pub history: Vec<Undo>,
+    /// What `u` took back, for `U` to redo, newest last; a new edit or
+    /// load empties it.
+    pub redo: Vec<Undo>,
+    /// The entry or prompt open when the quit question was asked: `Esc`
+    /// goes back to it, its text kept.
+    pub before_quit: Option<Box<Mode>>,
+    /// `s` in the quit question: quit once the save prompt has written.
+    pub quit_after_save: bool,
+    /// Ctrl-C in the quit question: quit with the edits kept in the state
+    /// directory, as a terminating signal keeps them (the event loop does
+    /// it; see [`crate::tui::run`]).
+    pub keep_edits: bool,
     /// Index into [`PANELS`] of the focused panel.
     pub panel: usize,
     /// The focused field of each panel (index within the panel).
@@ -195,6 +207,10 @@ impl App {
             params,
             origin,
             history: Vec::new(),
+            redo: Vec::new(),
+            before_quit: None,
+            quit_after_save: false,
+            keep_edits: false,
             panel: 0,
             field: [0; 4],
             solution: Solution::default(),

@@ -25,7 +25,14 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
         Msg::Mouse(m) => mouse(app, m),
         Msg::PresetsFound(entries) => presets_found(app, entries),
         Msg::PresetRead(read) => preset_read(app, *read),
-        Msg::Written(w) => written(app, *w),
+        Msg::Written(w) => {
+            let saved = w.request.content.kind() == PromptKind::Save && w.result.is_ok();
+            written(app, *w);
+            // `s` in the quit question: saved, so quit
+            if saved && app.quit_after_save {
+                app.quit = true;
+            }
+        }
         Msg::ViewsDone(d) => views::done(app, *d),
         Msg::ViewsProgress(id, done) => views::progress(app, id, done),
         msg => keyed(app, msg, &mut effects),
@@ -57,10 +64,9 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     }
     // Ctrl-C quits from anywhere, q wherever it is not typed text or closes
     // a list or the help (asking first if there are unsaved edits); in the
-    // quit question itself they confirm it
+    // quit question a second Ctrl-C quits with the edits kept, as a signal
+    // does
     if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
-        app.mode = Mode::Normal;
-        app.notice = None;
         app.quit_requested();
         return;
     }
@@ -76,6 +82,8 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         Mode::Confirm(c) => confirm(app, c, msg, effects),
         Mode::Picker(pk) => picker(app, pk, msg, effects),
         Mode::Help(scroll) => {
+            // Esc, ? or q (and Enter) close it, as it says; j k ↑ ↓ PgUp
+            // PgDn scroll; any other key does nothing
             let max = crate::tui::view::help::max_scroll(app.size.1);
             match msg {
                 Msg::Help | Msg::Cancel | Msg::Enter => Mode::Normal,
@@ -87,6 +95,10 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             }
         }
     };
+    // the save asked for by the quit question was left
+    if app.mode == Mode::Normal {
+        app.quit_after_save = false;
+    }
 }
 
 fn tick(app: &mut App, dt: Duration) {
@@ -265,24 +277,8 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
                 app.info("no edits to reset");
             }
         }
-        Msg::Undo => match app.history.pop() {
-            Some(u) => {
-                app.params = u.params;
-                let reloaded = u.before_load.map(|b| {
-                    let (origin, baseline) = *b;
-                    app.origin = origin;
-                    app.baseline = baseline;
-                });
-                app.request_solve();
-                let what = if reloaded.is_some() {
-                    format!("back to {}", app.preset_label())
-                } else {
-                    "undone".to_string()
-                };
-                app.info(format!("{what} ({} more)", app.history.len()));
-            }
-            None => app.info("nothing to undo"),
-        },
+        Msg::Undo => app.undo(),
+        Msg::Redo => app.redo(),
         Msg::ToggleMouse => {
             app.mouse_capture = !app.mouse_capture;
             app.info(if app.mouse_capture {
@@ -362,6 +358,11 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
             let Some(f) = FIELDS.get(ed.field) else {
                 return Mode::Normal;
             };
+            if let Some(why) = not_a_number(f, &ed.text) {
+                ed.error = Some(why.clone());
+                app.error(why);
+                return Mode::Editing(ed);
+            }
             match f.parse(&ed.text).and_then(|v| app.edited(f, v)) {
                 Ok(p) => {
                     app.accept(p);
@@ -377,6 +378,42 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
         }
         _ => Mode::Editing(ed),
     }
+}
+
+/// Why `text` is not a number `f` can take, when it is not one at all (a
+/// comma for the decimal point, letters): said as such, not as a range.
+fn not_a_number(f: &crate::params::Field, text: &str) -> Option<String> {
+    let t = text.trim();
+    let numeric = matches!(
+        f.kind,
+        Kind::Real { .. } | Kind::OptionalReal { .. } | Kind::Int { .. }
+    );
+    if !numeric || t.is_empty() || f.parse(t).is_ok() {
+        return None;
+    }
+    if matches!(f.kind, Kind::OptionalReal { .. }) && t.eq_ignore_ascii_case("auto") {
+        return None;
+    }
+    let is_number = match f.kind {
+        Kind::Int { .. } => t.parse::<i64>().is_ok(),
+        _ => t.parse::<f64>().is_ok_and(f64::is_finite),
+    };
+    if is_number {
+        return None;
+    }
+    let shown = crate::params::shown(t);
+    let hint = if t.contains(',') && t.replace(',', ".").parse::<f64>().is_ok() {
+        format!(" (the decimal point is a point: {})", t.replace(',', "."))
+    } else if matches!(f.kind, Kind::Int { .. }) && t.parse::<f64>().is_ok() {
+        " (a whole number)".to_string()
+    } else {
+        String::new()
+    };
+    Some(format!(
+        "{}: {shown} is not a number{hint}; {}",
+        f.key,
+        f.allowed()
+    ))
 }
 
 fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
@@ -424,10 +461,34 @@ fn prompt(app: &mut App, mut pr: Prompt, msg: Msg, effects: &mut Vec<Effect>) ->
 
 fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mode {
     match (msg, c) {
-        (Msg::Yes, Confirm::Quit) | (Msg::Quit, Confirm::Quit) => {
+        // d: the edits are dropped
+        (Msg::Discard, Confirm::Quit) => {
             app.quit = true;
             Mode::Normal
         }
+        // Ctrl-C again: quit as an interrupt does, the edits kept in the
+        // state directory for R (the event loop writes them)
+        (Msg::Quit, Confirm::Quit) => {
+            app.quit = true;
+            app.keep_edits = true;
+            Mode::Normal
+        }
+        // s: the save prompt, and quit once it has written
+        (Msg::Save, Confirm::Quit) => {
+            app.before_quit = None;
+            app.quit_after_save = true;
+            let kind = PromptKind::Save;
+            Mode::Prompt(Prompt {
+                kind,
+                text: app.default_path(kind),
+                error: None,
+            })
+        }
+        // Esc or n: stay, back in the entry or prompt the question came from
+        (Msg::No | Msg::Cancel, Confirm::Quit) => match app.before_quit.take() {
+            Some(mode) => *mode,
+            None => Mode::Normal,
+        },
         (Msg::Yes, Confirm::Overwrite { kind, path }) => {
             let text = path.display().to_string();
             // back in the prompt until the answer, Msg::Written
@@ -792,9 +853,221 @@ mod tests {
         assert_eq!(a.mode, Mode::Confirm(Confirm::Quit));
         update(&mut a, Msg::No);
         assert!(!a.quit);
+        // y is no answer to it (what would it do with the edits?)
         update(&mut a, Msg::Quit);
         update(&mut a, Msg::Yes);
-        assert!(a.quit);
+        assert!(!a.quit && a.mode == Mode::Confirm(Confirm::Quit));
+        // d discards and quits
+        update(&mut a, Msg::Discard);
+        assert!(a.quit && !a.keep_edits);
+    }
+
+    #[test]
+    fn ctrl_c_twice_keeps_the_edits_and_s_saves_then_quits() {
+        let mut a = app();
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Quit);
+        update(&mut a, Msg::Quit);
+        assert!(a.quit && a.keep_edits, "kept for R, as a SIGINT keeps them");
+        // s: the save prompt; quit once written
+        let mut a = app();
+        a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Quit);
+        update(&mut a, Msg::Save);
+        assert!(matches!(&a.mode, Mode::Prompt(p) if p.kind == PromptKind::Save));
+        let asked = update(&mut a, Msg::Enter);
+        let [Effect::WriteFile(request)] = asked.as_slice() else {
+            panic!("{asked:?}")
+        };
+        let answer = |result| {
+            Msg::Written(Box::new(Written {
+                request: request.clone(),
+                result,
+            }))
+        };
+        // a refused write keeps the prompt and does not quit
+        update(&mut a, answer(Err(WriteError::Failed("denied".into()))));
+        assert!(!a.quit && matches!(a.mode, Mode::Prompt(_)));
+        update(&mut a, answer(Ok(())));
+        assert!(a.quit && !a.keep_edits && !a.modified());
+        // Esc in that prompt: no quit after a later save
+        let mut a = app();
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Quit);
+        update(&mut a, Msg::Save);
+        update(&mut a, Msg::Cancel);
+        assert!(!a.quit_after_save && a.mode == Mode::Normal);
+    }
+
+    #[test]
+    fn a_half_typed_value_survives_the_quit_question() {
+        let mut a = app();
+        update(&mut a, Msg::Step(1));
+        update(&mut a, Msg::Enter);
+        update(&mut a, Msg::Input('0'));
+        update(&mut a, Msg::Input('.'));
+        update(&mut a, Msg::Quit);
+        assert_eq!(a.mode, Mode::Confirm(Confirm::Quit));
+        update(&mut a, Msg::No);
+        let Mode::Editing(ed) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert_eq!(ed.text, "0.");
+        update(&mut a, Msg::Input('8'));
+        update(&mut a, Msg::Enter);
+        assert_eq!(a.params.arm.l1, 0.8);
+        // Esc too
+        update(&mut a, Msg::Enter);
+        update(&mut a, Msg::Input('1'));
+        update(&mut a, Msg::Quit);
+        update(&mut a, Msg::Cancel);
+        assert!(matches!(&a.mode, Mode::Editing(ed) if ed.text == "1"));
+    }
+
+    #[test]
+    fn an_entry_that_is_not_a_number_says_so() {
+        let mut a = app();
+        for (typed, said) in [
+            (
+                "0,8",
+                "0,8 is not a number (the decimal point is a point: 0.8)",
+            ),
+            ("abc", "abc is not a number;"),
+        ] {
+            update(&mut a, Msg::Enter);
+            for c in typed.chars() {
+                update(&mut a, Msg::Input(c));
+            }
+            update(&mut a, Msg::Enter);
+            let Mode::Editing(ed) = &a.mode else {
+                panic!("{:?}", a.mode)
+            };
+            let e = ed.error.clone().unwrap();
+            assert!(e.contains(said), "{e}");
+            assert!(e.starts_with("arm.l1: "), "{e}");
+            update(&mut a, Msg::Cancel);
+        }
+        // a number out of range is said as a range
+        update(&mut a, Msg::Enter);
+        for c in "-3".chars() {
+            update(&mut a, Msg::Input(c));
+        }
+        update(&mut a, Msg::Enter);
+        let Mode::Editing(ed) = &a.mode else {
+            panic!("{:?}", a.mode)
+        };
+        assert!(!ed.error.clone().unwrap().contains("not a number"));
+    }
+
+    #[test]
+    fn undo_says_what_and_redo_takes_it_forward() {
+        let mut a = app();
+        let l1 = a.params.arm.l1;
+        update(&mut a, Msg::Step(1));
+        let stepped = a.params.arm.l1;
+        update(&mut a, Msg::Undo);
+        assert_eq!(a.params.arm.l1, l1);
+        let said = format!("{:?}", a.notice);
+        assert!(
+            said.contains(&format!("undone: arm.l1 {stepped} → {l1}")),
+            "{said}"
+        );
+        assert!(said.contains("nothing more to undo; U redoes"), "{said}");
+        // an extra u is taken back by U
+        update(&mut a, Msg::Undo);
+        assert!(format!("{:?}", a.notice).contains("nothing more to undo (U redoes)"));
+        update(&mut a, Msg::Redo);
+        assert_eq!(a.params.arm.l1, stepped);
+        let said = format!("{:?}", a.notice);
+        assert!(
+            said.contains(&format!("redone: arm.l1 {l1} → {stepped}")),
+            "{said}"
+        );
+        update(&mut a, Msg::Redo);
+        assert_eq!(a.notice, Some(Notice::Info("nothing to redo".into())));
+        // a new edit ends the redo
+        update(&mut a, Msg::Undo);
+        assert_eq!(a.redo.len(), 1);
+        update(&mut a, Msg::Down);
+        update(&mut a, Msg::Step(1));
+        assert!(a.redo.is_empty());
+    }
+
+    #[test]
+    fn undoing_a_load_names_the_presets_and_redo_loads_it_again() {
+        let mut a = app();
+        let entry = Entry {
+            label: "fig4d".to_string(),
+            name: String::new(),
+            description: String::new(),
+            origin: Origin::Embedded("fig4d".into()),
+            problem: None,
+        };
+        let p = crate::presets::load_embedded("fig4d").unwrap();
+        update(
+            &mut a,
+            Msg::PresetRead(Box::new(super::super::PresetRead {
+                entry,
+                result: Ok(p),
+            })),
+        );
+        assert_eq!(a.preset_label(), "fig4d");
+        update(&mut a, Msg::Undo);
+        assert_eq!(a.preset_label(), "fig3a");
+        let said = format!("{:?}", a.notice);
+        assert!(
+            said.contains("undone: the load of fig4d, back to fig3a"),
+            "{said}"
+        );
+        assert!(!a.modified());
+        update(&mut a, Msg::Redo);
+        assert_eq!(a.preset_label(), "fig4d");
+        assert!(!a.modified());
+        assert!(format!("{:?}", a.notice).contains("redone: loaded fig4d again"));
+        update(&mut a, Msg::Undo);
+        assert_eq!(a.preset_label(), "fig3a");
+    }
+
+    #[test]
+    fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
+        // the exact inverse takes quintic or cycloidal profiles only
+        let mut a = App::with_exact_inverse("free-motion");
+        let f = crate::params::field("trajectory.joint2.profile").unwrap();
+        let i = FIELDS.iter().position(|g| g.key == f.key).unwrap();
+        let (panel, index) = (0..PANELS.len())
+            .find_map(|p| {
+                crate::tui::app::panel_fields(PANELS[p])
+                    .position(|g| g.key == FIELDS[i].key)
+                    .map(|n| (p, n))
+            })
+            .unwrap();
+        a.panel = panel;
+        a.field[panel] = index;
+        assert_eq!(a.focused_field().key, f.key);
+        let Kind::Choice(options) = f.kind else {
+            panic!()
+        };
+        let start = f.get(&a.params).to_string();
+        let mut seen = vec![start.clone()];
+        for _ in 0..options.len() {
+            update(&mut a, Msg::Step(1));
+            let now = f.get(&a.params).to_string();
+            assert!(
+                !matches!(a.notice, Some(Notice::Error(_))),
+                "{:?}",
+                a.notice
+            );
+            seen.push(now);
+        }
+        // l goes round the allowed ones and never to cubic
+        assert!(!seen.iter().any(|v| v == "cubic"), "{seen:?}");
+        assert!(seen.iter().any(|v| v == "quintic"), "{seen:?}");
+        assert!(seen.iter().any(|v| v == "cycloidal"), "{seen:?}");
+        for _ in 0..options.len() {
+            update(&mut a, Msg::Step(-1));
+            assert_ne!(f.get(&a.params).to_string(), "cubic");
+        }
     }
 
     #[test]

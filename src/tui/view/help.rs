@@ -1,8 +1,8 @@
-//! The help overlay: every key, from the same table the key mapping
-//! documents ([`crate::tui::keys::HELP`]).
+//! The help overlay: every key, from the key table the main screen's keys
+//! are read with ([`crate::tui::keys::KEYS`]).
 
 use super::centered;
-use crate::tui::keys::HELP;
+use crate::tui::keys::KEYS;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -18,7 +18,7 @@ const NOTES: [&str; 7] = [
     "Compare views (c): the panels still edit, and every case shown is recomputed.",
     "Heat map (g): ← → ↑ ↓ or h l k j move the cell cursor, Tab / Shift-Tab change",
     "the figure, Enter loads the cell's rx and alpha (u undoes), g or Esc go back.",
-    "* marks values the paper does not give (assumed). Any key closes this help.",
+    "* marks values the paper does not give (assumed). Esc, ? or q closes this help.",
 ];
 
 /// The lines of the help text.
@@ -28,10 +28,10 @@ pub fn lines(theme: &Theme) -> Vec<Line<'static>> {
         theme.text(),
     )];
     out.push(Line::raw(""));
-    for k in HELP {
+    for k in KEYS {
         out.push(Line::from(vec![
             Span::styled(format!("  {:<20}", k.keys), theme.key()),
-            Span::raw(k.action),
+            Span::raw(k.help),
         ]));
     }
     out.push(Line::raw(""));
@@ -56,7 +56,10 @@ pub fn render(scroll: u16, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let mut block = Block::default()
         .borders(Borders::ALL)
         .border_style(theme.border(true))
-        .title(Span::styled(" Keys (? or Esc closes) ", theme.title(true)));
+        .title(Span::styled(
+            " Keys (Esc, ? or q closes) ",
+            theme.title(true),
+        ));
     if max_scroll > 0 {
         let more = if scroll < max_scroll {
             " ↓ more: j / PageDown "

@@ -8,6 +8,7 @@
 use super::fit;
 use crate::params::Kind;
 use crate::tui::app::{App, Confirm, Mode, View};
+use crate::tui::keys::{When, KEYS};
 use crate::tui::theme::Theme;
 use ratatui::text::{Line, Span};
 
@@ -19,50 +20,59 @@ fn hint(priority: u8, key: &'static str, action: impl Into<String>) -> KeyHint {
     (priority, key, action.into())
 }
 
+/// Where the hint row is now, for the key table's [`When`].
+fn applies(app: &App, when: When) -> bool {
+    let view = app.views.view;
+    let f = app.focused_field();
+    let choice = matches!(f.kind, Kind::Choice(_) | Kind::Bool);
+    match when {
+        When::Always => true,
+        When::HeatMap => view == View::HeatMap,
+        // the heat map has its own keys, not the panels'
+        _ if view == View::HeatMap => false,
+        When::Fields => true,
+        When::Number => !choice,
+        When::Choice => choice,
+        When::Single => view == View::Single,
+        When::Forward => view == View::Forward,
+        When::Compare => view != View::Single && view != View::Forward,
+        When::Recovered => app.recovered.is_some(),
+        When::Redo => !app.redo.is_empty(),
+    }
+}
+
+/// The main screen's keys from the key table ([`crate::tui::keys::KEYS`]):
+/// those that apply now, the view's own first (the most needed first),
+/// `?` and `q` last, the rest in the table's order.
+pub(crate) fn table_keys(app: &App) -> Vec<KeyHint> {
+    let mut keys: Vec<(u8, usize, KeyHint)> = KEYS
+        .iter()
+        .flat_map(|k| k.hints)
+        .enumerate()
+        .filter(|(_, h)| applies(app, h.when))
+        .map(|(n, h)| {
+            let group = match h.when {
+                When::Compare | When::Forward | When::HeatMap => 0,
+                When::Always => 2,
+                _ => 1,
+            };
+            // the view's own keys by how much they are needed
+            let order = if group == 0 {
+                usize::from(h.priority)
+            } else {
+                n
+            };
+            (group, order, hint(h.priority, h.key, h.label))
+        })
+        .collect();
+    keys.sort_by_key(|k| (k.0, k.1));
+    keys.into_iter().map(|k| k.2).collect()
+}
+
 /// The keys of the current mode, in the order they are listed.
 fn mode_keys(app: &App) -> Vec<KeyHint> {
     match &app.mode {
-        Mode::Normal if app.views.view == View::HeatMap => vec![
-            hint(2, "←→↑↓ hjkl", "move"),
-            hint(3, "Enter", "load cell"),
-            hint(4, "g/Esc", "back"),
-            hint(5, "Tab", "figure"),
-            hint(6, "c", "compare"),
-            hint(7, "u", "undo"),
-            hint(0, "?", "help"),
-            hint(1, "q", "quit"),
-        ],
-        Mode::Normal => {
-            let f = app.focused_field();
-            let choice = matches!(f.kind, Kind::Choice(_) | Kind::Bool);
-            let mut keys = vec![
-                hint(6, "Tab", "panel"),
-                hint(7, "j/k", "field"),
-                hint(3, "h/l", if choice { "choose" } else { "step" }),
-            ];
-            if !choice {
-                keys.push(hint(4, "Enter", "type"));
-            }
-            keys.extend([
-                hint(5, "u", "undo"),
-                hint(8, "p", "presets"),
-                hint(9, "s", "save"),
-            ]);
-            if app.recovered.is_some() {
-                keys.push(hint(2, "R", "load kept edits"));
-            }
-            if app.views.view == View::Single {
-                keys.extend([hint(10, "c", "compare"), hint(11, "g", "heat map")]);
-            } else if app.views.view == View::Forward {
-                // the forward check: its own keys before the panel's
-                keys.splice(0..0, [hint(2, "v/Esc", "back"), hint(3, "x", "SVG")]);
-            } else {
-                // a compare view: its own keys before the panel's
-                keys.splice(0..0, [hint(2, "c", "view"), hint(3, "Esc", "back")]);
-            }
-            keys.extend([hint(0, "?", "help"), hint(1, "q", "quit")]);
-            keys
-        }
+        Mode::Normal => table_keys(app),
         Mode::Editing(ed) if ed.replace => vec![
             hint(2, "typing", "replaces it"),
             hint(3, "← →", "edit it"),
@@ -83,9 +93,10 @@ fn mode_keys(app: &App) -> Vec<KeyHint> {
             hint(3, "Backspace", "deletes"),
         ],
         Mode::Confirm(Confirm::Quit) => vec![
-            hint(0, "y", "quit, losing the edits"),
-            hint(1, "n or Esc", "stay"),
-            hint(2, "Ctrl-C", "quit without saving"),
+            hint(0, "s", "save, then quit"),
+            hint(1, "d", "discard and quit"),
+            hint(2, "Esc", "stay"),
+            hint(3, "Ctrl-C", "quit, edits kept for R"),
         ],
         Mode::Confirm(Confirm::Overwrite { .. }) => vec![
             hint(0, "y", "overwrite the file"),
@@ -108,7 +119,7 @@ fn mode_keys(app: &App) -> Vec<KeyHint> {
                 keys.push(hint(0, "↑↓ j k", "scroll"));
                 keys.push(hint(2, "PgUp PgDn", "page"));
             }
-            keys.push(hint(1, "any other key", "closes the help"));
+            keys.push(hint(1, "Esc ? q", "close"));
             keys
         }
     }
@@ -119,6 +130,8 @@ fn mode_keys(app: &App) -> Vec<KeyHint> {
 /// three parts: the text that may be cut, how much of it must stay, and
 /// the text that is never cut (a field's range).
 struct Context {
+    /// The field's key (the main screen).
+    key: &'static str,
     cut: String,
     min_cut: usize,
     kept: String,
@@ -134,25 +147,24 @@ fn context(app: &App) -> Option<Context> {
             // a field another setting makes unused says so in place of its help
             let help = f.unused(&app.params).map_or(f.help, |u| u.reason);
             let cut = format!(" {}: {help}{assumed}", f.key);
-            // the key and a few words of the help (in a compare view, whose
-            // own keys come first, the key alone)
-            let words = if app.views.view == View::Single {
-                10
-            } else {
-                1
-            };
+            // the key and a few words of the help, or none of it (the
+            // range alone then)
+            let words = 8;
             Some(Context {
-                min_cut: cut.chars().count().min(f.key.chars().count() + words),
+                key: f.key,
+                min_cut: cut.chars().count().min(f.key.chars().count() + 2 + words),
                 cut,
                 kept: format!(" · {}", f.allowed()),
             })
         }
         Mode::Editing(ed) => crate::params::FIELDS.get(ed.field).map(|f| Context {
+            key: f.key,
             cut: format!(" {}", f.key),
             min_cut: f.key.chars().count() + 1,
             kept: format!(" · {}", f.allowed()),
         }),
         Mode::Prompt(_) => Some(Context {
+            key: "",
             cut: " typing a file name:".to_string(),
             min_cut: 20,
             kept: String::new(),
@@ -161,7 +173,7 @@ fn context(app: &App) -> Option<Context> {
     }
 }
 
-/// The keys that fit in `room` columns (two spaces before them, ` · `
+/// The keys that fit in `room` columns (a space before them, two
 /// between them), in their order: the most needed first, up to the first
 /// that does not fit (a less needed key never takes the place of a more
 /// needed one).
@@ -170,9 +182,9 @@ fn fitting(keys: &[KeyHint], room: usize) -> Vec<&KeyHint> {
     let mut order: Vec<&KeyHint> = keys.iter().collect();
     order.sort_by_key(|k| k.0);
     let mut chosen: Vec<&KeyHint> = Vec::new();
-    let mut used = 2;
+    let mut used = 1;
     for k in order {
-        let w = width(k) + if chosen.is_empty() { 0 } else { 3 };
+        let w = width(k) + if chosen.is_empty() { 0 } else { SEP.len() };
         if used + w > room {
             break;
         }
@@ -184,11 +196,14 @@ fn fitting(keys: &[KeyHint], room: usize) -> Vec<&KeyHint> {
         .collect()
 }
 
+/// Between two keys.
+const SEP: &str = "  ";
+
 fn keys_spans(keys: &[&KeyHint], theme: &Theme) -> Vec<Span<'static>> {
-    let mut out = vec![Span::raw("  ")];
+    let mut out = vec![Span::raw(" ")];
     for (n, (_, key, action)) in keys.iter().enumerate() {
         if n > 0 {
-            out.push(Span::styled(" · ", theme.dim()));
+            out.push(Span::raw(SEP));
         }
         out.push(Span::styled(*key, theme.key()));
         out.push(Span::styled(format!(" {action}"), theme.dim()));
@@ -206,22 +221,31 @@ pub(crate) fn line(app: &App, w: usize, theme: &Theme) -> Line<'static> {
         return Line::from(spans);
     };
     let kept_w = cx.kept.chars().count();
-    let needed = cx.min_cut + kept_w;
-    // in the main screen the keys take at most half the row, so that they
-    // stay in place from field to field; in an entry, what the field leaves
-    let room = match app.mode {
-        Mode::Normal => (w / 2).min(w.saturating_sub(needed)),
-        _ => w.saturating_sub(needed),
-    }
-    .max(17.min(w));
+    let normal = app.mode == Mode::Normal;
+    // in the main screen the keys come before the field's help: they take
+    // what the range leaves (the range alone names the field), up to a
+    // limit that leaves the help room in a wide row; in an entry, what the
+    // field leaves
+    let room = if normal {
+        let range_w = kept_w.saturating_sub(2);
+        w.saturating_sub(range_w + 1).min((w / 2).max(58))
+    } else {
+        w.saturating_sub(cx.min_cut + kept_w).max(17.min(w))
+    };
     let tail = keys_spans(&fitting(&keys, room), theme);
     let tail_w: usize = tail.iter().map(Span::width).sum();
     let body_room = w.saturating_sub(tail_w);
     let body = if cx.cut.chars().count() + kept_w <= body_room {
         format!("{}{}", cx.cut, cx.kept)
-    } else {
+    } else if !normal || body_room >= cx.min_cut + kept_w {
         let cut = fit(&cx.cut, body_room.saturating_sub(kept_w).max(1));
         fit(&format!("{cut}{}", cx.kept), body_room)
+    } else if body_room >= cx.key.chars().count() + 1 + kept_w {
+        // the key and the range, without the help
+        format!(" {}{}", cx.key, cx.kept)
+    } else {
+        // the range alone (" · " dropped)
+        fit(&format!(" {}", &cx.kept[" · ".len()..]), body_room)
     };
     let pad = body_room.saturating_sub(body.chars().count());
     let mut spans = vec![Span::styled(body, theme.dim()), Span::raw(" ".repeat(pad))];
@@ -250,8 +274,23 @@ mod tests {
                     let t = text(&app, w);
                     assert!(t.chars().count() <= w, "{w}: {t}");
                     assert!(t.contains(&f.allowed()), "{w}: {t}");
-                    assert!(t.contains(f.key), "{w}: {t}");
+                    // the field's key where there is room (the range, which
+                    // names a number field, always)
+                    if w >= 120 {
+                        assert!(t.contains(f.key), "{w}: {t}");
+                    }
                     assert!(t.contains("? help") && t.contains("q quit"), "{w}: {t}");
+                    // the basics of the field, whatever its kind
+                    let basics: &[&str] = match f.kind {
+                        Kind::Choice(_) | Kind::Bool => &["h/l choose", "u undo"],
+                        _ => &["h/l step", "Enter type", "u undo"],
+                    };
+                    for b in basics {
+                        assert!(t.contains(b) || f.allowed().len() > 40, "{w}: {t}");
+                    }
+                    if std::env::var_os("FLEXARM_SHOW_HINTS").is_some() {
+                        eprintln!("{w:>3}|{t}|");
+                    }
                 }
             }
         }
@@ -260,7 +299,19 @@ mod tests {
     #[test]
     fn a_choice_is_chosen_and_a_value_stepped_or_typed() {
         let mut app = App::with_preset("fig3a").unwrap();
-        assert!(text(&app, 120).contains("h/l step · Enter type"));
+        assert!(text(&app, 120).contains("h/l step  Enter type  u undo"));
+        // at 80 columns too, with Tab (item 10)
+        let t = text(&app, 80);
+        for k in [
+            "Tab panel",
+            "h/l step",
+            "Enter type",
+            "u undo",
+            "? help",
+            "q quit",
+        ] {
+            assert!(t.contains(k), "{t}");
+        }
         // recovered edits: R is listed
         app.recovered = Some("x.toml".into());
         assert!(text(&app, 80).contains("R load kept edits"));
@@ -279,7 +330,7 @@ mod tests {
         update(&mut app, Msg::Enter);
         let t = text(&app, 80);
         assert!(t.contains("arm.l1 · 0.001 <= l1 <= 100 m"), "{t}");
-        assert!(t.contains("Enter accepts · Esc cancels"), "{t}");
+        assert!(t.contains("Enter accepts  Esc cancels"), "{t}");
         assert!(t.contains("typing replaces it"), "{t}");
         update(&mut app, Msg::InPlace);
         assert!(!text(&app, 80).contains("replaces"), "{}", text(&app, 80));
@@ -287,16 +338,93 @@ mod tests {
         update(&mut app, Msg::Step(1));
         update(&mut app, Msg::Quit);
         let t = text(&app, 80);
-        assert!(t.contains("y quit") && t.contains("n or Esc stay"), "{t}");
+        assert!(
+            t.contains("s save, then quit") && t.contains("d discard and quit"),
+            "{t}"
+        );
+        assert!(t.contains("Esc stay"), "{t}");
         update(&mut app, Msg::No);
         update(&mut app, Msg::Save);
         let t = text(&app, 80);
-        assert!(t.contains("Enter writes · Esc cancels"), "{t}");
+        assert!(t.contains("Enter writes  Esc cancels"), "{t}");
         update(&mut app, Msg::Cancel);
         update(&mut app, Msg::Help);
-        assert!(text(&app, 80).contains("any other key closes the help"));
+        assert!(text(&app, 80).contains("Esc ? q close"));
         for w in [80, 100, 120] {
             assert!(text(&app, w).chars().count() <= w);
+        }
+    }
+
+    #[test]
+    fn the_help_overlay_the_hint_row_and_help_list_the_key_table() {
+        // the help overlay: one line per row of the table, in its order
+        let lines: Vec<String> = super::super::help::lines(&Theme::new(ColorMode::None))
+            .iter()
+            .map(|l| l.to_string())
+            .collect();
+        let rows: Vec<&String> = lines.iter().filter(|l| l.starts_with("  ")).collect();
+        assert_eq!(rows.len(), KEYS.len(), "{rows:#?}");
+        for (l, k) in rows.iter().zip(KEYS) {
+            assert_eq!(**l, format!("  {:<20}{}", k.keys, k.help));
+        }
+        // --help: the same rows after "Workbench keys", and nothing more
+        let help = crate::cli::Cli::command_with_keys()
+            .render_help()
+            .to_string();
+        let (_, after) = help
+            .split_once("Workbench keys")
+            .expect("--help lists the keys");
+        let rows: Vec<&str> = after.lines().skip(1).collect();
+        assert_eq!(rows.len(), KEYS.len(), "{after}");
+        for (l, k) in rows.iter().zip(KEYS) {
+            assert_eq!(l.trim_end(), format!("  {:<20} {}", k.keys, k.help));
+        }
+        // the hint row: in each place, exactly the table's keys for it (at
+        // a width that takes them all), the most needed kept when narrow
+        let mut app = App::with_preset("fig3a").unwrap();
+        let mut places = Vec::new();
+        let mut shown = std::collections::BTreeSet::new();
+        for view in [View::Single, View::Alphas, View::Forward, View::HeatMap] {
+            for (panel, field) in [(0, 0), (1, 2)] {
+                for extras in [false, true] {
+                    app.views.view = view;
+                    app.panel = panel;
+                    app.field[panel] = field;
+                    app.recovered = extras.then(|| "x.toml".into());
+                    app.redo = if extras {
+                        vec![app.history.first().cloned().unwrap_or(
+                            super::super::super::app::Undo {
+                                params: app.params.clone(),
+                                before_load: None,
+                            },
+                        )]
+                    } else {
+                        Vec::new()
+                    };
+                    places.push(format!("{view:?} {panel}/{field} {extras}"));
+                    let want = table_keys(&app);
+                    let joined: Vec<String> =
+                        want.iter().map(|(_, k, l)| format!("{k} {l}")).collect();
+                    let t = text(&app, 400);
+                    assert!(t.ends_with(&joined.join(SEP)), "{view:?}: {t}");
+                    for (_, k, l) in &want {
+                        shown.insert((*k, l.clone()));
+                    }
+                    for w in [80, 120] {
+                        let t = text(&app, w);
+                        assert!(t.contains("? help") && t.contains("q quit"), "{w}: {t}");
+                    }
+                }
+            }
+        }
+        // and every hint of the table is shown somewhere
+        for h in KEYS.iter().flat_map(|k| k.hints) {
+            assert!(
+                shown.contains(&(h.key, h.label.to_string())),
+                "{} {} never shown in {places:?}",
+                h.key,
+                h.label
+            );
         }
     }
 }

@@ -225,7 +225,7 @@ fn waiting(app: &App) -> Option<String> {
     Some(match &app.mode {
         Mode::Normal => return None,
         Mode::Confirm(Confirm::Quit) => {
-            "A question is waiting: quit and lose the unsaved edits? y quits · n or Esc stays".to_string()
+            "A question is waiting: unsaved edits. s saves, then quits · d discards and quits · Esc stays".to_string()
         }
         Mode::Confirm(Confirm::Overwrite { path, .. }) => format!(
             "A question is waiting: overwrite {}? y overwrites · n or Esc does not",
@@ -238,7 +238,7 @@ fn waiting(app: &App) -> Option<String> {
         Mode::Prompt(_) => "A file name is being typed: Enter writes · Esc cancels".to_string(),
         Mode::Editing(_) => "A value is being typed: Enter accepts · Esc cancels".to_string(),
         Mode::Picker(_) => "The preset picker is open: Esc closes it".to_string(),
-        Mode::Help(_) => "The help is open: any key closes it".to_string(),
+        Mode::Help(_) => "The help is open: Esc, ? or q closes it".to_string(),
     })
 }
 

@@ -135,14 +135,20 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         // or, without a unit, the value right-aligned in both columns
         let right = match editor.filter(|_| is_sel) {
             Some(ed) => {
-                let room = (w / 2).max(value_w + 1 + unit_w);
+                // the unit stays beside what is typed
+                let unit = if f.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", f.unit)
+                };
+                let room = (w / 2).max(value_w + 1 + unit_w) - unit.chars().count().min(w / 4);
                 let n = ed.text.chars().count();
                 let shown: String = ed.text.chars().skip((n + 1).saturating_sub(room)).collect();
                 // a selected value shows no caret: the next key replaces it
                 if ed.replace {
-                    format!("{shown} ")
+                    format!("{shown}{unit} ")
                 } else {
-                    format!("{shown}▏")
+                    format!("{shown}▏{unit}")
                 }
             }
             None => {

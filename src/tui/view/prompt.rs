@@ -70,10 +70,7 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
     let (title, question) = match c {
         Confirm::Quit => (
             " Quit? ",
-            format!(
-                "{} has unsaved edits. Quit and lose them? (s in the main screen saves)",
-                app.preset_label()
-            ),
+            format!("{} has unsaved edits.", app.preset_label()),
         ),
         Confirm::Overwrite { path, .. } => (
             " Overwrite? ",
@@ -93,20 +90,33 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
         .map(Line::raw)
         .collect();
     lines.push(Line::raw(""));
-    let mut keys = vec![
-        Span::styled("y", theme.key()),
-        Span::raw(" yes   "),
-        Span::styled("n", theme.key()),
-        Span::raw(" / "),
-        Span::styled("Esc", theme.key()),
-        Span::raw(" no"),
-    ];
-    if matches!(c, Confirm::Quit) {
-        // a second Ctrl-C quits too: the dialog says so
-        keys.push(Span::raw("   "));
-        keys.push(Span::styled("Ctrl-C", theme.key()));
-        keys.push(Span::raw(" quit without saving"));
-    }
+    let keys = if matches!(c, Confirm::Quit) {
+        // what each answer does with the edits (a second Ctrl-C keeps
+        // them, as an interrupt from outside does)
+        vec![
+            Span::styled("s", theme.key()),
+            Span::raw(" save, then quit   "),
+            Span::styled("d", theme.key()),
+            Span::raw(" discard and quit   "),
+            Span::styled("Esc", theme.key()),
+            Span::raw(" stay"),
+        ]
+    } else {
+        vec![
+            Span::styled("y", theme.key()),
+            Span::raw(" yes   "),
+            Span::styled("n", theme.key()),
+            Span::raw(" / "),
+            Span::styled("Esc", theme.key()),
+            Span::raw(" no"),
+        ]
+    };
     lines.push(Line::from(keys));
+    if matches!(c, Confirm::Quit) {
+        lines.push(Line::from(vec![
+            Span::styled("Ctrl-C", theme.key()),
+            Span::raw(" quit, the edits kept: the next start offers them (R)"),
+        ]));
+    }
     dialog(fit(title, inner_w), lines, area, theme, buf);
 }
