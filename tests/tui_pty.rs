@@ -232,6 +232,29 @@ fn the_heat_map_is_computed_in_the_background_and_enter_loads_a_cell() {
 }
 
 #[test]
+fn esc_and_an_arrow_in_one_read_are_esc_and_the_arrow() {
+    // as a laggy link delivers them (tmux send-keys Escape Down): ESC ESC [ B
+    let dir = temp_dir("esc-arrow");
+    let mut t = Term::spawn(&dir, "tui fig3a", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("<= l1 <=");
+    t.send("\x1b\x1b[B");
+    t.wait_for("<= l2 <=");
+    // Esc then End: the time cursor at the end, not `[` and `F`
+    t.send("\x1b\x1b[F");
+    t.wait_for("t 2.000 s");
+    assert!(
+        !t.text().contains("fig3a*"),
+        "nothing edited:\n{}",
+        t.text()
+    );
+    t.send("q");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn quitting_with_unsaved_edits_asks_first() {
     let dir = temp_dir("ask");
     let mut t = Term::spawn(&dir, "tui fig3a", &[]);

@@ -12,7 +12,7 @@
 //! help overlay, the hint row and `--help` are all made from it.
 
 use super::app::{InputMode, Msg};
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 /// Where the hint row offers a key (the key itself acts in the whole main
 /// screen, as its bindings say).
@@ -468,6 +468,37 @@ pub fn repair_escapes(events: &[KeyEvent]) -> Vec<KeyEvent> {
     out
 }
 
+/// One terminal event and the ones already in behind it (at most 64),
+/// with [`repair_escapes`] applied to the key presses among them: what the
+/// input thread hands on, in order. `read` waits for an event; `ready`
+/// says, without waiting, whether another one is in (crossterm's
+/// `event::read` and `event::poll(Duration::ZERO)`: the events of one read
+/// of the terminal are parsed together, so `ESC ESC [ B` is all there).
+pub fn read_batch(
+    mut read: impl FnMut() -> std::io::Result<Event>,
+    mut ready: impl FnMut() -> std::io::Result<bool>,
+) -> std::io::Result<Vec<Event>> {
+    let mut events = vec![read()?];
+    while events.len() < 64 && ready()? {
+        events.push(read()?);
+    }
+    // the runs of key events, repaired; the rest as they came
+    let mut out = Vec::with_capacity(events.len());
+    let mut run: Vec<KeyEvent> = Vec::new();
+    for e in events {
+        match e {
+            Event::Key(k) => run.push(k),
+            other => {
+                out.extend(repair_escapes(&run).into_iter().map(Event::Key));
+                run.clear();
+                out.push(other);
+            }
+        }
+    }
+    out.extend(repair_escapes(&run).into_iter().map(Event::Key));
+    Ok(out)
+}
+
 /// The key the characters at the start of `rest` stand for, after an Esc
 /// (`[B`, `OB`, `5~`, `1;5C`, ...), and how many events they take.
 fn sequence(rest: &[KeyEvent]) -> Option<(KeyEvent, usize)> {
@@ -723,6 +754,28 @@ mod tests {
             to_msg(&got[1], InputMode::Normal),
             Some(Msg::Down)
         ));
+    }
+
+    #[test]
+    fn a_batch_is_read_whole_and_repaired() {
+        let mut queue: std::collections::VecDeque<Event> =
+            esc_then("[B").into_iter().map(Event::Key).collect();
+        queue.push_back(Event::Resize(80, 24));
+        queue.extend(esc_then("OA").into_iter().map(Event::Key));
+        let cell = std::cell::RefCell::new(queue);
+        let got = read_batch(
+            || Ok(cell.borrow_mut().pop_front().unwrap()),
+            || Ok(!cell.borrow().is_empty()),
+        )
+        .unwrap();
+        let shown: Vec<String> = got
+            .iter()
+            .map(|e| match e {
+                Event::Key(k) => format!("{:?}", k.code),
+                other => format!("{other:?}"),
+            })
+            .collect();
+        assert_eq!(shown, ["Esc", "Down", "Resize(80, 24)", "Esc", "Up"]);
     }
 
     #[test]

@@ -417,9 +417,19 @@ fn spawn_input(wake: mpsc::Sender<Wake>) -> io::Result<()> {
     std::thread::Builder::new()
         .name("input".to_string())
         .spawn(move || loop {
-            let event = event::read();
-            let failed = event.is_err();
-            if wake.send(Wake::Input(event)).is_err() || failed {
+            // with what is already in behind it: Esc and an arrow in one
+            // read (a laggy link) are Esc and the arrow (keys::read_batch)
+            let (events, failed) =
+                match keys::read_batch(event::read, || event::poll(Duration::ZERO)) {
+                    Ok(events) => (events.into_iter().map(Ok).collect(), false),
+                    Err(e) => (vec![Err(e)], true),
+                };
+            for event in events {
+                if wake.send(Wake::Input(event)).is_err() {
+                    return;
+                }
+            }
+            if failed {
                 break;
             }
         })?;
