@@ -121,6 +121,15 @@ impl App {
     /// changed (the field, old → new; for a load, which preset); `U` can
     /// take it forward again.
     pub(super) fn undo(&mut self) {
+        // an edit whose run could not be computed was taken back already
+        // (App::refuse): nothing to undo in it
+        while self
+            .history
+            .last()
+            .is_some_and(|u| u.before_load.is_none() && u.params == self.params)
+        {
+            self.history.pop();
+        }
         let Some(u) = self.history.pop() else {
             self.info(if self.redo.is_empty() {
                 "nothing to undo"

@@ -995,6 +995,20 @@ mod tests {
     }
 
     #[test]
+    fn an_edit_already_taken_back_is_not_undone_again() {
+        let mut a = app();
+        update(&mut a, Msg::Step(1));
+        let stepped = a.params.clone();
+        update(&mut a, Msg::Step(1));
+        // as App::refuse leaves it: the parameters back, the step kept
+        a.params = stepped.clone();
+        update(&mut a, Msg::Undo);
+        let said = format!("{:?}", a.notice);
+        assert!(said.contains("undone: arm.l1 0.66 → 0.65"), "{said}");
+        assert_ne!(a.params, stepped);
+    }
+
+    #[test]
     fn undoing_a_load_names_the_presets_and_redo_loads_it_again() {
         let mut a = app();
         let entry = Entry {
