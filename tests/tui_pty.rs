@@ -463,7 +463,7 @@ fn a_signal_restores_the_terminal_and_keeps_the_edits_for_the_next_start() {
         // the edits are fig4a's: q asks before they are lost
         t.send("q");
         t.wait_for("Quit?");
-        t.send("y");
+        t.send("d");
         let status = t.finish();
         assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
         // offered once
@@ -762,7 +762,7 @@ fn an_idle_workbench_sends_nothing() {
     );
     // a key is still answered at once
     t.send("?");
-    t.wait_for("Keys (? or Esc closes)");
+    t.wait_for("Keys (Esc, ? or q closes)");
     t.send("\x1b");
     t.send("q");
     let status = t.finish();
