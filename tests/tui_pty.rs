@@ -209,7 +209,7 @@ fn the_heat_map_is_computed_in_the_background_and_enter_loads_a_cell() {
     // the heat map: computed by the view worker while keys still work
     t.send("g");
     t.wait_for("Heat map: peak F_n");
-    t.wait_for("★ best keeping contact");
+    t.wait_for("★ lowest keeping contact:");
     t.send("\t");
     t.wait_for("peak τ1 rig [N·m]");
     // one cell up (rx 1.38 m), Enter loads it
@@ -699,4 +699,59 @@ fn q_and_sigterm_are_answered_at_once_while_a_job_runs() {
         assert!(!t.screen.screen().alternate_screen());
         let _ = std::fs::remove_dir_all(&dir);
     }
+}
+
+#[test]
+fn the_start_clears_the_screen_and_asks_only_for_clicks_and_drags() {
+    let dir = temp_dir("start");
+    let mut t = Term::spawn(&dir, "tui fig4d", &[]);
+    t.wait_for("Link properties");
+    t.wait_for("Inclination alpha");
+    let start = t.raw.clone();
+    t.send("q");
+    let status = t.finish();
+    assert!(matches!(status, WaitStatus::Exited(_, 0)), "{status:?}");
+    let enter = find(&start, ENTER_ALT).expect("entered the alternate screen");
+    let after = &start[enter..];
+    assert!(find(after, b"\x1b[2J").is_some(), "the screen cleared");
+    for on in [&b"\x1b[?1000h"[..], b"\x1b[?1002h", b"\x1b[?1006h"] {
+        assert!(
+            find(&start, on).is_some(),
+            "{:?} asked for",
+            String::from_utf8_lossy(on)
+        );
+    }
+    for never in [&b"\x1b[?1003h"[..], b"\x1b[?1015h"] {
+        assert!(
+            find(&t.raw, never).is_none(),
+            "{:?} asked for",
+            String::from_utf8_lossy(never)
+        );
+    }
+    // each turned off again at the end
+    let tail = &t.raw[find(&t.raw, LEAVE_ALT).map_or(0, |k| k.saturating_sub(200))..];
+    for off in [&b"\x1b[?1000l"[..], b"\x1b[?1002l", b"\x1b[?1006l"] {
+        assert!(
+            find(tail, off).is_some(),
+            "{:?} turned off",
+            String::from_utf8_lossy(off)
+        );
+    }
+    // a terminal left on the alternate screen full of an old frame (a
+    // dropped session): nothing of it shows through the new first frame
+    let mut stale = vt100::Parser::new(
+        NonZeroU16::new(40).expect("rows"),
+        NonZeroU16::new(120).expect("cols"),
+        0,
+    );
+    stale.process(b"\x1b[?1049h\x1b[H");
+    stale.process("#".repeat(120 * 38).as_bytes());
+    stale.process(&start);
+    let screen = stale.screen().contents();
+    assert!(screen.contains("Link properties"), "{screen}");
+    assert!(
+        !screen.contains("###"),
+        "the old frame shows through:\n{screen}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

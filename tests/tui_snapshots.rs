@@ -437,6 +437,57 @@ fn heat_map() {
     update(&mut a, Msg::Step(-1));
     snap("heat_map_fig4d_120x40", &mut a, 120, 40);
     snap("heat_map_fig4d_80x24", &mut a, 80, 24);
+    // min gap: higher is better (further from the tip lifting off), the ★
+    // on the largest gap among the cases keeping contact
+    let names: Vec<String> = flexarm::tui::app::figures()
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
+    let k = names.iter().position(|n| n == "min_gap").unwrap();
+    for _ in 0..k {
+        update(&mut a, Msg::NextPanel);
+    }
+    snap("heat_map_min_gap_fig4d_80x24", &mut a, 80, 24);
+    snap("heat_map_min_gap_fig4d_120x40", &mut a, 120, 40);
+    // time separated: no best
+    update(&mut a, Msg::PrevPanel);
+    snap("heat_map_time_separated_fig4d_80x24", &mut a, 80, 24);
+}
+
+/// The teacher's case: fig4a at alpha 113°, the hub on the root slope, the
+/// exact inverse, joint 2 cycloidal; its pre-actuation and settling are
+/// several times T.
+fn exact_fig4a() -> App {
+    let p = common::preset(
+        "fig4a",
+        &[
+            "surface.alpha_deg=113",
+            "flex.hub=root",
+            "flex.inverse=exact",
+            "trajectory.joint2.profile=cycloidal",
+        ],
+    );
+    let p = p.check().expect("the exact inverse applies");
+    let mut a = App::new(p, flexarm::presets::Origin::Embedded("fig4a".into()));
+    a.solve_time = Duration::from_micros(420);
+    a
+}
+
+/// The charts show the motion with a quarter of T either side (not the
+/// whole −T_pre … T + T_post), the Flexible panel has the pre-actuation's
+/// row; the forward check's table says it is over [0, T], its chart the
+/// same window as the charts.
+#[test]
+fn exact_inverse_window_and_forward_check() {
+    let mut a = exact_fig4a();
+    let t = a.duration();
+    assert_eq!(a.time_span(), [-0.25 * t, 1.25 * t]);
+    snap("main_exact_fig4a_120x40", &mut a, 120, 40);
+    snap("main_exact_fig4a_80x24", &mut a, 80, 24);
+    a.cursor_t = 1.0;
+    update(&mut a, Msg::Forward);
+    snap("forward_exact_fig4a_120x40", &mut a, 120, 40);
+    snap("forward_exact_fig4a_80x24", &mut a, 80, 24);
 }
 
 #[test]

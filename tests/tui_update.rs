@@ -666,6 +666,10 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     let text = std::fs::read_to_string(dir.join("fig4d-heatmap.svg")).unwrap();
     assert!(text.contains("tip leaves the surface"), "a heat map");
     assert!(text.contains("best: rx"), "its best case named");
+    assert!(
+        text.contains("lower is better; 21 × 16 grid (rx × alpha_deg)"),
+        "its sense and grid named"
+    );
     // a map still on the worker is not drawn: the prompt says to wait
     let mut waiting = App::with_preset("fig4d").unwrap();
     waiting.cwd = dir.clone();
@@ -803,6 +807,13 @@ fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
         texts.iter().any(|t| t == "tip error: RMS 14.4 mm"),
         "{texts:?}"
     );
+    // over which window: the figures' and the plot's, one pass: [0, T]
+    assert!(
+        texts.iter().any(|t| t == "over the motion [0, T]:"),
+        "{texts:?}"
+    );
+    let all = texts.join(" ");
+    assert!(all.contains("plot and figures over the motion"), "{all}");
     // the paths and errors: a polyline of many points per curve
     let long = doc
         .descendants()
@@ -901,4 +912,183 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
     press(&mut app, "kh");
     assert_eq!(app.params.flex.hub, flexarm::params::HubModel::Root);
     assert!(matches!(&app.notice, Some(Notice::Error(m)) if m.contains("flex.hub = root")));
+}
+
+/// The forward check of an exact-inverse run (fig4a, alpha 113°, the hub on
+/// the root slope, joint 2 cycloidal): its figures are over the motion
+/// [0, T] and say so; the chart and the SVG's tip error cover the
+/// workbench's window (the motion with a quarter of T either side), whose
+/// largest error is drawn, and say that it differs from the figures'.
+#[test]
+fn the_forward_checks_figures_and_chart_say_their_windows() {
+    use flexarm::figure::forward::ForwardFigure;
+    use flexarm::tui::app::{current, Answer};
+    let p = common::preset(
+        "fig4a",
+        &[
+            "surface.alpha_deg=113",
+            "flex.hub=root",
+            "flex.inverse=exact",
+            "trajectory.joint2.profile=cycloidal",
+        ],
+    );
+    let p = p.check().expect("the exact inverse applies");
+    let mut app = App::new(p, flexarm::presets::Origin::Embedded("fig4a".into()));
+    let t = app.duration();
+    let [s0, s1] = app.series_span();
+    assert!(s0 < -t && s1 > 2.0 * t, "{s0} {s1}");
+    // simulated inline (background off)
+    press(&mut app, "v");
+    let held = current(&app).expect("simulated");
+    let Answer::Forward(run) = &held.answer else {
+        panic!("a forward check")
+    };
+    let sim = run.as_ref().as_ref().expect("simulated").clone();
+    let window = app.time_span();
+    assert_eq!(window, [-0.25 * t, 1.25 * t]);
+    let fig = ForwardFigure::of_window("fig4a", &app.params, &app.solution, &sim, 0.0, window);
+    assert_eq!(fig.time.range, window);
+    assert!(
+        fig.window_note.contains("figures over the motion [0, T]"),
+        "{}",
+        fig.window_note
+    );
+    assert!(
+        fig.window_note.contains("plotted over"),
+        "{}",
+        fig.window_note
+    );
+    // every plotted point in the window, the axis over the largest
+    for c in &fig.errors {
+        assert!(c
+            .points
+            .iter()
+            .all(|p| p.0 >= window[0] - 1e-9 && p.0 <= window[1] + 1e-9));
+        let top = c.points.iter().map(|p| p.1).fold(0.0, f64::max);
+        assert!(top <= fig.error_axis.range[1] + 1e-9);
+    }
+    // the default figure is of the same window
+    let default = ForwardFigure::of("fig4a", &app.params, &app.solution, &sim, 0.0);
+    assert_eq!(default.time.range, window);
+    // the whole simulation on request
+    update(&mut app, Msg::WholeWindow);
+    let whole = app.time_span();
+    assert_eq!(whole, [s0, s1]);
+    let fig = ForwardFigure::of_window("fig4a", &app.params, &app.solution, &sim, 0.0, whole);
+    assert_eq!(fig.time.range, whole);
+    // the view: the table's header and the chart's title say [0, T]
+    let area = ratatui::layout::Rect::new(0, 0, 120, 40);
+    let mut buf = ratatui::buffer::Buffer::empty(area);
+    ratatui::widgets::Widget::render(&app, area, &mut buf);
+    let text: String = buf.content().iter().map(|c| c.symbol()).collect();
+    assert!(text.contains("[0, T] tip [mm]"), "{text}");
+    assert!(text.contains("Tip error (table: [0, T])"), "{text}");
+}
+
+/// The heat map's ★ follows each figure's sense among the cases that keep
+/// contact (the lowest peak, the largest min gap, none for time separated),
+/// and the screen names the grid it is the best of.
+#[test]
+fn the_heat_maps_best_follows_each_figures_sense_and_names_its_grid() {
+    use flexarm::sweep::{best_case, Objective};
+    use flexarm::tui::app::{current, figures, Answer};
+    let mut app = App::with_preset("fig4d").unwrap();
+    update(&mut app, Msg::Resize(80, 24));
+    press(&mut app, "g");
+    app.settle();
+    let screen = |app: &App| -> String {
+        let area = ratatui::layout::Rect::new(0, 0, 80, 24);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        ratatui::widgets::Widget::render(app, area, &mut buf);
+        (0..24)
+            .map(|y| (0..80).map(|x| buf[(x, y)].symbol()).collect::<String>() + "\n")
+            .collect()
+    };
+    let held = current(&app).expect("the map computed");
+    let Answer::Map(cases) = &held.answer else {
+        panic!("a map")
+    };
+    let cases = cases.clone();
+    assert_eq!(cases.len(), 11 * 11);
+    let text = screen(&app);
+    assert!(text.contains("11×11"), "{text}");
+    assert!(text.contains("lower is better"), "{text}");
+    assert!(text.contains("lowest keeping contact"), "{text}");
+    // by hand: the largest min gap among the cases keeping contact
+    let keeping = || {
+        cases
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| Some((i, c.result.as_ref().ok().filter(|s| s.keeps_contact())?)))
+    };
+    let widest = keeping()
+        .max_by(|a, b| a.1.min_gap.total_cmp(&b.1.min_gap).then(b.0.cmp(&a.0)))
+        .map(|(i, _)| i);
+    let narrowest = keeping()
+        .min_by(|a, b| a.1.min_gap.total_cmp(&b.1.min_gap))
+        .map(|(i, _)| i);
+    assert_ne!(widest, narrowest);
+    let gap = Objective::parse("min_gap").unwrap();
+    assert_eq!(best_case(&cases, &gap).map(|b| b.index), widest);
+    let names: Vec<String> = figures().into_iter().map(|(n, _)| n).collect();
+    let at = |n: &str| names.iter().position(|m| m == n).unwrap();
+    for _ in 0..at("min_gap") {
+        press(&mut app, "<Tab>");
+    }
+    let text = screen(&app);
+    assert!(text.contains("highest keeping contact"), "{text}");
+    assert!(text.contains("higher is better"), "{text}");
+    let b = best_case(&cases, &gap).unwrap();
+    let s = cases[b.index].result.as_ref().unwrap();
+    assert!(
+        text.contains(&format!("min gap {}", flexarm::format::sig3(s.min_gap))),
+        "{text}"
+    );
+    // time separated: 0 s in every case keeping contact, so no best
+    press(&mut app, "<S-Tab>");
+    assert_eq!(names[at("min_gap") - 1], "separated_time");
+    let sep = Objective::parse("separated_time").unwrap();
+    assert!(best_case(&cases, &sep).is_none());
+    let text = screen(&app);
+    assert!(text.contains("no ★"), "{text}");
+    assert!(text.contains("★ best: none"), "{text}");
+}
+
+/// `flex.preactuation_s` has a row in the Flexible panel: auto or its
+/// value with the exact inverse, `— (one pass)` otherwise; stepping it from
+/// auto starts at the window the engine chose.
+#[test]
+fn the_pre_actuation_has_a_row_in_the_flexible_panel() {
+    let screen = |app: &App| -> String {
+        let area = ratatui::layout::Rect::new(0, 0, 120, 40);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        ratatui::widgets::Widget::render(app, area, &mut buf);
+        (0..40)
+            .map(|y| (0..120).map(|x| buf[(x, y)].symbol()).collect::<String>() + "\n")
+            .collect()
+    };
+    let one = App::with_preset("fig4d").unwrap();
+    let text = screen(&one);
+    assert!(text.contains("Pre-actuation"), "{text}");
+    assert!(text.contains("— (one pass)"), "{text}");
+    let p = common::preset("fig4d", &common::EXACT);
+    let mut app = App::new(
+        p.check().expect("the exact inverse applies"),
+        flexarm::presets::Origin::Embedded("fig4d".into()),
+    );
+    let text = screen(&app);
+    let row = text
+        .lines()
+        .find(|l| l.contains("Pre-actuation"))
+        .expect("a row");
+    assert!(row.contains("auto"), "{row}");
+    let window = app.solution.summary.exact.expect("the exact window");
+    // to the row: the last of the Flexible panel
+    press(&mut app, "<Tab><Tab><Tab>");
+    while app.focused_field().key != "flex.preactuation_s" {
+        press(&mut app, "j");
+    }
+    press(&mut app, "l");
+    let set = app.params.flex.preactuation_s.expect("a value now");
+    assert!((set - (window.preactuation_s + 0.01)).abs() < 1e-9, "{set}");
 }

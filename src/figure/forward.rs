@@ -89,6 +89,27 @@ pub struct ForwardFigure {
     pub error_axis: Axis,
     /// The time cursor, s.
     pub cursor_t: f64,
+    /// What the tip error's plot and its figures cover, in the legend.
+    pub window_note: String,
+}
+
+/// The legend's line on the windows: the figures' (the motion `[0, T]`)
+/// and, where it differs, the plot's (`span`, s).
+fn window_note(span: [f64; 2], duration: f64) -> String {
+    let motion = (span[0] - 0.0).abs() < 1e-9 && (span[1] - duration).abs() < 1e-9;
+    if motion {
+        format!(
+            "plot and figures over the motion [0, T], T = {} s",
+            sig3(duration)
+        )
+    } else {
+        format!(
+            "figures over the motion [0, T], T = {} s; plotted over {} … {} s",
+            sig3(duration),
+            sig3(span[0]),
+            sig3(span[1])
+        )
+    }
 }
 
 /// The figure style of a torque set: orange triangles for the rigid
@@ -162,6 +183,10 @@ impl ForwardFigure {
     /// The figure of `sim`, the forward check of `solution` (of `params`,
     /// loaded from `origin`), with the arm drawn and the time cursor at
     /// `cursor_t` s.
+    ///
+    /// The tip error is plotted over the workbench's default window (the
+    /// motion with a quarter of T either side, within the simulation:
+    /// [`super::shown_window`]); [`ForwardFigure::of_window`] takes another.
     pub fn of(
         origin: &str,
         params: &Params,
@@ -169,11 +194,39 @@ impl ForwardFigure {
         sim: &Simulation,
         cursor_t: f64,
     ) -> ForwardFigure {
+        let span = time_span(&sim.t).unwrap_or([0.0, 1.0]);
+        let window = super::shown_window(span, params.trajectory.duration, false);
+        Self::of_window(origin, params, solution, sim, cursor_t, window)
+    }
+
+    /// [`ForwardFigure::of`] with the tip error plotted over `window`, s
+    /// (within the simulation's span; the workbench passes its
+    /// [`crate::tui::app::App::time_span`]).
+    pub fn of_window(
+        origin: &str,
+        params: &Params,
+        solution: &Solution,
+        sim: &Simulation,
+        cursor_t: f64,
+        window: [f64; 2],
+    ) -> ForwardFigure {
         let s = &solution.series;
         let n = s.len();
-        // the simulation's span: from −T_pre where the exact torques are
-        // simulated
-        let span = time_span(&sim.t).unwrap_or([0.0, 1.0]);
+        // the simulation's span (from −T_pre where the exact torques are
+        // simulated), and the part of it plotted
+        let whole = time_span(&sim.t).unwrap_or([0.0, 1.0]);
+        let span = [window[0].max(whole[0]), window[1].min(whole[1])];
+        let span = if span[1] > span[0] { span } else { whole };
+        let shown = {
+            let a = sim.t.partition_point(|&t| t < span[0] - 1e-9);
+            let b = sim.t.partition_point(|&t| t <= span[1] + 1e-9);
+            if a < b {
+                a..b
+            } else {
+                0..sim.t.len()
+            }
+        };
+        let duration = params.trajectory.duration;
         let i = match time_span(&s.t) {
             Some([t0, t1]) if n > 1 => {
                 (((cursor_t - t0) / (t1 - t0)).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize
@@ -195,6 +248,7 @@ impl ForwardFigure {
         }
         let figures = |r: &crate::simulate::Run| {
             vec![
+                "over the motion [0, T]:".to_string(),
                 format!("tip error: RMS {} mm", sig3(r.tip.rms * 1e3)),
                 format!(
                     "max {} mm, at T {} mm",
@@ -229,12 +283,14 @@ impl ForwardFigure {
             });
             let mm: Vec<f64> = r.tip_error.iter().map(|e| e * 1e3).collect();
             let m = mm.len().min(sim.t.len());
+            let part = shown.start.min(m)..shown.end.min(m);
+            let (t, mm) = (&sim.t[part.clone()], &mm[part]);
             errors.push(FigureCurve {
                 name: r.set.word().to_string(),
                 style,
-                points: decimate(&sim.t, &mm, PLOT_WIDTH as usize),
-                markers: spread(m, MARKS, shift)
-                    .map(|j| (sim.t[j], mm[j]))
+                points: decimate(t, mm, PLOT_WIDTH as usize),
+                markers: spread(t.len(), MARKS, shift)
+                    .map(|j| (t[j], mm[j]))
                     .filter(|(a, b)| a.is_finite() && b.is_finite())
                     .collect(),
                 figures: Vec::new(),
@@ -284,6 +340,7 @@ impl ForwardFigure {
             time: Axis::new(span, 8),
             error_axis: Axis::new(error_range, 5),
             cursor_t: cursor_t.clamp(span[0], span[1]),
+            window_note: window_note(span, duration),
         }
     }
 }
@@ -435,6 +492,7 @@ fn draw_errors(
         legend.curve(&c.name, c.style)?;
     }
     legend.note("distance of the simulated tip from the commanded one", 6)?;
+    legend.note(&fig.window_note, 6)?;
     legend.note(
         &format!("dashed: the time cursor, t = {} s", sig3(fig.cursor_t)),
         6,

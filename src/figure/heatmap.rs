@@ -1,7 +1,9 @@
 //! A sweep of two parameters as a heat map (SVG): one cell per case, shaded
 //! by a summary figure from light (low) to dark (high) so that it reads in
 //! grey too, the cases where the tip leaves the surface crossed out, and the
-//! best case (lowest among those that keep contact) ringed.
+//! best case among those that keep contact (the lowest figure, or the
+//! highest where higher is better: [`crate::sweep::Sense`]) ringed; the
+//! line under the title says which, and the grid's resolution.
 
 use super::svg::{font, GRID, MUTED, TEXT};
 use crate::format::short;
@@ -43,6 +45,11 @@ pub struct HeatMap {
     pub best: Option<usize>,
     /// The best case in words, e.g. `best: rx 1.49 m, alpha_deg 119 deg: 115 N·m`.
     pub best_text: String,
+    /// The line under the title: what shades the map, which way it is
+    /// better and the grid's resolution, e.g. `shaded by peak F_n [N]
+    /// (lower is lighter); lower is better; 41 × 31 grid (rx × alpha): a
+    /// finer grid may move the best case`.
+    pub subtitle: String,
 }
 
 /// A summary figure (a sweep's objective column) as people name it:
@@ -93,13 +100,30 @@ impl HeatMap {
                 }
             })
             .collect();
+        let sense = objective.sense();
+        let short_key = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+        let quantity = format!("{} [{}]", figure_name(&objective.column), objective.unit);
+        let subtitle = format!(
+            "shaded by {quantity} (lower is lighter); {}; {} × {} grid ({} × {}){}",
+            sense.words(),
+            x.values.len(),
+            y.values.len(),
+            short_key(x.key),
+            short_key(y.key),
+            if sense == crate::sweep::Sense::None {
+                ""
+            } else {
+                ": a finer grid may move the best case"
+            }
+        );
         Some(HeatMap {
             title: title.to_string(),
+            subtitle,
             x_label: axis_label(x.key, x.unit),
             y_label: axis_label(y.key, y.unit),
             xs: x.values.clone(),
             ys: y.values.clone(),
-            quantity: format!("{} [{}]", figure_name(&objective.column), objective.unit),
+            quantity,
             best_text: match best_case(cases, objective) {
                 Some(b) => {
                     let at: Vec<String> = [x, y]
@@ -117,6 +141,10 @@ impl HeatMap {
                         objective.unit
                     )
                 }
+                None if sense == crate::sweep::Sense::None => format!(
+                    "no best: {} is the same in every case that keeps contact",
+                    figure_name(&objective.column)
+                ),
                 None => "best: none keeps contact".to_string(),
             },
             cells,
@@ -196,7 +224,7 @@ fn draw(map: &HeatMap, out: &mut String) -> Result<(), DrawingAreaErrorKind<std:
         font(20.0, FontStyle::Bold).color(&TEXT),
     ))?;
     root.draw(&Text::new(
-        format!("shaded by {}; lower is lighter", map.quantity),
+        map.subtitle.as_str(),
         (16, 44),
         font(14.0, FontStyle::Normal).color(&MUTED),
     ))?;
@@ -297,7 +325,9 @@ fn draw(map: &HeatMap, out: &mut String) -> Result<(), DrawingAreaErrorKind<std:
         (36, marks_y + 2),
         font(14.0, FontStyle::Normal).color(&TEXT),
     ))?;
-    key.draw(&Circle::new((14, marks_y + 44), 9, BLACK.stroke_width(3)))?;
+    if map.best.is_some() {
+        key.draw(&Circle::new((14, marks_y + 44), 9, BLACK.stroke_width(3)))?;
+    }
     let lines = super::svg::wrap(&map.best_text, 24);
     for (k, line) in lines.iter().enumerate() {
         key.draw(&Text::new(

@@ -805,6 +805,27 @@ fn panel(
     }
 }
 
+/// The share of the motion's duration T shown before 0 and after T where
+/// the solved series goes on beyond the motion (the exact inverse).
+pub const MARGIN_OF_T: f64 = 0.25;
+
+/// The window of `span` (s) shown for a motion lasting `duration` s: all of
+/// it when `whole`, else `[−m, T + m]` with m = [`MARGIN_OF_T`]·T, within
+/// `span`.
+pub fn shown_window(span: [f64; 2], duration: f64, whole: bool) -> [f64; 2] {
+    let [t0, t1] = span;
+    if whole || duration.is_nan() || duration <= 0.0 {
+        return span;
+    }
+    let m = MARGIN_OF_T * duration;
+    let (a, b) = (t0.max(-m), t1.min(duration + m));
+    if b > a {
+        [a, b]
+    } else {
+        span
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -607,10 +607,15 @@ pub static FIELDS: &[Field] = &[
         },
         0.01,
         false,
-        Meta,
+        Flexible,
         "exact inverse: how long the torques act before and after the motion; auto = 20/λ, λ the slowest unstable eigenvalue of the zero dynamics, at most 10 s and what the cost budget leaves",
         |p| opt(p.flex.preactuation_s),
-        |p, v| p.flex.preactuation_s = opt_real(v)
+        |p, v| p.flex.preactuation_s = opt_real(v),
+        unused = Unused {
+            when: |p| p.flex.inverse != Inverse::Exact || p.flex.hub == HubModel::Chord,
+            reason: "used by the exact inverse only (flex.inverse = exact, flex.hub = root)",
+            shown: "— (one pass)",
+        }
     ),
 ];
 

@@ -1,5 +1,6 @@
-//! What a sweep answers: the best case that keeps contact (lowest
-//! objective), and the region of the grid that keeps contact throughout.
+//! What a sweep answers: the best case that keeps contact (the lowest
+//! objective, or the highest where more is better: [`Sense`]), and the
+//! region of the grid that keeps contact throughout.
 
 use super::columns::column_names;
 use super::{Case, Sweep};
@@ -50,6 +51,59 @@ impl Objective {
     }
 }
 
+/// Which way a summary figure is better, among the cases that keep contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sense {
+    /// Lower is better: the peaks of the force and the torques (less load
+    /// and effort), `max_w_over_l2` (less deflection, nearer the model's
+    /// validity).
+    Lower,
+    /// Higher is better: `min_gap`, the smallest compression of the surface
+    /// over the run (positive while in contact): the larger it is, the
+    /// further the case is from the tip lifting off, the safer.
+    Higher,
+    /// No best: `first_separation_t` and `separated_time`, which are
+    /// `never` and 0 s in every case that keeps contact (the cases that do
+    /// not are out of the choice anyway).
+    None,
+}
+
+impl Sense {
+    /// The sense of summary column `column`.
+    pub fn of(column: &str) -> Sense {
+        match column {
+            "min_gap" => Sense::Higher,
+            "first_separation_t" | "separated_time" | "flex_valid" => Sense::None,
+            _ => Sense::Lower,
+        }
+    }
+
+    /// In words: `lower is better`, `higher is better`, `no best`.
+    pub fn words(self) -> &'static str {
+        match self {
+            Sense::Lower => "lower is better",
+            Sense::Higher => "higher is better",
+            Sense::None => "no best",
+        }
+    }
+
+    /// The best case's adjective: `lowest`, `highest` (None without a best).
+    pub fn superlative(self) -> Option<&'static str> {
+        match self {
+            Sense::Lower => Some("lowest"),
+            Sense::Higher => Some("highest"),
+            Sense::None => None,
+        }
+    }
+}
+
+impl Objective {
+    /// Which way the objective is better ([`Sense::of`] its column).
+    pub fn sense(&self) -> Sense {
+        Sense::of(&self.column)
+    }
+}
+
 /// The best case of a sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Best {
@@ -61,11 +115,16 @@ pub struct Best {
     pub qualifying: usize,
 }
 
-/// The case with the lowest objective among those that keep contact
+/// The case with the best objective (the lowest, or the highest where
+/// higher is better: [`Objective::sense`]) among those that keep contact
 /// throughout (the first such in grid order on a tie; cases that could not
 /// be computed, or whose objective is missing, are left out). None when no
-/// case qualifies.
+/// case qualifies, or the objective has no best ([`Sense::None`]).
 pub fn best_case(cases: &[Case], objective: &Objective) -> Option<Best> {
+    let sense = objective.sense();
+    if sense == Sense::None {
+        return None;
+    }
     let qualifying: Vec<(usize, f64)> = cases
         .iter()
         .enumerate()
@@ -74,9 +133,13 @@ pub fn best_case(cases: &[Case], objective: &Objective) -> Option<Best> {
             Some((i, s.value(&objective.column).filter(|v| v.is_finite())?))
         })
         .collect();
-    let &(index, value) = qualifying
-        .iter()
-        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))?;
+    let &(index, value) = qualifying.iter().min_by(|a, b| {
+        let by_value = match sense {
+            Sense::Higher => b.1.total_cmp(&a.1),
+            _ => a.1.total_cmp(&b.1),
+        };
+        by_value.then(a.0.cmp(&b.0))
+    })?;
     Some(Best {
         index,
         value,
@@ -169,6 +232,40 @@ mod tests {
             [Stretch { lo: 2.0, hi: 3.0 }, Stretch { lo: 5.0, hi: 5.0 }]
         );
         assert!(stretches(&[(1.0, false)]).is_empty());
+    }
+
+    #[test]
+    fn each_figure_has_a_sense_and_the_best_follows_it() {
+        use crate::sweep::columns::CaseSummary;
+        let case = |i: usize, gap: f64, peak: f64, keeps: bool| Case {
+            values: vec![i as f64],
+            result: Ok(CaseSummary {
+                peaks: vec![peak; 5],
+                first_separation_t: (!keeps).then_some(0.5),
+                separated_time: if keeps { 0.0 } else { 0.1 },
+                min_gap: gap,
+                max_w_over_l2: peak / 100.0,
+                flex_valid: true,
+                verdict: crate::engine::Verdict::Valid,
+            }),
+        };
+        let cases = [
+            case(0, 0.002, 30.0, true),
+            case(1, 0.009, 40.0, true),
+            case(2, 0.020, 10.0, false),
+            case(3, 0.001, 20.0, true),
+        ];
+        let best = |o: &str| best_case(&cases, &Objective::parse(o).unwrap()).map(|b| b.index);
+        // the lowest peak, the largest gap, among the cases keeping contact
+        assert_eq!(best("force"), Some(3));
+        assert_eq!(best("max_w_over_l2"), Some(3));
+        assert_eq!(best("min_gap"), Some(1));
+        // no best where every case keeping contact has the same value
+        assert_eq!(best("separated_time"), None);
+        assert_eq!(best("first_separation_t"), None);
+        assert_eq!(Sense::of("min_gap").words(), "higher is better");
+        assert_eq!(Sense::of("peak_tau1_flex").words(), "lower is better");
+        assert_eq!(Sense::of("separated_time").words(), "no best");
     }
 
     #[test]

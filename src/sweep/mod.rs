@@ -6,7 +6,9 @@ mod choose;
 mod columns;
 pub mod output;
 
-pub use choose::{best_case, feasible_region, Best, Objective, Region, Stretch, UnknownObjective};
+pub use choose::{
+    best_case, feasible_region, Best, Objective, Region, Sense, Stretch, UnknownObjective,
+};
 pub use columns::{column_names, CaseSummary};
 
 use crate::engine::{self, Solution, SolveError, Workspace};

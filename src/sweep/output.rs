@@ -127,7 +127,8 @@ pub fn conclusion(sweep: &Sweep, cases: &[Case], objective: &Objective) -> Strin
                 .collect();
             let _ = writeln!(
                 out,
-                "best case (lowest {} among the {} of {} cases that keep contact throughout): {}: {} = {} {}",
+                "best case ({} {} among the {} of {} cases that keep contact throughout): {}: {} = {} {}",
+                objective.sense().superlative().unwrap_or("lowest"),
                 objective.column,
                 best.qualifying,
                 cases.len(),
@@ -135,6 +136,13 @@ pub fn conclusion(sweep: &Sweep, cases: &[Case], objective: &Objective) -> Strin
                 objective.column,
                 sig3(best.value),
                 objective.unit
+            );
+        }
+        None if objective.sense() == super::Sense::None => {
+            let _ = writeln!(
+                out,
+                "best case: none by {}, which is the same (never, 0 s) in every case that keeps contact; choose by another --objective",
+                objective.column
             );
         }
         None => {
@@ -233,6 +241,7 @@ pub fn json(sweep: &Sweep, cases: &[Case], objective: &Objective) -> serde_json:
             "key": a.key, "unit": a.unit, "values": a.values,
         })).collect::<Vec<_>>(),
         "objective": objective.column,
+        "sense": objective.sense().words(),
         "cases": rows,
         "best": best,
         "feasible_region": region,

@@ -168,18 +168,42 @@ fn keep_edits(app: &App, signal: i32) -> Interrupted {
     out
 }
 
+/// The mouse reports the workbench uses: clicks (1000), drags with a button
+/// held (1002), in the SGR encoding (1006). Not crossterm's
+/// `EnableMouseCapture`, which also asks for every motion without a button
+/// (1003: a report up the line at each hover) and the urxvt encoding (1015).
+const MOUSE_ON: &str = "\x1b[?1000h\x1b[?1002h\x1b[?1006h";
+/// The same turned off, in the reverse order; 1003 and 1015 too, in case
+/// something turned them on (crossterm's `EnableMouseCapture` does).
+const MOUSE_OFF: &str = "\x1b[?1006l\x1b[?1015l\x1b[?1003l\x1b[?1002l\x1b[?1000l";
+
+/// Write `seq` to the terminal now.
+fn send(seq: &str) -> io::Result<()> {
+    use std::io::Write;
+    let mut out = io::stdout();
+    out.write_all(seq.as_bytes())?;
+    out.flush()
+}
+
 fn setup() -> io::Result<Terminal<CrosstermBackend<Stdout>>> {
+    use ratatui::crossterm::terminal::{Clear, ClearType};
     enable_raw_mode()?;
-    execute!(io::stdout(), EnterAlternateScreen, EnableMouseCapture)?;
+    // the alternate screen cleared: a session that dropped may have left
+    // it full of its last frame, which would show through the new frame's
+    // blank cells (cleared with `\e[2J`, not Terminal::clear, which asks
+    // the terminal where its cursor is and the input thread would take
+    // the answer)
+    execute!(io::stdout(), EnterAlternateScreen, Clear(ClearType::All))?;
+    send(MOUSE_ON)?;
     Terminal::new(CrosstermBackend::new(io::stdout()))
 }
 
 /// Put the terminal back as it was: mouse capture off, main screen, cooked
 /// mode, cursor shown. Safe to call more than once.
 pub fn restore() {
+    let _ = send(MOUSE_OFF);
     let _ = execute!(
         io::stdout(),
-        DisableMouseCapture,
         LeaveAlternateScreen,
         ratatui::crossterm::cursor::Show
     );
@@ -456,9 +480,13 @@ fn suspend(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::
 /// alternate screen, the mouse as the state wants it, every cell redrawn.
 fn resume(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
     enable_raw_mode()?;
-    execute!(io::stdout(), EnterAlternateScreen)?;
+    execute!(
+        io::stdout(),
+        EnterAlternateScreen,
+        ratatui::crossterm::terminal::Clear(ratatui::crossterm::terminal::ClearType::All)
+    )?;
     if app.mouse_capture {
-        execute!(io::stdout(), EnableMouseCapture)?;
+        send(MOUSE_ON)?;
     }
     // as Ctrl-L: every cell repainted, without asking the terminal where
     // its cursor is (Terminal::clear does, and the input thread would take

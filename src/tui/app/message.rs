@@ -76,6 +76,11 @@ pub enum Msg {
     ToggleTheme,
     /// `z`: cycle the enlarged chart.
     Zoom,
+    /// Show the charts over the whole solved series (the exact inverse's
+    /// pre-actuation and settling), or over the motion with a margin of a
+    /// quarter of T on each side (the default). No key yet: see
+    /// [`App::whole_window`](super::App::whole_window).
+    WholeWindow,
     /// `c`: the next compare view (single → the alphas of this rx → the
     /// paper's grid → edited against loaded → single).
     Compare,

@@ -150,6 +150,10 @@ pub struct App {
     pub zoom: Zoom,
     /// Whether the terminal should capture the mouse.
     pub mouse_capture: bool,
+    /// The charts' time axes over the whole solved series (the exact
+    /// inverse's `[−T_pre, T + T_post]`) instead of the motion `[0, T]`
+    /// with [`crate::figure::MARGIN_OF_T`] of it on each side ([`App::time_span`]).
+    pub whole_window: bool,
     /// The terminal's size (columns, rows).
     pub size: (u16, u16),
     /// Colours or none.
@@ -208,6 +212,7 @@ impl App {
             notice: None,
             zoom: Zoom::Grid,
             mouse_capture: true,
+            whole_window: false,
             size: (120, 40),
             color: ColorMode::Ansi16,
             cwd: PathBuf::from("."),
@@ -315,10 +320,18 @@ impl App {
 
     /// The time span of the solved series, s: `[0, T]` for a one-pass run,
     /// `[−T_pre, T + T_post]` with the exact inverse (docs/model.md §14),
-    /// whose torques act before the motion and settle after it. What the
-    /// time cursor, its keys and the charts' time axes cover.
-    pub fn time_span(&self) -> [f64; 2] {
+    /// whose torques act before the motion and settle after it.
+    pub fn series_span(&self) -> [f64; 2] {
         engine::time_span(&self.solution.series.t).unwrap_or([0.0, self.duration().max(1e-12)])
+    }
+
+    /// The time window shown, s: what the time cursor, its keys and the
+    /// charts' time axes cover. The motion `[0, T]` with [`crate::figure::MARGIN_OF_T`] of
+    /// T before and after it, within the solved series ([`App::series_span`]:
+    /// the exact inverse's pre-actuation and settling can be many times
+    /// T), or the whole series with [`App::whole_window`].
+    pub fn time_span(&self) -> [f64; 2] {
+        crate::figure::shown_window(self.series_span(), self.duration(), self.whole_window)
     }
 
     /// The stretches of [`App::time_span`] outside the motion `[0, T]`, s:
@@ -333,7 +346,7 @@ impl App {
         if n < 2 {
             return 0;
         }
-        let [t0, t1] = self.time_span();
+        let [t0, t1] = self.series_span();
         let frac = ((self.cursor_t - t0) / (t1 - t0)).clamp(0.0, 1.0);
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }

@@ -283,6 +283,27 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             }
             None => app.info("nothing to undo"),
         },
+        Msg::WholeWindow => {
+            app.whole_window = !app.whole_window;
+            let [t0, t1] = app.time_span();
+            app.cursor_t = app.cursor_t.clamp(t0, t1);
+            let [s0, s1] = app.series_span();
+            app.info(if app.whole_window {
+                format!(
+                    "the whole run shown, {} … {} s",
+                    crate::format::sig3(s0),
+                    crate::format::sig3(s1)
+                )
+            } else if [t0, t1] == [s0, s1] {
+                "the motion shown: nothing is computed before or after it".to_string()
+            } else {
+                format!(
+                    "the motion shown with a quarter of T either side, {} … {} s",
+                    crate::format::sig3(t0),
+                    crate::format::sig3(t1)
+                )
+            });
+        }
         Msg::ToggleMouse => {
             app.mouse_capture = !app.mouse_capture;
             app.info(if app.mouse_capture {
@@ -703,7 +724,13 @@ mod tests {
         let s = &a.solution.series;
         let (n, t_first, t_last) = (s.len(), s.t[0], s.t[s.len() - 1]);
         assert!(t_first < -0.2 && t_last > 2.2, "{t_first} {t_last}");
-        assert_eq!(a.time_span(), [t_first, t_last]);
+        assert_eq!(a.series_span(), [t_first, t_last]);
+        // the default window is the motion with a quarter of T either side,
+        // within the series (which here is shorter than that): all of it
+        let t = a.duration();
+        let window = [t_first.max(-0.25 * t), t_last.min(1.25 * t)];
+        assert_eq!(a.time_span(), window);
+        assert_eq!(window, [t_first, t_last]);
         update(&mut a, Msg::CursorStart);
         assert_eq!(a.cursor_t, t_first);
         assert_eq!(a.cursor_index(), 0);

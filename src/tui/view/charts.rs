@@ -6,9 +6,12 @@
 //! line, and the separation intervals, where the tip is off the surface, as a
 //! band along the time axis).
 //!
-//! The time axis covers the solved series' span ([`App::time_span`]): `[0,
-//! T]` for one pass, `[−T_pre, T + T_post]` with the exact inverse, whose
-//! torques start before the motion and settle after it. Those stretches
+//! The time axis covers the window shown ([`App::time_span`]): `[0, T]` for
+//! one pass; with the exact inverse, whose torques start before the motion
+//! and settle after it (`[−T_pre, T + T_post]`, often many times T), the
+//! motion with a quarter of T before and after it, or the whole series
+//! ([`App::whole_window`]). The value axis is scaled to what is in the
+//! window. The stretches
 //! beyond the motion are marked `┄` on the time axis row (keyed `┄
 //! before/after the motion` in the border), and the axis is labelled at its
 //! start, at 0 where the motion starts, and at its end.
@@ -110,7 +113,12 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
     }
     let span = app.time_span();
     let [t0, t1] = span;
-    let bounds = y_bounds(curves.iter().map(|c| c.data), id == ChartId::Force);
+    // the samples in the window shown: the bounds are of what is drawn
+    let shown = within(&s.t, span);
+    let bounds = y_bounds(
+        curves.iter().map(|c| &c.data[shown.clone()]),
+        id == ChartId::Force,
+    );
     let plot = plot_for(rect, bounds);
     let buckets = (plot.width as usize * 2).max(2);
     let i = app.cursor_index();
@@ -118,7 +126,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
 
     let points: Vec<Vec<(f64, f64)>> = curves
         .iter()
-        .map(|c| decimate(&s.t, c.data, buckets))
+        .map(|c| decimate(&s.t[shown.clone()], &c.data[shown.clone()], buckets))
         .collect();
     // the separation intervals (between the summary's contact intervals),
     // one point per half column along the bottom of the plot
@@ -305,9 +313,27 @@ pub(crate) fn plot_for(rect: Rect, bounds: [f64; 2]) -> Rect {
 /// The plot area of chart `id` of `app` drawn in `rect` (for a click).
 pub fn plot_of(app: &App, id: ChartId, rect: Rect) -> Rect {
     let theme = Theme::new(app.color);
-    let (_, _, curves) = curves(id, &app.solution.series, &theme);
-    let bounds = y_bounds(curves.iter().map(|c| c.data), id == ChartId::Force);
+    let s = &app.solution.series;
+    let (_, _, curves) = curves(id, s, &theme);
+    let shown = within(&s.t, app.time_span());
+    let bounds = y_bounds(
+        curves.iter().map(|c| &c.data[shown.clone()]),
+        id == ChartId::Force,
+    );
     plot_for(rect, bounds)
+}
+
+/// The samples of the times `t` (s, ascending) within `span`, a little
+/// rounding allowed at its ends (all of them where none is).
+pub(crate) fn within(t: &[f64], span: [f64; 2]) -> std::ops::Range<usize> {
+    let slack = 1e-9 * (span[1] - span[0]).abs().max(1e-12);
+    let a = t.partition_point(|&x| x < span[0] - slack);
+    let b = t.partition_point(|&x| x <= span[1] + slack);
+    if a < b {
+        a..b
+    } else {
+        0..t.len()
+    }
 }
 
 /// Draw a chart in `rect`: `block`, the axes over `span` (s) × `bounds`
@@ -608,10 +634,15 @@ mod tests {
                 let plot = plot_of(app, id, rect);
                 let s = &app.solution.series;
                 let (_, _, cs) = curves(id, s, &theme);
-                let bounds = y_bounds(cs.iter().map(|c| c.data), id == ChartId::Force);
                 let [t0, t1] = app.time_span();
+                let shown = within(&s.t, [t0, t1]);
+                let bounds = y_bounds(
+                    cs.iter().map(|c| &c.data[shown.clone()]),
+                    id == ChartId::Force,
+                );
                 for c in &cs {
-                    for (t, y) in decimate(&s.t, c.data, plot.width as usize * 2) {
+                    let (t, d) = (&s.t[shown.clone()], &c.data[shown.clone()]);
+                    for (t, y) in decimate(t, d, plot.width as usize * 2) {
                         let fx = (t - t0) / (t1 - t0) * f64::from(2 * plot.width - 1);
                         let fy = (bounds[1] - y) / (bounds[1] - bounds[0])
                             * f64::from(4 * plot.height - 1);
@@ -669,6 +700,61 @@ mod tests {
         render(&one, ChartId::Tau1, rect, &theme, &mut buf);
         let all: String = buf.content().iter().map(|c| c.symbol()).collect();
         assert!(!all.contains(BEYOND_GLYPH), "{all}");
+    }
+
+    #[test]
+    fn an_exact_run_shows_the_motion_with_a_quarter_of_t_either_side_by_default() {
+        let mut app = App::with_exact_inverse("free-motion");
+        // a pre-actuation as long as the motion
+        app.modify_params(|p| {
+            p.set_text("flex.preactuation_s", "2").expect("in range");
+        })
+        .expect("checked");
+        app.solve_now();
+        let t = app.duration();
+        let [s0, s1] = app.series_span();
+        assert!(s0 < -0.25 * t && s1 > 1.25 * t, "{s0} {s1}");
+        let [t0, t1] = app.time_span();
+        assert_eq!([t0, t1], [-0.25 * t, 1.25 * t]);
+        // the motion is two thirds of the axis, labelled -0.25T, 0, 1.25T
+        let theme = Theme::new(app.color);
+        let rect = Rect::new(0, 0, 40, 13);
+        let axis_text = |app: &App| {
+            let mut buf = Buffer::empty(rect);
+            render(app, ChartId::Tau1, rect, &theme, &mut buf);
+            let plot = plot_of(app, ChartId::Tau1, rect);
+            (plot.bottom()..=plot.bottom() + 1)
+                .map(|y| {
+                    (rect.left()..rect.right())
+                        .map(|x| buf[(x, y)].symbol().to_string())
+                        .collect::<String>()
+                })
+                .collect::<Vec<_>>()
+        };
+        let rows = axis_text(&app);
+        let width = usize::from(plot_of(&app, ChartId::Tau1, rect).width);
+        let beyond = rows[0].matches(BEYOND_GLYPH).count();
+        // a third of the axis (±1 column of rounding at each end)
+        assert!(beyond > 0 && beyond <= width / 3 + 2, "{}", rows[0]);
+        assert!(rows[1].contains(&time_labels(&[t0])[0]), "{}", rows[1]);
+        // the cursor stays in the window
+        crate::tui::app::update(&mut app, crate::tui::app::Msg::CursorEnd);
+        assert_eq!(app.cursor_t, t1);
+        // the whole series on request, the cursor free to go there
+        crate::tui::app::update(&mut app, crate::tui::app::Msg::WholeWindow);
+        assert_eq!(app.time_span(), [s0, s1]);
+        let rows = axis_text(&app);
+        assert!(rows[1].contains(&time_labels(&[s0])[0]), "{}", rows[1]);
+        assert!(
+            rows[0].matches(BEYOND_GLYPH).count() > beyond + 2,
+            "{}",
+            rows[0]
+        );
+        crate::tui::app::update(&mut app, crate::tui::app::Msg::CursorEnd);
+        assert_eq!(app.cursor_t, s1);
+        // a one-pass run's window is [0, T] either way
+        let one = App::with_preset("free-motion").unwrap();
+        assert_eq!(one.time_span(), [0.0, one.duration()]);
     }
 
     #[test]

@@ -320,12 +320,15 @@ fn sample_at(ts: &[f64], t: f64) -> usize {
 }
 
 /// The time span shared by `curves`, s: from the earliest start to the
-/// latest end (`[0, T]` where none is an exact-inverse run).
-fn shared_span(curves: &[Curve<'_>]) -> [f64; 2] {
+/// latest end (`[0, T]` where none is an exact-inverse run); unless
+/// `whole`, only the longest motion with a quarter of its T either side
+/// ([`crate::figure::shown_window`], as the single case's charts).
+fn shared_span(curves: &[Curve<'_>], whole: bool) -> [f64; 2] {
     let spans = curves.iter().filter_map(|c| time_span(c.t));
     let t0 = spans.clone().map(|s| s[0]).fold(0.0, f64::min);
     let t1 = spans.map(|s| s[1]).fold(1e-12, f64::max);
-    [t0, t1]
+    let motion = curves.iter().map(|c| c.motion_s).fold(0.0, f64::max);
+    crate::figure::shown_window([t0, t1], motion, whole)
 }
 
 /// Place every curve's key (and the keys of `marks`): with its value at
@@ -380,8 +383,13 @@ pub(crate) fn overlay(
         Paragraph::new("no data").block(block).render(rect, buf);
         return;
     }
-    let span = shared_span(curves);
+    let span = shared_span(curves, app.whole_window);
     let [t0, t1] = span;
+    // each curve's samples in the window: the bounds are of what is drawn
+    let shown: Vec<std::ops::Range<usize>> = curves
+        .iter()
+        .map(|c| super::charts::within(&c.t[..c.t.len().min(c.data.len())], span))
+        .collect();
     // each curve's stretches before and after its motion (with the exact
     // inverse), marked on the time axis
     let beyond: Vec<(f64, f64)> = curves
@@ -389,7 +397,10 @@ pub(crate) fn overlay(
         .filter_map(|c| Some(beyond_motion(time_span(c.t)?, c.motion_s)))
         .flatten()
         .collect();
-    let bounds = y_bounds(curves.iter().map(|c| c.data), from_zero);
+    let bounds = y_bounds(
+        curves.iter().zip(&shown).map(|(c, r)| &c.data[r.clone()]),
+        from_zero,
+    );
     let plot = plot_for(rect, bounds);
     let tc = app.cursor_t.clamp(t0, t1);
     let style = |c: &Curve<'_>| curve_style(c.style, theme);
@@ -436,7 +447,8 @@ pub(crate) fn overlay(
     let buckets = (plot.width as usize * 2).max(2);
     let points: Vec<Vec<(f64, f64)>> = curves
         .iter()
-        .map(|c| decimate(c.t, c.data, buckets))
+        .zip(&shown)
+        .map(|(c, r)| decimate(&c.t[r.clone()], &c.data[r.clone()], buckets))
         .collect();
     let cursor = [(tc, bounds[0]), (tc, bounds[1])];
     let mut datasets = vec![Dataset::default()

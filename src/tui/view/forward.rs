@@ -4,11 +4,16 @@
 //!
 //! - a line naming what it is;
 //! - a line of figures per torque set: the tip error's RMS, largest value
-//!   and value at T (mm), and the largest chord-angle error (rad);
+//!   and value at T (mm), and the largest chord-angle error (rad), all over
+//!   the motion `[0, T]` (the header starts `[0, T]`);
 //! - the arm at the time cursor (the single case's drawing, dimmed) under
 //!   the commanded tip path and the simulated ones, each simulated path in
 //!   its colour with its glyph along it, keyed in the bottom border;
-//! - the tip error of each set against time (mm), with the time cursor.
+//! - the tip error of each set against time (mm), with the time cursor,
+//!   over the window of the single case's charts ([`App::time_span`]: with
+//!   the exact torques the motion and a quarter of T either side, or the
+//!   whole simulation); where that goes beyond `[0, T]` the title says
+//!   that the table is of `[0, T]`.
 //!
 //! The simulation runs on the view worker: until its answer comes the view
 //! says `simulating…` where the figures and the chart go; a simulation that
@@ -83,18 +88,21 @@ struct Columns {
 }
 
 fn columns(w: usize) -> Columns {
+    // the figures are over the motion [0, T] (after it the open-loop arm
+    // is held by constant torques, which is not what is checked): the
+    // header says so, as the chart's time axis says its own window
     if w >= 70 {
         Columns {
             name: 16,
             number: 9,
-            lead: "tip error [mm]",
+            lead: "[0, T] tip [mm]",
             chord: "chord error max [rad]",
         }
     } else {
         Columns {
             name: 12,
             number: 6,
-            lead: "tip err [mm]",
+            lead: "[0,T] tip mm",
             chord: "chord max [rad]",
         }
     }
@@ -125,7 +133,8 @@ fn row(c: &Columns, set: TorqueSet, run: Option<&Run>, what: &str, theme: &Theme
     );
     let rest = match run {
         Some(r) => {
-            let mm = |x: f64| sig3(x * 1e3);
+            // a space before each number, however long it is
+            let mm = |x: f64| format!(" {}", sig3(x * 1e3));
             format!(
                 "{:>num$}{:>num$}{:>num$}  {}",
                 mm(r.tip.rms),
@@ -230,7 +239,12 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     );
 
     // the tip error against time
-    let title = "Tip error";
+    let [w0, w1] = app.time_span();
+    let title = if w0 < 0.0 || w1 > app.params.trajectory.duration + 1e-9 {
+        "Tip error (table: [0, T])"
+    } else {
+        "Tip error"
+    };
     match (run, sim) {
         (_, Some(s)) => {
             let mm: Vec<Vec<f64>> = s

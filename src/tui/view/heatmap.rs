@@ -2,20 +2,24 @@
 //! ([`crate::sweep`]) for the current parameters, shaded so that it reads
 //! without colours (` ░▒▓█` from the lowest value to the highest, with the
 //! scale in values and unit under the map), the cells where the tip leaves
-//! the surface marked `×`, the best case (lowest figure among those keeping
-//! contact, [`crate::sweep::best_case`]) marked `★`, the cursor's cell in
-//! brackets with all its figures beside the map.
+//! the surface marked `×`, the best case among those keeping contact
+//! ([`crate::sweep::best_case`]: the lowest figure, the highest `min gap`,
+//! none for `first separation` and `time separated`, as the key says)
+//! marked `★`, the cursor's cell in brackets with all its figures beside
+//! the map.
 //!
 //! The grid is sized to the screen: the most rx values (rows) and alpha
 //! values (columns) of a few even steps that fit (21 × 16 at 120×40, 11 × 11
-//! at 80×24).
+//! at 80×24). The best case is the best of that grid (the title names it;
+//! the key says a finer grid may move it: `flexarm study`'s 41 × 31 puts the
+//! lowest peak F_n at rx 1.49 m, alpha 119°).
 
 use super::layout::{MIN_HEIGHT, MIN_WIDTH, STATUS_HEIGHT};
 use super::readout::wrap_items;
 use super::{compare::computing, fit, scale_value};
 use crate::format::short;
 use crate::format::sig3;
-use crate::sweep::{best_case, Best, Case, Objective};
+use crate::sweep::{best_case, Best, Case, Objective, Sense};
 use crate::tui::app::{cell_index, current, figures, map_sweep, Answer, App, Work};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
@@ -143,11 +147,16 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
     let (k, n) = (app.views.figure % figs.len() + 1, figs.len());
     let figure = with_unit(&label, unit);
     let room = usize::from(g.map.width.saturating_sub(4));
+    // the grid's resolution (rx values × alpha values) in every form: the
+    // best case is the best of this grid, and a finer one may move it
+    let grid = format!("{}×{}", g.rows, g.cols);
     let title = [
-        format!(" Heat map: {figure} over rx × alpha ({k}/{n}, Tab: next figure) "),
-        format!(" Heat map: {figure} ({k}/{n}, Tab: next) "),
-        format!(" Heat map: {figure} ({k}/{n}) "),
-        format!(" {figure} ({k}/{n}) "),
+        format!(" Heat map: {figure} over rx × alpha, {grid} grid ({k}/{n}, Tab: next figure) "),
+        format!(" Heat map: {figure}, {grid} grid ({k}/{n}, Tab: next) "),
+        format!(" Heat map: {figure}, {grid} grid ({k}/{n}) "),
+        format!(" {figure}, {grid} grid ({k}/{n}) "),
+        format!(" {figure}, {grid} ({k}/{n}) "),
+        format!(" {figure}, {grid} "),
     ]
     .into_iter()
     .find(|t| t.chars().count() <= room)
@@ -284,8 +293,21 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
         Some(first) => *first = format!("{name_unit} {first}"),
         None => items.push(name_unit),
     }
-    items.push(format!("{SEPARATES} tip separates"));
-    items.push(format!("{BEST} lowest keeping contact"));
+    // the best case's mark, the figure's sense, then the other marks (in
+    // this order they pack into the fewest rows at 80×24)
+    let sense = Sense::of(name);
+    match sense.superlative() {
+        Some(most) => {
+            items.push(format!("{BEST} {most} keeping contact"));
+            items.push(sense.words().to_string());
+            items.push(format!("{SEPARATES} tip separates"));
+            items.push(format!("a finer grid may move {BEST}"));
+        }
+        None => {
+            items.push(format!("no {BEST}: same for all keeping contact"));
+            items.push(format!("{SEPARATES} tip separates"));
+        }
+    }
     items.push("[ ] cursor".to_string());
     let ky = y0 + g.rows as u16 + 1;
     let room = usize::from(inner.bottom().saturating_sub(ky));
@@ -351,8 +373,9 @@ fn detail(
             short(bc.values[1])
         );
         let of = app.views.map.as_ref().map_or(0, |m| m.work.len());
+        let most = Sense::of(name).superlative().unwrap_or("best");
         for (text, style) in [
-            (format!("{BEST} best keeping contact:"), theme.ok()),
+            (format!("{BEST} {most} keeping contact:"), theme.ok()),
             (format!("  {at}"), theme.text()),
             (
                 format!(
@@ -369,15 +392,22 @@ fn detail(
         ] {
             lines.push(Line::styled(fit(&text, w), style));
         }
-    } else if case.is_some() {
+    } else if let (Some(_), Some((name, _))) = (case, figs.get(shown)) {
+        let why = if Sense::of(name) == Sense::None {
+            format!(
+                "  ({} is the same wherever contact is kept)",
+                figure_label(name)
+            )
+        } else {
+            "  (no case keeping contact has it)".to_string()
+        };
         lines.push(Line::styled(
             fit(&format!("{BEST} best: none"), w),
             theme.dim(),
         ));
-        lines.push(Line::styled(
-            fit("  (no case keeping contact has it)", w),
-            theme.dim(),
-        ));
+        for l in super::panels::wrap(&why, w).into_iter().take(2) {
+            lines.push(Line::styled(l, theme.dim()));
+        }
     }
     lines.push(Line::raw(""));
     lines.push(Line::styled(fit("Enter loads this cell", w), theme.key()));

@@ -36,17 +36,11 @@ pub struct PanelArea {
     pub joined: bool,
 }
 
-/// The rows a panel needs inside its border: its fields, and for the
-/// Flexible panel the line of the arm's lowest frequency under them.
+/// The rows a panel needs inside its border: its fields (the Flexible
+/// panel's line of the arm's lowest frequency is in its title, so that its
+/// fields, `flex.preactuation_s` the last, fit in 120×40).
 pub fn panel_rows(p: Panel) -> u16 {
-    panel_len(p) as u16 + footer_rows(p, u16::MAX)
-}
-
-/// The rows at the foot of a panel `inner_height` rows high (inside its
-/// border) that are not fields: the Flexible panel's frequency line, where
-/// the panel has a row for a field besides.
-pub fn footer_rows(p: Panel, inner_height: u16) -> u16 {
-    u16::from(p == Panel::Flexible && inner_height >= 2)
+    panel_len(p) as u16
 }
 
 /// The places of every part of the screen.
@@ -408,7 +402,7 @@ pub fn hit(screen: &Screen, app: &App, col: u16, row: u16) -> Hit {
         let panel = PANELS[pa.index];
         let len = panel_len(panel);
         let inner_h = pa.rect.height.saturating_sub(2);
-        let visible = inner_h.saturating_sub(footer_rows(panel, inner_h)) as usize;
+        let visible = inner_h as usize;
         let sel = app.field[pa.index];
         let off = scroll_offset(sel, len, visible);
         // a field's row, not the border or the frequency line
@@ -463,14 +457,14 @@ mod tests {
             assert!(pa.rect.height >= panel_rows(PANELS[pa.index]) + 2, "{pa:?}");
         }
         assert_eq!(s.panels[3].rect.bottom(), 40 - STATUS_HEIGHT);
-        // a click on the frequency line is on no field; one on the third
-        // row on the third field
+        // a click on the third row is on the third field, one on the last
+        // row on the last field (the pre-actuation)
         let flex = s.panels[3].rect;
         assert_eq!(
             hit(&s, &app, flex.x + 2, flex.bottom() - 2),
             Hit::Field {
                 panel: 3,
-                field: None
+                field: Some(panel_len(Panel::Flexible) - 1)
             }
         );
         assert_eq!(

@@ -2,13 +2,13 @@
 //! filtered by panel): label, value, unit, and a `*` on values the paper does
 //! not give. A field being typed shows the entry, and a refused entry its
 //! error beneath it. A field another setting makes unused shows, dimmed,
-//! what is used instead. The Flexible panel ends with the arm's lowest
-//! flexible frequency.
+//! what is used instead. The Flexible panel's title is followed by the
+//! arm's lowest flexible frequency.
 
-use super::layout::{footer_rows, scroll_offset, PanelArea};
+use super::layout::{scroll_offset, PanelArea};
 use super::{fit, show_value};
 use crate::format::sig3;
-use crate::params::{Field, Panel};
+use crate::params::{Field, Panel, Value};
 use crate::tui::app::{panel_fields, panel_title, App, Mode, PANELS};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
@@ -62,12 +62,26 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         buf.set_style(at, Style::reset().patch(theme.border(focused)));
         Line::styled(text, style).render(at, buf);
     };
-    on_border(
-        &format!(" {} ", panel_title(panel)),
-        r.y,
-        theme.title(focused),
-        buf,
-    );
+    // the Flexible panel's title is followed by the arm's lowest frequency
+    // (not a field), its title shortened to `Flexible` where that makes
+    // room for it
+    let room = usize::from(r.width.saturating_sub(2));
+    let (title, frequency) = if panel == Panel::Flexible {
+        flexible_title(app, room)
+    } else {
+        (panel_title(panel).to_string(), None)
+    };
+    on_border(&format!(" {title} "), r.y, theme.title(focused), buf);
+    if let Some((label, value)) = frequency {
+        let x = r.x + 1 + title.chars().count() as u16 + 2;
+        frequency_title(
+            &label,
+            &value,
+            Rect::new(x, r.y, r.right().saturating_sub(x + 1), 1),
+            theme,
+            buf,
+        );
+    }
     // one note for a column of panels, at its foot
     let noted = if pa.joined {
         pa.index + 1 == PANELS.len() && PANELS.iter().any(|p| panel_fields(*p).any(|f| f.assumed))
@@ -81,16 +95,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
     if inner.width < 4 || inner.height == 0 {
         return;
     }
-    let footer = footer_rows(panel, inner.height);
-    if footer > 0 {
-        frequency_line(
-            app,
-            Rect::new(inner.x, inner.bottom() - 1, inner.width, 1),
-            theme,
-            buf,
-        );
-    }
-    let fields_bottom = inner.bottom() - footer;
+    let fields_bottom = inner.bottom();
 
     let selected = app.field[pa.index].min(fields.len().saturating_sub(1));
     let editor = match &app.mode {
@@ -102,7 +107,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         .and_then(|e| e.error.as_ref())
         .map(|e| wrap(&format!("✗ {e}"), w))
         .unwrap_or_default();
-    let visible = usize::from(inner.height - footer)
+    let visible = usize::from(inner.height)
         .saturating_sub(error_lines.len())
         .max(1);
     let off = scroll_offset(selected, fields.len(), visible);
@@ -112,13 +117,14 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
     let values: Vec<String> = fields.iter().map(|f| shown(app, f)).collect();
     let unit_w = fields
         .iter()
+        .filter(|f| f.unused(&app.params).is_none())
         .map(|f| f.unit.chars().count())
         .max()
         .unwrap_or(0);
     let value_w = fields
         .iter()
         .zip(&values)
-        .filter(|(f, _)| !f.unit.is_empty())
+        .filter(|(f, _)| !f.unit.is_empty() && f.unused(&app.params).is_none())
         .map(|(_, v)| v.chars().count())
         .max()
         .unwrap_or(4)
@@ -148,11 +154,13 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
             None => {
                 let raw = &values[i];
                 let len = raw.chars().count();
-                if f.unit.is_empty() && len <= value_w {
+                // what an unused field shows in its place has no unit
+                let unit_less = f.unit.is_empty() || unused;
+                if unit_less && len <= value_w {
                     // aligned with the numbers above and below
                     let tail = if unit_w > 0 { unit_w + 1 } else { 0 };
                     format!("{raw:>value_w$}{}", " ".repeat(tail))
-                } else if f.unit.is_empty() {
+                } else if unit_less {
                     // the value whole where the label's last word leaves
                     // it room
                     let least = last_words(f.label, 1).chars().count() + 1 + mark_len(f);
@@ -193,7 +201,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
                 ),
             ])
         } else {
-            let (value, unit) = match right.rfind(' ').filter(|_| !f.unit.is_empty()) {
+            let (value, unit) = match right.rfind(' ').filter(|_| !f.unit.is_empty() && !unused) {
                 Some(k) => (right[..k].to_string(), right[k..].to_string()),
                 None => (right, String::new()),
             };
@@ -260,6 +268,13 @@ fn fit_label(label: &str, room: usize) -> String {
 fn shown(app: &App, f: &Field) -> String {
     match f.unused(&app.params) {
         Some(u) => u.shown.to_string(),
+        // the exact inverse's automatic window, as the engine chose it
+        None if f.key == "flex.preactuation_s" && f.get(&app.params) == Value::Auto => {
+            match app.solution.summary.exact {
+                Some(w) => format!("auto {}", sig3(w.preactuation_s)),
+                None => show_value(&f.get(&app.params)),
+            }
+        }
         None => show_value(&f.get(&app.params)),
     }
 }
@@ -281,22 +296,35 @@ fn frequency_text(app: &App, w: usize) -> (String, String) {
     (label.to_string(), value.clone())
 }
 
-/// The Flexible panel's last line: [`frequency_text`], the label dimmed
-/// (it is not a field) and the unit as the fields' units are.
-fn frequency_line(app: &App, row: Rect, theme: &Theme, buf: &mut Buffer) {
-    let w = usize::from(row.width);
-    let (label, value) = frequency_text(app, w);
-    let value = fit(&value, w.saturating_sub(label.chars().count() + 1));
-    let pad = w.saturating_sub(label.chars().count() + value.chars().count());
-    // the number plain, its units dim
+/// The Flexible panel's title in `room` columns of its top border, and the
+/// frequency's label and value after it where they fit whole: `Flexible
+/// model · ω1 arm 61.2 rad/s`, or `Flexible · ω1 61.2 rad/s` where that is
+/// too long, or the title alone.
+fn flexible_title(app: &App, room: usize) -> (String, Option<(String, String)>) {
+    let full = panel_title(Panel::Flexible);
+    for title in [full, "Flexible"] {
+        // ` title ` then `· label value `
+        let left = room.saturating_sub(title.chars().count() + 2 + 3);
+        let (label, value) = frequency_text(app, left);
+        if label.chars().count() + 1 + value.chars().count() <= left {
+            return (title.to_string(), Some((label, value)));
+        }
+    }
+    (full.to_string(), None)
+}
+
+/// After the Flexible panel's title, on its top border in `row`: `· `,
+/// the frequency's label dimmed (it is not a field), its value, a space.
+fn frequency_title(label: &str, value: &str, row: Rect, theme: &Theme, buf: &mut Buffer) {
     let (number, units) = value.split_at(value.find(' ').unwrap_or(value.len()));
-    Line::from(vec![
-        Span::styled(label, theme.dim()),
-        Span::raw(" ".repeat(pad)),
+    let line = Line::from(vec![
+        Span::styled(format!("· {label} "), theme.dim()),
         Span::styled(number.to_string(), theme.text()),
-        Span::styled(units.to_string(), theme.dim()),
-    ])
-    .render(row, buf);
+        Span::styled(format!("{units} "), theme.dim()),
+    ]);
+    let at = Rect::new(row.x, row.y, (line.width() as u16).min(row.width), 1);
+    buf.set_style(at, Style::reset());
+    line.render(at, buf);
 }
 
 /// A panel with no room for its fields: one line with its title and values
