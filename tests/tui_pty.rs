@@ -738,15 +738,19 @@ fn the_start_clears_the_screen_and_asks_only_for_clicks_and_drags() {
         );
     }
     // a terminal left on the alternate screen full of an old frame (a
-    // dropped session): nothing of it shows through the new first frame
+    // dropped session), where entering it again clears nothing: the old
+    // frame is put back right after the program's `?1049h`, and nothing of
+    // it shows through the new first frame
     let mut stale = vt100::Parser::new(
         NonZeroU16::new(40).expect("rows"),
         NonZeroU16::new(120).expect("cols"),
         0,
     );
-    stale.process(b"\x1b[?1049h\x1b[H");
+    let entered = enter + ENTER_ALT.len();
+    stale.process(&start[..entered]);
+    stale.process(b"\x1b[H");
     stale.process("#".repeat(120 * 38).as_bytes());
-    stale.process(&start);
+    stale.process(&start[entered..]);
     let screen = stale.screen().contents();
     assert!(screen.contains("Link properties"), "{screen}");
     assert!(
