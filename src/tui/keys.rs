@@ -299,6 +299,12 @@ pub const KEYS: &[KeyDef] = &[
         hints: &[],
     },
     KeyDef {
+        keys: "w",
+        help: "exact inverse: its whole window / the motion ± T/4",
+        binds: &[c('w', Msg::WholeWindow)],
+        hints: &[],
+    },
+    KeyDef {
         keys: "Esc",
         help: "clear the message; back: single case, all charts",
         binds: &[b(KeyCode::Esc, Msg::Cancel)],

@@ -248,8 +248,14 @@ impl App {
                 // named as an edited case is: `Fig. 4d, edited (fig4d*)`
                 let mut named = self.params.params().clone();
                 named.name = params::edited_name(&named.name, !edits.is_empty());
-                let mut fig =
-                    forward::ForwardFigure::of(&label, &named, &self.solution, sim, self.cursor_t);
+                let mut fig = forward::ForwardFigure::of_window(
+                    &label,
+                    &named,
+                    &self.solution,
+                    sim,
+                    self.cursor_t,
+                    self.time_span(),
+                );
                 let all: Vec<&params::Difference> = edits.iter().collect();
                 fig.title.push_str(&edits_note(&all));
                 forward::render(&fig).map_err(FigureExportError::from)

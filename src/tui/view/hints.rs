@@ -286,7 +286,11 @@ mod tests {
                         _ => &["h/l step", "Enter type", "u undo"],
                     };
                     for b in basics {
-                        assert!(t.contains(b) || f.allowed().len() > 40, "{w}: {t}");
+                        // a long range (more than 30 characters) takes a key's room at 80
+                        assert!(
+                            t.contains(b) || (w < 100 && f.allowed().len() > 30),
+                            "{w}: {t}"
+                        );
                     }
                     if std::env::var_os("FLEXARM_SHOW_HINTS").is_some() {
                         eprintln!("{w:>3}|{t}|");
