@@ -464,9 +464,14 @@ mod tests {
         let u = method.unused(&p).expect("unused with the root model");
         assert_eq!(u.shown, "§13 (root)");
         assert!(inverse.unused(&p).is_none());
+        // the pre-actuation window is the exact inverse's alone
+        let pre = field("flex.preactuation_s").unwrap();
+        assert!(pre.unused(&p).is_some());
+        p.flex.inverse = crate::params::Inverse::Exact;
+        assert!(pre.unused(&p).is_none());
         let others = crate::params::FIELDS
             .iter()
-            .filter(|f| f.key != "flex.method" && f.key != "flex.inverse");
+            .filter(|f| !["flex.method", "flex.inverse", "flex.preactuation_s"].contains(&f.key));
         for f in others {
             assert!(f.unused_rule().is_none(), "{}", f.key);
         }
