@@ -490,15 +490,19 @@ fn heat_map() {
 /// exact inverse, joint 2 cycloidal; its pre-actuation and settling are
 /// several times T.
 fn exact_fig4a() -> App {
-    let p = common::preset(
-        "fig4a",
-        &[
-            "surface.alpha_deg=113",
-            "flex.hub=root",
-            "flex.inverse=exact",
-            "trajectory.joint2.profile=cycloidal",
-        ],
-    );
+    exact_fig4a_with(&[])
+}
+
+/// [`exact_fig4a`] with `extra` overrides.
+fn exact_fig4a_with(extra: &[&str]) -> App {
+    let mut set = vec![
+        "surface.alpha_deg=113",
+        "flex.hub=root",
+        "flex.inverse=exact",
+        "trajectory.joint2.profile=cycloidal",
+    ];
+    set.extend_from_slice(extra);
+    let p = common::preset("fig4a", &set);
     let p = p.check().expect("the exact inverse applies");
     let mut a = App::new(p, flexarm::presets::Origin::Embedded("fig4a".into()));
     a.solve_time = Duration::from_micros(420);
@@ -516,6 +520,9 @@ fn exact_inverse_window_and_forward_check() {
     assert_eq!(a.time_span(), [-0.25 * t, 1.25 * t]);
     snap("main_exact_fig4a_120x40", &mut a, 120, 40);
     snap("main_exact_fig4a_80x24", &mut a, 80, 24);
+    // the forward check of the case with a pre-actuation of 1 s and 401
+    // samples: the same windows, simulated in a fraction of the time
+    let mut a = exact_fig4a_with(&["flex.preactuation_s=1", "trajectory.samples=401"]);
     a.cursor_t = 1.0;
     update(&mut a, Msg::Forward);
     snap("forward_exact_fig4a_120x40", &mut a, 120, 40);

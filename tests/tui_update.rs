@@ -926,6 +926,11 @@ fn the_forward_checks_figures_and_chart_say_their_windows() {
             "flex.hub=root",
             "flex.inverse=exact",
             "trajectory.joint2.profile=cycloidal",
+            // few samples and a short pre-actuation: the same windows, the
+            // simulation of the three torque sets a fraction of the teacher's
+            "trajectory.samples=401",
+            "trajectory.duration=0.8",
+            "flex.preactuation_s=1",
         ],
     );
     let p = p.check().expect("the exact inverse applies");
