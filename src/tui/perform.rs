@@ -4,7 +4,6 @@
 
 use super::app::{self, App, Content, Effect, Msg, PresetRead, WriteError, WriteFile, Written};
 use crate::atomic;
-use crate::export;
 use crate::presets;
 use std::collections::VecDeque;
 use std::path::Path;
@@ -14,13 +13,13 @@ use std::path::Path;
 pub fn dispatch(app: &mut App, msg: Msg) {
     let mut queue = VecDeque::from(app::update(app, msg));
     while let Some(effect) = queue.pop_front() {
-        let answer = perform(app, effect);
+        let answer = perform(effect);
         queue.extend(app::update(app, answer));
     }
 }
 
 /// Do what `effect` asks; the message that answers it.
-fn perform(app: &App, effect: Effect) -> Msg {
+fn perform(effect: Effect) -> Msg {
     match effect {
         Effect::FindPresets(dir) => Msg::PresetsFound(presets::discover(&dir)),
         Effect::ReadPreset(entry) => {
@@ -36,16 +35,17 @@ fn perform(app: &App, effect: Effect) -> Msg {
             Msg::PresetRead(Box::new(PresetRead { entry, result }))
         }
         Effect::WriteFile(request) => {
-            let result = write_file(app, &request);
+            let result = write_file(&request);
             Msg::Written(Box::new(Written { request, result }))
         }
     }
 }
 
-/// Write a preset or the current run's CSV, atomically. Unless asked to
+/// Write a preset, a CSV or a figure, atomically, from what the request
+/// carries (the state is not read). Unless asked to
 /// overwrite, a path that cannot be a file or a file that exists is left
 /// alone.
-fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
+fn write_file(request: &WriteFile) -> Result<(), WriteError> {
     let path = &request.path;
     if !request.overwrite {
         check_target(path)?;
@@ -58,7 +58,7 @@ fn write_file(app: &App, request: &WriteFile) -> Result<(), WriteError> {
             let text = params.to_toml_string();
             atomic::write_atomic(path, |w| w.write_all(text.as_bytes()))
         }
-        Content::Csv => atomic::write_atomic(path, |w| export::csv::write(w, &app.solution)),
+        Content::Csv(bytes) => atomic::write_atomic(path, |w| w.write_all(bytes)),
         Content::Svg(text) => atomic::write_atomic(path, |w| w.write_all(text.as_bytes())),
     }
     .map_err(|e| WriteError::Failed(format!("{}: cannot write: {e}", path.display())))

@@ -41,8 +41,9 @@ pub struct WriteFile {
 pub enum Content {
     /// These parameters as a preset TOML.
     Preset(Box<Checked>),
-    /// The current run ([`super::App::solution`]) as CSV.
-    Csv,
+    /// The current run ([`super::App::solution`]) as CSV: its bytes, made
+    /// when it was asked for (the effect carries all it writes).
+    Csv(Vec<u8>),
     /// The view on screen as an SVG figure (drawn when it was asked for).
     Svg(String),
 }
@@ -52,7 +53,7 @@ impl Content {
     pub fn kind(&self) -> PromptKind {
         match self {
             Content::Preset(_) => PromptKind::Save,
-            Content::Csv => PromptKind::Export,
+            Content::Csv(_) => PromptKind::Export,
             Content::Svg(_) => PromptKind::Figure,
         }
     }

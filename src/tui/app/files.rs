@@ -79,7 +79,10 @@ impl App {
             PromptKind::Save => Content::Preset(Box::new(self.to_save(&path)?)),
             PromptKind::Export => {
                 self.settle();
-                Content::Csv
+                let mut bytes = Vec::new();
+                // into memory: cannot fail
+                let _ = crate::export::csv::write(&mut bytes, &self.solution);
+                Content::Csv(bytes)
             }
             PromptKind::Figure => {
                 self.settle();
@@ -459,7 +462,7 @@ pub(super) fn written(app: &mut App, written: Written) {
                     app.origin = Origin::File(request.path);
                     app.info(format!("saved {shown}"));
                 }
-                Content::Csv => app.info(format!(
+                Content::Csv(_) => app.info(format!(
                     "exported {} samples to {shown}",
                     app.solution.series.len()
                 )),

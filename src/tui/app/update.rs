@@ -653,7 +653,7 @@ mod tests {
         let answered = update(&mut a, answer);
         assert!(!a.pending);
         assert!(
-            matches!(answered.as_slice(), [Effect::WriteFile(w)] if w.content == super::super::Content::Csv),
+            matches!(answered.as_slice(), [Effect::WriteFile(w)] if matches!(w.content, super::super::Content::Csv(_))),
             "{answered:?}"
         );
     }
