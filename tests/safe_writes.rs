@@ -429,6 +429,11 @@ fn targets_are_checked_before_the_work() {
 /// the time.
 const FEW: &str = "trajectory.samples=101";
 
+/// `flexarm report --out rep` in `d` at [`FEW`] samples, with `set`.
+fn report_few(d: &Path, set: &str) -> std::process::Output {
+    flexarm(&["report", "--out", "rep", "--set", set, "--set", FEW], d)
+}
+
 /// The report's files and their contents.
 fn report_files(dir: &Path) -> Vec<(String, Vec<u8>)> {
     let mut v: Vec<(String, Vec<u8>)> = names(dir)
@@ -447,18 +452,7 @@ fn a_report_is_all_old_or_all_new() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     // few samples: the same files, quickly
-    let o = flexarm(
-        &[
-            "report",
-            "--out",
-            "rep",
-            "--set",
-            "arm.tip_mass=0.2",
-            "--set",
-            FEW,
-        ],
-        d,
-    );
+    let o = report_few(d, "arm.tip_mass=0.2");
     assert!(o.status.success(), "{}", stderr(&o));
     let old = report_files(&d.join("rep"));
     assert_eq!(old.len(), 17, "{:?}", names(&d.join("rep")));
@@ -739,18 +733,7 @@ fn a_report_keeps_its_directory_s_mode_and_group_and_its_files_modes() {
     let fig4 = std::fs::metadata(rep.join("fig4.svg")).unwrap().mode() & 0o777;
     // a group of its own, where this user may give one (root may)
     let group = rustix::fs::chown(&rep, None, Some(rustix::process::Gid::from_raw(65534))).is_ok();
-    let o = flexarm(
-        &[
-            "report",
-            "--out",
-            "rep",
-            "--set",
-            "arm.tip_mass=0.2",
-            "--set",
-            FEW,
-        ],
-        d,
-    );
+    let o = report_few(d, "arm.tip_mass=0.2");
     assert!(o.status.success(), "{}", stderr(&o));
     let m = std::fs::metadata(&rep).unwrap();
     assert_eq!(m.mode() & 0o7777, 0o2770);

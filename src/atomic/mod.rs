@@ -27,7 +27,9 @@ mod target;
 
 pub use set::{check_set, write_set};
 pub use signals::{name as signal_name, to_handle as signals_to_handle, Scope, TERMINATING};
-pub use target::{check_directory, check_file, check_not_input, directory_path, TargetError};
+pub use target::{
+    check_directory, check_file, check_not_input, directory_path, file_kind, TargetError,
+};
 
 use std::io::{self, Write};
 use std::os::unix::fs::{MetadataExt, PermissionsExt};

@@ -32,7 +32,15 @@ struct Handlers {
     held: Mutex<()>,
 }
 
-static HANDLERS: OnceLock<Result<Handlers, String>> = OnceLock::new();
+/// A signal whose handler could not be installed.
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("cannot handle {}: {source}", name(*.signal))]
+struct CannotHandle {
+    signal: i32,
+    source: Arc<std::io::Error>,
+}
+
+static HANDLERS: OnceLock<Result<Handlers, CannotHandle>> = OnceLock::new();
 
 fn handlers() -> Result<&'static Handlers, std::io::Error> {
     HANDLERS
@@ -50,7 +58,10 @@ fn handlers() -> Result<&'static Handlers, std::io::Error> {
                     .and_then(|_| {
                         signal_hook::flag::register_usize(s, Arc::clone(&h.caught), s as usize)
                     })
-                    .map_err(|e| format!("cannot handle {}: {e}", name(s)))?;
+                    .map_err(|e| CannotHandle {
+                        signal: s,
+                        source: Arc::new(e),
+                    })?;
             }
             Ok(h)
         })

@@ -213,8 +213,19 @@ fn may(path: &Path, how: rustix::fs::Access) -> bool {
 
 /// What a file that is not a regular one is, in words.
 fn kind(m: &std::fs::Metadata) -> &'static str {
-    let t = m.file_type();
-    if t.is_char_device() {
+    file_kind(m.file_type())
+}
+
+/// What a file of type `t` is, in words ("named pipe", "directory"): the
+/// one wording of every message that says a path is not a regular file.
+pub fn file_kind(t: std::fs::FileType) -> &'static str {
+    if t.is_file() {
+        "regular file"
+    } else if t.is_dir() {
+        "directory"
+    } else if t.is_symlink() {
+        "symbolic link"
+    } else if t.is_char_device() {
         "character device"
     } else if t.is_block_device() {
         "block device"

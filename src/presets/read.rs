@@ -4,7 +4,7 @@
 
 use super::{link_problem, LinkProblem};
 use std::io::{self, Read};
-use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
+use std::os::unix::fs::OpenOptionsExt;
 use std::path::Path;
 
 /// The largest preset file read, bytes (a preset is about 2 kB).
@@ -42,21 +42,10 @@ pub fn read_text(path: &Path) -> Result<String, ReadProblem> {
             None => ReadProblem::Io(e),
         })?;
     let meta = file.metadata().map_err(ReadProblem::Io)?;
-    let kind = meta.file_type();
-    if !kind.is_file() {
-        return Err(ReadProblem::NotRegular(if kind.is_dir() {
-            "directory"
-        } else if kind.is_fifo() {
-            "named pipe"
-        } else if kind.is_char_device() {
-            "character device"
-        } else if kind.is_block_device() {
-            "block device"
-        } else if kind.is_socket() {
-            "socket"
-        } else {
-            "special file"
-        }));
+    if !meta.is_file() {
+        return Err(ReadProblem::NotRegular(crate::atomic::file_kind(
+            meta.file_type(),
+        )));
     }
     if meta.len() > LIMIT_BYTES {
         return Err(ReadProblem::TooLarge(meta.len()));
