@@ -26,6 +26,10 @@ pub enum SolveError {
     /// computed.
     #[error("the beam's modes cannot be computed: {0}")]
     Modes(#[from] EigenError),
+    /// The solve was stopped part-way ([`super::Stop`]): a newer request
+    /// replaced it.
+    #[error("stopped: a newer request replaced it")]
+    Stopped,
 }
 
 impl SolveError {

@@ -28,6 +28,7 @@ use super::eigen::{self, EigenError};
 use super::flexible::{ArmSample, FlexTerms};
 use super::root_model::{zero_dynamics_mass, RootBasis};
 use super::root_pass::RootPass;
+use super::SolveError;
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// The window is chosen so that the slowest unstable mode decays by
@@ -286,6 +287,8 @@ pub(crate) struct ExactPass<'a> {
     pub zero: &'a ZeroDynamics,
     /// Sample step, s.
     pub h_s: f64,
+    /// When to stop part-way: looked at before each iteration.
+    pub stop: &'a super::Stop,
 }
 
 impl ExactPass<'_> {
@@ -322,7 +325,7 @@ impl ExactPass<'_> {
         tau2_rigid: &[f64],
         coefficients: &mut Vec<f64>,
         mut emit: impl FnMut(usize, FlexTerms),
-    ) -> Result<usize, ExactError> {
+    ) -> Result<usize, SolveError> {
         let z = self.zero;
         let (k, n) = (z.k, samples.len().min(tau2_rigid.len()));
         let steps: Vec<ModeStep> = z
@@ -337,6 +340,7 @@ impl ExactPass<'_> {
         let mut state = vec![DVector::<C64>::zeros(2 * k); n];
         let (mut iterations, mut last_change, mut growing) = (0, f64::INFINITY, 0);
         loop {
+            self.stop.check()?;
             iterations += 1;
             // the modal forcing β_i = V⁻¹ [0; Mz⁻¹ g_i]
             for i in 0..n {
@@ -381,7 +385,7 @@ impl ExactPass<'_> {
                 (c[i], c_t[i]) = (new_c, new_ct);
             }
             if !(finite && change.is_finite() && size.is_finite()) {
-                return Err(ExactError::NoConvergence);
+                return Err(SolveError::ExactInverse(ExactError::NoConvergence));
             }
             let scale = size.max(f64::MIN_POSITIVE);
             let stalled = change >= last_change && change <= ROUNDING * scale;
@@ -391,7 +395,7 @@ impl ExactPass<'_> {
                 break;
             }
             if iterations == MAX_ITERATIONS || growing == GROWING {
-                return Err(ExactError::NoConvergence);
+                return Err(SolveError::ExactInverse(ExactError::NoConvergence));
             }
         }
         coefficients.clear();

@@ -37,6 +37,7 @@ pub mod series;
 pub mod solve;
 #[cfg(test)]
 mod solve_tests;
+pub mod stop;
 pub mod summary;
 pub(crate) mod trajectory;
 pub(crate) mod trig;
@@ -48,6 +49,7 @@ pub use series::{Series, Solution};
 #[cfg(test)]
 pub(crate) use solve::solved;
 pub use solve::{solve, solve_with, Workspace};
+pub use stop::Stop;
 pub use summary::{
     beyond_motion, separations, separations_over, time_span, ExactWindow, FewerModes, ModeCheck,
     Peak, Summary, Verdict, WindowChoice, CONVERGENCE_FLOOR, CONVERGENCE_SHARE, VALIDITY_LIMIT,

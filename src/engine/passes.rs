@@ -43,6 +43,9 @@ pub(crate) struct Drive<'a> {
     pub h: f64,
     /// Sines and cosines of the joint angles, one per sample.
     pub angles: &'a [ArmTrig],
+    /// When to stop part-way (looked at between the exact inverse's
+    /// fixed-point iterations).
+    pub stop: &'a super::Stop,
     /// The loads with the joints held at rest in the start pose.
     pub at_rest: AtRest,
 }
@@ -184,10 +187,11 @@ pub(crate) fn exact(
             root: &root,
             zero,
             h_s: d.h,
+            stop: d.stop,
         };
         done = pass.run(&samples, &s.tau2_rigid, elastic, &mut *emit);
     });
-    let iterations = done.map_err(SolveError::ExactInverse)?;
+    let iterations = done?;
     co.root_moment.clear();
     co.root_moment.extend_from_slice(&s.tau2_flex);
     // when the torques leave their values at rest

@@ -15,7 +15,7 @@ use super::summary::{self, Peak, Summary, Verdict};
 use super::trajectory::{JointState, Motion};
 use super::trig::{self, ArmTrig};
 use super::window;
-use super::{kinematics, SolveError};
+use super::{kinematics, SolveError, Stop};
 use crate::params::{Checked, HubModel, Params, Profile};
 use std::f64::consts::TAU;
 
@@ -25,6 +25,8 @@ use std::f64::consts::TAU;
 pub struct Workspace {
     /// The angle functions of each sample, for the flexible pass.
     angles: Vec<ArmTrig>,
+    /// When to stop part-way ([`Stop`]): never, unless set.
+    pub stop: Stop,
 }
 
 /// Solve the inverse dynamics of checked parameters ([`Params::check`]).
@@ -70,9 +72,12 @@ pub(crate) fn solve_inner(
         FlexModel::Exact(plan) => plan.window.n_pre,
         _ => 0,
     };
+    ws.stop.check()?;
     motion(p, n_pre, &mut sol.series, &mut ws.angles);
+    ws.stop.check()?;
     let at_rest = rigid_pass(p, &mut sol.series, &ws.angles);
-    let report = flexible_pass(p, h, model, &ws.angles, at_rest, sol)?;
+    ws.stop.check()?;
+    let report = flexible_pass(p, h, model, &ws.angles, &ws.stop, at_rest, sol)?;
     sol.summary = summarise(p, report, &sol.series);
     Ok(())
 }
@@ -215,12 +220,13 @@ fn rigid_pass(p: &Params, s: &mut Series, angles: &[ArmTrig]) -> AtRest {
 /// The flexible pass by the model (docs/model.md §7–§8; §13; §14): the
 /// flexible torques (8.3) into `sol.series`, the coefficients of W and
 /// the model into `sol`, then w_mid and w_max (§10). `h` is the sample
-/// step, s.
+/// step, s; `stop` is looked at between the exact inverse's iterations.
 fn flexible_pass(
     p: &Params,
     h: f64,
     model: FlexModel,
     angles: &[ArmTrig],
+    stop: &Stop,
     at_rest: AtRest,
     sol: &mut Solution,
 ) -> Result<FlexReport, SolveError> {
@@ -229,6 +235,7 @@ fn flexible_pass(
         p,
         h,
         angles,
+        stop,
         at_rest,
     };
     let report = match &model {
