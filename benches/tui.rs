@@ -1,10 +1,11 @@
-//! Key press → update → solve → render into a 120×40 `TestBackend`: the
+//! Key press → update → solve (the inline executor) → render into a 120×40 `TestBackend`: the
 //! workbench's reaction time, at 2001 samples with 8 modes and with the
 //! paper's 3 modes; and the same in the compare views, where an edit
 //! recomputes every case shown (the four alphas; the paper's twelve cases).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use flexarm::tui::app::{update, App, Msg};
+use flexarm::tui::app::{App, Msg};
+use flexarm::tui::dispatch;
 use flexarm::tui::keys;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
@@ -25,13 +26,12 @@ fn bench_modes(c: &mut Criterion, modes: usize) {
     app.modify_params(|p| p.flex.modes = modes)
         .expect("checked");
     app.baseline = app.params.clone();
-    app.solve_now();
     // focus alpha; every iteration steps it up or down by one degree
-    update(&mut app, Msg::NextPanel);
-    update(&mut app, Msg::NextPanel);
-    update(&mut app, Msg::Down);
+    dispatch(&mut app, Msg::NextPanel);
+    dispatch(&mut app, Msg::NextPanel);
+    dispatch(&mut app, Msg::Down);
     assert_eq!(app.focused_field().key, "surface.alpha_deg");
-    update(&mut app, Msg::Resize(120, 40));
+    dispatch(&mut app, Msg::Resize(120, 40));
     steps(
         c,
         &format!("key→solve→render 120x40, 2001 samples, {modes} modes"),
@@ -51,7 +51,7 @@ fn steps(c: &mut Criterion, name: &str, app: &mut App) {
             let k = if up { &right } else { &left };
             up = !up;
             if let Some(msg) = keys::to_msg(k, app.input_mode()) {
-                update(app, msg);
+                dispatch(app, msg);
             }
             term.draw(|f| f.render_widget(&*app, f.area()))
                 .expect("draw");
@@ -76,13 +76,13 @@ fn render_only(c: &mut Criterion) {
 /// solve, every case of the view, the redraw.
 fn bench_compare(c: &mut Criterion, presses: usize, name: &str) {
     let mut app = App::with_preset("fig4d").expect("preset");
-    update(&mut app, Msg::Resize(120, 40));
+    dispatch(&mut app, Msg::Resize(120, 40));
     for _ in 0..8 {
-        update(&mut app, Msg::Down);
+        dispatch(&mut app, Msg::Down);
     }
     assert_eq!(app.focused_field().key, "arm.tip_mass");
     for _ in 0..presses {
-        update(&mut app, Msg::Compare);
+        dispatch(&mut app, Msg::Compare);
     }
     steps(
         c,

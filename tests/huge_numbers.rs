@@ -234,9 +234,11 @@ fn a_symbolic_link_loop_says_so() {
 /// 1e-300 and at its largest value, each panel focused in turn.
 #[test]
 fn the_workbench_shows_short_numbers() {
-    use flexarm::tui::app::{update, App, Msg};
+    use flexarm::tui::app::{App, Msg};
+    use flexarm::tui::dispatch;
     use ratatui::backend::TestBackend;
     use ratatui::Terminal;
+    use std::time::Duration;
     for sets in [&TINY[..], &HUGE[..]] {
         let mut a = App::with_preset("fig4d").expect("embedded preset");
         a.modify_params(|p| {
@@ -245,16 +247,16 @@ fn the_workbench_shows_short_numbers() {
             }
         })
         .expect("checked");
-        a.solve_now();
+        dispatch(&mut a, Msg::Tick(Duration::ZERO));
         a.cursor_t = 1.0;
         for (w, h) in [(120, 40), (80, 24)] {
             for panel in 0..5 {
-                update(&mut a, Msg::Resize(w, h));
+                dispatch(&mut a, Msg::Resize(w, h));
                 let mut t = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
                 t.draw(|f| f.render_widget(&a, f.area())).expect("draw");
                 let text = format!("{}", t.backend());
                 assert_no_long_runs(&format!("{sets:?} {w}x{h} panel {panel}"), &text);
-                update(&mut a, Msg::NextPanel);
+                dispatch(&mut a, Msg::NextPanel);
             }
         }
     }

@@ -6,7 +6,8 @@ mod common;
 use common::flexarm;
 use flexarm::params::FIELDS;
 use flexarm::presets::{self, Origin};
-use flexarm::tui::app::{update, App, Editor, Mode, Msg, Notice};
+use flexarm::tui::app::{App, Editor, Mode, Msg, Notice};
+use flexarm::tui::dispatch;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -82,7 +83,7 @@ fn workbench_refusal(base: &[&str], last: &str) -> String {
         error: None,
         replace: false,
     });
-    update(&mut app, Msg::Enter);
+    dispatch(&mut app, Msg::Enter);
     assert_eq!(app.params, before, "{last}: the edit is not taken");
     assert!(
         matches!(app.mode, Mode::Editing(_)),

@@ -6,8 +6,12 @@
 //! background answers (some of them stale) come in at random.
 
 use flexarm::engine::Workspace;
-use flexarm::tui::app::{compute, current, App, Mouse, MouseKind, Msg, View, ViewsDone};
-use flexarm::tui::{dispatch, keys};
+use flexarm::tui::app::{
+    compute, current, run_solve, App, ArmFrequency, Effect, Mouse, MouseKind, Msg, View, ViewsDone,
+};
+use flexarm::tui::theme::Capabilities;
+use flexarm::tui::view::render_recorded;
+use flexarm::tui::{dispatch, dispatch_with, keys, Executor, Holding};
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
 use ratatui::Terminal;
@@ -41,7 +45,22 @@ const CTRL_CHARS: &str = "cClLuUrpqzhjklsenymRS";
 /// or any other message.
 enum Event {
     Key(KeyEvent),
+    /// A mouse event at (column, row): what it points at is looked up in
+    /// the frame of the state it comes to ([`pointed`]).
+    Mouse(MouseKind, u16, u16),
     Other(Msg),
+}
+
+/// The mouse message of an event at (`column`, `row`) on `app`'s screen,
+/// as the event loop makes it: looked up in the frame drawn.
+fn pointed(app: &App, kind: MouseKind, column: u16, row: u16) -> Msg {
+    let area = ratatui::layout::Rect::new(0, 0, app.size.0, app.size.1);
+    let mut buf = ratatui::buffer::Buffer::empty(area);
+    let hits = render_recorded(app, area, &mut buf, Capabilities::FULL);
+    Msg::Mouse(Mouse {
+        kind,
+        target: hits.at(column, row),
+    })
 }
 
 fn key(code: KeyCode, modifiers: KeyModifiers) -> Event {
@@ -99,16 +118,16 @@ fn random_event(rng: &mut Rng) -> Event {
             ][rng.below(3)];
             key(code, m)
         }
-        90..=94 => Event::Other(Msg::Mouse(Mouse {
-            kind: [
+        90..=94 => Event::Mouse(
+            [
                 MouseKind::Down,
                 MouseKind::Drag,
                 MouseKind::ScrollUp,
                 MouseKind::ScrollDown,
             ][rng.below(4)],
-            column: rng.below(140) as u16,
-            row: rng.below(50) as u16,
-        })),
+            rng.below(140) as u16,
+            rng.below(50) as u16,
+        ),
         95..=97 => Event::Other(Msg::Tick(Duration::from_millis(rng.below(400) as u64))),
         _ => {
             // the sizes where the layout changes, and any size at all
@@ -140,6 +159,20 @@ fn random_event(rng: &mut Rng) -> Event {
     }
 }
 
+/// Solves at once, and holds the views' work for the test to answer as
+/// the view worker would, late or never.
+#[derive(Default)]
+struct SolvesAtOnce(Holding);
+
+impl Executor for SolvesAtOnce {
+    fn execute(&mut self, effect: Effect) -> std::io::Result<Option<Msg>> {
+        match effect {
+            Effect::Solve(_) => self.0.inline.execute(effect),
+            other => self.0.execute(other),
+        }
+    }
+}
+
 /// What an event was, for deciding when to draw.
 enum Kind {
     Resize,
@@ -152,14 +185,30 @@ fn drive(seed: u64, events: usize) {
     let fresh = || {
         let mut a = App::with_preset("fig4d").expect("preset");
         a.cwd = dir.clone();
-        // slow solves are left pending (no worker here), so the monkey stays fast
-        a.background = true;
         a
     };
     let mut app = fresh();
     let mut rng = Rng(seed);
     let mut quits = 0;
+    // the solves are held, as a worker busy with them would, and the
+    // newest answered now and then (an older one sometimes, which is
+    // dropped or shown as not yet current)
+    let mut exec = Holding::default();
+    let (mut ws, mut frequency) = (Workspace::default(), ArmFrequency::default());
     for n in 0..events {
+        if !exec.solves.is_empty() && rng.below(3) == 0 {
+            // the newest, or now and then the one before it (answered late)
+            let late = exec.solves.len() >= 2 && rng.below(5) == 0;
+            let job = match late {
+                true => exec.solves.remove(exec.solves.len() - 2),
+                false => exec.solves.pop().expect("not empty"),
+            };
+            if !late {
+                exec.solves.clear();
+            }
+            let solved = run_solve(job, &mut ws, &mut frequency);
+            dispatch_with(&mut app, Msg::Solved(Box::new(solved)), &mut exec).expect("inline");
+        }
         let msg = match random_event(&mut rng) {
             Event::Key(ev) => {
                 let m = keys::to_msg(&ev, app.input_mode());
@@ -180,6 +229,7 @@ fn drive(seed: u64, events: usize) {
                     None => continue,
                 }
             }
+            Event::Mouse(kind, column, row) => pointed(&app, kind, column, row),
             Event::Other(m) => m,
         };
         let msg_kind = if matches!(msg, Msg::Resize(..)) {
@@ -189,7 +239,7 @@ fn drive(seed: u64, events: usize) {
         };
         // with the effects (saves, exports, the picker's files) performed as
         // the event loop does
-        dispatch(&mut app, msg);
+        dispatch_with(&mut app, msg, &mut exec).expect("inline");
         assert!(
             app.params.check().is_ok(),
             "seed {seed}, event {n}: invalid params {:?}",
@@ -201,13 +251,14 @@ fn drive(seed: u64, events: usize) {
             let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
             t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
         }
-        if app.quit {
+        if exec.inline.quit.take().is_some() {
             quits += 1;
             app = fresh();
+            exec = Holding::default();
         }
     }
     // cheap solves were done inline throughout; the last state solves too
-    app.settle();
+    dispatch(&mut app, Msg::Tick(Duration::ZERO));
     assert!(app.params.check().is_ok());
     let _ = std::fs::remove_dir_all(&dir);
     eprintln!("seed {seed}: {events} events, {quits} quits");
@@ -267,17 +318,16 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
         p.trajectory.samples = 201;
         a.params = p.check().expect("checked");
         a.baseline = a.params.clone();
-        a.solve_now();
+        a.modify_params(|_| {}).expect("checked");
+        dispatch(&mut a, Msg::Tick(Duration::ZERO));
         a.cwd = dir.clone();
-        // the views' slow work is left pending, answered below as the
-        // view worker would
-        a.background = true;
         a
     };
     let mut ws = Workspace::default();
     let mut seen = std::collections::HashSet::new();
     for seed in [7, 0xc0ffee] {
         let mut app = fresh();
+        let mut exec = SolvesAtOnce::default();
         let mut rng = Rng(seed);
         let mut answered = 0;
         let mut forward_drawn = 0;
@@ -299,23 +349,28 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
         for (n, scripted) in script.take(1500).enumerate() {
             // the worker answers what is pending now and then; an answer
             // kept from an older request comes in late
-            if let Some(p) = app.views.pending.clone() {
+            if let Some(p) = exec.0.views.pop() {
                 if rng.below(4) == 0 {
                     let answer = compute(&p.work, &mut ws, &|_| true).expect("not stopped");
                     let done = ViewsDone { id: p.id, answer };
                     if rng.below(3) == 0 {
                         stale = Some(done.clone());
                     }
-                    dispatch(&mut app, Msg::ViewsDone(Box::new(done)));
+                    exec.0.views.clear();
+                    dispatch_with(&mut app, Msg::ViewsDone(Box::new(done)), &mut exec)
+                        .expect("inline");
                     answered += 1;
+                } else {
+                    exec.0.views.push(p);
                 }
             }
             if let (Some(old), true) = (&stale, rng.below(20) == 0) {
                 let old_id = old.id;
                 let held = current(&app).is_some();
-                dispatch(&mut app, Msg::ViewsDone(Box::new(old.clone())));
+                dispatch_with(&mut app, Msg::ViewsDone(Box::new(old.clone())), &mut exec)
+                    .expect("inline");
                 // an old answer never replaces or becomes the current one
-                if app.views.pending.as_ref().is_some_and(|p| p.id != old_id) {
+                if app.jobs.view.as_ref().is_some_and(|p| p.id != old_id) {
                     assert_eq!(current(&app).is_some(), held, "seed {seed}, event {n}");
                 }
                 stale = None;
@@ -327,10 +382,11 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
                         Some(m) => m,
                         None => continue,
                     },
+                    Event::Mouse(kind, column, row) => pointed(&app, kind, column, row),
                     Event::Other(m) => m,
                 },
             };
-            dispatch(&mut app, msg);
+            dispatch_with(&mut app, msg, &mut exec).expect("inline");
             if app.views.view == View::Forward && current(&app).is_some() {
                 forward_drawn += 1;
             }
@@ -341,8 +397,9 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
                 let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
                 t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
             }
-            if app.quit {
+            if exec.0.inline.quit.take().is_some() {
                 app = fresh();
+                exec = SolvesAtOnce::default();
             }
         }
         assert!(answered > 0, "seed {seed}: no answer given");

@@ -19,7 +19,7 @@ fn app(id: &str) -> App {
 }
 
 fn draw(a: &mut App, w: u16, h: u16) -> Terminal<TestBackend> {
-    update(a, Msg::Resize(w, h));
+    dispatch(a, Msg::Resize(w, h));
     a.solve_time = Duration::from_micros(420);
     let mut t = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
     t.draw(|f| f.render_widget(&*a, f.area())).expect("draw");
@@ -57,9 +57,9 @@ fn main_fig4d_80x24() {
     let mut a = app("fig4d");
     a.cursor_t = 1.0;
     // the Surface panel focused, on alpha
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::Down);
     snap("main_fig4d_80x24", &mut a, 80, 24);
 }
 
@@ -93,15 +93,15 @@ fn gentle_contact_surface_100x30() {
     // the Surface panel open: the readout whole, and the arm drawing under it
     let mut a = app("gentle-contact");
     a.cursor_t = 1.2;
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
     snap("gentle_contact_surface_100x30", &mut a, 100, 30);
 }
 
 #[test]
 fn help_overlay() {
     let mut a = app("fig3a");
-    update(&mut a, Msg::Help);
+    dispatch(&mut a, Msg::Help);
     snap("help_overlay_120x40", &mut a, 120, 40);
     snap("help_overlay_80x24", &mut a, 80, 24);
 }
@@ -115,7 +115,7 @@ fn preset_picker() {
     a.cwd = dir.clone();
     // the picker's list is found by an effect: perform it as the event loop does
     dispatch(&mut a, Msg::OpenPicker);
-    update(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Down);
     snap("preset_picker_120x40", &mut a, 120, 40);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -136,16 +136,16 @@ fn preset_picker_80x24() {
 #[test]
 fn quit_dialog_80x24() {
     let mut a = app("fig3a");
-    update(&mut a, Msg::Step(1));
-    update(&mut a, Msg::Quit);
+    dispatch(&mut a, Msg::Step(1));
+    dispatch(&mut a, Msg::Quit);
     snap("quit_dialog_80x24", &mut a, 80, 24);
 }
 
 #[test]
 fn quit_dialog_120x40() {
     let mut a = app("fig3a");
-    update(&mut a, Msg::Step(1));
-    update(&mut a, Msg::Quit);
+    dispatch(&mut a, Msg::Step(1));
+    dispatch(&mut a, Msg::Quit);
     snap("quit_dialog_120x40", &mut a, 120, 40);
 }
 
@@ -154,8 +154,8 @@ fn quit_dialog_120x40() {
 fn undo_says_what() {
     for (w, h) in [(120, 40), (80, 24)] {
         let mut a = app("fig3a");
-        update(&mut a, Msg::Step(1));
-        update(&mut a, Msg::Undo);
+        dispatch(&mut a, Msg::Step(1));
+        dispatch(&mut a, Msg::Undo);
         snap(&format!("undo_says_what_{w}x{h}"), &mut a, w, h);
     }
 }
@@ -165,11 +165,11 @@ fn undo_says_what() {
 #[test]
 fn not_a_number_80x24() {
     let mut a = app("fig3a");
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::Enter);
     for c in "0,8".chars() {
-        update(&mut a, Msg::Input(c));
+        dispatch(&mut a, Msg::Input(c));
     }
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::Enter);
     snap("not_a_number_80x24", &mut a, 80, 24);
 }
 
@@ -178,8 +178,8 @@ fn save_prompt_with_an_error_80x24() {
     use flexarm::tui::app::{Effect, WriteError, Written};
     let mut a = app("fig3a");
     a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
-    update(&mut a, Msg::Step(1));
-    update(&mut a, Msg::Save);
+    dispatch(&mut a, Msg::Step(1));
+    dispatch(&mut a, Msg::Save);
     let asked = update(&mut a, Msg::Enter);
     let Some(Effect::WriteFile(request)) = asked.into_iter().next() else {
         panic!("a write is asked for");
@@ -189,7 +189,7 @@ fn save_prompt_with_an_error_80x24() {
         "{}: cannot write: Permission denied (os error 13)",
         request.path.display()
     )));
-    update(&mut a, Msg::Written(Box::new(Written { request, result })));
+    dispatch(&mut a, Msg::Written(Box::new(Written { request, result })));
     snap("save_prompt_error_80x24", &mut a, 80, 24);
 }
 
@@ -197,25 +197,25 @@ fn save_prompt_with_an_error_80x24() {
 fn typing_a_value_80x24() {
     // Surface panel, alpha: the row gives its range and the entry's keys
     let mut a = app("fig4d");
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::Down);
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Enter);
     snap("typing_a_value_80x24", &mut a, 80, 24);
 }
 
 #[test]
 fn invalid_entry_shows_its_error() {
     let mut a = app("fig3a");
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::Down);
-    update(&mut a, Msg::Enter);
-    update(&mut a, Msg::ClearInput);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::ClearInput);
     for c in "200".chars() {
-        update(&mut a, Msg::Input(c));
+        dispatch(&mut a, Msg::Input(c));
     }
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::Enter);
     snap("invalid_entry_120x40", &mut a, 120, 40);
 }
 
@@ -256,13 +256,13 @@ fn a_long_message_is_shown_whole() {
     // the value and the range, which the status row alone would cut off
     let mut a = app("fig4a");
     for _ in 0..4 {
-        update(&mut a, Msg::Down);
+        dispatch(&mut a, Msg::Down);
     }
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::Enter);
     for c in "1e-200".chars() {
-        update(&mut a, Msg::Input(c));
+        dispatch(&mut a, Msg::Input(c));
     }
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::Enter);
     let t = draw(&mut a, 80, 24);
     let text = format!("{}", t.backend());
     assert!(
@@ -281,9 +281,9 @@ fn too_small_terminal() {
     // a dialog open when the terminal shrank says it is waiting, and how
     // to answer it (the edit and the question come at full size: the
     // too-small screen itself takes only the keys it names)
-    update(&mut a, Msg::Resize(120, 40));
-    update(&mut a, Msg::Step(1));
-    update(&mut a, Msg::Quit);
+    dispatch(&mut a, Msg::Resize(120, 40));
+    dispatch(&mut a, Msg::Step(1));
+    dispatch(&mut a, Msg::Quit);
     snap("too_small_quit_waiting_70x20", &mut a, 70, 20);
 }
 
@@ -292,7 +292,7 @@ fn zoomed_schematic_80x24() {
     let mut a = app("fig4d");
     a.cursor_t = 1.0;
     for _ in 0..5 {
-        update(&mut a, Msg::Zoom);
+        dispatch(&mut a, Msg::Zoom);
     }
     snap("zoom_schematic_80x24", &mut a, 80, 24);
 }
@@ -391,10 +391,10 @@ fn the_selected_field_is_reversed_and_an_error_is_red() {
         .expect("Tip mass row");
     assert_eq!(buf[(tip, 10)].fg, Color::Yellow);
 
-    update(&mut a, Msg::Enter);
-    update(&mut a, Msg::ClearInput);
-    update(&mut a, Msg::Input('-'));
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::ClearInput);
+    dispatch(&mut a, Msg::Input('-'));
+    dispatch(&mut a, Msg::Enter);
     let t = draw(&mut a, 120, 40);
     let buf = t.backend().buffer();
     assert_eq!(buf[(1, 2)].symbol(), "✗");
@@ -408,7 +408,7 @@ fn compare_view(id: &str, presses: usize, t: f64) -> App {
     let mut a = app(id);
     a.cursor_t = t;
     for _ in 0..presses {
-        update(&mut a, Msg::Compare);
+        dispatch(&mut a, Msg::Compare);
     }
     a
 }
@@ -434,17 +434,17 @@ fn edited_fig4d() -> App {
     a.cursor_t = 1.0;
     // Link panel: the tip mass is its ninth field
     for _ in 0..8 {
-        update(&mut a, Msg::Down);
+        dispatch(&mut a, Msg::Down);
     }
     assert_eq!(a.focused_field().key, "arm.tip_mass");
-    update(&mut a, Msg::Step(10));
+    dispatch(&mut a, Msg::Step(10));
     // Surface panel: stiffness is its third field
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::Down);
-    update(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Down);
     assert_eq!(a.focused_field().key, "surface.stiffness");
-    update(&mut a, Msg::Step(2));
+    dispatch(&mut a, Msg::Step(2));
     a
 }
 
@@ -452,7 +452,7 @@ fn edited_fig4d() -> App {
 fn compare_edited_against_loaded() {
     let mut a = edited_fig4d();
     for _ in 0..3 {
-        update(&mut a, Msg::Compare);
+        dispatch(&mut a, Msg::Compare);
     }
     snap("compare_loaded_fig4d_120x40", &mut a, 120, 40);
     snap("compare_loaded_fig4d_80x24", &mut a, 80, 24);
@@ -461,12 +461,12 @@ fn compare_edited_against_loaded() {
 #[test]
 fn heat_map() {
     let mut a = app("fig4d");
-    update(&mut a, Msg::HeatMap);
+    dispatch(&mut a, Msg::HeatMap);
     // the cursor starts on the case loaded (1.4 m, 120 deg); two cells up
     // and one left
-    update(&mut a, Msg::Up);
-    update(&mut a, Msg::Up);
-    update(&mut a, Msg::Step(-1));
+    dispatch(&mut a, Msg::Up);
+    dispatch(&mut a, Msg::Up);
+    dispatch(&mut a, Msg::Step(-1));
     snap("heat_map_fig4d_120x40", &mut a, 120, 40);
     snap("heat_map_fig4d_80x24", &mut a, 80, 24);
     // min gap: higher is better (further from the tip lifting off), the ★
@@ -477,12 +477,12 @@ fn heat_map() {
         .collect();
     let k = names.iter().position(|n| n == "min_gap").unwrap();
     for _ in 0..k {
-        update(&mut a, Msg::NextPanel);
+        dispatch(&mut a, Msg::NextPanel);
     }
     snap("heat_map_min_gap_fig4d_80x24", &mut a, 80, 24);
     snap("heat_map_min_gap_fig4d_120x40", &mut a, 120, 40);
     // time separated: no best
-    update(&mut a, Msg::PrevPanel);
+    dispatch(&mut a, Msg::PrevPanel);
     snap("heat_map_time_separated_fig4d_80x24", &mut a, 80, 24);
 }
 
@@ -524,7 +524,7 @@ fn exact_inverse_window_and_forward_check() {
     // samples: the same windows, simulated in a fraction of the time
     let mut a = exact_fig4a_with(&["flex.preactuation_s=1", "trajectory.samples=401"]);
     a.cursor_t = 1.0;
-    update(&mut a, Msg::Forward);
+    dispatch(&mut a, Msg::Forward);
     snap("forward_exact_fig4a_120x40", &mut a, 120, 40);
     snap("forward_exact_fig4a_80x24", &mut a, 80, 24);
 }
@@ -535,13 +535,13 @@ fn the_views_draw_no_colour_without_colours_and_only_the_16_ansi_ones_with() {
         .map(|presses| {
             let mut a = edited_fig4d();
             for _ in 0..presses {
-                update(&mut a, Msg::Compare);
+                dispatch(&mut a, Msg::Compare);
             }
             a
         })
         .collect();
     let mut map = app("fig4d");
-    update(&mut map, Msg::HeatMap);
+    dispatch(&mut map, Msg::HeatMap);
     apps.push(map);
     apps.push(forward_view("gentle-contact", 1.0));
     for a in &mut apps {
@@ -576,23 +576,22 @@ fn forward_view(id: &str, t: f64) -> App {
     use flexarm::tui::app::{compute, ViewsDone};
     let mut a = app(id);
     a.cursor_t = t;
-    a.background = true;
-    update(&mut a, Msg::Forward);
-    let p = a
+    let mut held = flexarm::tui::Holding::default();
+    flexarm::tui::dispatch_with(&mut a, Msg::Forward, &mut held).expect("inline");
+    let p = held
         .views
-        .pending
-        .clone()
+        .pop()
         .expect("the simulation is asked of the worker");
     // until the answer comes the view says so, in place
     let t80 = draw(&mut a, 80, 24);
     let text = format!("{}", t80.backend());
     assert!(text.contains("simulating…"), "{text}");
     let answer = compute(&p.work, &mut Workspace::default(), &|_| true).expect("not stopped");
-    update(
+    dispatch(
         &mut a,
         Msg::ViewsDone(Box::new(ViewsDone { id: p.id, answer })),
     );
-    assert!(a.views.pending.is_none());
+    assert!(a.jobs.view.is_none());
     a
 }
 
@@ -610,8 +609,8 @@ fn a_forward_check_that_fails_says_why_in_place() {
     let mut a = app("fig4d");
     a.modify_params(|p| p.set_text("surface.stiffness", "1e7").expect("in range"))
         .expect("checked");
-    a.solve_now();
-    update(&mut a, Msg::Forward);
+    dispatch(&mut a, Msg::Tick(Duration::ZERO));
+    dispatch(&mut a, Msg::Forward);
     for (w, h) in [(120, 40), (80, 24)] {
         let t = draw(&mut a, w, h);
         let text = format!("{}", t.backend());
@@ -639,11 +638,11 @@ fn hub_on_the_root_slope(w: u16, h: u16) {
     let mut a = app("fig4d");
     a.cursor_t = 1.0;
     for _ in 0..3 {
-        update(&mut a, Msg::NextPanel);
+        dispatch(&mut a, Msg::NextPanel);
     }
-    update(&mut a, Msg::Down);
-    update(&mut a, Msg::Down);
-    update(&mut a, Msg::Step(1));
+    dispatch(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Step(1));
     assert_eq!(a.params.flex.hub, flexarm::params::HubModel::Root);
     snap(&format!("hub_root_fig4d_{w}x{h}"), &mut a, w, h);
 }
@@ -702,7 +701,7 @@ fn a_run_not_converged_in_n_is_called_so_on_the_screen() {
         p.set_text("flex.modes", "8").expect("in range");
     })
     .expect("checked");
-    a.solve_now();
+    dispatch(&mut a, Msg::Tick(Duration::ZERO));
     let text = format!("{}", draw(&mut a, 120, 40).backend());
     assert!(text.contains("not converged in N"), "{text}");
     assert!(!text.contains("outside validity"), "{text}");
@@ -758,7 +757,7 @@ fn arm_drawing_without_colour() {
     assert!(text.contains('·'), "{text}");
     snap("arm_no_color_fig4d_120x40", &mut a, 120, 40);
     for _ in 0..5 {
-        update(&mut a, Msg::Zoom);
+        dispatch(&mut a, Msg::Zoom);
     }
     snap("arm_no_color_zoom_fig4d_80x24", &mut a, 80, 24);
 }
@@ -773,15 +772,15 @@ fn no_colour_8_on_any_screen_in_either_theme() {
         screens.push(compare_view("fig4d", presses, 1.0));
     }
     let mut map = app("fig4d");
-    update(&mut map, Msg::HeatMap);
+    dispatch(&mut map, Msg::HeatMap);
     screens.push(map);
     screens.push(forward_view("gentle-contact", 1.0));
     let mut help = app("fig3a");
-    update(&mut help, Msg::Help);
+    dispatch(&mut help, Msg::Help);
     screens.push(help);
     let mut quit = app("fig3a");
-    update(&mut quit, Msg::Step(1));
-    update(&mut quit, Msg::Quit);
+    dispatch(&mut quit, Msg::Step(1));
+    dispatch(&mut quit, Msg::Quit);
     screens.push(quit);
     for a in &mut screens {
         for mode in [ColorMode::Ansi16, ColorMode::Light] {
@@ -811,7 +810,7 @@ fn nothing_is_cut_at_80x24() {
     let mut a = app("fig4d");
     // the Flexible panel, on its Inverse field
     for _ in 0..3 {
-        update(&mut a, Msg::NextPanel);
+        dispatch(&mut a, Msg::NextPanel);
     }
     let text = format!("{}", draw(&mut a, 80, 24).backend());
     assert!(
@@ -822,10 +821,10 @@ fn nothing_is_cut_at_80x24() {
     snap("flexible_panel_fig4d_80x24", &mut a, 80, 24);
     // typing alpha: the label shortens to its symbol
     let mut a = app("fig4d");
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::NextPanel);
-    update(&mut a, Msg::Down);
-    update(&mut a, Msg::Enter);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::NextPanel);
+    dispatch(&mut a, Msg::Down);
+    dispatch(&mut a, Msg::Enter);
     let text = format!("{}", draw(&mut a, 80, 24).backend());
     assert!(!text.contains("alp…"), "{text}");
     assert!(text.contains("alpha"), "{text}");
@@ -848,7 +847,7 @@ fn vt100_draws_ascii_without_colour() {
     assert_eq!((caps.unicode, caps.colors), (false, 0));
     let mut a = app("fig4d");
     a.cursor_t = 1.0;
-    update(&mut a, Msg::Resize(80, 24));
+    dispatch(&mut a, Msg::Resize(80, 24));
     let mut t = Terminal::new(TestBackend::new(80, 24)).expect("test terminal");
     t.draw(|f| flexarm::tui::view::render_for(&a, f.area(), f.buffer_mut(), caps))
         .expect("draw");
@@ -871,7 +870,7 @@ fn long_preset_name_80x24() {
     );
     let mut a = App::new(p.check().unwrap(), origin);
     a.modify_params(|p| p.surface.alpha_deg = 100.0).unwrap();
-    a.solve_now();
+    dispatch(&mut a, Msg::Tick(Duration::ZERO));
     a.cursor_t = 1.0;
     snap("long_preset_name_80x24", &mut a, 80, 24);
 }

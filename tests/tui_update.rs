@@ -4,7 +4,7 @@
 mod common;
 use flexarm::params::Params;
 use flexarm::presets;
-use flexarm::tui::app::{update, App, Confirm, Mode, Mouse, MouseKind, Msg, Solved};
+use flexarm::tui::app::{App, Confirm, Mode, Mouse, MouseKind, Msg, Quit, Solved};
 use flexarm::tui::dispatch;
 use flexarm::tui::keys;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
@@ -22,7 +22,32 @@ fn key(code: KeyCode, modifiers: KeyModifiers) -> KeyEvent {
 
 /// Press keys given as a small script: single characters, or names in
 /// angle brackets (`<Tab>`, `<S-Right>`, `<Enter>`, `<Esc>`, `<Down>`, `<C-u>`).
-fn press(app: &mut App, script: &str) {
+/// How the workbench asked to quit, if a key asked it.
+fn press(app: &mut App, script: &str) -> Option<Quit> {
+    let mut quit = None;
+    for ev in script_keys(script) {
+        if let Some(msg) = keys::to_msg(&ev, app.input_mode()) {
+            // with the effects (saves, exports, the picker's files) performed
+            // as the event loop does
+            quit = dispatch(app, msg).or(quit);
+        }
+    }
+    quit
+}
+
+/// As [`press`], with the solves and the views' work held in `held` (as
+/// a busy worker holds them) for the test to answer.
+fn press_held(app: &mut App, script: &str, held: &mut flexarm::tui::Holding) {
+    for ev in script_keys(script) {
+        if let Some(msg) = keys::to_msg(&ev, app.input_mode()) {
+            flexarm::tui::dispatch_with(app, msg, held).expect("inline");
+        }
+    }
+}
+
+/// The keys of a script (see [`press`]).
+fn script_keys(script: &str) -> Vec<KeyEvent> {
+    let mut keys = Vec::new();
     let mut rest = script;
     while !rest.is_empty() {
         let (ev, len) = if rest.starts_with('<') {
@@ -55,13 +80,25 @@ fn press(app: &mut App, script: &str) {
             };
             (key(KeyCode::Char(c), m), c.len_utf8())
         };
-        if let Some(msg) = keys::to_msg(&ev, app.input_mode()) {
-            // with the effects (saves, exports, the picker's files) performed
-            // as the event loop does
-            dispatch(app, msg);
-        }
+        keys.push(ev);
         rest = &rest[len..];
     }
+    keys
+}
+
+/// A mouse event at (`column`, `row`), pointing at what the frame of
+/// `app` drawn now has there, as the event loop looks it up.
+fn mouse(app: &mut App, kind: MouseKind, column: u16, row: u16) {
+    let area = ratatui::layout::Rect::new(0, 0, app.size.0, app.size.1);
+    let mut buf = ratatui::buffer::Buffer::empty(area);
+    let hits = flexarm::tui::view::render_recorded(
+        app,
+        area,
+        &mut buf,
+        flexarm::tui::theme::Capabilities::FULL,
+    );
+    let target = hits.at(column, row);
+    dispatch(app, Msg::Mouse(Mouse { kind, target }));
 }
 
 #[test]
@@ -103,7 +140,7 @@ fn raising_alpha_from_90_to_120_on_fig4a_changes_the_summary_as_the_engine_says(
     press(&mut app, "<Tab><Tab>j");
     assert_eq!(app.focused_field().key, "surface.alpha_deg");
     press(&mut app, "<S-Right>L<S-Right>");
-    app.settle();
+    dispatch(&mut app, Msg::Tick(Duration::ZERO));
     assert_eq!(app.params.surface.alpha_deg, 120.0);
 
     let mut expected = presets::load_embedded("fig4a").unwrap();
@@ -125,7 +162,7 @@ fn raising_alpha_from_90_to_120_on_fig4a_changes_the_summary_as_the_engine_says(
     press(&mut app, "u");
     assert_eq!(app.params.surface.alpha_deg, 110.0);
     press(&mut app, "uu");
-    app.settle();
+    dispatch(&mut app, Msg::Tick(Duration::ZERO));
     assert_eq!(app.params, presets::load_embedded("fig4a").unwrap());
     assert_eq!(app.solution.summary, before);
     assert!(!app.modified());
@@ -461,7 +498,7 @@ fn a_bad_save_path_is_reported_and_nothing_written() {
     app.cwd = dir.clone();
     press(&mut app, "s<C-u>no-such-dir");
     // type a separator through the script as a plain char
-    update(&mut app, Msg::Input('/'));
+    dispatch(&mut app, Msg::Input('/'));
     press(&mut app, "x.toml<Enter>");
     match &app.mode {
         Mode::Prompt(p) => assert!(p.error.as_deref().unwrap().contains("does not exist")),
@@ -499,17 +536,15 @@ fn loading_over_edits_asks_first() {
 #[test]
 fn quit_with_edits_asks_and_ctrl_c_twice_quits() {
     let mut app = App::with_preset("fig3a").unwrap();
-    press(&mut app, "l<C-c>");
-    assert!(!app.quit);
+    assert_eq!(press(&mut app, "l<C-c>"), None);
     assert_eq!(app.mode, Mode::Confirm(Confirm::Quit));
-    press(&mut app, "<C-c>");
-    assert!(app.quit);
+    assert_eq!(press(&mut app, "<C-c>"), Some(Quit::KeepingEdits));
 }
 
 #[test]
 fn cursor_keys_and_mouse() {
     let mut app = App::with_preset("fig3a").unwrap();
-    update(&mut app, Msg::Resize(120, 40));
+    dispatch(&mut app, Msg::Resize(120, 40));
     press(&mut app, "]]}");
     assert!((app.cursor_t - 0.24).abs() < 1e-12);
     press(&mut app, "[");
@@ -521,37 +556,21 @@ fn cursor_keys_and_mouse() {
         flexarm::tui::view::layout::screen(ratatui::layout::Rect::new(0, 0, 120, 40), &app);
     let (_, r) = screen.charts[0];
     let plot = flexarm::tui::view::layout::plot_area(r);
-    update(
+    mouse(
         &mut app,
-        Msg::Mouse(Mouse {
-            kind: MouseKind::Down,
-            column: plot.x + plot.width / 2,
-            row: plot.y + 1,
-        }),
+        MouseKind::Down,
+        plot.x + plot.width / 2,
+        plot.y + 1,
     );
     assert!((app.cursor_t - 1.0).abs() < 0.1, "{}", app.cursor_t);
     // a click on the Surface panel's third field
     let sp = screen.panels[2].rect;
-    update(
-        &mut app,
-        Msg::Mouse(Mouse {
-            kind: MouseKind::Down,
-            column: sp.x + 3,
-            row: sp.y + 3,
-        }),
-    );
+    mouse(&mut app, MouseKind::Down, sp.x + 3, sp.y + 3);
     assert_eq!(app.focused_field().key, "surface.stiffness");
     // mouse capture off: clicks do nothing
     press(&mut app, "m");
     assert!(!app.mouse_capture);
-    update(
-        &mut app,
-        Msg::Mouse(Mouse {
-            kind: MouseKind::Down,
-            column: sp.x + 3,
-            row: sp.y + 1,
-        }),
-    );
+    mouse(&mut app, MouseKind::Down, sp.x + 3, sp.y + 1);
     assert_eq!(app.focused_field().key, "surface.stiffness");
 }
 
@@ -560,33 +579,36 @@ fn playback_runs_in_real_time_and_stops_at_the_end() {
     let mut app = App::with_preset("fig3a").unwrap();
     press(&mut app, " ");
     assert!(app.playing);
-    update(&mut app, Msg::Tick(Duration::from_millis(250)));
+    dispatch(&mut app, Msg::Tick(Duration::from_millis(250)));
     assert!((app.cursor_t - 0.25).abs() < 1e-12);
     press(&mut app, " ");
     assert!(!app.playing);
-    update(&mut app, Msg::Tick(Duration::from_millis(250)));
+    dispatch(&mut app, Msg::Tick(Duration::from_millis(250)));
     assert!((app.cursor_t - 0.25).abs() < 1e-12);
 }
 
 #[test]
-fn slow_solves_are_left_to_the_worker_and_results_applied() {
+fn solves_are_left_to_the_worker_and_results_applied() {
     let mut app = App::with_preset("fig4a").unwrap();
-    app.background = true;
-    // pretend the last solve was slow: the next one is not done inline
-    app.solve_time = Duration::from_secs(1);
-    press(&mut app, "<Tab><Tab>jL");
-    assert!(app.pending);
+    // the solves held, as a busy worker holds them
+    let mut held = flexarm::tui::Holding::default();
+    for msg in [Msg::NextPanel, Msg::NextPanel, Msg::Down, Msg::Step(10)] {
+        flexarm::tui::dispatch_with(&mut app, msg, &mut held).expect("inline");
+    }
+    assert!(app.solving());
     assert_eq!(app.solved_params.surface.alpha_deg, 90.0);
+    let job = held.solves.pop().expect("a solve asked for");
+    assert_eq!(job.params, app.params);
     let p = app.params.clone();
     let s = Solved {
-        generation: app.generation,
+        generation: job.generation,
         solution: Ok(common::solve(&p)),
         arm_omega1: None,
         params: p,
         elapsed: Duration::from_millis(2),
     };
-    update(&mut app, Msg::Solved(Box::new(s)));
-    assert!(!app.pending);
+    dispatch(&mut app, Msg::Solved(Box::new(s)));
+    assert!(!app.solving());
     assert_eq!(app.solved_params.surface.alpha_deg, 100.0);
 }
 
@@ -596,15 +618,13 @@ fn ctrl_c_quits_from_every_mode() {
         let mut app = App::with_preset("fig3a").unwrap();
         press(&mut app, script);
         assert_ne!(app.mode, Mode::Normal, "{script}");
-        press(&mut app, "<C-c>");
-        assert!(app.quit, "Ctrl-C after {script}");
+        assert!(press(&mut app, "<C-c>").is_some(), "Ctrl-C after {script}");
     }
     // with edits it asks, from a dialog too
     let mut app = App::with_preset("fig3a").unwrap();
     press(&mut app, "ls<C-c>");
     assert_eq!(app.mode, Mode::Confirm(Confirm::Quit));
-    press(&mut app, "n");
-    assert!(!app.quit);
+    assert_eq!(press(&mut app, "n"), None);
 }
 
 #[test]
@@ -652,7 +672,7 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     assert!(notice.contains("nothing is edited"), "{notice}");
     // the heat map, once computed: its cells and the best case
     press(&mut app, "<Esc>g");
-    app.settle();
+    dispatch(&mut app, Msg::Tick(Duration::ZERO));
     press(&mut app, "x");
     match &app.mode {
         Mode::Prompt(p) => assert_eq!(p.text, "fig4d-heatmap.svg"),
@@ -669,8 +689,11 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     // a map still on the worker is not drawn: the prompt says to wait
     let mut waiting = App::with_preset("fig4d").unwrap();
     waiting.cwd = dir.clone();
-    waiting.background = true;
-    press(&mut waiting, "gx<Enter>");
+    press_held(
+        &mut waiting,
+        "gx<Enter>",
+        &mut flexarm::tui::Holding::default(),
+    );
     let Mode::Prompt(p) = &waiting.mode else {
         panic!("{:?}", waiting.mode)
     };
@@ -685,15 +708,12 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     use flexarm::engine::Workspace;
     use flexarm::tui::app::{compute, current, Answer, View, ViewsDone, Work};
     let mut app = App::with_preset("gentle-contact").unwrap();
-    // as in the workbench: the simulation goes to the view worker
-    app.background = true;
-    press(&mut app, "v");
+    // as in the workbench: the simulation goes to the view worker (the
+    // solves are done at once, as they do not matter here)
+    let mut held = flexarm::tui::Holding::default();
+    press_held(&mut app, "v", &mut held);
     assert_eq!(app.views.view, View::Forward);
-    let first = app
-        .views
-        .pending
-        .clone()
-        .expect("a simulation asked of the worker");
+    let first = held.views.pop().expect("a simulation asked of the worker");
     assert_eq!(first.work, Work::Forward(Box::new(app.params.clone())));
     assert!(
         current(&app).is_none(),
@@ -701,9 +721,9 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     );
     // an edit while it runs (Tab to the Surface panel, l: rx one step up)
     // asks for the simulation of the new parameters
-    press(&mut app, "<Tab><Tab>l");
+    press_held(&mut app, "<Tab><Tab>l", &mut held);
     assert_eq!(app.focused_field().key, "surface.rx");
-    let second = app.views.pending.clone().expect("a newer request");
+    let second = held.views.pop().expect("a newer request");
     assert_ne!(second.id, first.id);
     assert_eq!(second.work, Work::Forward(Box::new(app.params.clone())));
     assert_ne!(second.work, first.work);
@@ -711,7 +731,7 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     // edited parameters
     let mut ws = Workspace::default();
     let late = compute(&first.work, &mut ws, &|_| true).expect("not stopped");
-    update(
+    dispatch(
         &mut app,
         Msg::ViewsDone(Box::new(ViewsDone {
             id: first.id,
@@ -719,19 +739,19 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
         })),
     );
     assert!(current(&app).is_none());
-    assert_eq!(app.views.pending.as_ref().map(|p| p.id), Some(second.id));
+    assert_eq!(app.jobs.view.as_ref().map(|p| p.id), Some(second.id));
     // the newest one's is held: both torque sets, errors in metres
     let answer = compute(&second.work, &mut ws, &|_| true).expect("not stopped");
-    update(
+    dispatch(
         &mut app,
         Msg::ViewsDone(Box::new(ViewsDone {
             id: second.id,
             answer,
         })),
     );
-    assert!(app.views.pending.is_none());
-    let held = current(&app).expect("the simulation of the edited parameters");
-    let Answer::Forward(run) = &held.answer else {
+    assert!(app.jobs.view.is_none());
+    let shown = current(&app).expect("the simulation of the edited parameters");
+    let Answer::Forward(run) = &shown.answer else {
         panic!("a forward check")
     };
     let sim = run.as_ref().as_ref().expect("simulated");
@@ -739,23 +759,19 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     assert_eq!(words, ["rigid", "flex"]);
     assert!(sim.runs.iter().all(|r| r.tip.max > 0.0 && r.tip.max < 1.0));
     // Esc goes back to the single case and asks for nothing
-    press(&mut app, "<Esc>");
+    press_held(&mut app, "<Esc>", &mut held);
     assert_eq!(app.views.view, View::Single);
-    assert!(app.views.pending.is_none());
+    assert!(app.jobs.view.is_none());
     // v again, nothing edited since: the held simulation at once; v leaves
-    press(&mut app, "v");
-    assert!(current(&app).is_some() && app.views.pending.is_none());
-    press(&mut app, "v");
+    press_held(&mut app, "v", &mut held);
+    assert!(current(&app).is_some() && app.jobs.view.is_none());
+    press_held(&mut app, "v", &mut held);
     assert_eq!(app.views.view, View::Single);
     // an edit in the single case asks for nothing; v then asks again
-    press(&mut app, "l");
-    assert!(app.views.pending.is_none());
-    press(&mut app, "v");
-    let third = app
-        .views
-        .pending
-        .clone()
-        .expect("the edited parameters' simulation");
+    press_held(&mut app, "l", &mut held);
+    assert!(app.jobs.view.is_none());
+    press_held(&mut app, "v", &mut held);
+    let third = held.views.pop().expect("the edited parameters' simulation");
     assert!(third.id > second.id);
 }
 
@@ -823,8 +839,11 @@ fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
     // while a simulation is on the worker, the prompt says to wait
     let mut waiting = App::with_preset("gentle-contact").unwrap();
     waiting.cwd = dir.clone();
-    waiting.background = true;
-    press(&mut waiting, "vx<Enter>");
+    press_held(
+        &mut waiting,
+        "vx<Enter>",
+        &mut flexarm::tui::Holding::default(),
+    );
     let Mode::Prompt(p) = &waiting.mode else {
         panic!("{:?}", waiting.mode)
     };
@@ -838,7 +857,7 @@ fn the_hub_model_is_chosen_in_the_flexible_panel_like_any_other_choice() {
     use flexarm::params::{HubModel, Method};
     use flexarm::tui::app::Notice;
     let mut app = App::with_preset("fig4d").unwrap();
-    update(&mut app, Msg::Resize(120, 40));
+    dispatch(&mut app, Msg::Resize(120, 40));
     let chord = app.arm_omega1.expect("the arm's frequency");
     // the Flexible panel, its "Hub turns with" row, the next choice
     press(&mut app, "<Tab><Tab><Tab>jj");
@@ -875,7 +894,7 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
     use flexarm::tui::app::Notice;
     // fig4d's joint 2 is cubic: the exact inverse is refused, the old value stays
     let mut app = App::with_preset("fig4d").unwrap();
-    update(&mut app, Msg::Resize(120, 40));
+    dispatch(&mut app, Msg::Resize(120, 40));
     press(&mut app, "<Tab><Tab><Tab>jj");
     assert_eq!(app.focused_field().key, "flex.hub");
     press(&mut app, "l");
@@ -896,7 +915,7 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
         p.check().unwrap(),
         flexarm::presets::Origin::Embedded("fig4d".into()),
     );
-    update(&mut app, Msg::Resize(120, 40));
+    dispatch(&mut app, Msg::Resize(120, 40));
     press(&mut app, "<Tab><Tab><Tab>jjj");
     assert_eq!(app.focused_field().key, "flex.inverse");
     press(&mut app, "l");
@@ -972,7 +991,7 @@ fn the_forward_checks_figures_and_chart_say_their_windows() {
     let default = ForwardFigure::of("fig4a", &app.params, &app.solution, &sim, 0.0);
     assert_eq!(default.time.range, window);
     // the whole simulation on request
-    update(&mut app, Msg::WholeWindow);
+    dispatch(&mut app, Msg::WholeWindow);
     let whole = app.time_span();
     assert_eq!(whole, [s0, s1]);
     let fig = ForwardFigure::of_window("fig4a", &app.params, &app.solution, &sim, 0.0, whole);
@@ -994,9 +1013,9 @@ fn the_heat_maps_best_follows_each_figures_sense_and_names_its_grid() {
     use flexarm::sweep::{best_case, Objective};
     use flexarm::tui::app::{current, figures, Answer};
     let mut app = App::with_preset("fig4d").unwrap();
-    update(&mut app, Msg::Resize(80, 24));
+    dispatch(&mut app, Msg::Resize(80, 24));
     press(&mut app, "g");
-    app.settle();
+    dispatch(&mut app, Msg::Tick(Duration::ZERO));
     let screen = |app: &App| -> String {
         let area = ratatui::layout::Rect::new(0, 0, 80, 24);
         let mut buf = ratatui::buffer::Buffer::empty(area);

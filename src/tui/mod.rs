@@ -21,18 +21,18 @@
 //! connection or a closed tmux pane, where no SIGHUP need arrive).
 
 pub mod app;
+mod executor;
 pub mod keys;
 mod perform;
+mod program;
 pub mod theme;
 pub mod view;
-mod view_worker;
 mod worker;
 
-pub use perform::dispatch;
+pub use executor::{dispatch, dispatch_with, Executor, Holding, Inline};
 
-use crate::engine::{self, Solution, Workspace};
-use crate::params::Checked;
 use app::{App, Msg};
+use program::Program;
 use ratatui::crossterm::event::{self, Event, MouseButton, MouseEventKind};
 use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{
@@ -46,7 +46,6 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{mpsc, Arc};
 use std::time::{Duration, Instant};
-use worker::Worker;
 
 /// Frame period while playing.
 const FRAME: Duration = Duration::from_millis(33);
@@ -61,8 +60,8 @@ enum Wake {
     /// A signal: a terminating one (noted in the loop's flag too), SIGTSTP
     /// or SIGCONT.
     Signal(i32),
-    /// A worker has answered.
-    Answer,
+    /// A worker's message: an answer, or progress.
+    Answer(Msg),
 }
 
 /// The workbench was ended by a signal.
@@ -101,7 +100,6 @@ impl std::error::Error for Interrupted {}
 /// says, see [`app::ColorMode::choose`]); returns when the user quits, or with
 /// [`Interrupted`] when a signal ends it.
 pub fn run(mut app: App) -> anyhow::Result<()> {
-    app.background = true;
     // what this terminal can show: the screens are brought down to it
     let caps = theme::Capabilities::from_env(|k| std::env::var(k).ok());
     caps.install();
@@ -123,15 +121,28 @@ pub fn run(mut app: App) -> anyhow::Result<()> {
         signal_hook::flag::register_usize(s, Arc::clone(&signal), s as usize)?;
     }
     install_panic_hook();
-    let mut terminal = setup().inspect_err(|_| restore())?;
-    let result = event_loop(&mut terminal, &mut app, &signal);
+    let terminal = setup().inspect_err(|_| restore())?;
+    let (wake, woken) = mpsc::channel();
+    let answer: worker::Answer = {
+        let wake = wake.clone();
+        Arc::new(move |msg| {
+            let _ = wake.send(Wake::Answer(msg));
+        })
+    };
+    let result = Program::new(terminal, caps, answer)
+        .map_err(anyhow::Error::from)
+        .and_then(|mut program| {
+            let result = event_loop(&mut program, &mut app, &signal, wake, &woken);
+            // ratatui's Terminal shows the cursor when dropped and reports a
+            // failure with eprintln!, which panics once stderr is a terminal
+            // that has gone: restore() shows the cursor itself, ignoring what
+            // cannot be written
+            std::mem::forget(program);
+            result
+        });
     // a hang-up can first show as a failed write to the terminal, with or
     // without a SIGHUP
     let hung_up = result.is_err() && terminal_hung_up();
-    // ratatui's Terminal shows the cursor when dropped and reports a failure
-    // with eprintln!, which panics once stderr is a terminal that has gone:
-    // restore() shows the cursor itself, ignoring what cannot be written
-    std::mem::forget(terminal);
     restore();
     let s = match signal.load(Ordering::Relaxed) {
         0 if hung_up => signal_hook::consts::SIGHUP as usize,
@@ -168,13 +179,13 @@ fn keep_edits(app: &App, signal: i32) -> Interrupted {
 /// held (1002), in the SGR encoding (1006). Not crossterm's
 /// `EnableMouseCapture`, which also asks for every motion without a button
 /// (1003: a report up the line at each hover) and the urxvt encoding (1015).
-const MOUSE_ON: &str = "\x1b[?1000h\x1b[?1002h\x1b[?1006h";
+pub(crate) const MOUSE_ON: &str = "\x1b[?1000h\x1b[?1002h\x1b[?1006h";
 /// The same turned off, in the reverse order; 1003 and 1015 too, in case
 /// an earlier program left them on.
-const MOUSE_OFF: &str = "\x1b[?1006l\x1b[?1015l\x1b[?1003l\x1b[?1002l\x1b[?1000l";
+pub(crate) const MOUSE_OFF: &str = "\x1b[?1006l\x1b[?1015l\x1b[?1003l\x1b[?1002l\x1b[?1000l";
 
 /// Write `seq` to the terminal now.
-fn send(seq: &str) -> io::Result<()> {
+pub(crate) fn send(seq: &str) -> io::Result<()> {
     use std::io::Write;
     let mut out = io::stdout();
     out.write_all(seq.as_bytes())?;
@@ -218,100 +229,33 @@ fn install_panic_hook() {
     }));
 }
 
-struct Job {
-    generation: u64,
-    params: Checked,
-}
-
-/// A thread that solves the jobs it is sent, reusing its buffers, and
-/// wakes the loop through `wake` with each answer.
-fn spawn_solver(wake: mpsc::Sender<Wake>) -> io::Result<Worker<Job, app::Solved>> {
-    let mut ws = Workspace::default();
-    let mut frequency = app::ArmFrequency::default();
-    Worker::spawn(
-        "solver",
-        move |job: Job| {
-            let start = Instant::now();
-            let mut solution = Solution::default();
-            let solution =
-                engine::solve_with(&job.params, &mut ws, &mut solution).map(|()| solution);
-            let arm_omega1 = frequency.of(&job.params);
-            Some(app::Solved {
-                generation: job.generation,
-                params: job.params,
-                solution,
-                arm_omega1,
-                elapsed: start.elapsed(),
-            })
-        },
-        move || {
-            let _ = wake.send(Wake::Answer);
-        },
-    )
-}
-
 fn event_loop(
-    terminal: &mut Terminal<CrosstermBackend<Stdout>>,
+    program: &mut Program,
     app: &mut App,
     signal: &AtomicUsize,
+    wake: mpsc::Sender<Wake>,
+    woken: &mpsc::Receiver<Wake>,
 ) -> anyhow::Result<()> {
-    let (wake, woken) = mpsc::channel();
-    let solver = spawn_solver(wake.clone())?;
-    let views = {
-        let wake = wake.clone();
-        view_worker::ViewWorker::spawn(move || {
-            let _ = wake.send(Wake::Answer);
-        })?
-    };
     spawn_signals(wake.clone())?;
     spawn_input(wake)?;
-    let mut in_flight: Option<u64> = None;
-    // the view request sent to the view worker, and its progress shown
-    let mut views_sent: Option<(u64, usize)> = None;
-    let mut mouse_on = true;
-    // the frame on the screen (None: to be drawn whole)
-    let mut shown: Option<ratatui::buffer::Buffer> = None;
-    let size = terminal.size()?;
-    dispatch(app, Msg::Resize(size.width, size.height));
+    let (w, h) = program.size()?;
+    dispatch_with(app, Msg::Resize(w, h), program)?;
     let mut last = Instant::now();
     loop {
-        if app.mouse_capture != mouse_on {
-            if app.mouse_capture {
-                send(MOUSE_ON)?;
-            } else {
-                send(MOUSE_OFF)?;
-            }
-            mouse_on = app.mouse_capture;
-        }
-        // drawn only when the frame differs from the one shown: an idle
-        // workbench sends nothing (over SSH, not a packet)
-        let size = terminal.size()?;
-        let area = ratatui::layout::Rect::new(0, 0, size.width, size.height);
-        let mut frame = ratatui::buffer::Buffer::empty(area);
-        ratatui::widgets::Widget::render(&*app, area, &mut frame);
-        if shown.as_ref() != Some(&frame) {
-            terminal.draw(|f| {
-                // the frame just drawn, unless the terminal was resized since
-                if f.area() == area {
-                    f.buffer_mut().clone_from(&frame);
-                } else {
-                    f.render_widget(&*app, f.area());
-                }
-            })?;
-            shown = Some(frame);
-        }
+        program.draw(app)?;
         // test builds only: lets the pty test check that a panic restores
         // the terminal
         #[cfg(debug_assertions)]
         if std::env::var_os("FLEXARM_TEST_PANIC").is_some() {
             panic!("FLEXARM_TEST_PANIC is set: testing the panic hook");
         }
-        if app.quit {
+        match program.quit {
+            Some(app::Quit::AsAsked) => return Ok(()),
             // Ctrl-C in the quit question: the edits kept, as a SIGINT keeps them
-            return match app.keep_edits {
-                true => Err(keep_edits(app, signal_hook::consts::SIGINT).into()),
-                false => Ok(()),
-            };
+            Some(app::Quit::KeepingEdits) => {
+                return Err(keep_edits(app, signal_hook::consts::SIGINT).into())
+            }
+            None => {}
         }
         let s = signal.load(Ordering::Relaxed);
         if s != 0 {
@@ -320,25 +264,9 @@ fn event_loop(
         if terminal_hung_up() {
             return Err(keep_edits(app, signal_hook::consts::SIGHUP).into());
         }
-        if app.pending && in_flight.is_none() {
-            let job = Job {
-                generation: app.generation,
-                params: app.params.clone(),
-            };
-            if solver.send(job) {
-                in_flight = Some(app.generation);
-            } else {
-                solver_lost(app);
-            }
-        }
-        views_sent = send_views(app, &views, views_sent);
-        // answers and signals wake the loop themselves; the frame period
-        // while playing, or while a view job's progress is shown
-        let timeout = if app.playing || views_sent.is_some() {
-            FRAME
-        } else {
-            IDLE
-        };
+        // keys, signals and the workers' messages wake the loop themselves;
+        // the frame period while playing
+        let timeout = if app.playing { FRAME } else { IDLE };
         let mut next = match woken.recv_timeout(timeout) {
             Ok(wake) => Some(wake),
             Err(mpsc::RecvTimeoutError::Timeout) => None,
@@ -349,109 +277,26 @@ fn event_loop(
         // take what is queued before drawing again
         while let Some(wake) = next.take() {
             let msg = match wake {
-                Wake::Input(event) => to_msg(event?, app),
+                Wake::Input(event) => to_msg(event?, app, &program.hits),
                 Wake::Signal(s) if s == signal_hook::consts::SIGTSTP => Some(Msg::Suspend),
-                Wake::Signal(s) if s == signal_hook::consts::SIGCONT => {
-                    // continued after a stop this loop did not make (SIGSTOP
-                    // from outside): the shell has had the terminal
-                    resume(terminal, app)?;
-                    shown = None;
-                    None
-                }
+                // continued after a stop this loop did not make (SIGSTOP
+                // from outside): the shell has had the terminal
+                Wake::Signal(s) if s == signal_hook::consts::SIGCONT => Some(Msg::Continued),
                 // terminating: noted in `signal`, acted on at the loop's top
                 Wake::Signal(_) => break,
-                Wake::Answer => None,
+                Wake::Answer(msg) => Some(msg),
             };
-            match msg {
-                // Ctrl-L: clear, and repaint every cell on the next draw
-                // (resize does that without asking the terminal for its
-                // cursor, an answer a slow link may not give in time)
-                Some(Msg::Redraw) => {
-                    let size = terminal.size()?;
-                    terminal.resize(ratatui::layout::Rect::new(0, 0, size.width, size.height))?;
-                    shown = None;
-                }
-                Some(Msg::Suspend) => {
-                    suspend(terminal, app)?;
-                    shown = None;
-                }
-                Some(msg) => dispatch(app, msg),
-                None => {}
+            if let Some(msg) = msg {
+                dispatch_with(app, msg, program)?;
             }
-            if !app.quit {
+            if program.quit.is_none() {
                 next = woken.try_recv().ok();
             }
         }
-        let (solved, gone) = solver.answers();
-        for s in solved {
-            in_flight = None;
-            dispatch(app, Msg::Solved(Box::new(s)));
-        }
-        if gone && in_flight.take().is_some() {
-            solver_lost(app);
-        }
-        views_sent = views_answered(app, &views, views_sent);
         let now = Instant::now();
-        dispatch(app, Msg::Tick(now - last));
+        dispatch_with(app, Msg::Tick(now - last), program)?;
         last = now;
     }
-}
-
-/// Hand the view worker the request the state waits for, if it is new, or
-/// stop it when nothing is waited for; the request in flight after.
-fn send_views(
-    app: &mut App,
-    views: &view_worker::ViewWorker,
-    sent: Option<(u64, usize)>,
-) -> Option<(u64, usize)> {
-    match (&app.views.pending, sent) {
-        (Some(p), Some((id, _))) if p.id == id => sent,
-        (Some(p), _) => {
-            if views.send(p.id, p.work.clone()) {
-                Some((p.id, 0))
-            } else {
-                views_lost(app);
-                None
-            }
-        }
-        (None, Some(_)) => {
-            views.cancel();
-            None
-        }
-        (None, None) => None,
-    }
-}
-
-/// Pass on the view worker's answers and its progress on the request in
-/// flight; the request still in flight after.
-fn views_answered(
-    app: &mut App,
-    views: &view_worker::ViewWorker,
-    mut sent: Option<(u64, usize)>,
-) -> Option<(u64, usize)> {
-    let (answers, gone) = views.answers();
-    for d in answers {
-        if sent.is_some_and(|(id, _)| id == d.id) {
-            sent = None;
-        }
-        dispatch(app, Msg::ViewsDone(Box::new(d)));
-    }
-    if gone && sent.take().is_some() {
-        views_lost(app);
-    }
-    if let Some((id, shown)) = sent {
-        if let Some(n) = views.progress(id).filter(|n| *n != shown) {
-            dispatch(app, Msg::ViewsProgress(id, n));
-            sent = Some((id, n));
-        }
-    }
-    sent
-}
-
-/// The view worker is gone (it panicked): say so, and compute inline from
-/// now on, as for the solver.
-fn views_lost(app: &mut App) {
-    worker_lost(app, "view worker", "computing");
 }
 
 /// Read the terminal's events on a thread of their own, and hand each on,
@@ -500,34 +345,6 @@ fn spawn_signals(wake: mpsc::Sender<Wake>) -> io::Result<()> {
     Ok(())
 }
 
-/// Suspend to the shell, as Ctrl-Z does in a shell's own programs: the
-/// terminal restored, the process stopped; on `fg`, set up and drawn again.
-fn suspend(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
-    restore();
-    // what SIGTSTP would do by default (SIGSTOP cannot be caught)
-    let _ = signal_hook::low_level::raise(signal_hook::consts::SIGSTOP);
-    resume(terminal, app)
-}
-
-/// Set the terminal up again after the shell had it: raw mode, the
-/// alternate screen, the mouse as the state wants it, every cell redrawn.
-fn resume(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
-    enable_raw_mode()?;
-    execute!(
-        io::stdout(),
-        EnterAlternateScreen,
-        ratatui::crossterm::terminal::Clear(ratatui::crossterm::terminal::ClearType::All)
-    )?;
-    if app.mouse_capture {
-        send(MOUSE_ON)?;
-    }
-    // as Ctrl-L: every cell repainted, without asking the terminal where
-    // its cursor is (Terminal::clear does, and the input thread would take
-    // the answer)
-    let size = terminal.size()?;
-    terminal.resize(ratatui::layout::Rect::new(0, 0, size.width, size.height))
-}
-
 /// True once the terminal has hung up: its input reports a hang-up or an
 /// error (read without waiting).
 fn terminal_hung_up() -> bool {
@@ -547,23 +364,9 @@ fn terminal_hung_up() -> bool {
     }
 }
 
-/// The solver thread is gone (it panicked): say so, and solve inline from
-/// now on.
-fn solver_lost(app: &mut App) {
-    worker_lost(app, "solver", "solving");
-    app.solve_now();
-}
-
-/// A worker thread is gone: every solve is done inline from now on, and
-/// the status line says so.
-fn worker_lost(app: &mut App, worker: &str, doing: &str) {
-    app.background = false;
-    app.notice = Some(app::Notice::Error(format!(
-        "the background {worker} stopped unexpectedly; {doing} inline from now on"
-    )));
-}
-
-fn to_msg(ev: Event, app: &App) -> Option<Msg> {
+/// The message of a terminal event; a mouse event is looked up in the
+/// frame on the screen (`hits`).
+fn to_msg(ev: Event, app: &App, hits: &view::layout::Hits) -> Option<Msg> {
     match ev {
         Event::Key(k) => keys::to_msg(&k, app.input_mode()),
         Event::Resize(w, h) => Some(Msg::Resize(w, h)),
@@ -577,8 +380,7 @@ fn to_msg(ev: Event, app: &App) -> Option<Msg> {
             };
             Some(Msg::Mouse(app::Mouse {
                 kind,
-                column: m.column,
-                row: m.row,
+                target: hits.at(m.column, m.row),
             }))
         }
         _ => None,

@@ -1,26 +1,17 @@
-//! Performing the effects [`app::update`] asks for: the
-//! workbench's file I/O (finding presets, reading one, writing a preset or a
-//! CSV file), each answered by a message that is applied in turn.
+//! The workbench's file I/O, as every executor performs it: finding presets,
+//! reading one, writing a preset, a CSV file or a figure, each answered by a
+//! message.
 
-use super::app::{self, App, Content, Effect, Msg, PresetRead, WriteError, WriteFile, Written};
+use super::app::{Content, Effect, Msg, PresetRead, WriteError, WriteFile, Written};
 use crate::atomic;
 use crate::presets;
-use std::collections::VecDeque;
 use std::path::Path;
 
-/// Apply `msg`, perform the effects it asks for and apply their answers,
-/// until no effect is left: what the event loop does with every message.
-pub fn dispatch(app: &mut App, msg: Msg) {
-    let mut queue = VecDeque::from(app::update(app, msg));
-    while let Some(effect) = queue.pop_front() {
-        let answer = perform(effect);
-        queue.extend(app::update(app, answer));
-    }
-}
-
-/// Do what `effect` asks; the message that answers it.
-fn perform(effect: Effect) -> Msg {
-    match effect {
+/// Perform a file effect (finding presets, reading one, taking a recovery
+/// file, writing a file): the message that answers it. Any other effect is
+/// given back, for the executor to do.
+pub(crate) fn file(effect: Effect) -> Result<Msg, Box<Effect>> {
+    Ok(match effect {
         Effect::FindPresets(dir) => Msg::PresetsFound(presets::discover(&dir)),
         Effect::ReadPreset(entry) => {
             let result = presets::load_origin(&entry.origin).map_err(std::sync::Arc::new);
@@ -38,7 +29,8 @@ fn perform(effect: Effect) -> Msg {
             let result = write_file(&request);
             Msg::Written(Box::new(Written { request, result }))
         }
-    }
+        other => return Err(Box::new(other)),
+    })
 }
 
 /// Write a preset, a CSV or a figure, atomically, from what the request

@@ -2,7 +2,7 @@
 //! parameters (with undo), step a field, move the focus or the time cursor,
 //! show a notice, ask to quit.
 
-use super::{panel_len, App, Confirm, Mode, Notice, Undo, HISTORY_LIMIT, PANELS};
+use super::{panel_len, App, Confirm, Effect, Mode, Notice, Quit, Undo, HISTORY_LIMIT, PANELS};
 use crate::params::{Checked, Field, Kind, Value, FIELDS};
 
 impl App {
@@ -226,7 +226,7 @@ impl App {
 
     /// Quit, or ask first when there are unsaved edits (an entry or a
     /// prompt open is kept for the question's Esc, its text with it).
-    pub(super) fn quit_requested(&mut self) {
+    pub(super) fn quit_requested(&mut self) -> Option<Effect> {
         let open = std::mem::replace(&mut self.mode, Mode::Normal);
         self.notice = None;
         if self.modified() {
@@ -234,8 +234,9 @@ impl App {
                 self.before_quit = Some(Box::new(open));
             }
             self.mode = Mode::Confirm(Confirm::Quit);
+            None
         } else {
-            self.quit = true;
+            Some(Effect::Quit(Quit::AsAsked))
         }
     }
 }

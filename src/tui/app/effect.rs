@@ -1,8 +1,12 @@
-//! Effects: the I/O that [`super::update()`] asks for instead of doing it. The
-//! event loop performs each one and feeds the answer back as a message
-//! ([`super::Msg::PresetsFound`], [`super::Msg::PresetRead`],
-//! [`super::Msg::Written`]).
+//! Effects: every side effect [`super::update()`] asks for instead of doing
+//! it: file I/O, a solve, a view's work, a cancel, the terminal's mouse
+//! reports, a redraw, a suspend, quitting. An executor
+//! ([`crate::tui::Executor`]) performs each one; the answer, when there is
+//! one, comes back as a message ([`super::Msg::PresetsFound`],
+//! [`super::Msg::PresetRead`], [`super::Msg::Written`],
+//! [`super::Msg::Solved`], [`super::Msg::ViewsDone`]), at once or later.
 
+use super::jobs::{SolveJob, ViewJob};
 use super::PromptKind;
 use crate::params::Checked;
 use crate::presets::Entry;
@@ -21,6 +25,42 @@ pub enum Effect {
     TakeRecovered(Entry),
     /// Write a preset TOML or a CSV file.
     WriteFile(WriteFile),
+    /// Solve these parameters; a newer solve replaces it (one still running
+    /// for older parameters is stopped).
+    Solve(Box<SolveJob>),
+    /// Stop the solve asked for: its parameters were given up.
+    CancelSolve,
+    /// Compute a view's work; newer work replaces it.
+    ComputeView(ViewJob),
+    /// Stop the view's work: nothing is wanted.
+    CancelView,
+    /// Turn the terminal's mouse reports on (true) or off.
+    MouseCapture(bool),
+    /// Repaint every cell of the terminal (Ctrl-L).
+    Redraw,
+    /// Suspend to the shell with the terminal restored (Ctrl-Z); on `fg`,
+    /// set it up again (the mouse reported as the state wants).
+    Suspend {
+        /// Whether the mouse is reported after.
+        mouse: bool,
+    },
+    /// Set the terminal up again after an outside stop (SIGCONT).
+    Resume {
+        /// Whether the mouse is reported.
+        mouse: bool,
+    },
+    /// Close the workbench.
+    Quit(Quit),
+}
+
+/// How the workbench closes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quit {
+    /// As asked: the edits saved, dropped, or there were none.
+    AsAsked,
+    /// Ctrl-C twice: the edits kept in the state directory for `R`, as a
+    /// terminating signal keeps them.
+    KeepingEdits,
 }
 
 /// A file to write.

@@ -82,23 +82,19 @@ impl App {
         path: PathBuf,
         overwrite: bool,
     ) -> Result<Option<Effect>, WriteRequestError> {
-        if kind != PromptKind::Save && self.pending && self.background {
-            self.queued_write = Some((kind, path, overwrite));
+        if kind != PromptKind::Save && self.solving() {
+            self.jobs.queued_write = Some((kind, path, overwrite));
             return Ok(None);
         }
         let content = match kind {
             PromptKind::Save => Content::Preset(Box::new(self.to_save(&path)?)),
             PromptKind::Export => {
-                self.settle();
                 let mut bytes = Vec::new();
                 // into memory: cannot fail
                 let _ = crate::export::csv::write(&mut bytes, &self.solution);
                 Content::Csv(bytes)
             }
-            PromptKind::Figure => {
-                self.settle();
-                Content::Svg(self.view_svg()?)
-            }
+            PromptKind::Figure => Content::Svg(self.view_svg()?),
         };
         Ok(Some(Effect::WriteFile(WriteFile {
             path,

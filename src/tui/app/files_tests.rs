@@ -1,6 +1,7 @@
 //! The unit tests of `files.rs` (src/tui/app/files.rs), kept apart so that the module reads as what it does.
 
-use super::super::{update, Msg, View};
+use super::super::inline::update;
+use super::super::{Msg, View};
 use super::*;
 use crate::presets::recovery;
 
@@ -20,7 +21,7 @@ fn fig4d_edited() -> App {
         p.arm.l2 = 0.7;
     })
     .unwrap();
-    a.solve_now();
+    update(&mut a, Msg::Tick(std::time::Duration::ZERO));
     a
 }
 
@@ -50,7 +51,7 @@ fn an_edited_case_is_exported_and_drawn_as_edited_with_every_edit() {
     assert!(!svg.contains("Fig. 4d (fig4d)"), "never the preset's title");
     // the alphas: alpha is the compared field, l2 is still an edit
     a.views.view = View::Alphas;
-    super::super::views::sync(&mut a);
+    update(&mut a, Msg::Tick(std::time::Duration::ZERO));
     update(&mut a, Msg::Figure);
     assert_eq!(prompt_text(&a), "fig4d-edited-alphas.svg");
     update(&mut a, Msg::Cancel);
@@ -58,9 +59,8 @@ fn an_edited_case_is_exported_and_drawn_as_edited_with_every_edit() {
     assert!(svg.contains("edited: arm.l2 = 0.7 m"), "{}", &svg[..2000]);
     // the heat map: rx and alpha are its axes, l2 is an edit
     a.views.view = View::HeatMap;
-    super::super::views::sync(&mut a);
-    a.settle();
-    super::super::views::sync(&mut a);
+    update(&mut a, Msg::Tick(std::time::Duration::ZERO));
+    update(&mut a, Msg::Tick(std::time::Duration::ZERO));
     let svg = a.view_svg().unwrap();
     assert!(svg.contains("fig4d*: "), "named as edited");
     assert!(svg.contains("(edited: arm.l2 = 0.7 m)"), "its edit listed");

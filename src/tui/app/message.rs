@@ -3,6 +3,7 @@
 //! [`super::update()`] applies.
 
 use super::effect::{WriteError, WriteFile};
+use super::jobs::JobKind;
 use super::views::ViewsDone;
 use crate::engine::{Solution, SolveError};
 use crate::params::{Checked, Params};
@@ -25,9 +26,12 @@ pub enum Msg {
     /// Ctrl-L: draw the whole screen again (the event loop does it; the
     /// state does not change).
     Redraw,
-    /// Ctrl-Z: suspend to the shell with the terminal restored, as a
-    /// SIGTSTP does (the event loop does it; the state does not change).
+    /// Ctrl-Z or SIGTSTP: suspend to the shell with the terminal restored
+    /// (the state does not change).
     Suspend,
+    /// SIGCONT after a stop from outside: the shell has had the terminal,
+    /// which is set up again.
+    Continued,
     /// `?`: open or close the help overlay.
     Help,
     /// Esc: cancel the entry, dialog or overlay; clear the last error.
@@ -109,8 +113,10 @@ pub enum Msg {
     Resize(u16, u16),
     /// A mouse event.
     Mouse(Mouse),
-    /// A background solve finished.
+    /// A solve finished (or was stopped).
     Solved(Box<Solved>),
+    /// A worker stopped unexpectedly (it panicked) on a job of this kind.
+    JobLost(JobKind),
     /// The view worker finished a request.
     ViewsDone(Box<ViewsDone>),
     /// The view worker's progress: request id, cases done.
@@ -123,15 +129,14 @@ pub enum Msg {
     Written(Box<Written>),
 }
 
-/// A mouse event, in terminal cells.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// A mouse event, with what it points at in the frame on the screen
+/// ([`crate::tui::view::layout::Hits::at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mouse {
     /// What happened.
     pub kind: MouseKind,
-    /// Column, 0-based.
-    pub column: u16,
-    /// Row, 0-based.
-    pub row: u16,
+    /// What it is on.
+    pub target: crate::tui::view::layout::Target,
 }
 
 /// The mouse events the workbench uses.

@@ -5,22 +5,23 @@
 //! Input becomes a [`Msg`] (`message.rs`); [`update()`] (`update.rs`, with
 //! `edits.rs` and `files.rs`) applies it to the [`App`] (`state.rs`,
 //! `mode.rs`, `panels.rs`) and returns the [`Effect`]s (`effect.rs`) it asks
-//! for: scanning for presets, reading one, writing a file. The event loop
+//! for: every side effect (scanning for presets, reading one, writing a
+//! file, a solve, a view's work, a cancel, the mouse, quitting). An executor
 //! performs them and feeds each answer back as a message
-//! ([`crate::tui::dispatch`]). [`update()`] is the only way state changes;
-//! it is deterministic except for the clock (to measure a solve) and the
-//! choice between solving inline and leaving the solve to the event loop's
-//! worker thread ([`App::pending`]), made from the last solve's measured
-//! time. The compare views and the heat map (`views.rs`) are kept up to
-//! date at the end of every [`update()`] the same way, with their own worker
-//! for what is too long to do inline (the heat map and the forward check
-//! always).
+//! ([`crate::tui::dispatch`]: inline, for tests; the event loop's: file I/O
+//! at once, the solves and views on worker threads). [`update()`] is the
+//! only way state changes, and it is deterministic. What the state needs
+//! computed (its parameters solved, the view shown) is asked for at the end
+//! of every [`update()`] (`jobs.rs`).
 
 mod edits;
 mod effect;
 mod figure_export;
 mod files;
 mod frequency;
+#[cfg(test)]
+pub(crate) mod inline;
+mod jobs;
 mod message;
 mod mode;
 mod panels;
@@ -28,9 +29,10 @@ mod state;
 mod update;
 mod views;
 
-pub use effect::{Content, Effect, WriteError, WriteFile};
+pub use effect::{Content, Effect, Quit, WriteError, WriteFile};
 pub use files::RecoveredFrom;
 pub use frequency::ArmFrequency;
+pub use jobs::{run_solve, JobKind, Jobs, SolveJob, ViewJob};
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};

@@ -1,14 +1,12 @@
 //! The whole state of the workbench ([`App`]), what it is made of, and the
-//! questions the view and the update function ask of it. Solving the physics
-//! is part of the state: a change of parameters is solved here (inline, or
-//! left pending for the event loop's worker).
+//! questions the view and the update function ask of it.
 
-use super::{panel_fields, ArmFrequency, InputMode, Mode, Views, PANELS};
+use super::{panel_fields, ArmFrequency, InputMode, Jobs, Mode, Views, PANELS};
 use crate::engine::{self, Solution, SolveError, Workspace};
 use crate::params::{Checked, Field, Panel, ParamError, Params, FIELDS};
 use crate::presets::{self, Origin};
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// How many edits [`Msg::Undo`](super::Msg::Undo) can take back.
 pub const HISTORY_LIMIT: usize = 500;
@@ -123,10 +121,6 @@ pub struct App {
     pub before_quit: Option<Box<Mode>>,
     /// `s` in the quit question: quit once the save prompt has written.
     pub quit_after_save: bool,
-    /// Ctrl-C in the quit question: quit with the edits kept in the state
-    /// directory, as a terminating signal keeps them (the event loop does
-    /// it; see [`crate::tui::run`]).
-    pub keep_edits: bool,
     /// Index into [`PANELS`] of the focused panel.
     pub panel: usize,
     /// The focused field of each panel (index within the panel).
@@ -143,13 +137,8 @@ pub struct App {
     /// How long the last solve took (with the arm's frequency, when that
     /// had to be worked out again).
     pub solve_time: Duration,
-    /// Incremented on every parameter change.
-    pub generation: u64,
-    /// The generation `solution` belongs to.
+    /// The generation ([`super::Jobs::generation`]) `solution` belongs to.
     pub solved_generation: u64,
-    /// True while `params` has not been solved yet (the event loop's worker
-    /// will solve it).
-    pub pending: bool,
     /// Time cursor, s.
     pub cursor_t: f64,
     /// Playing the motion in real time.
@@ -172,36 +161,20 @@ pub struct App {
     pub color: ColorMode,
     /// Directory that relative paths (save, export, picker) are taken from.
     pub cwd: PathBuf,
-    /// Set when the workbench should close.
-    pub quit: bool,
     /// A recovery preset (unsaved edits kept when an earlier session was
     /// interrupted) that `R` loads.
     pub recovered: Option<PathBuf>,
     /// The preset the edits of [`App::recovered`] were made to, read at
     /// start: `R` puts them back on top of it ([`super::RecoveredFrom`]).
     pub recovered_from: Option<super::RecoveredFrom>,
-    /// When false, every solve is done inline (tests); when true, every
-    /// solve and view is left pending for the event loop's workers: nothing
-    /// is computed on the thread that reads keys and signals.
-    pub background: bool,
-    /// An export or figure asked for while the current run was still being
-    /// computed: written once it is (kind, path, overwrite).
-    pub(super) queued_write: Option<(super::PromptKind, PathBuf, bool)>,
-    /// The inline solver's buffers (the single case's and the compare
-    /// views' solves).
-    pub(super) workspace: Workspace,
-    /// The inline solves' [`App::arm_omega1`], kept while what it depends
-    /// on is unchanged.
-    pub(super) arm_frequency: ArmFrequency,
-    /// The compare views and the heat map: which is shown, what they hold
-    /// and what they wait for.
+    /// The compare views and the heat map: which is shown and what they
+    /// hold.
     pub views: Views,
-    /// A second solution buffer: a new run is solved here and swapped in
-    /// only if it is finite.
-    spare: Solution,
+    /// What has been asked to be computed and not answered yet.
+    pub jobs: Jobs,
     /// Why the last solve failed, while no run has been solved (the
     /// workbench does not open on parameters that cannot be computed).
-    start_failure: Option<SolveError>,
+    pub(super) start_failure: Option<SolveError>,
 }
 
 impl App {
@@ -217,14 +190,11 @@ impl App {
             redo: Vec::new(),
             before_quit: None,
             quit_after_save: false,
-            keep_edits: false,
             panel: 0,
             field: [0; 4],
             solution: Solution::default(),
             solve_time: Duration::ZERO,
-            generation: 0,
             solved_generation: 0,
-            pending: false,
             cursor_t: 0.0,
             playing: false,
             mode: Mode::Normal,
@@ -235,18 +205,21 @@ impl App {
             size: (120, 40),
             color: ColorMode::Ansi16,
             cwd: PathBuf::from("."),
-            quit: false,
             recovered: None,
             recovered_from: None,
-            background: false,
-            queued_write: None,
-            workspace: Workspace::default(),
-            arm_frequency: ArmFrequency::default(),
             views: Views::default(),
-            spare: Solution::default(),
+            jobs: Jobs::new(true),
             start_failure: None,
         };
-        app.solve_now();
+        // solved here, before the workbench opens: a case that cannot be
+        // computed is refused with the error (App::start_error)
+        let job = super::SolveJob {
+            generation: 0,
+            params: app.params.clone(),
+        };
+        let solved =
+            super::jobs::run_solve(job, &mut Workspace::default(), &mut ArmFrequency::default());
+        super::update::solved(&mut app, solved, &mut Vec::new());
         app
     }
 
@@ -371,31 +344,25 @@ impl App {
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }
 
-    /// Solve `params` now, inline, with the arm's frequency. A run that
-    /// cannot be computed is refused: the edit is undone and the error
-    /// shown (the charts keep the last run).
-    pub fn solve_now(&mut self) {
-        let start = Instant::now();
-        if let Err(e) = engine::solve_with(&self.params, &mut self.workspace, &mut self.spare) {
-            if self.solution.series.is_empty() {
-                self.start_failure = Some(e.clone());
-            }
-            self.refuse(&e);
-            return;
-        }
-        self.start_failure = None;
-        std::mem::swap(&mut self.solution, &mut self.spare);
-        self.arm_omega1 = self.arm_frequency.of(&self.params);
-        self.solve_time = start.elapsed();
-        self.solved_params = self.params.clone();
-        self.solved_generation = self.generation;
-        self.pending = false;
+    /// True while the parameters have not been solved (their solve is
+    /// asked for: [`super::Effect::Solve`]).
+    pub fn solving(&self) -> bool {
+        self.solved_generation != self.jobs.generation
     }
 
-    /// Back to the last parameters that could be computed, with the reason
-    /// on the status line: an edit is undone, a preset loaded is unloaded
-    /// (its origin and baseline as before too).
+    /// Back to the last parameters that could be computed, because their
+    /// run failed with `e`: see [`App::refuse_because`].
     pub(super) fn refuse(&mut self, e: &SolveError) {
+        if self.solution.series.is_empty() {
+            self.start_failure = Some(e.clone());
+        }
+        self.refuse_because(e);
+    }
+
+    /// Back to the last parameters that could be computed, with `why` on
+    /// the status line: an edit is undone, a preset loaded is unloaded (its
+    /// origin and baseline as before too).
+    pub(super) fn refuse_because(&mut self, why: impl std::fmt::Display) {
         let mut what = "the edit was undone".to_string();
         if self.history.last().map(|u| &u.params) == Some(&self.solved_params) {
             if let Some(Undo {
@@ -408,40 +375,27 @@ impl App {
             }
         }
         self.params = self.solved_params.clone();
-        self.generation += 1;
-        self.solved_generation = self.generation;
-        self.pending = false;
+        self.jobs.generation += 1;
+        self.solved_generation = self.jobs.generation;
         // an export waiting for this run has none to write
-        self.queued_write = None;
-        self.error(format!("{e}; {what}"));
+        self.jobs.queued_write = None;
+        self.error(format!("{why}; {what}"));
     }
 
-    /// If a solve is pending, do it now (tests, exports).
-    pub fn settle(&mut self) {
-        if self.pending {
-            self.solve_now();
-        }
-    }
-
-    /// Count a parameter change and solve it: left pending for the event
-    /// loop's worker, or inline where there is none ([`App::background`]
-    /// off: tests).
+    /// Count a parameter change: its solve is asked for at the end of the
+    /// update ([`super::jobs::reconcile`]).
     pub(super) fn request_solve(&mut self) {
-        self.generation += 1;
-        if self.background {
-            self.pending = true;
-        } else {
-            self.solve_now();
-        }
+        self.jobs.generation += 1;
     }
 
     /// Change the parameters in place by `change`, through the one check
-    /// (no undo step, no solve: for setting a workbench up, as the tests
-    /// do). A refusal leaves them as they were.
+    /// (no undo step: for setting a workbench up, as the tests do; the next
+    /// message asks for their solve). A refusal leaves them as they were.
     pub fn modify_params(&mut self, change: impl FnOnce(&mut Params)) -> Result<(), ParamError> {
         let mut p = self.params.params().clone();
         change(&mut p);
         self.params = p.check()?;
+        self.request_solve();
         Ok(())
     }
 

@@ -1,27 +1,39 @@
 //! The update function: every change a message makes to the state, by mode.
-//! Deterministic but for the clock that times a solve; no I/O (that is
-//! asked for as [`Effect`]s).
+//! Deterministic; no I/O and no computation (those are asked for as
+//! [`Effect`]s).
 
 use super::files::{preset_read, presets_found, written};
+use super::jobs;
 use super::views::{self, View};
 use super::{
     App, Confirm, Editor, Effect, Mode, Mouse, MouseKind, Msg, Notice, Picker, Prompt, PromptKind,
-    Solved, Zoom, PANELS,
+    Quit, Solved, Zoom, PANELS,
 };
 use crate::params::{Kind, FIELDS};
 use crate::presets::{Entry, Origin};
-use crate::tui::view::layout;
+use crate::tui::view::layout::{self, Target};
 use std::time::Duration;
 
-/// Apply one message to the state, and return the effects (file I/O) it
-/// asks for. `update` does no I/O itself: the caller performs each effect and
-/// applies its answer as another message, as [`crate::tui::dispatch`] does.
+/// Apply one message to the state, and return the effects it asks for:
+/// every side effect (file I/O, a solve, a view's work, a cancel, the
+/// mouse, a redraw, a suspend, quitting). `update` does none of them itself:
+/// an executor performs each one and applies its answer as another message,
+/// as [`crate::tui::dispatch`] does.
 pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
     let mut effects = Vec::new();
     match msg {
         Msg::Tick(dt) => tick(app, dt),
         Msg::Resize(w, h) => app.size = (w, h),
+        // the terminal's own keys: in any mode, no notice touched
+        Msg::Redraw => effects.push(Effect::Redraw),
+        Msg::Suspend => effects.push(Effect::Suspend {
+            mouse: app.mouse_capture,
+        }),
+        Msg::Continued => effects.push(Effect::Resume {
+            mouse: app.mouse_capture,
+        }),
         Msg::Solved(s) => solved(app, *s, &mut effects),
+        Msg::JobLost(kind) => jobs::lost(app, kind),
         Msg::Mouse(m) => mouse(app, m),
         Msg::PresetsFound(entries) => presets_found(app, entries),
         Msg::PresetRead(read) => preset_read(app, *read),
@@ -30,15 +42,15 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
             written(app, *w);
             // `s` in the quit question: saved, so quit
             if saved && app.quit_after_save {
-                app.quit = true;
+                effects.push(Effect::Quit(Quit::AsAsked));
             }
         }
         Msg::ViewsDone(d) => views::done(app, *d),
         Msg::ViewsProgress(id, done) => views::progress(app, id, done),
         msg => keyed(app, msg, &mut effects),
     }
-    // whatever changed, the view shown is brought up to date
-    views::sync(app);
+    // whatever changed, what it needs computed is asked for
+    effects.extend(jobs::reconcile(app));
     effects
 }
 
@@ -67,7 +79,7 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     // quit question a second Ctrl-C quits with the edits kept, as a signal
     // does
     if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
-        app.quit_requested();
+        effects.extend(app.quit_requested());
         return;
     }
     let mode = std::mem::replace(&mut app.mode, Mode::Normal);
@@ -118,29 +130,34 @@ fn tick(app: &mut App, dt: Duration) {
 /// What the prompt says while its export waits for the run.
 const WAITING: &str = "the run is being computed: it is written as soon as it is in";
 
-fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
+/// A solve's answer: its run shown, if it is not older than the one shown;
+/// a failure of the newest parameters refuses them.
+pub(super) fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
+    jobs::solve_answered(app, s.generation);
     if s.generation < app.solved_generation {
         return;
     }
     let solution = match s.solution {
+        // a stopped solve was replaced by a newer one: nothing to show
+        Err(crate::engine::SolveError::Stopped) => return,
         Ok(solution) => solution,
         Err(e) => {
             // only the newest request speaks for the current parameters
-            if s.generation == app.generation {
+            if s.generation == app.jobs.generation {
                 app.refuse(&e);
             }
             return;
         }
     };
+    app.start_failure = None;
     app.solution = solution;
     app.arm_omega1 = s.arm_omega1;
     app.solved_params = s.params;
     app.solve_time = s.elapsed;
     app.solved_generation = s.generation;
-    app.pending = s.generation != app.generation;
     // an export that waited for this run
-    if !app.pending {
-        if let Some((kind, path, overwrite)) = app.queued_write.take() {
+    if !app.solving() {
+        if let Some((kind, path, overwrite)) = app.jobs.queued_write.take() {
             match app.write_request(kind, path, overwrite) {
                 Ok(Some(effect)) => effects.push(effect),
                 Ok(None) => {}
@@ -156,10 +173,8 @@ fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
 
 fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     // a message answers the action before this key: the key's own action
-    // says what it did, if anything (a redraw is no action)
-    if !matches!(msg, Msg::Redraw | Msg::Suspend) {
-        app.notice = None;
-    }
+    // says what it did, if anything
+    app.notice = None;
     // the heat map takes the arrows, Tab and Enter for its cells
     let msg = match app.views.view {
         View::HeatMap => match views::heat_map_key(app, msg) {
@@ -169,7 +184,7 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         _ => msg,
     };
     match msg {
-        Msg::Quit => app.quit_requested(),
+        Msg::Quit => effects.extend(app.quit_requested()),
         Msg::Help => app.mode = Mode::Help(0),
         Msg::Cancel => {
             app.notice = None;
@@ -474,14 +489,13 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
     match (msg, c) {
         // d: the edits are dropped
         (Msg::Discard, Confirm::Quit) => {
-            app.quit = true;
+            effects.push(Effect::Quit(Quit::AsAsked));
             Mode::Normal
         }
         // Ctrl-C again: quit as an interrupt does, the edits kept in the
         // state directory for R (the event loop writes them)
         (Msg::Quit, Confirm::Quit) => {
-            app.quit = true;
-            app.keep_edits = true;
+            effects.push(Effect::Quit(Quit::KeepingEdits));
             Mode::Normal
         }
         // s: the save prompt, and quit once it has written
@@ -578,10 +592,8 @@ fn mouse(app: &mut App, m: Mouse) {
     if !app.mouse_capture || app.mode != Mode::Normal {
         return;
     }
-    let area = ratatui::layout::Rect::new(0, 0, app.size.0, app.size.1);
-    let screen = layout::screen(area, app);
-    match layout::hit(&screen, app, m.column, m.row) {
-        layout::Hit::Field { panel, field } => match m.kind {
+    match m.target {
+        Target::Field { panel, field } => match m.kind {
             MouseKind::Down => {
                 app.panel = panel;
                 if let Some(f) = field {
@@ -598,7 +610,7 @@ fn mouse(app: &mut App, m: Mouse) {
             }
             MouseKind::Drag => {}
         },
-        layout::Hit::Chart(frac) => match m.kind {
+        Target::Chart(frac) => match m.kind {
             MouseKind::Down | MouseKind::Drag => {
                 let [t0, t1] = app.time_span();
                 app.cursor_t = t0 + frac.clamp(0.0, 1.0) * (t1 - t0);
@@ -606,7 +618,7 @@ fn mouse(app: &mut App, m: Mouse) {
             MouseKind::ScrollUp => app.move_cursor(1),
             MouseKind::ScrollDown => app.move_cursor(-1),
         },
-        layout::Hit::Nothing => {}
+        Target::Nothing => {}
     }
 }
 

@@ -3,6 +3,7 @@
 use super::*;
 use crate::engine::Solution;
 use crate::params::Panel;
+use crate::tui::app::inline::{quits, update};
 use crate::tui::app::{WriteError, Written};
 use std::time::Duration;
 
@@ -10,12 +11,20 @@ fn app() -> App {
     App::with_preset("fig3a").unwrap()
 }
 
-/// The worker's answer for the current parameters of `a`.
-fn worker_solves(a: &App) -> Msg {
-    let solution = crate::engine::solve(&a.params);
+/// The solve `effects` ask for, if one.
+fn solve_asked(effects: &[Effect]) -> Option<&super::super::SolveJob> {
+    effects.iter().find_map(|e| match e {
+        Effect::Solve(job) => Some(job.as_ref()),
+        _ => None,
+    })
+}
+
+/// The worker's answer to `job`.
+fn worker_solves(job: &super::super::SolveJob) -> Msg {
+    let solution = crate::engine::solve(&job.params);
     Msg::Solved(Box::new(Solved {
-        generation: a.generation,
-        params: a.params.clone(),
+        generation: job.generation,
+        params: job.params.clone(),
         solution,
         arm_omega1: None,
         elapsed: Duration::from_millis(1),
@@ -23,23 +32,28 @@ fn worker_solves(a: &App) -> Msg {
 }
 
 #[test]
-fn with_a_worker_nothing_is_solved_in_update_and_an_export_waits_for_the_run() {
+fn update_solves_nothing_itself_and_an_export_waits_for_the_run() {
     let mut a = app();
-    a.background = true;
     let before = a.solution.series.tau1_flex.clone();
-    update(&mut a, Msg::Step(1));
-    assert!(a.pending, "left to the worker, however quick");
+    let asked = super::update(&mut a, Msg::Step(1));
+    let job = solve_asked(&asked).expect("a solve asked for").clone();
+    assert_eq!(job.params, a.params);
+    assert!(a.solving(), "left to the executor, however quick");
     assert_eq!(a.solution.series.tau1_flex, before);
-    update(&mut a, Msg::Export);
-    let asked = update(&mut a, Msg::Enter);
-    assert!(asked.is_empty(), "not written before the run is in");
+    // asked once: the next message does not ask again
+    assert!(solve_asked(&super::update(&mut a, Msg::Tick(Duration::ZERO))).is_none());
+    super::update(&mut a, Msg::Export);
+    let asked = super::update(&mut a, Msg::Enter);
+    assert!(
+        asked.is_empty(),
+        "not written before the run is in: {asked:?}"
+    );
     let Mode::Prompt(pr) = &a.mode else {
         panic!("the prompt stays open")
     };
     assert_eq!(pr.error.as_deref(), Some(WAITING));
-    let answer = worker_solves(&a);
-    let answered = update(&mut a, answer);
-    assert!(!a.pending);
+    let answered = super::update(&mut a, worker_solves(&job));
+    assert!(!a.solving());
     assert!(
         matches!(answered.as_slice(), [Effect::WriteFile(w)] if matches!(w.content, super::super::Content::Csv(_))),
         "{answered:?}"
@@ -47,9 +61,60 @@ fn with_a_worker_nothing_is_solved_in_update_and_an_export_waits_for_the_run() {
 }
 
 #[test]
+fn a_newer_edit_asks_a_newer_solve_and_the_older_answer_is_dropped() {
+    let mut a = app();
+    let first = solve_asked(&super::update(&mut a, Msg::Step(1)))
+        .expect("asked")
+        .clone();
+    let second = solve_asked(&super::update(&mut a, Msg::Step(1)))
+        .expect("asked again")
+        .clone();
+    assert!(second.generation > first.generation);
+    // the older answer is shown (it is newer than what is shown) but the
+    // parameters are still being solved
+    super::update(&mut a, worker_solves(&first));
+    assert!(a.solving());
+    assert_eq!(a.solved_params, first.params);
+    super::update(&mut a, worker_solves(&second));
+    assert!(!a.solving());
+    assert_eq!(a.solved_params, second.params);
+    // an answer older than the one shown never replaces it
+    super::update(&mut a, worker_solves(&first));
+    assert_eq!(a.solved_params, second.params);
+    // a stopped solve says nothing
+    let third = solve_asked(&super::update(&mut a, Msg::Step(1)))
+        .expect("asked")
+        .clone();
+    let stopped = Msg::Solved(Box::new(Solved {
+        generation: third.generation,
+        params: third.params.clone(),
+        solution: Err(crate::engine::SolveError::Stopped),
+        arm_omega1: None,
+        elapsed: Duration::ZERO,
+    }));
+    super::update(&mut a, stopped);
+    assert!(a.solving() && a.notice.is_none(), "{:?}", a.notice);
+}
+
+#[test]
+fn a_lost_solver_refuses_the_parameters_it_lost_and_asks_nothing_again() {
+    let mut a = app();
+    let before = a.params.clone();
+    super::update(&mut a, Msg::Step(1));
+    let asked = super::update(&mut a, Msg::JobLost(super::super::JobKind::Solve));
+    assert!(solve_asked(&asked).is_none(), "{asked:?}");
+    assert!(!a.solving());
+    assert_eq!(a.params, before, "the edit is undone");
+    assert!(
+        matches!(&a.notice, Some(Notice::Error(e)) if e.contains("stopped unexpectedly")),
+        "{:?}",
+        a.notice
+    );
+}
+
+#[test]
 fn a_loaded_preset_whose_run_cannot_be_computed_is_unloaded() {
     let mut a = app();
-    a.background = true;
     let (origin, baseline) = (a.origin.clone(), a.baseline.clone());
     let mut p = a.params.params().clone();
     p.arm.ei2 = 0.05;
@@ -65,7 +130,7 @@ fn a_loaded_preset_whose_run_cannot_be_computed_is_unloaded() {
         problem: None,
     };
     assert!(p.check().is_ok(), "the check takes it");
-    update(
+    let asked = super::update(
         &mut a,
         Msg::PresetRead(Box::new(super::super::PresetRead {
             entry,
@@ -73,13 +138,13 @@ fn a_loaded_preset_whose_run_cannot_be_computed_is_unloaded() {
         })),
     );
     assert_eq!(a.preset_label(), "soft.toml");
-    assert!(a.pending);
-    let answer = worker_solves(&a);
+    assert!(a.solving());
+    let answer = worker_solves(solve_asked(&asked).expect("asked"));
     let Msg::Solved(s) = &answer else {
         unreachable!()
     };
     assert!(s.solution.is_err(), "the exact inverse of so soft a link");
-    update(&mut a, answer);
+    super::update(&mut a, answer);
     assert_eq!((a.origin.clone(), a.baseline.clone()), (origin, baseline));
     assert!(
         matches!(&a.notice, Some(Notice::Error(e)) if e.ends_with("soft.toml was not loaded")),
@@ -140,8 +205,7 @@ fn a_screen_too_small_to_draw_takes_only_the_keys_it_names() {
     assert_eq!(a.mode, Mode::Normal);
     assert_eq!(a.params, before);
     // q still quits (nothing is edited, so without asking)
-    update(&mut a, Msg::Quit);
-    assert!(a.quit);
+    assert!(quits(&update(&mut a, Msg::Quit)));
 }
 
 #[test]
@@ -219,12 +283,18 @@ fn the_cursor_covers_the_exact_inverses_whole_span() {
     let screen = layout::screen(area, &a);
     let (_, chart) = screen.charts[0];
     let plot = crate::tui::view::layout::plot_area(chart);
+    let mut buf = ratatui::buffer::Buffer::empty(area);
+    let hits = crate::tui::view::render_recorded(
+        &a,
+        area,
+        &mut buf,
+        crate::tui::theme::Capabilities::FULL,
+    );
     mouse(
         &mut a,
         Mouse {
             kind: MouseKind::Down,
-            column: plot.x,
-            row: plot.y,
+            target: hits.at(plot.x, plot.y),
         },
     );
     let cols = f64::from(plot.width);
@@ -256,22 +326,20 @@ fn stepping_stops_at_a_limit_and_says_so() {
 #[test]
 fn quit_asks_only_when_modified() {
     let mut a = app();
-    update(&mut a, Msg::Quit);
-    assert!(a.quit);
+    assert!(quits(&update(&mut a, Msg::Quit)));
     let mut a = app();
     update(&mut a, Msg::Step(1));
-    update(&mut a, Msg::Quit);
-    assert!(!a.quit);
+    assert!(!quits(&update(&mut a, Msg::Quit)));
     assert_eq!(a.mode, Mode::Confirm(Confirm::Quit));
-    update(&mut a, Msg::No);
-    assert!(!a.quit);
+    assert!(!quits(&update(&mut a, Msg::No)));
     // y is no answer to it (what would it do with the edits?)
     update(&mut a, Msg::Quit);
-    update(&mut a, Msg::Yes);
-    assert!(!a.quit && a.mode == Mode::Confirm(Confirm::Quit));
+    assert!(!quits(&update(&mut a, Msg::Yes)) && a.mode == Mode::Confirm(Confirm::Quit));
     // d discards and quits
-    update(&mut a, Msg::Discard);
-    assert!(a.quit && !a.keep_edits);
+    assert_eq!(
+        update(&mut a, Msg::Discard),
+        vec![Effect::Quit(Quit::AsAsked)]
+    );
 }
 
 #[test]
@@ -279,8 +347,11 @@ fn ctrl_c_twice_keeps_the_edits_and_s_saves_then_quits() {
     let mut a = app();
     update(&mut a, Msg::Step(1));
     update(&mut a, Msg::Quit);
-    update(&mut a, Msg::Quit);
-    assert!(a.quit && a.keep_edits, "kept for R, as a SIGINT keeps them");
+    assert_eq!(
+        update(&mut a, Msg::Quit),
+        vec![Effect::Quit(Quit::KeepingEdits)],
+        "kept for R, as a SIGINT keeps them"
+    );
     // s: the save prompt; quit once written
     let mut a = app();
     a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
@@ -299,10 +370,11 @@ fn ctrl_c_twice_keeps_the_edits_and_s_saves_then_quits() {
         }))
     };
     // a refused write keeps the prompt and does not quit
-    update(&mut a, answer(Err(WriteError::Failed("denied".into()))));
-    assert!(!a.quit && matches!(a.mode, Mode::Prompt(_)));
-    update(&mut a, answer(Ok(())));
-    assert!(a.quit && !a.keep_edits && !a.modified());
+    let refused = update(&mut a, answer(Err(WriteError::Failed("denied".into()))));
+    assert!(!quits(&refused) && matches!(a.mode, Mode::Prompt(_)));
+    let saved = update(&mut a, answer(Ok(())));
+    assert_eq!(saved, vec![Effect::Quit(Quit::AsAsked)]);
+    assert!(!a.modified());
     // Esc in that prompt: no quit after a later save
     let mut a = app();
     update(&mut a, Msg::Step(1));
@@ -499,8 +571,7 @@ fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
 #[test]
 fn stale_background_results_are_ignored() {
     let mut a = app();
-    a.background = true;
-    a.generation = 5;
+    a.jobs.generation = 5;
     a.solved_generation = 5;
     let old = Solved {
         generation: 3,

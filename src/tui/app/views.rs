@@ -5,14 +5,12 @@
 //! shows (the computed torques fed to the arm, [`crate::simulate`]).
 //!
 //! What a view shows is computed from the current parameters: the cases it
-//! needs ([`Work`]) are worked out after every message ([`sync`]) and
-//! compared with what is held. What is missing is left pending for the
-//! event loop's view worker, which answers with
-//! [`Msg::ViewsDone`](super::Msg::ViewsDone) (nothing is computed on the
-//! thread that reads keys; without a worker, in tests, it is computed at
-//! once).
-//! A newer request replaces the pending one (its id changes), so an answer
-//! for parameters that are no longer current is dropped, never shown.
+//! needs ([`Work`]) are worked out after every message and compared with
+//! what is held; what is missing is asked for
+//! ([`super::Effect::ComputeView`], `jobs.rs`) and comes back as
+//! [`Msg::ViewsDone`](super::Msg::ViewsDone). A newer request replaces the
+//! pending one (its id changes), so an answer for parameters that are no
+//! longer current is dropped, never shown.
 
 use super::{App, Msg};
 use crate::engine::{self, Solution, SolveError, Workspace};
@@ -190,14 +188,10 @@ pub struct Views {
     pub map: Option<Computed>,
     /// The forward check's results, for the work they answer.
     pub forward: Option<Computed>,
-    /// Work waiting for the view worker, if any.
-    pub pending: Option<Pending>,
     /// The heat map's cursor: the cell nearest (rx m, alpha deg).
     pub cell: (f64, f64),
     /// Index into [`figures`] of the figure the heat map shades.
     pub figure: usize,
-    /// The id of the newest request.
-    last_id: u64,
 }
 
 /// The summary figures the heat map can shade: every numeric column of a
@@ -283,7 +277,7 @@ pub fn previous(app: &App) -> Option<&Computed> {
     let Some(Work::Cases(want)) = wanted(app) else {
         return None;
     };
-    app.views.pending.as_ref()?;
+    app.jobs.view.as_ref()?;
     let held = app.views.compare.as_ref()?;
     match &held.work {
         Work::Cases(had) if had.len() == want.len() && *had != want => Some(held),
@@ -375,51 +369,18 @@ impl App {
     }
 }
 
-/// Bring the views up to date after a message: what the view shown needs is
-/// held, being computed, asked of the view worker, or (when
-/// [`App::background`] is off: tests) computed now; a request for older
-/// parameters is dropped.
-pub(super) fn sync(app: &mut App) {
-    let Some(want) = wanted(app) else {
-        app.views.pending = None;
-        return;
-    };
-    if current(app).is_some() {
-        app.views.pending = None;
-        return;
-    }
-    if app.views.pending.as_ref().is_some_and(|p| p.work == want) && app.background {
-        return;
-    }
-    // nothing is computed on the thread that reads keys and signals,
-    // however quick it looks: inline only where there is no worker (tests)
-    if !app.background {
-        app.views.pending = None;
-        if let Some(answer) = compute(&want, &mut app.workspace, &|_| true) {
-            app.hold(want, answer);
-        }
-    } else {
-        app.views.last_id += 1;
-        app.views.pending = Some(Pending {
-            id: app.views.last_id,
-            work: want,
-            done: 0,
-        });
-    }
-}
-
 /// The view worker's answer: held if it answers the pending request, else
 /// dropped (its parameters are no longer current).
 pub(super) fn done(app: &mut App, d: ViewsDone) {
-    match app.views.pending.take() {
+    match app.jobs.view.take() {
         Some(p) if p.id == d.id => app.hold(p.work, d.answer),
-        other => app.views.pending = other,
+        other => app.jobs.view = other,
     }
 }
 
 /// The view worker's progress on request `id`.
 pub(super) fn progress(app: &mut App, id: u64, done: usize) {
-    if let Some(p) = app.views.pending.as_mut().filter(|p| p.id == id) {
+    if let Some(p) = app.jobs.view.as_mut().filter(|p| p.id == id) {
         p.done = done;
     }
 }

@@ -1,7 +1,8 @@
 //! The unit tests of `views.rs` (src/tui/app/views.rs), kept apart so that the module reads as what it does.
 
 use super::*;
-use crate::tui::app::update;
+use crate::tui::app::inline::update;
+use crate::tui::app::update as raw;
 use std::time::Duration;
 
 fn app() -> App {
@@ -10,7 +11,7 @@ fn app() -> App {
 
 /// The answer the view worker would give to what is pending.
 fn answer(a: &App) -> ViewsDone {
-    let p = a.views.pending.clone().expect("a request is pending");
+    let p = a.jobs.view.clone().expect("a request is pending");
     let answer = compute(&p.work, &mut Workspace::default(), &|_| true).unwrap();
     ViewsDone { id: p.id, answer }
 }
@@ -90,80 +91,73 @@ fn a_compare_view_shows_its_cases_for_the_edited_parameters() {
 #[test]
 fn every_view_is_left_to_the_worker_however_quick() {
     let mut a = app();
-    a.background = true;
-    a.solve_time = Duration::from_micros(1);
-    update(&mut a, Msg::Compare);
+    raw(&mut a, Msg::Compare);
     assert!(current(&a).is_none());
-    assert_eq!(a.views.pending.as_ref().map(|p| p.work.len()), Some(4));
-    update(&mut a, Msg::Compare);
+    assert_eq!(a.jobs.view.as_ref().map(|p| p.work.len()), Some(4));
+    raw(&mut a, Msg::Compare);
     assert!(current(&a).is_none());
-    assert_eq!(a.views.pending.as_ref().map(|p| p.work.len()), Some(12));
+    assert_eq!(a.jobs.view.as_ref().map(|p| p.work.len()), Some(12));
     // the heat map always goes to the worker
-    a.solve_time = Duration::from_micros(1);
-    update(&mut a, Msg::HeatMap);
-    let p = a.views.pending.clone().expect("pending");
+    raw(&mut a, Msg::HeatMap);
+    let p = a.jobs.view.clone().expect("pending");
     assert!(matches!(p.work, Work::Map(_)));
     assert_eq!(p.work.len(), 21 * 16);
     // progress is taken for the pending request only
-    update(&mut a, Msg::ViewsProgress(p.id + 7, 5));
-    assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(0));
-    update(&mut a, Msg::ViewsProgress(p.id, 120));
-    assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(120));
+    raw(&mut a, Msg::ViewsProgress(p.id + 7, 5));
+    assert_eq!(a.jobs.view.as_ref().map(|p| p.done), Some(0));
+    raw(&mut a, Msg::ViewsProgress(p.id, 120));
+    assert_eq!(a.jobs.view.as_ref().map(|p| p.done), Some(120));
     // and leaving the view drops the request
-    update(&mut a, Msg::Cancel);
-    assert!(a.views.pending.is_none());
+    raw(&mut a, Msg::Cancel);
+    assert!(a.jobs.view.is_none());
 }
 
 #[test]
 fn the_forward_check_always_goes_to_the_worker_and_follows_every_edit() {
     let mut a = App::with_preset("gentle-contact").unwrap();
-    a.background = true;
-    // however quick the last solve: a simulation is never inline
-    a.solve_time = Duration::from_micros(1);
-    update(&mut a, Msg::Forward);
+    raw(&mut a, Msg::Forward);
     assert_eq!(a.views.view, View::Forward);
-    let p = a.views.pending.clone().expect("pending");
+    let p = a.jobs.view.clone().expect("pending");
     assert_eq!(p.work, Work::Forward(Box::new(a.params.clone())));
     assert_eq!(p.work.len(), forward_sets(&a.params).len());
     assert!(current(&a).is_none() && previous(&a).is_none());
-    update(&mut a, Msg::ViewsProgress(p.id, 1));
-    assert_eq!(a.views.pending.as_ref().map(|p| p.done), Some(1));
+    raw(&mut a, Msg::ViewsProgress(p.id, 1));
+    assert_eq!(a.jobs.view.as_ref().map(|p| p.done), Some(1));
     // the answer is held for these parameters only
     let done = answer(&a);
-    update(&mut a, Msg::ViewsDone(Box::new(done)));
+    raw(&mut a, Msg::ViewsDone(Box::new(done)));
     assert!(matches!(
         current(&a).map(|c| &c.answer),
         Some(Answer::Forward(r)) if r.is_ok()
     ));
     a.modify_params(|p| p.arm.tip_mass = 0.2).unwrap();
-    update(&mut a, Msg::Tick(Duration::ZERO));
+    raw(&mut a, Msg::Tick(Duration::ZERO));
     assert!(current(&a).is_none());
-    let newer = a.views.pending.clone().expect("a newer request");
+    let newer = a.jobs.view.clone().expect("a newer request");
     assert!(newer.id > p.id);
     // c from it goes to the first compare view, Esc back
-    update(&mut a, Msg::Compare);
+    raw(&mut a, Msg::Compare);
     assert_eq!(a.views.view, View::Alphas);
-    update(&mut a, Msg::Forward);
-    update(&mut a, Msg::Cancel);
+    raw(&mut a, Msg::Forward);
+    raw(&mut a, Msg::Cancel);
     assert_eq!(a.views.view, View::Single);
-    assert!(a.views.pending.is_none());
+    assert!(a.jobs.view.is_none());
 }
 
 #[test]
 fn a_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
     let mut a = app();
-    a.background = true;
-    update(&mut a, Msg::Compare);
-    update(&mut a, Msg::Compare);
+    raw(&mut a, Msg::Compare);
+    raw(&mut a, Msg::Compare);
     let done = answer(&a);
-    update(&mut a, Msg::ViewsDone(Box::new(done)));
+    raw(&mut a, Msg::ViewsDone(Box::new(done)));
     assert!(current(&a).is_some());
     // an edit whose twelve cases are too slow to solve inline: ten
     // times the samples
     let mut p = a.params.params().clone();
     p.trajectory.samples = 20_001;
     a.accept(p.check().expect("checked"));
-    update(&mut a, Msg::Tick(Duration::ZERO));
+    raw(&mut a, Msg::Tick(Duration::ZERO));
     assert!(current(&a).is_none());
     let before = previous(&a).expect("the cases before the edit");
     let Work::Cases(cases) = &before.work else {
@@ -171,37 +165,35 @@ fn a_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
     };
     assert_eq!(cases[0].trajectory.samples, 2001);
     let done = answer(&a);
-    update(&mut a, Msg::ViewsDone(Box::new(done)));
+    raw(&mut a, Msg::ViewsDone(Box::new(done)));
     assert!(current(&a).is_some() && previous(&a).is_none());
     // another view's cases are never shown as this one's (its cases
     // left to the worker whatever this machine's speed: the last solve
     // taken as slow)
     a.solve_time = Duration::from_millis(100);
-    update(&mut a, Msg::Compare);
+    raw(&mut a, Msg::Compare);
     assert!(current(&a).is_none() && previous(&a).is_none());
 }
 
 #[test]
 fn results_for_parameters_no_longer_current_are_dropped() {
     let mut a = app();
-    a.background = true;
-    a.solve_time = Duration::from_micros(1);
-    update(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::HeatMap);
     let old = answer(&a);
     // the parameters change while the map is computed (as an undo or a
     // preset loaded would change them)
     a.modify_params(|p| p.arm.tip_mass = 0.3).unwrap();
-    update(&mut a, Msg::Tick(Duration::ZERO));
-    let newer = a.views.pending.clone().expect("a newer request");
+    raw(&mut a, Msg::Tick(Duration::ZERO));
+    let newer = a.jobs.view.clone().expect("a newer request");
     assert_ne!(newer.id, old.id);
-    update(&mut a, Msg::ViewsDone(Box::new(old)));
+    raw(&mut a, Msg::ViewsDone(Box::new(old)));
     assert!(a.views.map.is_none(), "the stale map is not held");
     assert!(current(&a).is_none());
-    assert_eq!(a.views.pending.as_ref().map(|p| p.id), Some(newer.id));
+    assert_eq!(a.jobs.view.as_ref().map(|p| p.id), Some(newer.id));
     // the answer to the newer request is held and shown
     let fresh = answer(&a);
-    update(&mut a, Msg::ViewsDone(Box::new(fresh)));
-    assert!(a.views.pending.is_none());
+    raw(&mut a, Msg::ViewsDone(Box::new(fresh)));
+    assert!(a.jobs.view.is_none());
     let held = current(&a).expect("the map of the current parameters");
     let Work::Map(sweep) = &held.work else {
         panic!("a map")
@@ -275,5 +267,5 @@ fn a_screen_too_small_takes_no_view_key() {
     assert_eq!(a.views.view, View::HeatMap);
     assert_eq!(a.params, before);
     // nothing is computed for a map that cannot be drawn
-    assert!(wanted(&a).is_none() && a.views.pending.is_none());
+    assert!(wanted(&a).is_none() && a.jobs.view.is_none());
 }

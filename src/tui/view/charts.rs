@@ -63,8 +63,9 @@ fn curves<'a>(
     (id.title(), id.unit(), curves)
 }
 
-/// Draw chart `id` in `rect`.
-pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffer) {
+/// Draw chart `id` in `rect`; the plot area its time axis spans, if it
+/// drew one.
+pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffer) -> Option<Rect> {
     let s = &app.solution.series;
     let (title, unit, curves) = curves(id, s, theme);
     let flex_on = app.solved_params.flex.enabled;
@@ -91,7 +92,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
             theme.warn(),
         ));
     }
-    if app.pending {
+    if app.solving() {
         title_spans.push(Span::styled("computing… ", theme.dim()));
     }
     let title = Line::from(title_spans);
@@ -102,14 +103,14 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .title(title);
     if s.is_empty() {
         Paragraph::new("no data").block(block).render(rect, buf);
-        return;
+        return None;
     }
     if id == ChartId::Deflection && !flex_on {
         Paragraph::new("\n flexible link off: W = 0\n (set Flexible link to true)")
             .style(theme.dim())
             .block(block)
             .render(rect, buf);
-        return;
+        return None;
     }
     let span = app.time_span();
     let [t0, t1] = span;
@@ -215,6 +216,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         mark_separations(buf, plot.x, axis_y, plot.width, &gaps, span, theme);
         mark_beyond_motion(buf, plot.x, axis_y, plot.width, &beyond, span, theme);
     }
+    Some(plot)
 }
 
 /// Labels of an axis at `values` (ascending): each as [`sig3`] writes it

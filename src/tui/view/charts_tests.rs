@@ -182,7 +182,10 @@ fn an_exact_run_shows_the_motion_with_a_quarter_of_t_either_side_by_default() {
         p.set_text("flex.preactuation_s", "2").expect("in range");
     })
     .expect("checked");
-    app.solve_now();
+    crate::tui::app::inline::update(
+        &mut app,
+        crate::tui::app::Msg::Tick(std::time::Duration::ZERO),
+    );
     let t = app.duration();
     let [s0, s1] = app.series_span();
     assert!(s0 < -0.25 * t && s1 > 1.25 * t, "{s0} {s1}");

@@ -280,8 +280,8 @@ pub(crate) fn shown(app: &App, w: usize) -> (Option<&Computed>, Option<String>) 
         return (None, None);
     };
     let (done, of) = app
-        .views
-        .pending
+        .jobs
+        .view
         .as_ref()
         .map_or((0, 0), |p| (p.done, p.work.len()));
     let forms = [
@@ -295,7 +295,7 @@ pub(crate) fn shown(app: &App, w: usize) -> (Option<&Computed>, Option<String>) 
 
 /// Where the view's cases are being computed: how far along.
 pub(crate) fn computing(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
-    let text = match &app.views.pending {
+    let text = match &app.jobs.view {
         Some(p) => format!("computing {}/{} cases…", p.done, p.work.len()),
         None => "computing…".to_string(),
     };

@@ -166,7 +166,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     }
     let run = held(app);
     let sim: Option<&Simulation> = run.and_then(|r| r.as_ref().ok());
-    let pending = app.views.pending.as_ref();
+    let pending = app.jobs.view.as_ref();
     let simulating = match pending {
         Some(p) => format!("simulating… {}/{} torque sets done", p.done, p.work.len()),
         None => "simulating…".to_string(),

@@ -369,7 +369,7 @@ pub fn plot_area_with(rect: Rect, lab: u16) -> Rect {
 
 /// What a mouse position is on.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Hit {
+pub enum Target {
     /// A panel (index into [`PANELS`]) and, if on one, a field of it.
     Field {
         /// The panel.
@@ -383,48 +383,62 @@ pub enum Hit {
     Nothing,
 }
 
-fn inside(r: Rect, col: u16, row: u16) -> bool {
-    col >= r.x && col < r.right() && row >= r.y && row < r.bottom()
+/// Where the mouse can point, as the frame was drawn: each panel with the
+/// rows its fields were drawn on, and each chart with the plot area its
+/// time axis spans. Recorded by [`super::render_recorded`]; a click is
+/// looked up in the frame the user saw ([`Hits::at`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Hits {
+    /// Each panel as drawn.
+    panels: Vec<PanelHits>,
+    /// Each chart's rectangle and its plot area.
+    charts: Vec<(Rect, Rect)>,
 }
 
-/// What is at `(col, row)` on `screen`.
-pub fn hit(screen: &Screen, app: &App, col: u16, row: u16) -> Hit {
-    for pa in &screen.panels {
-        if !inside(pa.rect, col, row) {
-            continue;
-        }
-        if pa.collapsed {
-            return Hit::Field {
-                panel: pa.index,
-                field: None,
+/// A panel as drawn.
+#[derive(Debug, Clone, PartialEq)]
+struct PanelHits {
+    /// Its rectangle.
+    rect: Rect,
+    /// Its index into [`PANELS`].
+    index: usize,
+    /// The rows its fields were drawn on (row, index within the panel;
+    /// none while a field is being edited).
+    rows: Vec<(u16, usize)>,
+}
+
+impl Hits {
+    /// Note panel `index` drawn in `rect` with its fields on `rows`.
+    pub(super) fn panel(&mut self, rect: Rect, index: usize, rows: Vec<(u16, usize)>) {
+        self.panels.push(PanelHits { rect, index, rows });
+    }
+
+    /// Note a chart drawn in `rect` with its time axis over `plot`.
+    pub(super) fn chart(&mut self, rect: Rect, plot: Rect) {
+        self.charts.push((rect, plot));
+    }
+
+    /// What is at `(col, row)`.
+    pub fn at(&self, col: u16, row: u16) -> Target {
+        if let Some(p) = self.panels.iter().find(|p| inside(p.rect, col, row)) {
+            let field = p.rows.iter().find(|(y, _)| *y == row).map(|(_, f)| *f);
+            return Target::Field {
+                panel: p.index,
+                field,
             };
         }
-        let panel = PANELS[pa.index];
-        let len = panel_len(panel);
-        let inner_h = pa.rect.height.saturating_sub(2);
-        let visible = inner_h as usize;
-        let sel = app.field[pa.index];
-        let off = scroll_offset(sel, len, visible);
-        // a field's row, not the border or the frequency line
-        let field = (row > pa.rect.y && usize::from(row - pa.rect.y - 1) < visible)
-            .then(|| off + usize::from(row - pa.rect.y - 1))
-            .filter(|f| *f < len && !matches!(app.mode, Mode::Editing(_)));
-        return Hit::Field {
-            panel: pa.index,
-            field,
-        };
-    }
-    for (id, r) in &screen.charts {
-        if inside(*r, col, row) {
-            let plot = super::charts::plot_of(app, *id, *r);
-            if plot.width == 0 {
-                return Hit::Nothing;
+        match self.charts.iter().find(|c| inside(c.0, col, row)) {
+            Some((_, plot)) if plot.width > 0 => {
+                let frac = (f64::from(col) - f64::from(plot.x) + 0.5) / f64::from(plot.width);
+                Target::Chart(frac.clamp(0.0, 1.0))
             }
-            let frac = (f64::from(col) - f64::from(plot.x) + 0.5) / f64::from(plot.width);
-            return Hit::Chart(frac.clamp(0.0, 1.0));
+            _ => Target::Nothing,
         }
     }
-    Hit::Nothing
+}
+
+fn inside(r: Rect, col: u16, row: u16) -> bool {
+    col >= r.x && col < r.right() && row >= r.y && row < r.bottom()
 }
 
 #[cfg(test)]
@@ -460,16 +474,24 @@ mod tests {
         // a click on the third row is on the third field, one on the last
         // row on the last field (the pre-actuation)
         let flex = s.panels[3].rect;
+        let area = Rect::new(0, 0, 120, 40);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        let hits = super::super::render_recorded(
+            &app,
+            area,
+            &mut buf,
+            crate::tui::theme::Capabilities::FULL,
+        );
         assert_eq!(
-            hit(&s, &app, flex.x + 2, flex.bottom() - 2),
-            Hit::Field {
+            hits.at(flex.x + 2, flex.bottom() - 2),
+            Target::Field {
                 panel: 3,
                 field: Some(panel_len(Panel::Flexible) - 1)
             }
         );
         assert_eq!(
-            hit(&s, &app, flex.x + 2, flex.y + 3),
-            Hit::Field {
+            hits.at(flex.x + 2, flex.y + 3),
+            Target::Field {
                 panel: 3,
                 field: Some(2)
             }

@@ -41,10 +41,21 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
 /// Draw the whole screen of `app` into `buf` for a terminal of `caps`: as
 /// for a full one, then brought down to what it shows ([`downgrade`]).
 pub fn render_for(app: &App, area: Rect, buf: &mut Buffer, caps: Capabilities) {
-    draw(app, area, buf);
+    render_recorded(app, area, buf, caps);
+}
+
+/// As [`render_for`]; where the mouse can point in the frame drawn.
+pub fn render_recorded(
+    app: &App,
+    area: Rect,
+    buf: &mut Buffer,
+    caps: Capabilities,
+) -> layout::Hits {
+    let hits = draw(app, area, buf);
     if !caps.is_full() {
         downgrade(buf, area, caps);
     }
+    hits
 }
 
 /// Bring the cells of `area` down to `caps`: without UTF-8 every symbol
@@ -131,12 +142,13 @@ fn ascii_of(c: char) -> char {
 }
 
 /// Draw the whole screen of `app` into `buf`, for a full terminal.
-fn draw(app: &App, area: Rect, buf: &mut Buffer) {
+fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
     let theme = Theme::new(app.color);
     let screen = layout::screen(area, app);
+    let mut hits = layout::Hits::default();
     if screen.too_small {
         too_small(app, area, buf, &theme);
-        return;
+        return hits;
     }
     // the focused panel's border last: where panels share a border line,
     // it is drawn as the focused one's
@@ -146,11 +158,16 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     for pa in others.iter().chain(&focus) {
         panels::frame(app, pa, &theme, buf);
     }
+    // the fields are clicked as drawn, except in the entry of one
+    let editing = matches!(app.mode, Mode::Editing(_));
     for pa in &screen.panels {
-        panels::render(app, pa, &theme, buf);
+        let rows = panels::render(app, pa, &theme, buf);
+        hits.panel(pa.rect, pa.index, if editing { Vec::new() } else { rows });
     }
     for (id, rect) in &screen.charts {
-        charts::render(app, *id, *rect, &theme, buf);
+        if let Some(plot) = charts::render(app, *id, *rect, &theme, buf) {
+            hits.chart(*rect, plot);
+        }
     }
     if let Some(r) = screen.schematic {
         schematic::render(app, r, &theme, buf);
@@ -178,6 +195,7 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Confirm(c) => prompt::render_confirm(app, c, area, &theme, buf),
         Mode::Normal | Mode::Editing(_) => {}
     }
+    hits
 }
 
 /// A message longer than the status row (which shows it cut) is also shown

@@ -41,18 +41,19 @@ pub fn frame(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         .render(pa.rect, buf);
 }
 
-/// Draw one panel's title, note and fields (its border is [`frame`]'s).
-pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
+/// Draw one panel's title, note and fields (its border is [`frame`]'s);
+/// the rows its fields were drawn on (row, index within the panel).
+pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) -> Vec<(u16, usize)> {
     let panel = PANELS[pa.index];
     let focused = pa.index == app.panel % PANELS.len();
     let fields: Vec<&'static Field> = panel_fields(panel).collect();
     if pa.collapsed {
         collapsed(app, pa.rect, panel, &fields, theme, buf);
-        return;
+        return Vec::new();
     }
     let r = pa.rect;
     if r.width < 2 || r.height < 2 {
-        return;
+        return Vec::new();
     }
     // the titles go on the border lines, over whatever border another panel
     // drew there, in this panel's own border style
@@ -93,7 +94,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
     }
     let inner = Rect::new(r.x + 1, r.y + 1, r.width - 2, r.height - 2);
     if inner.width < 4 || inner.height == 0 {
-        return;
+        return Vec::new();
     }
     let fields_bottom = inner.bottom();
 
@@ -130,6 +131,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         .unwrap_or(4)
         .clamp(4, 10);
     let mut y = inner.y;
+    let mut drawn = Vec::new();
     for (i, f) in fields.iter().enumerate().skip(off) {
         if y >= fields_bottom {
             break;
@@ -137,6 +139,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
         let unused = f.unused(&app.params).is_some();
         let is_sel = i == selected;
         let row = Rect::new(inner.x, y, inner.width, 1);
+        drawn.push((y, i));
         // the right part: the value right-aligned in its column and the unit,
         // or, without a unit, the value right-aligned in both columns
         let right = match editor.filter(|_| is_sel) {
@@ -237,6 +240,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
             }
         }
     }
+    drawn
 }
 
 /// The room the assumed mark takes after a label.

@@ -47,7 +47,7 @@ fn view_names(app: &App) -> Option<[String; 2]> {
         View::Grid => ["paper grid".to_string(), "grid".to_string()],
         View::Loaded => ["edited vs loaded".to_string(), "vs loaded".to_string()],
         View::HeatMap => {
-            let done = match &app.views.pending {
+            let done = match &app.jobs.view {
                 Some(p) => format!(" {}/{}", p.done, p.work.len()),
                 None => String::new(),
             };
@@ -68,7 +68,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let heavy_damping = crate::report::caution(p).is_some();
     let valid = (!p.flex.enabled || sm.flex_valid) && !heavy_damping;
     let view_names = view_names(app);
-    let solve = if app.pending {
+    let solve = if app.solving() {
         "computing…".to_string()
     } else {
         format!("solve {}", solve_time_text(app.solve_time))
