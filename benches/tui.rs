@@ -25,7 +25,7 @@ fn bench_modes(c: &mut Criterion, modes: usize) {
     let mut app = App::with_preset("fig4d").expect("preset");
     app.modify_params(|p| p.flex.modes = modes)
         .expect("checked");
-    app.baseline = app.params.clone();
+    app.doc.baseline = app.doc.params.clone();
     // focus alpha; every iteration steps it up or down by one degree
     dispatch(&mut app, Msg::NextPanel);
     dispatch(&mut app, Msg::NextPanel);
@@ -37,7 +37,7 @@ fn bench_modes(c: &mut Criterion, modes: usize) {
         &format!("key→solve→render 120x40, 2001 samples, {modes} modes"),
         &mut app,
     );
-    assert_eq!(app.solution.series.len(), 2001);
+    assert_eq!(app.results.solution.series.len(), 2001);
 }
 
 /// Bench `name`: → and ← in turn on `app`'s focused field (one step up or
@@ -92,7 +92,7 @@ fn bench_compare(c: &mut Criterion, presses: usize, name: &str) {
     // every case shown is of the edited parameters
     let held = flexarm::tui::app::current(&app).expect("the view's cases, solved inline");
     assert!(matches!(&held.work, flexarm::tui::app::Work::Cases(cs)
-        if cs.iter().all(|p| p.arm.tip_mass == app.params.arm.tip_mass)));
+        if cs.iter().all(|p| p.arm.tip_mass == app.doc.params.arm.tip_mass)));
 }
 
 fn benches(c: &mut Criterion) {

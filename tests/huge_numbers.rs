@@ -248,7 +248,7 @@ fn the_workbench_shows_short_numbers() {
         })
         .expect("checked");
         dispatch(&mut a, Msg::Tick(Duration::ZERO));
-        a.cursor_t = 1.0;
+        a.ui.cursor_t = 1.0;
         for (w, h) in [(120, 40), (80, 24)] {
             for panel in 0..5 {
                 dispatch(&mut a, Msg::Resize(w, h));

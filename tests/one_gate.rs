@@ -74,22 +74,22 @@ fn workbench_refusal(base: &[&str], last: &str) -> String {
         p.check().expect("the base passes"),
         Origin::Embedded("fig4d".into()),
     );
-    let before = app.params.clone();
+    let before = app.doc.params.clone();
     let (key, value) = last.split_once('=').expect("key=value");
     let field = FIELDS.iter().position(|f| f.key == key).expect("a field");
-    app.mode = Mode::Editing(Editor {
+    app.ui.mode = Mode::Editing(Editor {
         field,
         text: value.to_string(),
         error: None,
         replace: false,
     });
     dispatch(&mut app, Msg::Enter);
-    assert_eq!(app.params, before, "{last}: the edit is not taken");
+    assert_eq!(app.doc.params, before, "{last}: the edit is not taken");
     assert!(
-        matches!(app.mode, Mode::Editing(_)),
+        matches!(app.ui.mode, Mode::Editing(_)),
         "{last}: the editor stays open"
     );
-    match &app.notice {
+    match &app.ui.notice {
         Some(Notice::Error(e)) => e.clone(),
         other => panic!("{last}: {other:?}"),
     }

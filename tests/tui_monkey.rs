@@ -54,7 +54,7 @@ enum Event {
 /// The mouse message of an event at (`column`, `row`) on `app`'s screen,
 /// as the event loop makes it: looked up in the frame drawn.
 fn pointed(app: &App, kind: MouseKind, column: u16, row: u16) -> Msg {
-    let area = ratatui::layout::Rect::new(0, 0, app.size.0, app.size.1);
+    let area = ratatui::layout::Rect::new(0, 0, app.ui.size.0, app.ui.size.1);
     let mut buf = ratatui::buffer::Buffer::empty(area);
     let hits = render_recorded(app, area, &mut buf, Capabilities::FULL);
     Msg::Mouse(Mouse {
@@ -184,7 +184,7 @@ fn drive(seed: u64, events: usize) {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let fresh = || {
         let mut a = App::with_preset("fig4d").expect("preset");
-        a.cwd = dir.clone();
+        a.ui.cwd = dir.clone();
         a
     };
     let mut app = fresh();
@@ -241,13 +241,13 @@ fn drive(seed: u64, events: usize) {
         // the event loop does
         dispatch_with(&mut app, msg, &mut exec).expect("inline");
         assert!(
-            app.params.check().is_ok(),
+            app.doc.params.check().is_ok(),
             "seed {seed}, event {n}: invalid params {:?}",
-            app.params.check()
+            app.doc.params.check()
         );
         // every screen a resize leads to is drawn, and one in 97 others
         if n % 97 == 0 || matches!(msg_kind, Kind::Resize) {
-            let (w, h) = app.size;
+            let (w, h) = app.ui.size;
             let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
             t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
         }
@@ -259,7 +259,7 @@ fn drive(seed: u64, events: usize) {
     }
     // cheap solves were done inline throughout; the last state solves too
     dispatch(&mut app, Msg::Tick(Duration::ZERO));
-    assert!(app.params.check().is_ok());
+    assert!(app.doc.params.check().is_ok());
     let _ = std::fs::remove_dir_all(&dir);
     eprintln!("seed {seed}: {events} events, {quits} quits");
 }
@@ -314,13 +314,13 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
     let fresh = || {
         let mut a = App::with_preset("fig4d").expect("preset");
         // a tenth of the samples, so that the monkey's sweeps stay quick
-        let mut p = a.params.params().clone();
+        let mut p = a.doc.params.params().clone();
         p.trajectory.samples = 201;
-        a.params = p.check().expect("checked");
-        a.baseline = a.params.clone();
+        a.doc.params = p.check().expect("checked");
+        a.doc.baseline = a.doc.params.clone();
         a.modify_params(|_| {}).expect("checked");
         dispatch(&mut a, Msg::Tick(Duration::ZERO));
-        a.cwd = dir.clone();
+        a.ui.cwd = dir.clone();
         a
     };
     let mut ws = Workspace::default();
@@ -387,13 +387,13 @@ fn random_keys_in_the_compare_views_and_the_heat_map() {
                 },
             };
             dispatch_with(&mut app, msg, &mut exec).expect("inline");
-            if app.views.view == View::Forward && current(&app).is_some() {
+            if app.ui.view == View::Forward && current(&app).is_some() {
                 forward_drawn += 1;
             }
-            seen.insert(app.views.view);
-            assert!(app.params.check().is_ok(), "seed {seed}, event {n}");
-            if n % 7 == 0 || app.views.view != View::Single {
-                let (w, h) = app.size;
+            seen.insert(app.ui.view);
+            assert!(app.doc.params.check().is_ok(), "seed {seed}, event {n}");
+            if n % 7 == 0 || app.ui.view != View::Single {
+                let (w, h) = app.ui.size;
                 let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
                 t.draw(|f| f.render_widget(&app, f.area())).expect("draw");
             }

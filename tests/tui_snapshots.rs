@@ -14,13 +14,13 @@ use std::time::Duration;
 /// (the compute time) fixed.
 fn app(id: &str) -> App {
     let mut a = App::with_preset(id).expect("embedded preset");
-    a.solve_time = Duration::from_micros(420);
+    a.results.solve_time = Duration::from_micros(420);
     a
 }
 
 fn draw(a: &mut App, w: u16, h: u16) -> Terminal<TestBackend> {
     dispatch(a, Msg::Resize(w, h));
-    a.solve_time = Duration::from_micros(420);
+    a.results.solve_time = Duration::from_micros(420);
     let mut t = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
     t.draw(|f| f.render_widget(&*a, f.area())).expect("draw");
     t
@@ -34,28 +34,28 @@ fn snap(name: &str, a: &mut App, w: u16, h: u16) {
 #[test]
 fn main_fig3a_120x40() {
     let mut a = app("fig3a");
-    a.cursor_t = 0.5;
+    a.ui.cursor_t = 0.5;
     snap("main_fig3a_120x40", &mut a, 120, 40);
 }
 
 #[test]
 fn main_fig3a_80x24() {
     let mut a = app("fig3a");
-    a.cursor_t = 0.5;
+    a.ui.cursor_t = 0.5;
     snap("main_fig3a_80x24", &mut a, 80, 24);
 }
 
 #[test]
 fn main_fig4d_120x40() {
     let mut a = app("fig4d");
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     snap("main_fig4d_120x40", &mut a, 120, 40);
 }
 
 #[test]
 fn main_fig4d_80x24() {
     let mut a = app("fig4d");
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     // the Surface panel focused, on alpha
     dispatch(&mut a, Msg::NextPanel);
     dispatch(&mut a, Msg::NextPanel);
@@ -69,7 +69,7 @@ fn main_fig4d_80x24() {
 /// place at every size (folded where rows are short).
 fn gentle_contact(w: u16, h: u16) {
     let mut a = app("gentle-contact");
-    a.cursor_t = 0.0;
+    a.ui.cursor_t = 0.0;
     snap(&format!("gentle_contact_{w}x{h}"), &mut a, w, h);
 }
 
@@ -92,7 +92,7 @@ fn gentle_contact_120x40() {
 fn gentle_contact_surface_100x30() {
     // the Surface panel open: the readout whole, and the arm drawing under it
     let mut a = app("gentle-contact");
-    a.cursor_t = 1.2;
+    a.ui.cursor_t = 1.2;
     dispatch(&mut a, Msg::NextPanel);
     dispatch(&mut a, Msg::NextPanel);
     snap("gentle_contact_surface_100x30", &mut a, 100, 30);
@@ -112,7 +112,7 @@ fn preset_picker() {
     // an empty directory: the picker lists the embedded presets only
     let dir = std::env::temp_dir().join(format!("flexarm-snap-picker-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    a.cwd = dir.clone();
+    a.ui.cwd = dir.clone();
     // the picker's list is found by an effect: perform it as the event loop does
     dispatch(&mut a, Msg::OpenPicker);
     dispatch(&mut a, Msg::Down);
@@ -127,7 +127,7 @@ fn preset_picker_80x24() {
     let mut a = app("gentle-contact");
     let dir = std::env::temp_dir().join(format!("flexarm-snap-picker80-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    a.cwd = dir.clone();
+    a.ui.cwd = dir.clone();
     dispatch(&mut a, Msg::OpenPicker);
     snap("preset_picker_80x24", &mut a, 80, 24);
     let _ = std::fs::remove_dir_all(&dir);
@@ -177,7 +177,7 @@ fn not_a_number_80x24() {
 fn save_prompt_with_an_error_80x24() {
     use flexarm::tui::app::{Effect, WriteError, Written};
     let mut a = app("fig3a");
-    a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+    a.ui.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
     dispatch(&mut a, Msg::Step(1));
     dispatch(&mut a, Msg::Save);
     let asked = update(&mut a, Msg::Enter);
@@ -234,15 +234,15 @@ fn validity_warning() {
         "{text}"
     );
     let mut a = app("fig5d");
-    a.cursor_t = 1.2;
+    a.ui.cursor_t = 1.2;
     snap("validity_warning_fig5d_120x40", &mut a, 120, 40);
 }
 
 #[test]
 fn the_arm_drawing_names_its_parts_without_colour() {
     let mut a = app("fig4d");
-    a.color = ColorMode::None;
-    a.cursor_t = 1.0;
+    a.ui.color = ColorMode::None;
+    a.ui.cursor_t = 1.0;
     let t = draw(&mut a, 120, 40);
     let text = format!("{}", t.backend());
     for part in ["link 1", "link 2", "tip", "surface", "drawn ×0.284"] {
@@ -290,7 +290,7 @@ fn too_small_terminal() {
 #[test]
 fn zoomed_schematic_80x24() {
     let mut a = app("fig4d");
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     for _ in 0..5 {
         dispatch(&mut a, Msg::Zoom);
     }
@@ -300,7 +300,7 @@ fn zoomed_schematic_80x24() {
 #[test]
 fn no_color_draws_no_colour() {
     let mut a = app("fig4d");
-    a.color = ColorMode::None;
+    a.ui.color = ColorMode::None;
     let t = draw(&mut a, 120, 40);
     let buf = t.backend().buffer();
     for cell in buf.content() {
@@ -343,8 +343,8 @@ fn no_bright_white_anywhere_and_the_light_theme_avoids_washed_out_colours() {
         (ColorMode::Light, &washed_out[..]),
     ] {
         let mut a = app("fig4d");
-        a.color = mode;
-        a.cursor_t = 1.0;
+        a.ui.color = mode;
+        a.ui.cursor_t = 1.0;
         for (w, h) in [(120, 40), (80, 24)] {
             let t = draw(&mut a, w, h);
             for cell in t.backend().buffer().content() {
@@ -360,7 +360,7 @@ fn no_bright_white_anywhere_and_the_light_theme_avoids_washed_out_colours() {
     }
     // and the light theme still has colours, told apart: rigid and flexible
     let mut a = app("fig4d");
-    a.color = ColorMode::Light;
+    a.ui.color = ColorMode::Light;
     let t = draw(&mut a, 120, 40);
     let colours: std::collections::HashSet<Color> = t
         .backend()
@@ -406,7 +406,7 @@ fn the_selected_field_is_reversed_and_an_error_is_red() {
 /// `t` s.
 fn compare_view(id: &str, presses: usize, t: f64) -> App {
     let mut a = app(id);
-    a.cursor_t = t;
+    a.ui.cursor_t = t;
     for _ in 0..presses {
         dispatch(&mut a, Msg::Compare);
     }
@@ -431,7 +431,7 @@ fn compare_paper_grid() {
 /// fig4d with a heavier tip and a stiffer surface, against fig4d as loaded.
 fn edited_fig4d() -> App {
     let mut a = app("fig4d");
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     // Link panel: the tip mass is its ninth field
     for _ in 0..8 {
         dispatch(&mut a, Msg::Down);
@@ -505,7 +505,7 @@ fn exact_fig4a_with(extra: &[&str]) -> App {
     let p = common::preset("fig4a", &set);
     let p = p.check().expect("the exact inverse applies");
     let mut a = App::new(p, flexarm::presets::Origin::Embedded("fig4a".into()));
-    a.solve_time = Duration::from_micros(420);
+    a.results.solve_time = Duration::from_micros(420);
     a
 }
 
@@ -523,7 +523,7 @@ fn exact_inverse_window_and_forward_check() {
     // the forward check of the case with a pre-actuation of 1 s and 401
     // samples: the same windows, simulated in a fraction of the time
     let mut a = exact_fig4a_with(&["flex.preactuation_s=1", "trajectory.samples=401"]);
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     dispatch(&mut a, Msg::Forward);
     snap("forward_exact_fig4a_120x40", &mut a, 120, 40);
     snap("forward_exact_fig4a_80x24", &mut a, 80, 24);
@@ -546,14 +546,14 @@ fn the_views_draw_no_colour_without_colours_and_only_the_16_ansi_ones_with() {
     apps.push(forward_view("gentle-contact", 1.0));
     for a in &mut apps {
         for (w, h) in [(120, 40), (80, 24)] {
-            a.color = ColorMode::None;
+            a.ui.color = ColorMode::None;
             let t = draw(a, w, h);
-            let at = format!("{:?} {w}x{h}", a.views.view);
+            let at = format!("{:?} {w}x{h}", a.ui.view);
             for cell in t.backend().buffer().content() {
                 assert_eq!(cell.fg, Color::Reset, "{at}: fg at {:?}", cell.symbol());
                 assert_eq!(cell.bg, Color::Reset, "{at}: bg at {:?}", cell.symbol());
             }
-            a.color = ColorMode::Ansi16;
+            a.ui.color = ColorMode::Ansi16;
             let t = draw(a, w, h);
             for cell in t.backend().buffer().content() {
                 for c in [cell.fg, cell.bg] {
@@ -575,7 +575,7 @@ fn forward_view(id: &str, t: f64) -> App {
     use flexarm::engine::Workspace;
     use flexarm::tui::app::{compute, ViewsDone};
     let mut a = app(id);
-    a.cursor_t = t;
+    a.ui.cursor_t = t;
     let mut held = flexarm::tui::Holding::default();
     flexarm::tui::dispatch_with(&mut a, Msg::Forward, &mut held).expect("inline");
     let p = held
@@ -636,14 +636,14 @@ fn a_forward_check_that_fails_says_why_in_place() {
 /// chord model's 61.2), and the status bar names the model.
 fn hub_on_the_root_slope(w: u16, h: u16) {
     let mut a = app("fig4d");
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     for _ in 0..3 {
         dispatch(&mut a, Msg::NextPanel);
     }
     dispatch(&mut a, Msg::Down);
     dispatch(&mut a, Msg::Down);
     dispatch(&mut a, Msg::Step(1));
-    assert_eq!(a.params.flex.hub, flexarm::params::HubModel::Root);
+    assert_eq!(a.doc.params.flex.hub, flexarm::params::HubModel::Root);
     snap(&format!("hub_root_fig4d_{w}x{h}"), &mut a, w, h);
 }
 
@@ -667,7 +667,7 @@ fn exact_free_motion() -> App {
     let p = common::preset("free-motion", &set);
     let p = p.check().expect("the exact inverse applies");
     let mut a = App::new(p, flexarm::presets::Origin::Embedded("free-motion".into()));
-    a.solve_time = Duration::from_micros(420);
+    a.results.solve_time = Duration::from_micros(420);
     a
 }
 
@@ -681,7 +681,7 @@ fn main_exact_inverse() {
     let mut a = exact_free_motion();
     let [t0, t1] = a.time_span();
     assert!(t0 < -0.2 && t1 > 2.2, "{t0} {t1}");
-    a.cursor_t = -0.1;
+    a.ui.cursor_t = -0.1;
     snap("main_exact_free_motion_120x40", &mut a, 120, 40);
     let text = format!("{}", draw(&mut a, 120, 40).backend());
     assert!(text.contains("-0.283"), "{text}");
@@ -712,7 +712,7 @@ fn fig4d_with(set: &[&str]) -> App {
     let p = common::preset("fig4d", set);
     let p = p.check().expect("valid parameters");
     let mut a = App::new(p, flexarm::presets::Origin::Embedded("fig4d".into()));
-    a.solve_time = Duration::from_micros(420);
+    a.results.solve_time = Duration::from_micros(420);
     a
 }
 
@@ -751,8 +751,8 @@ fn huge_values_on_the_value_axis() {
 #[test]
 fn arm_drawing_without_colour() {
     let mut a = app("fig4d");
-    a.color = ColorMode::None;
-    a.cursor_t = 1.0;
+    a.ui.color = ColorMode::None;
+    a.ui.cursor_t = 1.0;
     let text = format!("{}", draw(&mut a, 120, 40).backend());
     assert!(text.contains('·'), "{text}");
     snap("arm_no_color_fig4d_120x40", &mut a, 120, 40);
@@ -784,7 +784,7 @@ fn no_colour_8_on_any_screen_in_either_theme() {
     screens.push(quit);
     for a in &mut screens {
         for mode in [ColorMode::Ansi16, ColorMode::Light] {
-            a.color = mode;
+            a.ui.color = mode;
             for (w, h) in [(120, 40), (80, 24)] {
                 let t = draw(a, w, h);
                 for cell in t.backend().buffer().content() {
@@ -792,7 +792,7 @@ fn no_colour_8_on_any_screen_in_either_theme() {
                         assert!(
                             !matches!(c, Color::DarkGray | Color::Indexed(8)),
                             "{mode:?} {w}x{h} {:?}: {c:?} at {:?}",
-                            a.views.view,
+                            a.ui.view,
                             cell.symbol()
                         );
                     }
@@ -846,7 +846,7 @@ fn vt100_draws_ascii_without_colour() {
     let caps = Capabilities::from_env(|k| (k == "TERM").then(|| "vt100".to_string()));
     assert_eq!((caps.unicode, caps.colors), (false, 0));
     let mut a = app("fig4d");
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     dispatch(&mut a, Msg::Resize(80, 24));
     let mut t = Terminal::new(TestBackend::new(80, 24)).expect("test terminal");
     t.draw(|f| flexarm::tui::view::render_for(&a, f.area(), f.buffer_mut(), caps))
@@ -871,6 +871,6 @@ fn long_preset_name_80x24() {
     let mut a = App::new(p.check().unwrap(), origin);
     a.modify_params(|p| p.surface.alpha_deg = 100.0).unwrap();
     dispatch(&mut a, Msg::Tick(Duration::ZERO));
-    a.cursor_t = 1.0;
+    a.ui.cursor_t = 1.0;
     snap("long_preset_name_80x24", &mut a, 80, 24);
 }

@@ -89,7 +89,7 @@ fn script_keys(script: &str) -> Vec<KeyEvent> {
 /// A mouse event at (`column`, `row`), pointing at what the frame of
 /// `app` drawn now has there, as the event loop looks it up.
 fn mouse(app: &mut App, kind: MouseKind, column: u16, row: u16) {
-    let area = ratatui::layout::Rect::new(0, 0, app.size.0, app.size.1);
+    let area = ratatui::layout::Rect::new(0, 0, app.ui.size.0, app.ui.size.1);
     let mut buf = ratatui::buffer::Buffer::empty(area);
     let hits = flexarm::tui::view::render_recorded(
         app,
@@ -106,10 +106,10 @@ fn a_preset_that_cannot_be_loaded_says_why_on_enter() {
     let dir = temp_dir("broken");
     std::fs::write(dir.join("broken.toml"), "[arm]\nl1 = \"long\"\n").unwrap();
     let mut app = App::with_preset("fig3a").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     press(&mut app, "p<End><Enter>");
-    let Mode::Picker(pk) = &app.mode else {
-        panic!("the picker stays open: {:?}", app.mode)
+    let Mode::Picker(pk) = &app.ui.mode else {
+        panic!("the picker stays open: {:?}", app.ui.mode)
     };
     let e = pk.error.as_deref().expect("a reason");
     assert!(e.starts_with("broken.toml cannot be loaded: "), "{e}");
@@ -117,8 +117,8 @@ fn a_preset_that_cannot_be_loaded_says_why_on_enter() {
     assert_eq!(app.preset_label(), "fig3a", "nothing loaded");
     // the reason is about that entry: moving away leaves it
     press(&mut app, "k");
-    let Mode::Picker(pk) = &app.mode else {
-        panic!("{:?}", app.mode)
+    let Mode::Picker(pk) = &app.ui.mode else {
+        panic!("{:?}", app.ui.mode)
     };
     assert_eq!(pk.error, None);
     let _ = std::fs::remove_dir_all(&dir);
@@ -134,57 +134,63 @@ fn temp_dir(name: &str) -> PathBuf {
 #[test]
 fn raising_alpha_from_90_to_120_on_fig4a_changes_the_summary_as_the_engine_says() {
     let mut app = App::with_preset("fig4a").unwrap();
-    let before = app.solution.summary.clone();
-    assert_eq!(app.params.surface.alpha_deg, 90.0);
+    let before = app.results.solution.summary.clone();
+    assert_eq!(app.doc.params.surface.alpha_deg, 90.0);
     // to the Surface panel, down to alpha, three times ten steps of 1 degree
     press(&mut app, "<Tab><Tab>j");
     assert_eq!(app.focused_field().key, "surface.alpha_deg");
     press(&mut app, "<S-Right>L<S-Right>");
     dispatch(&mut app, Msg::Tick(Duration::ZERO));
-    assert_eq!(app.params.surface.alpha_deg, 120.0);
+    assert_eq!(app.doc.params.surface.alpha_deg, 120.0);
 
     let mut expected = presets::load_embedded("fig4a").unwrap();
     expected.surface.alpha_deg = 120.0;
-    assert_eq!(app.params, expected);
+    assert_eq!(app.doc.params, expected);
     let sol = common::solve(&expected);
-    assert_eq!(app.solution.summary, sol.summary);
-    assert_eq!(app.solution.series, sol.series);
-    assert_ne!(app.solution.summary, before);
+    assert_eq!(app.results.solution.summary, sol.summary);
+    assert_eq!(app.results.solution.series, sol.series);
+    assert_ne!(app.results.solution.summary, before);
     // fig4d is the same case (rx = 1.4, alpha = 120)
     let fig4d = common::solve(&presets::load_embedded("fig4d").unwrap());
-    assert_eq!(app.solution.summary, fig4d.summary);
+    assert_eq!(app.results.solution.summary, fig4d.summary);
     // the paper's conclusion 2: separation only at 120 degrees
     assert_eq!(before.contact_intervals.len(), 1);
-    assert!(app.solution.summary.contact_intervals.len() >= 2);
+    assert!(app.results.solution.summary.contact_intervals.len() >= 2);
     assert!(app.modified());
 
     // undo takes the three edits back one by one
     press(&mut app, "u");
-    assert_eq!(app.params.surface.alpha_deg, 110.0);
+    assert_eq!(app.doc.params.surface.alpha_deg, 110.0);
     press(&mut app, "uu");
     dispatch(&mut app, Msg::Tick(Duration::ZERO));
-    assert_eq!(app.params, presets::load_embedded("fig4a").unwrap());
-    assert_eq!(app.solution.summary, before);
+    assert_eq!(app.doc.params, presets::load_embedded("fig4a").unwrap());
+    assert_eq!(app.results.solution.summary, before);
     assert!(!app.modified());
     press(&mut app, "u");
-    assert_eq!(app.params.surface.alpha_deg, 90.0);
+    assert_eq!(app.doc.params.surface.alpha_deg, 90.0);
 }
 
 #[test]
 fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     let mut app = App::with_preset("fig4a").unwrap();
-    let before = app.params.clone();
-    let series = app.solution.series.clone();
+    let before = app.doc.params.clone();
+    let series = app.results.solution.series.clone();
     // Link panel, fifth field: EI2; 1e-200 N·m², which overflows the run,
     // is outside its range and refused as it is typed
     press(&mut app, "jjjj<Enter><C-u>1e-200<Enter>");
-    assert_eq!(app.params, before, "the edit is not made");
-    assert!(app.history.is_empty(), "and not left in the undo history");
-    assert_eq!(app.solution.series, series, "the charts keep the last run");
-    let shown = format!("{:?}", app.notice);
+    assert_eq!(app.doc.params, before, "the edit is not made");
+    assert!(
+        app.doc.history.is_empty(),
+        "and not left in the undo history"
+    );
+    assert_eq!(
+        app.results.solution.series, series,
+        "the charts keep the last run"
+    );
+    let shown = format!("{:?}", app.ui.notice);
     assert!(shown.contains("out of range"), "{shown}");
     press(&mut app, "<Esc>");
-    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.ui.mode, Mode::Normal);
     // a workbench that would open on parameters that pass the check but
     // cannot be computed (the exact inverse of so soft a link) refuses to
     // start, saying why
@@ -203,16 +209,16 @@ fn an_in_range_value_whose_run_is_not_finite_is_undone() {
     assert!(app.start_error().is_none());
     // the workbench goes on working
     press(&mut app, "l");
-    assert!((app.params.arm.ei2 - (1.831 + 0.1)).abs() < 1e-12);
+    assert!((app.doc.params.arm.ei2 - (1.831 + 0.1)).abs() < 1e-12);
 }
 
 #[test]
 fn an_invalid_typed_value_leaves_params_unchanged() {
     let mut app = App::with_preset("fig4a").unwrap();
-    let before = app.params.clone();
+    let before = app.doc.params.clone();
     press(&mut app, "<Tab><Tab>j<Enter><C-u>abc<Enter>");
-    assert_eq!(app.params, before);
-    match &app.mode {
+    assert_eq!(app.doc.params, before);
+    match &app.ui.mode {
         Mode::Editing(ed) => {
             let e = ed.error.as_deref().unwrap();
             assert!(e.contains("surface.alpha_deg: abc is not a number"), "{e}");
@@ -221,15 +227,15 @@ fn an_invalid_typed_value_leaves_params_unchanged() {
     }
     // out of range, then fixed
     press(&mut app, "<C-u>180<Enter>");
-    assert_eq!(app.params, before);
+    assert_eq!(app.doc.params, before);
     press(&mut app, "<C-u>100<Enter>");
-    assert_eq!(app.mode, Mode::Normal);
-    assert_eq!(app.params.surface.alpha_deg, 100.0);
+    assert_eq!(app.ui.mode, Mode::Normal);
+    assert_eq!(app.doc.params.surface.alpha_deg, 100.0);
     // Esc cancels an entry
     press(&mut app, "<Enter><C-u>95<Esc>");
-    assert_eq!(app.params.surface.alpha_deg, 100.0);
-    assert_eq!(app.mode, Mode::Normal);
-    assert!(app.params.check().is_ok());
+    assert_eq!(app.doc.params.surface.alpha_deg, 100.0);
+    assert_eq!(app.ui.mode, Mode::Normal);
+    assert!(app.doc.params.check().is_ok());
 }
 
 #[test]
@@ -239,15 +245,15 @@ fn stepping_past_a_limit_stops_inside_and_says_so() {
     for _ in 0..10 {
         press(&mut app, "L");
     }
-    assert_eq!(app.params.surface.alpha_deg, 170.0);
+    assert_eq!(app.doc.params.surface.alpha_deg, 170.0);
     // alpha < 180 (open): ten more degrees would leave the range, so the
     // value stays at the last one inside, with a word why
     press(&mut app, "L");
-    assert_eq!(app.params.surface.alpha_deg, 170.0);
+    assert_eq!(app.doc.params.surface.alpha_deg, 170.0);
     assert!(
-        matches!(app.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("at its limit") && e.contains("alpha_deg < 180")),
+        matches!(app.ui.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("at its limit") && e.contains("alpha_deg < 180")),
         "{:?}",
-        app.notice
+        app.ui.notice
     );
 }
 
@@ -257,7 +263,7 @@ fn saving_again_to_the_same_file_lists_what_it_now_holds() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let mut app = App::with_preset("fig4a").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     // Surface panel, alpha: 90 → 91, saved; 91 → 92, saved to the same file
     press(&mut app, "<Tab><Tab>jl");
     press(&mut app, "s<C-u>case<Enter>");
@@ -269,7 +275,7 @@ fn saving_again_to_the_same_file_lists_what_it_now_holds() {
     );
     press(&mut app, "l");
     press(&mut app, "s<Enter>");
-    if matches!(app.mode, Mode::Confirm(_)) {
+    if matches!(app.ui.mode, Mode::Confirm(_)) {
         press(&mut app, "y");
     }
     let second = std::fs::read_to_string(&path).unwrap();
@@ -287,12 +293,12 @@ fn esc_on_a_refused_entry_takes_its_error_away() {
     let mut app = App::with_preset("fig4a").unwrap();
     press(&mut app, "<Tab><Tab>j<Enter>200<Enter>");
     assert!(matches!(
-        app.notice,
+        app.ui.notice,
         Some(flexarm::tui::app::Notice::Error(_))
     ));
     press(&mut app, "<Esc>");
-    assert_eq!(app.mode, Mode::Normal);
-    assert_eq!(app.notice, None, "no stale error");
+    assert_eq!(app.ui.mode, Mode::Normal);
+    assert_eq!(app.ui.notice, None, "no stale error");
 }
 
 #[test]
@@ -301,16 +307,16 @@ fn a_preset_is_saved_as_toml() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let mut app = App::with_preset("fig3a").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     press(&mut app, "l");
     // no extension: .toml is added
     press(&mut app, "s<C-u>mine<Enter>");
-    assert!(dir.join("mine.toml").is_file(), "{:?}", app.notice);
+    assert!(dir.join("mine.toml").is_file(), "{:?}", app.ui.notice);
     // another extension: refused, with the reason, nothing written
     press(&mut app, "l");
     press(&mut app, "s<C-u>other.txt<Enter>");
     assert!(
-        matches!(&app.mode, Mode::Prompt(p) if p.error.as_deref().is_some_and(|e| e.contains(".toml")))
+        matches!(&app.ui.mode, Mode::Prompt(p) if p.error.as_deref().is_some_and(|e| e.contains(".toml")))
     );
     assert!(!dir.join("other.txt").exists());
     let _ = std::fs::remove_dir_all(&dir);
@@ -323,22 +329,25 @@ fn a_typed_value_replaces_the_old_one_and_arrows_edit_it_in_place() {
     press(&mut app, "<Tab>");
     assert_eq!(app.focused_field().key, "trajectory.duration");
     press(&mut app, "<Enter>3<Enter>");
-    assert_eq!(app.params.trajectory.duration, 3.0, "3, not 2.03 or 3.03");
+    assert_eq!(
+        app.doc.params.trajectory.duration, 3.0,
+        "3, not 2.03 or 3.03"
+    );
     // an arrow keeps the value and edits it in place
     press(&mut app, "<Enter><Right>5<Enter>");
-    assert_eq!(app.params.trajectory.duration, 3.05);
+    assert_eq!(app.doc.params.trajectory.duration, 3.05);
     // Backspace edits in place too
     press(&mut app, "<Enter><BS>1<Enter>");
-    assert_eq!(app.params.trajectory.duration, 3.01);
+    assert_eq!(app.doc.params.trajectory.duration, 3.01);
     // a choice field is chosen with h/l, not typed
     press(&mut app, "jj");
     assert_eq!(app.focused_field().key, "trajectory.joint1.profile");
     press(&mut app, "<Enter>");
-    assert_eq!(app.mode, Mode::Normal, "no text entry for a choice");
+    assert_eq!(app.ui.mode, Mode::Normal, "no text entry for a choice");
     assert!(
-        matches!(app.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("cycloidal, cubic, quintic")),
+        matches!(app.ui.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("cycloidal, cubic, quintic")),
         "{:?}",
-        app.notice
+        app.ui.notice
     );
 }
 
@@ -350,15 +359,15 @@ fn enums_cycle_and_reset_returns_to_the_preset() {
     assert_eq!(app.focused_field().key, "trajectory.joint1.profile");
     press(&mut app, "l");
     assert_eq!(
-        app.params.trajectory.joint1.profile,
+        app.doc.params.trajectory.joint1.profile,
         flexarm::params::Profile::Cubic
     );
     press(&mut app, "r");
-    assert_eq!(app.params, app.baseline);
+    assert_eq!(app.doc.params, app.doc.baseline);
     // reset is an edit too: undo brings the change back
     press(&mut app, "u");
     assert_eq!(
-        app.params.trajectory.joint1.profile,
+        app.doc.params.trajectory.joint1.profile,
         flexarm::params::Profile::Cubic
     );
 }
@@ -367,11 +376,11 @@ fn enums_cycle_and_reset_returns_to_the_preset() {
 fn save_then_reload_through_the_picker_and_export_csv() {
     let dir = temp_dir("save");
     let mut app = App::with_preset("fig4a").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     press(&mut app, "<Tab><Tab>jLL");
-    let edited = app.params.clone();
+    let edited = app.doc.params.clone();
     press(&mut app, "s");
-    match &app.mode {
+    match &app.ui.mode {
         Mode::Prompt(p) => assert_eq!(p.text, "fig4a-edited.toml"),
         other => panic!("{other:?}"),
     }
@@ -396,16 +405,19 @@ fn save_then_reload_through_the_picker_and_export_csv() {
     // saving again asks before overwriting; n closes the prompt, so the
     // next key is not typed into the file name
     press(&mut app, "s<Enter>");
-    assert!(matches!(app.mode, Mode::Confirm(Confirm::Overwrite { .. })));
+    assert!(matches!(
+        app.ui.mode,
+        Mode::Confirm(Confirm::Overwrite { .. })
+    ));
     press(&mut app, "n");
-    assert_eq!(app.mode, Mode::Normal);
-    assert!(format!("{:?}", app.notice).contains("not overwritten"));
+    assert_eq!(app.ui.mode, Mode::Normal);
+    assert!(format!("{:?}", app.ui.notice).contains("not overwritten"));
 
     // load another preset, then the saved file from the picker
     let mut other = App::with_preset("fig3a").unwrap();
-    other.cwd = dir.clone();
+    other.ui.cwd = dir.clone();
     press(&mut other, "p");
-    let Mode::Picker(pk) = &other.mode else {
+    let Mode::Picker(pk) = &other.ui.mode else {
         panic!("picker expected")
     };
     let k = pk
@@ -418,13 +430,13 @@ fn save_then_reload_through_the_picker_and_export_csv() {
         press(&mut other, "j");
     }
     press(&mut other, "<Enter>");
-    assert_eq!(other.mode, Mode::Normal);
-    assert_eq!(other.params, edited);
+    assert_eq!(other.ui.mode, Mode::Normal);
+    assert_eq!(other.doc.params, edited);
     assert_eq!(other.preset_label(), "fig4a-edited.toml");
 
     // export
     press(&mut other, "e");
-    match &other.mode {
+    match &other.ui.mode {
         // beside the preset file that is loaded
         Mode::Prompt(p) => assert_eq!(p.text, dir.join("fig4a-edited.csv").display().to_string()),
         m => panic!("{m:?}"),
@@ -452,17 +464,17 @@ fn saving_keeps_the_users_own_text_and_a_failed_save_changes_nothing() {
     std::fs::write(&path, mine.to_toml_string()).unwrap();
     let (p, origin) = presets::load(path.to_str().unwrap()).unwrap();
     let mut app = App::new(p.check().unwrap(), origin);
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     // a failed save first: nothing about the parameters changes
     press(&mut app, "l");
-    let edited = app.params.clone();
+    let edited = app.doc.params.clone();
     press(&mut app, "s<C-u>");
     for c in "no-such-dir/x.toml".chars() {
         press(&mut app, &c.to_string());
     }
     press(&mut app, "<Enter>");
     assert_eq!(
-        app.params, edited,
+        app.doc.params, edited,
         "a failed save leaves the parameters alone"
     );
     press(&mut app, "<Esc>");
@@ -495,12 +507,12 @@ fn saving_keeps_the_users_own_text_and_a_failed_save_changes_nothing() {
 fn a_bad_save_path_is_reported_and_nothing_written() {
     let dir = temp_dir("badsave");
     let mut app = App::with_preset("fig4a").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     press(&mut app, "s<C-u>no-such-dir");
     // type a separator through the script as a plain char
     dispatch(&mut app, Msg::Input('/'));
     press(&mut app, "x.toml<Enter>");
-    match &app.mode {
+    match &app.ui.mode {
         Mode::Prompt(p) => assert!(p.error.as_deref().unwrap().contains("does not exist")),
         m => panic!("{m:?}"),
     }
@@ -513,21 +525,21 @@ fn a_bad_save_path_is_reported_and_nothing_written() {
 fn loading_over_edits_asks_first() {
     let dir = temp_dir("discard");
     let mut app = App::with_preset("fig3a").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     press(&mut app, "l");
     press(&mut app, "pj<Enter>");
-    assert!(matches!(app.mode, Mode::Confirm(Confirm::Discard(_))));
+    assert!(matches!(app.ui.mode, Mode::Confirm(Confirm::Discard(_))));
     press(&mut app, "n");
     assert_eq!(app.preset_label(), "fig3a");
     press(&mut app, "pj<Enter>y");
     assert_eq!(app.preset_label(), "fig3b");
     assert!(!app.modified());
     // loading is undoable: u goes back to fig3a with its edit
-    let fig3b = app.params.clone();
+    let fig3b = app.doc.params.clone();
     press(&mut app, "u");
     assert_eq!(app.preset_label(), "fig3a");
     assert!(app.modified(), "fig3a with the edit made before loading");
-    assert_ne!(app.params, fig3b);
+    assert_ne!(app.doc.params, fig3b);
     press(&mut app, "u");
     assert!(!app.modified(), "and one more u undoes that edit");
     let _ = std::fs::remove_dir_all(&dir);
@@ -537,7 +549,7 @@ fn loading_over_edits_asks_first() {
 fn quit_with_edits_asks_and_ctrl_c_twice_quits() {
     let mut app = App::with_preset("fig3a").unwrap();
     assert_eq!(press(&mut app, "l<C-c>"), None);
-    assert_eq!(app.mode, Mode::Confirm(Confirm::Quit));
+    assert_eq!(app.ui.mode, Mode::Confirm(Confirm::Quit));
     assert_eq!(press(&mut app, "<C-c>"), Some(Quit::KeepingEdits));
 }
 
@@ -546,9 +558,9 @@ fn cursor_keys_and_mouse() {
     let mut app = App::with_preset("fig3a").unwrap();
     dispatch(&mut app, Msg::Resize(120, 40));
     press(&mut app, "]]}");
-    assert!((app.cursor_t - 0.24).abs() < 1e-12);
+    assert!((app.ui.cursor_t - 0.24).abs() < 1e-12);
     press(&mut app, "[");
-    assert!((app.cursor_t - 0.22).abs() < 1e-12);
+    assert!((app.ui.cursor_t - 0.22).abs() < 1e-12);
     press(&mut app, "<End>");
     assert_eq!(app.cursor_index(), 2000);
     // a click in the middle of the force chart's plot
@@ -562,14 +574,14 @@ fn cursor_keys_and_mouse() {
         plot.x + plot.width / 2,
         plot.y + 1,
     );
-    assert!((app.cursor_t - 1.0).abs() < 0.1, "{}", app.cursor_t);
+    assert!((app.ui.cursor_t - 1.0).abs() < 0.1, "{}", app.ui.cursor_t);
     // a click on the Surface panel's third field
     let sp = screen.panels[2].rect;
     mouse(&mut app, MouseKind::Down, sp.x + 3, sp.y + 3);
     assert_eq!(app.focused_field().key, "surface.stiffness");
     // mouse capture off: clicks do nothing
     press(&mut app, "m");
-    assert!(!app.mouse_capture);
+    assert!(!app.ui.mouse_capture);
     mouse(&mut app, MouseKind::Down, sp.x + 3, sp.y + 1);
     assert_eq!(app.focused_field().key, "surface.stiffness");
 }
@@ -578,13 +590,13 @@ fn cursor_keys_and_mouse() {
 fn playback_runs_in_real_time_and_stops_at_the_end() {
     let mut app = App::with_preset("fig3a").unwrap();
     press(&mut app, " ");
-    assert!(app.playing);
+    assert!(app.ui.playing);
     dispatch(&mut app, Msg::Tick(Duration::from_millis(250)));
-    assert!((app.cursor_t - 0.25).abs() < 1e-12);
+    assert!((app.ui.cursor_t - 0.25).abs() < 1e-12);
     press(&mut app, " ");
-    assert!(!app.playing);
+    assert!(!app.ui.playing);
     dispatch(&mut app, Msg::Tick(Duration::from_millis(250)));
-    assert!((app.cursor_t - 0.25).abs() < 1e-12);
+    assert!((app.ui.cursor_t - 0.25).abs() < 1e-12);
 }
 
 #[test]
@@ -596,10 +608,10 @@ fn solves_are_left_to_the_worker_and_results_applied() {
         flexarm::tui::dispatch_with(&mut app, msg, &mut held).expect("inline");
     }
     assert!(app.solving());
-    assert_eq!(app.solved_params.surface.alpha_deg, 90.0);
+    assert_eq!(app.results.solved_params.surface.alpha_deg, 90.0);
     let job = held.solves.pop().expect("a solve asked for");
-    assert_eq!(job.params, app.params);
-    let p = app.params.clone();
+    assert_eq!(job.params, app.doc.params);
+    let p = app.doc.params.clone();
     let s = Solved {
         generation: job.generation,
         solution: Ok(common::solve(&p)),
@@ -609,7 +621,7 @@ fn solves_are_left_to_the_worker_and_results_applied() {
     };
     dispatch(&mut app, Msg::Solved(Box::new(s)));
     assert!(!app.solving());
-    assert_eq!(app.solved_params.surface.alpha_deg, 100.0);
+    assert_eq!(app.results.solved_params.surface.alpha_deg, 100.0);
 }
 
 #[test]
@@ -617,13 +629,13 @@ fn ctrl_c_quits_from_every_mode() {
     for script in ["?", "p", "s", "e", "<Enter>"] {
         let mut app = App::with_preset("fig3a").unwrap();
         press(&mut app, script);
-        assert_ne!(app.mode, Mode::Normal, "{script}");
+        assert_ne!(app.ui.mode, Mode::Normal, "{script}");
         assert!(press(&mut app, "<C-c>").is_some(), "Ctrl-C after {script}");
     }
     // with edits it asks, from a dialog too
     let mut app = App::with_preset("fig3a").unwrap();
     press(&mut app, "ls<C-c>");
-    assert_eq!(app.mode, Mode::Confirm(Confirm::Quit));
+    assert_eq!(app.ui.mode, Mode::Confirm(Confirm::Quit));
     assert_eq!(press(&mut app, "n"), None);
 }
 
@@ -631,7 +643,7 @@ fn ctrl_c_quits_from_every_mode() {
 fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     let dir = temp_dir("figure");
     let mut app = App::with_preset("fig4d").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     // each view has its own default name, beside where e writes the CSV
     for (keys, name, panels) in [
         ("", "fig4d.svg", 4),
@@ -640,13 +652,13 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     ] {
         press(&mut app, keys);
         press(&mut app, "x");
-        match &app.mode {
+        match &app.ui.mode {
             Mode::Prompt(p) => assert_eq!(p.text, name),
             other => panic!("{other:?}"),
         }
         press(&mut app, "<Enter>");
-        assert_eq!(app.mode, Mode::Normal, "{name}: the prompt closes");
-        let notice = format!("{:?}", app.notice);
+        assert_eq!(app.ui.mode, Mode::Normal, "{name}: the prompt closes");
+        let notice = format!("{:?}", app.ui.notice);
         assert!(
             notice.contains(&format!("figure written to {}", dir.join(name).display())),
             "{notice}"
@@ -667,14 +679,14 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     // status line, with no prompt opened
     press(&mut app, "c");
     press(&mut app, "x");
-    assert_eq!(app.mode, Mode::Normal);
-    let notice = format!("{:?}", app.notice);
+    assert_eq!(app.ui.mode, Mode::Normal);
+    let notice = format!("{:?}", app.ui.notice);
     assert!(notice.contains("nothing is edited"), "{notice}");
     // the heat map, once computed: its cells and the best case
     press(&mut app, "<Esc>g");
     dispatch(&mut app, Msg::Tick(Duration::ZERO));
     press(&mut app, "x");
-    match &app.mode {
+    match &app.ui.mode {
         Mode::Prompt(p) => assert_eq!(p.text, "fig4d-heatmap.svg"),
         other => panic!("{other:?}"),
     }
@@ -688,14 +700,14 @@ fn x_writes_the_view_on_screen_as_svg_next_to_the_csv_and_names_it() {
     );
     // a map still on the worker is not drawn: the prompt says to wait
     let mut waiting = App::with_preset("fig4d").unwrap();
-    waiting.cwd = dir.clone();
+    waiting.ui.cwd = dir.clone();
     press_held(
         &mut waiting,
         "gx<Enter>",
         &mut flexarm::tui::Holding::default(),
     );
-    let Mode::Prompt(p) = &waiting.mode else {
-        panic!("{:?}", waiting.mode)
+    let Mode::Prompt(p) = &waiting.ui.mode else {
+        panic!("{:?}", waiting.ui.mode)
     };
     let e = p.error.as_deref().unwrap_or("");
     assert!(e.contains("still being computed"), "{e}");
@@ -712,9 +724,9 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     // solves are done at once, as they do not matter here)
     let mut held = flexarm::tui::Holding::default();
     press_held(&mut app, "v", &mut held);
-    assert_eq!(app.views.view, View::Forward);
+    assert_eq!(app.ui.view, View::Forward);
     let first = held.views.pop().expect("a simulation asked of the worker");
-    assert_eq!(first.work, Work::Forward(Box::new(app.params.clone())));
+    assert_eq!(first.work, Work::Forward(Box::new(app.doc.params.clone())));
     assert!(
         current(&app).is_none(),
         "nothing simulated on the input path"
@@ -725,7 +737,7 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     assert_eq!(app.focused_field().key, "surface.rx");
     let second = held.views.pop().expect("a newer request");
     assert_ne!(second.id, first.id);
-    assert_eq!(second.work, Work::Forward(Box::new(app.params.clone())));
+    assert_eq!(second.work, Work::Forward(Box::new(app.doc.params.clone())));
     assert_ne!(second.work, first.work);
     // the first answer, coming late, is dropped: never shown for the
     // edited parameters
@@ -760,13 +772,13 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
     assert!(sim.runs.iter().all(|r| r.tip.max > 0.0 && r.tip.max < 1.0));
     // Esc goes back to the single case and asks for nothing
     press_held(&mut app, "<Esc>", &mut held);
-    assert_eq!(app.views.view, View::Single);
+    assert_eq!(app.ui.view, View::Single);
     assert!(app.jobs.view.is_none());
     // v again, nothing edited since: the held simulation at once; v leaves
     press_held(&mut app, "v", &mut held);
     assert!(current(&app).is_some() && app.jobs.view.is_none());
     press_held(&mut app, "v", &mut held);
-    assert_eq!(app.views.view, View::Single);
+    assert_eq!(app.ui.view, View::Single);
     // an edit in the single case asks for nothing; v then asks again
     press_held(&mut app, "l", &mut held);
     assert!(app.jobs.view.is_none());
@@ -779,17 +791,17 @@ fn v_opens_the_forward_check_esc_closes_it_and_an_edit_asks_for_a_new_simulation
 fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
     let dir = temp_dir("forward-figure");
     let mut app = App::with_preset("gentle-contact").unwrap();
-    app.cwd = dir.clone();
+    app.ui.cwd = dir.clone();
     // simulated inline (background off), as the worker would
     press(&mut app, "v}x");
-    match &app.mode {
+    match &app.ui.mode {
         Mode::Prompt(p) => assert_eq!(p.text, "gentle-contact-forward.svg"),
         other => panic!("{other:?}"),
     }
     press(&mut app, "<Enter>");
-    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.ui.mode, Mode::Normal);
     let path = dir.join("gentle-contact-forward.svg");
-    let notice = format!("{:?}", app.notice);
+    let notice = format!("{:?}", app.ui.notice);
     assert!(
         notice.contains(&format!("figure written to {}", path.display())),
         "{notice}"
@@ -838,14 +850,14 @@ fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
     assert!(long >= 5, "{long} long polylines");
     // while a simulation is on the worker, the prompt says to wait
     let mut waiting = App::with_preset("gentle-contact").unwrap();
-    waiting.cwd = dir.clone();
+    waiting.ui.cwd = dir.clone();
     press_held(
         &mut waiting,
         "vx<Enter>",
         &mut flexarm::tui::Holding::default(),
     );
-    let Mode::Prompt(p) = &waiting.mode else {
-        panic!("{:?}", waiting.mode)
+    let Mode::Prompt(p) = &waiting.ui.mode else {
+        panic!("{:?}", waiting.ui.mode)
     };
     let e = p.error.as_deref().unwrap_or("");
     assert!(e.contains("still being simulated"), "{e}");
@@ -858,34 +870,34 @@ fn the_hub_model_is_chosen_in_the_flexible_panel_like_any_other_choice() {
     use flexarm::tui::app::Notice;
     let mut app = App::with_preset("fig4d").unwrap();
     dispatch(&mut app, Msg::Resize(120, 40));
-    let chord = app.arm_omega1.expect("the arm's frequency");
+    let chord = app.results.arm_omega1.expect("the arm's frequency");
     // the Flexible panel, its "Hub turns with" row, the next choice
     press(&mut app, "<Tab><Tab><Tab>jj");
     assert_eq!(app.focused_field().key, "flex.hub");
     press(&mut app, "l");
-    assert_eq!(app.params.flex.hub, HubModel::Root);
+    assert_eq!(app.doc.params.flex.hub, HubModel::Root);
     // solved with it, and the arm's lowest frequency is the root model's
     // (docs/model.md §13: 61.2 rad/s with the chord, 13.9 on the root slope)
-    assert_eq!(app.solved_params.flex.hub, HubModel::Root);
-    let root = app.arm_omega1.expect("the arm's frequency");
+    assert_eq!(app.results.solved_params.flex.hub, HubModel::Root);
+    let root = app.results.arm_omega1.expect("the arm's frequency");
     assert!((chord - 61.2).abs() < 0.05, "{chord}");
     assert!((root - 13.9).abs() < 0.05, "{root}");
     // the method is kept but not used with the root model: a step says so
     press(&mut app, "k");
     assert_eq!(app.focused_field().key, "flex.method");
     press(&mut app, "l");
-    assert_eq!(app.params.flex.method, Method::AssumedModes);
+    assert_eq!(app.doc.params.flex.method, Method::AssumedModes);
     assert!(
-        matches!(&app.notice, Some(Notice::Info(m)) if m.contains("not used with flex.hub = root")),
+        matches!(&app.ui.notice, Some(Notice::Info(m)) if m.contains("not used with flex.hub = root")),
         "{:?}",
-        app.notice
+        app.ui.notice
     );
     // back to the chord with h, and u undoes it
     press(&mut app, "jh");
-    assert_eq!(app.params.flex.hub, HubModel::Chord);
-    assert_eq!(app.arm_omega1, Some(chord));
+    assert_eq!(app.doc.params.flex.hub, HubModel::Chord);
+    assert_eq!(app.results.arm_omega1, Some(chord));
     press(&mut app, "u");
-    assert_eq!(app.params.flex.hub, HubModel::Root);
+    assert_eq!(app.doc.params.flex.hub, HubModel::Root);
 }
 
 #[test]
@@ -901,14 +913,14 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
     press(&mut app, "j");
     assert_eq!(app.focused_field().key, "flex.inverse");
     press(&mut app, "l");
-    assert_eq!(app.params.flex.inverse, Inverse::OnePass);
+    assert_eq!(app.doc.params.flex.inverse, Inverse::OnePass);
     assert!(
-        matches!(&app.notice, Some(Notice::Error(m)) if m.contains("cubic") && m.contains("quintic or cycloidal")),
+        matches!(&app.ui.notice, Some(Notice::Error(m)) if m.contains("cubic") && m.contains("quintic or cycloidal")),
         "{:?}",
-        app.notice
+        app.ui.notice
     );
     // with quintic profiles it is taken, and the run starts before t = 0
-    let mut p = app.params.params().clone();
+    let mut p = app.doc.params.params().clone();
     p.trajectory.joint1.profile = Profile::Quintic;
     p.trajectory.joint2.profile = Profile::Quintic;
     let mut app = App::new(
@@ -919,14 +931,19 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
     press(&mut app, "<Tab><Tab><Tab>jjj");
     assert_eq!(app.focused_field().key, "flex.inverse");
     press(&mut app, "l");
-    assert_eq!(app.params.flex.inverse, Inverse::Exact);
-    assert_eq!(app.solved_params.flex.inverse, Inverse::Exact);
-    let window = app.solution.summary.exact.expect("the exact window");
-    assert!(app.solution.series.t[0] < 0.0 && window.preactuation_s > 0.0);
+    assert_eq!(app.doc.params.flex.inverse, Inverse::Exact);
+    assert_eq!(app.results.solved_params.flex.inverse, Inverse::Exact);
+    let window = app
+        .results
+        .solution
+        .summary
+        .exact
+        .expect("the exact window");
+    assert!(app.results.solution.series.t[0] < 0.0 && window.preactuation_s > 0.0);
     // the hub cannot go back to the chord while the inverse is exact
     press(&mut app, "kh");
-    assert_eq!(app.params.flex.hub, flexarm::params::HubModel::Root);
-    assert!(matches!(&app.notice, Some(Notice::Error(m)) if m.contains("flex.hub = root")));
+    assert_eq!(app.doc.params.flex.hub, flexarm::params::HubModel::Root);
+    assert!(matches!(&app.ui.notice, Some(Notice::Error(m)) if m.contains("flex.hub = root")));
 }
 
 /// The forward check of an exact-inverse run (fig4a, alpha 113°, the hub on
@@ -966,7 +983,14 @@ fn the_forward_checks_figures_and_chart_say_their_windows() {
     let sim = run.as_ref().as_ref().expect("simulated").clone();
     let window = app.time_span();
     assert_eq!(window, [-0.25 * t, 1.25 * t]);
-    let fig = ForwardFigure::of_window("fig4a", &app.params, &app.solution, &sim, 0.0, window);
+    let fig = ForwardFigure::of_window(
+        "fig4a",
+        &app.doc.params,
+        &app.results.solution,
+        &sim,
+        0.0,
+        window,
+    );
     assert_eq!(fig.time.range, window);
     assert!(
         fig.window_note.contains("figures over the motion [0, T]"),
@@ -988,13 +1012,20 @@ fn the_forward_checks_figures_and_chart_say_their_windows() {
         assert!(top <= fig.error_axis.range[1] + 1e-9);
     }
     // the default figure is of the same window
-    let default = ForwardFigure::of("fig4a", &app.params, &app.solution, &sim, 0.0);
+    let default = ForwardFigure::of("fig4a", &app.doc.params, &app.results.solution, &sim, 0.0);
     assert_eq!(default.time.range, window);
     // the whole simulation on request
     dispatch(&mut app, Msg::WholeWindow);
     let whole = app.time_span();
     assert_eq!(whole, [s0, s1]);
-    let fig = ForwardFigure::of_window("fig4a", &app.params, &app.solution, &sim, 0.0, whole);
+    let fig = ForwardFigure::of_window(
+        "fig4a",
+        &app.doc.params,
+        &app.results.solution,
+        &sim,
+        0.0,
+        whole,
+    );
     assert_eq!(fig.time.range, whole);
     // the view: the table's header and the chart's title say [0, T]
     let area = ratatui::layout::Rect::new(0, 0, 120, 40);
@@ -1102,13 +1133,18 @@ fn the_pre_actuation_has_a_row_in_the_flexible_panel() {
         .find(|l| l.contains("Pre-actuation"))
         .expect("a row");
     assert!(row.contains("auto"), "{row}");
-    let window = app.solution.summary.exact.expect("the exact window");
+    let window = app
+        .results
+        .solution
+        .summary
+        .exact
+        .expect("the exact window");
     // to the row: the last of the Flexible panel
     press(&mut app, "<Tab><Tab><Tab>");
     while app.focused_field().key != "flex.preactuation_s" {
         press(&mut app, "j");
     }
     press(&mut app, "l");
-    let set = app.params.flex.preactuation_s.expect("a value now");
+    let set = app.doc.params.flex.preactuation_s.expect("a value now");
     assert!((set - (window.preactuation_s + 0.01)).abs() < 1e-9, "{set}");
 }

@@ -30,7 +30,7 @@ pub(super) fn open(spec: &str, set: &[String], theme: Option<&str>) -> Result<()
     if let Some(message) = app.start_error() {
         return Err(bad(message));
     }
-    app.color = crate::tui::app::ColorMode::choose(theme);
+    app.ui.color = crate::tui::app::ColorMode::choose(theme);
     // edits kept when an earlier session was interrupted: offer them
     if let Some(dir) = crate::presets::recovery::state_dir() {
         app.offer_kept_edits(&dir);

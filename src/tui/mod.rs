@@ -1,17 +1,20 @@
 //! The terminal workbench: set the terminal up, run the event loop, restore
 //! the terminal on quit, on error and on panic.
 //!
-//! State and its changes live in [`app`] (no terminal or file I/O), drawing
-//! in [`view`] (a pure function of the state), the key mapping in [`keys`].
-//! This file is the thin loop around them: wait for a key, a signal or a
-//! worker's answer (with a timeout, so that playback animates), turn it into
-//! a [`app::Msg`], [`dispatch`] it ([`app::update`], then the file I/O it
-//! asks for, answered by messages), draw. Every solve goes to the solver
-//! thread, and every compare view, heat map and forward check to the view
-//! worker ([`view_worker`]): nothing is computed on the thread that reads
-//! keys and signals, so `q`, Ctrl-C and every signal are answered at once
-//! whatever runs. Ctrl-Z and SIGTSTP suspend with the terminal restored;
-//! SIGCONT sets it up again.
+//! State and its changes live in [`app`] (no terminal or file I/O, no
+//! computation), drawing in [`view`] (a pure function of the state), the
+//! key table in [`keys`]. [`app::update`] turns each message into the
+//! effects it asks for, and an [`Executor`] performs them ([`dispatch_with`]):
+//! the inline one ([`Inline`], [`dispatch`]) for tests; the event loop's
+//! (`program.rs`) does the file I/O at once, every solve and every compare
+//! view, heat map and forward check on a worker thread (`worker.rs`: newest
+//! wins, a replaced job stopped part-way), and the terminal's effects on the
+//! terminal. This file is the thin loop around them: wait for a key, a
+//! signal or a worker's message (with a timeout, so that playback animates),
+//! turn it into a [`app::Msg`], dispatch it, draw when the frame changed.
+//! Nothing is computed on the thread that reads keys and signals, so `q`,
+//! Ctrl-C and every signal are answered at once whatever runs. Ctrl-Z and
+//! SIGTSTP suspend with the terminal restored; SIGCONT sets it up again.
 //!
 //! Terminal events are read on a thread of their own. crossterm's reader
 //! spins without returning once the terminal is gone (crossterm issue #793:
@@ -104,10 +107,10 @@ pub fn run(mut app: App) -> anyhow::Result<()> {
     let caps = theme::Capabilities::from_env(|k| std::env::var(k).ok());
     caps.install();
     if caps.colors == 0 {
-        app.color = app::ColorMode::None;
+        app.ui.color = app::ColorMode::None;
     }
     if let Ok(cwd) = std::env::current_dir() {
-        app.cwd = cwd;
+        app.ui.cwd = cwd;
     }
     // a terminating signal is noted here and acted on by the event loop,
     // which then returns through the same restore as a quit, the edits
@@ -165,10 +168,12 @@ fn keep_edits(app: &App, signal: i32) -> Interrupted {
     };
     if app.modified() {
         match crate::presets::recovery::state_dir() {
-            Some(dir) => match crate::presets::recovery::save(&dir, &app.params, &app.origin) {
-                Ok(path) => out.recovered = Some(path),
-                Err(e) => out.error = Some(format!("{}: {e}", dir.display())),
-            },
+            Some(dir) => {
+                match crate::presets::recovery::save(&dir, &app.doc.params, &app.doc.origin) {
+                    Ok(path) => out.recovered = Some(path),
+                    Err(e) => out.error = Some(format!("{}: {e}", dir.display())),
+                }
+            }
             None => out.error = Some("neither XDG_STATE_HOME nor HOME is set".to_string()),
         }
     }
@@ -266,7 +271,7 @@ fn event_loop(
         }
         // keys, signals and the workers' messages wake the loop themselves;
         // the frame period while playing
-        let timeout = if app.playing { FRAME } else { IDLE };
+        let timeout = if app.ui.playing { FRAME } else { IDLE };
         let mut next = match woken.recv_timeout(timeout) {
             Ok(wake) => Some(wake),
             Err(mpsc::RecvTimeoutError::Timeout) => None,

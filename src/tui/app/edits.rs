@@ -9,49 +9,50 @@ impl App {
     /// Keep `undo` for `u`, dropping the oldest beyond [`HISTORY_LIMIT`]; a
     /// new edit or load ends what could be redone.
     pub(super) fn remember(&mut self, undo: Undo) {
-        self.redo.clear();
+        self.doc.redo.clear();
         self.keep_for_undo(undo);
     }
 
     fn keep_for_undo(&mut self, undo: Undo) {
-        self.history.push(undo);
-        if self.history.len() > HISTORY_LIMIT {
-            self.history.remove(0);
+        self.doc.history.push(undo);
+        if self.doc.history.len() > HISTORY_LIMIT {
+            self.doc.history.remove(0);
         }
     }
 
     /// Replace the parameters with `p`, remembering the old ones for undo,
     /// and recompute.
     pub(super) fn accept(&mut self, p: Checked) {
-        if p == self.params {
+        if p == self.doc.params {
             return;
         }
-        let old = std::mem::replace(&mut self.params, p);
+        let old = std::mem::replace(&mut self.doc.params, p);
         self.remember(Undo {
             params: old,
             before_load: None,
         });
-        if matches!(self.notice, Some(Notice::Error(_))) {
-            self.notice = None;
+        if matches!(self.ui.notice, Some(Notice::Error(_))) {
+            self.ui.notice = None;
         }
         self.request_solve();
     }
 
     /// Show `e` as the last error.
     pub(super) fn error(&mut self, e: impl std::fmt::Display) {
-        self.notice = Some(Notice::Error(e.to_string()));
+        self.ui.notice = Some(Notice::Error(e.to_string()));
     }
 
     /// Show `m` as something done.
     pub(super) fn info(&mut self, m: impl std::fmt::Display) {
-        self.notice = Some(Notice::Info(m.to_string()));
+        self.ui.notice = Some(Notice::Info(m.to_string()));
     }
 
     /// Step the focused field `steps` times (refused beyond its range).
     pub(super) fn step(&mut self, steps: i32) {
         let f = self.focused_field();
-        let before = f.get(&self.params);
-        let (v, cut) = f.step_within_auto(&self.params, steps, engine_auto(f, &self.params));
+        let before = f.get(&self.doc.params);
+        let (v, cut) =
+            f.step_within_auto(&self.doc.params, steps, engine_auto(f, &self.doc.params));
         if v == before {
             if cut {
                 self.info(format!(
@@ -101,11 +102,11 @@ impl App {
             Kind::Choice(options) => options.len() as i32,
             _ => 2,
         };
-        let before = f.get(&self.params);
+        let before = f.get(&self.doc.params);
         let dir = steps.signum();
         let mut skipped = Vec::new();
         for k in 0..n {
-            let (v, _) = f.step_within(&self.params, steps + dir * k);
+            let (v, _) = f.step_within(&self.doc.params, steps + dir * k);
             if v == before {
                 return None;
             }
@@ -124,14 +125,15 @@ impl App {
         // an edit whose run could not be computed was taken back already
         // (App::refuse): nothing to undo in it
         while self
+            .doc
             .history
             .last()
-            .is_some_and(|u| u.before_load.is_none() && u.params == self.params)
+            .is_some_and(|u| u.before_load.is_none() && u.params == self.doc.params)
         {
-            self.history.pop();
+            self.doc.history.pop();
         }
-        let Some(u) = self.history.pop() else {
-            self.info(if self.redo.is_empty() {
+        let Some(u) = self.doc.history.pop() else {
+            self.info(if self.doc.redo.is_empty() {
                 "nothing to undo"
             } else {
                 "nothing more to undo (U redoes)"
@@ -148,8 +150,8 @@ impl App {
         } else {
             format!("undone: {changes}")
         };
-        self.redo.push(inverse);
-        let more = match self.history.len() {
+        self.doc.redo.push(inverse);
+        let more = match self.doc.history.len() {
             0 => "nothing more to undo".to_string(),
             n => format!("{n} more to undo"),
         };
@@ -158,7 +160,7 @@ impl App {
 
     /// `U` / Ctrl-R: what the last `u` undid, done again.
     pub(super) fn redo(&mut self) {
-        let Some(r) = self.redo.pop() else {
+        let Some(r) = self.doc.redo.pop() else {
             self.info("nothing to redo");
             return;
         };
@@ -169,7 +171,7 @@ impl App {
             format!("redone: {changes}")
         };
         self.keep_for_undo(inverse);
-        let more = match self.redo.len() {
+        let more = match self.doc.redo.len() {
             0 => String::new(),
             n => format!(" ({n} more to redo)"),
         };
@@ -179,20 +181,20 @@ impl App {
     /// Go to the state `to` keeps, recomputed; the step back and the fields
     /// changed, in words.
     fn go_to(&mut self, to: Undo) -> (Undo, String) {
-        let changes = changes(&self.params, &to.params);
+        let changes = changes(&self.doc.params, &to.params);
         let before_load = to.before_load.map(|b| {
             let (origin, baseline) = *b;
             Box::new((
-                std::mem::replace(&mut self.origin, origin),
-                std::mem::replace(&mut self.baseline, baseline),
+                std::mem::replace(&mut self.doc.origin, origin),
+                std::mem::replace(&mut self.doc.baseline, baseline),
             ))
         });
         let inverse = Undo {
-            params: std::mem::replace(&mut self.params, to.params),
+            params: std::mem::replace(&mut self.doc.params, to.params),
             before_load,
         };
-        if matches!(self.notice, Some(Notice::Error(_))) {
-            self.notice = None;
+        if matches!(self.ui.notice, Some(Notice::Error(_))) {
+            self.ui.notice = None;
         }
         self.request_solve();
         (inverse, changes)
@@ -201,18 +203,18 @@ impl App {
     /// After an edit of `f`: if another setting makes it unused, say that
     /// the value is kept but not used (the panel shows what is used).
     pub(super) fn say_if_unused(&mut self, f: &Field) {
-        if let Some(u) = f.unused(&self.params) {
-            let v = f.get(&self.params);
+        if let Some(u) = f.unused(&self.doc.params) {
+            let v = f.get(&self.doc.params);
             self.info(format!("{} = {v} is kept but {}", f.key, u.reason));
         }
     }
 
     /// Focus the field `delta` places down the panel (wrapping).
     pub(super) fn move_field(&mut self, delta: i32) {
-        let i = self.panel % PANELS.len();
+        let i = self.ui.panel % PANELS.len();
         let n = panel_len(PANELS[i]) as i32;
         if n > 0 {
-            self.field[i] = (self.field[i] as i32 + delta).rem_euclid(n) as usize;
+            self.ui.field[i] = (self.ui.field[i] as i32 + delta).rem_euclid(n) as usize;
         }
     }
 
@@ -221,19 +223,19 @@ impl App {
     pub(super) fn move_cursor(&mut self, hundredths: i32) {
         let [t0, t1] = self.time_span();
         let t = t1 - t0;
-        self.cursor_t = (self.cursor_t + f64::from(hundredths) * t / 100.0).clamp(t0, t1);
+        self.ui.cursor_t = (self.ui.cursor_t + f64::from(hundredths) * t / 100.0).clamp(t0, t1);
     }
 
     /// Quit, or ask first when there are unsaved edits (an entry or a
     /// prompt open is kept for the question's Esc, its text with it).
     pub(super) fn quit_requested(&mut self) -> Option<Effect> {
-        let open = std::mem::replace(&mut self.mode, Mode::Normal);
-        self.notice = None;
+        let open = std::mem::replace(&mut self.ui.mode, Mode::Normal);
+        self.ui.notice = None;
         if self.modified() {
             if matches!(open, Mode::Editing(_) | Mode::Prompt(_)) {
-                self.before_quit = Some(Box::new(open));
+                self.ui.before_quit = Some(Box::new(open));
             }
-            self.mode = Mode::Confirm(Confirm::Quit);
+            self.ui.mode = Mode::Confirm(Confirm::Quit);
             None
         } else {
             Some(Effect::Quit(Quit::AsAsked))

@@ -81,7 +81,7 @@ pub struct WriteFile {
 pub enum Content {
     /// These parameters as a preset TOML.
     Preset(Box<Checked>),
-    /// The current run ([`super::App::solution`]) as CSV: its bytes, made
+    /// The current run ([`super::Results::solution`]) as CSV: its bytes, made
     /// when it was asked for (the effect carries all it writes).
     Csv(Vec<u8>),
     /// The view on screen as an SVG figure (drawn when it was asked for).

@@ -115,12 +115,12 @@ impl App {
         let edits = self.edits();
         let label = self.edited_label();
         let alpha = params::field("surface.alpha_deg");
-        match self.views.view {
+        match self.ui.view {
             View::Single => {
                 let c = figure::Case {
                     origin: &origin,
-                    params: &self.params,
-                    solution: &self.solution,
+                    params: &self.doc.params,
+                    solution: &self.results.solution,
                 };
                 svg::render(&figure::build_edited(&[c], &Plot::ALL, None, width, &edits))
                     .map_err(FigureExportError::from)
@@ -188,7 +188,7 @@ impl App {
             }
             View::Loaded => {
                 let solved = solved_cases(self)?;
-                let changed = self.params.changes_from(&self.baseline);
+                let changed = self.doc.params.changes_from(&self.doc.baseline);
                 // the first field edited names the two curves; the subtitle
                 // lists every edit
                 let Some(&(first_edit, _)) = changed.first() else {
@@ -199,7 +199,7 @@ impl App {
                 let what: Vec<String> = changed
                     .iter()
                     .map(|(f, v)| {
-                        let was = figure::value_text(&f.get(&self.baseline));
+                        let was = figure::value_text(&f.get(&self.doc.baseline));
                         let unit = if f.unit.is_empty() { "" } else { f.unit };
                         format!("{} {was} → {} {unit}", f.key, figure::value_text(v))
                             .trim_end()
@@ -217,7 +217,7 @@ impl App {
                     return Err(FigureExportError::NoCases("heat map"));
                 };
                 let name = figures()
-                    .get(self.views.figure)
+                    .get(self.ui.figure)
                     .map(|(n, _)| n.clone())
                     .unwrap_or_default();
                 let objective = Objective::parse(&name).map_err(FigureExportError::from)?;
@@ -246,14 +246,14 @@ impl App {
                     .as_ref()
                     .map_err(|e| FigureExportError::ForwardFailed(e.clone()))?;
                 // named as an edited case is: `Fig. 4d, edited (fig4d*)`
-                let mut named = self.params.params().clone();
+                let mut named = self.doc.params.params().clone();
                 named.name = params::edited_name(&named.name, !edits.is_empty());
                 let mut fig = forward::ForwardFigure::of_window(
                     &label,
                     &named,
-                    &self.solution,
+                    &self.results.solution,
                     sim,
-                    self.cursor_t,
+                    self.ui.cursor_t,
                     self.time_span(),
                 );
                 let all: Vec<&params::Difference> = edits.iter().collect();

@@ -59,15 +59,18 @@ impl App {
         })?;
         // loading is a step `u` takes back, to the preset and edits before
         let before = Undo {
-            params: std::mem::replace(&mut self.params, p.clone()),
+            params: std::mem::replace(&mut self.doc.params, p.clone()),
             before_load: Some(Box::new((
-                std::mem::replace(&mut self.origin, entry.origin.clone()),
-                std::mem::replace(&mut self.baseline, p),
+                std::mem::replace(&mut self.doc.origin, entry.origin.clone()),
+                std::mem::replace(&mut self.doc.baseline, p),
             ))),
         };
         self.remember(before);
         self.request_solve();
-        self.cursor_t = self.cursor_t.clamp(0.0, self.params.trajectory.duration);
+        self.ui.cursor_t = self
+            .ui
+            .cursor_t
+            .clamp(0.0, self.doc.params.trajectory.duration);
         self.info(format!("loaded {}", entry.label));
         Ok(())
     }
@@ -91,7 +94,7 @@ impl App {
             PromptKind::Export => {
                 let mut bytes = Vec::new();
                 // into memory: cannot fail
-                let _ = crate::export::csv::write(&mut bytes, &self.solution);
+                let _ = crate::export::csv::write(&mut bytes, &self.results.solution);
                 Content::Csv(bytes)
             }
             PromptKind::Figure => Content::Svg(self.view_svg()?),
@@ -111,7 +114,7 @@ impl App {
     pub fn from_case(case: crate::presets::Case) -> App {
         let mut app = App::new(case.checked, case.origin);
         if let Ok(base) = case.base.check() {
-            app.baseline = base;
+            app.doc.baseline = base;
         }
         app
     }
@@ -125,7 +128,7 @@ impl App {
     /// Every value that differs from the preset loaded (or last saved), in
     /// the field table's order.
     pub fn edits(&self) -> Vec<crate::params::Difference> {
-        self.params.differences(&self.baseline)
+        self.doc.params.differences(&self.doc.baseline)
     }
 
     /// The embedded preset the loaded file is a shipped copy of, if it is
@@ -133,7 +136,7 @@ impl App {
     /// and holding just what it holds (the repository's own presets). No
     /// file is read: the preset as loaded is compared.
     pub fn shipped(&self) -> Option<String> {
-        let Origin::File(p) = &self.origin else {
+        let Origin::File(p) = &self.doc.origin else {
             return None;
         };
         let dir = p.parent()?.file_name()?;
@@ -142,7 +145,7 @@ impl App {
             return None;
         }
         let embedded = crate::presets::load_embedded(stem).ok()?;
-        (&embedded == self.baseline.params()).then(|| stem.to_string())
+        (&embedded == self.doc.baseline.params()).then(|| stem.to_string())
     }
 
     /// The path a save or export prompt starts with. A save: the preset
@@ -155,13 +158,13 @@ impl App {
         let shipped = self.shipped();
         // a kept-edits file loaded as it is (its preset unknown or gone)
         // lives in the state directory: nothing is proposed there either
-        let kept = matches!(&self.origin, Origin::File(p)
+        let kept = matches!(&self.doc.origin, Origin::File(p)
             if p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with("recovered-")));
-        let file = match (&self.origin, &shipped) {
+        let file = match (&self.doc.origin, &shipped) {
             (Origin::File(p), None) if !kept => Some(p),
             _ => None,
         };
-        let stem = match (&self.origin, shipped) {
+        let stem = match (&self.doc.origin, shipped) {
             (_, Some(id)) => id,
             (Origin::Embedded(id), None) => id.clone(),
             (Origin::File(p), None) => p
@@ -183,7 +186,7 @@ impl App {
             },
             PromptKind::Export => beside(format!("{}.csv", edited_stem(&stem, edited))),
             PromptKind::Figure => {
-                let view = self.views.view;
+                let view = self.ui.view;
                 // "edited vs loaded" says it already
                 let stem = match view {
                     super::View::Loaded => stem,
@@ -202,7 +205,7 @@ impl App {
     /// against loaded with nothing edited.
     pub(super) fn open_prompt(&mut self, kind: PromptKind) {
         if kind == PromptKind::Figure
-            && self.views.view == super::View::Loaded
+            && self.ui.view == super::View::Loaded
             && self.edits().is_empty()
         {
             self.error(format!(
@@ -211,7 +214,7 @@ impl App {
             ));
             return;
         }
-        self.mode = Mode::Prompt(super::Prompt {
+        self.ui.mode = Mode::Prompt(super::Prompt {
             kind,
             text: self.default_path(kind),
             error: None,
@@ -263,7 +266,7 @@ impl App {
         if p.is_absolute() {
             p.to_path_buf()
         } else {
-            self.cwd.join(p)
+            self.ui.cwd.join(p)
         }
     }
 
@@ -293,10 +296,10 @@ impl App {
             0 | 1 => format!(" (kept in {})", dir.display()),
             n => format!(" (the newest of {n} kept in {})", dir.display()),
         };
-        self.notice = Some(super::Notice::Info(format!(
+        self.ui.notice = Some(super::Notice::Info(format!(
             "unsaved edits of {of} were kept when flexarm was interrupted{when}: R loads them{others}"
         )));
-        self.recovered_from = origin.and_then(|origin| {
+        self.doc.recovered_from = origin.and_then(|origin| {
             let preset = crate::presets::load_origin(&origin).ok()?.check().ok()?;
             Some(RecoveredFrom {
                 path: path.clone(),
@@ -304,7 +307,7 @@ impl App {
                 preset,
             })
         });
-        self.recovered = Some(path);
+        self.doc.recovered = Some(path);
     }
 
     /// Put the edits of a recovery preset back on top of the preset they
@@ -321,15 +324,18 @@ impl App {
             error,
         })?;
         let before = Undo {
-            params: std::mem::replace(&mut self.params, p),
+            params: std::mem::replace(&mut self.doc.params, p),
             before_load: Some(Box::new((
-                std::mem::replace(&mut self.origin, from.origin),
-                std::mem::replace(&mut self.baseline, from.preset),
+                std::mem::replace(&mut self.doc.origin, from.origin),
+                std::mem::replace(&mut self.doc.baseline, from.preset),
             ))),
         };
         self.remember(before);
         self.request_solve();
-        self.cursor_t = self.cursor_t.clamp(0.0, self.params.trajectory.duration);
+        self.ui.cursor_t = self
+            .ui
+            .cursor_t
+            .clamp(0.0, self.doc.params.trajectory.duration);
         let edits = crate::params::differences_text(&self.edits());
         self.info(if edits.is_empty() {
             format!("the kept edits of {label} are its own values: nothing edited")
@@ -347,9 +353,9 @@ impl App {
     /// Saving back to the file it came from keeps the user's name and
     /// description as they are.
     fn to_save(&self, path: &Path) -> Result<Checked, ParamError> {
-        let mut out: Params = self.params.params().clone();
-        let same_file = matches!(&self.origin, Origin::File(p) if p == path);
-        let changes = self.params.changes_from(&self.baseline);
+        let mut out: Params = self.doc.params.params().clone();
+        let same_file = matches!(&self.doc.origin, Origin::File(p) if p == path);
+        let changes = self.doc.params.changes_from(&self.doc.baseline);
         if changes.is_empty() {
             return out.check();
         }
@@ -396,7 +402,7 @@ impl App {
             .iter()
             .take(4)
             .filter_map(|k| crate::params::field(k))
-            .map(|f| format!("{} = {}", f.key, f.get(&self.params)))
+            .map(|f| format!("{} = {}", f.key, f.get(&self.doc.params)))
             .collect();
         let more = match keys.len() {
             n if n > 4 => format!(" and {} more", n - 4),
@@ -421,10 +427,10 @@ pub struct RecoveredFrom {
 
 /// The picker's list has been found: show it, the loaded preset selected.
 pub(super) fn presets_found(app: &mut App, entries: Vec<Entry>) {
-    if let Mode::Picker(pk) = &mut app.mode {
+    if let Mode::Picker(pk) = &mut app.ui.mode {
         pk.selected = entries
             .iter()
-            .position(|e| e.origin == app.origin)
+            .position(|e| e.origin == app.doc.origin)
             .unwrap_or(0);
         pk.entries = entries;
     }
@@ -436,6 +442,7 @@ pub(super) fn preset_read(app: &mut App, read: PresetRead) {
     let PresetRead { entry, result } = read;
     // a recovery preset whose preset was read at start: back on top of it
     let from = app
+        .doc
         .recovered_from
         .take_if(|r| Origin::File(r.path.clone()) == entry.origin);
     match result.map_err(LoadError::Read).and_then(|p| match from {
@@ -443,12 +450,12 @@ pub(super) fn preset_read(app: &mut App, read: PresetRead) {
         None => app.load(p, &entry),
     }) {
         Ok(()) => {
-            if matches!(app.mode, Mode::Picker(_)) {
-                app.mode = Mode::Normal;
+            if matches!(app.ui.mode, Mode::Picker(_)) {
+                app.ui.mode = Mode::Normal;
             }
         }
         // said once: in the picker where it is open, else on the status line
-        Err(e) => match &mut app.mode {
+        Err(e) => match &mut app.ui.mode {
             Mode::Picker(pk) => pk.error = Some(e.to_string()),
             _ => app.error(&e),
         },
@@ -465,37 +472,37 @@ pub(super) fn written(app: &mut App, written: Written) {
             match request.content {
                 Content::Preset(saved) => {
                     // only once the file is written does the state take its name
-                    app.params = *saved;
-                    app.baseline = app.params.clone();
-                    app.origin = Origin::File(request.path);
+                    app.doc.params = *saved;
+                    app.doc.baseline = app.doc.params.clone();
+                    app.doc.origin = Origin::File(request.path);
                     app.info(format!("saved {shown}"));
                 }
                 Content::Csv(_) => app.info(format!(
                     "exported {} samples to {shown}",
-                    app.solution.series.len()
+                    app.results.solution.series.len()
                 )),
                 Content::Svg(_) => app.info(format!("figure written to {shown}")),
             }
-            if matches!(app.mode, Mode::Prompt(_)) {
-                app.mode = Mode::Normal;
+            if matches!(app.ui.mode, Mode::Prompt(_)) {
+                app.ui.mode = Mode::Normal;
             }
         }
         Err(WriteError::Exists) => {
-            if matches!(app.mode, Mode::Prompt(_)) {
-                app.mode = Mode::Confirm(Confirm::Overwrite {
+            if matches!(app.ui.mode, Mode::Prompt(_)) {
+                app.ui.mode = Mode::Confirm(Confirm::Overwrite {
                     kind: request.content.kind(),
                     path: request.path,
                 });
             }
         }
         Err(WriteError::BadTarget(e)) => {
-            if let Mode::Prompt(pr) = &mut app.mode {
+            if let Mode::Prompt(pr) = &mut app.ui.mode {
                 pr.error = Some(e);
             }
         }
         // said once: in the prompt where it is open (it replaces an older
         // error there), else on the status line
-        Err(WriteError::Failed(e)) => match &mut app.mode {
+        Err(WriteError::Failed(e)) => match &mut app.ui.mode {
             Mode::Prompt(pr) => pr.error = Some(e),
             _ => app.error(&e),
         },

@@ -26,7 +26,7 @@ fn fig4d_edited() -> App {
 }
 
 fn prompt_text(a: &App) -> String {
-    match &a.mode {
+    match &a.ui.mode {
         Mode::Prompt(p) => p.text.clone(),
         m => panic!("a prompt expected, not {m:?}"),
     }
@@ -50,7 +50,7 @@ fn an_edited_case_is_exported_and_drawn_as_edited_with_every_edit() {
     );
     assert!(!svg.contains("Fig. 4d (fig4d)"), "never the preset's title");
     // the alphas: alpha is the compared field, l2 is still an edit
-    a.views.view = View::Alphas;
+    a.ui.view = View::Alphas;
     update(&mut a, Msg::Tick(std::time::Duration::ZERO));
     update(&mut a, Msg::Figure);
     assert_eq!(prompt_text(&a), "fig4d-edited-alphas.svg");
@@ -58,7 +58,7 @@ fn an_edited_case_is_exported_and_drawn_as_edited_with_every_edit() {
     let svg = a.view_svg().unwrap();
     assert!(svg.contains("edited: arm.l2 = 0.7 m"), "{}", &svg[..2000]);
     // the heat map: rx and alpha are its axes, l2 is an edit
-    a.views.view = View::HeatMap;
+    a.ui.view = View::HeatMap;
     update(&mut a, Msg::Tick(std::time::Duration::ZERO));
     update(&mut a, Msg::Tick(std::time::Duration::ZERO));
     let svg = a.view_svg().unwrap();
@@ -84,7 +84,7 @@ fn set_at_start_is_an_edit_of_the_preset() {
     let mut a = App::from_case(case);
     assert!(a.modified(), "shown with *");
     assert_eq!(a.edited_label(), "quintic-profile*");
-    let saved = a.to_save(&a.cwd.join("x.toml")).unwrap();
+    let saved = a.to_save(&a.ui.cwd.join("x.toml")).unwrap();
     assert!(saved.name.ends_with(", edited"), "{}", saved.name);
     assert!(
         saved.description.contains("flex.hub = root"),
@@ -93,7 +93,7 @@ fn set_at_start_is_an_edit_of_the_preset() {
     );
     update(&mut a, Msg::Reset);
     assert!(!a.modified(), "r returns to the preset as loaded");
-    assert_eq!(a.params.flex.hub, crate::params::HubModel::Chord);
+    assert_eq!(a.doc.params.flex.hub, crate::params::HubModel::Chord);
 }
 
 #[test]
@@ -107,35 +107,42 @@ fn kept_edits_come_back_on_top_of_their_preset() {
     std::fs::write(&file, own.to_toml_string()).unwrap();
     let mut a = App::new(own.check().unwrap(), Origin::File(file.clone()));
     a.modify_params(|p| p.surface.alpha_deg = 101.0).unwrap();
-    let kept = recovery::save(&state, &a.params, &a.origin).unwrap();
+    let kept = recovery::save(&state, &a.doc.params, &a.doc.origin).unwrap();
     let name = kept.file_name().unwrap().to_string_lossy().into_owned();
     assert!(name.starts_with("recovered-fig4a-edited-2"), "{name}");
     // the next start offers them, saying how many wait
     let mut b = App::with_preset("fig3a").unwrap();
-    b.cwd = dir.clone();
+    b.ui.cwd = dir.clone();
     b.offer_kept_edits(&state);
-    let said = format!("{:?}", b.notice);
+    let said = format!("{:?}", b.ui.notice);
     assert!(
         said.contains("unsaved edits of fig4a-edited.toml"),
         "{said}"
     );
     assert!(said.contains("R loads them"), "{said}");
     crate::tui::dispatch(&mut b, Msg::LoadRecovered);
-    assert_eq!(b.origin, Origin::File(file.clone()), "the original file");
+    assert_eq!(
+        b.doc.origin,
+        Origin::File(file.clone()),
+        "the original file"
+    );
     assert_eq!(b.edited_label(), "fig4a-edited.toml*");
-    assert_eq!(b.params.name, "Mine", "its name, not the recovery file's");
-    assert_eq!(b.params.surface.alpha_deg, 101.0);
+    assert_eq!(
+        b.doc.params.name, "Mine",
+        "its name, not the recovery file's"
+    );
+    assert_eq!(b.doc.params.surface.alpha_deg, 101.0);
     assert_eq!(b.default_path(PromptKind::Save), file.display().to_string());
     assert!(recovery::latest(&state).is_none(), "offered once");
     // interrupted again: named after the original, one kept
-    let again = recovery::save(&state, &b.params, &b.origin).unwrap();
+    let again = recovery::save(&state, &b.doc.params, &b.doc.origin).unwrap();
     let name = again.file_name().unwrap().to_string_lossy().into_owned();
     assert!(name.starts_with("recovered-fig4a-edited-2"), "{name}");
     assert_eq!(std::fs::read_dir(&state).unwrap().count(), 1);
     // r goes back to the file as it reads
     update(&mut b, Msg::Reset);
     assert!(!b.modified());
-    assert_eq!(b.params.surface.alpha_deg, 90.0);
+    assert_eq!(b.doc.params.surface.alpha_deg, 90.0);
     // u goes back to what was loaded before
     update(&mut b, Msg::Undo);
     update(&mut b, Msg::Undo);
@@ -144,13 +151,13 @@ fn kept_edits_come_back_on_top_of_their_preset() {
     let mut c = App::with_preset("fig4d").unwrap();
     c.offer_kept_edits(&state);
     crate::tui::dispatch(&mut c, Msg::LoadRecovered);
-    assert_eq!(c.origin, Origin::File(file));
+    assert_eq!(c.doc.origin, Origin::File(file));
     // two presets' edits waiting: the message says so
-    recovery::save(&state, &c.params, &Origin::Embedded("fig3b".into())).unwrap();
-    recovery::save(&state, &c.params, &Origin::Embedded("fig5a".into())).unwrap();
+    recovery::save(&state, &c.doc.params, &Origin::Embedded("fig3b".into())).unwrap();
+    recovery::save(&state, &c.doc.params, &Origin::Embedded("fig5a".into())).unwrap();
     let mut d = App::with_preset("fig4d").unwrap();
     d.offer_kept_edits(&state);
-    let said = format!("{:?}", d.notice);
+    let said = format!("{:?}", d.ui.notice);
     assert!(said.contains("(the newest of 2 kept in "), "{said}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -175,7 +182,7 @@ fn a_shipped_preset_is_never_proposed_and_any_other_file_is_asked_for() {
     assert_eq!(prompt_text(&b), mine.display().to_string());
     crate::tui::dispatch(&mut b, Msg::Enter);
     assert_eq!(
-        b.mode,
+        b.ui.mode,
         Mode::Confirm(Confirm::Overwrite {
             kind: PromptKind::Save,
             path: mine.clone()
@@ -208,7 +215,7 @@ fn a_kept_edits_file_loaded_as_it_is_proposes_nothing_in_the_state_directory() {
 #[test]
 fn prompts_expand_the_home_directory_and_add_the_extension() {
     let mut a = App::with_preset("fig4d").unwrap();
-    a.cwd = PathBuf::from("/somewhere");
+    a.ui.cwd = PathBuf::from("/somewhere");
     if let Some(home) = std::env::var_os("HOME").filter(|h| !h.is_empty()) {
         assert_eq!(
             a.prompt_path(PromptKind::Export, "~/x.csv").unwrap(),
@@ -237,20 +244,20 @@ fn prompts_expand_the_home_directory_and_add_the_extension() {
 #[test]
 fn x_in_edited_vs_loaded_with_nothing_edited_refuses_at_once() {
     let mut a = App::with_preset("fig4d").unwrap();
-    a.views.view = View::Loaded;
+    a.ui.view = View::Loaded;
     update(&mut a, Msg::Figure);
-    assert_eq!(a.mode, Mode::Normal, "no prompt");
+    assert_eq!(a.ui.mode, Mode::Normal, "no prompt");
     assert!(
-        matches!(&a.notice, Some(super::super::Notice::Error(e)) if e.contains("nothing is edited")),
+        matches!(&a.ui.notice, Some(super::super::Notice::Error(e)) if e.contains("nothing is edited")),
         "{:?}",
-        a.notice
+        a.ui.notice
     );
 }
 
 #[test]
 fn the_prompt_names_the_directory_relative_paths_are_taken_from() {
     let mut a = App::with_preset("fig4d").unwrap();
-    a.cwd = PathBuf::from("/srv/runs");
+    a.ui.cwd = PathBuf::from("/srv/runs");
     update(&mut a, Msg::Resize(120, 40));
     update(&mut a, Msg::Export);
     let area = ratatui::layout::Rect::new(0, 0, 120, 40);

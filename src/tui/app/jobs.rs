@@ -89,7 +89,7 @@ pub(super) fn reconcile(app: &mut App) -> Vec<Effect> {
             app.jobs.solve_asked = Some(generation);
             effects.push(Effect::Solve(Box::new(SolveJob {
                 generation,
-                params: app.params.clone(),
+                params: app.doc.params.clone(),
             })));
         }
     } else if app.jobs.solve_asked.take().is_some() {
@@ -97,9 +97,9 @@ pub(super) fn reconcile(app: &mut App) -> Vec<Effect> {
         effects.push(Effect::CancelSolve);
     }
     views_wanted(app, &mut effects);
-    if app.mouse_capture != app.jobs.mouse_on {
-        app.jobs.mouse_on = app.mouse_capture;
-        effects.push(Effect::MouseCapture(app.mouse_capture));
+    if app.ui.mouse_capture != app.jobs.mouse_on {
+        app.jobs.mouse_on = app.ui.mouse_capture;
+        effects.push(Effect::MouseCapture(app.ui.mouse_capture));
     }
     effects
 }

@@ -155,7 +155,7 @@ pub enum MouseKind {
 /// The result of a solve done off the input path.
 #[derive(Debug, Clone)]
 pub struct Solved {
-    /// The [`App::generation`](super::App::generation) the job was made for.
+    /// The generation ([`super::Jobs::generation`]) the job was made for.
     pub generation: u64,
     /// The parameters solved.
     pub params: Checked,

@@ -36,10 +36,12 @@ pub use jobs::{run_solve, JobKind, Jobs, SolveJob, ViewJob};
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};
-pub use state::{App, ChartId, ColorMode, Notice, Undo, Zoom, HISTORY_LIMIT};
+pub use state::{
+    App, ChartId, ColorMode, Document, Notice, Results, Ui, Undo, Zoom, HISTORY_LIMIT,
+};
 pub use update::update;
 pub use views::{
     cell_index, compare_cases, compute, current, figures, forward_check, forward_sets, map_sweep,
     previous, solve_cases, wanted, Answer, CaseRun, Computed, ForwardError, ForwardRun, Pending,
-    View, Views, ViewsDone, Work, MAP_ALPHA, MAP_RX,
+    View, ViewsDone, Work, MAP_ALPHA, MAP_RX,
 };

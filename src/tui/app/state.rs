@@ -1,7 +1,7 @@
 //! The whole state of the workbench ([`App`]), what it is made of, and the
 //! questions the view and the update function ask of it.
 
-use super::{panel_fields, ArmFrequency, InputMode, Jobs, Mode, Views, PANELS};
+use super::{panel_fields, ArmFrequency, Computed, InputMode, Jobs, Mode, View, PANELS};
 use crate::engine::{self, Solution, SolveError, Workspace};
 use crate::params::{Checked, Field, Panel, ParamError, Params, FIELDS};
 use crate::presets::{self, Origin};
@@ -101,9 +101,24 @@ impl ColorMode {
     }
 }
 
-/// The whole state of the workbench.
+/// The whole state of the workbench, in four parts: the document being
+/// edited, the results computed from it, what the screen shows and how,
+/// and the jobs asked for.
 #[derive(Debug)]
 pub struct App {
+    /// The parameters being edited, where they came from, and their undo.
+    pub doc: Document,
+    /// What has been computed: the run shown and the views' cases.
+    pub results: Results,
+    /// What the screen shows and how: focus, cursor, mode, view, notice.
+    pub ui: Ui,
+    /// What has been asked to be computed and not answered yet.
+    pub jobs: Jobs,
+}
+
+/// The document: the parameters being edited and where they came from.
+#[derive(Debug, Clone)]
+pub struct Document {
     /// The parameters being edited: every edit passes the one check.
     pub params: Checked,
     /// The parameters as loaded or last saved: what `r` returns to and what
@@ -116,19 +131,21 @@ pub struct App {
     /// What `u` took back, for `U` to redo, newest last; a new edit or
     /// load empties it.
     pub redo: Vec<Undo>,
-    /// The entry or prompt open when the quit question was asked: `Esc`
-    /// goes back to it, its text kept.
-    pub before_quit: Option<Box<Mode>>,
-    /// `s` in the quit question: quit once the save prompt has written.
-    pub quit_after_save: bool,
-    /// Index into [`PANELS`] of the focused panel.
-    pub panel: usize,
-    /// The focused field of each panel (index within the panel).
-    pub field: [usize; 4],
+    /// A recovery preset (unsaved edits kept when an earlier session was
+    /// interrupted) that `R` loads.
+    pub recovered: Option<PathBuf>,
+    /// The preset the edits of [`Document::recovered`] were made to, read
+    /// at start: `R` puts them back on top of it ([`super::RecoveredFrom`]).
+    pub recovered_from: Option<super::RecoveredFrom>,
+}
+
+/// The results: what has been computed from the document.
+#[derive(Debug, Clone)]
+pub struct Results {
     /// The latest solution.
     pub solution: Solution,
-    /// The parameters `solution` was computed from (differs from `params`
-    /// while a solve is pending).
+    /// The parameters `solution` was computed from (differs from the
+    /// document's while a solve is asked for).
     pub solved_params: Checked,
     /// The lowest flexible natural frequency of `solved_params`' whole arm
     /// (both joints free, linearised at the start pose, for its hub model),
@@ -139,16 +156,45 @@ pub struct App {
     pub solve_time: Duration,
     /// The generation ([`super::Jobs::generation`]) `solution` belongs to.
     pub solved_generation: u64,
+    /// Why the last solve failed, while no run has been solved (the
+    /// workbench does not open on parameters that cannot be computed).
+    pub(super) start_failure: Option<SolveError>,
+    /// The compare view's results, for the work they answer.
+    pub compare: Option<Computed>,
+    /// The heat map's results, for the work they answer.
+    pub map: Option<Computed>,
+    /// The forward check's results, for the work they answer.
+    pub forward: Option<Computed>,
+}
+
+/// What the screen shows and how.
+#[derive(Debug, Clone)]
+pub struct Ui {
+    /// Index into [`PANELS`] of the focused panel.
+    pub panel: usize,
+    /// The focused field of each panel (index within the panel).
+    pub field: [usize; 4],
     /// Time cursor, s.
     pub cursor_t: f64,
     /// Playing the motion in real time.
     pub playing: bool,
     /// What keys do now.
     pub mode: Mode,
+    /// The entry or prompt open when the quit question was asked: `Esc`
+    /// goes back to it, its text kept.
+    pub before_quit: Option<Box<Mode>>,
+    /// `s` in the quit question: quit once the save prompt has written.
+    pub quit_after_save: bool,
     /// The status bar's message.
     pub notice: Option<Notice>,
-    /// The right-hand side's view.
+    /// The view shown beside the panels (or in place of them).
+    pub view: View,
+    /// The single case's right-hand side: all charts, or one enlarged.
     pub zoom: Zoom,
+    /// The heat map's cursor: the cell nearest (rx m, alpha deg).
+    pub cell: (f64, f64),
+    /// Index into [`super::figures`] of the figure the heat map shades.
+    pub figure: usize,
     /// Whether the terminal should capture the mouse.
     pub mouse_capture: bool,
     /// The charts' time axes over the whole solved series (the exact
@@ -161,61 +207,58 @@ pub struct App {
     pub color: ColorMode,
     /// Directory that relative paths (save, export, picker) are taken from.
     pub cwd: PathBuf,
-    /// A recovery preset (unsaved edits kept when an earlier session was
-    /// interrupted) that `R` loads.
-    pub recovered: Option<PathBuf>,
-    /// The preset the edits of [`App::recovered`] were made to, read at
-    /// start: `R` puts them back on top of it ([`super::RecoveredFrom`]).
-    pub recovered_from: Option<super::RecoveredFrom>,
-    /// The compare views and the heat map: which is shown and what they
-    /// hold.
-    pub views: Views,
-    /// What has been asked to be computed and not answered yet.
-    pub jobs: Jobs,
-    /// Why the last solve failed, while no run has been solved (the
-    /// workbench does not open on parameters that cannot be computed).
-    pub(super) start_failure: Option<SolveError>,
 }
 
 impl App {
     /// A workbench on `params` loaded from `origin`, solved once.
     pub fn new(params: Checked, origin: Origin) -> App {
         let mut app = App {
-            baseline: params.clone(),
-            solved_params: params.clone(),
-            arm_omega1: None,
-            params,
-            origin,
-            history: Vec::new(),
-            redo: Vec::new(),
-            before_quit: None,
-            quit_after_save: false,
-            panel: 0,
-            field: [0; 4],
-            solution: Solution::default(),
-            solve_time: Duration::ZERO,
-            solved_generation: 0,
-            cursor_t: 0.0,
-            playing: false,
-            mode: Mode::Normal,
-            notice: None,
-            zoom: Zoom::Grid,
-            mouse_capture: true,
-            whole_window: false,
-            size: (120, 40),
-            color: ColorMode::Ansi16,
-            cwd: PathBuf::from("."),
-            recovered: None,
-            recovered_from: None,
-            views: Views::default(),
+            doc: Document {
+                baseline: params.clone(),
+                params: params.clone(),
+                origin,
+                history: Vec::new(),
+                redo: Vec::new(),
+                recovered: None,
+                recovered_from: None,
+            },
+            results: Results {
+                solution: Solution::default(),
+                solved_params: params,
+                arm_omega1: None,
+                solve_time: Duration::ZERO,
+                solved_generation: 0,
+                start_failure: None,
+                compare: None,
+                map: None,
+                forward: None,
+            },
+            ui: Ui {
+                panel: 0,
+                field: [0; 4],
+                cursor_t: 0.0,
+                playing: false,
+                mode: Mode::Normal,
+                before_quit: None,
+                quit_after_save: false,
+                notice: None,
+                view: View::Single,
+                zoom: Zoom::Grid,
+                cell: (0.0, 0.0),
+                figure: 0,
+                mouse_capture: true,
+                whole_window: false,
+                size: (120, 40),
+                color: ColorMode::Ansi16,
+                cwd: PathBuf::from("."),
+            },
             jobs: Jobs::new(true),
-            start_failure: None,
         };
         // solved here, before the workbench opens: a case that cannot be
         // computed is refused with the error (App::start_error)
         let job = super::SolveJob {
             generation: 0,
-            params: app.params.clone(),
+            params: app.doc.params.clone(),
         };
         let solved =
             super::jobs::run_solve(job, &mut Workspace::default(), &mut ArmFrequency::default());
@@ -226,7 +269,7 @@ impl App {
     /// Why the workbench cannot open on its parameters (their run cannot be
     /// computed), if so.
     pub fn start_error(&self) -> Option<&SolveError> {
-        self.start_failure.as_ref()
+        self.results.start_failure.as_ref()
     }
 
     /// A workbench on an embedded preset.
@@ -260,13 +303,13 @@ impl App {
 
     /// The focused panel.
     pub fn focused_panel(&self) -> Panel {
-        PANELS[self.panel % PANELS.len()]
+        PANELS[self.ui.panel % PANELS.len()]
     }
 
     /// The focused field.
     pub fn focused_field(&self) -> &'static Field {
         let p = self.focused_panel();
-        let i = self.field[self.panel % PANELS.len()];
+        let i = self.ui.field[self.ui.panel % PANELS.len()];
         panel_fields(p)
             .nth(i)
             .or_else(|| panel_fields(p).next())
@@ -281,12 +324,12 @@ impl App {
 
     /// True when the parameters differ from the loaded (or saved) preset.
     pub fn modified(&self) -> bool {
-        self.params != self.baseline
+        self.doc.params != self.doc.baseline
     }
 
     /// The short name of what is loaded: the embedded id or the file name.
     pub fn preset_label(&self) -> String {
-        match &self.origin {
+        match &self.doc.origin {
             Origin::Embedded(id) => id.clone(),
             Origin::File(p) => p
                 .file_name()
@@ -297,7 +340,7 @@ impl App {
 
     /// How keys are read now.
     pub fn input_mode(&self) -> InputMode {
-        match self.mode {
+        match self.ui.mode {
             Mode::Normal => InputMode::Normal,
             Mode::Editing(_) | Mode::Prompt(_) => InputMode::Text,
             Mode::Confirm(_) => InputMode::Confirm,
@@ -308,14 +351,15 @@ impl App {
 
     /// Duration of the solved run, s.
     pub fn duration(&self) -> f64 {
-        self.solved_params.trajectory.duration
+        self.results.solved_params.trajectory.duration
     }
 
     /// The time span of the solved series, s: `[0, T]` for a one-pass run,
     /// `[−T_pre, T + T_post]` with the exact inverse (docs/model.md §14),
     /// whose torques act before the motion and settle after it.
     pub fn series_span(&self) -> [f64; 2] {
-        engine::time_span(&self.solution.series.t).unwrap_or([0.0, self.duration().max(1e-12)])
+        engine::time_span(&self.results.solution.series.t)
+            .unwrap_or([0.0, self.duration().max(1e-12)])
     }
 
     /// The time window shown, s: what the time cursor, its keys and the
@@ -324,7 +368,7 @@ impl App {
     /// the exact inverse's pre-actuation and settling can be many times
     /// T), or the whole series with [`App::whole_window`].
     pub fn time_span(&self) -> [f64; 2] {
-        crate::figure::shown_window(self.series_span(), self.duration(), self.whole_window)
+        crate::figure::shown_window(self.series_span(), self.duration(), self.ui.whole_window)
     }
 
     /// The stretches of [`App::time_span`] outside the motion `[0, T]`, s:
@@ -335,26 +379,26 @@ impl App {
 
     /// The sample nearest the time cursor in the solved series.
     pub fn cursor_index(&self) -> usize {
-        let n = self.solution.series.len();
+        let n = self.results.solution.series.len();
         if n < 2 {
             return 0;
         }
         let [t0, t1] = self.series_span();
-        let frac = ((self.cursor_t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+        let frac = ((self.ui.cursor_t - t0) / (t1 - t0)).clamp(0.0, 1.0);
         ((frac * (n - 1) as f64).round() as usize).min(n - 1)
     }
 
     /// True while the parameters have not been solved (their solve is
     /// asked for: [`super::Effect::Solve`]).
     pub fn solving(&self) -> bool {
-        self.solved_generation != self.jobs.generation
+        self.results.solved_generation != self.jobs.generation
     }
 
     /// Back to the last parameters that could be computed, because their
     /// run failed with `e`: see [`App::refuse_because`].
     pub(super) fn refuse(&mut self, e: &SolveError) {
-        if self.solution.series.is_empty() {
-            self.start_failure = Some(e.clone());
+        if self.results.solution.series.is_empty() {
+            self.results.start_failure = Some(e.clone());
         }
         self.refuse_because(e);
     }
@@ -364,19 +408,19 @@ impl App {
     /// origin and baseline as before too).
     pub(super) fn refuse_because(&mut self, why: impl std::fmt::Display) {
         let mut what = "the edit was undone".to_string();
-        if self.history.last().map(|u| &u.params) == Some(&self.solved_params) {
+        if self.doc.history.last().map(|u| &u.params) == Some(&self.results.solved_params) {
             if let Some(Undo {
                 before_load: Some(before),
                 ..
-            }) = self.history.pop()
+            }) = self.doc.history.pop()
             {
                 what = format!("{} was not loaded", self.preset_label());
-                (self.origin, self.baseline) = *before;
+                (self.doc.origin, self.doc.baseline) = *before;
             }
         }
-        self.params = self.solved_params.clone();
+        self.doc.params = self.results.solved_params.clone();
         self.jobs.generation += 1;
-        self.solved_generation = self.jobs.generation;
+        self.results.solved_generation = self.jobs.generation;
         // an export waiting for this run has none to write
         self.jobs.queued_write = None;
         self.error(format!("{why}; {what}"));
@@ -392,9 +436,9 @@ impl App {
     /// (no undo step: for setting a workbench up, as the tests do; the next
     /// message asks for their solve). A refusal leaves them as they were.
     pub fn modify_params(&mut self, change: impl FnOnce(&mut Params)) -> Result<(), ParamError> {
-        let mut p = self.params.params().clone();
+        let mut p = self.doc.params.params().clone();
         change(&mut p);
-        self.params = p.check()?;
+        self.doc.params = p.check()?;
         self.request_solve();
         Ok(())
     }
@@ -402,7 +446,7 @@ impl App {
     /// `p` with `f` set to `v`, through the one check: what every edit of
     /// the workbench takes.
     pub(super) fn edited(&self, f: &Field, v: crate::params::Value) -> Result<Checked, ParamError> {
-        let mut p: Params = self.params.params().clone();
+        let mut p: Params = self.doc.params.params().clone();
         p.set(f.key, v)?;
         p.check()
     }

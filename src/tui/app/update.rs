@@ -23,14 +23,14 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
     let mut effects = Vec::new();
     match msg {
         Msg::Tick(dt) => tick(app, dt),
-        Msg::Resize(w, h) => app.size = (w, h),
+        Msg::Resize(w, h) => app.ui.size = (w, h),
         // the terminal's own keys: in any mode, no notice touched
         Msg::Redraw => effects.push(Effect::Redraw),
         Msg::Suspend => effects.push(Effect::Suspend {
-            mouse: app.mouse_capture,
+            mouse: app.ui.mouse_capture,
         }),
         Msg::Continued => effects.push(Effect::Resume {
-            mouse: app.mouse_capture,
+            mouse: app.ui.mouse_capture,
         }),
         Msg::Solved(s) => solved(app, *s, &mut effects),
         Msg::JobLost(kind) => jobs::lost(app, kind),
@@ -41,7 +41,7 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
             let saved = w.request.content.kind() == PromptKind::Save && w.result.is_ok();
             written(app, *w);
             // `s` in the quit question: saved, so quit
-            if saved && app.quit_after_save {
+            if saved && app.ui.quit_after_save {
                 effects.push(Effect::Quit(Quit::AsAsked));
             }
         }
@@ -70,24 +70,26 @@ fn named_when_too_small(mode: &Mode, msg: &Msg) -> bool {
 fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     // a screen too small to draw shows only what is waiting and its keys:
     // any other key would change what nobody can see
-    let (w, h) = app.size;
-    if (w < layout::MIN_WIDTH || h < layout::MIN_HEIGHT) && !named_when_too_small(&app.mode, &msg) {
+    let (w, h) = app.ui.size;
+    if (w < layout::MIN_WIDTH || h < layout::MIN_HEIGHT)
+        && !named_when_too_small(&app.ui.mode, &msg)
+    {
         return;
     }
     // Ctrl-C quits from anywhere, q wherever it is not typed text or closes
     // a list or the help (asking first if there are unsaved edits); in the
     // quit question a second Ctrl-C quits with the edits kept, as a signal
     // does
-    if matches!(msg, Msg::Quit) && app.mode != Mode::Confirm(Confirm::Quit) {
+    if matches!(msg, Msg::Quit) && app.ui.mode != Mode::Confirm(Confirm::Quit) {
         effects.extend(app.quit_requested());
         return;
     }
-    let mode = std::mem::replace(&mut app.mode, Mode::Normal);
-    app.mode = match mode {
+    let mode = std::mem::replace(&mut app.ui.mode, Mode::Normal);
+    app.ui.mode = match mode {
         Mode::Normal => {
             normal(app, msg, effects);
             // `normal` may have opened a mode; keep it
-            std::mem::replace(&mut app.mode, Mode::Normal)
+            std::mem::replace(&mut app.ui.mode, Mode::Normal)
         }
         Mode::Editing(ed) => editing(app, ed, msg),
         Mode::Prompt(pr) => prompt(app, pr, msg, effects),
@@ -96,7 +98,7 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         Mode::Help(scroll) => {
             // Esc, ? or q (and Enter) close it, as it says; j k ↑ ↓ PgUp
             // PgDn scroll; any other key does nothing
-            let max = crate::tui::view::help::max_scroll(app.size.1);
+            let max = crate::tui::view::help::max_scroll(app.ui.size.1);
             match msg {
                 Msg::Help | Msg::Cancel | Msg::Enter => Mode::Normal,
                 Msg::Up => Mode::Help(scroll.min(max).saturating_sub(1)),
@@ -108,22 +110,22 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         }
     };
     // the save asked for by the quit question was left
-    if app.mode == Mode::Normal {
-        app.quit_after_save = false;
+    if app.ui.mode == Mode::Normal {
+        app.ui.quit_after_save = false;
     }
 }
 
 fn tick(app: &mut App, dt: Duration) {
-    if !app.playing {
+    if !app.ui.playing {
         return;
     }
     // to the end of the solved series (after T with the exact inverse,
     // whose torques settle after the motion)
     let [_, t] = app.time_span();
-    app.cursor_t += dt.as_secs_f64();
-    if app.cursor_t >= t {
-        app.cursor_t = t;
-        app.playing = false;
+    app.ui.cursor_t += dt.as_secs_f64();
+    if app.ui.cursor_t >= t {
+        app.ui.cursor_t = t;
+        app.ui.playing = false;
     }
 }
 
@@ -134,7 +136,7 @@ const WAITING: &str = "the run is being computed: it is written as soon as it is
 /// a failure of the newest parameters refuses them.
 pub(super) fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
     jobs::solve_answered(app, s.generation);
-    if s.generation < app.solved_generation {
+    if s.generation < app.results.solved_generation {
         return;
     }
     let solution = match s.solution {
@@ -149,12 +151,12 @@ pub(super) fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
             return;
         }
     };
-    app.start_failure = None;
-    app.solution = solution;
-    app.arm_omega1 = s.arm_omega1;
-    app.solved_params = s.params;
-    app.solve_time = s.elapsed;
-    app.solved_generation = s.generation;
+    app.results.start_failure = None;
+    app.results.solution = solution;
+    app.results.arm_omega1 = s.arm_omega1;
+    app.results.solved_params = s.params;
+    app.results.solve_time = s.elapsed;
+    app.results.solved_generation = s.generation;
     // an export that waited for this run
     if !app.solving() {
         if let Some((kind, path, overwrite)) = app.jobs.queued_write.take() {
@@ -162,7 +164,7 @@ pub(super) fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
                 Ok(Some(effect)) => effects.push(effect),
                 Ok(None) => {}
                 Err(e) => {
-                    if let Mode::Prompt(pr) = &mut app.mode {
+                    if let Mode::Prompt(pr) = &mut app.ui.mode {
                         pr.error = Some(e.to_string());
                     }
                 }
@@ -174,9 +176,9 @@ pub(super) fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
 fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     // a message answers the action before this key: the key's own action
     // says what it did, if anything
-    app.notice = None;
+    app.ui.notice = None;
     // the heat map takes the arrows, Tab and Enter for its cells
-    let msg = match app.views.view {
+    let msg = match app.ui.view {
         View::HeatMap => match views::heat_map_key(app, msg) {
             Some(msg) => msg,
             None => return,
@@ -185,20 +187,20 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     };
     match msg {
         Msg::Quit => effects.extend(app.quit_requested()),
-        Msg::Help => app.mode = Mode::Help(0),
+        Msg::Help => app.ui.mode = Mode::Help(0),
         Msg::Cancel => {
-            app.notice = None;
+            app.ui.notice = None;
             // back to the single case, then to all its charts
-            if app.views.view == View::Single {
-                app.zoom = Zoom::Grid;
+            if app.ui.view == View::Single {
+                app.ui.zoom = Zoom::Grid;
             } else {
                 views::show(app, View::Single);
             }
         }
-        Msg::Compare => views::show(app, app.views.view.next_compare()),
+        Msg::Compare => views::show(app, app.ui.view.next_compare()),
         Msg::HeatMap => views::show(
             app,
-            if app.views.view == View::HeatMap {
+            if app.ui.view == View::HeatMap {
                 View::Single
             } else {
                 View::HeatMap
@@ -206,14 +208,14 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         ),
         Msg::Forward => views::show(
             app,
-            if app.views.view == View::Forward {
+            if app.ui.view == View::Forward {
                 View::Single
             } else {
                 View::Forward
             },
         ),
-        Msg::NextPanel => app.panel = (app.panel + 1) % PANELS.len(),
-        Msg::PrevPanel => app.panel = (app.panel + PANELS.len() - 1) % PANELS.len(),
+        Msg::NextPanel => app.ui.panel = (app.ui.panel + 1) % PANELS.len(),
+        Msg::PrevPanel => app.ui.panel = (app.ui.panel + PANELS.len() - 1) % PANELS.len(),
         Msg::Up => app.move_field(-1),
         Msg::Down => app.move_field(1),
         Msg::Step(n) => app.step(n),
@@ -223,9 +225,9 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
                 // a choice is chosen, not typed
                 app.info(format!("{}: ← → or h l choose: {}", f.key, f.allowed()));
             } else {
-                app.mode = Mode::Editing(Editor {
+                app.ui.mode = Mode::Editing(Editor {
                     field: app.focused_index(),
-                    text: f.get(&app.params).to_string(),
+                    text: f.get(&app.doc.params).to_string(),
                     error: None,
                     replace: true,
                 });
@@ -234,19 +236,19 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         Msg::Cursor(n) => app.move_cursor(n),
         // the ends of the solved series: with the exact inverse −T_pre,
         // where the torques start before the motion, and T + T_post
-        Msg::CursorStart => app.cursor_t = app.time_span()[0],
-        Msg::CursorEnd => app.cursor_t = app.time_span()[1],
+        Msg::CursorStart => app.ui.cursor_t = app.time_span()[0],
+        Msg::CursorEnd => app.ui.cursor_t = app.time_span()[1],
         Msg::TogglePlay => {
             let [t0, t1] = app.time_span();
-            if !app.playing && app.cursor_t >= t1 - 1e-9 {
-                app.cursor_t = t0;
+            if !app.ui.playing && app.ui.cursor_t >= t1 - 1e-9 {
+                app.ui.cursor_t = t0;
             }
-            app.playing = !app.playing;
+            app.ui.playing = !app.ui.playing;
         }
-        Msg::LoadRecovered => match app.recovered.take() {
+        Msg::LoadRecovered => match app.doc.recovered.take() {
             Some(path) => {
                 // named after the preset its edits were made to, if known
-                let label = match &app.recovered_from {
+                let label = match &app.doc.recovered_from {
                     Some(r) if r.path == path => format!(
                         "the kept edits of {}",
                         crate::presets::recovery::origin_label(&r.origin)
@@ -262,7 +264,7 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
                 };
                 if app.modified() {
                     // loading would drop the edits made since: ask first
-                    app.mode = Mode::Confirm(Confirm::Discard(entry));
+                    app.ui.mode = Mode::Confirm(Confirm::Discard(entry));
                 } else {
                     effects.push(Effect::TakeRecovered(entry));
                 }
@@ -270,14 +272,14 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             None => app.info("no recovered edits to load"),
         },
         Msg::OpenPicker => {
-            app.playing = false;
+            app.ui.playing = false;
             // filled in by the answer, Msg::PresetsFound
-            app.mode = Mode::Picker(Picker {
+            app.ui.mode = Mode::Picker(Picker {
                 entries: Vec::new(),
                 selected: 0,
                 error: None,
             });
-            effects.push(Effect::FindPresets(app.cwd.clone()));
+            effects.push(Effect::FindPresets(app.ui.cwd.clone()));
         }
         Msg::Save | Msg::Export | Msg::Figure => {
             let kind = match msg {
@@ -289,7 +291,7 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         }
         Msg::Reset => {
             if app.modified() {
-                let p = app.baseline.clone();
+                let p = app.doc.baseline.clone();
                 app.accept(p);
                 app.info(format!("reset to {} (u undoes)", app.preset_label()));
             } else {
@@ -299,11 +301,11 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
         Msg::Undo => app.undo(),
         Msg::Redo => app.redo(),
         Msg::WholeWindow => {
-            app.whole_window = !app.whole_window;
+            app.ui.whole_window = !app.ui.whole_window;
             let [t0, t1] = app.time_span();
-            app.cursor_t = app.cursor_t.clamp(t0, t1);
+            app.ui.cursor_t = app.ui.cursor_t.clamp(t0, t1);
             let [s0, s1] = app.series_span();
-            app.info(if app.whole_window {
+            app.info(if app.ui.whole_window {
                 format!(
                     "the whole run shown, {} … {} s",
                     crate::format::sig3(s0),
@@ -320,25 +322,25 @@ fn normal(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
             });
         }
         Msg::ToggleMouse => {
-            app.mouse_capture = !app.mouse_capture;
-            app.info(if app.mouse_capture {
+            app.ui.mouse_capture = !app.ui.mouse_capture;
+            app.info(if app.ui.mouse_capture {
                 "mouse on: click panels and charts (m: off, to select text)"
             } else {
                 "mouse off: the terminal selects text (m: on)"
             });
         }
         Msg::ToggleTheme => {
-            let before = app.color;
-            app.color = crate::tui::theme::toggled(app.color);
-            app.info(match app.color {
-                _ if app.color == before => {
+            let before = app.ui.color;
+            app.ui.color = crate::tui::theme::toggled(app.ui.color);
+            app.info(match app.ui.color {
+                _ if app.ui.color == before => {
                     "no colours (NO_COLOR or this terminal): nothing to switch"
                 }
                 super::ColorMode::Light => "light theme (t: dark)",
                 _ => "dark theme (t: light)",
             });
         }
-        Msg::Zoom => app.zoom = app.zoom.next(),
+        Msg::Zoom => app.ui.zoom = app.ui.zoom.next(),
         _ => {}
     }
 }
@@ -381,16 +383,16 @@ fn editing(app: &mut App, mut ed: Editor, msg: Msg) -> Mode {
     }
     if edit_text(&mut ed.text, &msg) {
         // the error was about the text before this change
-        if ed.error.take().is_some() && matches!(app.notice, Some(Notice::Error(_))) {
-            app.notice = None;
+        if ed.error.take().is_some() && matches!(app.ui.notice, Some(Notice::Error(_))) {
+            app.ui.notice = None;
         }
         return Mode::Editing(ed);
     }
     match msg {
         Msg::Cancel => {
             // the entry's error goes with it
-            if matches!(app.notice, Some(Notice::Error(_))) {
-                app.notice = None;
+            if matches!(app.ui.notice, Some(Notice::Error(_))) {
+                app.ui.notice = None;
             }
             Mode::Normal
         }
@@ -500,8 +502,8 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
         }
         // s: the save prompt, and quit once it has written
         (Msg::Save, Confirm::Quit) => {
-            app.before_quit = None;
-            app.quit_after_save = true;
+            app.ui.before_quit = None;
+            app.ui.quit_after_save = true;
             let kind = PromptKind::Save;
             Mode::Prompt(Prompt {
                 kind,
@@ -510,7 +512,7 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
             })
         }
         // Esc or n: stay, back in the entry or prompt the question came from
-        (Msg::No | Msg::Cancel, Confirm::Quit) => match app.before_quit.take() {
+        (Msg::No | Msg::Cancel, Confirm::Quit) => match app.ui.before_quit.take() {
             Some(mode) => *mode,
             None => Mode::Normal,
         },
@@ -538,7 +540,7 @@ fn confirm(app: &mut App, c: Confirm, msg: Msg, effects: &mut Vec<Effect>) -> Mo
         }
         (Msg::Yes, Confirm::Discard(entry)) => {
             // kept edits are marked loaded as `R` without edits marks them
-            let kept = matches!(&app.recovered_from,
+            let kept = matches!(&app.doc.recovered_from,
                 Some(r) if Origin::File(r.path.clone()) == entry.origin);
             effects.push(if kept {
                 Effect::TakeRecovered(entry)
@@ -589,23 +591,23 @@ fn picker(app: &mut App, mut pk: Picker, msg: Msg, effects: &mut Vec<Effect>) ->
 }
 
 fn mouse(app: &mut App, m: Mouse) {
-    if !app.mouse_capture || app.mode != Mode::Normal {
+    if !app.ui.mouse_capture || app.ui.mode != Mode::Normal {
         return;
     }
     match m.target {
         Target::Field { panel, field } => match m.kind {
             MouseKind::Down => {
-                app.panel = panel;
+                app.ui.panel = panel;
                 if let Some(f) = field {
-                    app.field[panel] = f;
+                    app.ui.field[panel] = f;
                 }
             }
             MouseKind::ScrollUp => {
-                app.panel = panel;
+                app.ui.panel = panel;
                 app.move_field(-1);
             }
             MouseKind::ScrollDown => {
-                app.panel = panel;
+                app.ui.panel = panel;
                 app.move_field(1);
             }
             MouseKind::Drag => {}
@@ -613,7 +615,7 @@ fn mouse(app: &mut App, m: Mouse) {
         Target::Chart(frac) => match m.kind {
             MouseKind::Down | MouseKind::Drag => {
                 let [t0, t1] = app.time_span();
-                app.cursor_t = t0 + frac.clamp(0.0, 1.0) * (t1 - t0);
+                app.ui.cursor_t = t0 + frac.clamp(0.0, 1.0) * (t1 - t0);
             }
             MouseKind::ScrollUp => app.move_cursor(1),
             MouseKind::ScrollDown => app.move_cursor(-1),

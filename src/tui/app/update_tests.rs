@@ -34,12 +34,12 @@ fn worker_solves(job: &super::super::SolveJob) -> Msg {
 #[test]
 fn update_solves_nothing_itself_and_an_export_waits_for_the_run() {
     let mut a = app();
-    let before = a.solution.series.tau1_flex.clone();
+    let before = a.results.solution.series.tau1_flex.clone();
     let asked = super::update(&mut a, Msg::Step(1));
     let job = solve_asked(&asked).expect("a solve asked for").clone();
-    assert_eq!(job.params, a.params);
+    assert_eq!(job.params, a.doc.params);
     assert!(a.solving(), "left to the executor, however quick");
-    assert_eq!(a.solution.series.tau1_flex, before);
+    assert_eq!(a.results.solution.series.tau1_flex, before);
     // asked once: the next message does not ask again
     assert!(solve_asked(&super::update(&mut a, Msg::Tick(Duration::ZERO))).is_none());
     super::update(&mut a, Msg::Export);
@@ -48,7 +48,7 @@ fn update_solves_nothing_itself_and_an_export_waits_for_the_run() {
         asked.is_empty(),
         "not written before the run is in: {asked:?}"
     );
-    let Mode::Prompt(pr) = &a.mode else {
+    let Mode::Prompt(pr) = &a.ui.mode else {
         panic!("the prompt stays open")
     };
     assert_eq!(pr.error.as_deref(), Some(WAITING));
@@ -74,13 +74,13 @@ fn a_newer_edit_asks_a_newer_solve_and_the_older_answer_is_dropped() {
     // parameters are still being solved
     super::update(&mut a, worker_solves(&first));
     assert!(a.solving());
-    assert_eq!(a.solved_params, first.params);
+    assert_eq!(a.results.solved_params, first.params);
     super::update(&mut a, worker_solves(&second));
     assert!(!a.solving());
-    assert_eq!(a.solved_params, second.params);
+    assert_eq!(a.results.solved_params, second.params);
     // an answer older than the one shown never replaces it
     super::update(&mut a, worker_solves(&first));
-    assert_eq!(a.solved_params, second.params);
+    assert_eq!(a.results.solved_params, second.params);
     // a stopped solve says nothing
     let third = solve_asked(&super::update(&mut a, Msg::Step(1)))
         .expect("asked")
@@ -93,30 +93,30 @@ fn a_newer_edit_asks_a_newer_solve_and_the_older_answer_is_dropped() {
         elapsed: Duration::ZERO,
     }));
     super::update(&mut a, stopped);
-    assert!(a.solving() && a.notice.is_none(), "{:?}", a.notice);
+    assert!(a.solving() && a.ui.notice.is_none(), "{:?}", a.ui.notice);
 }
 
 #[test]
 fn a_lost_solver_refuses_the_parameters_it_lost_and_asks_nothing_again() {
     let mut a = app();
-    let before = a.params.clone();
+    let before = a.doc.params.clone();
     super::update(&mut a, Msg::Step(1));
     let asked = super::update(&mut a, Msg::JobLost(super::super::JobKind::Solve));
     assert!(solve_asked(&asked).is_none(), "{asked:?}");
     assert!(!a.solving());
-    assert_eq!(a.params, before, "the edit is undone");
+    assert_eq!(a.doc.params, before, "the edit is undone");
     assert!(
-        matches!(&a.notice, Some(Notice::Error(e)) if e.contains("stopped unexpectedly")),
+        matches!(&a.ui.notice, Some(Notice::Error(e)) if e.contains("stopped unexpectedly")),
         "{:?}",
-        a.notice
+        a.ui.notice
     );
 }
 
 #[test]
 fn a_loaded_preset_whose_run_cannot_be_computed_is_unloaded() {
     let mut a = app();
-    let (origin, baseline) = (a.origin.clone(), a.baseline.clone());
-    let mut p = a.params.params().clone();
+    let (origin, baseline) = (a.doc.origin.clone(), a.doc.baseline.clone());
+    let mut p = a.doc.params.params().clone();
     p.arm.ei2 = 0.05;
     p.flex.hub = crate::params::HubModel::Root;
     p.flex.inverse = crate::params::Inverse::Exact;
@@ -145,26 +145,29 @@ fn a_loaded_preset_whose_run_cannot_be_computed_is_unloaded() {
     };
     assert!(s.solution.is_err(), "the exact inverse of so soft a link");
     super::update(&mut a, answer);
-    assert_eq!((a.origin.clone(), a.baseline.clone()), (origin, baseline));
+    assert_eq!(
+        (a.doc.origin.clone(), a.doc.baseline.clone()),
+        (origin, baseline)
+    );
     assert!(
-        matches!(&a.notice, Some(Notice::Error(e)) if e.ends_with("soft.toml was not loaded")),
+        matches!(&a.ui.notice, Some(Notice::Error(e)) if e.ends_with("soft.toml was not loaded")),
         "{:?}",
-        a.notice
+        a.ui.notice
     );
 }
 
 #[test]
 fn t_switches_the_theme_and_no_colour_stays_so() {
     let mut a = app();
-    a.color = super::super::ColorMode::Ansi16;
+    a.ui.color = super::super::ColorMode::Ansi16;
     update(&mut a, Msg::ToggleTheme);
-    assert_eq!(a.color, super::super::ColorMode::Light);
+    assert_eq!(a.ui.color, super::super::ColorMode::Light);
     update(&mut a, Msg::ToggleTheme);
-    assert_eq!(a.color, super::super::ColorMode::Ansi16);
-    a.color = super::super::ColorMode::None;
+    assert_eq!(a.ui.color, super::super::ColorMode::Ansi16);
+    a.ui.color = super::super::ColorMode::None;
     update(&mut a, Msg::ToggleTheme);
-    assert_eq!(a.color, super::super::ColorMode::None);
-    assert!(matches!(&a.notice, Some(Notice::Info(m)) if m.contains("nothing to switch")));
+    assert_eq!(a.ui.color, super::super::ColorMode::None);
+    assert!(matches!(&a.ui.notice, Some(Notice::Info(m)) if m.contains("nothing to switch")));
 }
 
 #[test]
@@ -182,7 +185,7 @@ fn tab_cycles_panels_and_fields_wrap() {
 fn a_screen_too_small_to_draw_takes_only_the_keys_it_names() {
     let mut a = app();
     update(&mut a, Msg::Resize(70, 20));
-    let before = a.params.clone();
+    let before = a.doc.params.clone();
     // the main screen: stepping, typing, panels, undo do nothing unseen
     for msg in [
         Msg::Step(1),
@@ -193,17 +196,17 @@ fn a_screen_too_small_to_draw_takes_only_the_keys_it_names() {
     ] {
         update(&mut a, msg);
     }
-    assert_eq!(a.params, before);
-    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.doc.params, before);
+    assert_eq!(a.ui.mode, Mode::Normal);
     // an entry opened before the shrink takes Esc, not typing
     update(&mut a, Msg::Resize(120, 40));
     update(&mut a, Msg::Enter);
-    assert!(matches!(a.mode, Mode::Editing(_)));
+    assert!(matches!(a.ui.mode, Mode::Editing(_)));
     update(&mut a, Msg::Resize(70, 20));
     update(&mut a, Msg::Input('9'));
     update(&mut a, Msg::Cancel);
-    assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.params, before);
+    assert_eq!(a.ui.mode, Mode::Normal);
+    assert_eq!(a.doc.params, before);
     // q still quits (nothing is edited, so without asking)
     assert!(quits(&update(&mut a, Msg::Quit)));
 }
@@ -212,18 +215,18 @@ fn a_screen_too_small_to_draw_takes_only_the_keys_it_names() {
 fn cursor_clamps_and_play_stops_at_end() {
     let mut a = app();
     update(&mut a, Msg::Cursor(-5));
-    assert_eq!(a.cursor_t, 0.0);
+    assert_eq!(a.ui.cursor_t, 0.0);
     update(&mut a, Msg::TogglePlay);
-    assert!(a.playing);
+    assert!(a.ui.playing);
     update(&mut a, Msg::Tick(Duration::from_millis(500)));
-    assert!((a.cursor_t - 0.5).abs() < 1e-12);
+    assert!((a.ui.cursor_t - 0.5).abs() < 1e-12);
     update(&mut a, Msg::Tick(Duration::from_secs(5)));
-    assert!(!a.playing);
-    assert_eq!(a.cursor_t, 2.0);
+    assert!(!a.ui.playing);
+    assert_eq!(a.ui.cursor_t, 2.0);
     assert_eq!(a.cursor_index(), 2000);
     // space at the end replays from the start
     update(&mut a, Msg::TogglePlay);
-    assert_eq!(a.cursor_t, 0.0);
+    assert_eq!(a.ui.cursor_t, 0.0);
 }
 
 #[test]
@@ -231,7 +234,7 @@ fn the_cursor_covers_the_exact_inverses_whole_span() {
     // the series run over [−T_pre, T + T_post]: Home, End, the steps,
     // play and a click reach both ends, and cursor_index follows
     let mut a = App::with_exact_inverse("free-motion");
-    let s = &a.solution.series;
+    let s = &a.results.solution.series;
     let (n, t_first, t_last) = (s.len(), s.t[0], s.t[s.len() - 1]);
     assert!(t_first < -0.2 && t_last > 2.2, "{t_first} {t_last}");
     assert_eq!(a.series_span(), [t_first, t_last]);
@@ -242,44 +245,44 @@ fn the_cursor_covers_the_exact_inverses_whole_span() {
     assert_eq!(a.time_span(), window);
     assert_eq!(window, [t_first, t_last]);
     update(&mut a, Msg::CursorStart);
-    assert_eq!(a.cursor_t, t_first);
+    assert_eq!(a.ui.cursor_t, t_first);
     assert_eq!(a.cursor_index(), 0);
     update(&mut a, Msg::CursorEnd);
-    assert_eq!(a.cursor_t, t_last);
+    assert_eq!(a.ui.cursor_t, t_last);
     assert_eq!(a.cursor_index(), n - 1);
     // each sample's own time finds that sample
     for i in [0, 1, n / 7, n / 2, n - 2, n - 1] {
-        a.cursor_t = a.solution.series.t[i];
-        assert_eq!(a.cursor_index(), i, "t = {}", a.cursor_t);
+        a.ui.cursor_t = a.results.solution.series.t[i];
+        assert_eq!(a.cursor_index(), i, "t = {}", a.ui.cursor_t);
     }
     // t = 0, where the motion starts, is a sample inside the span
-    a.cursor_t = 0.0;
-    assert_eq!(a.solution.series.t[a.cursor_index()], 0.0);
+    a.ui.cursor_t = 0.0;
+    assert_eq!(a.results.solution.series.t[a.cursor_index()], 0.0);
     // the steps stop at the ends of the span, not at 0 and T
     update(&mut a, Msg::Cursor(-5));
-    assert!(a.cursor_t < 0.0);
+    assert!(a.ui.cursor_t < 0.0);
     for _ in 0..30 {
         update(&mut a, Msg::Cursor(-5));
     }
-    assert_eq!(a.cursor_t, t_first);
+    assert_eq!(a.ui.cursor_t, t_first);
     for _ in 0..30 {
         update(&mut a, Msg::Cursor(5));
     }
-    assert_eq!(a.cursor_t, t_last);
+    assert_eq!(a.ui.cursor_t, t_last);
     // play from the start runs past T to the end of the settling
     update(&mut a, Msg::CursorStart);
     update(&mut a, Msg::TogglePlay);
     update(&mut a, Msg::Tick(Duration::from_millis(100)));
-    assert!((a.cursor_t - (t_first + 0.1)).abs() < 1e-12);
+    assert!((a.ui.cursor_t - (t_first + 0.1)).abs() < 1e-12);
     update(&mut a, Msg::Tick(Duration::from_secs(5)));
-    assert!(!a.playing);
-    assert_eq!(a.cursor_t, t_last);
+    assert!(!a.ui.playing);
+    assert_eq!(a.ui.cursor_t, t_last);
     // space at the end replays from the start of the pre-actuation
     update(&mut a, Msg::TogglePlay);
-    assert_eq!(a.cursor_t, t_first);
+    assert_eq!(a.ui.cursor_t, t_first);
     // a click at the plot's left edge is the span's start
-    a.playing = false;
-    let area = ratatui::layout::Rect::new(0, 0, a.size.0, a.size.1);
+    a.ui.playing = false;
+    let area = ratatui::layout::Rect::new(0, 0, a.ui.size.0, a.ui.size.1);
     let screen = layout::screen(area, &a);
     let (_, chart) = screen.charts[0];
     let plot = crate::tui::view::layout::plot_area(chart);
@@ -299,7 +302,11 @@ fn the_cursor_covers_the_exact_inverses_whole_span() {
     );
     let cols = f64::from(plot.width);
     let want = t_first + 0.5 / cols * (t_last - t_first);
-    assert!((a.cursor_t - want).abs() < 1e-12, "{} {want}", a.cursor_t);
+    assert!(
+        (a.ui.cursor_t - want).abs() < 1e-12,
+        "{} {want}",
+        a.ui.cursor_t
+    );
 }
 
 #[test]
@@ -311,8 +318,8 @@ fn stepping_stops_at_a_limit_and_says_so() {
     assert_eq!(a.focused_field().key, "arm.rho1");
     a.modify_params(|p| p.arm.rho1 = 0.0048).unwrap();
     update(&mut a, Msg::Step(-1));
-    assert_eq!(a.params.arm.rho1, 0.001, "the step stops at the limit");
-    let said = format!("{:?}", a.notice);
+    assert_eq!(a.doc.params.arm.rho1, 0.001, "the step stops at the limit");
+    let said = format!("{:?}", a.ui.notice);
     assert!(
         said.contains("at its limit") && said.contains("0.001 <= rho1"),
         "{said}"
@@ -330,11 +337,11 @@ fn quit_asks_only_when_modified() {
     let mut a = app();
     update(&mut a, Msg::Step(1));
     assert!(!quits(&update(&mut a, Msg::Quit)));
-    assert_eq!(a.mode, Mode::Confirm(Confirm::Quit));
+    assert_eq!(a.ui.mode, Mode::Confirm(Confirm::Quit));
     assert!(!quits(&update(&mut a, Msg::No)));
     // y is no answer to it (what would it do with the edits?)
     update(&mut a, Msg::Quit);
-    assert!(!quits(&update(&mut a, Msg::Yes)) && a.mode == Mode::Confirm(Confirm::Quit));
+    assert!(!quits(&update(&mut a, Msg::Yes)) && a.ui.mode == Mode::Confirm(Confirm::Quit));
     // d discards and quits
     assert_eq!(
         update(&mut a, Msg::Discard),
@@ -354,11 +361,11 @@ fn ctrl_c_twice_keeps_the_edits_and_s_saves_then_quits() {
     );
     // s: the save prompt; quit once written
     let mut a = app();
-    a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+    a.ui.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
     update(&mut a, Msg::Step(1));
     update(&mut a, Msg::Quit);
     update(&mut a, Msg::Save);
-    assert!(matches!(&a.mode, Mode::Prompt(p) if p.kind == PromptKind::Save));
+    assert!(matches!(&a.ui.mode, Mode::Prompt(p) if p.kind == PromptKind::Save));
     let asked = update(&mut a, Msg::Enter);
     let [Effect::WriteFile(request)] = asked.as_slice() else {
         panic!("{asked:?}")
@@ -371,7 +378,7 @@ fn ctrl_c_twice_keeps_the_edits_and_s_saves_then_quits() {
     };
     // a refused write keeps the prompt and does not quit
     let refused = update(&mut a, answer(Err(WriteError::Failed("denied".into()))));
-    assert!(!quits(&refused) && matches!(a.mode, Mode::Prompt(_)));
+    assert!(!quits(&refused) && matches!(a.ui.mode, Mode::Prompt(_)));
     let saved = update(&mut a, answer(Ok(())));
     assert_eq!(saved, vec![Effect::Quit(Quit::AsAsked)]);
     assert!(!a.modified());
@@ -381,7 +388,7 @@ fn ctrl_c_twice_keeps_the_edits_and_s_saves_then_quits() {
     update(&mut a, Msg::Quit);
     update(&mut a, Msg::Save);
     update(&mut a, Msg::Cancel);
-    assert!(!a.quit_after_save && a.mode == Mode::Normal);
+    assert!(!a.ui.quit_after_save && a.ui.mode == Mode::Normal);
 }
 
 #[test]
@@ -392,21 +399,21 @@ fn a_half_typed_value_survives_the_quit_question() {
     update(&mut a, Msg::Input('0'));
     update(&mut a, Msg::Input('.'));
     update(&mut a, Msg::Quit);
-    assert_eq!(a.mode, Mode::Confirm(Confirm::Quit));
+    assert_eq!(a.ui.mode, Mode::Confirm(Confirm::Quit));
     update(&mut a, Msg::No);
-    let Mode::Editing(ed) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Editing(ed) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert_eq!(ed.text, "0.");
     update(&mut a, Msg::Input('8'));
     update(&mut a, Msg::Enter);
-    assert_eq!(a.params.arm.l1, 0.8);
+    assert_eq!(a.doc.params.arm.l1, 0.8);
     // Esc too
     update(&mut a, Msg::Enter);
     update(&mut a, Msg::Input('1'));
     update(&mut a, Msg::Quit);
     update(&mut a, Msg::Cancel);
-    assert!(matches!(&a.mode, Mode::Editing(ed) if ed.text == "1"));
+    assert!(matches!(&a.ui.mode, Mode::Editing(ed) if ed.text == "1"));
 }
 
 #[test]
@@ -424,8 +431,8 @@ fn an_entry_that_is_not_a_number_says_so() {
             update(&mut a, Msg::Input(c));
         }
         update(&mut a, Msg::Enter);
-        let Mode::Editing(ed) = &a.mode else {
-            panic!("{:?}", a.mode)
+        let Mode::Editing(ed) = &a.ui.mode else {
+            panic!("{:?}", a.ui.mode)
         };
         let e = ed.error.clone().unwrap();
         assert!(e.contains(said), "{e}");
@@ -438,8 +445,8 @@ fn an_entry_that_is_not_a_number_says_so() {
         update(&mut a, Msg::Input(c));
     }
     update(&mut a, Msg::Enter);
-    let Mode::Editing(ed) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Editing(ed) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert!(!ed.error.clone().unwrap().contains("not a number"));
 }
@@ -447,12 +454,12 @@ fn an_entry_that_is_not_a_number_says_so() {
 #[test]
 fn undo_says_what_and_redo_takes_it_forward() {
     let mut a = app();
-    let l1 = a.params.arm.l1;
+    let l1 = a.doc.params.arm.l1;
     update(&mut a, Msg::Step(1));
-    let stepped = a.params.arm.l1;
+    let stepped = a.doc.params.arm.l1;
     update(&mut a, Msg::Undo);
-    assert_eq!(a.params.arm.l1, l1);
-    let said = format!("{:?}", a.notice);
+    assert_eq!(a.doc.params.arm.l1, l1);
+    let said = format!("{:?}", a.ui.notice);
     assert!(
         said.contains(&format!("undone: arm.l1 {stepped} → {l1}")),
         "{said}"
@@ -460,36 +467,36 @@ fn undo_says_what_and_redo_takes_it_forward() {
     assert!(said.contains("nothing more to undo; U redoes"), "{said}");
     // an extra u is taken back by U
     update(&mut a, Msg::Undo);
-    assert!(format!("{:?}", a.notice).contains("nothing more to undo (U redoes)"));
+    assert!(format!("{:?}", a.ui.notice).contains("nothing more to undo (U redoes)"));
     update(&mut a, Msg::Redo);
-    assert_eq!(a.params.arm.l1, stepped);
-    let said = format!("{:?}", a.notice);
+    assert_eq!(a.doc.params.arm.l1, stepped);
+    let said = format!("{:?}", a.ui.notice);
     assert!(
         said.contains(&format!("redone: arm.l1 {l1} → {stepped}")),
         "{said}"
     );
     update(&mut a, Msg::Redo);
-    assert_eq!(a.notice, Some(Notice::Info("nothing to redo".into())));
+    assert_eq!(a.ui.notice, Some(Notice::Info("nothing to redo".into())));
     // a new edit ends the redo
     update(&mut a, Msg::Undo);
-    assert_eq!(a.redo.len(), 1);
+    assert_eq!(a.doc.redo.len(), 1);
     update(&mut a, Msg::Down);
     update(&mut a, Msg::Step(1));
-    assert!(a.redo.is_empty());
+    assert!(a.doc.redo.is_empty());
 }
 
 #[test]
 fn an_edit_already_taken_back_is_not_undone_again() {
     let mut a = app();
     update(&mut a, Msg::Step(1));
-    let stepped = a.params.clone();
+    let stepped = a.doc.params.clone();
     update(&mut a, Msg::Step(1));
     // as App::refuse leaves it: the parameters back, the step kept
-    a.params = stepped.clone();
+    a.doc.params = stepped.clone();
     update(&mut a, Msg::Undo);
-    let said = format!("{:?}", a.notice);
+    let said = format!("{:?}", a.ui.notice);
     assert!(said.contains("undone: arm.l1 0.66 → 0.65"), "{said}");
-    assert_ne!(a.params, stepped);
+    assert_ne!(a.doc.params, stepped);
 }
 
 #[test]
@@ -513,7 +520,7 @@ fn undoing_a_load_names_the_presets_and_redo_loads_it_again() {
     assert_eq!(a.preset_label(), "fig4d");
     update(&mut a, Msg::Undo);
     assert_eq!(a.preset_label(), "fig3a");
-    let said = format!("{:?}", a.notice);
+    let said = format!("{:?}", a.ui.notice);
     assert!(
         said.contains("undone: the load of fig4d, back to fig3a"),
         "{said}"
@@ -522,7 +529,7 @@ fn undoing_a_load_names_the_presets_and_redo_loads_it_again() {
     update(&mut a, Msg::Redo);
     assert_eq!(a.preset_label(), "fig4d");
     assert!(!a.modified());
-    assert!(format!("{:?}", a.notice).contains("redone: loaded fig4d again"));
+    assert!(format!("{:?}", a.ui.notice).contains("redone: loaded fig4d again"));
     update(&mut a, Msg::Undo);
     assert_eq!(a.preset_label(), "fig3a");
 }
@@ -540,21 +547,21 @@ fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
                 .map(|n| (p, n))
         })
         .unwrap();
-    a.panel = panel;
-    a.field[panel] = index;
+    a.ui.panel = panel;
+    a.ui.field[panel] = index;
     assert_eq!(a.focused_field().key, f.key);
     let Kind::Choice(options) = f.kind else {
         panic!()
     };
-    let start = f.get(&a.params).to_string();
+    let start = f.get(&a.doc.params).to_string();
     let mut seen = vec![start.clone()];
     for _ in 0..options.len() {
         update(&mut a, Msg::Step(1));
-        let now = f.get(&a.params).to_string();
+        let now = f.get(&a.doc.params).to_string();
         assert!(
-            !matches!(a.notice, Some(Notice::Error(_))),
+            !matches!(a.ui.notice, Some(Notice::Error(_))),
             "{:?}",
-            a.notice
+            a.ui.notice
         );
         seen.push(now);
     }
@@ -564,7 +571,7 @@ fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
     assert!(seen.iter().any(|v| v == "cycloidal"), "{seen:?}");
     for _ in 0..options.len() {
         update(&mut a, Msg::Step(-1));
-        assert_ne!(f.get(&a.params).to_string(), "cubic");
+        assert_ne!(f.get(&a.doc.params).to_string(), "cubic");
     }
 }
 
@@ -572,22 +579,22 @@ fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
 fn stale_background_results_are_ignored() {
     let mut a = app();
     a.jobs.generation = 5;
-    a.solved_generation = 5;
+    a.results.solved_generation = 5;
     let old = Solved {
         generation: 3,
-        params: a.params.clone(),
+        params: a.doc.params.clone(),
         solution: Ok(Solution::default()),
         arm_omega1: None,
         elapsed: Duration::ZERO,
     };
     update(&mut a, Msg::Solved(Box::new(old)));
-    assert_eq!(a.solution.series.len(), 2001);
+    assert_eq!(a.results.solution.series.len(), 2001);
 }
 
 #[test]
 fn the_save_prompt_shows_only_the_latest_error_and_the_status_line_none() {
     let mut a = app();
-    a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+    a.ui.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
     update(&mut a, Msg::Step(1));
     update(&mut a, Msg::Save);
     let asked = update(&mut a, Msg::Enter);
@@ -602,11 +609,11 @@ fn the_save_prompt_shows_only_the_latest_error_and_the_status_line_none() {
     };
     let denied = "/sys/x.toml: cannot write: Permission denied (os error 13)";
     update(&mut a, answer(Err(WriteError::Failed(denied.to_string()))));
-    let Mode::Prompt(p) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Prompt(p) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert_eq!(p.error.as_deref(), Some(denied));
-    assert_eq!(a.notice, None, "said once, in the prompt");
+    assert_eq!(a.ui.notice, None, "said once, in the prompt");
     // a newer error replaces it
     update(
         &mut a,
@@ -614,8 +621,8 @@ fn the_save_prompt_shows_only_the_latest_error_and_the_status_line_none() {
             "x/y.toml: directory x does not exist".into(),
         ))),
     );
-    let Mode::Prompt(p) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Prompt(p) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert!(p
         .error
@@ -623,38 +630,38 @@ fn the_save_prompt_shows_only_the_latest_error_and_the_status_line_none() {
         .is_some_and(|e| e.contains("does not exist")));
     // typing a new path takes the old error away
     update(&mut a, Msg::Input('z'));
-    let Mode::Prompt(p) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Prompt(p) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert_eq!(p.error, None);
     // and leaving the prompt leaves nothing behind on the status line
     update(&mut a, answer(Err(WriteError::Failed(denied.to_string()))));
     update(&mut a, Msg::Cancel);
-    assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.notice, None);
+    assert_eq!(a.ui.mode, Mode::Normal);
+    assert_eq!(a.ui.notice, None);
 }
 
 #[test]
 fn a_message_lasts_until_the_next_key() {
     let mut a = app();
     update(&mut a, Msg::Undo);
-    assert_eq!(a.notice, Some(Notice::Info("nothing to undo".into())));
+    assert_eq!(a.ui.notice, Some(Notice::Info("nothing to undo".into())));
     // a redraw is no action: the message stays
     update(&mut a, Msg::Redraw);
-    assert!(a.notice.is_some());
+    assert!(a.ui.notice.is_some());
     // any other key is: z says nothing, so nothing is said
     update(&mut a, Msg::Zoom);
-    assert_eq!(a.notice, None);
+    assert_eq!(a.ui.notice, None);
     // an error too, and a dialog opened after it does not bring it back
     a.error("old");
     update(&mut a, Msg::Help);
     update(&mut a, Msg::Cancel);
-    assert_eq!(a.notice, None);
+    assert_eq!(a.ui.notice, None);
     a.error("old");
     update(&mut a, Msg::Step(1));
     update(&mut a, Msg::Quit);
     update(&mut a, Msg::No);
-    assert_eq!(a.notice, None);
+    assert_eq!(a.ui.notice, None);
 }
 
 #[test]
@@ -663,25 +670,25 @@ fn a_refused_entry_forgets_its_error_once_the_text_changes() {
     update(&mut a, Msg::Enter);
     update(&mut a, Msg::Input('-'));
     update(&mut a, Msg::Enter);
-    let Mode::Editing(ed) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Editing(ed) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert!(ed.error.is_some());
     update(&mut a, Msg::Backspace);
-    let Mode::Editing(ed) = &a.mode else {
-        panic!("{:?}", a.mode)
+    let Mode::Editing(ed) = &a.ui.mode else {
+        panic!("{:?}", a.ui.mode)
     };
     assert_eq!(ed.error, None);
-    assert_eq!(a.notice, None);
+    assert_eq!(a.ui.notice, None);
 }
 
 #[test]
 fn files_are_asked_for_not_touched() {
     let mut a = app();
-    a.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
+    a.ui.cwd = std::path::PathBuf::from("/nonexistent-flexarm-dir");
     assert_eq!(
         update(&mut a, Msg::OpenPicker),
-        [Effect::FindPresets(a.cwd.clone())]
+        [Effect::FindPresets(a.ui.cwd.clone())]
     );
     update(&mut a, Msg::Cancel);
     update(&mut a, Msg::Step(1));
@@ -690,10 +697,10 @@ fn files_are_asked_for_not_touched() {
     let [Effect::WriteFile(request)] = asked.as_slice() else {
         panic!("one write expected, got {asked:?}");
     };
-    assert_eq!(request.path, a.cwd.join("fig3a-edited.toml"));
+    assert_eq!(request.path, a.ui.cwd.join("fig3a-edited.toml"));
     assert!(!request.overwrite);
     // nothing changes until the answer
-    assert!(matches!(a.mode, Mode::Prompt(_)));
+    assert!(matches!(a.ui.mode, Mode::Prompt(_)));
     assert!(a.modified());
     // the file exists: ask first
     let answer = |result| {
@@ -703,12 +710,15 @@ fn files_are_asked_for_not_touched() {
         }))
     };
     assert!(update(&mut a, answer(Err(WriteError::Exists))).is_empty());
-    assert!(matches!(a.mode, Mode::Confirm(Confirm::Overwrite { .. })));
+    assert!(matches!(
+        a.ui.mode,
+        Mode::Confirm(Confirm::Overwrite { .. })
+    ));
     let again = update(&mut a, Msg::Yes);
     assert!(matches!(again.as_slice(), [Effect::WriteFile(w)] if w.overwrite));
     // written: the state takes the file's name
     update(&mut a, answer(Ok(())));
-    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.ui.mode, Mode::Normal);
     assert!(!a.modified());
     assert_eq!(a.preset_label(), "fig3a-edited.toml");
 }

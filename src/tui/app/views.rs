@@ -177,23 +177,6 @@ pub struct ViewsDone {
     pub answer: Answer,
 }
 
-/// The state of the views.
-#[derive(Debug, Clone, Default)]
-pub struct Views {
-    /// The view shown.
-    pub view: View,
-    /// The compare view's results, for the work they answer.
-    pub compare: Option<Computed>,
-    /// The heat map's results, for the work they answer.
-    pub map: Option<Computed>,
-    /// The forward check's results, for the work they answer.
-    pub forward: Option<Computed>,
-    /// The heat map's cursor: the cell nearest (rx m, alpha deg).
-    pub cell: (f64, f64),
-    /// Index into [`figures`] of the figure the heat map shades.
-    pub figure: usize,
-}
-
 /// The summary figures the heat map can shade: every numeric column of a
 /// sweep ([`sweep::column_names`]; the verdict is shown per cell instead),
 /// with its unit.
@@ -215,7 +198,7 @@ pub fn at(p: &Params, rx: f64, alpha: f64) -> Result<Checked, ParamError> {
 /// The cases of a compare view, in the order they are drawn: the alphas of
 /// the current rx; the grid row by row (rx slowest); edited then loaded.
 pub fn compare_cases(app: &App, view: View) -> Vec<Checked> {
-    let p = &app.params;
+    let p = &app.doc.params;
     match view {
         View::Alphas => PAPER_ALPHAS
             .iter()
@@ -226,7 +209,7 @@ pub fn compare_cases(app: &App, view: View) -> Vec<Checked> {
             .flat_map(|rx| PAPER_ALPHAS.iter().map(move |a| (*rx, *a)))
             .filter_map(|(rx, a)| at(p, rx, a).ok())
             .collect(),
-        View::Loaded => vec![p.clone(), app.baseline.clone()],
+        View::Loaded => vec![p.clone(), app.doc.baseline.clone()],
         View::Single | View::HeatMap | View::Forward => Vec::new(),
     }
 }
@@ -245,13 +228,13 @@ pub fn map_sweep(p: &Params, rows: usize, cols: usize) -> Option<Sweep> {
 
 /// What the view shown needs computed, if anything.
 pub fn wanted(app: &App) -> Option<Work> {
-    match app.views.view {
+    match app.ui.view {
         View::Single => None,
         View::HeatMap => {
-            let (rows, cols) = heatmap::grid_size(app.size.0, app.size.1)?;
-            map_sweep(&app.params, rows, cols).map(|s| Work::Map(Box::new(s)))
+            let (rows, cols) = heatmap::grid_size(app.ui.size.0, app.ui.size.1)?;
+            map_sweep(&app.doc.params, rows, cols).map(|s| Work::Map(Box::new(s)))
         }
-        View::Forward => Some(Work::Forward(Box::new(app.params.clone()))),
+        View::Forward => Some(Work::Forward(Box::new(app.doc.params.clone()))),
         v => Some(Work::Cases(compare_cases(app, v))),
     }
 }
@@ -261,9 +244,9 @@ pub fn wanted(app: &App) -> Option<Work> {
 pub fn current(app: &App) -> Option<&Computed> {
     let want = wanted(app)?;
     let held = match want {
-        Work::Cases(_) => app.views.compare.as_ref(),
-        Work::Map(_) => app.views.map.as_ref(),
-        Work::Forward(_) => app.views.forward.as_ref(),
+        Work::Cases(_) => app.results.compare.as_ref(),
+        Work::Map(_) => app.results.map.as_ref(),
+        Work::Forward(_) => app.results.forward.as_ref(),
     }?;
     (held.work == want).then_some(held)
 }
@@ -278,7 +261,7 @@ pub fn previous(app: &App) -> Option<&Computed> {
         return None;
     };
     app.jobs.view.as_ref()?;
-    let held = app.views.compare.as_ref()?;
+    let held = app.results.compare.as_ref()?;
     match &held.work {
         Work::Cases(had) if had.len() == want.len() && *had != want => Some(held),
         _ => None,
@@ -361,9 +344,9 @@ impl App {
     /// Hold `answer` for `work`, where it belongs.
     fn hold(&mut self, work: Work, answer: Answer) {
         let slot = match answer {
-            Answer::Map(_) => &mut self.views.map,
-            Answer::Cases(_) => &mut self.views.compare,
-            Answer::Forward(_) => &mut self.views.forward,
+            Answer::Map(_) => &mut self.results.map,
+            Answer::Cases(_) => &mut self.results.compare,
+            Answer::Forward(_) => &mut self.results.forward,
         };
         *slot = Some(Computed { work, answer });
     }
@@ -388,22 +371,22 @@ pub(super) fn progress(app: &mut App, id: u64, done: usize) {
 /// Show `view` (from `c`, `g`, `v` or Esc); the heat map's cursor starts on
 /// the current case.
 pub(super) fn show(app: &mut App, view: View) {
-    if view == View::HeatMap && app.views.view != View::HeatMap {
-        app.views.cell = (app.params.surface.rx, app.params.surface.alpha_deg);
+    if view == View::HeatMap && app.ui.view != View::HeatMap {
+        app.ui.cell = (app.doc.params.surface.rx, app.doc.params.surface.alpha_deg);
     }
-    app.views.view = view;
+    app.ui.view = view;
 }
 
 /// A key in the heat map: the arrows and hjkl move the cursor, Enter loads
 /// its case, Tab and Shift-Tab change the figure. Other keys are given back.
 pub(super) fn heat_map_key(app: &mut App, msg: Msg) -> Option<Msg> {
-    let Some((rows, cols)) = heatmap::grid_size(app.size.0, app.size.1) else {
+    let Some((rows, cols)) = heatmap::grid_size(app.ui.size.0, app.ui.size.1) else {
         return Some(msg);
     };
-    let Some(sweep) = map_sweep(&app.params, rows, cols) else {
+    let Some(sweep) = map_sweep(&app.doc.params, rows, cols) else {
         return Some(msg);
     };
-    let (r, c) = cell_index(&sweep, app.views.cell);
+    let (r, c) = cell_index(&sweep, app.ui.cell);
     let n_fig = figures().len().max(1);
     let moved = |i: usize, by: i32, n: usize| {
         (i as i64 + i64::from(by)).clamp(0, (n as i64 - 1).max(0)) as usize
@@ -413,11 +396,11 @@ pub(super) fn heat_map_key(app: &mut App, msg: Msg) -> Option<Msg> {
         Msg::Down => (moved(r, 1, rows), c),
         Msg::Step(n) => (r, moved(c, n, cols)),
         Msg::NextPanel => {
-            app.views.figure = (app.views.figure + 1) % n_fig;
+            app.ui.figure = (app.ui.figure + 1) % n_fig;
             return None;
         }
         Msg::PrevPanel => {
-            app.views.figure = (app.views.figure + n_fig - 1) % n_fig;
+            app.ui.figure = (app.ui.figure + n_fig - 1) % n_fig;
             return None;
         }
         Msg::Enter => {
@@ -426,7 +409,7 @@ pub(super) fn heat_map_key(app: &mut App, msg: Msg) -> Option<Msg> {
         }
         other => return Some(other),
     };
-    app.views.cell = (sweep.axes[0].values[r], sweep.axes[1].values[c]);
+    app.ui.cell = (sweep.axes[0].values[r], sweep.axes[1].values[c]);
     None
 }
 
@@ -447,11 +430,11 @@ pub fn cell_index(sweep: &Sweep, (rx, alpha): (f64, f64)) -> (usize, usize) {
 /// back, and go back to the single case.
 fn load_cell(app: &mut App, sweep: &Sweep, r: usize, c: usize) {
     let (rx, alpha) = (sweep.axes[0].values[r], sweep.axes[1].values[c]);
-    match at(&app.params, rx, alpha) {
+    match at(&app.doc.params, rx, alpha) {
         Ok(p) => {
-            let same = p == app.params;
+            let same = p == app.doc.params;
             app.accept(p);
-            app.views.view = View::Single;
+            app.ui.view = View::Single;
             app.info(if same {
                 format!(
                     "rx = {} m, alpha = {} deg is the case loaded already",

@@ -22,33 +22,33 @@ fn c_cycles_the_compare_views_and_esc_goes_back_to_the_single_case() {
     let mut seen = Vec::new();
     for _ in 0..4 {
         update(&mut a, Msg::Compare);
-        seen.push(a.views.view);
+        seen.push(a.ui.view);
     }
     assert_eq!(seen, [View::Alphas, View::Grid, View::Loaded, View::Single]);
     for presses in 1..=3 {
         for _ in 0..presses {
             update(&mut a, Msg::Compare);
         }
-        assert!(a.views.view.is_compare());
+        assert!(a.ui.view.is_compare());
         update(&mut a, Msg::Cancel);
-        assert_eq!(a.views.view, View::Single, "after {presses} c");
+        assert_eq!(a.ui.view, View::Single, "after {presses} c");
     }
     // g shows the heat map and leaves it; c from it goes to the first
     // compare view, Esc back to the single case
     update(&mut a, Msg::HeatMap);
-    assert_eq!(a.views.view, View::HeatMap);
+    assert_eq!(a.ui.view, View::HeatMap);
     update(&mut a, Msg::HeatMap);
-    assert_eq!(a.views.view, View::Single);
+    assert_eq!(a.ui.view, View::Single);
     update(&mut a, Msg::HeatMap);
     update(&mut a, Msg::Compare);
-    assert_eq!(a.views.view, View::Alphas);
+    assert_eq!(a.ui.view, View::Alphas);
     update(&mut a, Msg::HeatMap);
     update(&mut a, Msg::Cancel);
-    assert_eq!(a.views.view, View::Single);
+    assert_eq!(a.ui.view, View::Single);
     // Esc in the single case still goes back to all charts
     update(&mut a, Msg::Zoom);
     update(&mut a, Msg::Cancel);
-    assert_eq!(a.zoom, crate::tui::app::Zoom::Grid);
+    assert_eq!(a.ui.zoom, crate::tui::app::Zoom::Grid);
 }
 
 #[test]
@@ -81,11 +81,11 @@ fn a_compare_view_shows_its_cases_for_the_edited_parameters() {
     };
     assert!(cases
         .iter()
-        .all(|p| p.arm.tip_mass == a.params.arm.tip_mass));
+        .all(|p| p.arm.tip_mass == a.doc.params.arm.tip_mass));
     // the alphas keep the edited rx; edited against loaded is the pair
     assert_eq!(compare_cases(&a, View::Alphas).len(), 4);
     let pair = compare_cases(&a, View::Loaded);
-    assert_eq!((&pair[0], &pair[1]), (&a.params, &a.baseline));
+    assert_eq!((&pair[0], &pair[1]), (&a.doc.params, &a.doc.baseline));
 }
 
 #[test]
@@ -116,10 +116,10 @@ fn every_view_is_left_to_the_worker_however_quick() {
 fn the_forward_check_always_goes_to_the_worker_and_follows_every_edit() {
     let mut a = App::with_preset("gentle-contact").unwrap();
     raw(&mut a, Msg::Forward);
-    assert_eq!(a.views.view, View::Forward);
+    assert_eq!(a.ui.view, View::Forward);
     let p = a.jobs.view.clone().expect("pending");
-    assert_eq!(p.work, Work::Forward(Box::new(a.params.clone())));
-    assert_eq!(p.work.len(), forward_sets(&a.params).len());
+    assert_eq!(p.work, Work::Forward(Box::new(a.doc.params.clone())));
+    assert_eq!(p.work.len(), forward_sets(&a.doc.params).len());
     assert!(current(&a).is_none() && previous(&a).is_none());
     raw(&mut a, Msg::ViewsProgress(p.id, 1));
     assert_eq!(a.jobs.view.as_ref().map(|p| p.done), Some(1));
@@ -137,10 +137,10 @@ fn the_forward_check_always_goes_to_the_worker_and_follows_every_edit() {
     assert!(newer.id > p.id);
     // c from it goes to the first compare view, Esc back
     raw(&mut a, Msg::Compare);
-    assert_eq!(a.views.view, View::Alphas);
+    assert_eq!(a.ui.view, View::Alphas);
     raw(&mut a, Msg::Forward);
     raw(&mut a, Msg::Cancel);
-    assert_eq!(a.views.view, View::Single);
+    assert_eq!(a.ui.view, View::Single);
     assert!(a.jobs.view.is_none());
 }
 
@@ -154,7 +154,7 @@ fn a_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
     assert!(current(&a).is_some());
     // an edit whose twelve cases are too slow to solve inline: ten
     // times the samples
-    let mut p = a.params.params().clone();
+    let mut p = a.doc.params.params().clone();
     p.trajectory.samples = 20_001;
     a.accept(p.check().expect("checked"));
     raw(&mut a, Msg::Tick(Duration::ZERO));
@@ -170,7 +170,7 @@ fn a_compare_view_shows_its_previous_cases_marked_until_the_new_come() {
     // another view's cases are never shown as this one's (its cases
     // left to the worker whatever this machine's speed: the last solve
     // taken as slow)
-    a.solve_time = Duration::from_millis(100);
+    a.results.solve_time = Duration::from_millis(100);
     raw(&mut a, Msg::Compare);
     assert!(current(&a).is_none() && previous(&a).is_none());
 }
@@ -187,7 +187,7 @@ fn results_for_parameters_no_longer_current_are_dropped() {
     let newer = a.jobs.view.clone().expect("a newer request");
     assert_ne!(newer.id, old.id);
     raw(&mut a, Msg::ViewsDone(Box::new(old)));
-    assert!(a.views.map.is_none(), "the stale map is not held");
+    assert!(a.results.map.is_none(), "the stale map is not held");
     assert!(current(&a).is_none());
     assert_eq!(a.jobs.view.as_ref().map(|p| p.id), Some(newer.id));
     // the answer to the newer request is held and shown
@@ -207,46 +207,46 @@ fn results_for_parameters_no_longer_current_are_dropped() {
 #[test]
 fn the_heat_map_cursor_moves_over_the_cells_and_enter_loads_one_undoably() {
     let mut a = app();
-    let before = a.params.clone();
+    let before = a.doc.params.clone();
     update(&mut a, Msg::HeatMap);
-    let sweep = map_sweep(&a.params, 21, 16).unwrap();
+    let sweep = map_sweep(&a.doc.params, 21, 16).unwrap();
     // it starts on the case loaded: rx 1.4 m, alpha 120 deg
-    assert_eq!(cell_index(&sweep, a.views.cell), (10, 15));
+    assert_eq!(cell_index(&sweep, a.ui.cell), (10, 15));
     update(&mut a, Msg::Up);
     update(&mut a, Msg::Step(-1));
     update(&mut a, Msg::Step(-1));
-    assert_eq!(a.views.cell, (1.38, 116.0));
+    assert_eq!(a.ui.cell, (1.38, 116.0));
     // the edges hold
     update(&mut a, Msg::Step(50));
-    assert_eq!(a.views.cell.1, 120.0);
+    assert_eq!(a.ui.cell.1, 120.0);
     for _ in 0..30 {
         update(&mut a, Msg::Down);
     }
-    assert_eq!(a.views.cell.0, 1.6);
+    assert_eq!(a.ui.cell.0, 1.6);
     update(&mut a, Msg::Step(-10));
-    assert_eq!(a.views.cell, (1.6, 100.0));
+    assert_eq!(a.ui.cell, (1.6, 100.0));
     // the panels did not move, nothing was edited
-    assert_eq!(a.params, before);
+    assert_eq!(a.doc.params, before);
     assert_eq!(a.focused_field().key, "arm.l1");
     // Tab and Shift-Tab cycle the figure shaded
     update(&mut a, Msg::PrevPanel);
-    assert_eq!(a.views.figure, figures().len() - 1);
+    assert_eq!(a.ui.figure, figures().len() - 1);
     update(&mut a, Msg::NextPanel);
     update(&mut a, Msg::NextPanel);
-    assert_eq!(a.views.figure, 1);
-    assert_eq!(a.panel, 0);
+    assert_eq!(a.ui.figure, 1);
+    assert_eq!(a.ui.panel, 0);
     // Enter loads the cell as one edit and goes back to the single case
     update(&mut a, Msg::Enter);
-    assert_eq!(a.views.view, View::Single);
+    assert_eq!(a.ui.view, View::Single);
     assert_eq!(
-        (a.params.surface.rx, a.params.surface.alpha_deg),
+        (a.doc.params.surface.rx, a.doc.params.surface.alpha_deg),
         (1.6, 100.0)
     );
-    assert_eq!(a.solved_params, a.params, "solved at once");
+    assert_eq!(a.results.solved_params, a.doc.params, "solved at once");
     assert!(a.modified());
     update(&mut a, Msg::Undo);
-    assert_eq!(a.params, before);
-    assert!(a.history.is_empty());
+    assert_eq!(a.doc.params, before);
+    assert!(a.doc.history.is_empty());
 }
 
 #[test]
@@ -255,17 +255,17 @@ fn a_screen_too_small_takes_no_view_key() {
     update(&mut a, Msg::Resize(70, 20));
     update(&mut a, Msg::Compare);
     update(&mut a, Msg::HeatMap);
-    assert_eq!(a.views.view, View::Single);
+    assert_eq!(a.ui.view, View::Single);
     // a view open when the screen shrinks: its keys do nothing unseen
     update(&mut a, Msg::Resize(120, 40));
     update(&mut a, Msg::HeatMap);
     update(&mut a, Msg::Resize(70, 20));
-    let before = a.params.clone();
+    let before = a.doc.params.clone();
     for msg in [Msg::Up, Msg::Enter, Msg::Cancel, Msg::HeatMap] {
         update(&mut a, msg);
     }
-    assert_eq!(a.views.view, View::HeatMap);
-    assert_eq!(a.params, before);
+    assert_eq!(a.ui.view, View::HeatMap);
+    assert_eq!(a.doc.params, before);
     // nothing is computed for a map that cannot be drawn
     assert!(wanted(&a).is_none() && a.jobs.view.is_none());
 }

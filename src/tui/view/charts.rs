@@ -66,9 +66,9 @@ fn curves<'a>(
 /// Draw chart `id` in `rect`; the plot area its time axis spans, if it
 /// drew one.
 pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffer) -> Option<Rect> {
-    let s = &app.solution.series;
+    let s = &app.results.solution.series;
     let (title, unit, curves) = curves(id, s, theme);
-    let flex_on = app.solved_params.flex.enabled;
+    let flex_on = app.results.solved_params.flex.enabled;
     let compact = rect.width < 34;
     let title = if compact {
         title.rsplit(' ').next().unwrap_or(title)
@@ -79,8 +79,8 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         format!(" {title} [{unit}] "),
         theme.title(false),
     )];
-    if id == ChartId::Deflection && flex_on && !app.solution.summary.flex_valid {
-        let word = crate::report::verdict_word(app.solution.summary.verdict);
+    if id == ChartId::Deflection && flex_on && !app.results.solution.summary.flex_valid {
+        let word = crate::report::verdict_word(app.results.solution.summary.verdict);
         title_spans.push(Span::styled(
             if compact {
                 "⚠ ".to_string()
@@ -131,7 +131,7 @@ pub fn render(app: &App, id: ChartId, rect: Rect, theme: &Theme, buf: &mut Buffe
         .collect();
     // the separation intervals (between the summary's contact intervals),
     // one point per half column along the bottom of the plot
-    let gaps = separations_over(&app.solution.summary.contact_intervals, span);
+    let gaps = separations_over(&app.results.solution.summary.contact_intervals, span);
     let beyond = app.beyond_motion();
     let band: Vec<(f64, f64)> = {
         let cols = plot.width.max(1) as usize * 2;
@@ -314,8 +314,8 @@ pub(crate) fn plot_for(rect: Rect, bounds: [f64; 2]) -> Rect {
 
 /// The plot area of chart `id` of `app` drawn in `rect` (for a click).
 pub fn plot_of(app: &App, id: ChartId, rect: Rect) -> Rect {
-    let theme = Theme::new(app.color);
-    let s = &app.solution.series;
+    let theme = Theme::new(app.ui.color);
+    let s = &app.results.solution.series;
     let (_, _, curves) = curves(id, s, &theme);
     let shown = within(&s.t, app.time_span());
     let bounds = y_bounds(

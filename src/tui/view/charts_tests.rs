@@ -34,11 +34,11 @@ fn the_key_never_covers_a_data_point_or_the_cursor_line() {
             } else {
                 App::with_preset(preset).unwrap()
             };
-            app.color = color;
+            app.ui.color = color;
             let theme = Theme::new(color);
             let [t0, t1] = app.time_span();
             for frac in [0.0, 0.37, 1.0] {
-                app.cursor_t = t0 + frac * (t1 - t0);
+                app.ui.cursor_t = t0 + frac * (t1 - t0);
                 for id in ids {
                     for (w, h) in sizes {
                         let rect = Rect::new(0, 0, w, h);
@@ -55,7 +55,7 @@ fn the_key_never_covers_a_data_point_or_the_cursor_line() {
                         }
                         // the cursor line, whole: one column marked top
                         // to bottom at the cursor's place
-                        let tc = app.solution.series.t[app.cursor_index()];
+                        let tc = app.results.solution.series.t[app.cursor_index()];
                         let col = plot.x
                             + (((tc - t0) / (t1 - t0) * f64::from(2 * plot.width - 1)) as u16 / 2)
                                 .min(plot.width - 1);
@@ -72,7 +72,7 @@ fn the_key_never_covers_a_data_point_or_the_cursor_line() {
                                 .collect()
                         };
                         let rows = border(rect.top()) + &border(rect.bottom() - 1);
-                        let (_, _, curves) = curves(id, &app.solution.series, &theme);
+                        let (_, _, curves) = curves(id, &app.results.solution.series, &theme);
                         for c in &curves {
                             let v = sig3(c.data[app.cursor_index()]);
                             assert!(rows.contains(&v), "{at}: {v} not in {rows}");
@@ -97,14 +97,14 @@ fn every_data_point_is_drawn() {
 }
 
 fn drawn_where_they_are(app: &App) {
-    let theme = Theme::new(app.color);
+    let theme = Theme::new(app.ui.color);
     for id in [ChartId::Tau1, ChartId::Force] {
         for (w, h) in [(24, 11), (40, 13)] {
             let rect = Rect::new(0, 0, w, h);
             let mut buf = Buffer::empty(rect);
             render(app, id, rect, &theme, &mut buf);
             let plot = plot_of(app, id, rect);
-            let s = &app.solution.series;
+            let s = &app.results.solution.series;
             let (_, _, cs) = curves(id, s, &theme);
             let [t0, t1] = app.time_span();
             let shown = within(&s.t, [t0, t1]);
@@ -136,7 +136,7 @@ fn drawn_where_they_are(app: &App) {
 #[test]
 fn an_exact_runs_time_axis_starts_before_zero_and_marks_the_window() {
     let app = App::with_exact_inverse("free-motion");
-    let theme = Theme::new(app.color);
+    let theme = Theme::new(app.ui.color);
     let [t0, t1] = app.time_span();
     let t_motion = app.duration();
     let rect = Rect::new(0, 0, 40, 13);
@@ -192,7 +192,7 @@ fn an_exact_run_shows_the_motion_with_a_quarter_of_t_either_side_by_default() {
     let [t0, t1] = app.time_span();
     assert_eq!([t0, t1], [-0.25 * t, 1.25 * t]);
     // the motion is two thirds of the axis, labelled -0.25T, 0, 1.25T
-    let theme = Theme::new(app.color);
+    let theme = Theme::new(app.ui.color);
     let rect = Rect::new(0, 0, 40, 13);
     let axis_text = |app: &App| {
         let mut buf = Buffer::empty(rect);
@@ -214,7 +214,7 @@ fn an_exact_run_shows_the_motion_with_a_quarter_of_t_either_side_by_default() {
     assert!(rows[1].contains(&time_labels(&[t0])[0]), "{}", rows[1]);
     // the cursor stays in the window
     crate::tui::app::update(&mut app, crate::tui::app::Msg::CursorEnd);
-    assert_eq!(app.cursor_t, t1);
+    assert_eq!(app.ui.cursor_t, t1);
     // the whole series on request, the cursor free to go there
     crate::tui::app::update(&mut app, crate::tui::app::Msg::WholeWindow);
     assert_eq!(app.time_span(), [s0, s1]);
@@ -226,7 +226,7 @@ fn an_exact_run_shows_the_motion_with_a_quarter_of_t_either_side_by_default() {
         rows[0]
     );
     crate::tui::app::update(&mut app, crate::tui::app::Msg::CursorEnd);
-    assert_eq!(app.cursor_t, s1);
+    assert_eq!(app.ui.cursor_t, s1);
     // a one-pass run's window is [0, T] either way
     let one = App::with_preset("free-motion").unwrap();
     assert_eq!(one.time_span(), [0.0, one.duration()]);

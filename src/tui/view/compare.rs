@@ -80,7 +80,7 @@ fn alpha_names() -> &'static [String] {
 /// side by side in `below`.
 pub fn render(app: &App, rect: Rect, below: Option<Rect>, theme: &Theme, buf: &mut Buffer) {
     let w = usize::from(rect.width);
-    let names: Vec<&'static str> = match app.views.view {
+    let names: Vec<&'static str> = match app.ui.view {
         View::Loaded => vec!["edited", "loaded"],
         _ => alpha_names().iter().map(String::as_str).collect(),
     };
@@ -93,10 +93,10 @@ pub fn render(app: &App, rect: Rect, below: Option<Rect>, theme: &Theme, buf: &m
         Work::Cases(params) => Some(params),
         _ => None,
     });
-    let mut header: Vec<String> = match app.views.view {
+    let mut header: Vec<String> = match app.ui.view {
         View::Loaded => changes(app, w),
         _ => {
-            let rx = crate::format::short(app.params.surface.rx);
+            let rx = crate::format::short(app.doc.params.surface.rx);
             let forms = [
                 format!(" The paper's figure at rx = {rx} m: alpha = 90°, 100°, 110°, 120°; the rest as edited"),
                 format!(" rx = {rx} m, alpha = 90°, 100°, 110°, 120°; every other parameter as edited"),
@@ -132,7 +132,7 @@ pub fn render(app: &App, rect: Rect, below: Option<Rect>, theme: &Theme, buf: &m
         computing(app, body, theme, buf);
         return;
     };
-    let charts: &[(Plot, &str)] = match app.views.view {
+    let charts: &[(Plot, &str)] = match app.ui.view {
         View::Loaded => &LOADED_CHARTS,
         _ => &ALPHA_CHARTS,
     };
@@ -157,7 +157,7 @@ pub fn render(app: &App, rect: Rect, below: Option<Rect>, theme: &Theme, buf: &m
                 let sol = run.as_ref().ok()?;
                 let motion_s = cases
                     .and_then(|c| c.get(k))
-                    .unwrap_or(&app.params)
+                    .unwrap_or(&app.doc.params)
                     .trajectory
                     .duration;
                 Some(Curve {
@@ -234,7 +234,7 @@ fn chart_rects(body: Rect, n: usize) -> Vec<Rect> {
 /// loaded preset, old → new, wrapped to at most two rows of `w` columns.
 fn changes(app: &App, w: usize) -> Vec<String> {
     let label = app.preset_label();
-    let diff = app.params.changes_from(&app.baseline);
+    let diff = app.doc.params.changes_from(&app.doc.baseline);
     if diff.is_empty() {
         let forms = [
             format!(" edited = loaded {label}: no edits, the curves coincide"),
@@ -255,7 +255,7 @@ fn changes(app: &App, w: usize) -> Vec<String> {
             format!(
                 "{} {} → {}{unit}",
                 f.key,
-                show_value(&f.get(&app.baseline)),
+                show_value(&f.get(&app.doc.baseline)),
                 show_value(v)
             )
         })
@@ -383,7 +383,7 @@ pub(crate) fn overlay(
         Paragraph::new("no data").block(block).render(rect, buf);
         return;
     }
-    let span = shared_span(curves, app.whole_window);
+    let span = shared_span(curves, app.ui.whole_window);
     let [t0, t1] = span;
     // each curve's samples in the window: the bounds are of what is drawn
     let shown: Vec<std::ops::Range<usize>> = curves
@@ -402,7 +402,7 @@ pub(crate) fn overlay(
         from_zero,
     );
     let plot = plot_for(rect, bounds);
-    let tc = app.cursor_t.clamp(t0, t1);
+    let tc = app.ui.cursor_t.clamp(t0, t1);
     let style = |c: &Curve<'_>| curve_style(c.style, theme);
     let mut entries: Vec<KeyEntry> = curves
         .iter()

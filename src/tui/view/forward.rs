@@ -172,7 +172,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
         None => "simulating…".to_string(),
     };
     // the figures, or what is in their place: a header and one row per set
-    let sets = crate::tui::app::forward_sets(&app.solved_params);
+    let sets = crate::tui::app::forward_sets(&app.results.solved_params);
     let table_rows = 1 + sets.len() as u16;
     let c = columns(w);
     let table_top = y;
@@ -201,7 +201,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let chart = Rect::new(rect.x, y + drawing_h, rect.width, body_h - drawing_h);
 
     // the paths over the arm
-    let sol = &app.solution.series;
+    let sol = &app.results.solution.series;
     let commanded = match sim {
         Some(s) => (&s.tip_x[..], &s.tip_y[..]),
         None => (&sol.tip_x[..], &sol.tip_y[..]),
@@ -240,7 +240,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
 
     // the tip error against time
     let [w0, w1] = app.time_span();
-    let title = if w0 < 0.0 || w1 > app.params.trajectory.duration + 1e-9 {
+    let title = if w0 < 0.0 || w1 > app.doc.params.trajectory.duration + 1e-9 {
         "Tip error (table: [0, T])"
     } else {
         "Tip error"
@@ -265,7 +265,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
                         t: &s.t,
                         data,
                         // the check held is of the current parameters
-                        motion_s: app.params.trajectory.duration,
+                        motion_s: app.doc.params.trajectory.duration,
                         contact: None,
                     }
                 })

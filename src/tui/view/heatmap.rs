@@ -140,11 +140,11 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
         return;
     };
     let figs = figures();
-    let Some((name, unit)) = figs.get(app.views.figure % figs.len().max(1)) else {
+    let Some((name, unit)) = figs.get(app.ui.figure % figs.len().max(1)) else {
         return;
     };
     let label = figure_label(name);
-    let (k, n) = (app.views.figure % figs.len() + 1, figs.len());
+    let (k, n) = (app.ui.figure % figs.len() + 1, figs.len());
     let figure = with_unit(&label, unit);
     let room = usize::from(g.map.width.saturating_sub(4));
     // the grid's resolution (rx values × alpha values) in every form: the
@@ -161,10 +161,10 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
     .into_iter()
     .find(|t| t.chars().count() <= room)
     .unwrap_or_else(|| format!(" {figure} "));
-    let Some(sweep) = map_sweep(&app.params, g.rows, g.cols) else {
+    let Some(sweep) = map_sweep(&app.doc.params, g.rows, g.cols) else {
         return;
     };
-    let (r, c) = cell_index(&sweep, app.views.cell);
+    let (r, c) = cell_index(&sweep, app.ui.cell);
     let cases: Option<&Vec<Case>> = current(app).and_then(|h| match (&h.work, &h.answer) {
         (Work::Map(_), Answer::Map(cases)) => Some(cases),
         _ => None,
@@ -330,7 +330,7 @@ fn detail(
     buf: &mut Buffer,
 ) {
     let figs = figures();
-    let shown = app.views.figure % figs.len().max(1);
+    let shown = app.ui.figure % figs.len().max(1);
     let w = usize::from(rect.width.saturating_sub(2));
     let row = |label: &str, value: String| format!("{:<17}{value}", fit(label, 16));
     let mut lines = vec![
@@ -372,7 +372,7 @@ fn detail(
             short(bc.values[0]),
             short(bc.values[1])
         );
-        let of = app.views.map.as_ref().map_or(0, |m| m.work.len());
+        let of = app.results.map.as_ref().map_or(0, |m| m.work.len());
         let most = Sense::of(name).superlative().unwrap_or("best");
         for (text, style) in [
             (format!("{BEST} {most} keeping contact:"), theme.ok()),

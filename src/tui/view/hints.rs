@@ -22,7 +22,7 @@ fn hint(priority: u8, key: &'static str, action: impl Into<String>) -> KeyHint {
 
 /// Where the hint row is now, for the key table's [`When`].
 fn applies(app: &App, when: When) -> bool {
-    let view = app.views.view;
+    let view = app.ui.view;
     let f = app.focused_field();
     let choice = matches!(f.kind, Kind::Choice(_) | Kind::Bool);
     match when {
@@ -36,8 +36,8 @@ fn applies(app: &App, when: When) -> bool {
         When::Single => view == View::Single,
         When::Forward => view == View::Forward,
         When::Compare => view != View::Single && view != View::Forward,
-        When::Recovered => app.recovered.is_some(),
-        When::Redo => !app.redo.is_empty(),
+        When::Recovered => app.doc.recovered.is_some(),
+        When::Redo => !app.doc.redo.is_empty(),
     }
 }
 
@@ -71,7 +71,7 @@ pub(crate) fn table_keys(app: &App) -> Vec<KeyHint> {
 
 /// The keys of the current mode, in the order they are listed.
 fn mode_keys(app: &App) -> Vec<KeyHint> {
-    match &app.mode {
+    match &app.ui.mode {
         Mode::Normal => table_keys(app),
         Mode::Editing(ed) if ed.replace => vec![
             hint(2, "typing", "replaces it"),
@@ -115,7 +115,7 @@ fn mode_keys(app: &App) -> Vec<KeyHint> {
         ],
         Mode::Help(_) => {
             let mut keys = Vec::new();
-            if super::help::max_scroll(app.size.1) > 0 {
+            if super::help::max_scroll(app.ui.size.1) > 0 {
                 keys.push(hint(0, "↑↓ j k", "scroll"));
                 keys.push(hint(2, "PgUp PgDn", "page"));
             }
@@ -138,14 +138,14 @@ struct Context {
 }
 
 fn context(app: &App) -> Option<Context> {
-    match &app.mode {
+    match &app.ui.mode {
         // the heat map has the keys, not the panels
-        Mode::Normal if app.views.view == View::HeatMap => None,
+        Mode::Normal if app.ui.view == View::HeatMap => None,
         Mode::Normal => {
             let f = app.focused_field();
             let assumed = if f.assumed { " · assumed" } else { "" };
             // a field another setting makes unused says so in place of its help
-            let help = f.unused(&app.params).map_or(f.help, |u| u.reason);
+            let help = f.unused(&app.doc.params).map_or(f.help, |u| u.reason);
             let cut = format!(" {}: {help}{assumed}", f.key);
             // the key and a few words of the help, or none of it (the
             // range alone then)
@@ -221,7 +221,7 @@ pub(crate) fn line(app: &App, w: usize, theme: &Theme) -> Line<'static> {
         return Line::from(spans);
     };
     let kept_w = cx.kept.chars().count();
-    let normal = app.mode == Mode::Normal;
+    let normal = app.ui.mode == Mode::Normal;
     // in the main screen the keys come before the field's help: they take
     // what the range leaves (the range alone names the field), up to a
     // limit that leaves the help room in a wide row; in an entry, what the
@@ -266,9 +266,9 @@ mod tests {
     fn the_range_is_never_cut_and_the_row_fits() {
         let mut app = App::with_preset("fig4d").unwrap();
         for panel in 0..PANELS.len() {
-            app.panel = panel;
+            app.ui.panel = panel;
             for field in 0..12 {
-                app.field[panel] = field;
+                app.ui.field[panel] = field;
                 let f = app.focused_field();
                 for w in [80, 100, 120, 200] {
                     let t = text(&app, w);
@@ -317,9 +317,9 @@ mod tests {
             assert!(t.contains(k), "{t}");
         }
         // recovered edits: R is listed
-        app.recovered = Some("x.toml".into());
+        app.doc.recovered = Some("x.toml".into());
         assert!(text(&app, 80).contains("R load kept edits"));
-        app.recovered = None;
+        app.doc.recovered = None;
         // Trajectory panel, joint 1 profile
         update(&mut app, Msg::NextPanel);
         update(&mut app, Msg::Down);
@@ -391,14 +391,14 @@ mod tests {
         for view in [View::Single, View::Alphas, View::Forward, View::HeatMap] {
             for (panel, field) in [(0, 0), (1, 2)] {
                 for extras in [false, true] {
-                    app.views.view = view;
-                    app.panel = panel;
-                    app.field[panel] = field;
-                    app.recovered = extras.then(|| "x.toml".into());
-                    app.redo = if extras {
-                        vec![app.history.first().cloned().unwrap_or(
+                    app.ui.view = view;
+                    app.ui.panel = panel;
+                    app.ui.field[panel] = field;
+                    app.doc.recovered = extras.then(|| "x.toml".into());
+                    app.doc.redo = if extras {
+                        vec![app.doc.history.first().cloned().unwrap_or(
                             super::super::super::app::Undo {
-                                params: app.params.clone(),
+                                params: app.doc.params.clone(),
                                 before_load: None,
                             },
                         )]

@@ -97,7 +97,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     // the heat map takes the keys the panels would, so it takes their room
     // too; a compare view and the forward check are beside the panels,
     // whose edits they follow
-    match app.views.view {
+    match app.ui.view {
         View::HeatMap => {
             return Screen {
                 view: Some(Rect::new(area.x, area.y, area.width, main_h)),
@@ -142,7 +142,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
     // the readout goes at the bottom of the right side where that is tall
     // enough, else under the panels, which leave it room for that
     let strip = right.height >= 30;
-    let readout_left = match app.zoom {
+    let readout_left = match app.ui.zoom {
         Zoom::Grid | Zoom::Schematic => !strip,
         _ => true,
     };
@@ -156,7 +156,7 @@ pub fn screen(area: Rect, app: &App) -> Screen {
         Zoom::Deflection => Some(ChartId::Deflection),
         _ => None,
     };
-    match app.zoom {
+    match app.ui.zoom {
         Zoom::Grid => {
             let chart_h = if strip {
                 // the schematic beside the readout where both have room,
@@ -302,10 +302,10 @@ fn panel_areas(left: Rect, app: &App, reserve: u16) -> (Vec<PanelArea>, Option<R
         return (out, spare(y + 1));
     }
     let others = (PANELS.len() as u16 - 1).min(left.height.saturating_sub(3));
-    let focused_nat = natural[app.panel % PANELS.len()];
+    let focused_nat = natural[app.ui.panel % PANELS.len()];
     // the focused panel at its natural height (plus room for an entry's
     // error), or all the room there is
-    let extra = match &app.mode {
+    let extra = match &app.ui.mode {
         Mode::Editing(ed) if ed.error.is_some() => 3,
         _ => 0,
     };
@@ -315,7 +315,7 @@ fn panel_areas(left: Rect, app: &App, reserve: u16) -> (Vec<PanelArea>, Option<R
         .max(3)
         .min(focused_nat + extra);
     for i in 0..PANELS.len() {
-        let focused = i == app.panel % PANELS.len();
+        let focused = i == app.ui.panel % PANELS.len();
         let h = if focused { focused_h } else { 1 };
         if y + h > left.y + left.height {
             break;
@@ -515,9 +515,9 @@ mod tests {
                 for zoom in zooms {
                     for panel in 0..PANELS.len() {
                         for error in [false, true] {
-                            app.zoom = zoom;
-                            app.panel = panel;
-                            app.mode = if error {
+                            app.ui.zoom = zoom;
+                            app.ui.panel = panel;
+                            app.ui.mode = if error {
                                 Mode::Editing(Editor {
                                     field: 0,
                                     text: "x".into(),

@@ -143,7 +143,7 @@ fn ascii_of(c: char) -> char {
 
 /// Draw the whole screen of `app` into `buf`, for a full terminal.
 fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
-    let theme = Theme::new(app.color);
+    let theme = Theme::new(app.ui.color);
     let screen = layout::screen(area, app);
     let mut hits = layout::Hits::default();
     if screen.too_small {
@@ -152,14 +152,14 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
     }
     // the focused panel's border last: where panels share a border line,
     // it is drawn as the focused one's
-    let focused = app.panel % super::app::PANELS.len();
+    let focused = app.ui.panel % super::app::PANELS.len();
     let (others, focus): (Vec<_>, Vec<_>) =
         screen.panels.iter().partition(|pa| pa.index != focused);
     for pa in others.iter().chain(&focus) {
         panels::frame(app, pa, &theme, buf);
     }
     // the fields are clicked as drawn, except in the entry of one
-    let editing = matches!(app.mode, Mode::Editing(_));
+    let editing = matches!(app.ui.mode, Mode::Editing(_));
     for pa in &screen.panels {
         let rows = panels::render(app, pa, &theme, buf);
         hits.panel(pa.rect, pa.index, if editing { Vec::new() } else { rows });
@@ -176,7 +176,7 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
         readout::render(app, r, &theme, buf);
     }
     if let Some(r) = screen.view {
-        match app.views.view {
+        match app.ui.view {
             View::HeatMap => heatmap::render(app, r, &theme, buf),
             View::Grid => paper_grid::render(app, r, &theme, buf),
             View::Alphas | View::Loaded => compare::render(app, r, screen.view_below, &theme, buf),
@@ -185,13 +185,13 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
         }
     }
     status::render(app, screen.status, &theme, buf);
-    if app.mode == Mode::Normal {
+    if app.ui.mode == Mode::Normal {
         whole_message(app, screen.status, &theme, buf);
     }
-    match &app.mode {
+    match &app.ui.mode {
         Mode::Help(scroll) => help::render(*scroll, area, &theme, buf),
         Mode::Picker(p) => picker::render(p, area, &theme, buf),
-        Mode::Prompt(p) => prompt::render_prompt(p, &app.cwd, area, &theme, buf),
+        Mode::Prompt(p) => prompt::render_prompt(p, &app.ui.cwd, area, &theme, buf),
         Mode::Confirm(c) => prompt::render_confirm(app, c, area, &theme, buf),
         Mode::Normal | Mode::Editing(_) => {}
     }
@@ -204,7 +204,7 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
 fn whole_message(app: &App, status: Rect, theme: &Theme, buf: &mut Buffer) {
     use crate::tui::app::Notice;
     use ratatui::widgets::{Block, Borders, Clear};
-    let (text, style) = match &app.notice {
+    let (text, style) = match &app.ui.notice {
         Some(Notice::Error(e)) => (format!("error: {e}"), theme.error()),
         Some(Notice::Info(m)) => (m.clone(), theme.info()),
         None => return,
@@ -240,7 +240,7 @@ fn whole_message(app: &App, status: Rect, theme: &Theme, buf: &mut Buffer) {
 /// What is open and waiting for a key, in one line, for the too-small
 /// screen (None in the main screen).
 fn waiting(app: &App) -> Option<String> {
-    Some(match &app.mode {
+    Some(match &app.ui.mode {
         Mode::Normal => return None,
         Mode::Confirm(Confirm::Quit) => {
             "A question is waiting: unsaved edits. s saves, then quits · d discards and quits · Esc stays".to_string()

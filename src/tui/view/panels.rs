@@ -28,7 +28,7 @@ pub fn frame(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
     if pa.collapsed {
         return;
     }
-    let focused = pa.index == app.panel % PANELS.len();
+    let focused = pa.index == app.ui.panel % PANELS.len();
     Block::default()
         .borders(Borders::ALL)
         .border_type(if focused {
@@ -45,7 +45,7 @@ pub fn frame(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) {
 /// the rows its fields were drawn on (row, index within the panel).
 pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) -> Vec<(u16, usize)> {
     let panel = PANELS[pa.index];
-    let focused = pa.index == app.panel % PANELS.len();
+    let focused = pa.index == app.ui.panel % PANELS.len();
     let fields: Vec<&'static Field> = panel_fields(panel).collect();
     if pa.collapsed {
         collapsed(app, pa.rect, panel, &fields, theme, buf);
@@ -98,8 +98,8 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) -> Vec
     }
     let fields_bottom = inner.bottom();
 
-    let selected = app.field[pa.index].min(fields.len().saturating_sub(1));
-    let editor = match &app.mode {
+    let selected = app.ui.field[pa.index].min(fields.len().saturating_sub(1));
+    let editor = match &app.ui.mode {
         Mode::Editing(ed) if focused => Some(ed),
         _ => None,
     };
@@ -118,14 +118,14 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) -> Vec
     let values: Vec<String> = fields.iter().map(|f| shown(app, f)).collect();
     let unit_w = fields
         .iter()
-        .filter(|f| f.unused(&app.params).is_none())
+        .filter(|f| f.unused(&app.doc.params).is_none())
         .map(|f| f.unit.chars().count())
         .max()
         .unwrap_or(0);
     let value_w = fields
         .iter()
         .zip(&values)
-        .filter(|(f, _)| !f.unit.is_empty() && f.unused(&app.params).is_none())
+        .filter(|(f, _)| !f.unit.is_empty() && f.unused(&app.doc.params).is_none())
         .map(|(_, v)| v.chars().count())
         .max()
         .unwrap_or(4)
@@ -136,7 +136,7 @@ pub fn render(app: &App, pa: &PanelArea, theme: &Theme, buf: &mut Buffer) -> Vec
         if y >= fields_bottom {
             break;
         }
-        let unused = f.unused(&app.params).is_some();
+        let unused = f.unused(&app.doc.params).is_some();
         let is_sel = i == selected;
         let row = Rect::new(inner.x, y, inner.width, 1);
         drawn.push((y, i));
@@ -276,16 +276,16 @@ fn fit_label(label: &str, room: usize) -> String {
 /// A field's value as a panel shows it: what is used instead where another
 /// setting makes the field unused.
 fn shown(app: &App, f: &Field) -> String {
-    match f.unused(&app.params) {
+    match f.unused(&app.doc.params) {
         Some(u) => u.shown.to_string(),
         // the exact inverse's automatic window, as the engine chose it
-        None if f.key == "flex.preactuation_s" && f.get(&app.params) == Value::Auto => {
-            match app.solution.summary.exact {
+        None if f.key == "flex.preactuation_s" && f.get(&app.doc.params) == Value::Auto => {
+            match app.results.solution.summary.exact {
                 Some(w) => format!("auto {}", sig3(w.preactuation_s)),
-                None => show_value(&f.get(&app.params)),
+                None => show_value(&f.get(&app.doc.params)),
             }
         }
-        None => show_value(&f.get(&app.params)),
+        None => show_value(&f.get(&app.doc.params)),
     }
 }
 
@@ -293,7 +293,7 @@ fn shown(app: &App, f: &Field) -> String {
 /// Hz: with both joints free, linearised at the start pose, for the hub
 /// model in use (docs/model.md §13). A readout, not a field.
 fn frequency_text(app: &App, w: usize) -> (String, String) {
-    let Some(omega) = app.arm_omega1 else {
+    let Some(omega) = app.results.arm_omega1 else {
         return ("ω1 arm".to_string(), "–".to_string());
     };
     let rad = format!("{} rad/s", sig3(omega));
@@ -349,7 +349,7 @@ fn collapsed(
 ) {
     let mut items: Vec<String> = Vec::new();
     if panel == Panel::Flexible {
-        if let Some(omega) = app.arm_omega1 {
+        if let Some(omega) = app.results.arm_omega1 {
             items.push(format!("ω1 {} rad/s", sig3(omega)));
         }
     }

@@ -95,7 +95,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     }
     // the double border's key where a cell has it
     let edited_is_a_cell = params.iter().any(|p| {
-        p.surface.rx == app.params.surface.rx && p.surface.alpha_deg == app.params.surface.alpha_deg
+        p.surface.rx == app.doc.params.surface.rx
+            && p.surface.alpha_deg == app.doc.params.surface.alpha_deg
     });
     items.push(if edited_is_a_cell {
         "═ the edited case".to_string()
@@ -150,8 +151,8 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             let k = r * PAPER_ALPHAS.len() + c;
             let cell = Rect::new(x0 + c as u16 * cw, y, cw, ch);
             let edited = params.get(k).is_some_and(|p| {
-                p.surface.rx == app.params.surface.rx
-                    && p.surface.alpha_deg == app.params.surface.alpha_deg
+                p.surface.rx == app.doc.params.surface.rx
+                    && p.surface.alpha_deg == app.doc.params.surface.alpha_deg
             });
             let run = runs.get(k).map(|r| r.as_ref());
             let case = Case {

@@ -147,7 +147,7 @@ pub fn render_confirm(app: &App, c: &Confirm, area: Rect, theme: &Theme, buf: &m
 
 /// The file the preset loaded came from, if it came from one.
 fn app_origin_file(app: &App) -> Option<&std::path::PathBuf> {
-    match &app.origin {
+    match &app.doc.origin {
         crate::presets::Origin::File(p) => Some(p),
         crate::presets::Origin::Embedded(_) => None,
     }

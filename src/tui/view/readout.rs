@@ -113,7 +113,10 @@ pub(crate) fn wrap_items(items: &[String], sep: &str, w: usize, max_lines: usize
 
 /// A pair of output series at sample `i`, for an inner width `w`.
 fn pair(app: &App, a: &Output, b: &Output, i: usize, w: usize, key: Style) -> Line<'static> {
-    let value = |o: &Output| o.at(&app.solution, i).map_or_else(|| "–".to_string(), sig3);
+    let value = |o: &Output| {
+        o.at(&app.results.solution, i)
+            .map_or_else(|| "–".to_string(), sig3)
+    };
     // "tip y" after "tip x" reads as "y"
     let first_word = a.label.split(' ').next().unwrap_or("");
     let b_label = b
@@ -170,7 +173,7 @@ fn pair(app: &App, a: &Output, b: &Output, i: usize, w: usize, key: Style) -> Li
 /// The contact intervals as items (`0.0000–0.5569 s,`), the first with
 /// `contact:` before it, each but the last with its comma.
 fn contact_items(app: &App, w: usize) -> Vec<String> {
-    let intervals = &app.solution.summary.contact_intervals;
+    let intervals = &app.results.solution.summary.contact_intervals;
     if intervals.is_empty() {
         let long = "contact: none (never in contact)";
         let short = if long.chars().count() <= w {
@@ -198,9 +201,9 @@ fn contact_items(app: &App, w: usize) -> Vec<String> {
 /// The peaks as items that are not broken apart (the torques, flexible or
 /// rigid, in two where one line of `w` columns cannot hold them).
 fn peak_items(app: &App, w: usize) -> Vec<String> {
-    let sm = &app.solution.summary;
+    let sm = &app.results.solution.summary;
     // the flexible torques where the flexible model is on, else the rigid
-    let (which, t1, t2) = if app.solved_params.flex.enabled {
+    let (which, t1, t2) = if app.results.solved_params.flex.enabled {
         ("flex", &sm.peak_tau1_flex, &sm.peak_tau2_flex)
     } else {
         ("rigid", &sm.peak_tau1_rigid, &sm.peak_tau2_rigid)
@@ -284,11 +287,11 @@ pub(crate) fn lines(app: &App, w: usize, rows: usize, theme: &Theme) -> Vec<Line
 
 /// Rows (borders included) the whole readout takes `width` columns wide.
 pub(crate) fn full_height(app: &App, width: u16) -> u16 {
-    if app.solution.series.is_empty() {
+    if app.results.solution.series.is_empty() {
         return MIN_HEIGHT;
     }
     let w = usize::from(width.saturating_sub(2));
-    let theme = Theme::new(app.color);
+    let theme = Theme::new(app.ui.color);
     let n: usize = parts(app, w, usize::MAX, &theme)
         .iter()
         .map(|p| p.lines.len())
@@ -299,7 +302,7 @@ pub(crate) fn full_height(app: &App, width: u16) -> u16 {
 /// The title: the time at the cursor and the contact state there, as
 /// long as fits in `w` columns.
 fn title(app: &App, w: usize, theme: &Theme) -> Line<'static> {
-    let s = &app.solution.series;
+    let s = &app.results.solution.series;
     let i = app.cursor_index();
     let t = s.t.get(i).copied().unwrap_or(0.0);
     let contact = s.contact.get(i).copied().unwrap_or(false);
@@ -335,7 +338,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let mut block = Block::default()
         .borders(Borders::ALL)
         .border_style(theme.dim());
-    if app.solution.series.is_empty() {
+    if app.results.solution.series.is_empty() {
         block
             .title(Span::styled(" At the cursor ", theme.title(false)))
             .render(rect, buf);
@@ -360,15 +363,15 @@ mod tests {
 
     fn app(id: &str, t: f64) -> App {
         let mut a = App::with_preset(id).unwrap();
-        a.cursor_t = t;
-        a.color = ColorMode::None;
+        a.ui.cursor_t = t;
+        a.ui.color = ColorMode::None;
         a
     }
 
     #[test]
     fn everything_is_shown_where_there_is_room() {
         let a = app("fig4d", 1.0);
-        let theme = Theme::new(a.color);
+        let theme = Theme::new(a.ui.color);
         let l = text(&lines(&a, 34, 20, &theme));
         assert_eq!(l.len(), 7 + 2 + 2, "{l:#?}");
         assert_eq!(l[0], "θ1      0.503 rad θ2     0.500 rad");
@@ -382,7 +385,7 @@ mod tests {
     #[test]
     fn folding_keeps_the_intervals_and_peaks_and_drops_the_least_first() {
         let a = app("gentle-contact", 0.0);
-        let theme = Theme::new(a.color);
+        let theme = Theme::new(a.ui.color);
         // 80x24 with the Link panel open: four rows of 30 columns
         let l = text(&lines(&a, 30, 4, &theme));
         assert_eq!(
@@ -412,7 +415,7 @@ mod tests {
         for id in ["fig3a", "fig4d", "fig5d", "gentle-contact", "free-motion"] {
             for t in [0.0, 0.7, 2.0] {
                 let a = app(id, t);
-                let theme = Theme::new(a.color);
+                let theme = Theme::new(a.ui.color);
                 for w in 30..50 {
                     for rows in 4..14 {
                         let l = lines(&a, w, rows, &theme);
@@ -434,7 +437,7 @@ mod tests {
     fn a_value_never_runs_into_its_label() {
         // fig4d at t = 0: negative torques and deflections of six characters
         let a = app("fig4d", 0.0);
-        let theme = Theme::new(a.color);
+        let theme = Theme::new(a.ui.color);
         for w in [30, 34, 38, 46] {
             for l in text(&lines(&a, w, 20, &theme)) {
                 for label in [
@@ -452,7 +455,7 @@ mod tests {
     #[test]
     fn the_title_gives_the_time_and_the_contact_state() {
         let a = app("fig3a", 0.0);
-        let theme = Theme::new(a.color);
+        let theme = Theme::new(a.ui.color);
         assert_eq!(
             title(&a, 36, &theme).to_string(),
             " At t = 0.0000 s: touching (F = 0) "

@@ -187,11 +187,11 @@ pub(crate) fn render_with_paths(
 }
 
 fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&TipPaths<'_>>) {
-    let p = &app.solved_params;
-    let s = &app.solution.series;
+    let p = &app.results.solved_params;
+    let s = &app.results.solution.series;
     let i = app.cursor_index();
     let (l1, l2) = (p.arm.l1, p.arm.l2);
-    let max_w = app.solution.summary.max_w_over_l2 * l2;
+    let max_w = app.results.solution.summary.max_w_over_l2 * l2;
     let scale = deflection_scale(max_w, l2);
     let mut title = vec![Span::styled(
         format!(" Arm at t = {:.3} s ", s.t.get(i).copied().unwrap_or(0.0)),
@@ -282,7 +282,7 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
     let beam: Vec<(f64, f64)> = (0..=BEAM_POINTS)
         .map(|k| {
             let x = l2 * k as f64 / BEAM_POINTS as f64;
-            let w = scale * app.solution.deflection_at(i, x);
+            let w = scale * app.results.solution.deflection_at(i, x);
             (elbow.0 + x * c2 - w * s2, elbow.1 + x * s2 + w * c2)
         })
         .collect();
@@ -296,7 +296,7 @@ fn draw(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer, paths: Option<&T
     let nu = SurfaceModel::new(&p.surface).normal();
     let reach = (x1 - x0).max(y1 - y0) * 2.0;
     let rx = p.surface.rx;
-    let peak = app.solution.summary.peak_force.value;
+    let peak = app.results.solution.summary.peak_force.value;
     let (fx, fy, fn_) = (s.force_x[i], s.force_y[i], s.force_n[i]);
     let in_contact = s.contact[i];
     // a gap of exactly 0 touches the surface without force

@@ -38,10 +38,10 @@ const LABEL_FLOOR: usize = 10;
 /// The name of the view shown, long and short, unless it is the single
 /// case.
 fn view_names(app: &App) -> Option<[String; 2]> {
-    let names = match app.views.view {
+    let names = match app.ui.view {
         View::Single => return None,
         View::Alphas => [
-            format!("4 alphas at rx {} m", short(app.params.surface.rx)),
+            format!("4 alphas at rx {} m", short(app.doc.params.surface.rx)),
             "4 alphas".to_string(),
         ],
         View::Grid => ["paper grid".to_string(), "grid".to_string()],
@@ -62,8 +62,8 @@ fn view_names(app: &App) -> Option<[String; 2]> {
 pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let w = rect.width as usize;
     let sep = || Span::styled(" │ ", theme.dim());
-    let p = &app.solved_params;
-    let sm = &app.solution.summary;
+    let p = &app.results.solved_params;
+    let sm = &app.results.solution.summary;
     let mut verdict = validity_line(p, sm);
     let heavy_damping = crate::report::caution(p).is_some();
     let valid = (!p.flex.enabled || sm.flex_valid) && !heavy_damping;
@@ -71,12 +71,13 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let solve = if app.solving() {
         "computing…".to_string()
     } else {
-        format!("solve {}", solve_time_text(app.solve_time))
+        format!("solve {}", solve_time_text(app.results.solve_time))
     };
     let t = format!(
         "{} t {:.3} s",
-        if app.playing { "▶" } else { "⏸" },
-        app.solution
+        if app.ui.playing { "▶" } else { "⏸" },
+        app.results
+            .solution
             .series
             .t
             .get(app.cursor_index())
@@ -84,9 +85,9 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
             .unwrap_or(0.0)
     );
     let mut label = app.preset_label();
-    let name = &app.params.name;
+    let name = &app.doc.params.name;
     // the caveat after the verdict, shorter where the bar is narrow
-    let exact = app.solution.summary.exact.map(|w| w.preactuation_s);
+    let exact = app.results.solution.summary.exact.map(|w| w.preactuation_s);
     let window: Vec<String>;
     let suffixes: &[&str] = if let Some(t_pre) = exact {
         // which torques are drawn: the exact inverse's, from before t = 0
@@ -113,7 +114,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     };
     // a long preset name (a file's) is cut, with …, before anything else
     // gives way: down to LABEL_MIN characters (a shorter one is never cut)
-    let mouse_w = if app.mouse_capture { 0 } else { 12 };
+    let mouse_w = if app.ui.mouse_capture { 0 } else { 12 };
     let solve_w = match &view_names {
         Some([long, _]) => long.chars().count(),
         None => solve.chars().count(),
@@ -206,7 +207,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     });
     spans.push(sep());
     spans.push(Span::raw(t));
-    if !app.mouse_capture {
+    if !app.ui.mouse_capture {
         spans.push(sep());
         spans.push(Span::styled("mouse off", theme.dim()));
     }
@@ -223,7 +224,7 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     // the last message in the main screen (shown whole above the bar when
     // it is longer than the row), else the keys of what has the keyboard:
     // an entry or a dialog shows its own error
-    let line = match (&app.mode, &app.notice) {
+    let line = match (&app.ui.mode, &app.ui.notice) {
         (Mode::Normal, Some(Notice::Error(e))) => Line::from(vec![
             Span::styled(" error: ", theme.error()),
             Span::styled(fit(e, w.saturating_sub(9)), theme.error()),
