@@ -1,18 +1,26 @@
 //! The flexible torques converge as the sampling is refined (docs/model.md
 //! (7.11)): the peak flexible correction and the peak flexible torques at
-//! 256 001 and 1 000 000 samples are within 0.5 % of their values at
-//! 64 001, for the shifting method, assumed modes and the hub on the root
-//! slope, and for the shifting method with surface damping. A stencil of
-//! `M_b''` straddling a contact transition would grow like 1/h: fig4d's
-//! correction would go 9.24 → 11.5 → 34.7 N·m.
+//! two refinements, each four times finer, are within 0.5 % of their values
+//! at the first, for the shifting method, assumed modes and the hub on the
+//! root slope, and for the shifting method with surface damping.
+//!
+//! The shifting method takes the rates of `M_b`, and a stencil straddling a
+//! contact transition would grow like 1/h, its spike showing where the
+//! transition falls between two samples: fig4d's correction would go
+//! 9.24 → 11.5 → 34.7 N·m at 64 001, 256 001 and 10⁶ samples, fig3b's and
+//! gentle-contact's would jump only at 10⁶. Its cases are refined to 10⁶
+//! samples; assumed modes and the hub on the root slope take no such rates
+//! and are refined from 16 001 to 256 001.
 
 mod common;
 use common::{preset, solve};
 use flexarm::engine::Summary;
 
-/// The sample counts compared; the first is the reference. 1 000 000 is the
-/// field's largest.
+/// The sample counts compared for the shifting method; the first is the
+/// reference. 1 000 000 is the field's largest.
 const SAMPLES: [usize; 3] = [64_001, 256_001, 1_000_000];
+/// The sample counts compared for the methods without rates of `M_b`.
+const SAMPLES_WITHOUT_RATES: [usize; 3] = [16_001, 64_001, 256_001];
 /// The largest relative change allowed from the reference.
 const TOLERANCE: f64 = 5e-3;
 
@@ -50,9 +58,13 @@ fn the_flexible_torques_converge_as_the_sampling_is_refined() {
     // with surface damping the force also ends where k d + c d' reaches 0,
     // inside the contact (the runs of (7.11) end there too)
     variants.push(("fig4d", "surface.damping=5"));
+    let counts = |v: &str| match v {
+        "flex.method=assumed-modes" | "flex.hub=root" => SAMPLES_WITHOUT_RATES,
+        _ => SAMPLES,
+    };
     let cases: Vec<(&str, &str, usize)> = variants
         .into_iter()
-        .flat_map(|(id, v)| SAMPLES.map(|n| (id, v, n)))
+        .flat_map(|(id, v)| counts(v).map(|n| (id, v, n)))
         .collect();
     // the solves share out over the cores (a 10⁶-sample solve takes seconds
     // in the debug profile)
@@ -77,7 +89,7 @@ fn the_flexible_torques_converge_as_the_sampling_is_refined() {
         .chunks(SAMPLES.len())
         .zip(results.chunks(SAMPLES.len()))
     {
-        let (id, variant, _) = case[0];
+        let (id, variant, first) = case[0];
         let reference = got[0];
         for (&(_, _, n), figures) in case.iter().zip(got).skip(1) {
             for ((name, r), v) in NAMES.iter().zip(reference).zip(figures) {
@@ -85,8 +97,7 @@ fn the_flexible_torques_converge_as_the_sampling_is_refined() {
                 // a change that is not finite fails too
                 if change.is_nan() || change > TOLERANCE {
                     failures.push(format!(
-                        "{id} {variant} {name}: {r} at {} samples, {v} at {n} ({:+.2} %)",
-                        SAMPLES[0],
+                        "{id} {variant} {name}: {r} at {first} samples, {v} at {n} ({:+.2} %)",
                         100.0 * (v - r) / r
                     ));
                 }
