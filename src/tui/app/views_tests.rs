@@ -18,36 +18,37 @@ fn answer(a: &App) -> ViewsDone {
 
 #[test]
 fn c_cycles_the_compare_views_and_esc_goes_back_to_the_single_case() {
+    // the keys alone: what the views would compute is not computed
     let mut a = app();
     let mut seen = Vec::new();
     for _ in 0..4 {
-        update(&mut a, Msg::Compare);
+        raw(&mut a, Msg::Compare);
         seen.push(a.ui.view);
     }
     assert_eq!(seen, [View::Alphas, View::Grid, View::Loaded, View::Single]);
     for presses in 1..=3 {
         for _ in 0..presses {
-            update(&mut a, Msg::Compare);
+            raw(&mut a, Msg::Compare);
         }
         assert!(a.ui.view.is_compare());
-        update(&mut a, Msg::Cancel);
+        raw(&mut a, Msg::Cancel);
         assert_eq!(a.ui.view, View::Single, "after {presses} c");
     }
     // g shows the heat map and leaves it; c from it goes to the first
     // compare view, Esc back to the single case
-    update(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::HeatMap);
     assert_eq!(a.ui.view, View::HeatMap);
-    update(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::HeatMap);
     assert_eq!(a.ui.view, View::Single);
-    update(&mut a, Msg::HeatMap);
-    update(&mut a, Msg::Compare);
+    raw(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::Compare);
     assert_eq!(a.ui.view, View::Alphas);
-    update(&mut a, Msg::HeatMap);
-    update(&mut a, Msg::Cancel);
+    raw(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::Cancel);
     assert_eq!(a.ui.view, View::Single);
     // Esc in the single case still goes back to all charts
-    update(&mut a, Msg::Zoom);
-    update(&mut a, Msg::Cancel);
+    raw(&mut a, Msg::Zoom);
+    raw(&mut a, Msg::Cancel);
     assert_eq!(a.ui.zoom, crate::tui::app::Zoom::Grid);
 }
 
@@ -251,18 +252,19 @@ fn the_heat_map_cursor_moves_over_the_cells_and_enter_loads_one_undoably() {
 
 #[test]
 fn a_screen_too_small_takes_no_view_key() {
+    // the keys alone: what the views would compute is not computed
     let mut a = app();
-    update(&mut a, Msg::Resize(70, 20));
-    update(&mut a, Msg::Compare);
-    update(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::Resize(70, 20));
+    raw(&mut a, Msg::Compare);
+    raw(&mut a, Msg::HeatMap);
     assert_eq!(a.ui.view, View::Single);
     // a view open when the screen shrinks: its keys do nothing unseen
-    update(&mut a, Msg::Resize(120, 40));
-    update(&mut a, Msg::HeatMap);
-    update(&mut a, Msg::Resize(70, 20));
+    raw(&mut a, Msg::Resize(120, 40));
+    raw(&mut a, Msg::HeatMap);
+    raw(&mut a, Msg::Resize(70, 20));
     let before = a.doc.params.clone();
     for msg in [Msg::Up, Msg::Enter, Msg::Cancel, Msg::HeatMap] {
-        update(&mut a, msg);
+        raw(&mut a, msg);
     }
     assert_eq!(a.ui.view, View::HeatMap);
     assert_eq!(a.doc.params, before);
