@@ -137,7 +137,8 @@ fn a_cubic_profile_or_the_chord_model_is_refused() {
     p.flex.inverse = flexarm::params::Inverse::Exact;
     let e = p.check().unwrap_err().to_string();
     assert!(
-        e.contains("trajectory.joint2.profile = cubic") && e.contains("quintic or cycloidal"),
+        e.contains("trajectory.joint2.profile = cubic")
+            && e.contains("quintic, septic or cycloidal"),
         "{e}"
     );
     // a cubic that does not move is no jump
@@ -174,5 +175,72 @@ fn many_modes_a_long_window_and_a_failure_are_each_handled() {
     assert!(
         err.contains("the exact inverse (docs/model.md §14) cannot be computed"),
         "{err}"
+    );
+}
+
+/// The ringing of the exact torques after the motion: half the peak-to-peak
+/// of τ1_flex from T + 0.15 s on (where the stable real mode, e^(−70.8 t),
+/// has decayed), N·m, and its angular frequency from the zero crossings,
+/// rad/s.
+fn ringing(p: &Params) -> (f64, f64) {
+    let sol = solve(p);
+    let s = &sol.series;
+    let from = p.trajectory.duration + 0.15;
+    let late: Vec<(f64, f64)> =
+        s.t.iter()
+            .zip(&s.tau1_flex)
+            .filter(|(t, _)| **t > from)
+            .map(|(t, y)| (*t, *y))
+            .collect();
+    assert!(late.len() > 50, "the window reaches past T + 0.15 s");
+    let (lo, hi) = late
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, y)| {
+            (lo.min(*y), hi.max(*y))
+        });
+    let mean = late.iter().map(|(_, y)| y).sum::<f64>() / late.len() as f64;
+    let crossings: Vec<f64> = late
+        .windows(2)
+        .filter(|w| (w[0].1 - mean) * (w[1].1 - mean) < 0.0)
+        .map(|w| w[1].0)
+        .collect();
+    let omega = match crossings.as_slice() {
+        [first, .., last] => std::f64::consts::PI * (crossings.len() - 1) as f64 / (last - first),
+        _ => 0.0,
+    };
+    ((hi - lo) / 2.0, omega)
+}
+
+#[test]
+fn the_septic_leaves_the_quintics_ringing_times_14_over_omega_t() {
+    // docs/model.md §14: a jump in the k-th derivative of the profile
+    // excites the centre pair in proportion to the jump over ω_c^(k−1); the
+    // quintic's jerk jumps by 60 travel/T³, the septic's fourth derivative
+    // by 840 travel/T⁴, so the ratio is 14/(ω_c T)
+    let profiles = |name: &str| {
+        [
+            format!("trajectory.joint1.profile={name}"),
+            format!("trajectory.joint2.profile={name}"),
+        ]
+    };
+    let case = |name: &str| {
+        let [a, b] = profiles(name);
+        exact("free-motion", &["flex.damping_ratio=0", &a, &b])
+    };
+    let (quintic, omega) = ringing(&case("quintic"));
+    let (septic, omega_septic) = ringing(&case("septic"));
+    // the centre pair of the paper's arm, about 178 rad/s
+    assert!((170.0..190.0).contains(&omega), "{omega} rad/s");
+    assert!(
+        (170.0..190.0).contains(&omega_septic),
+        "{omega_septic} rad/s"
+    );
+    assert!((0.4..0.9).contains(&quintic), "quintic rings {quintic} N·m");
+    let t = case("quintic").trajectory.duration;
+    let predicted = 14.0 / (omega * t);
+    let ratio = septic / quintic;
+    assert!(
+        (ratio / predicted - 1.0).abs() < 0.3,
+        "septic {septic} / quintic {quintic} = {ratio}, 14/(ω T) = {predicted}"
     );
 }

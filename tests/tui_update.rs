@@ -345,7 +345,7 @@ fn a_typed_value_replaces_the_old_one_and_arrows_edit_it_in_place() {
     press(&mut app, "<Enter>");
     assert_eq!(app.ui.mode, Mode::Normal, "no text entry for a choice");
     assert!(
-        matches!(app.ui.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("cycloidal, cubic, quintic")),
+        matches!(app.ui.notice, Some(flexarm::tui::app::Notice::Info(ref e)) if e.contains("cycloidal, cubic, quintic, septic")),
         "{:?}",
         app.ui.notice
     );
@@ -915,7 +915,7 @@ fn the_exact_inverse_is_offered_with_the_root_model_and_refused_in_place_otherwi
     press(&mut app, "l");
     assert_eq!(app.doc.params.flex.inverse, Inverse::OnePass);
     assert!(
-        matches!(&app.ui.notice, Some(Notice::Error(m)) if m.contains("cubic") && m.contains("quintic or cycloidal")),
+        matches!(&app.ui.notice, Some(Notice::Error(m)) if m.contains("cubic") && m.contains("quintic, septic or cycloidal")),
         "{:?}",
         app.ui.notice
     );

@@ -196,7 +196,7 @@ error is the simulated chord angle theta2 less the commanded one.")]
         set: Overrides,
         /// Which torques drive the arm: rigid, flex (Asada's one-pass
         /// flexible torques of the hub model in use), exact (the exact
-        /// inverse, docs/model.md §14: flex.hub = root, quintic or cycloidal
+        /// inverse, docs/model.md §14: flex.hub = root, quintic, septic or cycloidal
         /// profiles) or both (all that apply).
         #[arg(long, default_value = "both", value_name = "rigid|flex|exact|both")]
         torques: String,

@@ -130,6 +130,16 @@ fn profile_shape(
                 d2: s * (60.0 - 180.0 * s + 120.0 * s2),
             }
         }
+        // septic: 35s⁴ − 84s⁵ + 70s⁶ − 20s⁷, whose rate 140 s³(1 − s)³ and
+        // acceleration 420 s²(1 − s)²(1 − 2s) start and end with zero jerk
+        Profile::Septic => {
+            let (s2, u) = (s * s, 1.0 - s);
+            ProfileShape {
+                value: s2 * s2 * (35.0 - 84.0 * s + 70.0 * s2 - 20.0 * s2 * s),
+                d1: 140.0 * s2 * s * u * u * u,
+                d2: 420.0 * s2 * u * u * (1.0 - 2.0 * s),
+            }
+        }
     }
 }
 
@@ -153,7 +163,12 @@ mod tests {
 
     #[test]
     fn ends_and_derivatives_match_finite_differences() {
-        for profile in [Profile::Cycloidal, Profile::Cubic, Profile::Quintic] {
+        for profile in [
+            Profile::Cycloidal,
+            Profile::Cubic,
+            Profile::Quintic,
+            Profile::Septic,
+        ] {
             let j = joint(profile);
             let t_end = 2.0;
             let a = evaluate(&j, t_end, 0.0);
@@ -174,7 +189,12 @@ mod tests {
 
     #[test]
     fn at_rest_outside_the_motion() {
-        for profile in [Profile::Cycloidal, Profile::Cubic, Profile::Quintic] {
+        for profile in [
+            Profile::Cycloidal,
+            Profile::Cubic,
+            Profile::Quintic,
+            Profile::Septic,
+        ] {
             let j = joint(profile);
             let before = evaluate(&j, 2.0, -0.5);
             let after = evaluate(&j, 2.0, 2.5);
@@ -187,6 +207,43 @@ mod tests {
                 (0.2 + 1.3, 0.0, 0.0)
             );
         }
+    }
+
+    #[test]
+    fn the_septic_has_its_closed_form_and_no_jump_of_acceleration_or_jerk() {
+        let j = Joint {
+            profile: Profile::Septic,
+            start: 0.0,
+            travel: 1.0,
+        };
+        let t_end = 2.0;
+        let at = |t: f64| evaluate(&j, t_end, t);
+        // the polynomial written out, against the factored derivatives
+        for &t in &[0.1, 0.5, 0.77, 1.0, 1.63] {
+            let s = t / t_end;
+            let value = 35.0 * s.powi(4) - 84.0 * s.powi(5) + 70.0 * s.powi(6) - 20.0 * s.powi(7);
+            assert!((at(t).theta - value).abs() < 1e-14, "{t}");
+        }
+        assert_eq!(at(1.0).theta, 0.5, "symmetric about the middle");
+        // the jerk by a finite difference of the acceleration: it tends to
+        // zero at both ends (like 840 s travel/T³), where the quintic's
+        // jumps to 60 travel/T³; at the middle it is −52.5 travel/T³
+        let h = 1e-5;
+        let jerk = |j: &Joint, t: f64| {
+            (evaluate(j, t_end, t + h).ddtheta - evaluate(j, t_end, t - h).ddtheta) / (2.0 * h)
+        };
+        let quintic = Joint {
+            profile: Profile::Quintic,
+            ..j
+        };
+        let near = 1e-3;
+        let t3 = t_end.powi(3);
+        for t in [near, t_end - near] {
+            assert!(jerk(&j, t).abs() < 0.01 * 60.0 / t3, "{}", jerk(&j, t));
+            assert!((jerk(&quintic, t).abs() - 60.0 / t3).abs() < 0.01 * 60.0 / t3);
+        }
+        assert!(at(0.0).ddtheta == 0.0 && at(t_end).ddtheta.abs() < 1e-12);
+        assert!((jerk(&j, 0.5 * t_end) + 52.5 / t3).abs() < 1e-6);
     }
 
     #[test]

@@ -60,7 +60,7 @@ impl Params {
         for (key, j) in [("joint1", &t.joint1), ("joint2", &t.joint2)] {
             if j.profile == Profile::Cubic && j.travel != 0.0 {
                 return Err(ParamError::Combination(format!(
-                    "flex.inverse = exact refuses trajectory.{key}.profile = cubic: its acceleration jumps at t = 0 and T, which needs an impulsive torque whose peak grows without bound with N; use quintic or cycloidal"
+                    "flex.inverse = exact refuses trajectory.{key}.profile = cubic: its acceleration jumps at t = 0 and T, which needs an impulsive torque whose peak grows without bound with N; use quintic, septic or cycloidal"
                 )));
             }
         }

@@ -447,7 +447,7 @@ mod tests {
         let f = field("surface.alpha_deg").unwrap();
         assert_eq!(f.step_within(&p, 10).0, Value::Real(100.0));
         let g = field("trajectory.joint1.profile").unwrap();
-        assert_eq!(g.step_within(&p, -1).0, Value::Text("quintic".into()));
+        assert_eq!(g.step_within(&p, -1).0, Value::Text("septic".into()));
         let r = field("surface.rx").unwrap();
         assert_eq!(r.step_within(&p, 3).0, Value::Real(1.33));
     }

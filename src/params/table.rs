@@ -537,7 +537,7 @@ pub static FIELDS: &[Field] = &[
         1.0,
         false,
         Flexible,
-        "one-pass: Asada's (the paper's); exact: the torques that make the chord follow exactly, by stable inversion, starting before the motion (docs/model.md §14; needs hub = root and quintic or cycloidal profiles)",
+        "one-pass: Asada's (the paper's); exact: the torques that make the chord follow exactly, by stable inversion, starting before the motion (docs/model.md §14; needs hub = root and quintic, septic or cycloidal profiles)",
         |p| chosen(p.flex.inverse),
         |p, v| p.flex.inverse = choice(v, p.flex.inverse),
         unused = Unused {

@@ -13,6 +13,9 @@ words! {
         Cubic = "cubic",
         /// `travel · (10s³ − 15s⁴ + 6s⁵)`, beyond the paper.
         Quintic = "quintic",
+        /// `travel · (35s⁴ − 84s⁵ + 70s⁶ − 20s⁷)`, beyond the paper: rest
+        /// to rest with no jump of acceleration or jerk.
+        Septic = "septic",
     }
 }
 

@@ -536,7 +536,7 @@ fn undoing_a_load_names_the_presets_and_redo_loads_it_again() {
 
 #[test]
 fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
-    // the exact inverse takes quintic or cycloidal profiles only
+    // the exact inverse takes quintic, septic or cycloidal profiles only
     let mut a = App::with_exact_inverse("free-motion");
     let f = crate::params::field("trajectory.joint2.profile").unwrap();
     let i = FIELDS.iter().position(|g| g.key == f.key).unwrap();

@@ -199,6 +199,10 @@ fn fitting(keys: &[KeyHint], room: usize) -> Vec<&KeyHint> {
 /// Between two keys.
 const SEP: &str = "  ";
 
+/// Fewest columns left to the keys for the field's key to be shown beside
+/// its range in a wide main screen: room for the most needed keys.
+const KEYS_WITH_FIELD_KEY: usize = 44;
+
 fn keys_spans(keys: &[&KeyHint], theme: &Theme) -> Vec<Span<'static>> {
     let mut out = vec![Span::raw(" ")];
     for (n, (_, key, action)) in keys.iter().enumerate() {
@@ -228,7 +232,17 @@ pub(crate) fn line(app: &App, w: usize, theme: &Theme) -> Line<'static> {
     // field leaves
     let room = if normal {
         let range_w = kept_w.saturating_sub(2);
-        w.saturating_sub(range_w + 1).min((w / 2).max(58))
+        // in a wide row, the field's key beside its range, where the keys
+        // still get the room of the most needed ones (at 80 columns the
+        // keys come first)
+        let with_key = w.saturating_sub(cx.key.chars().count() + 1 + kept_w);
+        let limit = match w >= 100 && with_key >= KEYS_WITH_FIELD_KEY {
+            true => with_key,
+            false => w,
+        };
+        w.saturating_sub(range_w + 1)
+            .min((w / 2).max(58))
+            .min(limit)
     } else {
         w.saturating_sub(cx.min_cut + kept_w).max(17.min(w))
     };
