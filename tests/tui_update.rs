@@ -792,7 +792,7 @@ fn x_in_the_forward_check_writes_its_paths_and_tip_error_as_svg() {
     let dir = temp_dir("forward-figure");
     let mut app = App::with_preset("gentle-contact").unwrap();
     app.ui.cwd = dir.clone();
-    // simulated inline (background off), as the worker would
+    // simulated at once (the inline executor), as the worker would
     press(&mut app, "v}x");
     match &app.ui.mode {
         Mode::Prompt(p) => assert_eq!(p.text, "gentle-contact-forward.svg"),
@@ -974,7 +974,7 @@ fn the_forward_checks_figures_and_chart_say_their_windows() {
     let t = app.duration();
     let [s0, s1] = app.series_span();
     assert!(s0 < -t && s1 > 2.0 * t, "{s0} {s1}");
-    // simulated inline (background off)
+    // simulated at once (the inline executor)
     press(&mut app, "v");
     let held = current(&app).expect("simulated");
     let Answer::Forward(run) = &held.answer else {

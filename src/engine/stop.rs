@@ -1,5 +1,5 @@
 //! Stopping a solve part-way because its answer is no longer wanted: the
-//! workbench's solver thread works one request at a time, and a newer one
+//! workbench's worker threads work one request at a time, and a newer one
 //! (the user edited again) makes the one running useless.
 //!
 //! A [`Stop`] is looked at between the stages of a solve and between the

@@ -2,11 +2,11 @@
 //! [`dispatch_with`], which applies a message, has its effects performed
 //! and applies the answers that come at once, until none is left.
 //!
-//! Two executors: [`Inline`] does everything at once on the calling thread
-//! (the tests, and `dispatch`); the event loop's ([`super::program`]) does
-//! the file I/O at once, the solves and the views on worker threads, whose
-//! answers come later as messages, and the terminal's effects on the
-//! terminal.
+//! [`Inline`] does everything at once on the calling thread (the tests, and
+//! `dispatch`); [`Holding`] holds the jobs for a test to answer late or
+//! never; the event loop's (`program.rs`) does the file I/O at once, the
+//! solves and the views on worker threads, whose answers come later as
+//! messages, and the terminal's effects on the terminal.
 
 use super::app::{self, App, ArmFrequency, Effect, Msg, Quit, ViewsDone};
 use super::perform;
@@ -88,7 +88,7 @@ impl Executor for Inline {
             Effect::CancelSolve
             | Effect::CancelView
             | Effect::Redraw
-            | Effect::Suspend { .. }
+            | Effect::Suspend
             | Effect::Resume { .. }
             | Effect::FindPresets(_)
             | Effect::ReadPreset(_)

@@ -225,8 +225,9 @@ pub fn restore() {
 fn install_panic_hook() {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        // only the main thread owns the terminal: a panic in the solver
-        // thread is reported on the status line by the event loop
+        // only the main thread owns the terminal: a panic in a worker
+        // thread is reported on the status line (Msg::JobLost), its
+        // message not printed over the screen
         if std::thread::current().name() == Some("main") {
             restore();
             previous(info);
@@ -247,6 +248,12 @@ fn event_loop(
     dispatch_with(app, Msg::Resize(w, h), program)?;
     let mut last = Instant::now();
     loop {
+        // drawn at the size the state was laid out for: a resize not yet
+        // reported is taken first
+        let size = program.size()?;
+        if size != app.ui.size {
+            dispatch_with(app, Msg::Resize(size.0, size.1), program)?;
+        }
         program.draw(app)?;
         // test builds only: lets the pty test check that a panic restores
         // the terminal
@@ -284,14 +291,19 @@ fn event_loop(
             let msg = match wake {
                 Wake::Input(event) => to_msg(event?, app, &program.hits),
                 Wake::Signal(s) if s == signal_hook::consts::SIGTSTP => Some(Msg::Suspend),
-                // continued after a stop this loop did not make (SIGSTOP
-                // from outside): the shell has had the terminal
+                // continued after a stop (Ctrl-Z, SIGTSTP or a SIGSTOP from
+                // outside): the shell has had the terminal
                 Wake::Signal(s) if s == signal_hook::consts::SIGCONT => Some(Msg::Continued),
                 // terminating: noted in `signal`, acted on at the loop's top
                 Wake::Signal(_) => break,
                 Wake::Answer(msg) => Some(msg),
             };
             if let Some(msg) = msg {
+                // a mouse event behind a resize is looked up in no frame:
+                // the one it was aimed at is gone
+                if matches!(msg, Msg::Resize(..)) {
+                    program.hits = view::layout::Hits::default();
+                }
                 dispatch_with(app, msg, program)?;
             }
             if program.quit.is_none() {

@@ -87,6 +87,8 @@ impl Program {
             self.hits = hits;
             self.shown = Some(frame);
         } else {
+            // the screen was cleared for the new size: nothing to point at
+            self.hits = Hits::default();
             self.shown = None;
         }
         Ok(())
@@ -131,9 +133,9 @@ impl Program {
                 worker
                     .send_or_return(id, job)
                     .err()
-                    .map(|_| Msg::JobLost(kind))
+                    .map(|_| Msg::JobLost(kind, id))
             }
-            Err(_) => Some(Msg::JobLost(kind)),
+            Err(_) => Some(Msg::JobLost(kind, id)),
         }
     }
 }
@@ -174,11 +176,12 @@ impl Executor for Program {
                 self.repaint()?;
                 None
             }
-            Effect::Suspend { mouse } => {
+            Effect::Suspend => {
                 restore();
-                // what SIGTSTP would do by default (SIGSTOP cannot be caught)
+                // what SIGTSTP would do by default (SIGSTOP cannot be
+                // caught); `fg` sends SIGCONT, which comes back as
+                // Msg::Continued and sets the terminal up again
                 let _ = signal_hook::low_level::raise(signal_hook::consts::SIGSTOP);
-                self.resume(mouse)?;
                 None
             }
             Effect::Resume { mouse } => {

@@ -3,7 +3,7 @@
 //! the newest while it runs is told so through its [`Stop`] and its answer
 //! is never sent. Answers go straight to the event loop as messages.
 //!
-//! The solver and the view worker are two of these ([`super::executor`]).
+//! The solver and the view worker are two of these (`program.rs`).
 
 use super::app::{JobKind, Msg};
 use crate::engine::Stop;
@@ -26,7 +26,8 @@ impl<J: Send + 'static> Worker<J> {
     /// the job's number, the job, its [`Stop`] and where to send messages,
     /// such as progress) and sends the message `work` returns, unless the
     /// job was stopped. If `work` panics, the thread sends
-    /// [`Msg::JobLost`] of `kind` and ends.
+    /// [`Msg::JobLost`] of `kind` with the job's number and ends; a job
+    /// sent after that is refused ([`Worker::send_or_return`]).
     pub(crate) fn spawn(
         name: &str,
         kind: JobKind,
@@ -39,16 +40,22 @@ impl<J: Send + 'static> Worker<J> {
         std::thread::Builder::new()
             .name(name.to_string())
             .spawn(move || {
-                let _lost = Lost {
+                let mut lost = Lost {
                     kind,
+                    id: 0,
                     answer: Arc::clone(&answer),
                 };
+                // declared after the guard, so dropped before it: once the
+                // guard says the job is lost, a job sent after is refused
+                // (the sender sees the thread gone and starts a new one)
+                let job_rx = job_rx;
                 while let Ok(mut job) = job_rx.recv() {
                     // only the newest job matters
                     while let Ok(newer) = job_rx.try_recv() {
                         job = newer;
                     }
                     let (id, job) = job;
+                    lost.id = id;
                     let stop = Stop::unless_newest(Arc::clone(&wanted), id);
                     if stop.requested() {
                         continue;
@@ -76,16 +83,19 @@ impl<J: Send + 'static> Worker<J> {
     }
 }
 
-/// Sends [`Msg::JobLost`] when the worker's thread unwinds from a panic.
+/// Sends [`Msg::JobLost`] with the job it was doing when the worker's
+/// thread unwinds from a panic.
 struct Lost {
     kind: JobKind,
+    /// The job being done.
+    id: u64,
     answer: Answer,
 }
 
 impl Drop for Lost {
     fn drop(&mut self) {
         if std::thread::panicking() {
-            (self.answer)(Msg::JobLost(self.kind));
+            (self.answer)(Msg::JobLost(self.kind, self.id));
         }
     }
 }
@@ -173,14 +183,14 @@ mod tests {
         let worker = spawn().expect("thread");
         assert!(worker.send_or_return(1, true).is_ok());
         let got = until(&rx, Duration::from_secs(10), |m| {
-            matches!(m, Msg::JobLost(_))
+            matches!(m, Msg::JobLost(..))
         });
         assert!(
-            matches!(got.last(), Some(Msg::JobLost(JobKind::Solve))),
+            matches!(got.last(), Some(Msg::JobLost(JobKind::Solve, 1))),
             "{got:?}"
         );
-        // the thread is gone: the job comes back, and a new worker does it
-        std::thread::sleep(Duration::from_millis(20));
+        // the thread is gone once it has said so: the job comes back, and a
+        // new worker does it
         assert!(worker.send_or_return(2, false).is_err());
         let fresh = spawn().expect("thread");
         assert!(fresh.send_or_return(2, false).is_ok());

@@ -38,13 +38,10 @@ pub enum Effect {
     MouseCapture(bool),
     /// Repaint every cell of the terminal (Ctrl-L).
     Redraw,
-    /// Suspend to the shell with the terminal restored (Ctrl-Z); on `fg`,
-    /// set it up again (the mouse reported as the state wants).
-    Suspend {
-        /// Whether the mouse is reported after.
-        mouse: bool,
-    },
-    /// Set the terminal up again after an outside stop (SIGCONT).
+    /// Suspend to the shell with the terminal restored (Ctrl-Z, SIGTSTP);
+    /// `fg` continues the process, and its SIGCONT asks for [`Effect::Resume`].
+    Suspend,
+    /// Set the terminal up again after a stop (SIGCONT).
     Resume {
         /// Whether the mouse is reported.
         mouse: bool,

@@ -58,6 +58,8 @@ pub struct Jobs {
     pub(super) queued_write: Option<(PromptKind, PathBuf, bool)>,
     /// Whether the terminal has been asked to report the mouse.
     mouse_on: bool,
+    /// The last work [`views::wanted`] worked out, with what it depends on.
+    pub(super) wanted_memo: std::cell::RefCell<Option<(views::WantKey, Option<Work>)>>,
 }
 
 impl Jobs {
@@ -130,25 +132,45 @@ fn views_wanted(app: &mut App, effects: &mut Vec<Effect>) {
     effects.push(Effect::ComputeView(ViewJob { id, work: want }));
 }
 
-/// A worker stopped unexpectedly (it panicked) on a job of `kind`: the job
-/// is given up, said on the status line, and not asked again for the same
-/// parameters (the next request starts a new worker).
-pub(super) fn lost(app: &mut App, kind: JobKind) {
+/// A worker stopped unexpectedly (it panicked) on job `id` of `kind`. If
+/// that is the job asked for, it is given up, said on the status line, and
+/// not asked again for the same parameters; if a newer one was asked (it
+/// went down with the worker, unanswered), it is asked again, of a new
+/// worker.
+pub(super) fn lost(app: &mut App, kind: JobKind, id: u64) {
     match kind {
-        JobKind::Solve => {
-            if app.solving() {
-                app.refuse_because(
-                    "the solver stopped unexpectedly on these parameters (a fault in flexarm)",
-                );
+        JobKind::Solve => match app.jobs.solve_asked {
+            Some(asked) if asked == id => {
+                app.jobs.solve_asked = None;
+                if app.solving() {
+                    app.refuse_because(
+                        "the solver stopped unexpectedly on these parameters (a fault in flexarm)",
+                    );
+                }
             }
-        }
-        JobKind::View => {
-            if let Some(p) = app.jobs.view.take() {
+            // asked again at the end of this update
+            Some(_) => app.jobs.solve_asked = None,
+            None => {}
+        },
+        JobKind::View => match app.jobs.view.take() {
+            Some(p) if p.id == id => {
                 app.jobs.lost_view = Some(p.work);
                 app.error("the view's computation stopped unexpectedly (a fault in flexarm)");
             }
-        }
+            // a newer request went down with the worker: asked again
+            other => {
+                if other.is_some() {
+                    app.jobs.view = None;
+                }
+            }
+        },
     }
+}
+
+/// True when the view shown cannot be computed: its worker stopped
+/// unexpectedly on this very work.
+pub fn view_lost(app: &App) -> bool {
+    app.jobs.lost_view.is_some() && app.jobs.lost_view == views::wanted(app)
 }
 
 /// Do a solve job: the run of its parameters in `ws` with the arm's

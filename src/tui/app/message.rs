@@ -12,7 +12,7 @@ use std::time::Duration;
 
 /// A message: one thing that happened. Keys become messages in
 /// [`crate::tui::keys`]; the event loop adds ticks, resizes, mouse events,
-/// finished background solves and the answers to [`Effect`](super::Effect)s.
+/// the workers' answers and the answers to [`Effect`](super::Effect)s.
 #[derive(Debug, Clone)]
 pub enum Msg {
     /// `q` / Ctrl-C: quit (asks first if there are unsaved edits; Ctrl-C
@@ -115,8 +115,9 @@ pub enum Msg {
     Mouse(Mouse),
     /// A solve finished (or was stopped).
     Solved(Box<Solved>),
-    /// A worker stopped unexpectedly (it panicked) on a job of this kind.
-    JobLost(JobKind),
+    /// A worker stopped unexpectedly (it panicked) on the job of this kind
+    /// and number (the solve's generation, the view request's id).
+    JobLost(JobKind, u64),
     /// The view worker finished a request.
     ViewsDone(Box<ViewsDone>),
     /// The view worker's progress: request id, cases done.

@@ -32,7 +32,7 @@ mod views;
 pub use effect::{Content, Effect, Quit, WriteError, WriteFile};
 pub use files::RecoveredFrom;
 pub use frequency::ArmFrequency;
-pub use jobs::{run_solve, JobKind, Jobs, SolveJob, ViewJob};
+pub use jobs::{run_solve, view_lost, JobKind, Jobs, SolveJob, ViewJob};
 pub use message::{Mouse, MouseKind, Msg, PresetRead, Solved, Written};
 pub use mode::{Confirm, Editor, InputMode, Mode, Picker, Prompt, PromptKind};
 pub use panels::{panel_fields, panel_len, panel_title, PANELS};

@@ -421,8 +421,14 @@ impl App {
         self.doc.params = self.results.solved_params.clone();
         self.jobs.generation += 1;
         self.results.solved_generation = self.jobs.generation;
-        // an export waiting for this run has none to write
-        self.jobs.queued_write = None;
+        // an export waiting for this run has none to write: its prompt says so
+        if self.jobs.queued_write.take().is_some() {
+            if let Mode::Prompt(pr) = &mut self.ui.mode {
+                pr.error = Some(format!(
+                    "nothing written: the run could not be computed ({why})"
+                ));
+            }
+        }
         self.error(format!("{why}; {what}"));
     }
 

@@ -26,14 +26,12 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
         Msg::Resize(w, h) => app.ui.size = (w, h),
         // the terminal's own keys: in any mode, no notice touched
         Msg::Redraw => effects.push(Effect::Redraw),
-        Msg::Suspend => effects.push(Effect::Suspend {
-            mouse: app.ui.mouse_capture,
-        }),
+        Msg::Suspend => effects.push(Effect::Suspend),
         Msg::Continued => effects.push(Effect::Resume {
             mouse: app.ui.mouse_capture,
         }),
         Msg::Solved(s) => solved(app, *s, &mut effects),
-        Msg::JobLost(kind) => jobs::lost(app, kind),
+        Msg::JobLost(kind, id) => jobs::lost(app, kind, id),
         Msg::Mouse(m) => mouse(app, m),
         Msg::PresetsFound(entries) => presets_found(app, entries),
         Msg::PresetRead(read) => preset_read(app, *read),
@@ -113,6 +111,10 @@ fn keyed(app: &mut App, msg: Msg, effects: &mut Vec<Effect>) {
     if app.ui.mode == Mode::Normal {
         app.ui.quit_after_save = false;
     }
+    // an export waiting for its run goes with the prompt that asked it
+    if !matches!(app.ui.mode, Mode::Prompt(_)) {
+        app.jobs.queued_write = None;
+    }
 }
 
 fn tick(app: &mut App, dt: Duration) {
@@ -135,13 +137,15 @@ const WAITING: &str = "the run is being computed: it is written as soon as it is
 /// A solve's answer: its run shown, if it is not older than the one shown;
 /// a failure of the newest parameters refuses them.
 pub(super) fn solved(app: &mut App, s: Solved, effects: &mut Vec<Effect>) {
+    // a stopped solve was replaced by a newer one: it answers nothing
+    if matches!(s.solution, Err(crate::engine::SolveError::Stopped)) {
+        return;
+    }
     jobs::solve_answered(app, s.generation);
     if s.generation < app.results.solved_generation {
         return;
     }
     let solution = match s.solution {
-        // a stopped solve was replaced by a newer one: nothing to show
-        Err(crate::engine::SolveError::Stopped) => return,
         Ok(solution) => solution,
         Err(e) => {
             // only the newest request speaks for the current parameters
@@ -612,10 +616,10 @@ fn mouse(app: &mut App, m: Mouse) {
             }
             MouseKind::Drag => {}
         },
-        Target::Chart(frac) => match m.kind {
+        Target::Chart(t) => match m.kind {
             MouseKind::Down | MouseKind::Drag => {
                 let [t0, t1] = app.time_span();
-                app.ui.cursor_t = t0 + frac.clamp(0.0, 1.0) * (t1 - t0);
+                app.ui.cursor_t = t.clamp(t0, t1);
             }
             MouseKind::ScrollUp => app.move_cursor(1),
             MouseKind::ScrollDown => app.move_cursor(-1),

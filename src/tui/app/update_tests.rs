@@ -92,16 +92,23 @@ fn a_newer_edit_asks_a_newer_solve_and_the_older_answer_is_dropped() {
         arm_omega1: None,
         elapsed: Duration::ZERO,
     }));
-    super::update(&mut a, stopped);
+    let asked = super::update(&mut a, stopped);
     assert!(a.solving() && a.ui.notice.is_none(), "{:?}", a.ui.notice);
+    // and asks nothing again: the solve asked for is still the one running
+    assert!(solve_asked(&asked).is_none(), "{asked:?}");
 }
 
 #[test]
 fn a_lost_solver_refuses_the_parameters_it_lost_and_asks_nothing_again() {
     let mut a = app();
     let before = a.doc.params.clone();
-    super::update(&mut a, Msg::Step(1));
-    let asked = super::update(&mut a, Msg::JobLost(super::super::JobKind::Solve));
+    let job = solve_asked(&super::update(&mut a, Msg::Step(1)))
+        .expect("asked")
+        .clone();
+    let asked = super::update(
+        &mut a,
+        Msg::JobLost(super::super::JobKind::Solve, job.generation),
+    );
     assert!(solve_asked(&asked).is_none(), "{asked:?}");
     assert!(!a.solving());
     assert_eq!(a.doc.params, before, "the edit is undone");
@@ -576,7 +583,7 @@ fn h_and_l_on_a_choice_skip_what_the_check_refuses() {
 }
 
 #[test]
-fn stale_background_results_are_ignored() {
+fn an_answer_older_than_the_run_shown_is_ignored() {
     let mut a = app();
     a.jobs.generation = 5;
     a.results.solved_generation = 5;
@@ -721,4 +728,109 @@ fn files_are_asked_for_not_touched() {
     assert_eq!(a.ui.mode, Mode::Normal);
     assert!(!a.modified());
     assert_eq!(a.preset_label(), "fig3a-edited.toml");
+}
+
+#[cfg(test)]
+mod effects {
+    use super::*;
+
+    #[test]
+    fn an_export_waiting_for_its_run_goes_with_its_prompt() {
+        let mut a = app();
+        let job = solve_asked(&super::super::update(&mut a, Msg::Step(1)))
+            .expect("asked")
+            .clone();
+        super::super::update(&mut a, Msg::Export);
+        assert!(super::super::update(&mut a, Msg::Enter).is_empty());
+        // Esc: the export is not wanted any more
+        super::super::update(&mut a, Msg::Cancel);
+        let answered = super::super::update(&mut a, worker_solves(&job));
+        assert!(
+            !answered.iter().any(|e| matches!(e, Effect::WriteFile(_))),
+            "{answered:?}"
+        );
+    }
+
+    #[test]
+    fn a_refused_run_tells_the_waiting_prompt_nothing_was_written() {
+        let mut a = app();
+        super::super::update(&mut a, Msg::Step(1));
+        super::super::update(&mut a, Msg::Export);
+        super::super::update(&mut a, Msg::Enter);
+        let generation = a.jobs.generation;
+        super::super::update(
+            &mut a,
+            Msg::JobLost(crate::tui::app::JobKind::Solve, generation),
+        );
+        let Mode::Prompt(pr) = &a.ui.mode else {
+            panic!("{:?}", a.ui.mode)
+        };
+        assert!(
+            pr.error
+                .as_deref()
+                .is_some_and(|e| e.starts_with("nothing written")),
+            "{:?}",
+            pr.error
+        );
+    }
+
+    #[test]
+    fn a_job_lost_behind_a_newer_one_asks_the_newer_one_again() {
+        let mut a = app();
+        let first = solve_asked(&super::super::update(&mut a, Msg::Step(1)))
+            .expect("asked")
+            .clone();
+        let second = solve_asked(&super::super::update(&mut a, Msg::Step(1)))
+            .expect("asked")
+            .clone();
+        // the worker died on the first, the second went down with it
+        let asked = super::super::update(
+            &mut a,
+            Msg::JobLost(crate::tui::app::JobKind::Solve, first.generation),
+        );
+        assert_eq!(
+            solve_asked(&asked).map(|j| j.generation),
+            Some(second.generation)
+        );
+        assert!(
+            a.ui.notice.is_none(),
+            "not the newest's fault: {:?}",
+            a.ui.notice
+        );
+    }
+
+    #[test]
+    fn leaving_a_view_cancels_its_work_and_m_asks_for_the_mouse() {
+        let mut a = app();
+        let asked = super::super::update(&mut a, Msg::HeatMap);
+        assert!(
+            asked.iter().any(|e| matches!(e, Effect::ComputeView(_))),
+            "{asked:?}"
+        );
+        let asked = super::super::update(&mut a, Msg::Cancel);
+        assert!(asked.contains(&Effect::CancelView), "{asked:?}");
+        assert_eq!(
+            super::super::update(&mut a, Msg::ToggleMouse),
+            vec![Effect::MouseCapture(false)]
+        );
+        assert_eq!(
+            super::super::update(&mut a, Msg::ToggleMouse),
+            vec![Effect::MouseCapture(true)]
+        );
+    }
+
+    #[test]
+    fn a_heat_map_held_for_another_size_is_not_drawn_on_this_one() {
+        let mut a = App::with_preset("fig4d").unwrap();
+        update(&mut a, Msg::Resize(220, 70));
+        update(&mut a, Msg::HeatMap);
+        assert!(views::current(&a).is_some(), "computed at 220×70");
+        // drawn at 80×24 before the resize is taken: no panic, no map of
+        // the other grid
+        for (w, h) in [(80, 24), (100, 30), (300, 90)] {
+            let area = ratatui::layout::Rect::new(0, 0, w, h);
+            let mut buf = ratatui::buffer::Buffer::empty(area);
+            crate::tui::view::render(&a, area, &mut buf);
+        }
+    }
 }

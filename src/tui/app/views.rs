@@ -226,8 +226,40 @@ pub fn map_sweep(p: &Params, rows: usize, cols: usize) -> Option<Sweep> {
     Sweep::new(p.clone(), axes).ok()
 }
 
-/// What the view shown needs computed, if anything.
+/// What the view shown needs computed, if anything (asked for by
+/// [`super::jobs::reconcile`]). Worked out again only when what it depends
+/// on changes (the view, the screen's size, the parameters and the ones
+/// loaded): the heat map's sweep checks every one of its cases, and this is
+/// asked after every message and at every draw.
 pub fn wanted(app: &App) -> Option<Work> {
+    let key = WantKey {
+        view: app.ui.view,
+        size: app.ui.size,
+        params: app.doc.params.clone(),
+        baseline: app.doc.baseline.clone(),
+    };
+    let mut memo = app.jobs.wanted_memo.borrow_mut();
+    match memo.as_ref() {
+        Some((k, work)) if *k == key => work.clone(),
+        _ => {
+            let work = work_of(app);
+            *memo = Some((key, work.clone()));
+            work
+        }
+    }
+}
+
+/// What [`wanted`] depends on.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct WantKey {
+    view: View,
+    size: (u16, u16),
+    params: Checked,
+    baseline: Checked,
+}
+
+/// What the view shown needs computed, worked out.
+fn work_of(app: &App) -> Option<Work> {
     match app.ui.view {
         View::Single => None,
         View::HeatMap => {

@@ -296,6 +296,9 @@ pub(crate) fn shown(app: &App, w: usize) -> (Option<&Computed>, Option<String>) 
 /// Where the view's cases are being computed: how far along.
 pub(crate) fn computing(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let text = match &app.jobs.view {
+        _ if crate::tui::app::view_lost(app) => {
+            "these cases could not be computed: the computation stopped unexpectedly (a fault in flexarm); an edit tries again".to_string()
+        }
         Some(p) => format!("computing {}/{} cases…", p.done, p.work.len()),
         None => "computing…".to_string(),
     };

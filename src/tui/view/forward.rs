@@ -168,6 +168,10 @@ pub fn render(app: &App, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     let sim: Option<&Simulation> = run.and_then(|r| r.as_ref().ok());
     let pending = app.jobs.view.as_ref();
     let simulating = match pending {
+        _ if crate::tui::app::view_lost(app) => {
+            "the simulation stopped unexpectedly (a fault in flexarm); an edit tries again"
+                .to_string()
+        }
         Some(p) => format!("simulating… {}/{} torque sets done", p.done, p.work.len()),
         None => "simulating…".to_string(),
     };

@@ -161,14 +161,23 @@ pub fn render(app: &App, area: Rect, theme: &Theme, buf: &mut Buffer) {
     .into_iter()
     .find(|t| t.chars().count() <= room)
     .unwrap_or_else(|| format!(" {figure} "));
-    let Some(sweep) = map_sweep(&app.doc.params, g.rows, g.cols) else {
+    // the sweep the state asked for, if it is of this grid
+    let asked = match crate::tui::app::wanted(app) {
+        Some(Work::Map(s)) if s.axes.len() == 2 && s.len() == g.rows * g.cols => Some(*s),
+        _ => None,
+    };
+    let Some(sweep) = asked.or_else(|| map_sweep(&app.doc.params, g.rows, g.cols)) else {
         return;
     };
     let (r, c) = cell_index(&sweep, app.ui.cell);
-    let cases: Option<&Vec<Case>> = current(app).and_then(|h| match (&h.work, &h.answer) {
-        (Work::Map(_), Answer::Map(cases)) => Some(cases),
-        _ => None,
-    });
+    // the map held, if it is of this grid (a map of another size, held
+    // while the screen is being resized, is not drawn on this one)
+    let cases: Option<&Vec<Case>> = current(app)
+        .and_then(|h| match (&h.work, &h.answer) {
+            (Work::Map(_), Answer::Map(cases)) => Some(cases),
+            _ => None,
+        })
+        .filter(|cases| cases.len() == g.rows * g.cols);
     let objective = Objective::parse(name).ok();
     let best = cases
         .zip(objective.as_ref())

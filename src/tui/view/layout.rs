@@ -344,7 +344,7 @@ pub fn scroll_offset(selected: usize, len: usize, visible: usize) -> usize {
 /// The plot area of a chart drawn in `rect` (inside its border, right of the
 /// y labels and axis, above the x labels and axis) whose value labels fit
 /// in [`Y_LABEL_WIDTH`] (the labels of a chart's data:
-/// [`super::charts::plot_of`]).
+/// [`super::charts::render`] returns the plot area it drew).
 pub fn plot_area(rect: Rect) -> Rect {
     plot_area_with(rect, Y_LABEL_WIDTH.min(rect.width.saturating_sub(2) / 3))
 }
@@ -377,7 +377,7 @@ pub enum Target {
         /// The field's index within the panel.
         field: Option<usize>,
     },
-    /// A chart, at this fraction of the time axis.
+    /// A chart, at this time of its axis as drawn, s.
     Chart(f64),
     /// Anything else.
     Nothing,
@@ -391,8 +391,9 @@ pub enum Target {
 pub struct Hits {
     /// Each panel as drawn.
     panels: Vec<PanelHits>,
-    /// Each chart's rectangle and its plot area.
-    charts: Vec<(Rect, Rect)>,
+    /// Each chart's rectangle, its plot area and the time span its axis
+    /// shows, s.
+    charts: Vec<(Rect, Rect, [f64; 2])>,
 }
 
 /// A panel as drawn.
@@ -413,9 +414,10 @@ impl Hits {
         self.panels.push(PanelHits { rect, index, rows });
     }
 
-    /// Note a chart drawn in `rect` with its time axis over `plot`.
-    pub(super) fn chart(&mut self, rect: Rect, plot: Rect) {
-        self.charts.push((rect, plot));
+    /// Note a chart drawn in `rect` with its time axis over `plot`,
+    /// showing `span` (s).
+    pub(super) fn chart(&mut self, rect: Rect, plot: Rect, span: [f64; 2]) {
+        self.charts.push((rect, plot, span));
     }
 
     /// What is at `(col, row)`.
@@ -428,9 +430,9 @@ impl Hits {
             };
         }
         match self.charts.iter().find(|c| inside(c.0, col, row)) {
-            Some((_, plot)) if plot.width > 0 => {
+            Some((_, plot, [t0, t1])) if plot.width > 0 => {
                 let frac = (f64::from(col) - f64::from(plot.x) + 0.5) / f64::from(plot.width);
-                Target::Chart(frac.clamp(0.0, 1.0))
+                Target::Chart(t0 + frac.clamp(0.0, 1.0) * (t1 - t0))
             }
             _ => Target::Nothing,
         }

@@ -166,7 +166,7 @@ fn draw(app: &App, area: Rect, buf: &mut Buffer) -> layout::Hits {
     }
     for (id, rect) in &screen.charts {
         if let Some(plot) = charts::render(app, *id, *rect, &theme, buf) {
-            hits.chart(*rect, plot);
+            hits.chart(*rect, plot, app.time_span());
         }
     }
     if let Some(r) = screen.schematic {
