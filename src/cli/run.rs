@@ -20,6 +20,12 @@ pub(super) fn run(
     let edits = case.differences();
     let (p, origin) = (case.checked, case.origin);
     let csv_path = csv_file(csv, &origin)?;
+    if json && csv.is_none() {
+        // the summary alone: the series nobody reads are not kept
+        let summary = engine::summarise_only(&p, &mut engine::Workspace::default()).map_err(bad)?;
+        let text = format!("{}\n", report::summary_json(&p, &edits, &summary));
+        return write_with(|w| w.write_all(text.as_bytes()));
+    }
     let sol = solved(&p)?;
     let summary = || {
         if json {

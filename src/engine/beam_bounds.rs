@@ -15,7 +15,10 @@ impl BeamModel {
     /// - for ã and j ≤ 3, the sine series it is the tail of: a meets the
     ///   pinned conditions (a = a'' = 0 at both ends), so `ã = Σ_(n>N) a_n φ_n`
     ///   with `a_n = 0` for even n and `|a_n| φ_n amplitude = 96 L/(nπ)⁵` for
-    ///   odd n (7.4), and `|ã^(j)| <= Σ_(odd n>N) 96 L^(1−j) (nπ)^(j−5)`.
+    ///   odd n (7.4), and `|ã^(j)| <= Σ_(odd n>N) 96 L^(1−j) (nπ)^(j−5)`;
+    /// - for b̃ and j ≤ 1 likewise: b = (L²/EI)(u/3 − u²/2 + u³/6) vanishes at
+    ///   both ends, its sine coefficients are `(L²/EI) 2/(nπ)³` for every n, and
+    ///   `|b̃^(j)| <= Σ_(n>N) (L^(2−j)/EI) 2 (nπ)^(j−3)`.
     pub(crate) fn derivative_bounds(&self) -> Vec<Derivatives> {
         let amp = self.mode_amplitude();
         // amp k^j, as (((amp k) k) k) k
@@ -71,6 +74,19 @@ impl BeamModel {
                     bound.min(tail)
                 });
             }
+            let ei = self.ei;
+            if let Some(b_tilde) = out.get_mut(n + 1) {
+                let before = *b_tilde;
+                *b_tilde = Derivatives::by_order(|j| {
+                    let bound = before.order(j);
+                    if j >= 2 {
+                        return bound;
+                    }
+                    let p = 3 - j as i32;
+                    let tail = 2.0 * l.powi(2 - j as i32) / ei * PI.powi(-p) * every_tail(n, p);
+                    bound.min(tail)
+                });
+            }
         }
         out
     }
@@ -82,4 +98,11 @@ impl BeamModel {
 fn odd_tail(n_modes: usize, p: i32) -> f64 {
     let first = (n_modes + 1 + n_modes % 2) as f64;
     first.powi(-p) + first.powi(1 - p) / (2.0 * f64::from(p - 1))
+}
+
+/// An upper bound of `Σ n^−p` over every n above `n_modes` (p ≥ 2): the
+/// first term plus the integral of `n^−p` from it on (the terms fall).
+fn every_tail(n_modes: usize, p: i32) -> f64 {
+    let first = (n_modes + 1) as f64;
+    first.powi(-p) + first.powi(1 - p) / f64::from(p - 1)
 }

@@ -48,7 +48,7 @@ pub use outputs::{Output, OUTPUTS};
 pub use series::{Series, Solution};
 #[cfg(test)]
 pub(crate) use solve::solved;
-pub use solve::{solve, solve_with, Workspace};
+pub use solve::{solve, solve_with, summarise_only, Workspace};
 pub use stop::Stop;
 pub use summary::{
     beyond_motion, separations, separations_over, time_span, ExactWindow, FewerModes, ModeCheck,

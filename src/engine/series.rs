@@ -5,9 +5,9 @@
 
 use super::basis::Basis;
 use super::beam::BeamModel;
-use super::deflection::DeflectionGrid;
+use super::deflection::{DeflectionGrid, Largest};
 use super::root_model::RootBasis;
-use super::summary::Summary;
+use super::summary::{Peak, Summary};
 use super::trajectory::JointState;
 use super::window::ExactPlan;
 use super::OUTPUTS;
@@ -244,8 +244,20 @@ impl Solution {
     /// carries, and such a run is refused ([`super::SolveError::NotFinite`]),
     /// not shown.
     pub(crate) fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        self.first_non_finite_of(|_| true)
+    }
+
+    /// As [`Solution::first_non_finite`], leaving out w_mid and w_max (for
+    /// the summary alone, which does not fill them).
+    pub(crate) fn first_non_finite_but_w(&self) -> Option<(&'static str, f64)> {
+        self.first_non_finite_of(|key| key != "w_mid" && key != "w_max")
+    }
+
+    /// The first non-finite value of the output columns whose key passes
+    /// `kept`, and its time, s.
+    fn first_non_finite_of(&self, kept: impl Fn(&str) -> bool) -> Option<(&'static str, f64)> {
         let s = &self.series;
-        OUTPUTS.iter().find_map(|o| {
+        OUTPUTS.iter().filter(|o| kept(o.key)).find_map(|o| {
             // a measurement's whole column at once (a flag is always finite):
             // v·0 is 0 for a finite v and NaN otherwise, so the sum is
             // finite exactly when the column is, and it vectorises
@@ -326,6 +338,39 @@ impl Solution {
             }
         }
         (self.series.w_mid, self.series.w_max) = (w_mid, w_max);
+    }
+
+    /// The peak of |w_max| (10.2) over the samples (m, at s) from per-sample
+    /// bounds (10.9), without filling the series; zero with the flexible
+    /// link off; None if a coefficient is not finite.
+    pub(crate) fn largest_deflection(&self) -> Option<Peak> {
+        match &self.model {
+            FlexModel::Off => Some(Peak::default()),
+            FlexModel::Chord(beam) => self.largest_on(&DeflectionGrid::new(beam)),
+            FlexModel::Root(basis) => self.largest_on(&DeflectionGrid::new(basis)),
+            FlexModel::Exact(plan) => self.largest_on(&DeflectionGrid::new(&plan.basis)),
+        }
+    }
+
+    /// [`Solution::largest_deflection`] on `grid`.
+    fn largest_on<B: Basis + Clone>(&self, grid: &DeflectionGrid<B>) -> Option<Peak> {
+        let mut largest = Largest::new(grid);
+        let mut c = [0.0; MAX_BASIS];
+        let c = &mut c[..self.model.basis().map_or(0, |b| b.basis_len())];
+        for i in 0..self.series.len() {
+            self.coefficients_into(i, c);
+            if !c.iter().all(|v| v.is_finite()) {
+                return None;
+            }
+            largest.offer(i, c);
+        }
+        Some(match largest.best() {
+            Some((i, w)) if w != 0.0 => Peak {
+                value: w.abs(),
+                t: self.series.t[i],
+            },
+            _ => Peak::default(),
+        })
     }
 
     /// w_mid and w_max of every sample on `grid`, m.

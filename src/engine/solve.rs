@@ -19,12 +19,15 @@ use super::{kinematics, SolveError, Stop};
 use crate::params::{Checked, HubModel, Params, Profile};
 use std::f64::consts::TAU;
 
-/// Reusable buffers of the solver: pass one to [`solve_with`] to recompute
-/// without reallocating.
+/// Reusable buffers of the solver: pass one to [`solve_with`] or
+/// [`summarise_only`] to recompute without reallocating.
 #[derive(Debug, Default, Clone)]
 pub struct Workspace {
     /// The angle functions of each sample, for the flexible pass.
     angles: Vec<ArmTrig>,
+    /// The solution [`summarise_only`] works in (its w_mid and w_max are
+    /// not filled).
+    scratch: Solution,
     /// When to stop part-way ([`Stop`]): never, unless set.
     pub stop: Stop,
 }
@@ -55,6 +58,37 @@ pub fn solve_with(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result
     }
 }
 
+/// The summary (docs/model.md §9) of checked parameters, equal to
+/// `solve(p)?.summary`, without the series nobody reads: w_mid is not
+/// computed, and w_max only at the samples whose bound (10.9) exceeds the
+/// largest |w_max| found so far. For the sweep's cases, the heat map and the
+/// compare views. Peaks in the units of their series (N, N·m, m), times in
+/// s. The exact inverse, and Asada's passes beyond the first, read whole
+/// series and take the full solve.
+pub fn summarise_only(p: &Checked, ws: &mut Workspace) -> Result<Summary, SolveError> {
+    let mut sol = std::mem::take(&mut ws.scratch);
+    let done = summary_of(p, ws, &mut sol);
+    ws.scratch = sol;
+    done
+}
+
+/// [`summarise_only`] in the solution `sol`.
+fn summary_of(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result<Summary, SolveError> {
+    let report = stages(p, ws, sol, true, p.cost().window_samples_left())?;
+    // w_mid and w_max are left out of the finiteness check: W is finite
+    // wherever the coefficients are (|W| ≤ Σ |c_k| max|β_k|)
+    match sol.largest_deflection() {
+        Some(w) if sol.first_non_finite_but_w().is_none() => {
+            Ok(summarise(p, report, &sol.series, w))
+        }
+        // a run that is not finite: the full solve names the first column
+        _ => {
+            solve_with(p, ws, sol)?;
+            Ok(sol.summary.clone())
+        }
+    }
+}
+
 /// As [`solve_with`] (without the finiteness check); with the hub on the
 /// root slope, `statics` false leaves the two static shapes out of the
 /// basis (the sines alone, for checks). The exact inverse's window adds at
@@ -66,6 +100,22 @@ pub(crate) fn solve_inner(
     statics: bool,
     window_cap: usize,
 ) -> Result<(), SolveError> {
+    let report = stages(p, ws, sol, statics, window_cap)?;
+    sol.fill_deflections();
+    let w = summary::peak_of(&sol.series.t, &sol.series.w_max);
+    sol.summary = summarise(p, report, &sol.series, w);
+    Ok(())
+}
+
+/// The stages before the summary, into `sol`: the model, the motion, the
+/// rigid pass and the flexible pass (w_mid and w_max not filled).
+fn stages(
+    p: &Params,
+    ws: &mut Workspace,
+    sol: &mut Solution,
+    statics: bool,
+    window_cap: usize,
+) -> Result<FlexReport, SolveError> {
     let h = window::sample_step(p);
     let model = choose_model(p, h, statics, window_cap)?;
     let n_pre = match &model {
@@ -77,9 +127,7 @@ pub(crate) fn solve_inner(
     ws.stop.check()?;
     let at_rest = rigid_pass(p, &mut sol.series, &ws.angles);
     ws.stop.check()?;
-    let report = flexible_pass(p, h, model, &ws.angles, &ws.stop, at_rest, sol)?;
-    sol.summary = summarise(p, report, &sol.series);
-    Ok(())
+    flexible_pass(p, h, model, &ws.angles, &ws.stop, at_rest, sol)
 }
 
 /// The flexible model of `p` (docs/model.md §7, §13, §14), chosen once:
@@ -219,7 +267,7 @@ fn rigid_pass(p: &Params, s: &mut Series, angles: &[ArmTrig]) -> AtRest {
 
 /// The flexible pass by the model (docs/model.md §7–§8; §13; §14): the
 /// flexible torques (8.3) into `sol.series`, the coefficients of W and
-/// the model into `sol`, then w_mid and w_max (§10). `h` is the sample
+/// the model into `sol` (w_mid and w_max of §10 are not filled). `h` is the sample
 /// step, s; `stop` is looked at between the exact inverse's iterations.
 fn flexible_pass(
     p: &Params,
@@ -248,13 +296,13 @@ fn flexible_pass(
         }
     };
     sol.model = model;
-    sol.fill_deflections();
     Ok(report)
 }
 
 /// The summary (docs/model.md §9) of the series `s` and what the flexible
-/// pass reported: intervals, peaks, the largest correction, the verdict.
-fn summarise(p: &Params, report: FlexReport, s: &Series) -> Summary {
+/// pass reported: intervals, peaks, the largest correction, the verdict;
+/// `w` is the peak of |w_max| (m, at s).
+fn summarise(p: &Params, report: FlexReport, s: &Series, w: Peak) -> Summary {
     let mut sm = Summary {
         passes_run: report.passes_run,
         mode_check: report.mode_check,
@@ -263,13 +311,14 @@ fn summarise(p: &Params, report: FlexReport, s: &Series) -> Summary {
         passes_diverged: report.passes_diverged,
         ..Summary::default()
     };
-    fill_summary(&mut sm, s, p.arm.l2);
+    fill_summary(&mut sm, s, p.arm.l2, w);
     fill_verdict(&mut sm, p.flex.enabled);
     sm
 }
 
-/// The figures of docs/model.md §9 from the series.
-fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
+/// The figures of docs/model.md §9 from the series, and the peak `w` of
+/// |w_max| (m).
+fn fill_summary(sm: &mut Summary, s: &Series, l2: f64, w: Peak) {
     sm.contact_intervals = summary::contact_intervals(&s.t, &s.gap);
     // one pass over the samples gathers every peak (the first of the
     // largest), the smallest gap and the largest flexible correction
@@ -279,9 +328,8 @@ fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
         &s.tau2_rigid,
         &s.tau1_flex,
         &s.tau2_flex,
-        &s.w_max,
     ];
-    let mut peaks = [Peak::default(); 6];
+    let mut peaks = [Peak::default(); 5];
     let (mut min_gap, mut min_gap_t, mut correction) = (f64::INFINITY, 0.0, 0.0f64);
     for (i, &t) in s.t.iter().enumerate() {
         for (peak, y) in peaks.iter_mut().zip(series) {
@@ -297,7 +345,7 @@ fn fill_summary(sm: &mut Summary, s: &Series, l2: f64) {
             .max((s.tau1_flex[i] - s.tau1_rigid[i]).abs())
             .max((s.tau2_flex[i] - s.tau2_rigid[i]).abs());
     }
-    let [force, tau1_rigid, tau2_rigid, tau1_flex, tau2_flex, w] = peaks;
+    let [force, tau1_rigid, tau2_rigid, tau1_flex, tau2_flex] = peaks;
     (sm.min_gap, sm.min_gap_t) = (min_gap, min_gap_t);
     sm.peak_force = force;
     (sm.peak_tau1_rigid, sm.peak_tau2_rigid) = (tau1_rigid, tau2_rigid);

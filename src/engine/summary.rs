@@ -196,6 +196,18 @@ pub const MAX_WINDOW_S: f64 = 10.0;
 /// counts as having left it.
 pub const DEPARTURE: f64 = 1e-3;
 
+/// The peak of |y| over the samples at times `t` (s): the first of the
+/// largest; value 0 at t = 0 for a series that is all zeros.
+pub(crate) fn peak_of(t: &[f64], y: &[f64]) -> Peak {
+    let mut peak = Peak::default();
+    for (&t, v) in t.iter().zip(y) {
+        if v.abs() > peak.value {
+            peak = Peak { value: v.abs(), t };
+        }
+    }
+    peak
+}
+
 impl Summary {
     /// The last recorded pass-to-pass change, N·m (None for one pass).
     pub fn last_iteration_change(&self) -> Option<f64> {

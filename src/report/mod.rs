@@ -282,7 +282,11 @@ pub fn caution(p: &Params) -> Option<String> {
 /// name (`Fig. 4d, edited`) and `edited` the object `{key: value}` of every
 /// difference.
 pub fn json(p: &Params, edits: &[Difference], sol: &Solution) -> serde_json::Value {
-    let s = &sol.summary;
+    summary_json(p, edits, &sol.summary)
+}
+
+/// [`json`] of a summary alone ([`crate::engine::summarise_only`]).
+pub fn summary_json(p: &Params, edits: &[Difference], s: &Summary) -> serde_json::Value {
     let mut out = serde_json::json!({
         "name": crate::params::edited_name(&p.name, !edits.is_empty()),
         "hub": crate::params::Words::word(p.flex.hub),

@@ -2,7 +2,7 @@
 //! the output table (`peak_` + an output's key) or from the summary.
 
 use crate::engine::summary::separations;
-use crate::engine::{Solution, OUTPUTS};
+use crate::engine::{Solution, Summary, OUTPUTS};
 
 /// What one case of a sweep came to (docs/model.md §9).
 #[derive(Debug, Clone, PartialEq)]
@@ -29,7 +29,12 @@ pub struct CaseSummary {
 impl CaseSummary {
     /// The figures of a solved case of `duration_s` seconds.
     pub fn of(sol: &Solution, duration_s: f64) -> Self {
-        let s = &sol.summary;
+        Self::of_summary(&sol.summary, duration_s)
+    }
+
+    /// The figures of a case of `duration_s` seconds from its summary
+    /// ([`crate::engine::summarise_only`]).
+    pub fn of_summary(s: &Summary, duration_s: f64) -> Self {
         let off = separations(&s.contact_intervals, duration_s);
         CaseSummary {
             peaks: OUTPUTS

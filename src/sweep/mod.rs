@@ -11,7 +11,7 @@ pub use choose::{
 };
 pub use columns::{column_names, CaseSummary};
 
-use crate::engine::{self, Solution, SolveError, Workspace};
+use crate::engine::{self, SolveError, Workspace};
 use crate::format::short;
 use crate::params::{self, Checked, Kind, ParamError, Params, Value};
 use rayon::prelude::*;
@@ -330,31 +330,28 @@ impl Sweep {
         let stop = AtomicBool::new(false);
         let cases: Vec<Case> = (0..self.len())
             .into_par_iter()
-            .map_init(
-                || (Workspace::default(), Solution::default()),
-                |(ws, sol), i| {
-                    if stop.load(Ordering::Relaxed) {
-                        return Case {
-                            values: self.values_of(i),
-                            result: Err(CaseError::Stopped),
-                        };
-                    }
-                    let case = self.solve_case(i, ws, sol);
-                    if !go_on() {
-                        stop.store(true, Ordering::Relaxed);
-                    }
-                    case
-                },
-            )
+            .map_init(Workspace::default, |ws, i| {
+                if stop.load(Ordering::Relaxed) {
+                    return Case {
+                        values: self.values_of(i),
+                        result: Err(CaseError::Stopped),
+                    };
+                }
+                let case = self.solve_case(i, ws);
+                if !go_on() {
+                    stop.store(true, Ordering::Relaxed);
+                }
+                case
+            })
             .collect();
         (!stop.load(Ordering::Relaxed)).then_some(cases)
     }
 
-    fn solve_case(&self, i: usize, ws: &mut Workspace, sol: &mut Solution) -> Case {
+    fn solve_case(&self, i: usize, ws: &mut Workspace) -> Case {
         let values = self.values_of(i);
         let result = self.params_of(i).map_err(CaseError::from).and_then(|p| {
-            engine::solve_with(&p, ws, sol)?;
-            Ok(CaseSummary::of(sol, p.trajectory.duration))
+            let summary = engine::summarise_only(&p, ws)?;
+            Ok(CaseSummary::of_summary(&summary, p.trajectory.duration))
         });
         Case { values, result }
     }

@@ -6,11 +6,17 @@
 //! as Σ_k c_k β_k. Then every grid-local maximum of |W| that could hold the
 //! maximum is refined by a bracketed Newton iteration on W_x = 0 inside the
 //! cell where the slope of |W| turns, starting at the summit of the cubic
-//! that matches W and W_x at the cell's ends. Nothing is carried from sample
-//! to sample.
+//! that matches W and W_x at the cell's ends.
+//!
+//! From sample to sample the summit is carried ([`tracker`]): the grid
+//! search runs only where the certificate of docs/model.md §10 (10.6)–(10.8)
+//! cannot prove the carried summit global.
+
+mod tracker;
 
 use super::basis::{Basis, Derivatives};
 use nalgebra::{DMatrix, DVector};
+pub(crate) use tracker::{Largest, Tracker};
 
 /// The peak value is accepted when what the cubic Taylor model of W around
 /// the last iterate leaves out is below this fraction of it.
@@ -19,6 +25,15 @@ const TOLERANCE: f64 = 1e-13;
 /// Most Newton or bisection steps in one cell (bisection alone halves a cell
 /// of at most L/8 to rounding level in about 50).
 const MAX_STEPS: usize = 60;
+
+/// A summit of |W|: where it is and the signed W there.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Summit {
+    /// Its abscissa, m from the elbow.
+    pub x: f64,
+    /// W there, m (signed).
+    pub w: f64,
+}
 
 /// One sample's data in the search: basis coefficients, W on the grid, W_x
 /// around the hump being searched, and a bound on |W''''| along the beam.
@@ -40,22 +55,31 @@ pub(crate) struct DeflectionGrid<B> {
     /// β_k'(x_j): column j holds the basis' slopes at grid point x_j (W_x
     /// is wanted at a few points only).
     basis_x: DMatrix<f64>,
+    /// β_k''(x_j): column k holds basis shape k's curvature on the grid (for
+    /// the tracker's certificate, tabulated at full searches only).
+    basis_xx: DMatrix<f64>,
     /// β_k(L/2).
     mid: DVector<f64>,
-    /// Upper bounds of max |β_k''| and max |β_k''''| over the beam.
+    /// Upper bounds of max |β_k^(j)| over the beam, j = 0..=4.
+    bound0: Vec<f64>,
+    bound1: Vec<f64>,
     bound2: Vec<f64>,
+    bound3: Vec<f64>,
     bound4: Vec<f64>,
     /// Grid step, m.
     step: f64,
 }
 
 /// One sample on the grid (scratch, reused from sample to sample).
-struct OnGrid {
+#[derive(Debug, Clone)]
+pub(crate) struct OnGrid {
     /// Basis coefficients c_k.
     c: Vec<f64>,
     /// W(x_j), and W_x(x_j) where the search needs it (near the humps).
     w: Vec<f64>,
     w_x: Vec<f64>,
+    /// W_xx(x_j), for the tracker's certificate.
+    w_xx: Vec<f64>,
     /// Grid-local maxima of |W|.
     humps: Vec<usize>,
 }
@@ -86,7 +110,11 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
             beam: beam.clone(),
             basis: DMatrix::from_fn(g, k, |j, c| at(c, x[j]).w),
             basis_x: DMatrix::from_fn(k, g, |c, j| at(c, x[j]).w_x),
+            basis_xx: DMatrix::from_fn(g, k, |j, c| at(c, x[j]).w_xx),
             mid: DVector::from_fn(k, |c, _| at(c, beam.length() / 2.0).w),
+            bound0: bounds.iter().map(|b| b.w).collect(),
+            bound1: bounds.iter().map(|b| b.w_x).collect(),
+            bound3: bounds.iter().map(|b| b.w_xxx).collect(),
             bound2: bounds.iter().map(|b| b.w_xx).collect(),
             bound4: bounds.iter().map(|b| b.w_xxxx).collect(),
             x,
@@ -95,37 +123,57 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
     }
 
     /// w_mid (10.1) and w_max (10.2) of every sample, m. `coefficients(i,
-    /// c)` writes the basis coefficients of sample `i` into `c`.
+    /// c)` writes the basis coefficients of sample `i` into `c`. The summit
+    /// is carried from sample to sample by the certified [`Tracker`].
     pub(crate) fn fill(
         &self,
         coefficients: impl Fn(usize, &mut [f64]),
         w_mid: &mut [f64],
         w_max: &mut [f64],
     ) {
-        let (g, k) = self.basis.shape();
-        let mut on = OnGrid {
-            c: vec![0.0; k],
-            w: vec![0.0; g],
-            w_x: vec![0.0; g],
-            humps: Vec::with_capacity(g),
-        };
+        let mut tracker = Tracker::new(self);
+        let mut c = vec![0.0; self.basis.ncols()];
         for (i, (mid, max)) in w_mid.iter_mut().zip(w_max.iter_mut()).enumerate() {
-            coefficients(i, &mut on.c);
-            // (10.3) W(x_j) = Σ_k c_k β_k(x_j) on the grid
-            on.w.fill(0.0);
-            for (beta, &c) in self.basis.column_iter().zip(&on.c) {
-                for (w, b) in on.w.iter_mut().zip(beta.as_slice()) {
-                    *w += c * b;
-                }
-            }
-            *mid = dot(self.mid.as_slice(), &on.c);
-            *max = self.peak(&mut on);
+            coefficients(i, &mut c);
+            *mid = self.w_mid(&c);
+            *max = tracker.w_max(&c);
         }
     }
 
-    /// The signed deflection of largest magnitude over 0 ≤ x ≤ L at the
-    /// sample tabulated in `on`.
-    fn peak(&self, on: &mut OnGrid) -> f64 {
+    /// (10.1) W(L/2) for the basis coefficients `c`, m.
+    pub(crate) fn w_mid(&self, c: &[f64]) -> f64 {
+        dot(self.mid.as_slice(), c)
+    }
+
+    /// Scratch for [`DeflectionGrid::search`], sized for this grid.
+    pub(crate) fn scratch(&self) -> OnGrid {
+        let (g, k) = self.basis.shape();
+        OnGrid {
+            c: vec![0.0; k],
+            w: vec![0.0; g],
+            w_x: vec![0.0; g],
+            w_xx: vec![0.0; g],
+            humps: Vec::with_capacity(g),
+        }
+    }
+
+    /// The full search (10.3)–(10.5) at the sample of coefficients `c`: the
+    /// summit of largest |W|, with W tabulated on the grid into `on`.
+    pub(crate) fn search(&self, c: &[f64], on: &mut OnGrid) -> Summit {
+        on.c.copy_from_slice(c);
+        // (10.3) W(x_j) = Σ_k c_k β_k(x_j) on the grid
+        on.w.fill(0.0);
+        for (beta, &c) in self.basis.column_iter().zip(&on.c) {
+            for (w, b) in on.w.iter_mut().zip(beta.as_slice()) {
+                *w += c * b;
+            }
+        }
+        self.peak(on)
+    }
+
+    /// The summit of largest |W| over 0 ≤ x ≤ L at the sample tabulated in
+    /// `on`.
+    fn peak(&self, on: &mut OnGrid) -> Summit {
         let (w, c) = (&on.w[..], &on.c[..]);
         let g = w.len();
         // the grid-local maxima of |W| (W(0) = W(L) = 0, so every maximum is
@@ -140,15 +188,18 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
         }
         humps.sort_by(|&a, &b| w[b].abs().total_cmp(&w[a].abs()));
         let Some(&highest) = humps.first() else {
-            return 0.0; // W = 0 on the whole grid
+            return Summit::default(); // W = 0 on the whole grid
         };
-        let mut best = w[highest];
+        let mut best = Summit {
+            x: self.x[highest],
+            w: w[highest],
+        };
         // (10.4) near a peak W_x = 0, so |W| exceeds its value at the nearer
         // end of its cell (at most h/2 away) by at most (h/2)²/2 · max|W_xx|
         let rise = self.step * self.step / 8.0 * abs_dot(&self.bound2, c);
         let bound4 = abs_dot(&self.bound4, c);
         for &j in humps.iter() {
-            if w[j].abs() + rise <= best.abs() {
+            if w[j].abs() + rise <= best.w.abs() {
                 break; // this hump and every lower one cannot hold the maximum
             }
             // The summit is in a cell where the slope of |W| turns from
@@ -168,11 +219,11 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
             };
             let sign = w[j].signum();
             for i in cells {
-                if w[i].abs().max(w[i + 1].abs()) + rise <= best.abs() {
+                if w[i].abs().max(w[i + 1].abs()) + rise <= best.w.abs() {
                     continue; // (10.4) this cell cannot hold the maximum
                 }
                 if let Some(peak) = self.summit_in_cell(&sample, i, sign) {
-                    if peak.abs() > best.abs() {
+                    if peak.w.abs() > best.w.abs() {
                         best = peak;
                     }
                 }
@@ -186,7 +237,7 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
     /// summit and a dip share the cell, inside it, where the cubic matching W
     /// and W_x at the ends turns the other way at mid-cell than at its ends
     /// (the exact slope at mid-cell then brackets the summit in one half).
-    fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<f64> {
+    fn summit_in_cell(&self, s: &Sample, i: usize, sign: f64) -> Option<Summit> {
         let at = |j: usize| End {
             x: self.x[j],
             w: s.w[j],
@@ -219,11 +270,11 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
     /// towards the peak (bisection where Newton would leave it or the
     /// curvature has the wrong sign). Starts at the summit of the cubic that
     /// matches W and W_x at both ends.
-    fn refine(&self, s: &Sample, lo: End, hi: End, sign: f64) -> f64 {
+    fn refine(&self, s: &Sample, lo: End, hi: End, sign: f64) -> Summit {
         let (c, bound4) = (s.c, s.bound4);
         let mut x = lo.x + (hi.x - lo.x) * cubic_summit(lo, hi);
         let (mut lo, mut hi) = (lo.x, hi.x);
-        let mut best = 0.0;
+        let mut best = Summit::default();
         for _ in 0..MAX_STEPS {
             let Derivatives {
                 w,
@@ -232,8 +283,8 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
                 w_xxx,
                 ..
             } = self.beam.deflection(c, x);
-            if sign * w > sign * best {
-                best = w;
+            if sign * w > sign * best.w {
+                best = Summit { x, w };
             }
             // |W| rises towards the peak: keep the peak inside [lo, hi]
             if sign * w_x > 0.0 {
@@ -250,8 +301,11 @@ impl<B: Basis + Clone> DeflectionGrid<B> {
                 let model = w + d * (w_x + d * (0.5 * w_xx + d * w_xxx * (1.0 / 6.0)));
                 let d2 = d * d;
                 if bound4 * d2 * d2 * (1.0 / 24.0) <= TOLERANCE * model.abs() {
-                    if sign * model > sign * best {
-                        best = model;
+                    if sign * model > sign * best.w {
+                        best = Summit {
+                            x: newton,
+                            w: model,
+                        };
                     }
                     return best;
                 }
@@ -339,9 +393,8 @@ mod tests {
 
     /// w_max of each coefficient vector of `cs` by [`DeflectionGrid::fill`].
     fn w_max_of(grid: &DeflectionGrid<BeamModel>, cs: &[Vec<f64>]) -> Vec<f64> {
-        let (mut mid, mut max) = (vec![0.0; cs.len()], vec![0.0; cs.len()]);
-        grid.fill(|i, c| c.copy_from_slice(&cs[i]), &mut mid, &mut max);
-        max
+        let mut on = grid.scratch();
+        cs.iter().map(|c| grid.search(c, &mut on).w).collect()
     }
 
     #[test]
