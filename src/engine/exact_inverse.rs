@@ -293,14 +293,16 @@ pub(crate) struct ExactPass<'a> {
 
 impl ExactPass<'_> {
     /// The beam load of (14.2) at sample `s` for coefficients `c`, `c_t`
-    /// with the rigid motor torque `tau2_rigid` (N·m).
-    fn load(
+    /// with the rigid motor torque `tau2_rigid` (N·m), into `g` (no
+    /// allocation).
+    fn load_into(
         &self,
         s: &ArmSample,
         tau2_rigid: f64,
         c: &DVector<f64>,
         c_t: &DVector<f64>,
-    ) -> DVector<f64> {
+        g: &mut DVector<f64>,
+    ) {
         let r = self.root;
         let b = r.basis;
         let (d1, dd1, d2, dd2) = (s.q1.dtheta, s.q1.ddtheta, s.q2.dtheta, s.q2.ddtheta);
@@ -309,10 +311,12 @@ impl ExactPass<'_> {
         let kappa = r.l1 * (d1 * d1 * t.cos_d - dd1 * t.sin_d) - r.gravity * t.sin2;
         let bracket = kappa * b.mass_vector.dot(c) + dd2 * c.dot(c) + 2.0 * d2 * c.dot(c_t);
         // Q0 (13.6) with τ2_rigid, the bracket through the hub, and W θ2'²
-        &b.mass_vector * load - &b.moment_vector * dd2
-            + &b.slope_root * (tau2_rigid - r.ih2 * dd2 + bracket)
-            - &b.slope_tip * (r.tip_inertia * dd2)
-            + c * (d2 * d2)
+        g.copy_from(&b.mass_vector);
+        *g *= load;
+        g.axpy(-dd2, &b.moment_vector, 1.0);
+        g.axpy(tau2_rigid - r.ih2 * dd2 + bracket, &b.slope_root, 1.0);
+        g.axpy(-(r.tip_inertia * dd2), &b.slope_tip, 1.0);
+        g.axpy(d2 * d2, c, 1.0);
     }
 
     /// Run over `samples` with the rigid τ2 of each: writes the basis
@@ -334,19 +338,31 @@ impl ExactPass<'_> {
             .map(|&l| ModeStep::new(l, self.h_s))
             .collect();
         let (re_v, im_v) = (z.vectors.map(|x| x.re), z.vectors.map(|x| x.im));
-        let mut c = vec![DVector::zeros(k); n];
-        let mut c_t = vec![DVector::zeros(k); n];
-        let mut modal = vec![DVector::<C64>::zeros(2 * k); n];
-        let mut state = vec![DVector::<C64>::zeros(2 * k); n];
+        // every buffer sized once: a column per sample (c, c'; the modal
+        // forcing and state), and one sample's load, Mz⁻¹ g, c, c', c''
+        let mut c = DMatrix::<f64>::zeros(k, n);
+        let mut c_t = DMatrix::<f64>::zeros(k, n);
+        let mut modal = DMatrix::<C64>::zeros(2 * k, n);
+        let mut state = DMatrix::<C64>::zeros(2 * k, n);
+        let (mut g, mut y, mut x) = (DVector::zeros(k), DVector::zeros(k), DVector::zeros(2 * k));
+        let (mut ci, mut cti, mut ctti) = (DVector::zeros(k), DVector::zeros(k), DVector::zeros(k));
         let (mut iterations, mut last_change, mut growing) = (0, f64::INFINITY, 0);
         loop {
             self.stop.check()?;
             iterations += 1;
             // the modal forcing β_i = V⁻¹ [0; Mz⁻¹ g_i]
             for i in 0..n {
-                let g = self.load(&samples[i], tau2_rigid[i], &c[i], &c_t[i]);
-                let y = (&z.mz_inv * g).map(|x| C64::new(x, 0.0));
-                modal[i] = &z.load_to_modes * y;
+                ci.copy_from(&c.column(i));
+                cti.copy_from(&c_t.column(i));
+                self.load_into(&samples[i], tau2_rigid[i], &ci, &cti, &mut g);
+                y.gemv(1.0, &z.mz_inv, &g, 0.0);
+                let mut beta = modal.column_mut(i);
+                beta.fill(C64::new(0.0, 0.0));
+                for (q, &yq) in y.iter().enumerate() {
+                    for (b, v) in beta.iter_mut().zip(z.load_to_modes.column(q).iter()) {
+                        *b += v * yq;
+                    }
+                }
             }
             for (j, (&l, step)) in z.lambda.iter().zip(&steps).enumerate() {
                 if n == 0 {
@@ -356,33 +372,41 @@ impl ExactPass<'_> {
                 // [i, i + 1]; the window's ends are at rest, so beyond them
                 // the forcing stays at its end value
                 let around = |i: usize| {
-                    let at = |k: isize| modal[k.clamp(0, n as isize - 1) as usize][j];
+                    let at = |k: isize| modal[(j, k.clamp(0, n as isize - 1) as usize)];
                     let i = i as isize;
                     [at(i - 1), at(i), at(i + 1), at(i + 2)]
                 };
                 if unstable(l) {
-                    state[n - 1][j] = -modal[n - 1][j] / l;
+                    state[(j, n - 1)] = -modal[(j, n - 1)] / l;
                     for i in (0..n - 1).rev() {
-                        state[i][j] = step.decay * state[i + 1][j] - step.forcing(around(i));
+                        state[(j, i)] = step.decay * state[(j, i + 1)] - step.forcing(around(i));
                     }
                 } else {
-                    state[0][j] = -modal[0][j] / l;
+                    state[(j, 0)] = -modal[(j, 0)] / l;
                     for i in 1..n {
-                        state[i][j] = step.decay * state[i - 1][j] + step.forcing(around(i - 1));
+                        state[(j, i)] =
+                            step.decay * state[(j, i - 1)] + step.forcing(around(i - 1));
                     }
                 }
             }
-            // x = Re(V z); a coefficient that is not finite ends it
+            // x = Re(V z) = Re V Re z − Im V Im z; a coefficient that is
+            // not finite ends it
             let (mut change, mut size, mut finite) = (0.0f64, 0.0f64, true);
             for i in 0..n {
-                let (re_z, im_z) = (state[i].map(|x| x.re), state[i].map(|x| x.im));
-                let x = &re_v * re_z - &im_v * im_z;
-                let new_c = x.rows(0, k).into_owned();
-                let new_ct = x.rows(k, k) * z.rate_scale;
-                finite &= new_c.iter().chain(new_ct.iter()).all(|v| v.is_finite());
-                change = change.max((&new_c - &c[i]).amax());
+                x.fill(0.0);
+                for (j, zj) in state.column(i).iter().enumerate() {
+                    x.axpy(zj.re, &re_v.column(j), 1.0);
+                    x.axpy(-zj.im, &im_v.column(j), 1.0);
+                }
+                finite &= x.iter().all(|v| v.is_finite());
+                let (new_c, new_ct) = (x.rows(0, k), x.rows(k, k));
+                let before = c.column(i);
+                let moved = new_c.iter().zip(before.iter());
+                change = moved.fold(change, |m, (a, b)| m.max((a - b).abs()));
                 size = size.max(new_c.amax());
-                (c[i], c_t[i]) = (new_c, new_ct);
+                c.column_mut(i).copy_from(&new_c);
+                c_t.column_mut(i).copy_from(&new_ct);
+                c_t.column_mut(i).scale_mut(z.rate_scale);
             }
             if !(finite && change.is_finite() && size.is_finite()) {
                 return Err(SolveError::ExactInverse(ExactError::NoConvergence));
@@ -401,11 +425,15 @@ impl ExactPass<'_> {
         coefficients.clear();
         coefficients.reserve(n * k);
         for i in 0..n {
-            // c'' from (14.2) itself
-            let g = self.load(&samples[i], tau2_rigid[i], &c[i], &c_t[i]);
-            let c_tt = &z.mz_inv * (g - &z.damping * &c_t[i] - &z.stiffness * &c[i]);
-            coefficients.extend(c[i].iter());
-            emit(i, self.root.terms(&samples[i], &c[i], &c_t[i], &c_tt));
+            ci.copy_from(&c.column(i));
+            cti.copy_from(&c_t.column(i));
+            // c'' from (14.2) itself: Mz⁻¹ (g − C c' − K c)
+            self.load_into(&samples[i], tau2_rigid[i], &ci, &cti, &mut g);
+            g.gemv(-1.0, &z.damping, &cti, 1.0);
+            g.gemv(-1.0, &z.stiffness, &ci, 1.0);
+            ctti.gemv(1.0, &z.mz_inv, &g, 0.0);
+            coefficients.extend(ci.iter());
+            emit(i, self.root.terms(&samples[i], &ci, &cti, &ctti));
         }
         Ok(iterations)
     }
