@@ -1,8 +1,9 @@
-//! Engine benchmarks: one paper case at 3 and 8 modes, all twelve cases,
-//! scaling over samples and modes, and the forward check (`flexarm simulate`).
+//! Engine benchmarks: one paper case at 3 and 8 modes, the summary path,
+//! all twelve cases, scaling over samples and modes, the forward check
+//! (`flexarm simulate`) and the exact inverse.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use flexarm::engine::{solve_with, Solution, Workspace};
+use flexarm::engine::{solve_with, summarise_only, Solution, Workspace};
 use flexarm::params::{Checked, Params};
 use flexarm::presets;
 use std::hint::black_box;
@@ -33,6 +34,28 @@ fn one_case(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("modes", modes), |b| {
             b.iter(|| solve_with(black_box(&p), &mut ws, &mut sol))
         });
+    }
+    g.finish();
+}
+
+/// The summary alone (`engine::summarise_only`: no w_mid, w_max only where
+/// its bound (10.9) can beat the best so far) beside the full solve, fig4d
+/// at 2001 samples and fig3a at 200 001 (what `run --json` does).
+fn summary_path(c: &mut Criterion) {
+    let mut g = c.benchmark_group("summary path");
+    g.sample_size(20);
+    for (id, samples) in [("fig4d", 2001), ("fig3a", 200_001)] {
+        let p = preset(id, &[format!("trajectory.samples={samples}")]);
+        let (mut ws, mut sol) = (Workspace::default(), Solution::default());
+        g.bench_function(
+            BenchmarkId::new(format!("{id} {samples}"), "full solve"),
+            |b| b.iter(|| solve_with(black_box(&p), &mut ws, &mut sol)),
+        );
+        let mut ws = Workspace::default();
+        g.bench_function(
+            BenchmarkId::new(format!("{id} {samples}"), "summary only"),
+            |b| b.iter(|| summarise_only(black_box(&p), &mut ws)),
+        );
     }
     g.finish();
 }
@@ -130,6 +153,7 @@ fn exact_inverse(c: &mut Criterion) {
 criterion_group!(
     benches,
     one_case,
+    summary_path,
     all_twelve,
     scaling,
     forward_check,

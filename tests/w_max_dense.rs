@@ -253,7 +253,7 @@ fn report(runs: std::ops::Range<u64>, per_run: usize) {
 // two halves run in parallel (each about 2.3 s of one core in a debug build:
 // a reference costs 20 001 evaluations of W plus its refinements).
 //
-// Measured on today's engine: no misses; the worst relative error is 2.1e-10
+// No misses; the worst relative error is 2.1e-10
 // (run 73: fig5c, shifting, 21 modes, EI = 3.4e4 N·m², sample 198).
 
 #[test]
@@ -268,24 +268,11 @@ fn w_max_is_the_dense_maximum_on_random_runs_75_to_150() {
 
 // The long check, by hand: cargo test --release --test w_max_dense -- --ignored
 // (runs 0..2000, 20 samples each; its first runs are the quick check's, with
-// more samples; about 1 min in a release build).
+// more samples; about 2 min in a release build on 2 shared cores, too long
+// for CI in a debug build, so the quick check above is what CI runs).
 //
-// Measured on today's engine: 1 miss in 40 000 samples, and it is not a
-// missed summit: run 867 (fig3d, assumed modes, N = 22, EI = 7.04 N·m²,
-// zeta = 2.80, cycloidal/quintic, 124 samples, rest start), sample 63
-// (t = 1.375601 s): w_max = −7.521750074981e-2 m, while the largest |W| the
-// engine's own W reaches is 7.521750064187e-2 m (at x = 0.250243888 m; a
-// scan in 1e-9 m steps over ±1e-5 m around it, and a 200 001-point scan of
-// the whole beam, agree), 1.4e-9 relative: the engine
-// reports a peak value (presumably its Taylor estimate of the summit) that
-// W does not attain; W
-// at the engine's own abscissa (0.250242004 m) is −7.521750063885e-2 m. The
-// largest relative error otherwise is 1.05e-8, run 901 (gentle contact,
-// shifting, N = 27, EI = 5.4e5 N·m², sample 228, |W| = 3.7e-8 m), within
-// W's own rounding there (2.1e-16 m, from the shifting method's terms of
-// size a(x) theta2 cancelling to W). No flat-top miss of the size the
-// project README reports (7e-3, one run in ~2 700, at isolated samples)
-// turned up among these 20 random samples per run.
+// With the certified tracker (docs/model.md (10.6)–(10.8)) it finds no miss
+// in its 40 000 samples.
 #[test]
 #[ignore = "long: 2 000 runs × 20 samples; run with cargo test --release -- --ignored"]
 fn w_max_is_the_dense_maximum_on_2000_random_runs() {

@@ -193,7 +193,7 @@ impl<'g, B: Basis + Clone> Tracker<'g, B> {
         let falling = |j: usize| (sign * w_x[j]).max(sign * w_x[j + 1]) + rise1;
         let cell = ((summit.x / g.step) as usize).min(n - 2);
         let top = -curvature(cell);
-        if !(top > 0.0) {
+        if top.is_nan() || top <= 0.0 {
             return false;
         }
         // C: the run of cells around the summit with s·W_xx ≤ −θ·top, then
