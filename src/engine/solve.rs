@@ -59,12 +59,15 @@ pub fn solve_with(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result
 }
 
 /// The summary (docs/model.md §9) of checked parameters, equal to
-/// `solve(p)?.summary`, without the series nobody reads: w_mid is not
-/// computed, and w_max only at the samples whose bound (10.9) exceeds the
-/// largest |w_max| found so far. For the sweep's cases, the heat map and the
-/// compare views. Peaks in the units of their series (N, N·m, m), times in
-/// s. The exact inverse, and Asada's passes beyond the first, read whole
-/// series and take the full solve.
+/// `solve(p)?.summary` (the largest |w_max| to 1e-12 relative), without the
+/// series nobody reads: w_mid is not computed, and w_max only at the
+/// samples whose bound (10.9) exceeds the largest |w_max| found so far. For
+/// `run --json`, the sweep's cases, the heat map and the compare views.
+/// Peaks in the units of their series (N, N·m, m), times in s. The series
+/// the passes read (the motion, the rigid torques, the coefficients of W)
+/// are kept in `ws` for the next call; `ws.stop` is looked at between the
+/// stages as in [`solve_with`]. A run that is not finite fails as the full
+/// solve does, with the same column and time.
 pub fn summarise_only(p: &Checked, ws: &mut Workspace) -> Result<Summary, SolveError> {
     let mut sol = std::mem::take(&mut ws.scratch);
     let done = summary_of(p, ws, &mut sol);
