@@ -63,6 +63,8 @@ pub(crate) struct Tracker<'g, B> {
     /// from the one before that (0 after a full search), m.
     x: f64,
     moved: f64,
+    /// How far it moved the sample before that, m (0 after a full search).
+    moved_before: f64,
     /// Full searches run so far.
     pub(crate) searches: usize,
 }
@@ -86,6 +88,7 @@ impl<'g, B: Basis + Clone> Tracker<'g, B> {
             held: false,
             x: 0.0,
             moved: 0.0,
+            moved_before: 0.0,
             searches: 0,
         }
     }
@@ -95,13 +98,14 @@ impl<'g, B: Basis + Clone> Tracker<'g, B> {
     /// leaves a new certificate (10.6).
     pub(crate) fn w_max(&mut self, c: &[f64]) -> f64 {
         if let Some(s) = self.carried(c) {
-            (self.x, self.moved) = (s.x, s.x - self.x);
+            (self.moved_before, self.moved) = (self.moved, s.x - self.x);
+            self.x = s.x;
             return s.w;
         }
         self.searches += 1;
         let s = self.grid.search(c, &mut self.on);
         self.held = self.certify(s);
-        (self.x, self.moved) = (s.x, 0.0);
+        (self.x, self.moved, self.moved_before) = (s.x, 0.0, 0.0);
         s.w
     }
 
@@ -128,14 +132,16 @@ impl<'g, B: Basis + Clone> Tracker<'g, B> {
         proven.then_some(summit)
     }
 
-    /// (10.7) Newton on W_x = 0 from the carried summit (moved on as far as
-    /// it moved at the sample before: then one step is most often enough), kept inside C,
+    /// (10.7) Newton on W_x = 0 from the carried summit (moved on along the
+    /// quadratic through its last three positions), kept inside C,
     /// where s·W is strictly concave: its one critical point there, accepted
     /// as in (10.5). None if a step would leave C or the steps run out.
     fn newton(&self, c: &[f64]) -> Option<Summit> {
         let (g, cert) = (self.grid, &self.cert);
         let bound4 = abs_dot(&g.bound4, c);
-        let mut x = (self.x + self.moved).clamp(cert.lo, cert.hi);
+        // the summit's path continued by its last two steps (a quadratic in t)
+        let ahead = 2.0 * self.moved - self.moved_before;
+        let mut x = (self.x + ahead).clamp(cert.lo, cert.hi);
         for _ in 0..MAX_NEWTON {
             let Derivatives {
                 w,
