@@ -42,20 +42,24 @@ fn the_forward_model_driven_by_the_exact_torques_follows_the_chord() {
             "{id}: one pass {} rad",
             one_pass.chord.max
         );
-        // the run starts before the motion: the torques already move there
-        assert!(sim.t[0] < -0.2, "{id}: starts at {}", sim.t[0]);
+        // the run starts before the motion (ln(1e6)/70.8 = 0.195 s): the
+        // torques already move there
+        assert!(sim.t[0] < -0.19, "{id}: starts at {}", sim.t[0]);
     }
 }
 
 #[test]
 fn the_torques_start_before_the_motion() {
-    // free-motion, ζ = 0 (docs/model.md §14): the window 20/70.8 s, peak
-    // torques 5.76 / 2.32 N·m against the rigid 5.41 / 1.97
+    // free-motion, ζ = 0 (docs/model.md §14): the window ln(1e6)/70.8 s,
+    // peak torques 5.76 / 2.32 N·m against the rigid 5.41 / 1.97
     let p = exact("free-motion", &["flex.damping_ratio=0"]);
     let sol = solve(&p);
     let w = sol.summary.exact.expect("the exact window");
     assert!((w.slowest_unstable - 70.8).abs() < 0.1, "{w:?}");
-    assert!((w.preactuation_s - 20.0 / 70.83).abs() < 2e-3, "{w:?}");
+    assert!(
+        (w.preactuation_s - (1e6f64).ln() / 70.83).abs() < 2e-3,
+        "{w:?}"
+    );
     let departs = w.departs_s.expect("the torques leave rest");
     assert!((-0.2..-0.05).contains(&departs), "{w:?}");
     let s = &sol.series;
@@ -157,7 +161,7 @@ fn many_modes_a_long_window_and_a_failure_are_each_handled() {
         &["flex.damping_ratio=0", "flex.modes=28"],
     ));
     assert!(sol.summary.exact.is_some());
-    // so little damping that 20/λ is hours: the window is cut to 10 s, and
+    // so little damping that 13.8/λ is hours: the window is cut to 10 s, and
     // the summary says so
     let sol = solve(&exact("gentle-contact", &["flex.damping_ratio=0.0001"]));
     let w = sol.summary.exact.expect("the window");
@@ -223,9 +227,14 @@ fn the_septic_leaves_the_quintics_ringing_times_14_over_omega_t() {
             format!("trajectory.joint2.profile={name}"),
         ]
     };
+    // a window long enough to watch the ringing after T settle into its
+    // steady amplitude
     let case = |name: &str| {
         let [a, b] = profiles(name);
-        exact("free-motion", &["flex.damping_ratio=0", &a, &b])
+        exact(
+            "free-motion",
+            &["flex.damping_ratio=0", "flex.preactuation_s=0.5", &a, &b],
+        )
     };
     let (quintic, omega) = ringing(&case("quintic"));
     let (septic, omega_septic) = ringing(&case("septic"));
@@ -243,4 +252,47 @@ fn the_septic_leaves_the_quintics_ringing_times_14_over_omega_t() {
         (ratio / predicted - 1.0).abs() < 0.3,
         "septic {septic} / quintic {quintic} = {ratio}, 14/(ω T) = {predicted}"
     );
+}
+
+#[test]
+fn the_automatic_window_leaves_the_torques_as_a_long_window_gives_them() {
+    // docs/model.md §14: T_pre = ln(1/tolerance)/λ with tolerance 1e-6;
+    // against a window of 30/λ, the torques over [−T_pre, T] differ by less
+    // than the tolerance of their peak (undamped, λ = 70.8 1/s; damped,
+    // λ = 4.28 1/s)
+    for zeta in ["0", "0.02"] {
+        let z = format!("flex.damping_ratio={zeta}");
+        let auto = solve(&exact("free-motion", &[&z]));
+        let w = auto.summary.exact.expect("exact");
+        let lambda = w.slowest_unstable;
+        let want = flexarm::engine::exact_inverse::WINDOW_DECAYS / lambda;
+        assert!(
+            w.preactuation_s >= want && w.preactuation_s < want + 0.0011,
+            "ζ {zeta}: {} s for ln(1e6)/λ = {want} s",
+            w.preactuation_s
+        );
+        let long = format!("flex.preactuation_s={}", 30.0 / lambda);
+        let long = solve(&exact("free-motion", &[&z, &long]));
+        let (a, b) = (&auto.series, &long.series);
+        // the same sample step: the long series has more samples before
+        let offset =
+            b.t.iter()
+                .position(|t| (t - a.t[0]).abs() < 1e-9)
+                .expect("aligned");
+        let peak = max_abs(b.tau1_flex.iter().copied()).max(max_abs(b.tau2_flex.iter().copied()));
+        let mut worst = 0.0f64;
+        for i in 0..a.len() {
+            if a.t[i] > 2.0 + 1e-9 {
+                break;
+            }
+            let j = i + offset;
+            worst = worst
+                .max((a.tau1_flex[i] - b.tau1_flex[j]).abs())
+                .max((a.tau2_flex[i] - b.tau2_flex[j]).abs());
+        }
+        assert!(
+            worst < flexarm::engine::exact_inverse::WINDOW_TOLERANCE * peak,
+            "ζ {zeta}: {worst} N·m of a peak of {peak}"
+        );
+    }
 }

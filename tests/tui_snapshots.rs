@@ -680,11 +680,11 @@ fn exact_free_motion() -> App {
 fn main_exact_inverse() {
     let mut a = exact_free_motion();
     let [t0, t1] = a.time_span();
-    assert!(t0 < -0.2 && t1 > 2.2, "{t0} {t1}");
+    assert!(t0 < -0.19 && t1 > 2.19, "{t0} {t1}");
     a.ui.cursor_t = -0.1;
     snap("main_exact_free_motion_120x40", &mut a, 120, 40);
     let text = format!("{}", draw(&mut a, 120, 40).backend());
-    assert!(text.contains("-0.283"), "{text}");
+    assert!(text.contains("-0.196"), "{text}");
     assert!(text.contains("┄ before/after"), "{text}");
     assert!(text.contains("t -0.100 s"), "{text}");
     snap("main_exact_free_motion_80x24", &mut a, 80, 24);

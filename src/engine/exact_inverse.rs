@@ -31,9 +31,16 @@ use super::root_pass::RootPass;
 use super::SolveError;
 use nalgebra::{Complex, DMatrix, DVector};
 
+/// What the window may leave out (docs/model.md §14): the slowest unstable
+/// mode's part of the torques before −T_pre, relative to its value at the
+/// motion's start, at most this. The window then costs the forward check's
+/// chord less than the sampling does (about 1e-6 rad).
+pub const WINDOW_TOLERANCE: f64 = 1e-6;
+
 /// The window is chosen so that the slowest unstable mode decays by
-/// e^(−WINDOW_DECAYS) across it: 2e-9.
-pub const WINDOW_DECAYS: f64 = 20.0;
+/// [`WINDOW_TOLERANCE`] across it: `T_pre = WINDOW_DECAYS / λ`, with
+/// `WINDOW_DECAYS = ln(1/WINDOW_TOLERANCE)`.
+pub const WINDOW_DECAYS: f64 = 13.815_510_557_964_274;
 /// Fixed-point iterations allowed for the bracket of (14.2).
 const MAX_ITERATIONS: usize = 60;
 /// Successive iterations whose change grows (above [`ROUNDING`]) after

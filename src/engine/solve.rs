@@ -181,13 +181,17 @@ fn motion(p: &Params, n_pre: usize, s: &mut Series, angles: &mut Vec<ArmTrig>) {
     }
     let (joint1, joint2) = (&p.trajectory.joint1, &p.trajectory.joint2);
     // the cycloid's sin 2πs and cos 2πs (s = t/T), the same for both joints,
-    // turned along the samples (zero phase, cheaply, for the other profiles)
+    // turned along the samples (zero phase, cheaply, for the other
+    // profiles); held at its ends outside the motion, where the joints rest,
+    // so that the turning starts at t = 0 from sin 0 = 0 exactly, however
+    // long the exact inverse's window before it
     let cycloidal = [joint1, joint2]
         .iter()
         .any(|j| j.profile == Profile::Cycloidal);
-    let phase =
-        s.t.iter()
-            .map(|&t| if cycloidal { TAU * t / duration } else { 0.0 });
+    let phase = s.t.iter().map(|&t| match cycloidal {
+        true => TAU * t.clamp(0.0, duration) / duration,
+        false => 0.0,
+    });
     let (joint1, joint2) = (Motion::new(joint1, duration), Motion::new(joint2, duration));
     for (i, (&t, cycloid)) in s.t.iter().zip(trig::sin_cos_along(phase)).enumerate() {
         let (q1, q2) = (joint1.at_phase(t, cycloid), joint2.at_phase(t, cycloid));

@@ -174,12 +174,12 @@ pub struct ExactWindow {
 /// How the exact inverse's window was chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum WindowChoice {
-    /// 20/λ, λ the slowest unstable eigenvalue.
+    /// ln(10⁶)/λ, λ the slowest unstable eigenvalue.
     #[default]
     Auto,
     /// `flex.preactuation_s`.
     Given,
-    /// 20/λ was longer than [`MAX_WINDOW_S`], and the window was cut to
+    /// ln(10⁶)/λ was longer than [`MAX_WINDOW_S`], and the window was cut to
     /// it: the torque before it is left out.
     Capped,
     /// The window was longer than the samples the cost budget leaves

@@ -29,9 +29,10 @@ pub struct Window {
 }
 
 impl Window {
-    /// The rule: with `given` (s) that, else 20/λ (λ = `slowest`, 1/s; 0
-    /// when there is none) at most [`MAX_WINDOW_S`]; rounded up to whole
-    /// samples of step `h` (s) and at most `cap` samples.
+    /// The rule: with `given` (s) that, else ln(1/tolerance)/λ (λ =
+    /// `slowest`, 1/s; 0 when there is none; [`WINDOW_DECAYS`]) at most
+    /// [`MAX_WINDOW_S`]; rounded up to whole samples of step `h` (s) and at
+    /// most `cap` samples.
     pub(crate) fn choose(given: Option<f64>, slowest: f64, h: f64, cap: usize) -> Window {
         let auto = if slowest > 0.0 {
             WINDOW_DECAYS / slowest
@@ -133,11 +134,16 @@ mod tests {
 
     #[test]
     fn the_rule_caps_the_automatic_window_at_ten_seconds_and_at_the_budget() {
-        // 20/λ = 20 s is cut to 10 s; 20/λ = 0.5 s is kept, in whole samples
+        // ln(1e6)/λ = 13.8 s is cut to 10 s; ln(1e6)/λ = 0.345 s is kept,
+        // rounded up to whole samples
+        assert_eq!(
+            WINDOW_DECAYS,
+            (1.0 / super::super::exact_inverse::WINDOW_TOLERANCE).ln()
+        );
         let capped = Window::choose(None, 1.0, 0.01, usize::MAX);
         assert_eq!((capped.n_pre, capped.chosen), (1000, WindowChoice::Capped));
         let auto = Window::choose(None, 40.0, 0.01, usize::MAX);
-        assert_eq!((auto.n_pre, auto.chosen), (50, WindowChoice::Auto));
+        assert_eq!((auto.n_pre, auto.chosen), (35, WindowChoice::Auto));
         // a given window too, is cut to what the budget leaves
         let budget = Window::choose(Some(2.0), 40.0, 0.01, 30);
         assert_eq!((budget.n_pre, budget.chosen), (30, WindowChoice::Budget));

@@ -179,7 +179,7 @@ fn an_exact_runs_figure_covers_its_window_and_shades_it() {
     let s = solve(&p);
     let (t0, t1) = (s.series.t[0], *s.series.t.last().unwrap());
     let pre = s.summary.exact.expect("the exact window").preactuation_s;
-    assert!((t0 + pre).abs() < 1e-12 && pre > 0.2, "{t0} {pre}");
+    assert!((t0 + pre).abs() < 1e-12 && pre > 0.19, "{t0} {pre}");
     let case = Case {
         origin: "gentle-contact",
         params: &p,

@@ -608,7 +608,7 @@ pub static FIELDS: &[Field] = &[
         0.01,
         false,
         Flexible,
-        "exact inverse: how long the torques act before and after the motion; auto = 20/λ, λ the slowest unstable eigenvalue of the zero dynamics, at most 10 s and what the cost budget leaves",
+        "exact inverse: how long the torques act before and after the motion; auto = ln(10⁶)/λ = 13.8/λ (what it leaves out is 10⁻⁶ of the slowest unstable mode), λ the slowest unstable eigenvalue of the zero dynamics, at most 10 s and what the cost budget leaves",
         |p| opt(p.flex.preactuation_s),
         |p, v| p.flex.preactuation_s = opt_real(v),
         unused = Unused {

@@ -164,7 +164,7 @@ pub struct Flex {
     pub inverse: Inverse,
     /// With the exact inverse, the time the torques may act before the
     /// motion and after it, s (None: chosen from the slowest unstable
-    /// eigenvalue of the zero dynamics, 20/λ).
+    /// eigenvalue of the zero dynamics, ln(10⁶)/λ).
     pub preactuation_s: Option<f64>,
 }
 

@@ -226,17 +226,17 @@ pub fn exact_text(w: &crate::engine::ExactWindow) -> String {
     let lambda = sig3(w.slowest_unstable);
     let why = match w.chosen {
         WindowChoice::Auto if w.slowest_unstable > 0.0 => format!(
-            " (20/λ, λ = {lambda} 1/s the slowest unstable eigenvalue of the zero dynamics)"
+            " (ln(10⁶)/λ, λ = {lambda} 1/s the slowest unstable eigenvalue of the zero dynamics)"
         ),
         WindowChoice::Auto => String::new(),
         WindowChoice::Given => " (flex.preactuation_s)".to_string(),
         WindowChoice::Capped => format!(
-            " (cut short: 20/λ = {} s for λ = {lambda} 1/s; the torque before the window, e^(-λ T_pre) = {} of the slowest mode, is left out: the damping ratio makes a slow mode unstable, set flex.damping_ratio = 0 or larger, or flex.preactuation_s)",
+            " (cut short: ln(10⁶)/λ = {} s for λ = {lambda} 1/s; the torque before the window, e^(-λ T_pre) = {} of the slowest mode, is left out: the damping ratio makes a slow mode unstable, set flex.damping_ratio = 0 or larger, or flex.preactuation_s)",
             sig3(crate::engine::exact_inverse::WINDOW_DECAYS / w.slowest_unstable),
             sig3((-w.slowest_unstable * w.preactuation_s).exp())
         ),
         WindowChoice::Budget => format!(
-            " (cut short to what the cost budget leaves: 20/λ = {} s for λ = {lambda} 1/s; the torque before the window, e^(-λ T_pre) = {} of the slowest mode, is left out: fewer trajectory.samples leave room for the whole window)",
+            " (cut short to what the cost budget leaves: ln(10⁶)/λ = {} s for λ = {lambda} 1/s; the torque before the window, e^(-λ T_pre) = {} of the slowest mode, is left out: fewer trajectory.samples leave room for the whole window)",
             sig3(crate::engine::exact_inverse::WINDOW_DECAYS / w.slowest_unstable.max(f64::MIN_POSITIVE)),
             sig3((-w.slowest_unstable * w.preactuation_s).exp())
         ),

@@ -243,7 +243,7 @@ fn the_cursor_covers_the_exact_inverses_whole_span() {
     let mut a = App::with_exact_inverse("free-motion");
     let s = &a.results.solution.series;
     let (n, t_first, t_last) = (s.len(), s.t[0], s.t[s.len() - 1]);
-    assert!(t_first < -0.2 && t_last > 2.2, "{t_first} {t_last}");
+    assert!(t_first < -0.19 && t_last > 2.19, "{t_first} {t_last}");
     assert_eq!(a.series_span(), [t_first, t_last]);
     // the default window is the motion with a quarter of T either side,
     // within the series (which here is shorter than that): all of it
