@@ -112,7 +112,125 @@ pub(crate) struct Fewer {
     pub residual: Option<Residual>,
 }
 
+/// What a pass carries from one sample to the next.
+#[derive(Debug, Clone)]
+pub(crate) struct Carried {
+    /// (e_n, e_n') of each mode at the sample stepped last.
+    state: Vec<Vector2<f64>>,
+    /// The modal forcing F_n of the sample stepped last.
+    forcing_before: Vec<f64>,
+    /// θ2 at the first sample, rad: the shifting method measures θ2 from
+    /// its start (docs/model.md §7).
+    theta2_start: f64,
+    /// The largest correction of the companion with fewer modes, N·m.
+    fewer_correction: f64,
+}
+
+impl Carried {
+    /// The elastic coordinates e_n of the sample stepped last.
+    pub(crate) fn elastic(&self) -> impl Iterator<Item = f64> + '_ {
+        self.state.iter().map(|s| s[0])
+    }
+}
+
 impl Pass<'_> {
+    /// Nothing stepped yet.
+    pub(crate) fn start(&self) -> Carried {
+        let n_modes = self.beam.modes.len();
+        Carried {
+            state: vec![Vector2::zeros(); n_modes],
+            forcing_before: vec![0.0; n_modes],
+            theta2_start: 0.0,
+            fewer_correction: 0.0,
+        }
+    }
+
+    /// Step the pass to sample `i` (the one after the sample stepped last;
+    /// 0 first) of the arm's state `sample`, with root moment `root_moment`
+    /// (N·m) and its rates `(M_b', M_b'')` (N·m/s, N·m/s²; (7.11), asked
+    /// for with the shifting method only). Returns the sample's flexible
+    /// terms; its elastic coordinates are [`Carried::elastic`].
+    #[inline]
+    pub(crate) fn step(
+        &self,
+        carried: &mut Carried,
+        i: usize,
+        sample: &ArmSample,
+        root_moment: f64,
+        rates: impl FnOnce() -> (f64, f64),
+    ) -> FlexTerms {
+        if i == 0 {
+            carried.theta2_start = sample.q2.theta;
+        }
+        let drive = BeamDrive {
+            load: sample.load_over_density(self.l1, self.gravity),
+            ddtheta2: sample.q2.ddtheta,
+            root_moment,
+        };
+        // the modes the companion with fewer modes keeps (none past N)
+        let kept = self.fewer.map_or(usize::MAX, |f| f.modes);
+        let mut integrals = BeamIntegrals::default();
+        // the companion's integrals: those of its first `kept` modes
+        let mut partial = BeamIntegrals::default();
+        let (state, forcing_before) = (&mut carried.state, &mut carried.forcing_before);
+        for (n, mode) in self.beam.modes.iter().enumerate() {
+            // (7.3) F_n = (f/ρ2) P_n − X_n θ2'' + φ_n'(0) M_b
+            let force =
+                drive.load * mode.p - mode.x * drive.ddtheta2 + mode.dphi0 * drive.root_moment;
+            state[n] = if i == 0 {
+                initial_state(self.initial, mode.omega, force, || {
+                    let (load, moment) = self.at_rest;
+                    load * mode.p + mode.dphi0 * moment
+                })
+            } else {
+                self.oscillators[n].step(state[n], forcing_before[n], force)
+            };
+            forcing_before[n] = force;
+            let (e, de) = (state[n][0], state[n][1]);
+            // the oscillator equation itself gives e_n''
+            let dde = force - 2.0 * self.zeta * mode.omega * de - mode.omega * mode.omega * e;
+            // (8.5) on the modes: mass vector P, moment vector X, Gram I
+            integrals.w += mode.p * e;
+            integrals.w_t += mode.p * de;
+            integrals.w_tt += mode.p * dde;
+            integrals.x_w_tt += mode.x * dde;
+            integrals.w_w += e * e;
+            integrals.w_w_t += e * de;
+            if n + 1 == kept {
+                partial = integrals;
+            }
+        }
+        if let Some(r) = &self.beam.residual {
+            // (7.10), (8.6) the boundary shapes ã, b̃ with coefficients θ̃2 and M_b
+            // (7.11) M_b' and M_b'' within the sample's run of one contact state
+            let (mb_t, mb_tt) = rates();
+            let c = [
+                Vector2::new(sample.q2.theta - carried.theta2_start, drive.root_moment),
+                Vector2::new(sample.q2.dtheta, mb_t),
+                Vector2::new(sample.q2.ddtheta, mb_tt),
+            ];
+            add_boundary_shapes(&mut integrals, r, &c);
+            if let Some(r) = self.fewer.as_ref().and_then(|f| f.residual.as_ref()) {
+                add_boundary_shapes(&mut partial, r, &c);
+            }
+        }
+        if self.fewer.is_some() {
+            let t = flex_terms(self.l1, self.gravity, sample, &partial);
+            carried.fewer_correction = carried
+                .fewer_correction
+                .max((t.e1 + t.e2).abs())
+                .max(t.e2.abs());
+        }
+        flex_terms(self.l1, self.gravity, sample, &integrals)
+    }
+
+    /// With [`Pass::fewer`], the largest flexible correction `max(|e1 +
+    /// e2|, |e2|)` (N·m) of the beam with fewer modes under the same root
+    /// moment over the samples stepped.
+    pub(crate) fn fewer_correction(&self, carried: &Carried) -> Option<f64> {
+        self.fewer.map(|_| carried.fewer_correction)
+    }
+
     /// Run the pass over the samples of `arm` with root moment `root_moment`
     /// (N·m per sample) and the normal contact force of each sample
     /// `force_n` (N; its runs with and without force are those of (7.11)).
@@ -129,82 +247,21 @@ impl Pass<'_> {
         elastic: &mut Vec<f64>,
         mut emit: impl FnMut(usize, FlexTerms),
     ) -> Option<f64> {
-        let modes = &self.beam.modes;
-        let n_modes = modes.len();
         elastic.clear();
-        elastic.reserve(root_moment.len() * n_modes);
-        // (e_n, e_n') and the modal forcing F_n of the previous sample
-        let mut state = vec![Vector2::zeros(); n_modes];
-        let mut forcing_before = vec![0.0; n_modes];
-        // the shifting method measures θ2 from its start (docs/model.md §7)
-        let mut theta2_start = 0.0;
+        elastic.reserve(root_moment.len() * self.beam.modes.len());
+        let mut carried = self.start();
         let mut runs = ContactRuns::new(force_n, root_moment.len());
-        // the modes the companion with fewer modes keeps (none past N)
-        let kept = self.fewer.map_or(usize::MAX, |f| f.modes);
-        let mut fewer_correction = 0.0f64;
         for (i, sample) in arm.enumerate().take(root_moment.len()) {
-            if i == 0 {
-                theta2_start = sample.q2.theta;
-            }
-            let drive = BeamDrive {
-                load: sample.load_over_density(self.l1, self.gravity),
-                ddtheta2: sample.q2.ddtheta,
-                root_moment: root_moment[i],
-            };
-            let mut integrals = BeamIntegrals::default();
-            // the companion's integrals: those of its first `kept` modes
-            let mut partial = BeamIntegrals::default();
-            for (n, mode) in modes.iter().enumerate() {
-                // (7.3) F_n = (f/ρ2) P_n − X_n θ2'' + φ_n'(0) M_b
-                let force =
-                    drive.load * mode.p - mode.x * drive.ddtheta2 + mode.dphi0 * drive.root_moment;
-                state[n] = if i == 0 {
-                    initial_state(self.initial, mode.omega, force, || {
-                        let (load, moment) = self.at_rest;
-                        load * mode.p + mode.dphi0 * moment
-                    })
-                } else {
-                    self.oscillators[n].step(state[n], forcing_before[n], force)
-                };
-                forcing_before[n] = force;
-                let (e, de) = (state[n][0], state[n][1]);
-                // the oscillator equation itself gives e_n''
-                let dde = force - 2.0 * self.zeta * mode.omega * de - mode.omega * mode.omega * e;
-                elastic.push(e);
-                // (8.5) on the modes: mass vector P, moment vector X, Gram I
-                integrals.w += mode.p * e;
-                integrals.w_t += mode.p * de;
-                integrals.w_tt += mode.p * dde;
-                integrals.x_w_tt += mode.x * dde;
-                integrals.w_w += e * e;
-                integrals.w_w_t += e * de;
-                if n + 1 == kept {
-                    partial = integrals;
-                }
-            }
-            if let Some(r) = &self.beam.residual {
-                // (7.10), (8.6) the boundary shapes ã, b̃ with coefficients θ̃2 and M_b
-                // (7.11) M_b' and M_b'' within the sample's run of one contact state
+            let rates = || {
                 let run = runs.run_of(i);
                 let piece = root_moment.get(run.clone()).unwrap_or(&[]);
-                let (mb_t, mb_tt) = rates(piece, i - run.start, self.h_s);
-                let c = [
-                    Vector2::new(sample.q2.theta - theta2_start, drive.root_moment),
-                    Vector2::new(sample.q2.dtheta, mb_t),
-                    Vector2::new(sample.q2.ddtheta, mb_tt),
-                ];
-                add_boundary_shapes(&mut integrals, r, &c);
-                if let Some(r) = self.fewer.as_ref().and_then(|f| f.residual.as_ref()) {
-                    add_boundary_shapes(&mut partial, r, &c);
-                }
-            }
-            emit(i, flex_terms(self.l1, self.gravity, &sample, &integrals));
-            if self.fewer.is_some() {
-                let t = flex_terms(self.l1, self.gravity, &sample, &partial);
-                fewer_correction = fewer_correction.max((t.e1 + t.e2).abs()).max(t.e2.abs());
-            }
+                rates(piece, i - run.start, self.h_s)
+            };
+            let terms = self.step(&mut carried, i, &sample, root_moment[i], rates);
+            elastic.extend(carried.elastic());
+            emit(i, terms);
         }
-        self.fewer.map(|_| fewer_correction)
+        self.fewer_correction(&carried)
     }
 }
 

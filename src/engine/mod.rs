@@ -22,6 +22,7 @@ pub mod error;
 pub mod exact_inverse;
 pub(crate) mod flexible;
 pub(crate) mod forward;
+pub(crate) mod fused;
 pub(crate) mod generalised_alpha;
 pub(crate) mod kinematics;
 pub(crate) mod moment_rates;
@@ -33,6 +34,7 @@ pub(crate) mod rigid;
 pub(crate) mod root_model;
 pub(crate) mod root_pass;
 pub(crate) mod root_shapes;
+pub(crate) mod sample;
 pub mod series;
 pub mod solve;
 #[cfg(test)]

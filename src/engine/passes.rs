@@ -69,29 +69,11 @@ pub(crate) fn chord(
     s: &mut Series,
     co: &mut Coefficients,
 ) -> FlexReport {
-    let (p, arm) = (d.p, &d.p.arm);
-    let oscillators: Vec<Oscillator> = beam
-        .modes
-        .iter()
-        .map(|m| Oscillator::new(m.omega, p.flex.damping_ratio, d.h))
-        .collect();
-    // the same beam two modes fewer, for the convergence check (9.2)
-    let fewer_modes = p.flex.modes.saturating_sub(2);
-    let fewer_beam = BeamModel::new(arm, fewer_modes, p.flex.method);
-    let pass = Pass {
-        beam,
-        oscillators: &oscillators,
-        zeta: p.flex.damping_ratio,
-        initial: p.flex.initial,
-        at_rest: d.at_rest.pair(),
-        h_s: d.h,
-        l1: arm.l1,
-        gravity: arm.gravity,
-        fewer: Some(flexible::Fewer {
-            modes: fewer_modes,
-            residual: fewer_beam.residual,
-        }),
-    };
+    let p = d.p;
+    let setup = ChordSetup::new(p, beam, d.h);
+    let pass = setup.pass(p, beam, d.at_rest, d.h);
+    let (oscillators, fewer_beam, fewer_modes) =
+        (&setup.oscillators, &setup.fewer_beam, setup.fewer_modes);
     let passes = asada(&pass, p.flex.iterations, d.angles, s, co);
     // a later pass's root moment is the one before's τ2_flex, which
     // depends on N: the passes are run again on the fewer modes
@@ -99,7 +81,7 @@ pub(crate) fn chord(
         Some(c) if passes.returned == 1 => c,
         _ => {
             let fewer = Pass {
-                beam: &fewer_beam,
+                beam: fewer_beam,
                 oscillators: &oscillators[..fewer_modes],
                 fewer: None,
                 ..pass
@@ -118,15 +100,73 @@ pub(crate) fn chord(
     };
     FlexReport {
         passes_run: passes.run,
-        mode_check: Some(ModeCheck {
-            kind: FewerModes::Sines,
-            modes: p.flex.modes,
-            fewer: fewer_modes,
-            correction: fewer_correction,
-        }),
+        mode_check: Some(setup.mode_check(p, fewer_correction)),
         exact: None,
         iteration_changes: passes.changes,
         passes_diverged: passes.diverged,
+    }
+}
+
+/// The chord model's constants for its passes: one exact step map per
+/// mode, and the beam two modes fewer for the convergence check (9.2).
+pub(crate) struct ChordSetup {
+    /// One oscillator per mode of the beam.
+    pub oscillators: Vec<Oscillator>,
+    /// The same beam two modes fewer.
+    pub fewer_beam: BeamModel,
+    /// How many modes it has.
+    pub fewer_modes: usize,
+}
+
+impl ChordSetup {
+    /// The constants of `beam`'s passes for `p`, sample step `h` (s).
+    pub(crate) fn new(p: &Params, beam: &BeamModel, h: f64) -> Self {
+        let fewer_modes = p.flex.modes.saturating_sub(2);
+        ChordSetup {
+            oscillators: beam
+                .modes
+                .iter()
+                .map(|m| Oscillator::new(m.omega, p.flex.damping_ratio, h))
+                .collect(),
+            fewer_beam: BeamModel::new(&p.arm, fewer_modes, p.flex.method),
+            fewer_modes,
+        }
+    }
+
+    /// Asada's pass on `beam` with its companion two modes fewer, the
+    /// joints at rest giving `at_rest`, sample step `h` (s).
+    pub(crate) fn pass<'a>(
+        &'a self,
+        p: &Params,
+        beam: &'a BeamModel,
+        at_rest: AtRest,
+        h: f64,
+    ) -> Pass<'a> {
+        let arm = &p.arm;
+        Pass {
+            beam,
+            oscillators: &self.oscillators,
+            zeta: p.flex.damping_ratio,
+            initial: p.flex.initial,
+            at_rest: at_rest.pair(),
+            h_s: h,
+            l1: arm.l1,
+            gravity: arm.gravity,
+            fewer: Some(flexible::Fewer {
+                modes: self.fewer_modes,
+                residual: self.fewer_beam.residual,
+            }),
+        }
+    }
+
+    /// The convergence check (9.2) of a correction with fewer modes, N·m.
+    pub(crate) fn mode_check(&self, p: &Params, correction: f64) -> ModeCheck {
+        ModeCheck {
+            kind: FewerModes::Sines,
+            modes: p.flex.modes,
+            fewer: self.fewer_modes,
+            correction,
+        }
     }
 }
 

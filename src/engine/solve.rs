@@ -6,18 +6,16 @@
 //! [`Workspace`]; no stage allocates per sample.
 
 use super::beam::BeamModel;
-use super::contact::SurfaceModel;
+use super::fused;
 use super::passes::{self, Drive, FlexReport};
-use super::rigid::{self, RigidModel};
 use super::root_model::RootBasis;
+use super::sample::{MotionSample, MotionSampler, RigidStage};
 use super::series::{FlexModel, Series, Solution};
 use super::summary::{self, Peak, Summary, Verdict};
-use super::trajectory::{JointState, Motion};
-use super::trig::{self, ArmTrig};
+use super::trig::ArmTrig;
 use super::window;
-use super::{kinematics, SolveError, Stop};
-use crate::params::{Checked, HubModel, Params, Profile};
-use std::f64::consts::TAU;
+use super::{SolveError, Stop};
+use crate::params::{Checked, HubModel, Params};
 
 /// Reusable buffers of the solver: pass one to [`solve_with`] or
 /// [`summarise_only`] to recompute without reallocating.
@@ -77,7 +75,16 @@ pub fn summarise_only(p: &Checked, ws: &mut Workspace) -> Result<Summary, SolveE
 
 /// [`summarise_only`] in the solution `sol`.
 fn summary_of(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result<Summary, SolveError> {
-    let report = stages(p, ws, sol, true, p.cost().window_samples_left())?;
+    let h = window::sample_step(p);
+    let model = choose_model(p, h, true, p.cost().window_samples_left())?;
+    ws.stop.check()?;
+    // the one-pass models in one pass over the samples, keeping no series
+    let model = match fused::summary(p, &model, &ws.stop)? {
+        Some(sm) => return Ok(sm),
+        None if fused::takes(p, &model) => return full_summary(p, ws, sol),
+        None => model,
+    };
+    let report = stages_with(p, ws, sol, h, model)?;
     // w_mid and w_max are left out of the finiteness check: W is finite
     // wherever the coefficients are (|W| ≤ Σ |c_k| max|β_k|)
     match sol.largest_deflection() {
@@ -85,11 +92,19 @@ fn summary_of(p: &Checked, ws: &mut Workspace, sol: &mut Solution) -> Result<Sum
             Ok(summarise(p, report, &sol.series, w))
         }
         // a run that is not finite: the full solve names the first column
-        _ => {
-            solve_with(p, ws, sol)?;
-            Ok(sol.summary.clone())
-        }
+        _ => full_summary(p, ws, sol),
     }
+}
+
+/// The summary of the full solve of `p` (which names the first column that
+/// is not finite).
+fn full_summary(
+    p: &Checked,
+    ws: &mut Workspace,
+    sol: &mut Solution,
+) -> Result<Summary, SolveError> {
+    solve_with(p, ws, sol)?;
+    Ok(sol.summary.clone())
 }
 
 /// As [`solve_with`] (without the finiteness check); with the hub on the
@@ -121,6 +136,17 @@ fn stages(
 ) -> Result<FlexReport, SolveError> {
     let h = window::sample_step(p);
     let model = choose_model(p, h, statics, window_cap)?;
+    stages_with(p, ws, sol, h, model)
+}
+
+/// [`stages`] with the flexible model chosen, sample step `h` (s).
+fn stages_with(
+    p: &Params,
+    ws: &mut Workspace,
+    sol: &mut Solution,
+    h: f64,
+    model: FlexModel,
+) -> Result<FlexReport, SolveError> {
     let n_pre = match &model {
         FlexModel::Exact(plan) => plan.window.n_pre,
         _ => 0,
@@ -162,44 +188,21 @@ fn choose_model(
     Ok(model)
 }
 
-/// The motion (docs/model.md §3): the joint states at `t_i = (i − n_pre) h`
-/// (T exactly at its sample; `n_pre` samples of rest before the motion and
-/// as many after it) into `s`, resized to them, and the sines and cosines of
-/// the joint angles of each sample into `angles`.
+/// The motion (docs/model.md §3, [`MotionSampler`]): the joint states at
+/// `t_i = (i − n_pre) h` (T exactly at its sample; `n_pre` samples of rest
+/// before the motion and as many after it) into `s`, resized to them, and
+/// the sines and cosines of the joint angles of each sample into `angles`.
 fn motion(p: &Params, n_pre: usize, s: &mut Series, angles: &mut Vec<ArmTrig>) {
-    let motion = p.trajectory.samples.max(2);
-    let duration = p.trajectory.duration;
-    let h = window::sample_step(p);
-    s.resize(motion + 2 * n_pre);
+    let mut motion = MotionSampler::new(p, n_pre);
+    s.resize(motion.len());
     angles.clear();
-    for (i, t) in s.t.iter_mut().enumerate() {
-        *t = if i == n_pre + motion - 1 {
-            duration
-        } else {
-            (i as f64 - n_pre as f64) * h
-        };
+    for i in 0..s.len() {
+        let m = motion.next_sample(i);
+        s.t[i] = m.t;
+        (s.theta1[i], s.dtheta1[i], s.ddtheta1[i]) = (m.q1.theta, m.q1.dtheta, m.q1.ddtheta);
+        (s.theta2[i], s.dtheta2[i], s.ddtheta2[i]) = (m.q2.theta, m.q2.dtheta, m.q2.ddtheta);
+        angles.push(m.trig);
     }
-    let (joint1, joint2) = (&p.trajectory.joint1, &p.trajectory.joint2);
-    // the cycloid's sin 2πs and cos 2πs (s = t/T), the same for both joints,
-    // turned along the samples (zero phase, cheaply, for the other profiles)
-    let cycloidal = [joint1, joint2]
-        .iter()
-        .any(|j| j.profile == Profile::Cycloidal);
-    let phase =
-        s.t.iter()
-            .map(|&t| if cycloidal { TAU * t / duration } else { 0.0 });
-    let (joint1, joint2) = (Motion::new(joint1, duration), Motion::new(joint2, duration));
-    for (i, (&t, cycloid)) in s.t.iter().zip(trig::sin_cos_along(phase)).enumerate() {
-        let (q1, q2) = (joint1.at_phase(t, cycloid), joint2.at_phase(t, cycloid));
-        (s.theta1[i], s.dtheta1[i], s.ddtheta1[i]) = (q1.theta, q1.dtheta, q1.ddtheta);
-        (s.theta2[i], s.dtheta2[i], s.ddtheta2[i]) = (q2.theta, q2.dtheta, q2.ddtheta);
-    }
-    // the sines and cosines of the joint angles, turned along the motion
-    angles.extend(
-        trig::sin_cos_along(s.theta1.iter().copied())
-            .zip(trig::sin_cos_along(s.theta2.iter().copied()))
-            .map(|(joint1, joint2)| ArmTrig::from_sin_cos(joint1, joint2)),
-    );
 }
 
 /// The joints held at rest in the start pose (for `flex.initial =
@@ -219,51 +222,30 @@ impl AtRest {
     }
 }
 
-/// The rigid pass (docs/model.md §4–§6): of each sample of the motion in
-/// `s`, the tip (§4), its contact (§5), the rigid hub torques (§6) and the
-/// wrist force (5.6), into `s`. Returns the loads with the joints held at
-/// rest in the start pose.
+/// The rigid pass (docs/model.md §4–§6, [`RigidStage`]): of each sample of
+/// the motion in `s`, the tip (§4), its contact (§5), the rigid hub torques
+/// (§6) and the wrist force (5.6), into `s`. Returns the loads with the
+/// joints held at rest in the start pose.
 fn rigid_pass(p: &Params, s: &mut Series, angles: &[ArmTrig]) -> AtRest {
-    let arm = &p.arm;
-    let surface = SurfaceModel::new(&p.surface);
-    let rigid = RigidModel::new(arm);
-    // the tip, its contact and the rigid hub torques (τ1, τ2) of a state
-    let rigid_state = |q1: &JointState, q2: &JointState, a: &ArmTrig| {
-        let tip =
-            kinematics::tip_from_trig(arm.l1, arm.l2, q1, q2, (a.sin1, a.cos1), (a.sin2, a.cos2));
-        let contact = surface.evaluate(tip.p, tip.v);
-        let e = rigid.generalized(q1, q2, (a.sin_d, a.cos_d), a.cos1, a.cos2);
-        let torques = rigid::hub_torques(e, &tip, contact.force);
-        (tip, contact, torques)
+    let rigid = RigidStage::new(p);
+    let sample = |s: &Series, i: usize, trig: ArmTrig| MotionSample {
+        t: s.t[i],
+        q1: s.joint1(i),
+        q2: s.joint2(i),
+        trig,
     };
-    for (i, angles) in angles.iter().enumerate() {
-        let (q1, q2) = (s.joint1(i), s.joint2(i));
-        let (tip, contact, (tau1, tau2)) = rigid_state(&q1, &q2, angles);
-        (s.tip_x[i], s.tip_y[i]) = (tip.p[0], tip.p[1]);
-        s.gap[i] = contact.gap;
-        s.contact[i] = contact.in_contact;
-        s.force_n[i] = contact.force_n;
-        (s.force_x[i], s.force_y[i]) = (contact.force[0], contact.force[1]);
-        (s.tau1_rigid[i], s.tau2_rigid[i]) = (tau1, tau2);
-        // §5 the wrist force (5.6)
-        s.wrist_x[i] = arm.tip_mass * tip.a[0] - contact.force[0];
-        s.wrist_y[i] = arm.tip_mass * (tip.a[1] + arm.gravity) - contact.force[1];
+    for (i, &trig) in angles.iter().enumerate() {
+        let r = rigid.sample(&sample(s, i, trig));
+        (s.tip_x[i], s.tip_y[i]) = (r.tip.p[0], r.tip.p[1]);
+        s.gap[i] = r.contact.gap;
+        s.contact[i] = r.contact.in_contact;
+        s.force_n[i] = r.contact.force_n;
+        (s.force_x[i], s.force_y[i]) = (r.contact.force[0], r.contact.force[1]);
+        (s.tau1_rigid[i], s.tau2_rigid[i]) = r.tau;
+        (s.wrist_x[i], s.wrist_y[i]) = (r.wrist[0], r.wrist[1]);
     }
     match angles.first() {
-        Some(a) => {
-            let rest = |q: JointState| JointState {
-                theta: q.theta,
-                dtheta: 0.0,
-                ddtheta: 0.0,
-            };
-            let (r1, r2) = (rest(s.joint1(0)), rest(s.joint2(0)));
-            let (_, _, (_, tau2)) = rigid_state(&r1, &r2, a);
-            // (7.1) with the joints at rest: f/ρ2 = −g cos θ2
-            AtRest {
-                load: -arm.gravity * a.cos2,
-                tau2,
-            }
-        }
+        Some(&trig) => rigid.at_rest(&sample(s, 0, trig)),
         None => AtRest::default(),
     }
 }
@@ -306,6 +288,32 @@ fn flexible_pass(
 /// pass reported: intervals, peaks, the largest correction, the verdict;
 /// `w` is the peak of |w_max| (m, at s).
 fn summarise(p: &Params, report: FlexReport, s: &Series, w: Peak) -> Summary {
+    let mut gathered = Gathered::default();
+    for i in 0..s.len() {
+        gathered.push(
+            s.t[i],
+            s.gap[i],
+            [
+                s.force_n[i],
+                s.tau1_rigid[i],
+                s.tau2_rigid[i],
+                s.tau1_flex[i],
+                s.tau2_flex[i],
+            ],
+        );
+    }
+    summary_of_gathered(p, report, gathered, w)
+}
+
+/// The summary (docs/model.md §9) from the figures gathered over the
+/// samples and what the flexible pass reported; `w` is the peak of
+/// |w_max| (m, at s).
+pub(crate) fn summary_of_gathered(
+    p: &Params,
+    report: FlexReport,
+    gathered: Gathered,
+    w: Peak,
+) -> Summary {
     let mut sm = Summary {
         passes_run: report.passes_run,
         mode_check: report.mode_check,
@@ -314,48 +322,71 @@ fn summarise(p: &Params, report: FlexReport, s: &Series, w: Peak) -> Summary {
         passes_diverged: report.passes_diverged,
         ..Summary::default()
     };
-    fill_summary(&mut sm, s, p.arm.l2, w);
+    gathered.fill(&mut sm, p.arm.l2, w);
     fill_verdict(&mut sm, p.flex.enabled);
     sm
 }
 
-/// The figures of docs/model.md §9 from the series, and the peak `w` of
-/// |w_max| (m).
-fn fill_summary(sm: &mut Summary, s: &Series, l2: f64, w: Peak) {
-    sm.contact_intervals = summary::contact_intervals(&s.t, &s.gap);
-    // one pass over the samples gathers every peak (the first of the
-    // largest), the smallest gap and the largest flexible correction
-    let series = [
-        &s.force_n,
-        &s.tau1_rigid,
-        &s.tau2_rigid,
-        &s.tau1_flex,
-        &s.tau2_flex,
-    ];
-    let mut peaks = [Peak::default(); 5];
-    let (mut min_gap, mut min_gap_t, mut correction) = (f64::INFINITY, 0.0, 0.0f64);
-    for (i, &t) in s.t.iter().enumerate() {
-        for (peak, y) in peaks.iter_mut().zip(series) {
-            let v = y[i].abs();
+/// The figures of docs/model.md §9 gathered sample by sample: the contact
+/// intervals, every peak (the first of the largest), the smallest gap and
+/// the largest flexible correction.
+#[derive(Debug, Clone)]
+pub(crate) struct Gathered {
+    intervals: summary::Intervals,
+    /// Of |F_n|, |τ1_rigid|, |τ2_rigid|, |τ1_flex|, |τ2_flex|.
+    peaks: [Peak; 5],
+    /// The smallest gap (m) and its time (s).
+    min_gap: (f64, f64),
+    /// `max|τ_flex − τ_rigid|` of either joint, N·m.
+    correction: f64,
+}
+
+impl Default for Gathered {
+    fn default() -> Self {
+        Gathered {
+            intervals: summary::Intervals::default(),
+            peaks: [Peak::default(); 5],
+            min_gap: (f64::INFINITY, 0.0),
+            correction: 0.0,
+        }
+    }
+}
+
+impl Gathered {
+    /// Take the sample at time `t` (s) with gap `gap` (m) and `[F_n,
+    /// τ1_rigid, τ2_rigid, τ1_flex, τ2_flex]` (N, N·m).
+    #[inline]
+    pub(crate) fn push(&mut self, t: f64, gap: f64, values: [f64; 5]) {
+        self.intervals.push(t, gap);
+        for (peak, y) in self.peaks.iter_mut().zip(values) {
+            let v = y.abs();
             if v > peak.value {
                 *peak = Peak { value: v, t };
             }
         }
-        if s.gap[i] < min_gap {
-            (min_gap, min_gap_t) = (s.gap[i], t);
+        if gap < self.min_gap.0 {
+            self.min_gap = (gap, t);
         }
-        correction = correction
-            .max((s.tau1_flex[i] - s.tau1_rigid[i]).abs())
-            .max((s.tau2_flex[i] - s.tau2_rigid[i]).abs());
+        let [_, tau1_rigid, tau2_rigid, tau1_flex, tau2_flex] = values;
+        self.correction = self
+            .correction
+            .max((tau1_flex - tau1_rigid).abs())
+            .max((tau2_flex - tau2_rigid).abs());
     }
-    let [force, tau1_rigid, tau2_rigid, tau1_flex, tau2_flex] = peaks;
-    (sm.min_gap, sm.min_gap_t) = (min_gap, min_gap_t);
-    sm.peak_force = force;
-    (sm.peak_tau1_rigid, sm.peak_tau2_rigid) = (tau1_rigid, tau2_rigid);
-    (sm.peak_tau1_flex, sm.peak_tau2_flex) = (tau1_flex, tau2_flex);
-    sm.max_flex_correction = correction;
-    sm.max_w_over_l2 = w.value / l2;
-    sm.max_w_t = w.t;
+
+    /// Into `sm`, with the peak `w` of |w_max| (m) on a link 2 of length
+    /// `l2` (m).
+    fn fill(self, sm: &mut Summary, l2: f64, w: Peak) {
+        sm.contact_intervals = self.intervals.finish();
+        let [force, tau1_rigid, tau2_rigid, tau1_flex, tau2_flex] = self.peaks;
+        (sm.min_gap, sm.min_gap_t) = self.min_gap;
+        sm.peak_force = force;
+        (sm.peak_tau1_rigid, sm.peak_tau2_rigid) = (tau1_rigid, tau2_rigid);
+        (sm.peak_tau1_flex, sm.peak_tau2_flex) = (tau1_flex, tau2_flex);
+        sm.max_flex_correction = self.correction;
+        sm.max_w_over_l2 = w.value / l2;
+        sm.max_w_t = w.t;
+    }
 }
 
 /// The verdict of docs/model.md §9 from the summary's figures; with the

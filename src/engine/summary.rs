@@ -219,36 +219,61 @@ impl Summary {
 /// are where the linear interpolant of the gap crosses zero between the
 /// bracketing samples; a run of contact that starts at the first sample
 /// starts at the first time, one reaching the last sample ends at the last.
-#[allow(clippy::needless_range_loop)]
 pub fn contact_intervals(t: &[f64], gap: &[f64]) -> Vec<(f64, f64)> {
-    let crossing = |i: usize| {
-        // zero of the gap between samples i and i+1 (signs differ or one is 0)
-        let (g0, g1) = (gap[i], gap[i + 1]);
-        let frac = if g1 != g0 { g0 / (g0 - g1) } else { 0.0 };
-        t[i] + frac.clamp(0.0, 1.0) * (t[i + 1] - t[i])
-    };
-    let mut out = Vec::new();
-    let mut start: Option<f64> = None;
-    for i in 0..gap.len() {
-        let inside = gap[i] > 0.0;
-        match (inside, start) {
-            (true, None) => start = Some(if i == 0 { t[0] } else { crossing(i - 1) }),
-            (false, Some(s)) => {
-                let e = crossing(i - 1);
+    let mut intervals = Intervals::default();
+    for (&t, &g) in t.iter().zip(gap) {
+        intervals.push(t, g);
+    }
+    intervals.finish()
+}
+
+/// [`contact_intervals`] sample by sample: what is carried from one sample
+/// to the next.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Intervals {
+    /// The intervals closed so far, s.
+    out: Vec<(f64, f64)>,
+    /// The start of the interval open now, s.
+    start: Option<f64>,
+    /// The sample before: (t in s, gap in m).
+    before: Option<(f64, f64)>,
+}
+
+impl Intervals {
+    /// Take the next sample, at time `t` (s) with gap `gap` (m).
+    #[inline]
+    pub(crate) fn push(&mut self, t: f64, gap: f64) {
+        // zero of the gap between the sample before and this one (signs
+        // differ or one is 0)
+        let crossing = |(t0, g0): (f64, f64)| {
+            let frac = if gap != g0 { g0 / (g0 - gap) } else { 0.0 };
+            t0 + frac.clamp(0.0, 1.0) * (t - t0)
+        };
+        let inside = gap > 0.0;
+        match (inside, self.start, self.before) {
+            (true, None, None) => self.start = Some(t),
+            (true, None, Some(b)) => self.start = Some(crossing(b)),
+            (false, Some(s), Some(b)) => {
+                let e = crossing(b);
                 if e > s {
-                    out.push((s, e));
+                    self.out.push((s, e));
                 }
-                start = None;
+                self.start = None;
             }
             _ => {}
         }
+        self.before = Some((t, gap));
     }
-    if let (Some(s), Some(&e)) = (start, t.last()) {
-        if e > s {
-            out.push((s, e));
+
+    /// The intervals of the samples taken, s.
+    pub(crate) fn finish(mut self) -> Vec<(f64, f64)> {
+        if let (Some(s), Some((e, _))) = (self.start, self.before) {
+            if e > s {
+                self.out.push((s, e));
+            }
         }
+        self.out
     }
-    out
 }
 
 /// The stretches of `[0, duration]` (s) outside every contact interval, of

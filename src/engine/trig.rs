@@ -64,28 +64,45 @@ const SHORT: f64 = 0.05;
 /// from their short series. The differences of neighbouring doubles are
 /// exact, so only the turning's rounding adds up: below 1e-14 over the 31
 /// steps. A step over 0.05 rad is evaluated in full instead.
+#[cfg(test)]
 pub(crate) fn sin_cos_along<I: IntoIterator<Item = f64>>(x: I) -> SinCosAlong<I::IntoIter> {
     SinCosAlong {
         x: x.into_iter(),
-        last: None,
-        since_library: 0,
+        turning: Turning::default(),
     }
 }
 
 /// The iterator of [`sin_cos_along`].
+#[cfg(test)]
 pub(crate) struct SinCosAlong<I> {
     x: I,
+    turning: Turning,
+}
+
+#[cfg(test)]
+impl<I: Iterator<Item = f64>> Iterator for SinCosAlong<I> {
+    type Item = (f64, f64);
+
+    fn next(&mut self) -> Option<(f64, f64)> {
+        let x = self.x.next()?;
+        Some(self.turning.turn(x))
+    }
+}
+
+/// [`sin_cos_along`] one element at a time: what is carried from one
+/// element to the next.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Turning {
     /// The previous angle and its (sin, cos).
     last: Option<(f64, (f64, f64))>,
     /// Samples turned since the last library value.
     since_library: usize,
 }
 
-impl<I: Iterator<Item = f64>> Iterator for SinCosAlong<I> {
-    type Item = (f64, f64);
-
-    fn next(&mut self) -> Option<(f64, f64)> {
-        let x = self.x.next()?;
+impl Turning {
+    /// `(sin x, cos x)` of the next element `x` of the sequence.
+    #[inline]
+    pub(crate) fn turn(&mut self, x: f64) -> (f64, f64) {
         let pair = match self.last {
             Some((before, (sin, cos)))
                 if self.since_library + 1 < RESYNC && (x - before).abs() <= SHORT =>
@@ -100,7 +117,7 @@ impl<I: Iterator<Item = f64>> Iterator for SinCosAlong<I> {
             }
         };
         self.last = Some((x, pair));
-        Some(pair)
+        pair
     }
 }
 
