@@ -38,12 +38,20 @@ fn one_case(c: &mut Criterion) {
     g.finish();
 }
 
-/// The summary alone (`engine::summarise_only`: no w_mid, w_max only where
-/// its bound (10.9) can beat the best so far) beside the full solve, fig4d
-/// at 2001 samples and fig3a at 200 001 (what `run --json` does).
+/// The summary alone (`engine::summarise_only`: the one-pass models fused
+/// into one pass over the samples, no series kept; w_max only where its
+/// bound (10.9) can beat the best so far) beside the full solve, fig4d at
+/// 2001 samples (and rigid-only, for goal 1's ratio in the same run) and
+/// fig3a at 200 001 (what `run --json` does).
 fn summary_path(c: &mut Criterion) {
     let mut g = c.benchmark_group("summary path");
     g.sample_size(20);
+    let rigid = preset("fig4d", &["flex.enabled=false".to_string()]);
+    let mut ws = Workspace::default();
+    g.bench_function(
+        BenchmarkId::new("fig4d 2001", "rigid only, summary only"),
+        |b| b.iter(|| summarise_only(black_box(&rigid), &mut ws)),
+    );
     for (id, samples) in [("fig4d", 2001), ("fig3a", 200_001)] {
         let p = preset(id, &[format!("trajectory.samples={samples}")]);
         let (mut ws, mut sol) = (Workspace::default(), Solution::default());

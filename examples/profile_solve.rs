@@ -1,5 +1,6 @@
 //! Solve fig4d repeatedly (for a profiler): `cargo run --release --example
-//! profile_solve [rigid] [COUNT]`.
+//! profile_solve [rigid] [summary] [COUNT]` (`summary`: the summary alone,
+//! `engine::summarise_only`).
 fn main() {
     let p = flexarm::presets::load_embedded("fig4d").expect("embedded preset");
     let (mut ws, mut sol) = (
@@ -22,8 +23,13 @@ fn main() {
         Ok(p) => p,
         Err(e) => return eprintln!("{e}"),
     };
+    let summary_only = std::env::args().any(|a| a == "summary");
     for _ in 0..count {
-        if let Err(e) = flexarm::engine::solve_with(&p, &mut ws, &mut sol) {
+        let done = match summary_only {
+            true => flexarm::engine::summarise_only(&p, &mut ws).map(|s| sol.summary = s),
+            false => flexarm::engine::solve_with(&p, &mut ws, &mut sol),
+        };
+        if let Err(e) = done {
             return eprintln!("{e}");
         }
     }

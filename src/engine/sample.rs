@@ -90,7 +90,7 @@ impl MotionSampler {
     }
 
     /// Sample `i`, the one after the sample asked for last (0 first).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn next_sample(&mut self, i: usize) -> MotionSample {
         let t = self.time(i);
         let phase = if self.cycloidal {
@@ -140,7 +140,7 @@ impl<'a> RigidStage<'a> {
     }
 
     /// The tip, its contact and the rigid hub torques (τ1, τ2) of a state.
-    #[inline]
+    #[inline(always)]
     fn state(&self, q1: &JointState, q2: &JointState, a: &ArmTrig) -> RigidSample {
         let arm = self.arm;
         let tip =
@@ -163,7 +163,7 @@ impl<'a> RigidStage<'a> {
     }
 
     /// The rigid pass at one sample of the motion.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn sample(&self, m: &MotionSample) -> RigidSample {
         self.state(&m.q1, &m.q2, &m.trig)
     }

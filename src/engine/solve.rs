@@ -355,7 +355,7 @@ impl Default for Gathered {
 impl Gathered {
     /// Take the sample at time `t` (s) with gap `gap` (m) and `[F_n,
     /// τ1_rigid, τ2_rigid, τ1_flex, τ2_flex]` (N, N·m).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn push(&mut self, t: f64, gap: f64, values: [f64; 5]) {
         self.intervals.push(t, gap);
         for (peak, y) in self.peaks.iter_mut().zip(values) {

@@ -241,7 +241,7 @@ pub(crate) struct Intervals {
 
 impl Intervals {
     /// Take the next sample, at time `t` (s) with gap `gap` (m).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn push(&mut self, t: f64, gap: f64) {
         // zero of the gap between the sample before and this one (signs
         // differ or one is 0)

@@ -101,7 +101,7 @@ pub(crate) struct Turning {
 
 impl Turning {
     /// `(sin x, cos x)` of the next element `x` of the sequence.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn turn(&mut self, x: f64) -> (f64, f64) {
         let pair = match self.last {
             Some((before, (sin, cos)))
