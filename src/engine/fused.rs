@@ -93,7 +93,7 @@ fn run(p: &Params, beam: Option<&BeamModel>, stop: &Stop) -> Result<Option<Summa
     let mut carried = pass.as_ref().map(Pass::start);
     let grid = beam.map(DeflectionGrid::new);
     let mut largest = grid.as_ref().map(Largest::new);
-    let width = beam.map_or(0, |b| super::basis::Basis::basis_len(b));
+    let width = beam.map_or(0, super::basis::Basis::basis_len);
     let (mut c, mut elastic) = ([0.0; MAX_BASIS], [0.0; MAX_BASIS]);
     let mut gathered = Gathered::default();
     // Σ v·0 over every value a column would hold: NaN once one is not finite
