@@ -13,7 +13,7 @@
 //! and are refined from 16 001 to 256 001.
 
 mod common;
-use common::{preset, solve};
+use common::preset;
 use flexarm::engine::Summary;
 
 /// The sample counts compared for the shifting method; the first is the
@@ -36,10 +36,15 @@ fn figures(s: &Summary) -> [f64; 3] {
 
 const NAMES: [&str; 3] = ["max_flex_correction", "peak_tau1_flex", "peak_tau2_flex"];
 
-/// The figures of preset `id` with override `variant` at `samples`.
+/// The figures of preset `id` with override `variant` at `samples`, from
+/// the summary alone (the summary path gives the full solve's summary:
+/// tests/summary_path.rs).
 fn solve_at(id: &str, variant: &str, samples: usize) -> [f64; 3] {
     let n = format!("trajectory.samples={samples}");
-    figures(&solve(&preset(id, &[variant, &n])).summary)
+    let p = preset(id, &[variant, &n]).check().expect("checked");
+    let summary = flexarm::engine::summarise_only(&p, &mut flexarm::engine::Workspace::default())
+        .expect("solved");
+    figures(&summary)
 }
 
 #[test]
