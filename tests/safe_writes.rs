@@ -227,26 +227,40 @@ fn every_terminating_signal_during_a_write_keeps_the_old_file_and_no_litter() {
         (14, "SIGALRM"),
         (1, "SIGHUP"),
     ] {
-        std::fs::write(d.join("out.csv"), "old\n").unwrap();
-        let child = Command::new(BIN)
-            .args([
-                "run",
-                "fig4d",
-                "--set",
-                "trajectory.samples=100000",
-                "--csv",
-                "out.csv",
-            ])
-            .current_dir(d)
-            .stdout(Stdio::null())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let tmp = wait_for_temporary(d, Duration::from_secs(20));
-        assert!(tmp.is_some(), "{name}: the write started");
-        kill(child.id(), signal);
-        let o = child.wait_with_output().unwrap();
-        let err = stderr(&o);
+        // the signal is sent once the temporary is seen; a write that ends
+        // before it lands is whole (the race test above counts those) and
+        // is tried again, up to ten times
+        let mut attempt = 0;
+        let (o, err) = loop {
+            attempt += 1;
+            std::fs::write(d.join("out.csv"), "old\n").unwrap();
+            let child = Command::new(BIN)
+                .args([
+                    "run",
+                    "fig4d",
+                    "--set",
+                    "trajectory.samples=100000",
+                    "--csv",
+                    "out.csv",
+                ])
+                .current_dir(d)
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            let tmp = wait_for_temporary(d, Duration::from_secs(20));
+            assert!(tmp.is_some(), "{name}: the write started");
+            kill(child.id(), signal);
+            let o = child.wait_with_output().unwrap();
+            let err = stderr(&o);
+            if o.status.success() && attempt < 10 {
+                let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
+                assert_eq!(text.lines().count(), 100_001, "{name}: written whole");
+                assert_eq!(names(d), ["out.csv"], "{name}: no litter");
+                continue;
+            }
+            break (o, err);
+        };
         assert!(ended_by(&o.status, signal), "{name}: {:?} {err}", o.status);
         assert_eq!(
             err.trim_end(),
