@@ -49,20 +49,16 @@ pub enum PromptPathError {
 }
 
 impl App {
-    /// Load parameters read from a picker entry: refused, with the reason,
-    /// when the check refuses them; solved as any edit is, and unloaded
-    /// again if their run cannot be computed ([`App::refuse`]).
-    fn load(&mut self, p: Params, entry: &Entry) -> Result<(), LoadError> {
-        let p = p.check().map_err(|error| LoadError::Refused {
-            label: entry.label.clone(),
-            error,
-        })?;
-        // loading is a step `u` takes back, to the preset and edits before
+    /// Make `params` the document, loaded from `origin` with `baseline` as
+    /// what `r` returns to: one step `u` takes back (to the preset and the
+    /// edits before), its solve asked for, the time cursor kept within the
+    /// new motion.
+    fn load_document(&mut self, params: Checked, origin: Origin, baseline: Checked) {
         let before = Undo {
-            params: std::mem::replace(&mut self.doc.params, p.clone()),
+            params: std::mem::replace(&mut self.doc.params, params),
             before_load: Some(Box::new((
-                std::mem::replace(&mut self.doc.origin, entry.origin.clone()),
-                std::mem::replace(&mut self.doc.baseline, p),
+                std::mem::replace(&mut self.doc.origin, origin),
+                std::mem::replace(&mut self.doc.baseline, baseline),
             ))),
         };
         self.remember(before);
@@ -71,6 +67,17 @@ impl App {
             .ui
             .cursor_t
             .clamp(0.0, self.doc.params.trajectory.duration);
+    }
+
+    /// Load parameters read from a picker entry: refused, with the reason,
+    /// when the check refuses them; solved as any edit is, and unloaded
+    /// again if their run cannot be computed ([`App::refuse`]).
+    fn load(&mut self, p: Params, entry: &Entry) -> Result<(), LoadError> {
+        let p = p.check().map_err(|error| LoadError::Refused {
+            label: entry.label.clone(),
+            error,
+        })?;
+        self.load_document(p.clone(), entry.origin.clone(), p);
         self.info(format!("loaded {}", entry.label));
         Ok(())
     }
@@ -323,19 +330,7 @@ impl App {
             label: label.clone(),
             error,
         })?;
-        let before = Undo {
-            params: std::mem::replace(&mut self.doc.params, p),
-            before_load: Some(Box::new((
-                std::mem::replace(&mut self.doc.origin, from.origin),
-                std::mem::replace(&mut self.doc.baseline, from.preset),
-            ))),
-        };
-        self.remember(before);
-        self.request_solve();
-        self.ui.cursor_t = self
-            .ui
-            .cursor_t
-            .clamp(0.0, self.doc.params.trajectory.duration);
+        self.load_document(p, from.origin, from.preset);
         let edits = crate::params::differences_text(&self.edits());
         self.info(if edits.is_empty() {
             format!("the kept edits of {label} are its own values: nothing edited")
